@@ -1,0 +1,41 @@
+//! Forward kinematics: T(q) = X₀ exp(a₀ q₀) X₁ exp(a₁ q₁) ⋯ X_tool.
+//!
+//! With X_i the joint placements this is the product of exponentials of Lynch & Park
+//! written in local frames; `build::poe` proves the two agree.
+
+use crate::error::Result;
+use crate::lie::Se3;
+use crate::model::{Joint, Model};
+
+/// The tool pose base_T_tool at `q`.
+pub fn fk(model: &Model, q: &[f64]) -> Result<Se3> {
+    model.check_q(q)?;
+    Ok(fk_unchecked(model, q))
+}
+
+/// Walks the chain at `q`, calling `visit(i, base_T_link, joint)` with the frame of
+/// link i + 1 right after joint i moves it, and returns the tool pose. Every
+/// algorithm that needs per-joint frames is a visitor of this one walk.
+#[inline]
+pub(crate) fn walk(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Se3, &Joint)) -> Se3 {
+    let mut t = Se3::IDENTITY;
+    for (i, (joint, &qi)) in model.joints().iter().zip(q).enumerate() {
+        t = t.compose(&joint.placement).compose(&joint.motion(qi));
+        visit(i, &t, joint);
+    }
+    t.compose(model.tool())
+}
+
+#[inline]
+pub(crate) fn fk_unchecked(model: &Model, q: &[f64]) -> Se3 {
+    walk(model, q, |_, _, _| {})
+}
+
+/// The frame of every moving link (base_T_link, links 1..=dof) and then the tool:
+/// `dof + 1` poses, written into `out`.
+pub fn fk_frames(model: &Model, q: &[f64], out: &mut [Se3]) -> Result<()> {
+    model.check_q(q)?;
+    model.check_len("the output", out.len().saturating_sub(1))?;
+    out[model.dof()] = walk(model, q, |i, t, _| out[i] = *t);
+    Ok(())
+}

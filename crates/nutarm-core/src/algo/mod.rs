@@ -1,0 +1,11 @@
+//! The algorithms, as free functions over `&Model`.
+
+pub mod batch;
+pub mod fk;
+pub mod jacobian;
+mod scratch;
+pub mod statics;
+
+pub use fk::{fk, fk_frames};
+pub use jacobian::{jacobian, space_columns, Frame};
+pub use statics::{gravity_torques, joint_torques, potential_energy};

@@ -1,0 +1,88 @@
+//! Statics by virtual work: τ = Jᵀ F.
+//!
+//! F is the wrench (m, f) that the tool applies to its environment, so τ are the
+//! joint efforts (N·m for revolute and helical joints, N for prismatic) that the
+//! motors supply to hold it.
+
+use super::fk::walk;
+use super::jacobian::{space_columns, to_frame, Frame};
+use super::scratch::with_scratch;
+use crate::error::{check_finite, Result};
+use crate::lie::{dot, Se3, Twist, Vec3, Wrench};
+use crate::model::Model;
+
+/// τ = J(q)ᵀ F for a wrench F = (m, f) expressed in `frame`, into `out` (dof values).
+pub fn joint_torques(model: &Model, q: &[f64], wrench: [f64; 6], frame: Frame, out: &mut [f64]) -> Result<()> {
+    model.check_q(q)?;
+    model.check_len("the output", out.len())?;
+    check_finite("wrench", &wrench)?;
+    joint_torques_unchecked(model, q, wrench, frame, out);
+    Ok(())
+}
+
+pub(crate) fn joint_torques_unchecked(model: &Model, q: &[f64], wrench: [f64; 6], frame: Frame, out: &mut [f64]) {
+    let w = Wrench::from_array(wrench);
+    with_scratch(model.dof(), Twist::default(), |cols| {
+        let tool = space_columns(model, q, cols);
+        let tool_inv = tool.inverse();
+        for (tau, col) in out.iter_mut().zip(cols.iter()) {
+            *tau = to_frame(*col, frame, &tool, &tool_inv).power(w);
+        }
+    });
+}
+
+/// The joint efforts that hold the point masses still against gravity `g` (m/s², a
+/// vector, e.g. (0, 0, −9.81)): τ = Σ_k J_kᵀ (−m_k g), which is ∂V/∂q for the
+/// potential V = −Σ m_k g · p_k.
+///
+/// Each mass's wrench is summed into its link, the sums run from the tip back, and
+/// joint i feels everything outboard of it: τ_i = S_i · Σ_{k > i} W_k.
+pub fn gravity_torques(model: &Model, q: &[f64], g: Vec3, out: &mut [f64]) -> Result<()> {
+    model.check_q(q)?;
+    model.check_len("the output", out.len())?;
+    check_finite("g", &g)?;
+    gravity_torques_unchecked(model, q, g, out);
+    Ok(())
+}
+
+pub(crate) fn gravity_torques_unchecked(model: &Model, q: &[f64], g: Vec3, out: &mut [f64]) {
+    let n = model.dof();
+    with_scratch(n, Twist::default(), |cols| {
+        with_scratch(n, Se3::IDENTITY, |link_frames| {
+            with_scratch(n, Wrench::default(), |outboard| {
+                walk(model, q, |i, t, joint| {
+                    cols[i] = t.act_twist(joint.unit_twist());
+                    link_frames[i] = *t;
+                });
+                // outboard[i] gathers the wrenches of masses on link i + 1, then beyond.
+                for m in model.masses().iter().filter(|m| m.link > 0) {
+                    let p = link_frames[m.link - 1].act_point(m.com);
+                    let hold = [-m.mass * g[0], -m.mass * g[1], -m.mass * g[2]];
+                    outboard[m.link - 1] = outboard[m.link - 1] + Wrench::of_force_at(p, hold);
+                }
+                for i in (0..n.saturating_sub(1)).rev() {
+                    outboard[i] = outboard[i] + outboard[i + 1];
+                }
+                for ((tau, col), w) in out.iter_mut().zip(cols.iter()).zip(outboard.iter()) {
+                    *tau = col.power(*w);
+                }
+            })
+        })
+    });
+}
+
+/// The potential energy V = −Σ m g · p of the point masses at `q` (J); its gradient
+/// is `gravity_torques`.
+pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
+    model.check_q(q)?;
+    let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
+    super::fk::fk_frames(model, q, &mut frames)?;
+    Ok(model
+        .masses()
+        .iter()
+        .map(|m| {
+            let p = if m.link == 0 { m.com } else { frames[m.link - 1].act_point(m.com) };
+            -m.mass * dot(g, p)
+        })
+        .sum())
+}

@@ -1,0 +1,41 @@
+//! Doors into the one chain representation: PoE screws, DH tables, and the
+//! built-in nut arm. (URDF text is read in its own module.)
+
+pub mod dh;
+pub mod nut_arm;
+pub mod poe;
+
+pub use dh::{from_dh, DhConvention, DhJoint, DhRow};
+pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
+pub use poe::{from_poe, screws, ScrewFrame};
+
+use crate::error::{Error, Result};
+
+/// Joint names and limits that every door takes; `None` means the defaults:
+/// names `joint0`, `joint1`, … and no limits (±∞).
+#[derive(Clone, Debug, Default)]
+pub struct JointOptions {
+    pub names: Option<Vec<String>>,
+    pub limits: Option<Vec<[f64; 2]>>,
+}
+
+impl JointOptions {
+    /// The name and limits of joint `i` of `dof`, after checking the lists' lengths.
+    pub(crate) fn resolve(&self, dof: usize) -> Result<(Vec<String>, Vec<[f64; 2]>)> {
+        let names = match &self.names {
+            Some(n) if n.len() != dof => return Err(shape_error("names", n.len(), dof)),
+            Some(n) => n.clone(),
+            None => (0..dof).map(|i| format!("joint{i}")).collect(),
+        };
+        let limits = match &self.limits {
+            Some(l) if l.len() != dof => return Err(shape_error("limits", l.len(), dof)),
+            Some(l) => l.clone(),
+            None => vec![[f64::NEG_INFINITY, f64::INFINITY]; dof],
+        };
+        Ok((names, limits))
+    }
+}
+
+fn shape_error(what: &str, got: usize, dof: usize) -> Error {
+    Error::Shape { what: what.into(), got, expected_what: format!("the arm has {dof} joints") }
+}

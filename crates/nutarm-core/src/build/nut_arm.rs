@@ -1,0 +1,85 @@
+//! The built-in RRPR nut-tightening arm of the seed report, with the geometry of
+//! DESIGN.md: base yaw about +z; shoulder pitch about −y through (0, 0, L0), positive
+//! raising the boom; extension along the boom; elbow pitch about −y through the elbow
+//! at L1 + q2 along the boom; tool L3 beyond the elbow, identity rotation at home.
+//!
+//! Its space screws (ω, v), with v = −ω × r for a point r on the axis:
+//!   S0 = (0, 0, 1,  0, 0, 0)
+//!   S1 = (0, −1, 0, L0, 0, 0)        r = (0, 0, L0)
+//!   S2 = (0, 0, 0,  1, 0, 0)         prismatic along x
+//!   S3 = (0, −1, 0, L0, 0, −L1)      r = (L1, 0, L0)
+//! The seed's table prints v3 = (L0, 0, L1): the sign of its last entry is wrong.
+
+use super::{from_poe, JointOptions};
+use crate::error::{check_finite, Error, Result};
+use crate::lie::{Se3, Vec3};
+use crate::model::{Model, PointMass};
+
+/// Lengths (m) and point masses (kg) of the arm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NutArmParams {
+    /// L0 (base to shoulder), L1 (shoulder to elbow at q2 = 0), L3 (elbow to tool).
+    pub lengths: [f64; 3],
+    /// Point masses at the shoulder, the elbow and the tool point.
+    pub masses: [f64; 3],
+}
+
+impl Default for NutArmParams {
+    fn default() -> Self {
+        NutArmParams { lengths: [0.5, 1.1, 0.5], masses: [0.05, 0.10, 0.05] }
+    }
+}
+
+pub const JOINT_NAMES: [&str; 4] = ["base_yaw", "shoulder_pitch", "boom_extension", "elbow_pitch"];
+
+/// Joint limits: yaw ±180°, shoulder [−89°, 90°], slider [0, 1] m, elbow ±179°.
+pub fn limits() -> [[f64; 2]; 4] {
+    let deg = std::f64::consts::PI / 180.0;
+    [[-180.0 * deg, 180.0 * deg], [-89.0 * deg, 90.0 * deg], [0.0, 1.0], [-179.0 * deg, 179.0 * deg]]
+}
+
+pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
+    check_finite("lengths", &params.lengths)?;
+    if let Some(i) = params.lengths.iter().position(|l| *l < 0.0) {
+        return Err(Error::Model(format!(
+            "lengths[{i}] = {}: the arm's lengths (L0, L1, L3) must not be negative",
+            params.lengths[i]
+        )));
+    }
+    let [l0, l1, l3] = params.lengths;
+    let screws = [
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0, l0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0, l0, 0.0, -l1],
+    ];
+    let home = Se3::from_translation([l1 + l3, 0.0, l0]);
+    let options = JointOptions {
+        names: Some(JOINT_NAMES.iter().map(|s| s.to_string()).collect()),
+        limits: Some(limits().to_vec()),
+    };
+    let model = from_poe(&screws, &home, &options)?;
+    let [shoulder, elbow, tool] = params.masses;
+    let masses = vec![
+        point_mass_at_home(&model, 1, shoulder, [0.0, 0.0, l0])?,
+        point_mass_at_home(&model, 3, elbow, [l1, 0.0, l0])?,
+        point_mass_at_home(&model, 4, tool, [l1 + l3, 0.0, l0])?,
+    ];
+    model.with_point_masses(masses)
+}
+
+/// A point mass on `link` given by its position in the base frame at q = 0.
+pub fn point_mass_at_home(model: &Model, link: usize, mass: f64, p_home: Vec3) -> Result<PointMass> {
+    check_finite("the mass position", &p_home)?;
+    let com = if link == 0 {
+        p_home
+    } else {
+        let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
+        crate::algo::fk_frames(model, &vec![0.0; model.dof()], &mut frames)?;
+        let frame = frames.get(link - 1).ok_or_else(|| {
+            Error::Model(format!("link {link} does not exist: the arm has links 0..={}", model.dof()))
+        })?;
+        frame.inverse().act_point(p_home)
+    };
+    Ok(PointMass { link, mass, com })
+}

@@ -1,0 +1,104 @@
+//! Product of exponentials (Lynch & Park): T(q) = e^[S₀]q₀ ⋯ e^[Sₙ₋₁]qₙ₋₁ M with
+//! space-frame screw axes S_i = (ω_i, v_i) and home pose M.
+//!
+//! A screw with ω = 0 (and ‖v‖ = 1) is prismatic; a unit ω with pitch h = ω·v = 0 is
+//! revolute about the line through r = ω × v; a unit ω with h ≠ 0 is helical.
+//! Each joint frame is placed at home with base axes and its origin on the joint's
+//! line (a prismatic joint's at the previous joint's origin), so that the local
+//! product X₀ e^(a₀q₀) X₁ ⋯ X_tool equals the PoE product exactly.
+
+use std::str::FromStr;
+
+use super::JointOptions;
+use crate::algo::{jacobian, Frame};
+use crate::error::{check_finite, Error, Result};
+use crate::lie::{cross, dot, norm, vec_sub as sub, Se3, Vec3};
+use crate::model::{check_pose, Joint, JointKind, Model};
+
+/// A screw axis with ‖ω‖ within this of 1 (or of 0) counts as normalised.
+const UNIT_TOLERANCE: f64 = 1e-9;
+/// Pitches smaller than this (m/rad) are revolute joints.
+const PITCH_TOLERANCE: f64 = 1e-12;
+
+/// Builds a chain from space-frame screws (ω, v) and the home pose `home` = M.
+pub fn from_poe(screws: &[[f64; 6]], home: &Se3, options: &JointOptions) -> Result<Model> {
+    check_pose("the home pose M", home)?;
+    let (names, limits) = options.resolve(screws.len())?;
+    let mut joints = Vec::with_capacity(screws.len());
+    let mut previous_origin: Vec3 = [0.0; 3];
+    for (i, s) in screws.iter().enumerate() {
+        check_finite(&format!("screws[{i}]"), s)?;
+        let (w, v) = ([s[0], s[1], s[2]], [s[3], s[4], s[5]]);
+        let (kind, axis, origin) = classify(i, w, v, previous_origin)?;
+        joints.push(Joint {
+            name: names[i].clone(),
+            kind,
+            placement: Se3::from_translation(sub(origin, previous_origin)),
+            axis,
+            limits: limits[i],
+        });
+        previous_origin = origin;
+    }
+    // Every joint frame has base axes, so the tool sits at M seen from the last origin.
+    let tool = Se3 { rot: home.rot, trans: sub(home.trans, previous_origin) };
+    Model::new(joints, tool, Vec::new())
+}
+
+/// The joint kind, unit axis and a point on the axis for screw `i`.
+fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointKind, Vec3, Vec3)> {
+    let nw = norm(w);
+    if nw < UNIT_TOLERANCE {
+        let nv = norm(v);
+        if nv < UNIT_TOLERANCE {
+            return Err(Error::Model(format!("screws[{i}] has zero length (ω = 0 and v = 0)")));
+        }
+        if (nv - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(Error::Model(format!(
+                "screws[{i}] is prismatic (ω = 0) with ‖v‖ = {nv}: a screw axis needs ‖v‖ = 1 when ω = 0"
+            )));
+        }
+        return Ok((JointKind::Prismatic, v, previous_origin));
+    }
+    if (nw - 1.0).abs() > UNIT_TOLERANCE {
+        return Err(Error::Model(format!(
+            "screws[{i}] has ‖ω‖ = {nw}: a screw axis needs ‖ω‖ = 1 (revolute or helical) or ω = 0 (prismatic)"
+        )));
+    }
+    let pitch = dot(w, v);
+    // v = −ω × r + h ω, so ω × v = r − (ω·r) ω: the point of the axis nearest the origin.
+    let origin = cross(w, v);
+    let kind = if pitch.abs() < PITCH_TOLERANCE { JointKind::Revolute } else { JointKind::Helical { pitch } };
+    Ok((kind, w, origin))
+}
+
+/// Which frame `screws` expresses the axes in: space S_i, or body B_i = Ad_{M⁻¹} S_i.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ScrewFrame {
+    Space,
+    Body,
+}
+
+impl FromStr for ScrewFrame {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<ScrewFrame> {
+        match s {
+            "space" => Ok(ScrewFrame::Space),
+            "body" => Ok(ScrewFrame::Body),
+            other => Err(Error::InvalidArgument(format!(
+                "unknown screw frame '{other}': give \"space\" or \"body\""
+            ))),
+        }
+    }
+}
+
+/// The screw axes of any chain at home: the columns of its Jacobian at q = 0.
+pub fn screws(model: &Model, frame: ScrewFrame) -> Result<Vec<[f64; 6]>> {
+    let n = model.dof();
+    let mut j = vec![0.0; 6 * n];
+    let frame = match frame {
+        ScrewFrame::Space => Frame::Space,
+        ScrewFrame::Body => Frame::Body,
+    };
+    jacobian(model, &vec![0.0; n], frame, &mut j)?;
+    Ok((0..n).map(|c| std::array::from_fn(|r| j[r * n + c])).collect())
+}

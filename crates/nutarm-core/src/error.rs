@@ -1,0 +1,42 @@
+//! The one error type of the core. Every message names the offending value and,
+//! where one exists, the joint, so that callers can show it as is.
+
+use thiserror::Error;
+
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input has the wrong number of values, e.g. "q has 3 values, the arm has 4 joints".
+    #[error("{what} has {got} values, {expected_what}")]
+    Shape { what: String, got: usize, expected_what: String },
+
+    /// A NaN or infinity where a finite number is needed, e.g. "q[1] = nan".
+    #[error("{what} = {value}: values must be finite")]
+    NonFinite { what: String, value: f64 },
+
+    /// A joint value outside that joint's limits.
+    #[error("q[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'")]
+    OutOfLimits { index: usize, joint: String, value: f64, lower: f64, upper: f64 },
+
+    /// A model that cannot be built: zero axis, non-rotation, bad limits, bad table, …
+    #[error("{0}")]
+    Model(String),
+
+    /// An option outside its set of choices, e.g. an unknown Jacobian frame.
+    #[error("{0}")]
+    InvalidArgument(String),
+
+    /// A Denavit–Hartenberg convention other than `standard` or `modified`.
+    #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
+    UnknownConvention(String),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Fails with `NonFinite` naming `what[i]` for the first non-finite entry.
+pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(Error::NonFinite { what: format!("{what}[{i}]"), value: values[i] }),
+    }
+}

@@ -1,0 +1,17 @@
+//! nutarm-core: kinematics and statics of serial robot arms.
+//!
+//! Pure Rust, no Python and no file I/O. One chain representation (`model::Model`)
+//! is built from PoE screws, DH tables or (in the bindings' crate) URDF text, and
+//! every algorithm in `algo` reads it.
+//!
+//! Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f);
+//! SI units, radians for angles, metres for prismatic joints.
+
+pub mod algo;
+pub mod build;
+pub mod error;
+pub mod lie;
+pub mod model;
+
+pub use error::{Error, Result};
+pub use model::{Joint, JointKind, Model, PointMass};

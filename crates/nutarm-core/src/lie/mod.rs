@@ -1,0 +1,14 @@
+//! Lie groups of rigid motion: SO(3) rotations, SE(3) poses, twists and wrenches.
+//!
+//! Conventions follow Lynch & Park, *Modern Robotics*: a twist is (ω, v) and a wrench
+//! is (m, f), both as 6-vectors with the angular part first.
+
+mod se3;
+mod so3;
+mod vec3;
+
+pub use se3::{adjoint, Se3, Twist, Wrench};
+pub(crate) use se3::se3_rotation_det;
+pub use so3::{exp_so3, log_so3, orthonormality_error, Mat3};
+pub use vec3::{cross, dot, norm, Vec3};
+pub(crate) use vec3::{add as vec_add, sub as vec_sub};

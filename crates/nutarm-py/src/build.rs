@@ -1,0 +1,224 @@
+//! Doors in: `Robot.from_poe`, `Robot.from_dh`, `nut_arm()`, and point masses.
+
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+
+use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
+use nutarm_core::lie::Se3;
+use nutarm_core::{Error, Model, PointMass};
+
+use crate::convert::{check_finite, leading_shape, read, shape_str};
+use crate::errors::{to_py, ModelError, OrPy, ShapeError};
+use crate::robot::Robot;
+
+/// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
+fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
+    let v = read(obj, what)?;
+    if v.shape() != [4, 4] {
+        return Err(ShapeError::new_err(format!("{what} has shape {}, a pose is 4×4", shape_str(&v.shape()))));
+    }
+    let m = v.as_slice();
+    check_finite(m, 4, &[4], what)?;
+    if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
+        return Err(ModelError::new_err(format!(
+            "{what} has bottom row {:?}; a homogeneous transform has (0, 0, 0, 1)",
+            &m[12..16]
+        )));
+    }
+    Ok(Se3::from_matrix_slice(m))
+}
+
+/// Reads rows of `n` numbers as a (k, n) array.
+fn read_rows(obj: &Bound<'_, PyAny>, n: usize, what: &str, expected: &str) -> PyResult<Vec<Vec<f64>>> {
+    let v = read(obj, what)?;
+    let shape = v.shape();
+    let lead = leading_shape(&shape, n, what, expected)?;
+    if lead.len() != 1 {
+        return Err(ShapeError::new_err(format!("{what} has shape {}: give a list of rows, (k, {n})", shape_str(&shape))));
+    }
+    check_finite(v.as_slice(), n, &lead, what)?;
+    Ok(v.as_slice().chunks_exact(n).map(<[f64]>::to_vec).collect())
+}
+
+fn joint_options(names: Option<Vec<String>>, limits: Option<&Bound<'_, PyAny>>) -> PyResult<JointOptions> {
+    let limits = match limits {
+        None => None,
+        Some(l) => {
+            let v = read(l, "limits")?;
+            let lead = leading_shape(&v.shape(), 2, "limits", "give [lower, upper] per joint")?;
+            if lead.len() != 1 {
+                return Err(ShapeError::new_err(format!("limits has shape {}: give (dof, 2)", shape_str(&v.shape()))));
+            }
+            if let Some(k) = v.as_slice().iter().position(|x| x.is_nan()) {
+                return Err(to_py(Error::NonFinite { what: format!("limits[{}, {}]", k / 2, k % 2), value: f64::NAN }));
+            }
+            Some(v.as_slice().chunks_exact(2).map(|r| [r[0], r[1]]).collect())
+        }
+    };
+    Ok(JointOptions { names, limits })
+}
+
+/// Attaches masses given as (link, mass, position at home in the base frame).
+fn with_masses(model: Model, masses: Option<Vec<(usize, f64, [f64; 3])>>) -> PyResult<Model> {
+    let Some(masses) = masses else { return Ok(model) };
+    let points: Vec<PointMass> = masses
+        .into_iter()
+        .map(|(link, mass, p)| build::point_mass_at_home(&model, link, mass, p))
+        .collect::<Result<_, _>>()
+        .or_py()?;
+    model.with_point_masses(points).or_py()
+}
+
+/// Reads DH rows: a (k, 4) array of (a, alpha, d, theta) or a list of dicts with those keys.
+fn read_dh_rows(rows: &Bound<'_, PyAny>) -> PyResult<Vec<DhRow>> {
+    let dicts: Option<Vec<Bound<'_, PyDict>>> = rows.extract().ok();
+    let raw: Vec<Vec<f64>> = match dicts {
+        Some(ds) if !ds.is_empty() => ds
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                ["a", "alpha", "d", "theta"]
+                    .iter()
+                    .map(|k| {
+                        d.get_item(k)?
+                            .ok_or_else(|| ModelError::new_err(format!("DH row {i} has no '{k}' column")))?
+                            .extract::<f64>()
+                    })
+                    .collect::<PyResult<Vec<f64>>>()
+            })
+            .collect::<PyResult<_>>()?,
+        _ => read_rows(rows, 4, "rows", "a DH row has 4 values (a, alpha, d, theta)")?,
+    };
+    Ok(raw.into_iter().map(|r| DhRow { a: r[0], alpha: r[1], d: r[2], theta: r[3] }).collect())
+}
+
+fn read_joint_types(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DhJoint>> {
+    let letters: Vec<String> = if let Ok(s) = obj.cast::<PyString>() {
+        s.to_str()?.chars().map(String::from).collect()
+    } else {
+        obj.extract()?
+    };
+    letters
+        .iter()
+        .map(|t| match t.to_ascii_lowercase().as_str() {
+            "revolute" => Ok(DhJoint::Revolute),
+            "prismatic" => Ok(DhJoint::Prismatic),
+            "fixed" => Ok(DhJoint::Fixed),
+            s if s.chars().count() == 1 => DhJoint::from_letter(s.chars().next().unwrap_or(' ')).or_py(),
+            other => Err(to_py(Error::InvalidArgument(format!(
+                "unknown DH joint type '{other}': give R, P or F (or revolute, prismatic, fixed)"
+            )))),
+        })
+        .collect()
+}
+
+#[pymethods]
+impl Robot {
+    /// A chain from product-of-exponentials data (Lynch & Park): space-frame screw
+    /// axes `screws` (dof, 6) as (ω, v) and the home pose `home` (4, 4) = M.
+    ///
+    /// ω = 0 with ‖v‖ = 1 is a prismatic joint; ‖ω‖ = 1 with ω·v = 0 revolute; ‖ω‖ = 1
+    /// with pitch h = ω·v ≠ 0 helical. `limits` is (dof, 2) in rad or m (default ±∞);
+    /// `masses` lists (link, kg, (x, y, z)) with the position in the base frame at home.
+    #[staticmethod]
+    #[pyo3(signature = (screws, home, *, limits = None, names = None, masses = None))]
+    fn from_poe(
+        screws: &Bound<'_, PyAny>,
+        home: &Bound<'_, PyAny>,
+        limits: Option<&Bound<'_, PyAny>>,
+        names: Option<Vec<String>>,
+        masses: Option<Vec<(usize, f64, [f64; 3])>>,
+    ) -> PyResult<Robot> {
+        let rows = read_rows(screws, 6, "screws", "a screw has 6 values (ω, v)")?;
+        let screws: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|k| r[k])).collect();
+        let home = read_pose(home, "home")?;
+        let model = build::from_poe(&screws, &home, &joint_options(names, limits)?).or_py()?;
+        Ok(Robot::wrap(with_masses(model, masses)?))
+    }
+
+    /// A chain from a Denavit–Hartenberg table. `convention` is required: "standard"
+    /// (Rz(θ) Tz(d) Tx(a) Rx(α)) or "modified" (Craig: Rx(α) Tx(a) Rz(θ) Tz(d), the row
+    /// holding α_{i−1} and a_{i−1}). `rows` is (k, 4) of (a, alpha, d, theta) or dicts
+    /// with those keys; `joint_types` a string like "RRPRF" (F: fixed row, e.g. a tool).
+    ///
+    /// A row's variable (θ for R, d for P) is the joint's value at q = 0; `offsets`
+    /// (one per moving joint) may give those instead, with the row's variable left 0.
+    /// `degrees=True` reads alpha, theta and offsets of revolute joints in degrees.
+    #[staticmethod]
+    #[pyo3(signature = (rows, *, convention, joint_types, offsets = None, degrees = false,
+                        tool = None, limits = None, names = None, masses = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_dh(
+        rows: &Bound<'_, PyAny>,
+        convention: &str,
+        joint_types: &Bound<'_, PyAny>,
+        offsets: Option<Vec<f64>>,
+        degrees: bool,
+        tool: Option<&Bound<'_, PyAny>>,
+        limits: Option<&Bound<'_, PyAny>>,
+        names: Option<Vec<String>>,
+        masses: Option<Vec<(usize, f64, [f64; 3])>>,
+    ) -> PyResult<Robot> {
+        let convention: DhConvention = convention.parse().or_py()?;
+        let types = read_joint_types(joint_types)?;
+        let mut rows = read_dh_rows(rows)?;
+        let unit = if degrees { std::f64::consts::PI / 180.0 } else { 1.0 };
+        for r in &mut rows {
+            r.alpha *= unit;
+            r.theta *= unit;
+        }
+        if let Some(offsets) = offsets {
+            apply_offsets(&mut rows, &types, &offsets, unit)?;
+        }
+        let tool = match tool {
+            Some(t) => read_pose(t, "tool")?,
+            None => Se3::IDENTITY,
+        };
+        let model = build::from_dh(&rows, convention, &types, &tool, &joint_options(names, limits)?).or_py()?;
+        Ok(Robot::wrap(with_masses(model, masses)?))
+    }
+
+    /// The same chain with these point masses instead of its own: a list of
+    /// (link, kg, (x, y, z)) with the position in the base frame at home.
+    fn with_masses(&self, masses: Vec<(usize, f64, [f64; 3])>) -> PyResult<Robot> {
+        let model = (*self.model).clone().with_point_masses(Vec::new()).or_py()?;
+        Ok(Robot::wrap(with_masses(model, Some(masses))?))
+    }
+}
+
+/// Puts each moving joint's offset into its row's variable column.
+fn apply_offsets(rows: &mut [DhRow], types: &[DhJoint], offsets: &[f64], unit: f64) -> PyResult<()> {
+    let moving: Vec<usize> = (0..types.len().min(rows.len())).filter(|&i| types[i] != DhJoint::Fixed).collect();
+    if offsets.len() != moving.len() {
+        return Err(ShapeError::new_err(format!(
+            "offsets has {} values, the table has {} moving joints",
+            offsets.len(),
+            moving.len()
+        )));
+    }
+    for (k, (&i, &off)) in moving.iter().zip(offsets).enumerate() {
+        let (slot, name, scale) = match types[i] {
+            DhJoint::Revolute => (&mut rows[i].theta, "theta", unit),
+            _ => (&mut rows[i].d, "d", 1.0),
+        };
+        if *slot != 0.0 {
+            return Err(ModelError::new_err(format!(
+                "DH row {i} gives {name} = {} and offsets[{k}] = {off}: give a joint's offset once, \
+                 in its row or in offsets",
+                *slot
+            )));
+        }
+        *slot = off * scale;
+    }
+    Ok(())
+}
+
+/// The seed's 4-DOF RRPR nut-tightening arm: base yaw, shoulder pitch, boom
+/// extension, elbow pitch. `lengths` = (L0, L1, L3) in m, `masses` = point masses
+/// (kg) at the shoulder, the elbow and the tool point.
+#[pyfunction]
+#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05)))]
+pub fn nut_arm(lengths: (f64, f64, f64), masses: (f64, f64, f64)) -> PyResult<Robot> {
+    let params = NutArmParams { lengths: [lengths.0, lengths.1, lengths.2], masses: [masses.0, masses.1, masses.2] };
+    Ok(Robot::wrap(build::nut_arm(&params).or_py()?))
+}

@@ -1,0 +1,121 @@
+//! Arrays in and out. Inputs may be NumPy arrays of any dtype and layout, lists or
+//! tuples; float64 C-contiguous arrays are read in place, anything else is converted
+//! once by NumPy. Shapes are checked here so that messages can name them.
+
+use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
+
+use crate::errors::{NonFiniteError, ShapeError};
+
+/// Values read from Python, with their shape.
+pub enum Values<'py> {
+    Array(PyReadonlyArrayDyn<'py, f64>),
+    Flat(Vec<f64>),
+}
+
+impl Values<'_> {
+    pub fn as_slice(&self) -> &[f64] {
+        match self {
+            // Only C-contiguous arrays are kept as `Array`, so this cannot fail.
+            Values::Array(a) => a.as_slice().unwrap_or(&[]),
+            Values::Flat(v) => v,
+        }
+    }
+
+    pub fn shape(&self) -> Vec<usize> {
+        match self {
+            Values::Array(a) => a.shape().to_vec(),
+            Values::Flat(v) => vec![v.len()],
+        }
+    }
+}
+
+/// Reads `obj` as real numbers. A flat list or tuple of numbers is read directly;
+/// anything else goes through `numpy.ascontiguousarray(obj, dtype=float64)`.
+pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
+    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+        if a.is_c_contiguous() {
+            return Ok(Values::Array(a.readonly()));
+        }
+    } else if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        if let Ok(v) = obj.extract::<Vec<f64>>() {
+            return Ok(Values::Flat(v));
+        }
+    }
+    let py = obj.py();
+    let np = py.import("numpy")?;
+    let converted = np
+        .call_method1("ascontiguousarray", (obj, np.getattr("float64")?))
+        .map_err(|e| type_error(obj, what, &e.to_string()))?;
+    let a = converted.cast_into::<PyArrayDyn<f64>>().map_err(|_| type_error(obj, what, "not an array"))?;
+    Ok(Values::Array(a.readonly()))
+}
+
+fn type_error(obj: &Bound<'_, PyAny>, what: &str, why: &str) -> PyErr {
+    let ty = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+    PyTypeError::new_err(format!("{what} must be an array of real numbers; got a {ty} that NumPy cannot read as one ({why})"))
+}
+
+/// "(10, 3)" for a shape.
+pub fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!("({})", shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+/// Checks that the last axis has `n` entries and returns the leading shape.
+/// `unit` says what one entry is, for the message ("joints", "values (m, f)").
+pub fn leading_shape(shape: &[usize], n: usize, what: &str, expected: &str) -> PyResult<Vec<usize>> {
+    match shape {
+        [] => Err(ShapeError::new_err(format!("{what} is a single number; {expected}"))),
+        [got] if *got != n => Err(ShapeError::new_err(format!("{what} has {got} values, {expected}"))),
+        [.., got] if *got != n => Err(ShapeError::new_err(format!(
+            "{what} has shape {}: its last axis has {got} values, {expected}",
+            shape_str(shape)
+        ))),
+        [lead @ .., _] => Ok(lead.to_vec()),
+    }
+}
+
+/// "q[2, 5, 1]": the name of entry `col` of row `row` of a batch with leading shape `lead`.
+pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String {
+    let mut idx = Vec::with_capacity(lead.len() + 1);
+    let mut r = row;
+    for d in lead.iter().rev() {
+        idx.push(r % d.max(&1));
+        r /= d.max(&1);
+    }
+    idx.reverse();
+    idx.push(col);
+    format!("{what}[{}]", idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", "))
+}
+
+/// Fails naming the first non-finite entry of a batch of rows of `n` values.
+pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyResult<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(NonFiniteError::new_err(format!(
+            "{} = {}: values must be finite",
+            entry_name(what, lead, k / n.max(1), k % n.max(1)),
+            values[k]
+        ))),
+    }
+}
+
+/// A new float64 array of `shape`, filled by `fill` (which must write every entry).
+pub fn new_array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    fill: impl FnOnce(&mut [f64]) -> PyResult<()>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
+    {
+        let mut rw = arr.readwrite();
+        let out = rw.as_slice_mut().map_err(|e| PyTypeError::new_err(e.to_string()))?;
+        fill(out)?;
+    }
+    Ok(arr)
+}

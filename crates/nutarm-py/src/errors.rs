@@ -1,0 +1,51 @@
+//! Python exceptions: every core error becomes a subclass of `NutarmError`, which is
+//! itself a `ValueError`, so that `except ValueError` still catches them.
+
+use nutarm_core::Error;
+use pyo3::exceptions::{PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+use pyo3::{create_exception, PyErr};
+
+create_exception!(nutarm, NutarmError, PyValueError, "Base of every nutarm error; also a ValueError.");
+create_exception!(nutarm, ShapeError, NutarmError, "An input has the wrong shape or number of values.");
+create_exception!(nutarm, NonFiniteError, NutarmError, "A NaN or infinity where a finite number is needed.");
+create_exception!(nutarm, JointLimitError, NutarmError, "A joint value outside that joint's limits.");
+create_exception!(nutarm, ModelError, NutarmError, "A robot description that cannot be built.");
+create_exception!(nutarm, ConventionError, ModelError, "A DH convention other than 'standard' or 'modified'.");
+create_exception!(nutarm, JointLimitWarning, PyUserWarning, "A joint value outside its limits (limits='warn').");
+
+/// The Python exception for a core error, carrying the core's message.
+pub fn to_py(e: Error) -> PyErr {
+    let msg = e.to_string();
+    match e {
+        Error::Shape { .. } => ShapeError::new_err(msg),
+        Error::NonFinite { .. } => NonFiniteError::new_err(msg),
+        Error::OutOfLimits { .. } => JointLimitError::new_err(msg),
+        Error::Model(_) => ModelError::new_err(msg),
+        Error::UnknownConvention(_) => ConventionError::new_err(msg),
+        _ => NutarmError::new_err(msg),
+    }
+}
+
+/// `?`-friendly conversion of core results.
+pub trait OrPy<T> {
+    fn or_py(self) -> PyResult<T>;
+}
+
+impl<T> OrPy<T> for Result<T, Error> {
+    fn or_py(self) -> PyResult<T> {
+        self.map_err(to_py)
+    }
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("NutarmError", py.get_type::<NutarmError>())?;
+    m.add("ShapeError", py.get_type::<ShapeError>())?;
+    m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
+    m.add("JointLimitError", py.get_type::<JointLimitError>())?;
+    m.add("ModelError", py.get_type::<ModelError>())?;
+    m.add("ConventionError", py.get_type::<ConventionError>())?;
+    m.add("JointLimitWarning", py.get_type::<JointLimitWarning>())?;
+    Ok(())
+}

@@ -1,0 +1,17 @@
+//! Python bindings of nutarm-core: a thin layer that reads arrays, checks shapes,
+//! releases the GIL for batches and turns core errors into typed exceptions.
+
+mod build;
+mod convert;
+mod errors;
+mod robot;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::register(m)?;
+    m.add_class::<robot::Robot>()?;
+    m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
+    Ok(())
+}

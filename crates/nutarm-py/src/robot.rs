@@ -1,0 +1,347 @@
+//! The `Robot` class: one immutable chain and the kinematics and statics on it.
+//! Every method takes `q` of shape (..., dof) and broadcasts over the leading axes;
+//! batches run in Rust with the GIL released, spread over cores.
+
+use std::ffi::CString;
+use std::sync::Arc;
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+
+use nutarm_core::algo::{self, batch, Frame};
+use nutarm_core::build::{screws, ScrewFrame};
+use nutarm_core::{Error, JointKind, Model};
+
+use crate::convert::{check_finite, entry_name, leading_shape, new_array, read, shape_str, Values};
+use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
+
+/// Batches at least this long release the GIL; shorter ones are not worth the switch.
+const DETACH_ROWS: usize = 256;
+
+/// A serial chain of revolute, prismatic and helical joints.
+///
+/// Build one with `nutarm.nut_arm()`, `Robot.from_poe`, `Robot.from_dh` or
+/// `Robot.from_urdf`. Twists are (ω, v) and wrenches (m, f), as in Lynch & Park.
+#[pyclass(frozen, module = "nutarm", name = "Robot")]
+pub struct Robot {
+    pub model: Arc<Model>,
+}
+
+/// What to do with q outside the joint limits.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum LimitPolicy {
+    Raise,
+    Warn,
+    Ignore,
+}
+
+impl LimitPolicy {
+    pub fn parse(s: &str) -> PyResult<Self> {
+        match s {
+            "raise" => Ok(LimitPolicy::Raise),
+            "warn" => Ok(LimitPolicy::Warn),
+            "ignore" => Ok(LimitPolicy::Ignore),
+            other => Err(to_py(Error::InvalidArgument(format!(
+                "limits='{other}': give \"raise\", \"warn\" or \"ignore\""
+            )))),
+        }
+    }
+}
+
+/// A validated batch of joint configurations.
+pub struct Configs<'py> {
+    pub values: Values<'py>,
+    /// The shape before the joint axis: () for one configuration.
+    pub lead: Vec<usize>,
+}
+
+impl Configs<'_> {
+    pub fn rows(&self) -> usize {
+        self.lead.iter().product()
+    }
+
+    pub fn q(&self) -> &[f64] {
+        self.values.as_slice()
+    }
+
+    /// The output shape: the leading shape followed by `tail`.
+    pub fn out_shape(&self, tail: &[usize]) -> Vec<usize> {
+        self.lead.iter().chain(tail).copied().collect()
+    }
+}
+
+impl Robot {
+    pub fn wrap(model: Model) -> Robot {
+        Robot { model: Arc::new(model) }
+    }
+
+    /// Reads q of shape (..., dof): right shape, finite, and within limits per `policy`.
+    pub fn configs<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Configs<'py>> {
+        let policy = LimitPolicy::parse(limits)?;
+        let values = read(q, "q")?;
+        let n = self.model.dof();
+        let lead = leading_shape(&values.shape(), n, "q", &format!("the arm has {n} joints"))?;
+        check_finite(values.as_slice(), n, &lead, "q")?;
+        let configs = Configs { values, lead };
+        self.check_limits(q.py(), &configs, policy)?;
+        Ok(configs)
+    }
+
+    fn check_limits(&self, py: Python<'_>, c: &Configs<'_>, policy: LimitPolicy) -> PyResult<()> {
+        if policy == LimitPolicy::Ignore {
+            return Ok(());
+        }
+        let n = self.model.dof().max(1);
+        let mut first = None;
+        let mut count = 0usize;
+        for (row, q) in c.q().chunks_exact(n).enumerate() {
+            if let Some(e) = self.model.limit_violation(q) {
+                count += 1;
+                first.get_or_insert((row, e));
+            }
+        }
+        let Some((row, Error::OutOfLimits { index, joint, value, lower, upper })) = first else {
+            return Ok(());
+        };
+        let mut msg = format!(
+            "{} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'",
+            if c.lead.is_empty() { format!("q[{index}]") } else { entry_name("q", &c.lead, row, index) }
+        );
+        if c.rows() > 1 {
+            msg += &format!(" ({count} of {} configurations are outside their limits)", c.rows());
+        }
+        match policy {
+            LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
+            _ => {
+                msg += "; pass limits='raise' to make this an error or limits='ignore' to silence it";
+                let category = py.get_type::<JointLimitWarning>();
+                let cmsg = CString::new(msg).unwrap_or_default();
+                PyErr::warn(py, category.as_any(), &cmsg, 2)
+            }
+        }
+    }
+
+    /// Runs a row-wise batch function, with the GIL released for long batches.
+    fn run_batch<'py>(
+        &self,
+        py: Python<'py>,
+        c: &Configs<'py>,
+        tail: &[usize],
+        f: impl Fn(&Model, &[f64], &mut [f64]) -> Result<(), Error> + Send + Sync,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let model = &*self.model;
+        let q = c.q();
+        new_array(py, &c.out_shape(tail), |out| {
+            if c.rows() >= DETACH_ROWS {
+                py.detach(|| f(model, q, out)).or_py()
+            } else {
+                f(model, q, out).or_py()
+            }
+        })
+    }
+}
+
+fn joint_type_name(kind: JointKind) -> &'static str {
+    match kind {
+        JointKind::Revolute => "revolute",
+        JointKind::Prismatic => "prismatic",
+        JointKind::Helical { .. } => "helical",
+    }
+}
+
+/// The gravity vector from `g`: a number is a magnitude along −z, else a 3-vector.
+fn gravity_vector(g: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    if let Ok(m) = g.extract::<f64>() {
+        return Ok([0.0, 0.0, -m]);
+    }
+    let v = read(g, "g")?;
+    match v.as_slice() {
+        [x, y, z] if v.shape().len() == 1 => Ok([*x, *y, *z]),
+        _ => Err(crate::errors::ShapeError::new_err(format!(
+            "g has shape {}: give a number (m/s² along −z) or a 3-vector",
+            shape_str(&v.shape())
+        ))),
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model.joints().iter().map(|j| j.name.clone()).collect()
+    }
+
+    /// "revolute", "prismatic" or "helical" per joint.
+    #[getter]
+    fn joint_types(&self) -> Vec<&'static str> {
+        self.model.joints().iter().map(|j| joint_type_name(j.kind)).collect()
+    }
+
+    /// Joint limits as a (dof, 2) array of [lower, upper], rad or m.
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.model.dof(), 2], |out| {
+            for (o, j) in out.chunks_exact_mut(2).zip(self.model.joints()) {
+                o.copy_from_slice(&j.limits);
+            }
+            Ok(())
+        })
+    }
+
+    /// Helical pitches (m/rad) per joint, 0 for revolute and prismatic joints.
+    #[getter]
+    fn pitches(&self) -> Vec<f64> {
+        let pitch = |k| if let JointKind::Helical { pitch } = k { pitch } else { 0.0 };
+        self.model.joints().iter().map(|j| pitch(j.kind)).collect()
+    }
+
+    /// The tool pose at q = 0 (M in Lynch & Park).
+    #[getter]
+    fn home<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let zero = vec![0.0; self.model.dof()];
+        let t = algo::fk(&self.model, &zero).or_py()?;
+        new_array(py, &[4, 4], |out| {
+            t.write_matrix(out);
+            Ok(())
+        })
+    }
+
+    /// Point masses as (link, mass in kg, position in the link's frame); link 0 is the base.
+    #[getter]
+    fn masses(&self) -> Vec<(usize, f64, (f64, f64, f64))> {
+        self.model.masses().iter().map(|m| (m.link, m.mass, (m.com[0], m.com[1], m.com[2]))).collect()
+    }
+
+    /// Screw axes at home as a (dof, 6) array of (ω, v): `space` S_i or `body` B_i.
+    #[pyo3(signature = (frame = "space"))]
+    fn screws<'py>(&self, py: Python<'py>, frame: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let frame: ScrewFrame = frame.parse().or_py()?;
+        let s = screws(&self.model, frame).or_py()?;
+        new_array(py, &[s.len(), 6], |out| {
+            for (o, si) in out.chunks_exact_mut(6).zip(&s) {
+                o.copy_from_slice(si);
+            }
+            Ok(())
+        })
+    }
+
+    /// Tool pose base_T_tool, shape (..., 4, 4), for q of shape (..., dof).
+    ///
+    /// `limits` says what q outside the joint limits does: "warn" (the default: the
+    /// kinematics is defined there and sweeps visit it, but it is usually a slip),
+    /// "raise" (JointLimitError) or "ignore".
+    #[pyo3(signature = (q, *, limits = "warn"))]
+    fn fk<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.configs(q, limits)?;
+        self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch)
+    }
+
+    /// Every link frame and then the tool: shape (..., dof + 1, 4, 4).
+    #[pyo3(signature = (q, *, limits = "warn"))]
+    fn fk_frames<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.configs(q, limits)?;
+        self.run_batch(q.py(), &c, &[self.model.dof() + 1, 4, 4], batch::fk_frames_batch)
+    }
+
+    /// Geometric Jacobian, shape (..., 6, dof), rows (ω, v), in a named frame:
+    /// "space" (spatial twist, base frame), "body" (tool frame) or "world" (ω and the
+    /// tool origin's velocity in base axes, Pinocchio's LOCAL_WORLD_ALIGNED).
+    #[pyo3(signature = (q, frame = "space", *, limits = "warn"))]
+    fn jacobian<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let frame: Frame = frame.parse().or_py()?;
+        let c = self.configs(q, limits)?;
+        self.run_batch(q.py(), &c, &[6, self.model.dof()], move |m, q, o| batch::jacobian_batch(m, q, frame, o))
+    }
+
+    /// τ = Jᵀ F, shape (..., dof): the joint efforts (N·m, N for prismatic joints) with
+    /// which the tool applies the wrench F = (m, f) to its environment. F is expressed
+    /// in `frame` like the Jacobian; give one wrench (6,) or one per configuration (..., 6).
+    #[pyo3(signature = (q, wrench, frame = "space", *, limits = "warn"))]
+    fn joint_torques<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        wrench: &Bound<'py, PyAny>,
+        frame: &str,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let frame: Frame = frame.parse().or_py()?;
+        let c = self.configs(q, limits)?;
+        let w = read(wrench, "wrench")?;
+        let wlead = leading_shape(&w.shape(), 6, "wrench", "a wrench has 6 values (m, f)")?;
+        if !wlead.is_empty() && wlead != c.lead {
+            return Err(crate::errors::ShapeError::new_err(format!(
+                "wrench has shape {} but q has shape {}: give one wrench (6,) or one per configuration",
+                shape_str(&w.shape()),
+                shape_str(&c.out_shape(&[self.model.dof()]))
+            )));
+        }
+        check_finite(w.as_slice(), 6, &wlead, "wrench")?;
+        let ws = w.as_slice();
+        self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| {
+            batch::joint_torques_batch(m, q, ws, frame, o)
+        })
+    }
+
+    /// The joint efforts, shape (..., dof), that hold the point masses still against
+    /// gravity: g is a magnitude along −z (default 9.81 m/s²) or a 3-vector.
+    #[pyo3(signature = (q, g = None, *, limits = "warn"))]
+    fn gravity_torques<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        g: Option<&Bound<'py, PyAny>>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let g = match g {
+            Some(g) => gravity_vector(g)?,
+            None => [0.0, 0.0, -9.81],
+        };
+        if let Some(i) = g.iter().position(|v| !v.is_finite()) {
+            return Err(to_py(Error::NonFinite { what: format!("g[{i}]"), value: g[i] }));
+        }
+        let c = self.configs(q, limits)?;
+        self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| batch::gravity_torques_batch(m, q, g, o))
+    }
+
+    /// The potential energy V = −Σ m g·p of the point masses (J), shape (...).
+    #[pyo3(signature = (q, g = None, *, limits = "warn"))]
+    fn potential_energy<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        g: Option<&Bound<'py, PyAny>>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let g = match g {
+            Some(g) => gravity_vector(g)?,
+            None => [0.0, 0.0, -9.81],
+        };
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof().max(1);
+        self.run_batch(q.py(), &c, &[], move |m, q, o| {
+            for (qi, oi) in q.chunks_exact(n).zip(o.iter_mut()) {
+                *oi = algo::potential_energy(m, qi, g)?;
+            }
+            Ok(())
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        let joints: Vec<String> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| format!("{} ({})", j.name, joint_type_name(j.kind)))
+            .collect();
+        format!("Robot(dof={}, joints=[{}])", self.model.dof(), joints.join(", "))
+    }
+}

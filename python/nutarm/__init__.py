@@ -1,0 +1,30 @@
+"""nutarm: kinematics and statics of small serial robot arms.
+
+Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f); SI units,
+radians for angles, metres for prismatic joints. Jacobian frames are always named:
+``"space"``, ``"body"`` or ``"world"`` (tool origin velocity in base axes).
+"""
+
+from nutarm._core import (
+    ConventionError,
+    JointLimitError,
+    JointLimitWarning,
+    ModelError,
+    NonFiniteError,
+    NutarmError,
+    Robot,
+    ShapeError,
+    nut_arm,
+)
+
+__all__ = [
+    "ConventionError",
+    "JointLimitError",
+    "JointLimitWarning",
+    "ModelError",
+    "NonFiniteError",
+    "NutarmError",
+    "Robot",
+    "ShapeError",
+    "nut_arm",
+]
