@@ -1,0 +1,35 @@
+"""``nutarm fk Q...``: the tool pose base_T_tool."""
+
+from __future__ import annotations
+
+import argparse
+
+from nutarm.cli.common import (
+    add_model_option,
+    add_q_options,
+    load_robot,
+    matrix,
+    print_json,
+    q_in_si,
+)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("fk", help="forward kinematics: the tool pose at q")
+    add_q_options(p)
+    add_model_option(p)
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    robot = load_robot(args)
+    q = q_in_si(robot, args.q, args.rad)
+    pose = robot.fk(q, limits=args.limits)
+    if args.json:
+        print_json({"q": q, "base_T_tool": pose, "position_m": pose[:3, 3]})
+        return 0
+    print("base_T_tool (position in m):")
+    print(matrix(pose))
+    x, y, z = pose[:3, 3]
+    print(f"tool position: x = {x:.6f} m, y = {y:.6f} m, z = {z:.6f} m")
+    return 0

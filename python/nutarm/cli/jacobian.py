@@ -1,0 +1,48 @@
+"""``nutarm jacobian Q... [--frame F]``: the geometric Jacobian, rows (ω, v)."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from nutarm.cli.common import (
+    add_model_option,
+    add_q_options,
+    load_robot,
+    print_json,
+    q_in_si,
+    table,
+    fmt,
+)
+
+ROWS = ["ωx", "ωy", "ωz", "vx", "vy", "vz"]
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("jacobian", help="the Jacobian at q, rows (ω, v)")
+    add_q_options(p)
+    p.add_argument(
+        "--frame",
+        choices=["space", "body", "world"],
+        default="space",
+        help="space: spatial twist in the base frame (default); body: tool frame; "
+        "world: tool-origin velocity in base axes",
+    )
+    add_model_option(p)
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    robot = load_robot(args)
+    q = q_in_si(robot, args.q, args.rad)
+    j = robot.jacobian(q, args.frame, limits=args.limits)
+    rank = int(np.linalg.matrix_rank(j, tol=1e-10))
+    if args.json:
+        print_json({"q": q, "frame": args.frame, "jacobian": j, "rank": rank})
+        return 0
+    print(f"{args.frame} Jacobian (columns: joints; ω rows in rad/s, v rows in m/s per unit q̇):")
+    rows = [[name] + [fmt(v) for v in j[i]] for i, name in enumerate(ROWS)]
+    print(table([""] + robot.joint_names, rows))
+    print(f"rank {rank} of {robot.dof}")
+    return 0

@@ -1,0 +1,74 @@
+"""``nutarm statics Q... [--wrench M F] [--g G]``: joint efforts holding the arm."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from nutarm.cli.common import (
+    add_model_option,
+    add_q_options,
+    effort_units,
+    fmt,
+    load_robot,
+    print_json,
+    q_in_si,
+    table,
+)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "statics", help="joint efforts against gravity and a tool wrench (τ = Jᵀ F)"
+    )
+    add_q_options(p)
+    p.add_argument(
+        "--wrench",
+        nargs=6,
+        type=float,
+        metavar=("MX", "MY", "MZ", "FX", "FY", "FZ"),
+        help="the wrench (m in N·m, f in N) the tool applies to its environment",
+    )
+    p.add_argument(
+        "--frame",
+        choices=["space", "body", "world"],
+        default="world",
+        help="the frame the wrench is expressed in: world (default) = applied at the tool "
+        "point, base axes; space = moment about the base origin; body = tool frame",
+    )
+    p.add_argument("--g", type=float, default=9.81, help="gravity along −z in m/s² (default 9.81)")
+    add_model_option(p)
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    robot = load_robot(args)
+    q = q_in_si(robot, args.q, args.rad)
+    gravity = robot.gravity_torques(q, args.g, limits=args.limits)
+    wrench = np.zeros(6) if args.wrench is None else np.array(args.wrench)
+    tool = robot.joint_torques(q, wrench, args.frame, limits=args.limits)
+    total = gravity + tool
+    if args.json:
+        print_json(
+            {
+                "q": q,
+                "g": args.g,
+                "wrench": wrench,
+                "frame": args.frame,
+                "gravity_torques": gravity,
+                "wrench_torques": tool,
+                "total": total,
+            }
+        )
+        return 0
+    w = ", ".join(f"{v:g}" for v in wrench)
+    print(f"joint efforts (g = {args.g} m/s² along −z; wrench ({w}) in the {args.frame} frame):")
+    rows = [
+        [name, unit, fmt(g), fmt(t), fmt(s)]
+        for name, unit, g, t, s in zip(
+            robot.joint_names, effort_units(robot), gravity, tool, total, strict=True
+        )
+    ]
+    print(table(["joint", "unit", "gravity", "wrench", "total"], rows))
+    return 0
