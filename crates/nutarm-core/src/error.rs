@@ -8,7 +8,11 @@ use thiserror::Error;
 pub enum Error {
     /// An input has the wrong number of values, e.g. "q has 3 values, the arm has 4 joints".
     #[error("{what} has {got} values, {expected_what}")]
-    Shape { what: String, got: usize, expected_what: String },
+    Shape {
+        what: String,
+        got: usize,
+        expected_what: String,
+    },
 
     /// A NaN or infinity where a finite number is needed, e.g. "q[1] = nan".
     #[error("{what} = {value}: values must be finite")]
@@ -16,7 +20,13 @@ pub enum Error {
 
     /// A joint value outside that joint's limits.
     #[error("q[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'")]
-    OutOfLimits { index: usize, joint: String, value: f64, lower: f64, upper: f64 },
+    OutOfLimits {
+        index: usize,
+        joint: String,
+        value: f64,
+        lower: f64,
+        upper: f64,
+    },
 
     /// A model that cannot be built: zero axis, non-rotation, bad limits, bad table, …
     #[error("{0}")]
@@ -37,6 +47,9 @@ pub type Result<T> = std::result::Result<T, Error>;
 pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
-        Some(i) => Err(Error::NonFinite { what: format!("{what}[{i}]"), value: values[i] }),
+        Some(i) => Err(Error::NonFinite {
+            what: format!("{what}[{i}]"),
+            value: values[i],
+        }),
     }
 }

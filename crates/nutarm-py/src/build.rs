@@ -15,7 +15,10 @@ use crate::robot::Robot;
 fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     let v = read(obj, what)?;
     if v.shape() != [4, 4] {
-        return Err(ShapeError::new_err(format!("{what} has shape {}, a pose is 4×4", shape_str(&v.shape()))));
+        return Err(ShapeError::new_err(format!(
+            "{what} has shape {}, a pose is 4×4",
+            shape_str(&v.shape())
+        )));
     }
     let m = v.as_slice();
     check_finite(m, 4, &[4], what)?;
@@ -29,28 +32,45 @@ fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
 }
 
 /// Reads rows of `n` numbers as a (k, n) array.
-fn read_rows(obj: &Bound<'_, PyAny>, n: usize, what: &str, expected: &str) -> PyResult<Vec<Vec<f64>>> {
+fn read_rows(
+    obj: &Bound<'_, PyAny>,
+    n: usize,
+    what: &str,
+    expected: &str,
+) -> PyResult<Vec<Vec<f64>>> {
     let v = read(obj, what)?;
     let shape = v.shape();
     let lead = leading_shape(&shape, n, what, expected)?;
     if lead.len() != 1 {
-        return Err(ShapeError::new_err(format!("{what} has shape {}: give a list of rows, (k, {n})", shape_str(&shape))));
+        return Err(ShapeError::new_err(format!(
+            "{what} has shape {}: give a list of rows, (k, {n})",
+            shape_str(&shape)
+        )));
     }
     check_finite(v.as_slice(), n, &lead, what)?;
     Ok(v.as_slice().chunks_exact(n).map(<[f64]>::to_vec).collect())
 }
 
-fn joint_options(names: Option<Vec<String>>, limits: Option<&Bound<'_, PyAny>>) -> PyResult<JointOptions> {
+fn joint_options(
+    names: Option<Vec<String>>,
+    limits: Option<&Bound<'_, PyAny>>,
+) -> PyResult<JointOptions> {
     let limits = match limits {
         None => None,
         Some(l) => {
             let v = read(l, "limits")?;
             let lead = leading_shape(&v.shape(), 2, "limits", "give [lower, upper] per joint")?;
             if lead.len() != 1 {
-                return Err(ShapeError::new_err(format!("limits has shape {}: give (dof, 2)", shape_str(&v.shape()))));
+                return Err(ShapeError::new_err(format!(
+                    "limits has shape {}: give (dof, 2)",
+                    shape_str(&v.shape())
+                )));
             }
             if let Some(k) = v.as_slice().iter().position(|x| x.is_nan()) {
-                return Err(to_py(Error::NonFinite { what: format!("limits[{}, {}]", k / 2, k % 2), value: f64::NAN }));
+                return Err(to_py(Error::NonFinite {
+                    what: format!("limits[{}, {}]", k / 2, k % 2),
+                    value: f64::NAN,
+                }));
             }
             Some(v.as_slice().chunks_exact(2).map(|r| [r[0], r[1]]).collect())
         }
@@ -60,7 +80,9 @@ fn joint_options(names: Option<Vec<String>>, limits: Option<&Bound<'_, PyAny>>) 
 
 /// Attaches masses given as (link, mass, position at home in the base frame).
 fn with_masses(model: Model, masses: Option<Vec<(usize, f64, [f64; 3])>>) -> PyResult<Model> {
-    let Some(masses) = masses else { return Ok(model) };
+    let Some(masses) = masses else {
+        return Ok(model);
+    };
     let points: Vec<PointMass> = masses
         .into_iter()
         .map(|(link, mass, p)| build::point_mass_at_home(&model, link, mass, p))
@@ -81,15 +103,30 @@ fn read_dh_rows(rows: &Bound<'_, PyAny>) -> PyResult<Vec<DhRow>> {
                     .iter()
                     .map(|k| {
                         d.get_item(k)?
-                            .ok_or_else(|| ModelError::new_err(format!("DH row {i} has no '{k}' column")))?
+                            .ok_or_else(|| {
+                                ModelError::new_err(format!("DH row {i} has no '{k}' column"))
+                            })?
                             .extract::<f64>()
                     })
                     .collect::<PyResult<Vec<f64>>>()
             })
             .collect::<PyResult<_>>()?,
-        _ => read_rows(rows, 4, "rows", "a DH row has 4 values (a, alpha, d, theta)")?,
+        _ => read_rows(
+            rows,
+            4,
+            "rows",
+            "a DH row has 4 values (a, alpha, d, theta)",
+        )?,
     };
-    Ok(raw.into_iter().map(|r| DhRow { a: r[0], alpha: r[1], d: r[2], theta: r[3] }).collect())
+    Ok(raw
+        .into_iter()
+        .map(|r| DhRow {
+            a: r[0],
+            alpha: r[1],
+            d: r[2],
+            theta: r[3],
+        })
+        .collect())
 }
 
 fn read_joint_types(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DhJoint>> {
@@ -104,7 +141,9 @@ fn read_joint_types(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DhJoint>> {
             "revolute" => Ok(DhJoint::Revolute),
             "prismatic" => Ok(DhJoint::Prismatic),
             "fixed" => Ok(DhJoint::Fixed),
-            s if s.chars().count() == 1 => DhJoint::from_letter(s.chars().next().unwrap_or(' ')).or_py(),
+            s if s.chars().count() == 1 => {
+                DhJoint::from_letter(s.chars().next().unwrap_or(' ')).or_py()
+            }
             other => Err(to_py(Error::InvalidArgument(format!(
                 "unknown DH joint type '{other}': give R, P or F (or revolute, prismatic, fixed)"
             )))),
@@ -162,7 +201,11 @@ impl Robot {
         let convention: DhConvention = convention.parse().or_py()?;
         let types = read_joint_types(joint_types)?;
         let mut rows = read_dh_rows(rows)?;
-        let unit = if degrees { std::f64::consts::PI / 180.0 } else { 1.0 };
+        let unit = if degrees {
+            std::f64::consts::PI / 180.0
+        } else {
+            1.0
+        };
         for r in &mut rows {
             r.alpha *= unit;
             r.theta *= unit;
@@ -174,21 +217,38 @@ impl Robot {
             Some(t) => read_pose(t, "tool")?,
             None => Se3::IDENTITY,
         };
-        let model = build::from_dh(&rows, convention, &types, &tool, &joint_options(names, limits)?).or_py()?;
+        let model = build::from_dh(
+            &rows,
+            convention,
+            &types,
+            &tool,
+            &joint_options(names, limits)?,
+        )
+        .or_py()?;
         Ok(Robot::wrap(with_masses(model, masses)?))
     }
 
     /// The same chain with these point masses instead of its own: a list of
     /// (link, kg, (x, y, z)) with the position in the base frame at home.
     fn with_masses(&self, masses: Vec<(usize, f64, [f64; 3])>) -> PyResult<Robot> {
-        let model = (*self.model).clone().with_point_masses(Vec::new()).or_py()?;
+        let model = (*self.model)
+            .clone()
+            .with_point_masses(Vec::new())
+            .or_py()?;
         Ok(Robot::wrap(with_masses(model, Some(masses))?))
     }
 }
 
 /// Puts each moving joint's offset into its row's variable column.
-fn apply_offsets(rows: &mut [DhRow], types: &[DhJoint], offsets: &[f64], unit: f64) -> PyResult<()> {
-    let moving: Vec<usize> = (0..types.len().min(rows.len())).filter(|&i| types[i] != DhJoint::Fixed).collect();
+fn apply_offsets(
+    rows: &mut [DhRow],
+    types: &[DhJoint],
+    offsets: &[f64],
+    unit: f64,
+) -> PyResult<()> {
+    let moving: Vec<usize> = (0..types.len().min(rows.len()))
+        .filter(|&i| types[i] != DhJoint::Fixed)
+        .collect();
     if offsets.len() != moving.len() {
         return Err(ShapeError::new_err(format!(
             "offsets has {} values, the table has {} moving joints",
@@ -219,6 +279,9 @@ fn apply_offsets(rows: &mut [DhRow], types: &[DhJoint], offsets: &[f64], unit: f
 #[pyfunction]
 #[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05)))]
 pub fn nut_arm(lengths: (f64, f64, f64), masses: (f64, f64, f64)) -> PyResult<Robot> {
-    let params = NutArmParams { lengths: [lengths.0, lengths.1, lengths.2], masses: [masses.0, masses.1, masses.2] };
+    let params = NutArmParams {
+        lengths: [lengths.0, lengths.1, lengths.2],
+        masses: [masses.0, masses.1, masses.2],
+    };
     Ok(Robot::wrap(build::nut_arm(&params).or_py()?))
 }

@@ -49,29 +49,53 @@ pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     let converted = np
         .call_method1("ascontiguousarray", (obj, np.getattr("float64")?))
         .map_err(|e| type_error(obj, what, &e.to_string()))?;
-    let a = converted.cast_into::<PyArrayDyn<f64>>().map_err(|_| type_error(obj, what, "not an array"))?;
+    let a = converted
+        .cast_into::<PyArrayDyn<f64>>()
+        .map_err(|_| type_error(obj, what, "not an array"))?;
     Ok(Values::Array(a.readonly()))
 }
 
 fn type_error(obj: &Bound<'_, PyAny>, what: &str, why: &str) -> PyErr {
-    let ty = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-    PyTypeError::new_err(format!("{what} must be an array of real numbers; got a {ty} that NumPy cannot read as one ({why})"))
+    let ty = obj
+        .get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into());
+    PyTypeError::new_err(format!(
+        "{what} must be an array of real numbers; got a {ty} that NumPy cannot read as one ({why})"
+    ))
 }
 
 /// "(10, 3)" for a shape.
 pub fn shape_str(shape: &[usize]) -> String {
     match shape {
         [n] => format!("({n},)"),
-        _ => format!("({})", shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     }
 }
 
 /// Checks that the last axis has `n` entries and returns the leading shape.
 /// `unit` says what one entry is, for the message ("joints", "values (m, f)").
-pub fn leading_shape(shape: &[usize], n: usize, what: &str, expected: &str) -> PyResult<Vec<usize>> {
+pub fn leading_shape(
+    shape: &[usize],
+    n: usize,
+    what: &str,
+    expected: &str,
+) -> PyResult<Vec<usize>> {
     match shape {
-        [] => Err(ShapeError::new_err(format!("{what} is a single number; {expected}"))),
-        [got] if *got != n => Err(ShapeError::new_err(format!("{what} has {got} values, {expected}"))),
+        [] => Err(ShapeError::new_err(format!(
+            "{what} is a single number; {expected}"
+        ))),
+        [got] if *got != n => Err(ShapeError::new_err(format!(
+            "{what} has {got} values, {expected}"
+        ))),
         [.., got] if *got != n => Err(ShapeError::new_err(format!(
             "{what} has shape {}: its last axis has {got} values, {expected}",
             shape_str(shape)
@@ -90,7 +114,13 @@ pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String 
     }
     idx.reverse();
     idx.push(col);
-    format!("{what}[{}]", idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", "))
+    format!(
+        "{what}[{}]",
+        idx.iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 /// Fails naming the first non-finite entry of a batch of rows of `n` values.
@@ -114,7 +144,9 @@ pub fn new_array<'py>(
     let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
     {
         let mut rw = arr.readwrite();
-        let out = rw.as_slice_mut().map_err(|e| PyTypeError::new_err(e.to_string()))?;
+        let out = rw
+            .as_slice_mut()
+            .map_err(|e| PyTypeError::new_err(e.to_string()))?;
         fill(out)?;
     }
     Ok(arr)

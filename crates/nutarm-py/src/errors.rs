@@ -6,13 +6,48 @@ use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::{create_exception, PyErr};
 
-create_exception!(nutarm, NutarmError, PyValueError, "Base of every nutarm error; also a ValueError.");
-create_exception!(nutarm, ShapeError, NutarmError, "An input has the wrong shape or number of values.");
-create_exception!(nutarm, NonFiniteError, NutarmError, "A NaN or infinity where a finite number is needed.");
-create_exception!(nutarm, JointLimitError, NutarmError, "A joint value outside that joint's limits.");
-create_exception!(nutarm, ModelError, NutarmError, "A robot description that cannot be built.");
-create_exception!(nutarm, ConventionError, ModelError, "A DH convention other than 'standard' or 'modified'.");
-create_exception!(nutarm, JointLimitWarning, PyUserWarning, "A joint value outside its limits (limits='warn').");
+create_exception!(
+    nutarm,
+    NutarmError,
+    PyValueError,
+    "Base of every nutarm error; also a ValueError."
+);
+create_exception!(
+    nutarm,
+    ShapeError,
+    NutarmError,
+    "An input has the wrong shape or number of values."
+);
+create_exception!(
+    nutarm,
+    NonFiniteError,
+    NutarmError,
+    "A NaN or infinity where a finite number is needed."
+);
+create_exception!(
+    nutarm,
+    JointLimitError,
+    NutarmError,
+    "A joint value outside that joint's limits."
+);
+create_exception!(
+    nutarm,
+    ModelError,
+    NutarmError,
+    "A robot description that cannot be built."
+);
+create_exception!(
+    nutarm,
+    ConventionError,
+    ModelError,
+    "A DH convention other than 'standard' or 'modified'."
+);
+create_exception!(
+    nutarm,
+    JointLimitWarning,
+    PyUserWarning,
+    "A joint value outside its limits (limits='warn')."
+);
 
 /// The Python exception for a core error, carrying the core's message.
 pub fn to_py(e: Error) -> PyErr {

@@ -72,7 +72,9 @@ impl Configs<'_> {
 
 impl Robot {
     pub fn wrap(model: Model) -> Robot {
-        Robot { model: Arc::new(model) }
+        Robot {
+            model: Arc::new(model),
+        }
     }
 
     /// Reads q of shape (..., dof): right shape, finite, and within limits per `policy`.
@@ -100,20 +102,38 @@ impl Robot {
                 first.get_or_insert((row, e));
             }
         }
-        let Some((row, Error::OutOfLimits { index, joint, value, lower, upper })) = first else {
+        let Some((
+            row,
+            Error::OutOfLimits {
+                index,
+                joint,
+                value,
+                lower,
+                upper,
+            },
+        )) = first
+        else {
             return Ok(());
         };
         let mut msg = format!(
             "{} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'",
-            if c.lead.is_empty() { format!("q[{index}]") } else { entry_name("q", &c.lead, row, index) }
+            if c.lead.is_empty() {
+                format!("q[{index}]")
+            } else {
+                entry_name("q", &c.lead, row, index)
+            }
         );
         if c.rows() > 1 {
-            msg += &format!(" ({count} of {} configurations are outside their limits)", c.rows());
+            msg += &format!(
+                " ({count} of {} configurations are outside their limits)",
+                c.rows()
+            );
         }
         match policy {
             LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
             _ => {
-                msg += "; pass limits='raise' to make this an error or limits='ignore' to silence it";
+                msg +=
+                    "; pass limits='raise' to make this an error or limits='ignore' to silence it";
                 let category = py.get_type::<JointLimitWarning>();
                 let cmsg = CString::new(msg).unwrap_or_default();
                 PyErr::warn(py, category.as_any(), &cmsg, 2)
@@ -180,7 +200,11 @@ impl Robot {
     /// "revolute", "prismatic" or "helical" per joint.
     #[getter]
     fn joint_types(&self) -> Vec<&'static str> {
-        self.model.joints().iter().map(|j| joint_type_name(j.kind)).collect()
+        self.model
+            .joints()
+            .iter()
+            .map(|j| joint_type_name(j.kind))
+            .collect()
     }
 
     /// Joint limits as a (dof, 2) array of [lower, upper], rad or m.
@@ -197,7 +221,13 @@ impl Robot {
     /// Helical pitches (m/rad) per joint, 0 for revolute and prismatic joints.
     #[getter]
     fn pitches(&self) -> Vec<f64> {
-        let pitch = |k| if let JointKind::Helical { pitch } = k { pitch } else { 0.0 };
+        let pitch = |k| {
+            if let JointKind::Helical { pitch } = k {
+                pitch
+            } else {
+                0.0
+            }
+        };
         self.model.joints().iter().map(|j| pitch(j.kind)).collect()
     }
 
@@ -215,7 +245,11 @@ impl Robot {
     /// Point masses as (link, mass in kg, position in the link's frame); link 0 is the base.
     #[getter]
     fn masses(&self) -> Vec<(usize, f64, (f64, f64, f64))> {
-        self.model.masses().iter().map(|m| (m.link, m.mass, (m.com[0], m.com[1], m.com[2]))).collect()
+        self.model
+            .masses()
+            .iter()
+            .map(|m| (m.link, m.mass, (m.com[0], m.com[1], m.com[2])))
+            .collect()
     }
 
     /// Screw axes at home as a (dof, 6) array of (ω, v): `space` S_i or `body` B_i.
@@ -237,16 +271,29 @@ impl Robot {
     /// kinematics is defined there and sweeps visit it, but it is usually a slip),
     /// "raise" (JointLimitError) or "ignore".
     #[pyo3(signature = (q, *, limits = "warn"))]
-    fn fk<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    fn fk<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch)
     }
 
     /// Every link frame and then the tool: shape (..., dof + 1, 4, 4).
     #[pyo3(signature = (q, *, limits = "warn"))]
-    fn fk_frames<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    fn fk_frames<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[self.model.dof() + 1, 4, 4], batch::fk_frames_batch)
+        self.run_batch(
+            q.py(),
+            &c,
+            &[self.model.dof() + 1, 4, 4],
+            batch::fk_frames_batch,
+        )
     }
 
     /// Geometric Jacobian, shape (..., 6, dof), rows (ω, v), in a named frame:
@@ -261,7 +308,9 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let frame: Frame = frame.parse().or_py()?;
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[6, self.model.dof()], move |m, q, o| batch::jacobian_batch(m, q, frame, o))
+        self.run_batch(q.py(), &c, &[6, self.model.dof()], move |m, q, o| {
+            batch::jacobian_batch(m, q, frame, o)
+        })
     }
 
     /// τ = Jᵀ F, shape (..., dof): the joint efforts (N·m, N for prismatic joints) with
@@ -307,10 +356,15 @@ impl Robot {
             None => [0.0, 0.0, -9.81],
         };
         if let Some(i) = g.iter().position(|v| !v.is_finite()) {
-            return Err(to_py(Error::NonFinite { what: format!("g[{i}]"), value: g[i] }));
+            return Err(to_py(Error::NonFinite {
+                what: format!("g[{i}]"),
+                value: g[i],
+            }));
         }
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| batch::gravity_torques_batch(m, q, g, o))
+        self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| {
+            batch::gravity_torques_batch(m, q, g, o)
+        })
     }
 
     /// The potential energy V = −Σ m g·p of the point masses (J), shape (...).
@@ -342,6 +396,10 @@ impl Robot {
             .iter()
             .map(|j| format!("{} ({})", j.name, joint_type_name(j.kind)))
             .collect();
-        format!("Robot(dof={}, joints=[{}])", self.model.dof(), joints.join(", "))
+        format!(
+            "Robot(dof={}, joints=[{}])",
+            self.model.dof(),
+            joints.join(", ")
+        )
     }
 }

@@ -22,11 +22,17 @@ pub fn check_rows(model: &Model, qs: &[f64]) -> Result<usize> {
         return Err(Error::Shape {
             what: "q".into(),
             got: qs.len(),
-            expected_what: format!("not a whole number of rows of {} (the arm's joints)", model.dof()),
+            expected_what: format!(
+                "not a whole number of rows of {} (the arm's joints)",
+                model.dof()
+            ),
         });
     }
     if let Some(k) = qs.iter().position(|v| !v.is_finite()) {
-        return Err(Error::NonFinite { what: format!("q[{}, {}]", k / n, k % n), value: qs[k] });
+        return Err(Error::NonFinite {
+            what: format!("q[{}, {}]", k / n, k % n),
+            value: qs[k],
+        });
     }
     Ok(qs.len() / n)
 }
@@ -52,7 +58,8 @@ where
         .enumerate()
         .for_each(|(task, (qc, oc))| {
             let rows = qc.chunks_exact(dof).zip(oc.chunks_exact_mut(out_stride));
-            rows.enumerate().for_each(|(r, (q, o))| f(task * ROWS_PER_TASK + r, q, o));
+            rows.enumerate()
+                .for_each(|(r, (q, o))| f(task * ROWS_PER_TASK + r, q, o));
         });
 }
 
@@ -72,7 +79,9 @@ fn prepare(model: &Model, qs: &[f64], out: &[f64], per_row: usize) -> Result<()>
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
 pub fn fk_batch(model: &Model, qs: &[f64], out: &mut [f64]) -> Result<()> {
     prepare(model, qs, out, 16)?;
-    for_each_row(model.dof(), qs, out, 16, |_, q, o| fk_unchecked(model, q).write_matrix(o));
+    for_each_row(model.dof(), qs, out, 16, |_, q, o| {
+        fk_unchecked(model, q).write_matrix(o)
+    });
     Ok(())
 }
 
@@ -95,13 +104,21 @@ pub fn fk_frames_batch(model: &Model, qs: &[f64], out: &mut [f64]) -> Result<()>
 pub fn jacobian_batch(model: &Model, qs: &[f64], frame: Frame, out: &mut [f64]) -> Result<()> {
     let per_row = 6 * model.dof();
     prepare(model, qs, out, per_row)?;
-    for_each_row(model.dof(), qs, out, per_row, |_, q, o| jacobian_unchecked(model, q, frame, o));
+    for_each_row(model.dof(), qs, out, per_row, |_, q, o| {
+        jacobian_unchecked(model, q, frame, o)
+    });
     Ok(())
 }
 
 /// τ = Jᵀ F per row; `wrenches` holds one wrench (6 values) per row, or a single
 /// wrench for every row.
-pub fn joint_torques_batch(model: &Model, qs: &[f64], wrenches: &[f64], frame: Frame, out: &mut [f64]) -> Result<()> {
+pub fn joint_torques_batch(
+    model: &Model,
+    qs: &[f64],
+    wrenches: &[f64],
+    frame: Frame,
+    out: &mut [f64],
+) -> Result<()> {
     let n = model.dof();
     prepare(model, qs, out, n)?;
     let rows = qs.len() / n.max(1);
@@ -118,7 +135,11 @@ pub fn joint_torques_batch(model: &Model, qs: &[f64], wrenches: &[f64], frame: F
     };
     check_finite("wrench", wrenches)?;
     for_each_row(n, qs, out, n, |row, q, o| {
-        let w = if per_row { &wrenches[6 * row..6 * row + 6] } else { &wrenches[..6] };
+        let w = if per_row {
+            &wrenches[6 * row..6 * row + 6]
+        } else {
+            &wrenches[..6]
+        };
         let w: [f64; 6] = std::array::from_fn(|k| w[k]);
         joint_torques_unchecked(model, q, w, frame, o);
     });
@@ -129,6 +150,8 @@ pub fn joint_torques_batch(model: &Model, qs: &[f64], wrenches: &[f64], frame: F
 pub fn gravity_torques_batch(model: &Model, qs: &[f64], g: Vec3, out: &mut [f64]) -> Result<()> {
     prepare(model, qs, out, model.dof())?;
     check_finite("g", &g)?;
-    for_each_row(model.dof(), qs, out, model.dof(), |_, q, o| gravity_torques_unchecked(model, q, g, o));
+    for_each_row(model.dof(), qs, out, model.dof(), |_, q, o| {
+        gravity_torques_unchecked(model, q, g, o)
+    });
     Ok(())
 }

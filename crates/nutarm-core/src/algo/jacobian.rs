@@ -6,10 +6,10 @@
 
 use std::str::FromStr;
 
-use crate::error::{Error, Result};
-use crate::lie::{cross, Se3, Twist};
 use super::fk::walk;
 use super::scratch::with_scratch;
+use crate::error::{Error, Result};
+use crate::lie::{cross, Se3, Twist};
 use crate::model::Model;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,7 +41,9 @@ impl FromStr for Frame {
 /// the motion carries the twist as well as the joint frame before it.
 #[inline]
 pub fn space_columns(model: &Model, q: &[f64], cols: &mut [Twist]) -> Se3 {
-    walk(model, q, |i, t, joint| cols[i] = t.act_twist(joint.unit_twist()))
+    walk(model, q, |i, t, joint| {
+        cols[i] = t.act_twist(joint.unit_twist())
+    })
 }
 
 /// Re-expresses a space-frame column in `frame`, given the tool pose.
@@ -51,7 +53,10 @@ pub(crate) fn to_frame(col: Twist, frame: Frame, tool: &Se3, tool_inv: &Se3) -> 
         Frame::Space => col,
         Frame::Body => tool_inv.act_twist(col),
         // ṗ = v + ω × p for the point p = tool origin.
-        Frame::World => Twist { w: col.w, v: crate::lie::vec_add(col.v, cross(col.w, tool.trans)) },
+        Frame::World => Twist {
+            w: col.w,
+            v: crate::lie::vec_add(col.v, cross(col.w, tool.trans)),
+        },
     }
 }
 

@@ -12,7 +12,13 @@ use crate::lie::{dot, Se3, Twist, Vec3, Wrench};
 use crate::model::Model;
 
 /// τ = J(q)ᵀ F for a wrench F = (m, f) expressed in `frame`, into `out` (dof values).
-pub fn joint_torques(model: &Model, q: &[f64], wrench: [f64; 6], frame: Frame, out: &mut [f64]) -> Result<()> {
+pub fn joint_torques(
+    model: &Model,
+    q: &[f64],
+    wrench: [f64; 6],
+    frame: Frame,
+    out: &mut [f64],
+) -> Result<()> {
     model.check_q(q)?;
     model.check_len("the output", out.len())?;
     check_finite("wrench", &wrench)?;
@@ -20,7 +26,13 @@ pub fn joint_torques(model: &Model, q: &[f64], wrench: [f64; 6], frame: Frame, o
     Ok(())
 }
 
-pub(crate) fn joint_torques_unchecked(model: &Model, q: &[f64], wrench: [f64; 6], frame: Frame, out: &mut [f64]) {
+pub(crate) fn joint_torques_unchecked(
+    model: &Model,
+    q: &[f64],
+    wrench: [f64; 6],
+    frame: Frame,
+    out: &mut [f64],
+) {
     let w = Wrench::from_array(wrench);
     with_scratch(model.dof(), Twist::default(), |cols| {
         let tool = space_columns(model, q, cols);
@@ -81,7 +93,11 @@ pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
         .masses()
         .iter()
         .map(|m| {
-            let p = if m.link == 0 { m.com } else { frames[m.link - 1].act_point(m.com) };
+            let p = if m.link == 0 {
+                m.com
+            } else {
+                frames[m.link - 1].act_point(m.com)
+            };
             -m.mass * dot(g, p)
         })
         .sum())

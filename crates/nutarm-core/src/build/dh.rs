@@ -103,7 +103,10 @@ pub fn from_dh(
     // The fixed transform from the last link frame that no joint has absorbed yet.
     let mut pending = Se3::IDENTITY;
     for (i, (row, ty)) in rows.iter().zip(types).enumerate() {
-        check_finite(&format!("DH row {i}"), &[row.a, row.alpha, row.d, row.theta])?;
+        check_finite(
+            &format!("DH row {i}"),
+            &[row.a, row.alpha, row.d, row.theta],
+        )?;
         let row_t = row.transform(convention);
         let kind = match ty {
             DhJoint::Fixed => {

@@ -37,5 +37,9 @@ impl JointOptions {
 }
 
 fn shape_error(what: &str, got: usize, dof: usize) -> Error {
-    Error::Shape { what: what.into(), got, expected_what: format!("the arm has {dof} joints") }
+    Error::Shape {
+        what: what.into(),
+        got,
+        expected_what: format!("the arm has {dof} joints"),
+    }
 }

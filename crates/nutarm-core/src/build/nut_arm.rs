@@ -26,16 +26,29 @@ pub struct NutArmParams {
 
 impl Default for NutArmParams {
     fn default() -> Self {
-        NutArmParams { lengths: [0.5, 1.1, 0.5], masses: [0.05, 0.10, 0.05] }
+        NutArmParams {
+            lengths: [0.5, 1.1, 0.5],
+            masses: [0.05, 0.10, 0.05],
+        }
     }
 }
 
-pub const JOINT_NAMES: [&str; 4] = ["base_yaw", "shoulder_pitch", "boom_extension", "elbow_pitch"];
+pub const JOINT_NAMES: [&str; 4] = [
+    "base_yaw",
+    "shoulder_pitch",
+    "boom_extension",
+    "elbow_pitch",
+];
 
 /// Joint limits: yaw ±180°, shoulder [−89°, 90°], slider [0, 1] m, elbow ±179°.
 pub fn limits() -> [[f64; 2]; 4] {
     let deg = std::f64::consts::PI / 180.0;
-    [[-180.0 * deg, 180.0 * deg], [-89.0 * deg, 90.0 * deg], [0.0, 1.0], [-179.0 * deg, 179.0 * deg]]
+    [
+        [-180.0 * deg, 180.0 * deg],
+        [-89.0 * deg, 90.0 * deg],
+        [0.0, 1.0],
+        [-179.0 * deg, 179.0 * deg],
+    ]
 }
 
 pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
@@ -69,7 +82,12 @@ pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
 }
 
 /// A point mass on `link` given by its position in the base frame at q = 0.
-pub fn point_mass_at_home(model: &Model, link: usize, mass: f64, p_home: Vec3) -> Result<PointMass> {
+pub fn point_mass_at_home(
+    model: &Model,
+    link: usize,
+    mass: f64,
+    p_home: Vec3,
+) -> Result<PointMass> {
     check_finite("the mass position", &p_home)?;
     let com = if link == 0 {
         p_home
@@ -77,7 +95,10 @@ pub fn point_mass_at_home(model: &Model, link: usize, mass: f64, p_home: Vec3) -
         let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
         crate::algo::fk_frames(model, &vec![0.0; model.dof()], &mut frames)?;
         let frame = frames.get(link - 1).ok_or_else(|| {
-            Error::Model(format!("link {link} does not exist: the arm has links 0..={}", model.dof()))
+            Error::Model(format!(
+                "link {link} does not exist: the arm has links 0..={}",
+                model.dof()
+            ))
         })?;
         frame.inverse().act_point(p_home)
     };

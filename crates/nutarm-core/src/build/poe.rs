@@ -40,7 +40,10 @@ pub fn from_poe(screws: &[[f64; 6]], home: &Se3, options: &JointOptions) -> Resu
         previous_origin = origin;
     }
     // Every joint frame has base axes, so the tool sits at M seen from the last origin.
-    let tool = Se3 { rot: home.rot, trans: sub(home.trans, previous_origin) };
+    let tool = Se3 {
+        rot: home.rot,
+        trans: sub(home.trans, previous_origin),
+    };
     Model::new(joints, tool, Vec::new())
 }
 
@@ -50,7 +53,9 @@ fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointK
     if nw < UNIT_TOLERANCE {
         let nv = norm(v);
         if nv < UNIT_TOLERANCE {
-            return Err(Error::Model(format!("screws[{i}] has zero length (ω = 0 and v = 0)")));
+            return Err(Error::Model(format!(
+                "screws[{i}] has zero length (ω = 0 and v = 0)"
+            )));
         }
         if (nv - 1.0).abs() > UNIT_TOLERANCE {
             return Err(Error::Model(format!(
@@ -67,7 +72,11 @@ fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointK
     let pitch = dot(w, v);
     // v = −ω × r + h ω, so ω × v = r − (ω·r) ω: the point of the axis nearest the origin.
     let origin = cross(w, v);
-    let kind = if pitch.abs() < PITCH_TOLERANCE { JointKind::Revolute } else { JointKind::Helical { pitch } };
+    let kind = if pitch.abs() < PITCH_TOLERANCE {
+        JointKind::Revolute
+    } else {
+        JointKind::Helical { pitch }
+    };
     Ok((kind, w, origin))
 }
 
@@ -100,5 +109,7 @@ pub fn screws(model: &Model, frame: ScrewFrame) -> Result<Vec<[f64; 6]>> {
         ScrewFrame::Body => Frame::Body,
     };
     jacobian(model, &vec![0.0; n], frame, &mut j)?;
-    Ok((0..n).map(|c| std::array::from_fn(|r| j[r * n + c])).collect())
+    Ok((0..n)
+        .map(|c| std::array::from_fn(|r| j[r * n + c]))
+        .collect())
 }

@@ -7,8 +7,8 @@ mod se3;
 mod so3;
 mod vec3;
 
-pub use se3::{adjoint, Se3, Twist, Wrench};
 pub(crate) use se3::se3_rotation_det;
+pub use se3::{adjoint, Se3, Twist, Wrench};
 pub use so3::{exp_so3, log_so3, orthonormality_error, Mat3};
-pub use vec3::{cross, dot, norm, Vec3};
 pub(crate) use vec3::{add as vec_add, sub as vec_sub};
+pub use vec3::{cross, dot, norm, Vec3};

@@ -4,8 +4,10 @@
 use super::so3::{self, mat_mul, mat_vec, transpose, Mat3, IDENTITY};
 use super::vec3::{add, cross, dot, norm, scale, sub, Vec3};
 
-/// Below this angle the coefficients of V(θ) and V⁻¹(θ) come from Taylor series.
-const SMALL_ANGLE: f64 = 1e-4;
+/// Below this angle the coefficients of V(θ) and V⁻¹(θ) come from Taylor series: their
+/// closed forms subtract nearly equal numbers there (θ − sin θ, 1 − (θ/2)cot(θ/2)),
+/// and the series, truncated after θ⁶, is exact to far below an ulp (θ⁸/10⁹ < 1e-25).
+const SMALL_ANGLE: f64 = 1e-2;
 
 /// A rigid transform `x ↦ rot · x + trans`, the 4×4 matrix [[R, p], [0, 1]].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,7 +37,10 @@ impl Twist {
     }
 
     pub fn from_array(a: [f64; 6]) -> Self {
-        Twist { w: [a[0], a[1], a[2]], v: [a[3], a[4], a[5]] }
+        Twist {
+            w: [a[0], a[1], a[2]],
+            v: [a[3], a[4], a[5]],
+        }
     }
 
     /// The power a wrench delivers along this twist: m·ω + f·v.
@@ -46,7 +51,10 @@ impl Twist {
 
 impl Wrench {
     pub fn from_array(a: [f64; 6]) -> Self {
-        Wrench { m: [a[0], a[1], a[2]], f: [a[3], a[4], a[5]] }
+        Wrench {
+            m: [a[0], a[1], a[2]],
+            f: [a[3], a[4], a[5]],
+        }
     }
 
     /// The wrench of a force `f` acting through the point `p`: (p × f, f).
@@ -58,7 +66,10 @@ impl Wrench {
 impl std::ops::Add for Wrench {
     type Output = Wrench;
     fn add(self, o: Wrench) -> Wrench {
-        Wrench { m: add(self.m, o.m), f: add(self.f, o.f) }
+        Wrench {
+            m: add(self.m, o.m),
+            f: add(self.f, o.f),
+        }
     }
 }
 
@@ -69,14 +80,23 @@ impl Default for Se3 {
 }
 
 impl Se3 {
-    pub const IDENTITY: Se3 = Se3 { rot: IDENTITY, trans: [0.0; 3] };
+    pub const IDENTITY: Se3 = Se3 {
+        rot: IDENTITY,
+        trans: [0.0; 3],
+    };
 
     pub fn from_translation(trans: Vec3) -> Self {
-        Se3 { rot: IDENTITY, trans }
+        Se3 {
+            rot: IDENTITY,
+            trans,
+        }
     }
 
     pub fn from_rotation(rot: Mat3) -> Self {
-        Se3 { rot, trans: [0.0; 3] }
+        Se3 {
+            rot,
+            trans: [0.0; 3],
+        }
     }
 
     /// Rotation by `angle` about the unit `axis` through the origin.
@@ -107,7 +127,10 @@ impl Se3 {
     #[inline]
     pub fn inverse(&self) -> Se3 {
         let rt = transpose(&self.rot);
-        Se3 { rot: rt, trans: scale(-1.0, mat_vec(&rt, self.trans)) }
+        Se3 {
+            rot: rt,
+            trans: scale(-1.0, mat_vec(&rt, self.trans)),
+        }
     }
 
     /// The image of a point.
@@ -155,14 +178,20 @@ impl Se3 {
     #[inline]
     pub fn act_twist(&self, t: Twist) -> Twist {
         let w = mat_vec(&self.rot, t.w);
-        Twist { w, v: add(cross(self.trans, w), mat_vec(&self.rot, t.v)) }
+        Twist {
+            w,
+            v: add(cross(self.trans, w), mat_vec(&self.rot, t.v)),
+        }
     }
 
     /// Change a wrench's frame, dual to `act_twist`: (R m + p × R f, R f).
     #[inline]
     pub fn act_wrench(&self, w: Wrench) -> Wrench {
         let f = mat_vec(&self.rot, w.f);
-        Wrench { m: add(mat_vec(&self.rot, w.m), cross(self.trans, f)), f }
+        Wrench {
+            m: add(mat_vec(&self.rot, w.m), cross(self.trans, f)),
+            f,
+        }
     }
 
     /// exp([S] θ) for a twist-coordinate vector ξ = S θ = (ω, v).
@@ -170,34 +199,45 @@ impl Se3 {
         let theta = norm(xi.w);
         let rot = so3::exp_so3(xi.w);
         // p = V v with V = I + a[ω] + b[ω]², a = (1 − cos θ)/θ², b = (θ − sin θ)/θ³.
+        let t2 = theta * theta;
         let (a, b) = if theta < SMALL_ANGLE {
-            let t2 = theta * theta;
-            (0.5 - t2 / 24.0 + t2 * t2 / 720.0, 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0)
+            (
+                0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
+                1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0,
+            )
         } else {
-            let (s, c) = theta.sin_cos();
-            ((1.0 - c) / (theta * theta), (theta - s) / (theta * theta * theta))
+            // 1 − cos θ = 2 sin²(θ/2) keeps its digits for small θ.
+            let half = (0.5 * theta).sin();
+            (2.0 * half * half / t2, (theta - theta.sin()) / (t2 * theta))
         };
         let wv = cross(xi.w, xi.v);
         let wwv = cross(xi.w, wv);
-        Se3 { rot, trans: add(xi.v, add(scale(a, wv), scale(b, wwv))) }
+        Se3 {
+            rot,
+            trans: add(xi.v, add(scale(a, wv), scale(b, wwv))),
+        }
     }
 
     /// log(T) as a twist-coordinate vector (ω, v) with ‖ω‖ in [0, π].
     pub fn log(&self) -> Twist {
         let w = so3::log_so3(&self.rot);
         let theta = norm(w);
-        // v = V⁻¹ p, V⁻¹ = I − ½[ω] + c[ω]², c = (1 − θ sin θ / (2(1 − cos θ))) / θ².
+        // v = V⁻¹ p, V⁻¹ = I − ½[ω] + c[ω]², c = (1 − (θ/2) cot(θ/2)) / θ².
+        let t2 = theta * theta;
         let c = if theta < SMALL_ANGLE {
-            let t2 = theta * theta;
-            1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0
+            1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0
         } else {
-            let (s, co) = theta.sin_cos();
-            (1.0 - theta * s / (2.0 * (1.0 - co))) / (theta * theta)
+            // θ sin θ / (2(1 − cos θ)) = (θ/2) cot(θ/2), without the 1 − cos θ cancellation.
+            let half = 0.5 * theta;
+            (1.0 - half * half.cos() / half.sin()) / t2
         };
         let p = self.trans;
         let wp = cross(w, p);
         let wwp = cross(w, wp);
-        Twist { w, v: add(sub(p, scale(0.5, wp)), scale(c, wwp)) }
+        Twist {
+            w,
+            v: add(sub(p, scale(0.5, wp)), scale(c, wwp)),
+        }
     }
 }
 

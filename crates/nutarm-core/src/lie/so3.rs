@@ -67,9 +67,21 @@ pub fn exp_so3(omega: Vec3) -> Mat3 {
         let b = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
         let [x, y, z] = omega;
         return [
-            [1.0 - b * (y * y + z * z), -a * z + b * x * y, a * y + b * x * z],
-            [a * z + b * x * y, 1.0 - b * (x * x + z * z), -a * x + b * y * z],
-            [-a * y + b * x * z, a * x + b * y * z, 1.0 - b * (x * x + y * y)],
+            [
+                1.0 - b * (y * y + z * z),
+                -a * z + b * x * y,
+                a * y + b * x * z,
+            ],
+            [
+                a * z + b * x * y,
+                1.0 - b * (x * x + z * z),
+                -a * x + b * y * z,
+            ],
+            [
+                -a * y + b * x * z,
+                a * x + b * y * z,
+                1.0 - b * (x * x + y * y),
+            ],
         ];
     }
     rotation_about(scale(1.0 / theta, omega), theta)
@@ -108,7 +120,11 @@ pub fn log_so3(r: &Mat3) -> Vec3 {
     let wk = (b(k, k) / one_minus_cos).max(0.0).sqrt();
     let mut axis = [0.0; 3];
     for (i, a) in axis.iter_mut().enumerate() {
-        *a = if i == k { wk } else { b(i, k) / (one_minus_cos * wk) };
+        *a = if i == k {
+            wk
+        } else {
+            b(i, k) / (one_minus_cos * wk)
+        };
     }
     let n = norm(axis);
     axis = scale(1.0 / n, axis);
@@ -133,6 +149,7 @@ pub fn orthonormality_error(r: &Mat3) -> f64 {
 
 /// Determinant of a 3×3 matrix.
 pub(crate) fn det(r: &Mat3) -> f64 {
-    r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+    r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+        - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
         + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
 }

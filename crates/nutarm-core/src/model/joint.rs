@@ -36,7 +36,10 @@ impl Joint {
         match self.kind {
             JointKind::Revolute => Twist { w: a, v: [0.0; 3] },
             JointKind::Prismatic => Twist { w: [0.0; 3], v: a },
-            JointKind::Helical { pitch } => Twist { w: a, v: [pitch * a[0], pitch * a[1], pitch * a[2]] },
+            JointKind::Helical { pitch } => Twist {
+                w: a,
+                v: [pitch * a[0], pitch * a[1], pitch * a[2]],
+            },
         }
     }
 

@@ -35,7 +35,13 @@ const ROTATION_TOLERANCE: f64 = 1e-9;
 
 /// Fails unless `t` is a finite rigid transform whose rotation block is a rotation.
 pub(crate) fn check_pose(what: &str, t: &Se3) -> Result<()> {
-    let flat: Vec<f64> = t.rot.iter().flatten().chain(t.trans.iter()).copied().collect();
+    let flat: Vec<f64> = t
+        .rot
+        .iter()
+        .flatten()
+        .chain(t.trans.iter())
+        .copied()
+        .collect();
     check_finite(what, &flat)?;
     let err = orthonormality_error(&t.rot);
     let det = crate::lie::se3_rotation_det(t);
@@ -63,7 +69,11 @@ impl Model {
             }
         }
         check_pose("the tool transform", &tool)?;
-        let model = Model { joints, tool, masses: Vec::new() };
+        let model = Model {
+            joints,
+            tool,
+            masses: Vec::new(),
+        };
         model.with_point_masses(masses)
     }
 
@@ -130,15 +140,19 @@ impl Model {
     /// from degrees and back still counts as inside.
     pub fn limit_violation(&self, q: &[f64]) -> Option<Error> {
         const SLACK: f64 = 1e-9;
-        self.joints.iter().zip(q).enumerate().find_map(|(index, (j, &value))| {
-            let [lower, upper] = j.limits;
-            (value < lower - SLACK || value > upper + SLACK).then(|| Error::OutOfLimits {
-                index,
-                joint: j.name.clone(),
-                value,
-                lower,
-                upper,
+        self.joints
+            .iter()
+            .zip(q)
+            .enumerate()
+            .find_map(|(index, (j, &value))| {
+                let [lower, upper] = j.limits;
+                (value < lower - SLACK || value > upper + SLACK).then(|| Error::OutOfLimits {
+                    index,
+                    joint: j.name.clone(),
+                    value,
+                    lower,
+                    upper,
+                })
             })
-        })
     }
 }
