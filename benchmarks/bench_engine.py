@@ -25,7 +25,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-
 import nutarm
 
 L0, L1, L3 = 0.5, 1.1, 0.5
@@ -194,7 +193,10 @@ def ikpy_peer(q_batch: np.ndarray) -> Peer:
         URDFLink("base_yaw", zero, zero, rotation=np.array([0.0, 0.0, 1.0])),
         URDFLink("shoulder_pitch", np.array([0.0, 0.0, L0]), zero, rotation=y_down),
         URDFLink(
-            "boom_extension", zero, zero, translation=np.array([1.0, 0.0, 0.0]),
+            "boom_extension",
+            zero,
+            zero,
+            translation=np.array([1.0, 0.0, 0.0]),
             joint_type="prismatic",
         ),
         URDFLink("elbow_pitch", np.array([L1, 0.0, 0.0]), zero, rotation=y_down),
