@@ -32,12 +32,24 @@ impl Values<'_> {
     }
 }
 
+/// One-dimensional float64 arrays up to this many values (one configuration, one
+/// wrench) are copied: a copy of a few numbers costs less than registering a borrow
+/// with rust-numpy's borrow checker and releasing it again.
+const COPY_VALUES: usize = 64;
+
 /// Reads `obj` as real numbers. A flat list or tuple of numbers is read directly;
 /// anything else goes through `numpy.ascontiguousarray(obj, dtype=float64)`.
 pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         if a.is_c_contiguous() {
-            return Ok(Values::Array(a.readonly()));
+            if a.ndim() == 1 && a.len() <= COPY_VALUES {
+                // `to_vec` copies under the GIL, which no borrow can outlast here.
+                let v = a
+                    .to_vec()
+                    .map_err(|e| type_error(obj, what, &e.to_string()))?;
+                return Ok(Values::Flat(v));
+            }
+            return Ok(Values::Array(a.try_readonly()?));
         }
     } else if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
         if let Ok(v) = obj.extract::<Vec<f64>>() {
@@ -142,12 +154,11 @@ pub fn new_array<'py>(
     fill: impl FnOnce(&mut [f64]) -> PyResult<()>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
-    {
-        let mut rw = arr.readwrite();
-        let out = rw
-            .as_slice_mut()
-            .map_err(|e| PyTypeError::new_err(e.to_string()))?;
-        fill(out)?;
-    }
+    // SAFETY: `arr` was made just above and no other code, Python or Rust, has a
+    // reference to it, so nothing can read or write its data while `fill` runs; a
+    // new array is C-contiguous, so `as_slice_mut` succeeds.
+    #[allow(unsafe_code)]
+    let out = unsafe { arr.as_slice_mut() }.map_err(|e| PyTypeError::new_err(e.to_string()))?;
+    fill(out)?;
     Ok(arr)
 }

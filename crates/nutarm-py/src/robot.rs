@@ -82,7 +82,11 @@ impl Robot {
         let policy = LimitPolicy::parse(limits)?;
         let values = read(q, "q")?;
         let n = self.model.dof();
-        let lead = leading_shape(&values.shape(), n, "q", &format!("the arm has {n} joints"))?;
+        let lead = match &values {
+            // One configuration, the common call: no shape list and no message to build.
+            Values::Flat(v) if v.len() == n => Vec::new(),
+            _ => leading_shape(&values.shape(), n, "q", &format!("the arm has {n} joints"))?,
+        };
         check_finite(values.as_slice(), n, &lead, "q")?;
         let configs = Configs { values, lead };
         self.check_limits(q.py(), &configs, policy)?;

@@ -20,10 +20,10 @@ pub fn fk(model: &Model, q: &[f64]) -> Result<Se3> {
 pub(crate) fn walk(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Se3, &Joint)) -> Se3 {
     let mut t = Se3::IDENTITY;
     for (i, (joint, &qi)) in model.joints().iter().zip(q).enumerate() {
-        t = t.compose(&joint.placement).compose(&joint.motion(qi));
+        t = joint.move_link(&t, qi);
         visit(i, &t, joint);
     }
-    t.compose(model.tool())
+    t.compose_offset(model.tool())
 }
 
 #[inline]

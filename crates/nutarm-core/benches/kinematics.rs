@@ -1,0 +1,80 @@
+//! Timings of the core on the nut arm: one FK, one space Jacobian, one gravity-torque
+//! call and a 100,000-row FK batch (rayon). `cargo bench -p nutarm-core` prints the
+//! median of several repeats; `cargo test` does not build it. Peers are compared from
+//! Python in `benchmarks/`.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use nutarm_core::algo::{self, batch, Frame};
+use nutarm_core::build::{nut_arm, NutArmParams};
+use nutarm_core::Model;
+
+const REPEATS: usize = 9;
+/// Each repeat runs the call this long at least, so that the clock's resolution is
+/// negligible.
+const MIN_REPEAT: Duration = Duration::from_millis(100);
+
+/// Deterministic configurations inside the joint limits (a small LCG: no extra crate).
+fn configs(model: &Model, rows: usize) -> Vec<f64> {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut unit = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut q = Vec::with_capacity(rows * model.dof());
+    for _ in 0..rows {
+        for j in model.joints() {
+            let [lo, hi] = j.limits;
+            q.push(lo + (hi - lo) * unit());
+        }
+    }
+    q
+}
+
+/// Median time of one call of `f`.
+fn time(name: &str, mut f: impl FnMut()) {
+    let mut calls = 1u32;
+    while {
+        let start = Instant::now();
+        (0..calls).for_each(|_| f());
+        start.elapsed() < MIN_REPEAT
+    } {
+        calls *= 2;
+    }
+    let mut ns_per_call: Vec<f64> = (0..REPEATS)
+        .map(|_| {
+            let start = Instant::now();
+            (0..calls).for_each(|_| f());
+            start.elapsed().as_secs_f64() * 1e9 / f64::from(calls)
+        })
+        .collect();
+    ns_per_call.sort_by(f64::total_cmp);
+    let median = ns_per_call[REPEATS / 2];
+    println!("{name:24} {median:>14.1} ns  (median of {REPEATS})");
+}
+
+fn main() {
+    let model = nut_arm(&NutArmParams::default()).expect("the built-in arm is valid");
+    let q = configs(&model, 1);
+    let mut jac = vec![0.0; 6 * model.dof()];
+    let mut tau = vec![0.0; model.dof()];
+    time("fk", || {
+        black_box(algo::fk(&model, black_box(&q)).ok());
+    });
+    time("jacobian (space)", || {
+        black_box(algo::jacobian(&model, black_box(&q), Frame::Space, &mut jac).ok());
+    });
+    time("gravity torques", || {
+        let g = [0.0, 0.0, -9.81];
+        black_box(algo::gravity_torques(&model, black_box(&q), g, &mut tau).ok());
+    });
+    let rows = 100_000;
+    let qs = configs(&model, rows);
+    let mut out = vec![0.0; 16 * rows];
+    time("fk batch, 100k rows", || {
+        black_box(batch::fk_batch(&model, black_box(&qs), &mut out).ok());
+    });
+}
