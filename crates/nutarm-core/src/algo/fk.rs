@@ -19,11 +19,12 @@ pub fn fk(model: &Model, q: &[f64]) -> Result<Se3> {
 #[inline]
 pub(crate) fn walk(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Se3, &Joint)) -> Se3 {
     let mut t = Se3::IDENTITY;
-    for (i, (joint, &qi)) in model.joints().iter().zip(q).enumerate() {
-        t = joint.move_link(&t, qi);
+    let joints = model.joints().iter().zip(model.steps());
+    for (i, ((joint, step), &qi)) in joints.zip(q).enumerate() {
+        t = step.move_link(&t, qi);
         visit(i, &t, joint);
     }
-    t.compose_offset(model.tool())
+    model.tool_offset().apply(&t)
 }
 
 #[inline]

@@ -133,17 +133,6 @@ impl Se3 {
         }
     }
 
-    /// `self · other` for an `other` that is often a pure translation (every placement
-    /// and tool offset a PoE table gives): then only the origin moves.
-    #[inline(always)]
-    pub fn compose_offset(&self, other: &Se3) -> Se3 {
-        if other.rot == IDENTITY {
-            self.translated(other.trans)
-        } else {
-            self.compose(other)
-        }
-    }
-
     /// `self · Trans(v)`: the origin moves by v, read in this frame's axes.
     #[inline]
     pub fn translated(&self, v: Vec3) -> Se3 {
@@ -153,24 +142,11 @@ impl Se3 {
         }
     }
 
-    /// `self · Rot(axis, angle)` for a unit `axis`. About a coordinate axis ±e_k (nearly
-    /// every joint of a PoE or DH table or a URDF file) this mixes two columns of the
-    /// rotation, 12 products where the general product takes 27 and Rodrigues' matrix
-    /// more; other axes take the general product.
+    /// `self · Rot(sign · e_K, angle)`, sign = ±1: right-multiplying by a rotation
+    /// about a coordinate axis mixes two columns, 12 products where the general
+    /// product takes 27 and Rodrigues' matrix more.
     #[inline(always)]
-    pub fn rotated_about(&self, axis: Vec3, angle: f64) -> Se3 {
-        // Float patterns compare with ==, so −0.0 matches 0.0.
-        match axis {
-            [x, 0.0, 0.0] if x.abs() == 1.0 => self.rotated_about_coordinate::<0>(x, angle),
-            [0.0, y, 0.0] if y.abs() == 1.0 => self.rotated_about_coordinate::<1>(y, angle),
-            [0.0, 0.0, z] if z.abs() == 1.0 => self.rotated_about_coordinate::<2>(z, angle),
-            _ => self.compose(&Se3::rotation_about(axis, angle)),
-        }
-    }
-
-    /// `self · Rot(sign · e_K, angle)`, sign = ±1.
-    #[inline(always)]
-    fn rotated_about_coordinate<const K: usize>(&self, sign: f64, angle: f64) -> Se3 {
+    pub fn rotated_about_coordinate<const K: usize>(&self, sign: f64, angle: f64) -> Se3 {
         let (s, c) = angle.sin_cos();
         let s = sign * s;
         // Rot(e_K) sends e_i to c·e_i + s·e_j and e_j to c·e_j − s·e_i, where (K, i, j)

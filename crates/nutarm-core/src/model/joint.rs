@@ -60,22 +60,9 @@ impl Joint {
 
     /// The pose of the link this joint moves, from the pose of its parent link:
     /// `parent · placement · exp([S] q)`, without building either factor as a matrix.
-    /// (`motion` is the same exponential, spelt out.)
-    #[inline(always)]
+    /// (`motion` is the same exponential, spelt out; `Model` keeps the `Step`.)
     pub fn move_link(&self, parent: &Se3, q: f64) -> Se3 {
-        let frame = parent.compose_offset(&self.placement);
-        let a = self.axis;
-        match self.kind {
-            JointKind::Revolute => frame.rotated_about(a, q),
-            JointKind::Prismatic => frame.translated([q * a[0], q * a[1], q * a[2]]),
-            // The turn leaves the axis fixed, so the slide along it reads the same after.
-            JointKind::Helical { pitch } => {
-                let d = pitch * q;
-                frame
-                    .rotated_about(a, q)
-                    .translated([d * a[0], d * a[1], d * a[2]])
-            }
-        }
+        super::step::Step::of(self).move_link(parent, q)
     }
 
     /// Normalises the axis and checks every number; `index` names the joint in errors.

@@ -6,8 +6,10 @@
 //! PoE screws, DH tables and URDF files are doors into this form (see `build`).
 
 mod joint;
+mod step;
 
 pub use joint::{Joint, JointKind};
+pub(crate) use step::{Offset, Step};
 
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{orthonormality_error, Se3, Vec3};
@@ -28,6 +30,9 @@ pub struct Model {
     joints: Vec<Joint>,
     tool: Se3,
     masses: Vec<PointMass>,
+    /// `joints` and `tool` sorted for the FK loop (see `step`).
+    steps: Vec<Step>,
+    tool_offset: Offset,
 }
 
 /// How far a matrix may be from orthonormal and still count as a rotation.
@@ -70,6 +75,8 @@ impl Model {
         }
         check_pose("the tool transform", &tool)?;
         let model = Model {
+            steps: joints.iter().map(Step::of).collect(),
+            tool_offset: Offset::of(&tool),
             joints,
             tool,
             masses: Vec::new(),
@@ -110,6 +117,16 @@ impl Model {
     /// The fixed transform from the last link's frame to the tool frame.
     pub fn tool(&self) -> &Se3 {
         &self.tool
+    }
+
+    /// The joints as the FK loop moves through them, one per joint.
+    pub(crate) fn steps(&self) -> &[Step] {
+        &self.steps
+    }
+
+    /// The tool transform as the FK loop applies it.
+    pub(crate) fn tool_offset(&self) -> &Offset {
+        &self.tool_offset
     }
 
     pub fn masses(&self) -> &[PointMass] {
