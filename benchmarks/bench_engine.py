@@ -18,7 +18,9 @@ Times are medians of `timeit` repeats. The ratio is nutarm's time over the peer'
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
+import time
 import timeit
 import warnings
 from collections.abc import Callable
@@ -242,9 +244,11 @@ def check_peers(robot, peers: list[Peer], rng: np.random.Generator) -> None:
                 assert np.allclose(got, want, atol=1e-10), f"{p.name} Jacobian differs at q={q}"
 
 
-def median_seconds(stmt: str, env: dict, repeat: int, min_time: float) -> float:
+def median_seconds(
+    stmt: str, env: dict, repeat: int, min_time: float, clock=time.perf_counter
+) -> float:
     """Median time of one execution of `stmt` over `repeat` timeit runs."""
-    timer = timeit.Timer(stmt, globals=env)
+    timer = timeit.Timer(stmt, globals=env, timer=clock)
     number = 1
     while timer.timeit(number) < min_time:  # like Timer.autorange, to min_time
         number *= 2
@@ -282,6 +286,10 @@ def main() -> None:
         "jacobian": median_seconds("jac(q)", {"jac": robot.jacobian, "q": q}, repeat, min_time),
         "batch": median_seconds("fk(Q)", {"fk": robot.fk, "Q": q_batch}, repeat, min_time),
     }
+    # CPU time of all threads: what the batch costs whatever else the machine runs.
+    batch_cpu = median_seconds(
+        "fk(Q)", {"fk": robot.fk, "Q": q_batch}, repeat, min_time, clock=time.process_time
+    )
     rows = [("nutarm", "", ours["fk"], ours["jacobian"], ours["batch"])]
     ratios: dict[str, dict[str, float]] = {}
     for p in peers:
@@ -297,7 +305,9 @@ def main() -> None:
         if jac is not None:
             ratios[p.name]["jacobian"] = ours["jacobian"] / jac
 
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
     print(f"nut arm, 4 joints; median of {repeat} timeit repeats; q within the joint limits")
+    print(f"{os.cpu_count()} cores; load average {load} (1, 5, 15 min) at the end of the run")
     print(f"{'':18} {'FK (4×4)':>12} {'Jacobian':>12} {'FK ×100,000':>12}")
     for name, note, fk, jac, batch in rows:
         jac_s = fmt_time(jac) if jac is not None else "         —  "
@@ -328,6 +338,10 @@ def main() -> None:
         print(f"  {what:28} {value:8.3f}  {'met' if ok else 'MISSED'}")
     rtb_ratio = ratios["Robotics Toolbox"]["batch"]
     print(f"  (100k FK is {rtb_ratio:.3f}× Robotics Toolbox's vectorised FK)")
+    print(
+        f"  (100k FK CPU time, all threads: {fmt_time(batch_cpu).strip()}; "
+        "wall time below it means the cores ran in parallel)"
+    )
     blas_note()
 
 

@@ -98,6 +98,10 @@ impl Robot {
             return Ok(());
         }
         let n = self.model.dof().max(1);
+        // The usual case, every row inside, without building an error per row.
+        if c.q().chunks_exact(n).all(|q| self.model.within_limits(q)) {
+            return Ok(());
+        }
         let mut first = None;
         let mut count = 0usize;
         for (row, q) in c.q().chunks_exact(n).enumerate() {

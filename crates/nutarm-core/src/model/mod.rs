@@ -151,25 +151,33 @@ impl Model {
         Ok(())
     }
 
+    /// Whether every value of `q` is within its joint's limits (see `limit_violation`).
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        self.first_outside_limits(q).is_none()
+    }
+
     /// The first joint value outside its limits, as an error to raise or warn with.
-    ///
+    /// A value within 1e-9 (rad or m) of a limit counts as inside.
+    pub fn limit_violation(&self, q: &[f64]) -> Option<Error> {
+        let index = self.first_outside_limits(q)?;
+        let j = &self.joints[index];
+        let [lower, upper] = j.limits;
+        Some(Error::OutOfLimits {
+            index,
+            joint: j.name.clone(),
+            value: q[index],
+            lower,
+            upper,
+        })
+    }
+
     /// Limits are compared with a slack of 1e-9 (rad or m) so that a limit converted
     /// from degrees and back still counts as inside.
-    pub fn limit_violation(&self, q: &[f64]) -> Option<Error> {
+    fn first_outside_limits(&self, q: &[f64]) -> Option<usize> {
         const SLACK: f64 = 1e-9;
-        self.joints
-            .iter()
-            .zip(q)
-            .enumerate()
-            .find_map(|(index, (j, &value))| {
-                let [lower, upper] = j.limits;
-                (value < lower - SLACK || value > upper + SLACK).then(|| Error::OutOfLimits {
-                    index,
-                    joint: j.name.clone(),
-                    value,
-                    lower,
-                    upper,
-                })
-            })
+        self.joints.iter().zip(q).position(|(j, &value)| {
+            let [lower, upper] = j.limits;
+            value < lower - SLACK || value > upper + SLACK
+        })
     }
 }
