@@ -1,5 +1,7 @@
-"""The seed's analysis redone on an arm: ``nutarm report``."""
+"""The seed's analysis redone on an arm: ``nutarm report``.
 
-from nutarm.report.terminal import terminal_report
-
-__all__ = ["terminal_report"]
+Modules: `seed` (the seed's printed numbers, transcribed), `seed_errors` (its mistakes as
+code), `forensics` (seed vs nutarm, each difference reproduced or marked unexplained),
+`analysis` (the sections' numbers), `figures`, `document` (Markdown and HTML) and
+`terminal` (the short summary). Import `nutarm.report.build.build_report` to run it all.
+"""

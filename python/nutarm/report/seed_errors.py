@@ -1,0 +1,203 @@
+"""The seed's mistakes, rebuilt as code so that re-running them reproduces its numbers.
+
+Everything here is deliberately wrong; each function names the error it implements.
+Lengths are the seed code's (5, 11, 5) in its unit (1 unit = 0.1 m), see `seed.py`.
+
+Findings (each checked by `nutarm.report.forensics`, which re-runs these and compares
+with the printed literals):
+
+1. Fig. 7 forward kinematics. The printed poses (R = diag(−1, 1, −1), p = (−16, 0, 6) and
+   R = I, p = (16, 0, 6)) are exactly the product of exponentials of an arm whose elbow
+   screw is the shoulder's: S3 = S1 = (0, −1, 0, L0, 0, 0), i.e. the elbow axis passes
+   through the shoulder (0, 0, L0) instead of the elbow (L1, 0, L0). Solving for a −y
+   revolute axis that maps M to the printed case-2 pose gives that point uniquely. The
+   other screws are right (S2 = (0, 0, 0, 1, 0, 0) along the boom). Neither the printed
+   table (v2 = (0, 0, 1), v3 = (L0, 0, L1)) nor the printed S1…S4 column vectors produce
+   Fig. 7; they were not what the code ran. These screws are valid unit screws, so the
+   erroneous arm is a real `nutarm.Robot.from_poe`.
+2. Fig. 7 inverse kinematics. θ̂ = (·, 0.0572, 0.0223, 0.0166) is the gradient descent of
+   Sec. II-C exactly as described: the planar model of Eq. 1 with the Jacobian of Eq. 3
+   (θ1 + θ3 in the L3 term; Eq. 1's printed θ1 + θ2 gives 0.0555 instead), target
+   X = (√(x² + y²), z − L0) = (16, 1), start θ = 0, learning rate 0.001. The iterate
+   rounds to the printed θ̂ for iterations 1212–1221 and also gives the printed p̂ for
+   1216–1221. The stated threshold 1e-4 on the squared residual Σ(x − X)² stops at 1154
+   (θ̂2 = 0.0217) and on (Σ(x − X))² — a precedence slip — at 1214, two iterations
+   early for p̂ (6.1814). The rule that lands in the window is the step size
+   ‖x_{k+1} − x_k‖₁ < 1e-5 (iteration 1218), which we use; the seed's exact rule is
+   unknown. θ̂0 = atan2(y, x) (π for x < 0). p̂ is the erroneous PoE of finding 1 at θ̂,
+   which is why it misses the target by 0.18 units although the planar residual is
+   0.0094: the GD model (correct geometry) and the FK (elbow at the shoulder) disagree.
+3. "The reprojection error is 1e-4" is no measured error: it is the stopping threshold.
+   The squared planar residual at the stop is 8.8e-5 (≈ 1e-4); ‖p − p̂‖ in the seed's own
+   numbers is 0.183 units.
+4. Eqs. 15–18, wrenches. F_i = (r_i × f_i, f_i) with f_i = (0, 0, w_i) upward (the holding
+   force) and the printed r_i formulas reproduce every moment. The weights are
+   w = (0.5, 0.5, 0.5, 1.0, 0.5) N: five masses where the text states three (50 g at the
+   shoulder, 100 g at the elbow, 50 g at the tool); an extra 50 g at the base (r0) and at
+   the fixed boom end (r2), g rounded to 10. The elbow weight is printed 0.01 but its
+   moment −8.4852 = −(L1 + θ2) cos π/4 × 1.0 needs 1.0, and F_net's force 3 = 0.5·4 + 1.0
+   counts F0's 0.5 although F0 is printed as zero and F_net is said to be F1 + … + F4.
+   r4's z adds L3 although the tool link is horizontal (θ1 + θ3 = 0); vertical forces
+   make that harmless. Printed values are truncated (−8.48528 → −8.4852, −19.117 → −19.11).
+5. Eqs. 19–23, torques. τ = J_sᵀ F_net with the printed J (Eq. 21) reproduces Eq. 23,
+   τ = (0, 19.11, 0, 1.11), but the method is wrong twice: each joint carries only the
+   masses beyond it, not F_net, and J is not the Jacobian at θ = (0, π/4, 1, −π/4) — its
+   slider column is the home screw (0, 0, 0, 1, 0, 0), un-rotated by θ1.
+6. Unexplained: Eq. 12's elbow column (0, −1, 0, 22, 0, −6) (an elbow axis through
+   x = 6, z = 22, matching no configuration of the seed's or the correct arm); Eq. 22 (its
+   product is (24.5, 0, 25.6, 25.6), equal to neither side); the text's τ1 = 10.11 and
+   τ3 = 11.11 (Eq. 23 says 19.11 and 1.11).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from nutarm import Robot
+from nutarm.report.seed import SEED_LENGTHS
+
+
+def seed_screws(lengths=SEED_LENGTHS) -> np.ndarray:
+    """The screws the seed's code ran (finding 1): the elbow screw is the shoulder's."""
+    l0, _, _ = lengths
+    shoulder = [0.0, -1.0, 0.0, l0, 0.0, 0.0]
+    return np.array(
+        [
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            shoulder,
+            [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+            shoulder,  # should be (0, −1, 0, L0, 0, −L1): the axis through the elbow
+        ]
+    )
+
+
+def seed_home(lengths=SEED_LENGTHS) -> np.ndarray:
+    l0, l1, l3 = lengths
+    home = np.eye(4)
+    home[:3, 3] = (l1 + l3, 0.0, l0)
+    return home
+
+
+def seed_fk_robot(lengths=SEED_LENGTHS) -> Robot:
+    """The arm the seed's forward kinematics computed: elbow axis through the shoulder."""
+    return Robot.from_poe(seed_screws(lengths), seed_home(lengths))
+
+
+# --- Inverse kinematics: Sec. II-C's gradient descent -----------------------------------
+
+
+def planar_position(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
+    """Eq. 1 with Eq. 3's θ1 + θ3 in the tool term: (x, z) relative to the shoulder."""
+    _, l1, l3 = lengths
+    t1, t2, t3 = theta
+    return np.array(
+        [
+            (l1 + t2) * np.cos(t1) + l3 * np.cos(t1 + t3),
+            (l1 + t2) * np.sin(t1) + l3 * np.sin(t1 + t3),
+        ]
+    )
+
+
+def planar_jacobian(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
+    """Eq. 3 (its z row printed with sin θ1 (L1 + θ2) where cos is meant; cos is used)."""
+    _, l1, l3 = lengths
+    t1, t2, t3 = theta
+    s1, c1, s13, c13 = np.sin(t1), np.cos(t1), np.sin(t1 + t3), np.cos(t1 + t3)
+    return np.array(
+        [
+            [-s1 * (l1 + t2) - s13 * l3, c1, -s13 * l3],
+            [c1 * (l1 + t2) + c13 * l3, s1, c13 * l3],
+        ]
+    )
+
+
+@dataclass
+class SeedGradientResult:
+    theta: np.ndarray
+    """(θ0, θ1, θ2, θ3) with θ0 = atan2(y, x)."""
+    iterations: int
+    residual_history: list[float] = field(default_factory=list)
+    """‖x(θ_k) − X‖ of the planar model, one entry per iteration (k = 0 first)."""
+    theta_history: list[np.ndarray] = field(default_factory=list)
+    squared_residual: float = 0.0
+    """Σ(x(θ̂) − X)² at the stop: the seed's "reprojection error" (finding 3)."""
+
+
+SEED_LEARNING_RATE = 1e-3
+SEED_STEP_TOLERANCE = 1e-5
+"""‖x_{k+1} − x_k‖₁ below which we stop (finding 2: lands in the seed's window)."""
+
+
+def seed_gradient_descent(
+    target: np.ndarray,
+    lengths=SEED_LENGTHS,
+    learning_rate: float = SEED_LEARNING_RATE,
+    step_tolerance: float = SEED_STEP_TOLERANCE,
+    max_iterations: int = 20000,
+) -> SeedGradientResult:
+    """The seed's method as described (Sec. II-C), reimplemented: not nutarm's IK."""
+    l0 = lengths[0]
+    x, y, z = target
+    goal = np.array([np.hypot(x, y), z - l0])
+    theta = np.zeros(3)
+    result = SeedGradientResult(theta=np.zeros(4), iterations=0)
+    position = planar_position(theta, lengths)
+    result.residual_history.append(float(np.linalg.norm(position - goal)))
+    result.theta_history.append(theta.copy())
+    for k in range(1, max_iterations + 1):
+        gradient = planar_jacobian(theta, lengths).T @ (position - goal)  # Eq. 4: Jᵀ K
+        theta = theta - learning_rate * gradient  # Eq. 5
+        new_position = planar_position(theta, lengths)
+        result.residual_history.append(float(np.linalg.norm(new_position - goal)))
+        result.theta_history.append(theta.copy())
+        step = np.abs(new_position - position).sum()
+        position = new_position
+        result.iterations = k
+        if step < step_tolerance:
+            break
+    result.theta = np.array([np.arctan2(y, x), *theta])
+    result.squared_residual = float(np.sum((position - goal) ** 2))
+    return result
+
+
+# --- Statics: Eqs. 15–23 ---------------------------------------------------------------
+
+SEED_WEIGHTS = np.array([0.5, 0.5, 0.5, 1.0, 0.5])
+"""The vertical forces (N) behind Eq. 18's moments and F_net (finding 4)."""
+
+
+def seed_mass_points(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
+    """r0 … r4 exactly as Eqs. 16–18 write them (r4's z wrongly adds L3; r2's z uses cos)."""
+    l0, l1, l3 = lengths
+    c1 = np.cos(theta[1])
+    boom = l1 + theta[2]
+    return np.array(
+        [
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, l0],
+            [l1 * c1, 0.0, l0 + l1 * c1],
+            [boom * c1, 0.0, l0 + boom * c1],
+            [boom * c1 + l3, 0.0, boom * c1 + l3 + l0],
+        ]
+    )
+
+
+def seed_wrenches(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
+    """F_i = (r_i × f_i, f_i) for the seed's five upward forces, shape (5, 6)."""
+    r = seed_mass_points(theta, lengths)
+    f = np.zeros((5, 3))
+    f[:, 2] = SEED_WEIGHTS
+    return np.hstack([np.cross(r, f), f])
+
+
+def seed_net_wrench(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
+    """F_net as Eq. 18 prints it: the sum of all five, F0's force included."""
+    return seed_wrenches(theta, lengths).sum(axis=0)
+
+
+def seed_torques(jacobian_t: np.ndarray, net_wrench: np.ndarray) -> np.ndarray:
+    """Eq. 19: every joint given the whole F_net (each should carry only its outboard
+    masses), with whichever J the caller supplies (the seed's is Eq. 21's)."""
+    return jacobian_t @ net_wrench
