@@ -1,20 +1,34 @@
-"""``nutarm report``: the seed's analysis on the arm, printed."""
+"""``nutarm report``: the seed's analysis redone on the arm, written as report.html
+(self-contained) and report.md with PNG figures, plus a short summary here."""
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from nutarm.cli.common import add_model_option, load_robot
-from nutarm.report import terminal_report
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("report", help="the seed's analysis redone on the arm")
+    p = sub.add_parser("report", help="the seed's analysis redone on the arm, as HTML and Markdown")
     add_model_option(p)
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        type=Path,
+        default=Path("nutarm-report"),
+        help="where report.html, report.md and the figures go (default: ./nutarm-report)",
+    )
+    p.add_argument(
+        "--quick", action="store_true", help="coarse sweeps, for CI (seconds instead of a minute)"
+    )
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from nutarm.report.build import build_report  # matplotlib only when reporting
+
     robot = load_robot(args)
-    print(terminal_report(robot, is_nut_arm=args.model is None), end="")
+    report = build_report(robot, args.out, is_nut_arm=args.model is None, quick=args.quick)
+    print(report.summary, end="")
     return 0
