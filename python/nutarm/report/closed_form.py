@@ -22,14 +22,20 @@ class Branch:
     in_limits: bool
 
 
+def nut_arm_lengths(robot) -> tuple[float, float, float]:
+    """(L0, L1, L3) of a nut arm, read from its screws and home pose: the shoulder screw
+    is (0, −1, 0, L0, 0, 0), the elbow's (0, −1, 0, L0, 0, −L1), and M's x is L1 + L3."""
+    screws = robot.screws()
+    l0, l1 = screws[1][3], -screws[3][5]
+    return float(l0), float(l1), float(robot.home[0, 3] - l1)
+
+
 def wrap(angle: float) -> float:
     """Angle in (−π, π]."""
     return float(np.pi - (np.pi - angle) % (2 * np.pi))
 
 
-def nut_arm_ik(
-    position, pitch: float, lengths, limits: np.ndarray
-) -> list[Branch]:
+def nut_arm_ik(position, pitch: float, lengths, limits: np.ndarray) -> list[Branch]:
     """All q with tool position `position` and tool pitch q1 + q3 = `pitch`."""
     l0, l1, l3 = lengths
     x, y, z = np.asarray(position, dtype=float)

@@ -111,7 +111,9 @@ def to_html(title: str, sections: list[Section]) -> str:
                     status = r[-1] if r and r[-1] in ("agrees", "reproduced", "unexplained") else ""
                     cls = f' class="{status}"' if status else ""
                     cells = "".join(
-                        f'<td class="text">{_inline(c)}</td>' if _is_prose(c) else f"<td>{_inline(c)}</td>"
+                        f'<td class="text">{_inline(c)}</td>'
+                        if _is_prose(c)
+                        else f"<td>{_inline(c)}</td>"
                         for c in r
                     )
                     out.append(f"<tr{cls}>{cells}</tr>")

@@ -18,7 +18,7 @@ from nutarm import Robot  # noqa: E402
 
 DPI = 100
 WIDE = (11.0, 4.6)
-SIZE = (int(WIDE[0] * DPI), int(WIDE[1] * DPI))
+SIZE = (round(WIDE[0] * DPI), round(WIDE[1] * DPI))
 """(width, height) in pixels of every figure."""
 COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
@@ -85,9 +85,7 @@ def reach_of(robot: Robot) -> float:
 def configurations(robot: Robot, configs: dict[str, np.ndarray], path: Path, title: str) -> Path:
     """The arm at each configuration, in 3-D and in the x–z plane."""
     fig, (a3, a2) = _figure(2, three_d=(0,))
-    reach = 1.3 * max(
-        np.linalg.norm(arm_points(robot, q), axis=1).max() for q in configs.values()
-    )
+    reach = 1.3 * max(np.linalg.norm(arm_points(robot, q), axis=1).max() for q in configs.values())
     for k, (name, q) in enumerate(configs.items()):
         draw_3d(a3, robot, q, COLOURS[k % len(COLOURS)], name)
         draw_plane(a2, robot, q, COLOURS[k % len(COLOURS)], name)
@@ -102,8 +100,22 @@ def ik_convergence(curves: dict[str, tuple[np.ndarray, np.ndarray]], path: Path)
     fig, (ax, ax2) = _figure(2)
     for k, (name, (it, err)) in enumerate(curves.items()):
         style = "-" if len(it) > 1 else "o"
-        ax.semilogy(it, np.maximum(err, 1e-17), style, color=COLOURS[k], label=name)
-        ax2.loglog(np.maximum(it, 1), np.maximum(err, 1e-17), style, color=COLOURS[k], label=name)
+        width = 4 if k == 0 else 1.5  # the first curve is drawn wide so that others show on it
+        for a, x in ((ax, it), (ax2, np.maximum(it, 1))):
+            a.plot(
+                x,
+                np.maximum(err, 1e-17),
+                style,
+                color=COLOURS[k],
+                label=name,
+                lw=width,
+                alpha=0.8 if k == 0 else 1.0,
+            )
+            if len(it) > 1:
+                a.plot(x[-1], max(err[-1], 1e-17), "o", color=COLOURS[k])
+    ax.set_yscale("log")
+    ax2.set_xscale("log")
+    ax2.set_yscale("log")
     for a, scale in ((ax, "linear"), (ax2, "log")):
         a.set_xlabel(f"iteration ({scale} scale)")
         a.set_ylabel("tool position error (m)")
@@ -173,19 +185,32 @@ def statics(
     draw_plane(ax, robot, q, COLOURS[0], "arm")
     scale = 0.3 * reach_of(robot) / max(np.abs(forces[:, 2]).max(), 1e-12)
     for p, f in zip(points, forces, strict=True):
+        tip = (p[0], p[2] + f[2] * scale)
         ax.annotate(
-            "", (p[0], p[2] + f[2] * scale), (p[0], p[2]),
+            "",
+            tip,
+            (p[0], p[2]),
+            annotation_clip=False,
             arrowprops={"arrowstyle": "-|>", "color": COLOURS[3], "lw": 2},
         )
-        ax.annotate(f"{f[2]:.3g} N", (p[0], p[2] + f[2] * scale), fontsize=8)
+        ax.annotate(f"{f[2]:.3g} N", tip, fontsize=8, annotation_clip=False)
+        ax.plot(*tip, alpha=0)  # so that the limits include the arrow
     _plane_axes(ax, f"holding forces +m·g (arrows: 1 N = {scale:.2g} m)")
     names = robot.joint_names
     width = 0.8 / len(torques)
     x = np.arange(len(names))
     for k, (label, tau) in enumerate(torques.items()):
-        bars.bar(x + (k - (len(torques) - 1) / 2) * width, tau, width, label=label, color=COLOURS[k])
-    bars.set_xticks(x, [f"{n}\n({'N' if t == 'prismatic' else 'N·m'})"
-                        for n, t in zip(names, robot.joint_types, strict=True)], fontsize=8)
+        bars.bar(
+            x + (k - (len(torques) - 1) / 2) * width, tau, width, label=label, color=COLOURS[k]
+        )
+    bars.set_xticks(
+        x,
+        [
+            f"{n}\n({'N' if t == 'prismatic' else 'N·m'})"
+            for n, t in zip(names, robot.joint_types, strict=True)
+        ],
+        fontsize=8,
+    )
     bars.set_ylabel("joint effort (N·m; N for the slider)")
     bars.axhline(0, color="k", lw=0.8)
     bars.grid(alpha=0.3, axis="y")
@@ -224,8 +249,14 @@ def maps(
         ext = _extent(u, v)
         sign = 1.0 if reduce == "max" else -1.0
         grid = sign * grid_max(u, v, sign * value, bins, ext)
-        im = ax.imshow(grid, origin="lower", extent=(*ext[0], *ext[1]), cmap="viridis",
-                       aspect="equal", interpolation="nearest")
+        im = ax.imshow(
+            grid,
+            origin="lower",
+            extent=(*ext[0], *ext[1]),
+            cmap="viridis",
+            aspect="equal",
+            interpolation="nearest",
+        )
         fig.colorbar(im, ax=ax, label=clabel, shrink=0.9)
         if robot is not None and vlabel.startswith("z"):
             draw_plane(ax, robot, np.zeros(robot.dof), "w", "arm at home", alpha=0.9)

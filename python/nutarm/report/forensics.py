@@ -17,7 +17,7 @@ import nutarm
 from nutarm.builtin import DEFAULT_MASSES
 from nutarm.report import seed
 from nutarm.report import seed_errors as se
-from nutarm.report.closed_form import nut_arm_ik
+from nutarm.report.closed_form import nut_arm_ik, nut_arm_lengths
 
 AGREES = "agrees"
 REPRODUCED = "reproduced"
@@ -66,7 +66,9 @@ def mass_positions(robot: nutarm.Robot, q: np.ndarray) -> np.ndarray:
     points = []
     for link, _, com in robot.masses:
         com = np.asarray(com)
-        points.append(com if link == 0 else frames[link - 1][:3, :3] @ com + frames[link - 1][:3, 3])
+        points.append(
+            com if link == 0 else frames[link - 1][:3, :3] @ com + frames[link - 1][:3, 3]
+        )
     return np.array(points)
 
 
@@ -84,8 +86,10 @@ FK_CAUSE = (
 )
 GD_CAUSE = (
     "The seed's gradient descent as described (planar Eq. 1/3, target (√(x²+y²), z − L0), "
-    "lr 0.001 from θ = 0) stopped after {k} iterations, far from converged; a position "
-    "target leaves a one-parameter family, ours keeps the tool level (pitch 0)."
+    "lr 0.001 from θ = 0) stopped early: the printed θ̂ and p̂ hold only for iterations "
+    "1216–1221, and the stop rule ‖Δx‖₁ < 1e-5 (inferred; the stated 1e-4 on Σ(x − X)² stops "
+    "at 1154) gives {k}. A position target leaves a one-parameter family; ours keeps the "
+    "tool level (pitch 0), exactly on target."
 )
 
 
@@ -109,9 +113,18 @@ def ik_rows(arm, erroneous) -> list[Row]:
         ("case 2", (16.0, 0.0, 6.0), seed.IK_THETA_CASE2, seed.IK_P_CASE2),
     ):
         gd = se.seed_gradient_descent(np.array(target))
-        level = [b for b in nut_arm_ik(target, 0.0, seed.SEED_LENGTHS, arm.limits) if b.in_limits]
+        level = [
+            b.q for b in nut_arm_ik(target, 0.0, nut_arm_lengths(arm), arm.limits) if b.in_limits
+        ]
+        level.append(np.full(4, np.nan))  # NaN when no branch is within the limits
         rows.append(
-            judge(f"Fig. 7 {label}: IK θ̂", theta_p, level[0].q, GD_CAUSE.format(k=gd.iterations), gd.theta)
+            judge(
+                f"Fig. 7 {label}: IK θ̂",
+                theta_p,
+                level[0],
+                GD_CAUSE.format(k=gd.iterations),
+                gd.theta,
+            )
         )
         rows.append(
             judge(
@@ -162,7 +175,9 @@ def jacobian_rows(arm, erroneous) -> list[Row]:
     rows = []
     for j, (cause, repro) in enumerate(causes):
         printed = seed.printed(printed_columns[j], 0.5)  # integers as printed
-        rows.append(judge(f"Eq. 12 at Fig. 6's θ: J_s column {j}", printed, ours[:, j], cause, repro))
+        rows.append(
+            judge(f"Eq. 12 at Fig. 6's θ: J_s column {j}", printed, ours[:, j], cause, repro)
+        )
     return rows
 
 
@@ -172,14 +187,20 @@ def statics_rows(arm) -> list[Row]:
     seed_r = se.seed_mass_points(q)
     shoulder, elbow, tool = mass_positions(arm, q)
     boom = (elbow - shoulder) / np.linalg.norm(elbow - shoulder)
-    correct_points = [np.zeros(3), shoulder, shoulder + seed.SEED_LENGTHS[1] * boom, elbow, tool]
+    correct_points = [np.zeros(3), shoulder, shoulder + nut_arm_lengths(arm)[1] * boom, elbow, tool]
     for k in range(5):
         formula = seed.printed(seed_r[k], 1e-9)  # the printed formula, evaluated
         cause = ""
         if k == 4:
             cause = "Eq. 18's formula adds L3 to z, but θ1 + θ3 = 0 makes the tool link horizontal."
         rows.append(
-            judge(f"Eq. 16–18: r{k} = {seed.R_FORMULAS[f'r{k}']}", formula, correct_points[k], cause, seed_r[k])
+            judge(
+                f"Eq. 16–18: r{k} = {seed.R_FORMULAS[f'r{k}']}",
+                formula,
+                correct_points[k],
+                cause,
+                seed_r[k],
+            )
         )
     ours_w = mass_wrenches(arm, q)
     # The seed's five points are base, shoulder, fixed boom end, elbow, tool; the stated
@@ -187,28 +208,48 @@ def statics_rows(arm) -> list[Row]:
     ours_by_point = np.zeros((5, 6))
     ours_by_point[[1, 3, 4]] = ours_w
     wrong_w = se.seed_wrenches(q)
-    extra = "A mass the text does not state (50 g at g ≈ 10): the seed has five where three are given."
+    extra = (
+        "A mass the text does not state (50 g at g ≈ 10): the seed has five where three are given."
+    )
     rounded_g = "g rounded to 10 m/s² (ours 9.81); the point is right."
     typo = "Printed 0.01, but F3's moment and F_net need 1.0 (100 g at g ≈ 10): a typo."
     force_causes = [extra, "", extra, typo, ""]
     moment_causes = ["", "", extra, rounded_g, rounded_g]
     for k in range(5):
         rows.append(
-            judge(f"Eq. 18: force m{k} (N)", seed.FORCES_M.part(np.s_[k : k + 1]), ours_by_point[k, 5:],
-                  force_causes[k], se.SEED_WEIGHTS[k : k + 1])
+            judge(
+                f"Eq. 18: force m{k} (N)",
+                seed.FORCES_M.part(np.s_[k : k + 1]),
+                ours_by_point[k, 5:],
+                force_causes[k],
+                se.SEED_WEIGHTS[k : k + 1],
+            )
         )
     for k in range(5):
         name = f"F{k}"
         full = seed.WRENCHES[name]
         rows.append(
-            judge(f"Eq. 18: {name} moment r{k} × f{k} (N·u)", full.part(np.s_[:3]), ours_by_point[k, :3],
-                  moment_causes[k], wrong_w[k, :3])
+            judge(
+                f"Eq. 18: {name} moment r{k} × f{k} (N·u)",
+                full.part(np.s_[:3]),
+                ours_by_point[k, :3],
+                moment_causes[k],
+                wrong_w[k, :3],
+            )
         )
         force_cause = force_causes[k]
         if k == 0:
-            force_cause = "Printed zero, yet F_net's force 3 counts F0's 0.5: the seed contradicts itself."
+            force_cause = (
+                "Printed zero, yet F_net's force 3 counts F0's 0.5: the seed contradicts itself."
+            )
         rows.append(
-            judge(f"Eq. 18: {name} force (N)", full.part(np.s_[3:]), ours_by_point[k, 3:], force_cause, wrong_w[k, 3:])
+            judge(
+                f"Eq. 18: {name} force (N)",
+                full.part(np.s_[3:]),
+                ours_by_point[k, 3:],
+                force_cause,
+                wrong_w[k, 3:],
+            )
         )
     wrong_net = se.seed_net_wrench(q)
     rows.append(
@@ -241,7 +282,7 @@ def statics_rows(arm) -> list[Row]:
             "Eq. 21: J_s(θ_g)ᵀ used for τ",
             seed.JACOBIAN_T_EQ21,
             arm.jacobian(q, "space", limits="ignore").T,
-            "Eq. 12's matrix reused, not evaluated at θ_g = (0, π/4, 1, −π/4); see the Eq. 12 rows.",
+            "Eq. 12's matrix reused, not evaluated at θ_g = (0, π/4, 1, −π/4); see Eq. 12's rows.",
         )
     )
     rows.append(
@@ -269,4 +310,9 @@ def seed_vs_nutarm() -> list[Row]:
     """The whole table, in the seed's order."""
     arm = described_arm()
     erroneous = se.seed_fk_robot()
-    return fk_rows(arm, erroneous) + ik_rows(arm, erroneous) + jacobian_rows(arm, erroneous) + statics_rows(arm)
+    return (
+        fk_rows(arm, erroneous)
+        + ik_rows(arm, erroneous)
+        + jacobian_rows(arm, erroneous)
+        + statics_rows(arm)
+    )

@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from nutarm import NutarmError, Robot
-from nutarm.builtin import DEFAULT_LENGTHS, DH_JOINT_TYPES, dh_table, nut_arm_dh
+from nutarm.builtin import DH_JOINT_TYPES, dh_table, nut_arm_dh
 from nutarm.report import figures, seed
 from nutarm.report import seed_errors as se
-from nutarm.report.closed_form import nut_arm_ik
+from nutarm.report.closed_form import nut_arm_ik, nut_arm_lengths
 from nutarm.report.document import Figure, Pre, Section, Table, Text
 from nutarm.report.forensics import AGREES, REPRODUCED, UNEXPLAINED, mass_positions, seed_vs_nutarm
 
@@ -59,10 +59,14 @@ def mat(m, digits: int = 4) -> str:
 
 
 def q_text(robot: Robot, q) -> str:
-    return "(" + ", ".join(
-        f"{v:.4g} m" if k == "prismatic" else f"{math.degrees(v):.4g}°"
-        for v, k in zip(q, robot.joint_types, strict=True)
-    ) + ")"
+    return (
+        "("
+        + ", ".join(
+            f"{v:.4g} m" if k == "prismatic" else f"{math.degrees(v):.4g}°"
+            for v, k in zip(q, robot.joint_types, strict=True)
+        )
+        + ")"
+    )
 
 
 def effort_unit(kind: str) -> str:
@@ -95,8 +99,10 @@ def finite_limits(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     lim = np.array(robot.limits, dtype=float)
     for i, kind in enumerate(robot.joint_types):
         default = (-np.pi, np.pi) if kind != "prismatic" else (0.0, 1.0)
-        lim[i] = [lim[i, 0] if np.isfinite(lim[i, 0]) else default[0],
-                  lim[i, 1] if np.isfinite(lim[i, 1]) else default[1]]
+        lim[i] = [
+            lim[i, 0] if np.isfinite(lim[i, 0]) else default[0],
+            lim[i, 1] if np.isfinite(lim[i, 1]) else default[1],
+        ]
     return lim[:, 0], lim[:, 1]
 
 
@@ -127,8 +133,15 @@ def forensics_section(ctx: Context) -> Section:
             "each finding are in the docstring of `nutarm/report/seed_errors.py`."
         ),
         Table(
-            ["quantity", "seed (printed)", "nutarm", "max |Δ|", "seed's error re-run", "status",
-             "cause"],
+            [
+                "quantity",
+                "seed (printed)",
+                "nutarm",
+                "max |Δ|",
+                "seed's error re-run",
+                "status",
+                "cause",
+            ],
             [
                 [
                     r.item,
@@ -166,16 +179,20 @@ def model_section(ctx: Context) -> Section:
     s.add(
         Table(
             ["link", "mass (kg)", "position at home (m)"],
-            [[str(link), num(m, 4), vec(p)] for (link, m, _), p in
-             zip(robot.masses, home_points, strict=True)],
+            [
+                [str(link), num(m, 4), vec(p)]
+                for (link, m, _), p in zip(robot.masses, home_points, strict=True)
+            ],
         )
     )
     s.add(
         Text("Space screw axes S_i = (ω, v) at home (v in m), and the home pose M:"),
         Table(
             ["joint", "ωx", "ωy", "ωz", "vx", "vy", "vz"],
-            [[n] + [num(x) for x in sc] for n, sc in
-             zip(robot.joint_names, robot.screws(), strict=True)],
+            [
+                [n] + [num(x) for x in sc]
+                for n, sc in zip(robot.joint_names, robot.screws(), strict=True)
+            ],
         ),
         Pre(mat(robot.home)),
     )
@@ -188,12 +205,15 @@ def model_section(ctx: Context) -> Section:
             ),
             Table(
                 ["row", "type", "α_{i−1}", "a_{i−1} (m)", "d_i (m)", "θ_i"],
-                [[str(i), t, f"{r['alpha']:g}°", num(r["a"]), num(r["d"]), f"{r['theta']:g}°"]
-                 for i, (r, t) in enumerate(zip(dh_table(), DH_JOINT_TYPES, strict=True))],
+                [
+                    [str(i), t, f"{r['alpha']:g}°", num(r["a"]), num(r["d"]), f"{r['theta']:g}°"]
+                    for i, (r, t) in enumerate(zip(dh_table(), DH_JOINT_TYPES, strict=True))
+                ],
             ),
         )
-    path = figures.configurations(robot, {"home": np.zeros(robot.dof)}, ctx.figure("model_home.png"),
-                                  "the arm at home")
+    path = figures.configurations(
+        robot, {"home": np.zeros(robot.dof)}, ctx.figure("model_home.png"), "the arm at home"
+    )
     s.add(Figure(path, "The arm at home (q = 0): joints as dots, the tool as a square."))
     return s
 
@@ -219,8 +239,9 @@ def fk_section(ctx: Context) -> Section:
         headers.append("max |T_PoE − T_DH|")
         s.add(Text("The same poses from the corrected DH table agree with the PoE ones:"))
     s.add(Table(headers, rows))
-    path = figures.configurations(robot, configs, ctx.figure("fk_configurations.png"),
-                                  "seed's configurations")
+    path = figures.configurations(
+        robot, configs, ctx.figure("fk_configurations.png"), "seed's configurations"
+    )
     s.add(Figure(path, "The arm at each of the seed's configurations (slider 1 u = 0.1 m)."))
     return s
 
@@ -241,7 +262,7 @@ def ik_section(ctx: Context) -> Section:
     s = Section("Inverse kinematics")
     if not ctx.is_nut_arm:
         return s.add(Text("The seed's targets and closed form belong to the nut arm; skipped."))
-    lengths = DEFAULT_LENGTHS
+    lengths = nut_arm_lengths(robot)
     targets = ik_targets()
     s.add(
         Text(
@@ -257,20 +278,37 @@ def ik_section(ctx: Context) -> Section:
         for pitch in (0.0, -np.pi / 2, np.pi / 2):
             for b in nut_arm_ik(p, pitch, lengths, robot.limits):
                 err = np.linalg.norm(robot.fk(b.q, limits="ignore")[:3, 3] - p)
-                rows.append([tname, f"{math.degrees(pitch):g}°", b.name, q_text(robot, b.q),
-                             "yes" if b.in_limits else "no", f"{err:.1e}"])
+                rows.append(
+                    [
+                        tname,
+                        f"{math.degrees(pitch):g}°",
+                        b.name,
+                        q_text(robot, b.q),
+                        "yes" if b.in_limits else "no",
+                        f"{err:.1e}",
+                    ]
+                )
                 if b.in_limits:
                     drawn[f"{tname[:6]} φ={math.degrees(pitch):g}° {b.name}"] = b.q
     s.add(Table(["target", "pitch φ", "branch", "q", "within limits", "‖FK(q) − p‖ (m)"], rows))
-    s.add(Figure(figures.ik_solutions(robot, targets, drawn, ctx.figure("ik_solutions.png")),
-                 "Every in-limit closed-form branch for the seed's two targets (× marks)."))
+    s.add(
+        Figure(
+            figures.ik_solutions(robot, targets, drawn, ctx.figure("ik_solutions.png")),
+            "Every in-limit closed-form branch for the seed's two targets (× marks).",
+        )
+    )
 
     # The seed's gradient descent, as described, on the seed-unit arm (errors → metres).
     gd = se.seed_gradient_descent(seed.FK_T_CASE2.value[:3, 3])
     gd_err = np.array(gd.residual_history) * seed.SEED_UNIT_M
-    curves = {f"seed's GD as described (lr 0.001, {gd.iterations} it.)": (np.arange(len(gd_err)), gd_err)}
-    longer = se.seed_gradient_descent(seed.FK_T_CASE2.value[:3, 3], step_tolerance=0.0,
-                                      max_iterations=2000 if ctx.quick else 20000)
+    curves = {
+        f"seed's GD as described (lr 0.001, {gd.iterations} it.)": (np.arange(len(gd_err)), gd_err)
+    }
+    longer = se.seed_gradient_descent(
+        seed.FK_T_CASE2.value[:3, 3],
+        step_tolerance=0.0,
+        max_iterations=2000 if ctx.quick else 20000,
+    )
     long_err = np.array(longer.residual_history) * seed.SEED_UNIT_M
     curves["the same GD run on (no stop)"] = (np.arange(len(long_err)), long_err)
     s.add(
@@ -282,9 +320,13 @@ def ik_section(ctx: Context) -> Section:
         )
     )
     s.add(*numeric_ik(ctx, targets, curves))
-    s.add(Figure(figures.ik_convergence(curves, ctx.figure("ik_convergence.png")),
-                 "Tool position error against iteration: the seed's gradient descent beside "
-                 "nutarm's solvers (when built with IK)."))
+    s.add(
+        Figure(
+            figures.ik_convergence(curves, ctx.figure("ik_convergence.png")),
+            "Tool position error against iteration: the seed's gradient descent beside "
+            "nutarm's solvers (when built with IK).",
+        )
+    )
     return s
 
 
@@ -293,26 +335,42 @@ def numeric_ik(ctx: Context, targets, curves) -> list:
     temporary integration seam until the IK branch is merged."""
     robot = ctx.robot
     if not hasattr(robot, "ik"):
-        return [Text("IK section unavailable: nutarm built without IK (`Robot.ik` is missing), "
-                     "so only the closed form and the seed's method are shown.")]
+        return [
+            Text(
+                "IK section unavailable: nutarm built without IK (`Robot.ik` is missing), "
+                "so only the closed form and the seed's method are shown."
+            )
+        ]
     rows = []
     try:
         for tname, p in targets.items():
             for method in ("lm", "gradient"):
                 r = robot.ik(p, task="position", method=method)
-                rows.append([tname, method, q_text(robot, r.q), str(bool(r.converged)),
-                             f"{r.position_error:.1e}", str(r.iterations)])
+                rows.append(
+                    [
+                        tname,
+                        method,
+                        q_text(robot, r.q),
+                        str(bool(r.converged)),
+                        f"{r.position_error:.1e}",
+                        str(r.iterations),
+                    ]
+                )
                 history = getattr(r, "history", None)
                 if history is not None and len(history) and tname.startswith("case 2"):
                     h = np.asarray(history, dtype=float)
                     curves[f"nutarm {method}"] = (np.arange(len(h)), h)
                 elif tname.startswith("case 2"):
-                    curves[f"nutarm {method} (final)"] = (np.array([r.iterations]),
-                                                          np.array([r.position_error]))
+                    curves[f"nutarm {method} (final)"] = (
+                        np.array([r.iterations]),
+                        np.array([r.position_error]),
+                    )
     except (TypeError, AttributeError, NutarmError) as e:
         return [Text(f"IK section unavailable: `Robot.ik` differs from the planned API ({e}).")]
-    return [Text("nutarm's numeric IK (position task, from q = 0):"),
-            Table(["target", "method", "q", "converged", "position error (m)", "iterations"], rows)]
+    return [
+        Text("nutarm's numeric IK (position task, from q = 0):"),
+        Table(["target", "method", "q", "converged", "position error (m)", "iterations"], rows),
+    ]
 
 
 # --- velocity kinematics --------------------------------------------------------------
@@ -332,8 +390,10 @@ def velocity_section(ctx: Context) -> Section:
     w_full = float(np.prod(sv)) if js.shape[1] <= 6 else float("nan")
     w_lin = float(np.sqrt(max(np.linalg.det(jv @ jv.T), 0.0)))
     s.add(
-        Text(f"Space Jacobian J_s at {name}, q = {q_text(robot, q)} (rows ω, v; v in m/s per "
-             "unit joint rate; the seed's Eq. 12 is at this pose):"),
+        Text(
+            f"Space Jacobian J_s at {name}, q = {q_text(robot, q)} (rows ω, v; v in m/s per "
+            "unit joint rate; the seed's Eq. 12 is at this pose):"
+        ),
         Pre(mat(js)),
         Table(
             ["quantity", "value"],
@@ -341,12 +401,16 @@ def velocity_section(ctx: Context) -> Section:
                 ["rank of J_s", str(rank)],
                 ["singular values of J_s", vec(sv)],
                 ["manipulability √det(J_sᵀJ_s)", num(w_full, 5)],
-                ["translational manipulability √det(J_v J_vᵀ), J_v = world rows v (m³/s³)",
-                 num(w_lin, 5)],
+                [
+                    "translational manipulability √det(J_v J_vᵀ), J_v = world rows v (m³/s³)",
+                    num(w_lin, 5),
+                ],
             ],
         ),
-        Figure(figures.velocity_ellipse(robot, q, jw, ctx.figure("velocity_ellipsoid.png")),
-               "The tool's linear-velocity ellipsoid {J_v q̇ : ‖q̇‖ ≤ 1} drawn on the arm."),
+        Figure(
+            figures.velocity_ellipse(robot, q, jw, ctx.figure("velocity_ellipsoid.png")),
+            "The tool's linear-velocity ellipsoid {J_v q̇ : ‖q̇‖ ≤ 1} drawn on the arm.",
+        ),
     )
     return s
 
@@ -365,25 +429,46 @@ def statics_section(ctx: Context) -> Section:
     configs = configurations(ctx.robot, ctx.is_nut_arm)
     name = "statics θ_g" if ctx.is_nut_arm else "random (seed 5)"
     q = configs[name]
-    s.add(Text(f"At {name}, q = {q_text(robot, q)}; g = {G} m/s² along −z. Each point mass's "
-               "holding force is f = +m·g ẑ (the force the arm exerts to hold it); its wrench "
-               "about the base origin is (r × f, f), as the seed's Eqs. 15–18 tabulate:"))
+    s.add(
+        Text(
+            f"At {name}, q = {q_text(robot, q)}; g = {G} m/s² along −z. Each point mass's "
+            "holding force is f = +m·g ẑ (the force the arm exerts to hold it); its wrench "
+            "about the base origin is (r × f, f), as the seed's Eqs. 15–18 tabulate:"
+        )
+    )
     if not robot.masses:
         return s.add(Text("The model has no masses: no gravity torques."))
     points = mass_positions(robot, q)
     forces = np.zeros_like(points)
     forces[:, 2] = [m * G for _, m, _ in robot.masses]
     wrenches = np.hstack([np.cross(points, forces), forces])
-    rows = [[str(link), num(m), vec(p), vec(f), vec(w[:3])]
-            for (link, m, _), p, f, w in zip(robot.masses, points, forces, wrenches, strict=True)]
-    rows.append(["F_net", num(sum(m for _, m, _ in robot.masses)), "—", vec(wrenches[:, 3:].sum(0)),
-                 vec(wrenches[:, :3].sum(0))])
+    rows = [
+        [str(link), num(m), vec(p), vec(f), vec(w[:3])]
+        for (link, m, _), p, f, w in zip(robot.masses, points, forces, wrenches, strict=True)
+    ]
+    rows.append(
+        [
+            "F_net",
+            num(sum(m for _, m, _ in robot.masses)),
+            "—",
+            vec(wrenches[:, 3:].sum(0)),
+            vec(wrenches[:, :3].sum(0)),
+        ]
+    )
     s.add(Table(["link", "mass (kg)", "r (m)", "f (N)", "r × f (N·m)"], rows))
     gravity = robot.gravity_torques(q, limits="ignore")
     # Independent check: joint i carries only the masses on links beyond it, τ_i = S_iᵀ F_k.
     js = robot.jacobian(q, "space", limits="ignore")
-    check = np.array([sum(js[:, i] @ w for (link, _, _), w in zip(robot.masses, wrenches, strict=True)
-                          if link >= i + 1) for i in range(robot.dof)])
+    check = np.array(
+        [
+            sum(
+                js[:, i] @ w
+                for (link, _, _), w in zip(robot.masses, wrenches, strict=True)
+                if link >= i + 1
+            )
+            for i in range(robot.dof)
+        ]
+    )
     tool = robot.fk(q, limits="ignore")
     wrench_world = np.concatenate([TOOL_TORQUE * tool[:3, 0], TOOL_FORCE])
     tool_tau = robot.joint_torques(q, wrench_world, "world", limits="ignore")
@@ -393,21 +478,38 @@ def statics_section(ctx: Context) -> Section:
     kinds = robot.joint_types
     s.add(
         Table(
-            ["joint", "unit", "gravity τ (nutarm)", "Σ over outboard masses S_iᵀF_k",
-             "tool wrench τ", "J_sᵀ F_s check", "total"],
-            [[n, effort_unit(k), num(g), num(c), num(t), num(tc), num(g + t)]
-             for n, k, g, c, t, tc in zip(robot.joint_names, kinds, gravity, check, tool_tau,
-                                          tool_check, strict=True)],
+            [
+                "joint",
+                "unit",
+                "gravity τ (nutarm)",
+                "Σ over outboard masses S_iᵀF_k",
+                "tool wrench τ",
+                "J_sᵀ F_s check",
+                "total",
+            ],
+            [
+                [n, effort_unit(k), num(g), num(c), num(t), num(tc), num(g + t)]
+                for n, k, g, c, t, tc in zip(
+                    robot.joint_names, kinds, gravity, check, tool_tau, tool_check, strict=True
+                )
+            ],
         ),
-        Text(f"Stated tool wrench: the tool presses {abs(TOOL_FORCE[2]):g} N down on the nut and "
-             f"tightens it with {TOOL_TORQUE:g} N·m about its own x axis; in the world frame "
-             f"F = {vec(wrench_world)} (m in N·m, f in N), τ = J_worldᵀ F. Gravity and its check "
-             f"differ by at most {np.abs(gravity - check).max():.1e}; the tool torques and "
-             f"their space-frame check by {np.abs(tool_tau - tool_check).max():.1e}."),
+        Text(
+            f"Stated tool wrench: the tool presses {abs(TOOL_FORCE[2]):g} N down on the nut and "
+            f"tightens it with {TOOL_TORQUE:g} N·m about its own x axis; in the world frame "
+            f"F = {vec(wrench_world)} (m in N·m, f in N), τ = J_worldᵀ F. Gravity and its check "
+            f"differ by at most {np.abs(gravity - check).max():.1e}; the tool torques and "
+            f"their space-frame check by {np.abs(tool_tau - tool_check).max():.1e}."
+        ),
         Figure(
-            figures.statics(robot, q, points, forces, {"gravity": gravity, "tool wrench": tool_tau,
-                                                       "total": gravity + tool_tau},
-                            ctx.figure("statics.png")),
+            figures.statics(
+                robot,
+                q,
+                points,
+                forces,
+                {"gravity": gravity, "tool wrench": tool_tau, "total": gravity + tool_tau},
+                ctx.figure("statics.png"),
+            ),
             "Left: the holding forces on the arm. Right: the joint efforts (gravity, the stated "
             "tool wrench, and both).",
         ),
@@ -450,28 +552,84 @@ def workspace_section(ctx: Context) -> Section:
     jname = robot.joint_names[joint]
     unit = effort_unit(robot.joint_types[joint])
     plane = "vertical plane y = 0 (base yaw 0)" if ctx.is_nut_arm else "x–z projection"
-    s.add(Text(f"{len(pos) + len(top_pos)} random configurations within the joint limits "
-               f"(seeded); each map cell shows the largest value among the configurations whose "
-               f"tool falls in it. Reach: |x| ≤ {np.abs(pos[:, 0]).max():.3f} m, "
-               f"z ∈ [{pos[:, 2].min():.3f}, {pos[:, 2].max():.3f}] m."))
-    s.add(Figure(
-        figures.maps(
-            [(pos[:, 0], pos[:, 2], w, "x (m)", "z (m)", "max √det(J_v J_vᵀ) (m³/s³)",
-              f"reachable region, {plane}", "max"),
-             (top_pos[:, 0], top_pos[:, 1], top_w, "x (m)", "y (m)",
-              "max √det(J_v J_vᵀ) (m³/s³)", "reachable region seen from above", "max")],
-            ctx.figure("workspace.png"), bins, robot),
-        "The reachable region coloured by translational manipulability."))
+    s.add(
+        Text(
+            f"{len(pos) + len(top_pos)} random configurations within the joint limits "
+            f"(seeded); each map cell shows the largest value among the configurations whose "
+            f"tool falls in it. Reach: |x| ≤ {np.abs(pos[:, 0]).max():.3f} m, "
+            f"z ∈ [{pos[:, 2].min():.3f}, {pos[:, 2].max():.3f}] m."
+        )
+    )
+    s.add(
+        Figure(
+            figures.maps(
+                [
+                    (
+                        pos[:, 0],
+                        pos[:, 2],
+                        w,
+                        "x (m)",
+                        "z (m)",
+                        "max √det(J_v J_vᵀ) (m³/s³)",
+                        f"reachable region, {plane}",
+                        "max",
+                    ),
+                    (
+                        top_pos[:, 0],
+                        top_pos[:, 1],
+                        top_w,
+                        "x (m)",
+                        "y (m)",
+                        "max √det(J_v J_vᵀ) (m³/s³)",
+                        "reachable region seen from above",
+                        "max",
+                    ),
+                ],
+                ctx.figure("workspace.png"),
+                bins,
+                robot,
+            ),
+            "The reachable region coloured by translational manipulability.",
+        )
+    )
     torque = tau[:, joint]
-    s.add(Text(f"Motor sizing: the {jname} holding torque over the same sweep ranges from "
-               f"{torque.min():.3f} to {torque.max():.3f} {unit}; the map shows, per tool position, "
-               f"the worst (largest) and the best (smallest) torque any posture needs there."))
-    s.add(Figure(
-        figures.maps(
-            [(pos[:, 0], pos[:, 2], torque, "x (m)", "z (m)", f"max τ {jname} ({unit})",
-              f"{jname} gravity torque, worst posture", "max"),
-             (pos[:, 0], pos[:, 2], torque, "x (m)", "z (m)", f"min τ {jname} ({unit})",
-              f"{jname} gravity torque, best posture", "min")],
-            ctx.figure("shoulder_torque.png"), bins, robot),
-        f"Holding torque of {jname} over the reachable region (point masses only)."))
+    s.add(
+        Text(
+            f"Motor sizing: the {jname} holding torque over the same sweep ranges from "
+            f"{torque.min():.3f} to {torque.max():.3f} {unit}; the map shows, per tool position, "
+            f"the worst (largest) and the best (smallest) torque any posture needs there."
+        )
+    )
+    s.add(
+        Figure(
+            figures.maps(
+                [
+                    (
+                        pos[:, 0],
+                        pos[:, 2],
+                        torque,
+                        "x (m)",
+                        "z (m)",
+                        f"max τ {jname} ({unit})",
+                        f"{jname} gravity torque, worst posture",
+                        "max",
+                    ),
+                    (
+                        pos[:, 0],
+                        pos[:, 2],
+                        torque,
+                        "x (m)",
+                        "z (m)",
+                        f"min τ {jname} ({unit})",
+                        f"{jname} gravity torque, best posture",
+                        "min",
+                    ),
+                ],
+                ctx.figure("shoulder_torque.png"),
+                bins,
+                robot,
+            ),
+            f"Holding torque of {jname} over the reachable region (point masses only).",
+        )
+    )
     return s

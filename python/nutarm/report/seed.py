@@ -56,9 +56,7 @@ def printed(value, resolution) -> Printed:
 
 
 # Fig. 7 (numpy output, 4 decimals; "-16." is -16.0000).
-FK_T_CASE1 = printed(
-    [[-1, 0, 0, -16], [0, 1, 0, 0], [0, 0, -1, 6], [0, 0, 0, 1]], 1e-4
-)
+FK_T_CASE1 = printed([[-1, 0, 0, -16], [0, 1, 0, 0], [0, 0, -1, 6], [0, 0, 0, 1]], 1e-4)
 FK_T_CASE2 = printed([[1, 0, 0, 16], [0, 1, 0, 0], [0, 0, 1, 6], [0, 0, 0, 1]], 1e-4)
 IK_THETA_CASE1 = printed([3.1416, 0.0572, 0.0223, 0.0166], 1e-4)
 IK_THETA_CASE2 = printed([0.0, 0.0572, 0.0223, 0.0166], 1e-4)

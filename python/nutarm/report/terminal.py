@@ -31,4 +31,3 @@ def terminal_summary(robot: Robot, is_nut_arm: bool, sections: list[Section], ou
     lines.append(f"sections: {', '.join(s.title for s in sections)}")
     lines.append(f"report: {Path(out) / 'report.html'} (self-contained), {Path(out) / 'report.md'}")
     return "\n".join(lines) + "\n"
-
