@@ -69,6 +69,10 @@ def test_quick_report_writes_html_markdown_and_summary(quick_report):
     ):
         assert f"## {title}" in md
     assert "seed vs nutarm:" in stdout and "report.html" in stdout
+    # nutarm's numeric IK, or the marked seam while it is not built in.
+    has_ik = hasattr(nutarm.Robot, "ik")
+    assert ("nutarm's numeric IK" in md) == has_ik
+    assert ("IK section unavailable: nutarm built without IK" in md) == (not has_ik)
 
 
 def test_every_figure_is_a_png_of_the_expected_size(quick_report):

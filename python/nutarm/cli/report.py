@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from nutarm.cli.common import add_model_option, load_robot
@@ -26,7 +27,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from nutarm.report.build import build_report  # matplotlib only when reporting
+    try:
+        from nutarm.report.build import build_report  # matplotlib only when reporting
+    except ImportError as e:
+        print(
+            f"nutarm report: needs matplotlib ({e}); pip install 'nutarm[report]'", file=sys.stderr
+        )
+        return 2
 
     robot = load_robot(args)
     report = build_report(robot, args.out, is_nut_arm=args.model is None, quick=args.quick)

@@ -260,7 +260,7 @@ def maps(
         fig.colorbar(im, ax=ax, label=clabel, shrink=0.9)
         if robot is not None and vlabel.startswith("z"):
             draw_plane(ax, robot, np.zeros(robot.dof), "w", "arm at home", alpha=0.9)
-            ax.legend(fontsize=7, loc="lower left")
+            ax.legend(fontsize=7, loc="lower left", facecolor="0.6")
         ax.set_xlabel(ulabel)
         ax.set_ylabel(vlabel)
         ax.set_title(title, fontsize=10)

@@ -532,8 +532,8 @@ def workspace_section(ctx: Context) -> Section:
     robot = ctx.robot
     s = Section("Workspace")
     rng = np.random.default_rng(2021)
-    n = 20_000 if ctx.quick else 400_000
-    bins = 40 if ctx.quick else 120
+    n = 20_000 if ctx.quick else 1_600_000
+    bins = 40 if ctx.quick else 150
     chunks = 1 if ctx.quick else 8
     pos, w, tau = [], [], []
     top_pos, top_w = [], []
