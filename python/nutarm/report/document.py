@@ -91,6 +91,10 @@ pre { background: #f4f4f4; padding: 0.6em; overflow-x: auto; }
 """
 
 
+STATUSES = ("agrees", "reproduced", "unexplained")
+"""Cells that colour their table row (the seed-vs-nutarm verdicts)."""
+
+
 def to_html(title: str, sections: list[Section]) -> str:
     out = [
         "<!DOCTYPE html>",
@@ -108,7 +112,7 @@ def to_html(title: str, sections: list[Section]) -> str:
             elif isinstance(b, Table):
                 out.append("<table><tr>" + "".join(f"<th>{_inline(h)}</th>" for h in b.headers))
                 for r in b.rows:
-                    status = r[-1] if r and r[-1] in ("agrees", "reproduced", "unexplained") else ""
+                    status = next((c for c in r if c in STATUSES), "")
                     cls = f' class="{status}"' if status else ""
                     cells = "".join(
                         f'<td class="text">{_inline(c)}</td>'
