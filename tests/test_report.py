@@ -307,3 +307,18 @@ def test_closed_form_ik_branches_reach_the_target_with_the_pitch(q, slider):
     # The configuration itself is one of the branches (its yaw faces the tool or not).
     if np.hypot(*pose[:2, 3]) > 1e-6:
         assert any(np.allclose(arm.fk(b.q, limits="ignore"), pose, atol=1e-9) for b in branches)
+
+
+def test_only_the_elbow_about_the_shoulder_among_the_printed_screws_gives_fig7():
+    verdicts = {name: ok for name, _, _, ok in forensics.fk_hypotheses()}
+    assert verdicts.pop("elbow about the shoulder (finding 1)")
+    assert not any(verdicts.values()), verdicts
+
+
+def test_printed_numbers_match_within_one_unit_of_their_last_digit():
+    block = seed.printed([-8.4852, 0.5], [1e-4, 0.1])
+    assert block.matches([-8.48528, 0.4905])  # truncated, rounded
+    assert not block.matches([-8.4864, 0.5])
+    assert not block.matches([-8.4852, 0.61])
+    assert not block.matches([-8.4852])  # shape
+    assert not block.matches([np.nan, 0.5])

@@ -106,6 +106,18 @@ def fk_rows(arm, erroneous) -> list[Row]:
     return rows
 
 
+def fk_hypotheses() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
+    """Each screw set the seed prints, run as an arm at Fig. 7's two θ: (name, p case 1,
+    p case 2, reproduces both printed poses)."""
+    out = []
+    for name, screws in se.printed_screw_hypotheses().items():
+        robot = nutarm.Robot.from_poe(screws, se.seed_home())
+        t1, t2 = robot.fk(seed.FIG7_CASE1), robot.fk(seed.FIG6)
+        ok = seed.FK_T_CASE1.matches(t1) and seed.FK_T_CASE2.matches(t2)
+        out.append((name, t1[:3, 3], t2[:3, 3], ok))
+    return out
+
+
 def ik_rows(arm, erroneous) -> list[Row]:
     rows = []
     for label, target, theta_p, p_p in (

@@ -20,7 +20,14 @@ from nutarm.report import figures, seed
 from nutarm.report import seed_errors as se
 from nutarm.report.closed_form import nut_arm_ik, nut_arm_lengths
 from nutarm.report.document import Figure, Pre, Section, Table, Text
-from nutarm.report.forensics import AGREES, REPRODUCED, UNEXPLAINED, mass_positions, seed_vs_nutarm
+from nutarm.report.forensics import (
+    AGREES,
+    REPRODUCED,
+    UNEXPLAINED,
+    fk_hypotheses,
+    mass_positions,
+    seed_vs_nutarm,
+)
 
 G = 9.81
 
@@ -153,6 +160,20 @@ def forensics_section(ctx: Context) -> Section:
                     r.cause or "—",
                 ]
                 for r in rows
+            ],
+        ),
+    )
+    s.add(
+        Text(
+            "Which arm produced Fig. 7? Each screw set the seed prints, run through "
+            "`Robot.from_poe` at its two configurations (seed units); only the elbow turning "
+            "about the shoulder gives both printed poses:"
+        ),
+        Table(
+            ["screws", "p at case 1", "p at case 2", "reproduces Fig. 7"],
+            [
+                [name, vec(p1), vec(p2), "yes" if ok else "no"]
+                for name, p1, p2, ok in fk_hypotheses()
             ],
         ),
     )

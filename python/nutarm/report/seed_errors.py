@@ -43,10 +43,17 @@ with the printed literals):
    τ = (0, 19.11, 0, 1.11), but the method is wrong twice: each joint carries only the
    masses beyond it, not F_net, and J is not the Jacobian at θ = (0, π/4, 1, −π/4) — its
    slider column is the home screw (0, 0, 0, 1, 0, 0), un-rotated by θ1.
-6. Unexplained: Eq. 12's elbow column (0, −1, 0, 22, 0, −6) (an elbow axis through
-   x = 6, z = 22, matching no configuration of the seed's or the correct arm); Eq. 22 (its
-   product is (24.5, 0, 25.6, 25.6), equal to neither side); the text's τ1 = 10.11 and
-   τ3 = 11.11 (Eq. 23 says 19.11 and 1.11).
+6. Unexplained: Eq. 12's elbow column (0, −1, 0, 22, 0, −6), an elbow axis through
+   x = 6, z = 22. Searched: space Jacobians of the correct arm, of the printed table's
+   screws, of the printed S1…S4 vectors and of finding 1's arm, at θ1, θ3 ∈ {0, ±π/4, ±π/2},
+   θ2 ∈ {0, 1}, with the adjoint's blocks transposed or swapped. Given the un-rotated
+   slider column, the only consistent elbow screws are (0, −1, 0, 22, 0, −6 + θ2), which no
+   arm here has. Eq. 22: its matrix is another arm's (rows: prismatic along z, revolute
+   about z, revolute about y through z = 2, and (0, 1, 0, −0.6, −1.4, 0), which has pitch
+   −1.4 and is no revolute twist); in its vector 24.5 ≈ 2.5 × 9.81 (the seed's F1…F4
+   weights read as kilograms) but 25.6 matches nothing; its product (24.5, 0, 25.6, 25.6)
+   is neither side. The text's τ1 = 10.11 and τ3 = 11.11 (Eq. 23 says 19.11 and 1.11; with
+   the printed m3 = 0.01 instead of 1.0, τ1 would be 10.72).
 """
 
 from __future__ import annotations
@@ -83,6 +90,29 @@ def seed_home(lengths=SEED_LENGTHS) -> np.ndarray:
 def seed_fk_robot(lengths=SEED_LENGTHS) -> Robot:
     """The arm the seed's forward kinematics computed: elbow axis through the shoulder."""
     return Robot.from_poe(seed_screws(lengths), seed_home(lengths))
+
+
+def printed_screw_hypotheses(lengths=SEED_LENGTHS) -> dict[str, np.ndarray]:
+    """Other screw sets the seed prints, tried as the arm behind Fig. 7 (none reproduces it).
+
+    All are valid unit screws (ω·v = 0 or ω = 0), so `Robot.from_poe` runs them.
+    """
+    l0, l1, l3 = lengths
+    return {
+        "Sec. II-A table (ω_i, v_i)": np.array(
+            [[0, 0, 1, 0, 0, 0], [0, -1, 0, l0, 0, 0], [1, 0, 0, 0, 0, 1], [0, -1, 0, l0, 0, l1]],
+            dtype=float,
+        ),
+        "table, slider as v2 = (0, 0, 1)": np.array(
+            [[0, 0, 1, 0, 0, 0], [0, -1, 0, l0, 0, 0], [0, 0, 0, 0, 0, 1], [0, -1, 0, l0, 0, l1]],
+            dtype=float,
+        ),
+        "printed S1…S4 (L2 = L3)": np.array(
+            [[0, 0, 1, 0, 0, 0], [0, 0, 0, 0, 1, 0], [1, 0, 0, 0, l1, 0], [1, 0, 0, 0, l1, -l3]],
+            dtype=float,
+        ),
+        "elbow about the shoulder (finding 1)": seed_screws(lengths),
+    }
 
 
 # --- Inverse kinematics: Sec. II-C's gradient descent -----------------------------------
