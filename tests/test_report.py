@@ -322,3 +322,28 @@ def test_printed_numbers_match_within_one_unit_of_their_last_digit():
     assert not block.matches([-8.4852, 0.61])
     assert not block.matches([-8.4852])  # shape
     assert not block.matches([np.nan, 0.5])
+
+
+def test_the_printed_ik_results_pin_the_seeds_stop_to_iterations_1216_to_1221():
+    """The docstring's claim: θ̂ and p̂ both print as the seed's only in that window, which
+    the inferred stop rule (iteration 1218) falls in and the stated 1e-4 rules miss."""
+    target = np.array([16.0, 0.0, 6.0])
+    run = se.seed_gradient_descent(target, step_tolerance=0.0, max_iterations=1300)
+    planar = np.array(run.theta_history)
+    theta = np.column_stack([np.zeros(len(planar)), planar])
+    p_hat = se.seed_fk_robot().fk(theta)[:, :3, 3]
+
+    def rounds_to(x, printed):  # numpy's 4-decimal printing, strictly
+        return np.array_equal(np.round(x, 4) + 0.0, printed.value)
+
+    window = [
+        k
+        for k in range(len(theta))
+        if rounds_to(theta[k], seed.IK_THETA_CASE2) and rounds_to(p_hat[k], seed.IK_P_CASE2)
+    ]
+    assert window == list(range(1216, 1222))
+    assert se.seed_gradient_descent(target).iterations in window
+    goal = np.array([16.0, 1.0])
+    residual = [se.planar_position(t) - goal for t in planar]
+    first = next(k for k, e in enumerate(residual) if np.sum(e**2) < 1e-4)
+    assert first not in window
