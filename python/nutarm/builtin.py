@@ -53,9 +53,7 @@ def dh_table(lengths=DEFAULT_LENGTHS, as_printed: bool = False) -> list[dict[str
 DH_JOINT_TYPES = "RRPRF"
 
 
-def nut_arm_dh(
-    lengths=DEFAULT_LENGTHS, masses=DEFAULT_MASSES, as_printed: bool = False
-) -> Robot:
+def nut_arm_dh(lengths=DEFAULT_LENGTHS, masses=DEFAULT_MASSES, as_printed: bool = False) -> Robot:
     """The nut arm built from its DH table (see the module's note on the seed's error)."""
     from nutarm import nut_arm
 

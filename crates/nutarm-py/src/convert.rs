@@ -5,7 +5,7 @@
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use crate::errors::{NonFiniteError, ShapeError};
 
@@ -33,7 +33,8 @@ impl Values<'_> {
 }
 
 /// Reads `obj` as real numbers. A flat list or tuple of numbers is read directly;
-/// anything else goes through `numpy.ascontiguousarray(obj, dtype=float64)`.
+/// anything else goes through `numpy.asarray(obj, dtype=float64, order="C")` (which,
+/// unlike `ascontiguousarray`, keeps a scalar 0-dimensional so that its shape can be named).
 pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         if a.is_c_contiguous() {
@@ -46,8 +47,9 @@ pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     }
     let py = obj.py();
     let np = py.import("numpy")?;
+    let kwargs = [("dtype", np.getattr("float64")?), ("order", "C".into_pyobject(py)?.into_any())].into_py_dict(py)?;
     let converted = np
-        .call_method1("ascontiguousarray", (obj, np.getattr("float64")?))
+        .call_method("asarray", (obj,), Some(&kwargs))
         .map_err(|e| type_error(obj, what, &e.to_string()))?;
     let a = converted
         .cast_into::<PyArrayDyn<f64>>()

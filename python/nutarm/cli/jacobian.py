@@ -9,11 +9,11 @@ import numpy as np
 from nutarm.cli.common import (
     add_model_option,
     add_q_options,
+    fmt,
     load_robot,
     print_json,
     q_in_si,
     table,
-    fmt,
 )
 
 ROWS = ["ωx", "ωy", "ωz", "vx", "vy", "vz"]

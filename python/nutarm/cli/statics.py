@@ -19,9 +19,7 @@ from nutarm.cli.common import (
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "statics", help="joint efforts against gravity and a tool wrench (τ = Jᵀ F)"
-    )
+    p = sub.add_parser("statics", help="joint efforts against gravity and a tool wrench (τ = Jᵀ F)")
     add_q_options(p)
     p.add_argument(
         "--wrench",

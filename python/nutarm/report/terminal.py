@@ -15,7 +15,9 @@ from nutarm.cli.common import effort_units, fmt, matrix, table
 def model_section(robot: Robot, dh_rows: list[dict[str, float]] | None) -> str:
     lines = ["MODEL", ""]
     rows = []
-    for name, kind, (lo, hi) in zip(robot.joint_names, robot.joint_types, robot.limits, strict=True):
+    for name, kind, (lo, hi) in zip(
+        robot.joint_names, robot.joint_types, robot.limits, strict=True
+    ):
         if kind == "prismatic":
             rows.append([name, kind, f"[{lo:g}, {hi:g}] m"])
         else:
@@ -28,7 +30,9 @@ def model_section(robot: Robot, dh_rows: list[dict[str, float]] | None) -> str:
         mass_rows.append([str(link), f"{mass:g} kg", ", ".join(fmt(v, 4) for v in home)])
     lines += [table(["link", "mass", "position at home (m)"], mass_rows), ""]
     lines += ["space screw axes S_i = (ω, v) at home:"]
-    screw_rows = [[n] + [fmt(v, 4) for v in s] for n, s in zip(robot.joint_names, robot.screws())]
+    screw_rows = [
+        [n] + [fmt(v, 4) for v in s] for n, s in zip(robot.joint_names, robot.screws(), strict=True)
+    ]
     lines += [table(["joint", "ωx", "ωy", "ωz", "vx", "vy", "vz"], screw_rows), ""]
     lines += ["home pose M:", matrix(robot.home, 4), ""]
     if dh_rows is not None:
@@ -41,9 +45,7 @@ def model_section(robot: Robot, dh_rows: list[dict[str, float]] | None) -> str:
     return "\n".join(lines)
 
 
-def configuration_section(
-    robot: Robot, dh_robot: Robot | None, name: str, q: np.ndarray
-) -> str:
+def configuration_section(robot: Robot, dh_robot: Robot | None, name: str, q: np.ndarray) -> str:
     q_text = ", ".join(
         f"{v:g} m" if k == "prismatic" else f"{math.degrees(v):g}°"
         for v, k in zip(q, robot.joint_types, strict=True)
@@ -58,7 +60,9 @@ def configuration_section(
     lines += ["", "space Jacobian (rows ω, v):", matrix(j)]
     lines += [f"rank {np.linalg.matrix_rank(j, tol=1e-10)}"]
     tau = robot.gravity_torques(q, limits="ignore")
-    rows = [[n, u, fmt(t)] for n, u, t in zip(robot.joint_names, effort_units(robot), tau)]
+    rows = [
+        [n, u, fmt(t)] for n, u, t in zip(robot.joint_names, effort_units(robot), tau, strict=True)
+    ]
     lines += ["", "gravity torques (g = 9.81 m/s² along −z):", table(["joint", "unit", "τ"], rows)]
     return "\n".join(lines)
 
