@@ -47,7 +47,11 @@ pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     }
     let py = obj.py();
     let np = py.import("numpy")?;
-    let kwargs = [("dtype", np.getattr("float64")?), ("order", "C".into_pyobject(py)?.into_any())].into_py_dict(py)?;
+    let kwargs = [
+        ("dtype", np.getattr("float64")?),
+        ("order", "C".into_pyobject(py)?.into_any()),
+    ]
+    .into_py_dict(py)?;
     let converted = np
         .call_method("asarray", (obj,), Some(&kwargs))
         .map_err(|e| type_error(obj, what, &e.to_string()))?;
