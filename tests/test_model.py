@@ -1,6 +1,7 @@
 """The model's doors out: names, types, limits, home, masses, screws."""
 
 import numpy as np
+import pytest
 
 import nutarm
 
@@ -28,6 +29,12 @@ def test_with_masses_replaces_them(arm):
     tau = heavy.gravity_torques([0, 0, 0, 0])
     assert np.abs(tau - [0, 2.0 * 9.81 * 1.6, 0, 2.0 * 9.81 * 0.5]).max() < 1e-13
     assert len(arm.masses) == 3
+    # Round trip: the link-frame positions `masses` reports rebuild the same arm.
+    same = arm.with_masses(arm.masses, frame="link")
+    q = [0.3, 0.4, 0.5, -0.6]
+    assert np.array_equal(same.gravity_torques(q), arm.gravity_torques(q))
+    with pytest.raises(nutarm.NutarmError, match="frame='tool'"):
+        arm.with_masses([], frame="tool")
 
 
 def test_robots_are_shareable_across_threads(arm, random_q):

@@ -74,7 +74,11 @@ class Robot:
         *,
         limits: LimitPolicy = "warn",
     ) -> FloatArray: ...
-    def with_masses(self, masses: Sequence[PointMassSpec]) -> Robot: ...
+    def with_masses(
+        self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
+    ) -> Robot:
+        """The same chain with these point masses; positions in the base frame at home
+        or in each link's frame."""
     @staticmethod
     def from_poe(
         screws: ArrayLike,

@@ -229,13 +229,27 @@ impl Robot {
     }
 
     /// The same chain with these point masses instead of its own: a list of
-    /// (link, kg, (x, y, z)) with the position in the base frame at home.
-    fn with_masses(&self, masses: Vec<(usize, f64, [f64; 3])>) -> PyResult<Robot> {
+    /// (link, kg, (x, y, z)), the position given in the base frame with the arm at home
+    /// (`frame="home"`) or in the link's own frame (`frame="link"`, as `masses` reports).
+    #[pyo3(signature = (masses, frame = "home"))]
+    fn with_masses(&self, masses: Vec<(usize, f64, [f64; 3])>, frame: &str) -> PyResult<Robot> {
         let model = (*self.model)
             .clone()
             .with_point_masses(Vec::new())
             .or_py()?;
-        Ok(Robot::wrap(with_masses(model, Some(masses))?))
+        let model = match frame {
+            "home" => with_masses(model, Some(masses))?,
+            "link" => {
+                let points = masses.into_iter().map(|(link, mass, com)| PointMass { link, mass, com }).collect();
+                model.with_point_masses(points).or_py()?
+            }
+            other => {
+                return Err(to_py(Error::InvalidArgument(format!(
+                    "frame='{other}': give \"home\" (base frame, arm at home) or \"link\" (the link's frame)"
+                ))))
+            }
+        };
+        Ok(Robot::wrap(model))
     }
 }
 
