@@ -5,7 +5,7 @@
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use crate::errors::{NonFiniteError, ShapeError};
 
@@ -33,7 +33,8 @@ impl Values<'_> {
 }
 
 /// Reads `obj` as real numbers. A flat list or tuple of numbers is read directly;
-/// anything else goes through `numpy.ascontiguousarray(obj, dtype=float64)`.
+/// anything else goes through `numpy.asarray(obj, dtype=float64, order="C")` (which,
+/// unlike `ascontiguousarray`, keeps a scalar 0-dimensional so that its shape can be named).
 pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         if a.is_c_contiguous() {
@@ -46,32 +47,61 @@ pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     }
     let py = obj.py();
     let np = py.import("numpy")?;
+    let kwargs = [
+        ("dtype", np.getattr("float64")?),
+        ("order", "C".into_pyobject(py)?.into_any()),
+    ]
+    .into_py_dict(py)?;
     let converted = np
-        .call_method1("ascontiguousarray", (obj, np.getattr("float64")?))
+        .call_method("asarray", (obj,), Some(&kwargs))
         .map_err(|e| type_error(obj, what, &e.to_string()))?;
-    let a = converted.cast_into::<PyArrayDyn<f64>>().map_err(|_| type_error(obj, what, "not an array"))?;
+    let a = converted
+        .cast_into::<PyArrayDyn<f64>>()
+        .map_err(|_| type_error(obj, what, "not an array"))?;
     Ok(Values::Array(a.readonly()))
 }
 
 fn type_error(obj: &Bound<'_, PyAny>, what: &str, why: &str) -> PyErr {
-    let ty = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-    PyTypeError::new_err(format!("{what} must be an array of real numbers; got a {ty} that NumPy cannot read as one ({why})"))
+    let ty = obj
+        .get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into());
+    PyTypeError::new_err(format!(
+        "{what} must be an array of real numbers; got a {ty} that NumPy cannot read as one ({why})"
+    ))
 }
 
 /// "(10, 3)" for a shape.
 pub fn shape_str(shape: &[usize]) -> String {
     match shape {
         [n] => format!("({n},)"),
-        _ => format!("({})", shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     }
 }
 
 /// Checks that the last axis has `n` entries and returns the leading shape.
 /// `unit` says what one entry is, for the message ("joints", "values (m, f)").
-pub fn leading_shape(shape: &[usize], n: usize, what: &str, expected: &str) -> PyResult<Vec<usize>> {
+pub fn leading_shape(
+    shape: &[usize],
+    n: usize,
+    what: &str,
+    expected: &str,
+) -> PyResult<Vec<usize>> {
     match shape {
-        [] => Err(ShapeError::new_err(format!("{what} is a single number; {expected}"))),
-        [got] if *got != n => Err(ShapeError::new_err(format!("{what} has {got} values, {expected}"))),
+        [] => Err(ShapeError::new_err(format!(
+            "{what} is a single number; {expected}"
+        ))),
+        [got] if *got != n => Err(ShapeError::new_err(format!(
+            "{what} has {got} values, {expected}"
+        ))),
         [.., got] if *got != n => Err(ShapeError::new_err(format!(
             "{what} has shape {}: its last axis has {got} values, {expected}",
             shape_str(shape)
@@ -90,7 +120,13 @@ pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String 
     }
     idx.reverse();
     idx.push(col);
-    format!("{what}[{}]", idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", "))
+    format!(
+        "{what}[{}]",
+        idx.iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 /// Fails naming the first non-finite entry of a batch of rows of `n` values.
@@ -114,7 +150,9 @@ pub fn new_array<'py>(
     let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
     {
         let mut rw = arr.readwrite();
-        let out = rw.as_slice_mut().map_err(|e| PyTypeError::new_err(e.to_string()))?;
+        let out = rw
+            .as_slice_mut()
+            .map_err(|e| PyTypeError::new_err(e.to_string()))?;
         fill(out)?;
     }
     Ok(arr)
