@@ -46,11 +46,11 @@ def test_errors_go_to_stderr(capsys):
     assert code == 2 and "boom_extension" in err
 
 
-def test_report_prints_poe_and_dh_agreeing(capsys):
-    code, out, _ = run(capsys, "report")
-    assert code == 0
-    for name in ("home", "Fig. 7, case 1", "Fig. 7, case 2", "statics"):
-        assert f"CONFIGURATION {name}" in out
+def test_report_prints_poe_and_dh_agreeing(capsys, tmp_path):
+    code, out, _ = run(capsys, "report", "--quick", "--out", str(tmp_path))
+    assert code == 0 and (tmp_path / "report.html").exists()
+    for name in ("home", "Fig. 7 case 1", "Fig. 7 case 2", "statics"):
+        assert f"\n{name}" in out
     diffs = [float(line.split("=")[1]) for line in out.splitlines() if "max |PoE − DH|" in line]
     assert len(diffs) == 4 and max(diffs) < 1e-12
 

@@ -10,10 +10,11 @@ import struct
 from pathlib import Path
 
 import numpy as np
-import nutarm
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+import nutarm
 from nutarm.cli import main
 from nutarm.report import figures, forensics, seed
 from nutarm.report import seed_errors as se

@@ -5,7 +5,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from nutarm import Robot
+from nutarm.builtin import nut_arm_dh
 from nutarm.report.document import Section
 from nutarm.report.forensics import AGREES, REPRODUCED, UNEXPLAINED, seed_vs_nutarm
 from nutarm.report.sections import configurations, q_text, vec
@@ -22,12 +25,16 @@ def terminal_summary(robot: Robot, is_nut_arm: bool, sections: list[Section], ou
             f"{count[UNEXPLAINED]} unexplained:"
         )
         lines += [f"  unexplained: {r.item}" for r in rows if r.status == UNEXPLAINED]
+    dh_robot = nut_arm_dh() if is_nut_arm else None
     for name, q in configurations(robot, is_nut_arm).items():
-        p = robot.fk(q, limits="ignore")[:3, 3]
-        line = f"  tool at {name} {q_text(robot, q)}: {vec(p)} m"
+        pose = robot.fk(q, limits="ignore")
+        lines.append(f"{name} {q_text(robot, q)}: tool at {vec(pose[:3, 3])} m")
+        if dh_robot is not None:
+            diff = np.abs(pose - dh_robot.fk(q, limits="ignore")).max()
+            lines.append(f"  max |PoE − DH| = {diff:.1e}")
         if robot.masses:
-            line += f"; gravity τ {vec(robot.gravity_torques(q, limits='ignore'), 3)}"
-        lines.append(line)
+            tau = robot.gravity_torques(q, limits="ignore")
+            lines.append(f"  gravity torques {vec(tau, 3)} (N·m; N for prismatic joints)")
     lines.append(f"sections: {', '.join(s.title for s in sections)}")
     lines.append(f"report: {Path(out) / 'report.html'} (self-contained), {Path(out) / 'report.md'}")
     return "\n".join(lines) + "\n"
