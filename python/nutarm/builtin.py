@@ -10,29 +10,10 @@ orientation included (identity at home), so no extra tool transform is needed.
 
 from __future__ import annotations
 
-import numpy as np
-
 from nutarm import Robot
 
 DEFAULT_LENGTHS = (0.5, 1.1, 0.5)
 DEFAULT_MASSES = (0.05, 0.10, 0.05)
-SEED_CONFIGURATIONS_DEG = {
-    "home": (0.0, 0.0, 0.0, 0.0),
-    "Fig. 7, case 1": (0.0, 90.0, 1.0, 90.0),
-    "Fig. 7, case 2": (0.0, 90.0, 1.0, -90.0),
-    "statics (Eq. 15-23)": (0.0, 45.0, 1.0, -45.0),
-}
-"""The configurations the seed evaluates, in degrees (m for the slider)."""
-
-
-def seed_configurations() -> dict[str, np.ndarray]:
-    """The seed's configurations in rad and m."""
-    return {
-        name: np.array([np.radians(a), np.radians(b), c, np.radians(d)])
-        for name, (a, b, c, d) in SEED_CONFIGURATIONS_DEG.items()
-    }
-
-
 def dh_table(lengths=DEFAULT_LENGTHS, as_printed: bool = False) -> list[dict[str, float]]:
     """The nut arm's modified-DH rows (a, alpha, d, theta in m and degrees).
 
