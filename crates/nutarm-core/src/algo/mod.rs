@@ -2,6 +2,7 @@
 
 pub mod batch;
 pub mod fk;
+pub mod ik;
 pub mod jacobian;
 mod scratch;
 pub mod statics;

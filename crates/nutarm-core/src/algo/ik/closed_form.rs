@@ -1,0 +1,792 @@
+//! Closed-form inverse kinematics of the nut arm's family: base yaw q0 about +z, then
+//! in the vertical plane at that yaw a shoulder pitch q1, a slide q2 along the boom and
+//! an elbow pitch q3, for any lengths L0, L1, L3 and any limits.
+//!
+//! Forward kinematics (DESIGN.md), with u(a, b) = (cos a cos b, sin a cos b, sin b):
+//!   p = (0, 0, L0) + (L1 + q2) u(q0, q1) + L3 u(q0, q1 + q3),
+//!   R = Rz(q0) R₋y(q1 + q3): the tool x axis is u(q0, q1 + q3), its y axis is
+//!   (−sin q0, cos q0, 0), horizontal.
+//!
+//! Inversion for a position p and a tool pitch ψ = q1 + q3:
+//! 1. Every point of the arm lies in the vertical plane at yaw q0, so p does too:
+//!    q0 = atan2(py, px) with the target at radius r = ρ = √(px² + py²) in front of the
+//!    base, or q0 + π with the target at r = −ρ, the boom reaching over the back.
+//! 2. In that plane (radial r, height h = pz − L0 above the shoulder) the elbow is
+//!    e = (r, h) − L3 (cos ψ, sin ψ), i.e. e = p − L3 u(q0, ψ).
+//! 3. e − shoulder = (L1 + q2)(cos q1, sin q1), so q1 = atan2(e_h, e_r) and
+//!    q2 = |e| − L1 (the boom is never reversed: L1 + q2 ≥ 0 is required of the limits).
+//! 4. q3 = ψ − q1.
+//!
+//! Both branches give the same tool axis when the back one uses the mirrored joint pitch
+//! π − ψ (u(q0 + π, π − ψ) = u(q0, ψ)); they differ by a half turn of the tool about
+//! that axis. Callers give the pitch φ as the *front* branch's q1 + q3, i.e. the tool
+//! axis' elevation, measured in the vertical plane through the target.
+
+use std::f64::consts::{PI, TAU};
+
+use crate::error::{check_finite, Error, Result};
+use crate::lie::{log_so3, norm, Mat3, Se3, Vec3};
+use crate::model::{JointKind, Model};
+
+/// Joint values within this much (rad or m) of a limit count as inside, as in
+/// `Model::limit_violation`.
+pub const LIMIT_SLACK: f64 = 1e-9;
+
+/// Below this radius (relative to the target's size) the target is on the base axis
+/// and the yaw is free.
+const ON_AXIS: f64 = 1e-12;
+
+/// Cosines and sines a rounding error beyond ±1 are taken as ±1; beyond this they are
+/// out of range.
+const UNIT_SLACK: f64 = 1e-12;
+
+/// The arm's lengths (m) and joint limits ([lower, upper], rad or m).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RrprGeometry {
+    /// Base to shoulder, along +z.
+    pub l0: f64,
+    /// Shoulder to elbow along the boom with the slider at 0.
+    pub l1: f64,
+    /// Elbow to tool point.
+    pub l3: f64,
+    pub limits: [[f64; 2]; 4],
+}
+
+/// Which side of the base the boom points to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Branch {
+    /// The boom leans towards the target: q0 = atan2(py, px).
+    Front,
+    /// The boom reaches over the back: q0 + π and the mirrored pitch.
+    Back,
+}
+
+impl Branch {
+    pub const BOTH: [Branch; 2] = [Branch::Front, Branch::Back];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Branch::Front => "front",
+            Branch::Back => "back",
+        }
+    }
+}
+
+/// A joint value outside its limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitHit {
+    pub joint: usize,
+    pub value: f64,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// One closed-form solution and whether the limits allow it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solution {
+    pub q: [f64; 4],
+    pub branch: Branch,
+    /// The first joint (in chain order) outside its limits; `None` if q is within limits.
+    pub blocked: Option<LimitHit>,
+}
+
+impl Solution {
+    pub fn within_limits(&self) -> bool {
+        self.blocked.is_none()
+    }
+}
+
+/// Why no solution within the limits exists, with the numbers that show it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Unreachable {
+    /// The target (or, for a given pitch, the elbow) is farther from the shoulder than
+    /// the arm reaches with the slider at its upper limit.
+    BeyondOuterReach { distance: f64, reach: f64 },
+    /// Closer to the shoulder than the arm folds with the slider at its lower limit.
+    InsideInnerReach { distance: f64, reach: f64 },
+    /// Within reach, but every solution needs this joint beyond its limits.
+    Blocked(LimitHit),
+}
+
+impl Unreachable {
+    /// A sentence naming the numbers; `names` are the joints' names.
+    pub fn describe(&self, names: &[&str]) -> String {
+        match *self {
+            Unreachable::BeyondOuterReach { distance, reach } => format!(
+                "beyond the outer reach: {distance:.9} m from the shoulder, the arm reaches {reach:.9} m"
+            ),
+            Unreachable::InsideInnerReach { distance, reach } => format!(
+                "inside the inner reach: {distance:.9} m from the shoulder, the arm folds no closer \
+                 than {reach:.9} m (slider at its lower limit)"
+            ),
+            Unreachable::Blocked(hit) => {
+                let name = names.get(hit.joint).copied().unwrap_or("?");
+                format!(
+                    "blocked by the limits of joint '{name}': it would need {:.9}, its limits are [{:.9}, {:.9}]",
+                    hit.value, hit.lower, hit.upper
+                )
+            }
+        }
+    }
+}
+
+/// The result of a position-plus-pitch solve: both branches, each flagged.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PitchSolutions {
+    pub solutions: [Solution; 2],
+    /// True when the target is on the base axis: q0 was taken from the hint (or 0).
+    pub yaw_free: bool,
+    /// Set when neither branch is within limits.
+    pub reason: Option<Unreachable>,
+}
+
+/// One branch of the position-only family: the tool pitches (front-plane φ) it allows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchFamily {
+    pub branch: Branch,
+    pub yaw: f64,
+    /// Closed arcs [from, to] of φ, from ∈ [−π, π), to ∈ [from, from + 2π], in increasing
+    /// order of `from`; a single point has from = to. The whole circle is [−π, π].
+    pub pitch_intervals: Vec<[f64; 2]>,
+}
+
+/// The position-only solution set: a one-parameter family over the tool pitch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Family {
+    pub branches: [BranchFamily; 2],
+    pub yaw_free: bool,
+    /// The solution picked by the rule of `Geometry::family`; `None` if unreachable.
+    pub pick: Option<Solution>,
+    pub reason: Option<Unreachable>,
+}
+
+/// A full-pose solve: the solution that reaches the position exactly with the
+/// orientation nearest to the target's, and how far off that orientation is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PoseSolution {
+    pub solution: Option<Solution>,
+    /// Angle (rad) between the reached and the target orientation; 0 when unreachable.
+    pub orientation_error: f64,
+    pub yaw_free: bool,
+    pub reason: Option<Unreachable>,
+}
+
+/// u(a, b) = (cos a cos b, sin a cos b, sin b).
+fn unit(a: f64, b: f64) -> Vec3 {
+    let (sa, ca) = a.sin_cos();
+    let (sb, cb) = b.sin_cos();
+    [ca * cb, sa * cb, sb]
+}
+
+/// An angle in [−π, π).
+fn wrap(a: f64) -> f64 {
+    let w = (a + PI).rem_euclid(TAU) - PI;
+    if w >= PI {
+        -PI
+    } else {
+        w
+    }
+}
+
+/// The representative a + 2πk of an angle inside [lo, hi] (with slack) nearest `near`
+/// (the middle of the limits if `near` is NaN), or, if none is inside, the one nearest
+/// the middle of the limits. A range of 2π or more takes every angle.
+fn angle_in_limits(a: f64, [lo, hi]: [f64; 2], near: f64) -> f64 {
+    let base = wrap(a);
+    let bounded = lo.is_finite() && hi.is_finite();
+    let mid = if bounded { 0.5 * (lo + hi) } else { base };
+    let target = if near.is_finite() { near } else { mid };
+    let turns = |to: f64| ((to - base) / TAU).round();
+    let k_lo = ((lo - LIMIT_SLACK - base) / TAU).ceil();
+    let k_hi = ((hi + LIMIT_SLACK - base) / TAU).floor();
+    if k_lo <= k_hi {
+        base + TAU * turns(target).clamp(k_lo, k_hi)
+    } else {
+        base + TAU * turns(mid)
+    }
+}
+
+fn is_revolute(joint: usize) -> bool {
+    joint != 2
+}
+
+impl RrprGeometry {
+    /// Checks the lengths and limits. The slider's lower limit must keep L1 + q2 ≥ 0.
+    pub fn new(lengths: [f64; 3], limits: [[f64; 2]; 4]) -> Result<RrprGeometry> {
+        check_finite("lengths", &lengths)?;
+        if let Some(i) = lengths.iter().position(|l| *l < 0.0) {
+            return Err(Error::Model(format!(
+                "lengths[{i}] = {}: the arm's lengths (L0, L1, L3) must not be negative",
+                lengths[i]
+            )));
+        }
+        for (i, [lo, hi]) in limits.iter().enumerate() {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
+                return Err(Error::Model(format!(
+                    "limits of joint {i} are [{lo}, {hi}]: lower must not exceed upper"
+                )));
+            }
+        }
+        let [l0, l1, l3] = lengths;
+        if l1 + limits[2][0] < 0.0 {
+            return Err(Error::Model(format!(
+                "the slider's lower limit {} lets the boom length L1 + q2 go negative (L1 = {l1}); \
+                 the closed form needs L1 + q2 ≥ 0",
+                limits[2][0]
+            )));
+        }
+        Ok(RrprGeometry { l0, l1, l3, limits })
+    }
+
+    /// Reads the geometry of a chain that has the nut arm's structure, and proves it by
+    /// comparing the chain's FK with the closed form's at test configurations.
+    pub fn from_model(model: &Model) -> Result<RrprGeometry> {
+        let not_rrpr = |why: String| {
+            Error::Model(format!(
+                "the closed form needs a nut-arm-shaped chain (base yaw about +z, then pitch, slide \
+                 along the boom, pitch, in a vertical plane; tool along the boom at home): {why}"
+            ))
+        };
+        let kinds: Vec<JointKind> = model.joints().iter().map(|j| j.kind).collect();
+        if !matches!(
+            kinds[..],
+            [
+                JointKind::Revolute,
+                JointKind::Revolute,
+                JointKind::Prismatic,
+                JointKind::Revolute
+            ]
+        ) {
+            return Err(not_rrpr(format!("its joints are {kinds:?}")));
+        }
+        // The elbow axis (ω, v) = ((0, −1, 0), −ω × r) through r = (L1, 0, L0) has
+        // v = (L0, 0, −L1); the tool sits at (L1 + L3, 0, L0) at home.
+        let s = crate::build::screws(model, crate::build::ScrewFrame::Space)?;
+        let home = crate::algo::fk(model, &[0.0; 4])?;
+        let (l0, l1) = (s[3][3], -s[3][5]);
+        let l3 = home.trans[0] - l1;
+        let limits: [[f64; 2]; 4] = std::array::from_fn(|i| model.joints()[i].limits);
+        let geometry =
+            RrprGeometry::new([l0, l1, l3], limits).map_err(|e| not_rrpr(e.to_string()))?;
+        let scale = 1.0 + l0.abs() + l1.abs() + l3.abs();
+        for q in TEST_CONFIGURATIONS {
+            let a = crate::algo::fk(model, &q)?;
+            let b = geometry.fk(&q);
+            let dp = norm(crate::lie::vec_sub(a.trans, b.trans));
+            let dr = norm(log_so3(&mat_t_mul(&a.rot, &b.rot)));
+            if dp > 1e-9 * scale || dr > 1e-9 {
+                return Err(not_rrpr(format!(
+                    "at q = {q:?} its tool pose differs from the closed form by {dp:.3e} m and {dr:.3e} rad"
+                )));
+            }
+        }
+        Ok(geometry)
+    }
+
+    /// The tool pose at q (the forward kinematics the inversion inverts).
+    pub fn fk(&self, q: &[f64; 4]) -> Se3 {
+        let [q0, q1, q2, q3] = *q;
+        let boom = unit(q0, q1);
+        let x = unit(q0, q1 + q3);
+        let reach = self.l1 + q2;
+        let trans = [
+            reach * boom[0] + self.l3 * x[0],
+            reach * boom[1] + self.l3 * x[1],
+            self.l0 + reach * boom[2] + self.l3 * x[2],
+        ];
+        let (s0, c0) = q0.sin_cos();
+        let y = [-s0, c0, 0.0];
+        let z = crate::lie::cross(x, y);
+        Se3 {
+            rot: [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]],
+            trans,
+        }
+    }
+
+    /// The first joint of q outside its limits (with `LIMIT_SLACK`).
+    pub fn limit_hit(&self, q: &[f64; 4]) -> Option<LimitHit> {
+        (0..4).find_map(|joint| {
+            let [lower, upper] = self.limits[joint];
+            let value = q[joint];
+            (value < lower - LIMIT_SLACK || value > upper + LIMIT_SLACK).then_some(LimitHit {
+                joint,
+                value,
+                lower,
+                upper,
+            })
+        })
+    }
+
+    /// The target's yaw, whether it is free (target on the base axis), and its radius.
+    fn yaw_of(&self, p: Vec3, yaw_hint: Option<f64>) -> (f64, bool, f64) {
+        let rho = p[0].hypot(p[1]);
+        let size = 1.0 + norm(p) + self.l0.abs();
+        if rho <= ON_AXIS * size {
+            (yaw_hint.unwrap_or(0.0), true, 0.0)
+        } else {
+            (p[1].atan2(p[0]), false, rho)
+        }
+    }
+
+    /// Joint values for one branch at front-plane pitch φ, with revolute joints placed
+    /// inside their limits where a 2π shift allows, nearest `near` otherwise.
+    fn branch_solution(
+        &self,
+        branch: Branch,
+        yaw: f64,
+        rho: f64,
+        h: f64,
+        phi: f64,
+        near: &[f64; 4],
+    ) -> Solution {
+        let (q0, r, psi) = match branch {
+            Branch::Front => (yaw, rho, phi),
+            Branch::Back => (yaw + PI, -rho, PI - phi),
+        };
+        // Step 2: the elbow in the arm's plane; step 3: the boom's angle and length.
+        let (sp, cp) = psi.sin_cos();
+        let (er, eh) = (r - self.l3 * cp, h - self.l3 * sp);
+        let q1 = eh.atan2(er);
+        let q2 = er.hypot(eh) - self.l1;
+        let q0 = angle_in_limits(q0, self.limits[0], near[0]);
+        let q1 = angle_in_limits(q1, self.limits[1], near[1]);
+        let q3 = angle_in_limits(psi - q1, self.limits[3], near[3]);
+        let q = [q0, q1, q2, q3];
+        Solution {
+            q,
+            branch,
+            blocked: self.limit_hit(&q),
+        }
+    }
+
+    /// Position p and front-plane tool pitch φ → both branches, each flagged within or
+    /// outside limits. `near` (optional) picks among 2π-equivalent joint values and
+    /// gives the yaw when p is on the base axis.
+    pub fn solve_with_pitch(
+        &self,
+        p: Vec3,
+        phi: f64,
+        near: Option<&[f64; 4]>,
+    ) -> Result<PitchSolutions> {
+        check_finite("target", &p)?;
+        check_finite("pitch", &[phi])?;
+        let near = near.copied().unwrap_or([f64::NAN; 4]);
+        let (yaw, yaw_free, rho) = self.yaw_of(p, near[0].is_finite().then_some(near[0]));
+        let h = p[2] - self.l0;
+        let solutions = Branch::BOTH.map(|b| self.branch_solution(b, yaw, rho, h, phi, &near));
+        let reason = if solutions.iter().any(Solution::within_limits) {
+            None
+        } else {
+            Some(self.reach_reason(rho.hypot(h)).unwrap_or_else(|| {
+                let hit = solutions[0].blocked.or(solutions[1].blocked);
+                Unreachable::Blocked(hit.unwrap_or(LimitHit {
+                    joint: 0,
+                    value: yaw,
+                    lower: 0.0,
+                    upper: 0.0,
+                }))
+            }))
+        };
+        Ok(PitchSolutions {
+            solutions,
+            yaw_free,
+            reason,
+        })
+    }
+
+    /// The outer and inner reach of the tool point about the shoulder.
+    pub fn reach(&self) -> (f64, f64) {
+        let [lo, hi] = self.limits[2];
+        let outer = self.l1 + hi + self.l3;
+        let inner = (self.l1 + lo - self.l3).max(0.0);
+        (inner, outer)
+    }
+
+    /// The reach reason for a target `distance` from the shoulder, if it is out of reach.
+    fn reach_reason(&self, distance: f64) -> Option<Unreachable> {
+        let (inner, outer) = self.reach();
+        let tol = LIMIT_SLACK;
+        if distance > outer + tol {
+            Some(Unreachable::BeyondOuterReach {
+                distance,
+                reach: outer,
+            })
+        } else if distance < inner - tol {
+            Some(Unreachable::InsideInnerReach {
+                distance,
+                reach: inner,
+            })
+        } else {
+            None
+        }
+    }
+
+    /// The pitches (joint pitch ψ of `branch`'s plane) at which some joint meets a limit:
+    /// the family's feasibility can change only there. Extra points are harmless.
+    fn critical_pitches(&self, r: f64, h: f64, out: &mut Vec<f64>) {
+        let l3 = self.l3;
+        let dist = r.hypot(h);
+        let psi_p = h.atan2(r);
+        let mut push_cos = |base: f64, c: f64| {
+            if c.abs() <= 1.0 + UNIT_SLACK {
+                let a = c.clamp(-1.0, 1.0).acos();
+                out.push(base + a);
+                out.push(base - a);
+            }
+        };
+        // Slider: |e|² = D² + L3² − 2 L3 D cos(ψ − ψ_P) equals (L1 + limit)².
+        if l3 * dist > 0.0 {
+            for b in self.limits[2]
+                .iter()
+                .map(|q2| self.l1 + q2)
+                .filter(|b| b.is_finite())
+            {
+                push_cos(psi_p, (dist * dist + l3 * l3 - b * b) / (2.0 * l3 * dist));
+            }
+        }
+        // The tool on the boom's axis: where the elbow crosses the shoulder (|e| = 0).
+        out.push(psi_p);
+        out.push(psi_p + PI);
+        // Shoulder: the elbow on the ray at angle α, L3 sin(ψ − α) = D sin(ψ_P − α).
+        let [lo1, hi1] = self.limits[1];
+        if l3 > 0.0 && hi1 - lo1 < TAU {
+            for alpha in [lo1, hi1] {
+                let s = dist * (psi_p - alpha).sin() / l3;
+                if s.abs() <= 1.0 + UNIT_SLACK {
+                    let a = s.clamp(-1.0, 1.0).asin();
+                    out.push(alpha + a);
+                    out.push(alpha + PI - a);
+                }
+            }
+        }
+        // Elbow: q3 = β. The triangle shoulder–elbow–tool gives the boom length
+        // d = −L3 cos β ± √(D² − L3² sin² β), then q1 = ψ_P − atan2(L3 sin β, d + L3 cos β).
+        let [lo3, hi3] = self.limits[3];
+        if hi3 - lo3 < TAU {
+            for beta in [lo3, hi3] {
+                let (sb, cb) = beta.sin_cos();
+                let disc = dist * dist - l3 * l3 * sb * sb;
+                if disc < -UNIT_SLACK * (1.0 + dist * dist) {
+                    continue;
+                }
+                let root = disc.max(0.0).sqrt();
+                for d in [-l3 * cb + root, -l3 * cb - root] {
+                    if d >= 0.0 {
+                        let q1 = psi_p - (l3 * sb).atan2(d + l3 * cb);
+                        out.push(q1 + beta);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The closed arcs of front-plane pitch φ that `branch` allows for a target at
+    /// radius `rho`, height `h` above the shoulder.
+    fn pitch_arcs(&self, branch: Branch, yaw: f64, rho: f64, h: f64) -> Vec<[f64; 2]> {
+        let near = [f64::NAN; 4];
+        let feasible = |phi: f64| {
+            self.branch_solution(branch, yaw, rho, h, phi, &near)
+                .within_limits()
+        };
+        let to_front = |psi: f64| match branch {
+            Branch::Front => psi,
+            Branch::Back => PI - psi,
+        };
+        let r = if branch == Branch::Front { rho } else { -rho };
+        let mut crit = Vec::with_capacity(16);
+        self.critical_pitches(r, h, &mut crit);
+        let mut crit: Vec<f64> = crit.into_iter().map(|psi| wrap(to_front(psi))).collect();
+        crit.sort_by(f64::total_cmp);
+        crit.dedup_by(|a, b| (*a - *b).abs() < 1e-15);
+        arcs_between(&crit, feasible)
+    }
+
+    /// Both branches' allowed pitch arcs.
+    fn branch_families(&self, yaw: f64, rho: f64, h: f64) -> [BranchFamily; 2] {
+        Branch::BOTH.map(|branch| BranchFamily {
+            branch,
+            yaw: if branch == Branch::Front {
+                yaw
+            } else {
+                wrap(yaw + PI)
+            },
+            pitch_intervals: self.pitch_arcs(branch, yaw, rho, h),
+        })
+    }
+
+    /// Position only → the one-parameter family over the tool pitch, per branch, and one
+    /// solution picked by this rule: with `near`, keep near's side of the base and its
+    /// tool pitch if the limits allow, else the nearest allowed pitch on that side (the
+    /// other side if near's has none); without `near`, the middle of the widest allowed
+    /// arc (front first on a tie), which keeps the most pitch margin on both sides.
+    pub fn family(&self, p: Vec3, near: Option<&[f64; 4]>) -> Result<Family> {
+        check_finite("target", &p)?;
+        if let Some(n) = near {
+            check_finite("q_near", n)?;
+        }
+        let (yaw, yaw_free, rho) = self.yaw_of(p, near.map(|n| n[0]));
+        let h = p[2] - self.l0;
+        let branches = self.branch_families(yaw, rho, h);
+        let choice = match near {
+            Some(n) => pick_near(&branches, n),
+            None => pick_widest(&branches),
+        };
+        let near_q = near.copied().unwrap_or([f64::NAN; 4]);
+        let pick =
+            choice.map(|(k, phi)| self.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near_q));
+        let reason = match pick {
+            Some(_) => None,
+            None => Some(self.family_reason(rho, h, yaw)),
+        };
+        Ok(Family {
+            branches,
+            yaw_free,
+            pick,
+            reason,
+        })
+    }
+
+    /// Why a position has no solution: out of reach, or the joint whose limits alone
+    /// stand in the way (found by relaxing one joint at a time).
+    fn family_reason(&self, rho: f64, h: f64, yaw: f64) -> Unreachable {
+        if let Some(r) = self.reach_reason(rho.hypot(h)) {
+            return r;
+        }
+        let near = [f64::NAN; 4];
+        let relaxed = |joints: &[usize]| {
+            let mut g = self.clone();
+            for &j in joints {
+                g.limits[j] = [f64::NEG_INFINITY, f64::INFINITY];
+            }
+            g
+        };
+        for joint in [0, 1, 3, 2] {
+            let g = relaxed(&[joint]);
+            if let Some((k, phi)) = pick_widest(&g.branch_families(yaw, rho, h)) {
+                let s = g.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near);
+                let [lower, upper] = self.limits[joint];
+                let value = if is_revolute(joint) {
+                    angle_in_limits(s.q[joint], [lower, upper], f64::NAN)
+                } else {
+                    s.q[joint]
+                };
+                return Unreachable::Blocked(LimitHit {
+                    joint,
+                    value,
+                    lower,
+                    upper,
+                });
+            }
+        }
+        // No single joint is to blame: report the first one violated with every
+        // revolute joint free.
+        let g = relaxed(&[0, 1, 3]);
+        let phi = pick_widest(&g.branch_families(yaw, rho, h)).map_or(0.0, |(_, phi)| phi);
+        let s = self.branch_solution(Branch::Front, yaw, rho, h, phi, &near);
+        Unreachable::Blocked(s.blocked.unwrap_or(LimitHit {
+            joint: 2,
+            value: s.q[2],
+            lower: self.limits[2][0],
+            upper: self.limits[2][1],
+        }))
+    }
+
+    /// Full pose → the solution that reaches the position with the orientation nearest
+    /// the target's. The reachable orientations are Rz(q0) R₋y(ψ); with q0 fixed by the
+    /// position, tr(R₋y(ψ)ᵀ R0) with R0 = Rz(q0)ᵀ R* is c (R0₀₀ + R0₂₂) + s (R0₂₀ − R0₀₂) + R0₁₁,
+    /// a sinusoid in ψ peaking at ψ* = atan2(R0₂₀ − R0₀₂, R0₀₀ + R0₂₂) and falling with
+    /// the distance from it, so the best allowed pitch is ψ* or the nearest arc end.
+    /// On the base axis q0 is free too and is read from the tool's y axis.
+    pub fn solve_pose(&self, target: &Se3, near: Option<&[f64; 4]>) -> Result<PoseSolution> {
+        check_finite("target", &target.trans)?;
+        check_finite("target rotation", &target.rot.concat())?;
+        let r = &target.rot;
+        let p = target.trans;
+        let on_axis = self.yaw_of(p, Some(0.0)).1;
+        let mut hint = near.copied();
+        if on_axis {
+            // The tool's y axis is (−sin q0, cos q0, 0) on every reachable orientation.
+            let (ys, yc) = (-r[0][1], r[1][1]);
+            if ys.hypot(yc) > 1e-9 {
+                let mut h = hint.unwrap_or([0.0; 4]);
+                h[0] = ys.atan2(yc);
+                hint = Some(h);
+            }
+        }
+        let family = self.family(p, hint.as_ref())?;
+        if family.pick.is_none() {
+            return Ok(PoseSolution {
+                solution: None,
+                orientation_error: 0.0,
+                yaw_free: family.yaw_free,
+                reason: family.reason,
+            });
+        }
+        let (yaw, _, rho) = self.yaw_of(p, hint.map(|n| n[0]));
+        let h = p[2] - self.l0;
+        let near_q = hint.unwrap_or([f64::NAN; 4]);
+        let mut best: Option<(f64, Solution)> = None;
+        for bf in family
+            .branches
+            .iter()
+            .filter(|b| !b.pitch_intervals.is_empty())
+        {
+            let r0 = rz_t_mul(bf.yaw, r);
+            let psi_star = (r0[2][0] - r0[0][2]).atan2(r0[0][0] + r0[2][2]);
+            let phi_star = if bf.branch == Branch::Front {
+                psi_star
+            } else {
+                PI - psi_star
+            };
+            let phi = nearest_in_arcs(&bf.pitch_intervals, phi_star);
+            let s = self.branch_solution(bf.branch, yaw, rho, h, phi, &near_q);
+            let err = norm(log_so3(&mat_t_mul(&self.fk(&s.q).rot, r)));
+            if best.map_or(true, |(e, _)| err < e) {
+                best = Some((err, s));
+            }
+        }
+        let (orientation_error, solution) = match best {
+            Some((e, s)) => (e, Some(s)),
+            None => (0.0, None),
+        };
+        Ok(PoseSolution {
+            solution,
+            orientation_error,
+            yaw_free: family.yaw_free,
+            reason: None,
+        })
+    }
+}
+
+/// Configurations at which `from_model` compares the chain with the closed form:
+/// spread over every joint's range, none special.
+const TEST_CONFIGURATIONS: [[f64; 4]; 4] = [
+    [0.3, -0.4, 0.25, 1.1],
+    [-2.1, 0.9, 0.7, -0.6],
+    [1.7, 0.2, 0.05, 2.8],
+    [-0.8, 1.3, 0.95, -2.2],
+];
+
+/// AᵀB for rotations.
+fn mat_t_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[k][i] * b[k][j]).sum()))
+}
+
+/// Rz(yaw)ᵀ R.
+fn rz_t_mul(yaw: f64, r: &Mat3) -> Mat3 {
+    let (s, c) = yaw.sin_cos();
+    let rz = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]];
+    mat_t_mul(&rz, r)
+}
+
+/// Splits the circle at the sorted points `crit` ⊂ [−π, π) and returns the closed arcs
+/// on which `feasible` holds, merged where they touch. An isolated feasible point (a
+/// target at the edge of reach) is kept as a zero-length arc.
+fn arcs_between(crit: &[f64], feasible: impl Fn(f64) -> bool) -> Vec<[f64; 2]> {
+    if crit.is_empty() {
+        return if feasible(0.0) {
+            vec![[-PI, PI]]
+        } else {
+            Vec::new()
+        };
+    }
+    let n = crit.len();
+    // Arc k runs from crit[k] to crit[k + 1] (the last one wraps round to crit[0] + 2π).
+    let ends = |k: usize| {
+        (
+            crit[k],
+            if k + 1 < n {
+                crit[k + 1]
+            } else {
+                crit[0] + TAU
+            },
+        )
+    };
+    let open: Vec<bool> = (0..n)
+        .map(|k| {
+            let (a, b) = ends(k);
+            feasible(0.5 * (a + b))
+        })
+        .collect();
+    if open.iter().all(|&f| f) {
+        return vec![[-PI, PI]];
+    }
+    let mut arcs: Vec<[f64; 2]> = Vec::new();
+    // Walk once round from just after an infeasible arc, so that every run of feasible
+    // arcs ends inside the walk; angles are unwrapped along the way.
+    let start = open.iter().position(|&f| !f).unwrap_or(0);
+    let mut run: Option<[f64; 2]> = None;
+    for step in 1..=n {
+        let k = (start + step) % n;
+        let turn = if start + step >= n { TAU } else { 0.0 };
+        let (a, b) = ends(k);
+        let (a, b) = (a + turn, b + turn);
+        if open[k] {
+            run = Some(match run {
+                Some([from, _]) => [from, b],
+                None => [a, b],
+            });
+        } else if let Some(arc) = run.take() {
+            arcs.push(arc);
+        } else if feasible(a) {
+            // Both arcs next to this point are infeasible, the point itself is not.
+            arcs.push([a, a]);
+        }
+    }
+    for arc in &mut arcs {
+        let from = wrap(arc[0]);
+        *arc = [from, from + (arc[1] - arc[0])];
+    }
+    arcs.sort_by(|x, y| x[0].total_cmp(&y[0]));
+    arcs
+}
+
+/// The point of the arcs nearest `phi` on the circle.
+fn nearest_in_arcs(arcs: &[[f64; 2]], phi: f64) -> f64 {
+    let mut best = (f64::INFINITY, phi);
+    for &[from, to] in arcs {
+        let t = from + (phi - from).rem_euclid(TAU);
+        if t <= to {
+            return phi;
+        }
+        for end in [from, to] {
+            let d = wrap(phi - end).abs();
+            if d < best.0 {
+                best = (d, end);
+            }
+        }
+    }
+    wrap(best.1)
+}
+
+/// The middle of the widest arc over both branches: (branch index, φ).
+fn pick_widest(branches: &[BranchFamily; 2]) -> Option<(usize, f64)> {
+    let mut best: Option<(f64, usize, f64)> = None;
+    for (k, b) in branches.iter().enumerate() {
+        for &[from, to] in &b.pitch_intervals {
+            let width = to - from;
+            if best.map_or(true, |(w, _, _)| width > w) {
+                best = Some((width, k, wrap(0.5 * (from + to))));
+            }
+        }
+    }
+    best.map(|(_, k, phi)| (k, phi))
+}
+
+/// near's side of the base (the branch whose yaw is nearer near's q0) and near's tool
+/// pitch, moved to the nearest allowed pitch if need be.
+fn pick_near(branches: &[BranchFamily; 2], near: &[f64; 4]) -> Option<(usize, f64)> {
+    let side = |k: usize| wrap(near[0] - branches[k].yaw).abs();
+    let first = if side(0) <= side(1) { 0 } else { 1 };
+    let k = [first, 1 - first]
+        .into_iter()
+        .find(|&k| !branches[k].pitch_intervals.is_empty())?;
+    let joint_pitch = near[1] + near[3];
+    // near's tool axis elevation, as a front-plane pitch of the side it is on.
+    let phi = if first == 0 {
+        joint_pitch
+    } else {
+        PI - joint_pitch
+    };
+    Some((k, nearest_in_arcs(&branches[k].pitch_intervals, wrap(phi))))
+}

@@ -1,0 +1,467 @@
+//! Inverse kinematics against independent computations: the chain's own FK (built
+//! from PoE screws, not from the closed form), the joint values that made the target,
+//! and the numeric solver against the closed form.
+//!
+//! Tolerances: closed form 1e-9 m and 1e-9 rad (the bar; typical errors are
+//! ~1e-15); numeric solver its stated 1e-9 m / 1e-9 rad; joint limits with the model's
+//! 1e-9 slack.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use nutarm_core::algo::fk;
+use nutarm_core::algo::ik::{self, Branch, IkOptions, RrprGeometry, Stop, Target, Unreachable};
+use nutarm_core::build::{nut_arm, NutArmParams};
+use nutarm_core::lie::{log_so3, norm, Se3};
+use nutarm_core::Model;
+use proptest::prelude::*;
+
+const TOL: f64 = 1e-9;
+
+fn arm() -> (Model, RrprGeometry) {
+    let model = nut_arm(&NutArmParams::default()).unwrap();
+    let g = RrprGeometry::from_model(&model).unwrap();
+    (model, g)
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    norm([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
+}
+
+fn rot_angle(a: &Se3, b: &Se3) -> f64 {
+    let r: [[f64; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| (0..3).map(|k| a.rot[k][i] * b.rot[k][j]).sum())
+    });
+    norm(log_so3(&r))
+}
+
+/// The tool axis' elevation seen in the vertical plane through the tool point (the
+/// closed form's front-plane pitch φ), from the pose alone.
+fn front_pitch(t: &Se3) -> f64 {
+    let yaw = t.trans[1].atan2(t.trans[0]);
+    let x = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
+    x[2].atan2(x[0] * yaw.cos() + x[1] * yaw.sin())
+}
+
+fn q_in_limits() -> impl Strategy<Value = [f64; 4]> {
+    let l = nutarm_core::build::nut_arm::limits();
+    (
+        l[0][0]..=l[0][1],
+        l[1][0]..=l[1][1],
+        l[2][0]..=l[2][1],
+        l[3][0]..=l[3][1],
+    )
+        .prop_map(|(a, b, c, d)| [a, b, c, d])
+}
+
+fn within(model: &Model, q: &[f64]) -> bool {
+    model.limit_violation(q).is_none()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 10_000, ..ProptestConfig::default() })]
+
+    /// Position + pitch, position only and full pose on FK of random q within limits.
+    #[test]
+    fn closed_form_inverts_fk(q in q_in_limits()) {
+        let (model, g) = arm();
+        let t = fk(&model, &q).unwrap();
+        let p = t.trans;
+
+        // Position + pitch: every branch within limits reaches p with the same tool axis,
+        // and one of them is q itself.
+        let s = g.solve_with_pitch(p, front_pitch(&t), None).unwrap();
+        prop_assert!(s.reason.is_none());
+        let mut found = false;
+        for sol in s.solutions.iter().filter(|s| s.within_limits()) {
+            prop_assert!(within(&model, &sol.q));
+            let ts = fk(&model, &sol.q).unwrap();
+            prop_assert!(dist(ts.trans, p) < TOL, "branch {:?} misses by {}", sol.branch, dist(ts.trans, p));
+            let (a, b) = ([ts.rot[0][0], ts.rot[1][0], ts.rot[2][0]], [t.rot[0][0], t.rot[1][0], t.rot[2][0]]);
+            prop_assert!(dist(a, b) < TOL);
+            found |= sol.q.iter().zip(&q).all(|(x, y)| (x - y).abs() < 1e-7);
+        }
+        prop_assert!(found, "q = {q:?} not among {:?}", s.solutions);
+
+        // Position only: the pick reaches p within limits, and q's pitch is allowed.
+        let f = g.family(p, None).unwrap();
+        let pick = f.pick.expect("reachable");
+        prop_assert!(within(&model, &pick.q));
+        prop_assert!(dist(fk(&model, &pick.q).unwrap().trans, p) < TOL);
+        let phi = front_pitch(&t);
+        let branch = if (q[0] - f.branches[0].yaw).abs() < 1e-6 { 0 } else { 1 };
+        let allowed = f.branches[branch].pitch_intervals.iter().any(|&[from, to]| {
+            let x = from + (phi - from).rem_euclid(2.0 * PI);
+            x <= to + 1e-9 || (phi - from).abs() < 1e-9
+        });
+        prop_assert!(allowed, "pitch {phi} of q = {q:?} not in {:?}", f.branches[branch]);
+
+        // Full pose: the unique solution, exactly.
+        let r = g.solve_pose(&t, None).unwrap();
+        let sol = r.solution.expect("reachable pose");
+        prop_assert!(r.orientation_error < TOL);
+        let ts = fk(&model, &sol.q).unwrap();
+        prop_assert!(dist(ts.trans, p) < TOL && rot_angle(&ts, &t) < TOL);
+        prop_assert!(sol.q.iter().zip(&q).all(|(x, y)| (x - y).abs() < 1e-7), "{:?} vs {q:?}", sol.q);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Numeric IK, each task, on FK of random q: converged means FK within tolerance.
+    #[test]
+    fn numeric_meets_its_tolerances(q in q_in_limits()) {
+        let (model, _) = arm();
+        let t = fk(&model, &q).unwrap();
+        let axis = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
+        let opts = IkOptions::default();
+        for target in [Target::Pose(t), Target::Position(t.trans), Target::Axis { point: t.trans, axis }] {
+            let r = ik::solve(&model, &target, None, &opts).unwrap();
+            prop_assert!(r.converged, "{target:?}: {r:?}");
+            prop_assert!(within(&model, &r.q));
+            let ts = fk(&model, &r.q).unwrap();
+            prop_assert!(dist(ts.trans, t.trans) <= opts.position_tolerance);
+            let orient = match target {
+                Target::Pose(_) => rot_angle(&ts, &t),
+                Target::Axis { .. } => dist([ts.rot[0][0], ts.rot[1][0], ts.rot[2][0]], axis),
+                Target::Position(_) => 0.0,
+            };
+            prop_assert!(orient <= 1.01 * opts.orientation_tolerance);
+            prop_assert_eq!(r.position_error, dist(ts.trans, t.trans));
+        }
+    }
+
+    /// Every distinct solution numeric IK finds with many restarts is a closed-form branch.
+    #[test]
+    fn closed_form_finds_every_numeric_branch(q in q_in_limits()) {
+        let (model, g) = arm();
+        let t = fk(&model, &q).unwrap();
+        let axis = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
+        let opts = IkOptions { restarts: 30, all_solutions: true, ..IkOptions::default() };
+        let r = ik::solve(&model, &Target::Axis { point: t.trans, axis }, None, &opts).unwrap();
+        let closed = g.solve_with_pitch(t.trans, front_pitch(&t), None).unwrap();
+        for s in &r.solutions {
+            let matched = closed.solutions.iter().any(|c| {
+                c.within_limits() && c.q.iter().zip(s).all(|(a, b)| (a - b).abs() < 1e-6)
+            });
+            prop_assert!(matched, "numeric {s:?} is not among {:?}", closed.solutions);
+        }
+        prop_assert!(!r.solutions.is_empty());
+    }
+}
+
+#[test]
+fn geometry_is_read_from_any_door_and_refused_for_other_arms() {
+    let (_, g) = arm();
+    assert!((g.l0 - 0.5).abs() < 1e-15 && (g.l1 - 1.1).abs() < 1e-15 && (g.l3 - 0.5).abs() < 1e-15);
+    let seed = nut_arm(&NutArmParams {
+        lengths: [5.0, 11.0, 5.0],
+        ..NutArmParams::default()
+    })
+    .unwrap();
+    let gs = RrprGeometry::from_model(&seed).unwrap();
+    assert_eq!([gs.l0, gs.l1, gs.l3], [5.0, 11.0, 5.0]);
+    // The seed's printed elbow screw, v3 = (L0, 0, +L1), is not this family's arm.
+    let screws = [
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0, 0.5, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        [0.0, -1.0, 0.0, 0.5, 0.0, 1.1],
+    ];
+    let home = Se3::from_translation([1.6, 0.0, 0.5]);
+    let bad = nutarm_core::build::from_poe(&screws, &home, &Default::default()).unwrap();
+    let e = RrprGeometry::from_model(&bad).unwrap_err().to_string();
+    assert!(e.contains("nut-arm-shaped"), "{e}");
+}
+
+#[test]
+fn unreachable_targets_say_why_with_numbers() {
+    let (_, g) = arm();
+    // 3 m in front of the shoulder; the arm reaches L1 + 1 + L3 = 2.6 m.
+    let f = g.family([3.0, 0.0, 0.5], None).unwrap();
+    assert!(f.pick.is_none());
+    match f.reason {
+        Some(Unreachable::BeyondOuterReach { distance, reach }) => {
+            assert!((distance - 3.0).abs() < 1e-15 && (reach - 2.6).abs() < 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
+    // 0.3 m from the shoulder; folded with the slider at 0 the tool is L1 − L3 = 0.6 m away.
+    match g.family([0.0, 0.3, 0.5], None).unwrap().reason {
+        Some(Unreachable::InsideInnerReach { distance, reach }) => {
+            assert!((distance - 0.3).abs() < 1e-15 && (reach - 0.6).abs() < 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
+    // Shoulder limited to [0, 90°]: the elbow stays at or above the shoulder and the tool
+    // at most L3 = 0.5 m below it, so a point 1 m below the shoulder is blocked by it.
+    let mut limits = g.limits;
+    limits[1] = [0.0, FRAC_PI_2];
+    let tight = RrprGeometry::new([g.l0, g.l1, g.l3], limits).unwrap();
+    match tight.family([1.5, 0.0, -0.5], None).unwrap().reason {
+        Some(Unreachable::Blocked(hit)) => {
+            assert_eq!(hit.joint, 1);
+            assert!(hit.value < 0.0, "{hit:?}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // With a pitch: straight up at 2 m above the shoulder needs the elbow 1.5 m out of
+    // the boom's 2.1 m reach? No: straight up, elbow at 1.5 m, fine; pointing straight
+    // down puts the elbow 2.5 m up, beyond the boom's 2.1 m.
+    let s = g
+        .solve_with_pitch([0.0, 0.0, 2.5], -FRAC_PI_2, None)
+        .unwrap();
+    match s.reason {
+        Some(Unreachable::Blocked(hit)) => assert_eq!(hit.joint, 2),
+        other => panic!("{other:?}"),
+    }
+    assert!(s
+        .solutions
+        .iter()
+        .all(|s| s.q.iter().all(|v| v.is_finite())));
+}
+
+#[test]
+fn singular_targets_are_solved_without_nan() {
+    let (model, g) = arm();
+    let cases = [
+        ("boom straight up", [0.4, FRAC_PI_2, 0.5, -0.7]),
+        ("slider at 0", [1.0, 0.3, 0.0, 0.4]),
+        ("fully stretched", [-0.6, 0.2, 1.0, 0.0]),
+        ("fully stretched, straight up", [0.0, FRAC_PI_2, 1.0, 0.0]),
+        ("on the base axis", [0.7, FRAC_PI_2, 0.3, 0.0]),
+        ("elbow at its limit", [0.2, -0.3, 0.4, 179f64.to_radians()]),
+        ("yaw at ±π", [PI, 0.1, 0.2, 0.3]),
+    ];
+    for (what, q) in cases {
+        let t = fk(&model, &q).unwrap();
+        let f = g.family(t.trans, None).unwrap();
+        let pick = f.pick.unwrap_or_else(|| panic!("{what}: {:?}", f.reason));
+        assert!(pick.q.iter().all(|v| v.is_finite()), "{what}");
+        assert!(
+            dist(fk(&model, &pick.q).unwrap().trans, t.trans) < TOL,
+            "{what}"
+        );
+        for b in &f.branches {
+            assert!(
+                b.pitch_intervals.iter().flatten().all(|v| v.is_finite()),
+                "{what}"
+            );
+        }
+        let r = g.solve_pose(&t, None).unwrap();
+        let sol = r
+            .solution
+            .unwrap_or_else(|| panic!("{what}: {:?}", r.reason));
+        let ts = fk(&model, &sol.q).unwrap();
+        assert!(
+            dist(ts.trans, t.trans) < TOL && rot_angle(&ts, &t) < TOL,
+            "{what}: {:?}",
+            sol.q
+        );
+        let n = ik::solve(&model, &Target::Pose(t), None, &IkOptions::default()).unwrap();
+        assert!(
+            n.q.iter().all(|v| v.is_finite()) && n.position_error.is_finite(),
+            "{what}"
+        );
+    }
+    // On the axis the yaw is free: it is taken from the hint, and said so.
+    let p = fk(&model, &[0.0, FRAC_PI_2, 0.3, 0.0]).unwrap().trans;
+    let f = g.family(p, Some(&[1.2, 1.5, 0.3, 0.0])).unwrap();
+    assert!(f.yaw_free);
+    assert!((f.pick.unwrap().q[0] - 1.2).abs() < 1e-12);
+    // The target exactly at the shoulder: inside the inner reach, no NaN.
+    let f = g.family([0.0, 0.0, 0.5], None).unwrap();
+    assert!(matches!(
+        f.reason,
+        Some(Unreachable::InsideInnerReach { .. })
+    ));
+}
+
+#[test]
+fn the_fully_stretched_arm_has_a_single_pitch() {
+    let (model, g) = arm();
+    let t = fk(&model, &[0.3, 0.4, 1.0, 0.0]).unwrap();
+    let f = g.family(t.trans, None).unwrap();
+    let arcs: Vec<_> = f
+        .branches
+        .iter()
+        .flat_map(|b| b.pitch_intervals.clone())
+        .collect();
+    assert_eq!(arcs.len(), 1, "{arcs:?}");
+    assert!(
+        (arcs[0][1] - arcs[0][0]).abs() < 1e-6 && (arcs[0][0] - 0.4).abs() < 1e-6,
+        "{arcs:?}"
+    );
+}
+
+#[test]
+fn both_branches_are_reported_with_their_limit_status() {
+    let (model, g) = arm();
+    // Low and close: the back branch needs the boom over the back and down, which the
+    // shoulder's −89° allows only for some pitches; each branch says what blocks it.
+    let q = [0.5, 0.2, 0.3, -0.4];
+    let t = fk(&model, &q).unwrap();
+    let s = g.solve_with_pitch(t.trans, front_pitch(&t), None).unwrap();
+    assert_eq!(s.solutions[0].branch, Branch::Front);
+    assert_eq!(s.solutions[1].branch, Branch::Back);
+    assert!(s.solutions[0].within_limits());
+    let back = s.solutions[1];
+    assert!((back.q[0] - (0.5 - PI)).abs() < 1e-12, "{back:?}");
+    // Whatever its status, its kinematics is right: FK reaches the same point.
+    assert!(dist(fk(&model, &back.q).unwrap().trans, t.trans) < TOL);
+    if let Some(hit) = back.blocked {
+        let [lo, hi] = g.limits[hit.joint];
+        assert!(hit.value < lo || hit.value > hi);
+    }
+}
+
+#[test]
+fn numeric_ik_reports_unreachable_pose_honestly() {
+    let (model, _) = arm();
+    // A rolled tool: no 4-DOF configuration gives it.
+    let mut t = fk(&model, &[0.2, 0.3, 0.4, 0.5]).unwrap();
+    t = t.compose(&Se3::rotation_about([1.0, 0.0, 0.0], 0.5));
+    let r = ik::solve(
+        &model,
+        &Target::Pose(t),
+        None,
+        &IkOptions {
+            restarts: 2,
+            ..IkOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(!r.converged);
+    assert_ne!(r.stop, Stop::Converged);
+    assert!(r.orientation_error > 0.1);
+    assert!(within(&model, &r.q));
+    assert_eq!(r.restarts, 2);
+}
+
+#[test]
+fn numeric_ik_never_wraps_the_slider() {
+    let (model, _) = arm();
+    // Beyond reach: the slider must end at its upper limit, not wrapped or past it.
+    let r = ik::solve(
+        &model,
+        &Target::Position([3.5, 0.0, 0.5]),
+        None,
+        &IkOptions {
+            restarts: 0,
+            ..IkOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(!r.converged);
+    assert!((r.q[2] - 1.0).abs() < 1e-9, "{:?}", r.q);
+    assert!((r.position_error - 0.9).abs() < 1e-6, "{r:?}");
+}
+
+#[test]
+fn numeric_ik_works_for_other_chains() {
+    // A planar 3R arm from PoE screws: position task, redundant in the plane.
+    let screws = [
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, -2.0, 0.0],
+    ];
+    let home = Se3::from_translation([3.0, 0.0, 0.0]);
+    let model = nutarm_core::build::from_poe(&screws, &home, &Default::default()).unwrap();
+    let target = fk(&model, &[0.3, -1.1, 0.8]).unwrap().trans;
+    let r = ik::solve(
+        &model,
+        &Target::Position(target),
+        None,
+        &IkOptions::default(),
+    )
+    .unwrap();
+    assert!(r.converged, "{r:?}");
+    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= 1e-9);
+}
+
+#[test]
+fn the_seeds_gradient_descent_stops_on_its_rule() {
+    let g = RrprGeometry::from_model(
+        &nut_arm(&NutArmParams {
+            lengths: [5.0, 11.0, 5.0],
+            ..Default::default()
+        })
+        .unwrap(),
+    )
+    .unwrap();
+    let opts = ik::GradientOptions::default();
+    let r = ik::gradient_descent(&g, [16.0, 0.0, 6.0], &opts).unwrap();
+    assert!(r.threshold_met && !r.diverged);
+    assert_eq!(r.history.len(), r.iterations + 1);
+    // The last step was below the threshold: α‖∇E‖ < 1e-4 — so the error is small but
+    // far above 1e-9, as the seed found.
+    assert!(r.position_error > 1e-3 && r.position_error < 0.1, "{r:?}");
+    assert!(r.history.last().unwrap() < &r.history[0]);
+    let e = ik::gradient_descent(
+        &g,
+        [16.0, 0.0, 6.0],
+        &ik::GradientOptions {
+            stop: ik::GradientStop::Error,
+            ..opts
+        },
+    )
+    .unwrap();
+    assert!(e.threshold_met && *e.history.last().unwrap() < 1e-4);
+    // A rate far too large never settles; the answer stays finite and says so.
+    let d = ik::gradient_descent(
+        &g,
+        [16.0, 0.0, 6.0],
+        &ik::GradientOptions {
+            rate: 1.0,
+            max_iterations: 10_000,
+            ..opts
+        },
+    )
+    .unwrap();
+    assert!(!d.threshold_met && d.iterations <= 10_000);
+    assert!(
+        d.q.iter().all(|v| v.is_finite()) && d.position_error.is_finite() && d.position_error > 1.0
+    );
+}
+
+#[test]
+fn batches_match_single_solves() {
+    let (model, g) = arm();
+    let qs = [
+        [0.1, 0.2, 0.3, 0.4],
+        [-2.0, 1.0, 0.9, -1.5],
+        [3.0, -0.5, 0.0, 2.0],
+    ];
+    let mut points = Vec::new();
+    let mut poses = Vec::new();
+    for q in &qs {
+        let t = fk(&model, q).unwrap();
+        points.extend_from_slice(&t.trans);
+        let mut m = [0.0; 16];
+        t.write_matrix(&mut m);
+        poses.extend_from_slice(&m);
+    }
+    points.extend_from_slice(&[9.0, 0.0, 0.0]);
+    let mut q = vec![0.0; 16];
+    let mut status = vec![ik::batch::RowStatus::Solved; 4];
+    ik::batch::closed_form_positions(&g, &points, &mut q, &mut status).unwrap();
+    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    for k in 0..3 {
+        let single = g
+            .family([points[3 * k], points[3 * k + 1], points[3 * k + 2]], None)
+            .unwrap()
+            .pick
+            .unwrap();
+        assert_eq!(&q[4 * k..4 * k + 4], &single.q);
+    }
+    let mut q = vec![0.0; 12];
+    let mut err = vec![0.0; 3];
+    let mut status = vec![ik::batch::RowStatus::Solved; 3];
+    ik::batch::closed_form_poses(&g, &poses, &mut q, &mut err, &mut status).unwrap();
+    for (k, qk) in qs.iter().enumerate() {
+        assert!(q[4 * k..4 * k + 4]
+            .iter()
+            .zip(qk)
+            .all(|(a, b)| (a - b).abs() < 1e-9));
+    }
+}
