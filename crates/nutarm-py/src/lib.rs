@@ -4,6 +4,7 @@
 mod build;
 mod convert;
 mod errors;
+mod ik;
 mod robot;
 
 use pyo3::prelude::*;
@@ -12,6 +13,7 @@ use pyo3::prelude::*;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<robot::Robot>()?;
+    ik::register(m)?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

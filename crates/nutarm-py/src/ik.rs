@@ -1,0 +1,818 @@
+//! Inverse kinematics on `Robot`: `ik` (numeric for any chain, or the seed's gradient
+//! descent), `ik_batch`, and for nut-arm-shaped chains `ik_closed_form` (every branch
+//! with its limit status) and `ik_closed_form_batch`.
+
+use std::collections::BTreeMap;
+
+use numpy::{PyArray1, PyArrayDyn};
+use pyo3::prelude::*;
+
+use nutarm_core::algo::ik::{
+    self, batch::RowStatus, Branch, Family, GradientOptions, GradientStop, IkOptions,
+    PitchSolutions, PoseSolution, RrprGeometry, Solution, Target,
+};
+use nutarm_core::lie::Se3;
+use nutarm_core::Error;
+
+use crate::convert::{check_finite, new_array, read, shape_str};
+use crate::errors::{to_py, OrPy, ShapeError};
+use crate::robot::Robot;
+
+/// Batches at least this long release the GIL.
+const DETACH_ROWS: usize = 64;
+
+/// The outcome of one IK solve. `converged` is true only if the forward kinematics of
+/// `q` meets both tolerances; `reason` says in words why the solver stopped.
+#[pyclass(frozen, module = "nutarm", name = "IkResult")]
+pub struct IkResult {
+    q: Vec<f64>,
+    #[pyo3(get)]
+    converged: bool,
+    /// ‖p(q) − p*‖ in m.
+    #[pyo3(get)]
+    position_error: f64,
+    /// Angle (rad) to the target orientation (pose) or tool axis (axis); 0 for position.
+    #[pyo3(get)]
+    orientation_error: f64,
+    #[pyo3(get)]
+    iterations: usize,
+    #[pyo3(get)]
+    restarts: usize,
+    /// "converged", "iteration limit", "stalled", or for the gradient method
+    /// "threshold", "diverged".
+    #[pyo3(get)]
+    stop: &'static str,
+    #[pyo3(get)]
+    reason: String,
+    #[pyo3(get)]
+    method: &'static str,
+    solutions: Vec<Vec<f64>>,
+    /// The gradient method's ‖x(θ_k) − X‖ per iteration (planar, m); None for LM.
+    #[pyo3(get)]
+    history: Option<Vec<f64>>,
+}
+
+#[pymethods]
+impl IkResult {
+    /// The joint values (rad, m for prismatic joints), always within the limits for LM.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.q)
+    }
+
+    /// Every distinct converged solution found (with all_solutions=True, all restarts).
+    #[getter]
+    fn solutions<'py>(&self, py: Python<'py>) -> Vec<Bound<'py, PyArray1<f64>>> {
+        self.solutions
+            .iter()
+            .map(|s| PyArray1::from_slice(py, s))
+            .collect()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "IkResult(converged={}, position_error={:.3e}, orientation_error={:.3e}, iterations={}, \
+             restarts={}, stop='{}', q={:?})",
+            if self.converged { "True" } else { "False" },
+            self.position_error,
+            self.orientation_error,
+            self.iterations,
+            self.restarts,
+            self.stop,
+            self.q
+        )
+    }
+}
+
+/// Numeric IK for many targets: arrays with one row per target.
+#[pyclass(frozen, module = "nutarm", name = "IkBatchResult")]
+pub struct IkBatchResult {
+    rows: usize,
+    dof: usize,
+    q: Vec<f64>,
+    converged: Vec<bool>,
+    position_error: Vec<f64>,
+    orientation_error: Vec<f64>,
+    iterations: Vec<f64>,
+    #[pyo3(get)]
+    stop: Vec<&'static str>,
+}
+
+#[pymethods]
+impl IkBatchResult {
+    /// (N, dof) joint values.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.rows, self.dof], |o| {
+            o.copy_from_slice(&self.q);
+            Ok(())
+        })
+    }
+    /// (N,) bool: FK of that row meets both tolerances.
+    #[getter]
+    fn converged<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_slice(py, &self.converged)
+    }
+    #[getter]
+    fn position_error<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.position_error)
+    }
+    #[getter]
+    fn orientation_error<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.orientation_error)
+    }
+    #[getter]
+    fn iterations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.iterations)
+    }
+    fn __len__(&self) -> usize {
+        self.rows
+    }
+    fn __repr__(&self) -> String {
+        let ok = self.converged.iter().filter(|c| **c).count();
+        format!("IkBatchResult({} targets, {ok} converged)", self.rows)
+    }
+}
+
+/// One closed-form solution and whether the joint limits allow it.
+#[pyclass(frozen, module = "nutarm", name = "IkBranch")]
+pub struct IkBranch {
+    /// "front" (boom towards the target) or "back" (yaw + π, over the back).
+    #[pyo3(get)]
+    branch: &'static str,
+    q: [f64; 4],
+    #[pyo3(get)]
+    within_limits: bool,
+    /// The name of the first joint outside its limits, or None.
+    #[pyo3(get)]
+    blocked_by: Option<String>,
+    /// The limit it breaks, in words, or None.
+    #[pyo3(get)]
+    message: Option<String>,
+}
+
+#[pymethods]
+impl IkBranch {
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.q)
+    }
+    fn __repr__(&self) -> String {
+        match &self.message {
+            None => format!("IkBranch('{}', q={:?}, within limits)", self.branch, self.q),
+            Some(m) => format!("IkBranch('{}', q={:?}, {m})", self.branch, self.q),
+        }
+    }
+}
+
+/// Closed arcs (from, to) of tool pitch, rad.
+type Arcs = Vec<(f64, f64)>;
+
+/// The closed form's answer for a nut-arm-shaped chain.
+#[pyclass(frozen, module = "nutarm", name = "ClosedFormIk")]
+pub struct ClosedFormIk {
+    /// "pitch" (position + tool pitch), "position" or "pose".
+    #[pyo3(get)]
+    task: &'static str,
+    pick: Option<[f64; 4]>,
+    /// Every solution: both branches for "pitch"; for "position" each branch at its
+    /// own middle of its widest pitch arc; for "pose" the one solution.
+    #[pyo3(get)]
+    branches: Vec<Py<IkBranch>>,
+    /// For "position": allowed front-plane tool pitches (rad) per branch as
+    /// {"front": [(from, to), ...], "back": [...]} with from ∈ [−π, π) and to ≥ from; None otherwise.
+    #[pyo3(get)]
+    pitch_intervals: Option<BTreeMap<&'static str, Arcs>>,
+    /// True when the target is on the base axis and the yaw came from q_near (or 0).
+    #[pyo3(get)]
+    yaw_free: bool,
+    /// For "pose": angle (rad) between the reached and the target orientation.
+    #[pyo3(get)]
+    orientation_error: f64,
+    /// Why nothing within limits exists, with numbers; None if reachable.
+    #[pyo3(get)]
+    reason: Option<String>,
+}
+
+#[pymethods]
+impl ClosedFormIk {
+    /// The chosen solution within limits (None if unreachable): for "pitch" the front
+    /// branch if allowed, else the back; for "position" the family's pick; for "pose"
+    /// the unique solution.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.pick.map(|q| PyArray1::from_slice(py, &q))
+    }
+    #[getter]
+    fn reachable(&self) -> bool {
+        self.pick.is_some()
+    }
+    fn __repr__(&self) -> String {
+        match (&self.pick, &self.reason) {
+            (Some(q), _) => format!(
+                "ClosedFormIk(task='{}', q={q:?}, {} branches)",
+                self.task,
+                self.branches.len()
+            ),
+            (None, Some(r)) => format!("ClosedFormIk(task='{}', unreachable: {r})", self.task),
+            (None, None) => format!("ClosedFormIk(task='{}')", self.task),
+        }
+    }
+}
+
+/// The closed form's batch answer: q (N, 4) with NaN rows where unreachable.
+#[pyclass(frozen, module = "nutarm", name = "ClosedFormBatch")]
+pub struct ClosedFormBatch {
+    rows: usize,
+    q: Vec<f64>,
+    status: Vec<RowStatus>,
+    orientation_error: Option<Vec<f64>>,
+}
+
+fn status_name(s: RowStatus) -> &'static str {
+    match s {
+        RowStatus::Solved => "solved",
+        RowStatus::BeyondOuterReach => "beyond outer reach",
+        RowStatus::InsideInnerReach => "inside inner reach",
+        RowStatus::Blocked => "blocked by a joint limit",
+    }
+}
+
+#[pymethods]
+impl ClosedFormBatch {
+    /// (N, 4) joint values; rows that are unreachable are NaN (see `reachable`).
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.rows, 4], |o| {
+            o.copy_from_slice(&self.q);
+            Ok(())
+        })
+    }
+    #[getter]
+    fn reachable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        let r: Vec<bool> = self
+            .status
+            .iter()
+            .map(|s| *s == RowStatus::Solved)
+            .collect();
+        PyArray1::from_vec(py, r)
+    }
+    /// Per row: "solved", "beyond outer reach", "inside inner reach" or "blocked by a joint limit".
+    #[getter]
+    fn status(&self) -> Vec<&'static str> {
+        self.status.iter().map(|s| status_name(*s)).collect()
+    }
+    /// (N,) angles (rad) to the target orientations, for pose batches; None for positions.
+    #[getter]
+    fn orientation_error<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.orientation_error
+            .as_ref()
+            .map(|e| PyArray1::from_slice(py, e))
+    }
+    fn __len__(&self) -> usize {
+        self.rows
+    }
+}
+
+/// Target rows read from Python: (3,) points or (4, 4) poses, one or (N, ...).
+struct TargetRows {
+    /// 3 or 16 values per row.
+    per_row: usize,
+    values: Vec<f64>,
+    single: bool,
+}
+
+fn read_targets(obj: &Bound<'_, PyAny>, batch: bool) -> PyResult<TargetRows> {
+    let v = read(obj, "target")?;
+    let shape = v.shape();
+    let (per_row, single) = match shape.as_slice() {
+        [3] if !batch => (3, true),
+        [4, 4] if !batch => (16, true),
+        [_, 3] if batch => (3, false),
+        [_, 4, 4] if batch => (16, false),
+        _ => {
+            let want = if batch {
+                "(N, 3) positions or (N, 4, 4) poses"
+            } else {
+                "a 3-vector or a 4×4 pose"
+            };
+            return Err(ShapeError::new_err(format!(
+                "target has shape {}: give {want}",
+                shape_str(&shape)
+            )));
+        }
+    };
+    let values = v.as_slice().to_vec();
+    let lead = if single { vec![] } else { vec![shape[0]] };
+    check_finite(&values, per_row, &lead, "target")?;
+    if per_row == 16 {
+        for (k, m) in values.chunks_exact(16).enumerate() {
+            if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
+                return Err(to_py(Error::InvalidArgument(format!(
+                    "target{} has bottom row {:?}; a pose has (0, 0, 0, 1)",
+                    if single {
+                        String::new()
+                    } else {
+                        format!("[{k}]")
+                    },
+                    &m[12..16]
+                ))));
+            }
+        }
+    }
+    Ok(TargetRows {
+        per_row,
+        values,
+        single,
+    })
+}
+
+fn point(row: &[f64]) -> [f64; 3] {
+    [row[0], row[1], row[2]]
+}
+
+/// One row as a numeric target for `task`; `axis` is the axis task's direction(s).
+fn target_of(
+    task: &str,
+    row: &[f64],
+    axis: Option<[f64; 3]>,
+    tool_axis: [f64; 3],
+) -> PyResult<Target> {
+    let pose = (row.len() == 16).then(|| Se3::from_matrix_slice(row));
+    match (task, pose) {
+        ("pose", Some(t)) => Ok(Target::Pose(t)),
+        ("pose", None) => Err(ShapeError::new_err("task='pose' needs a 4×4 target pose")),
+        ("position", Some(t)) => Ok(Target::Position(t.trans)),
+        ("position", None) => Ok(Target::Position(point(row))),
+        ("axis", p) => {
+            let (pt, from_pose) = match p {
+                Some(t) => (t.trans, Some(t.act_vector(tool_axis))),
+                None => (point(row), None),
+            };
+            let axis = axis.or(from_pose).ok_or_else(|| {
+                to_py(Error::InvalidArgument(
+                    "task='axis' needs the approach direction: pass axis=(ax, ay, az) or a 4×4 target pose".into(),
+                ))
+            })?;
+            Ok(Target::Axis { point: pt, axis })
+        }
+        (other, _) => Err(to_py(Error::InvalidArgument(format!(
+            "task='{other}': give \"pose\", \"position\" or \"axis\" (position + tool axis)"
+        )))),
+    }
+}
+
+fn lm_reason(r: &ik::IkResult, opts: &IkOptions) -> String {
+    let attempts = format!("{} iterations, {} restarts", r.iterations, r.restarts);
+    match r.stop {
+        ik::Stop::Converged => format!(
+            "converged: position error {:.3e} m ≤ {:.1e} m, orientation error {:.3e} rad ≤ {:.1e} rad ({attempts})",
+            r.position_error, opts.position_tolerance, r.orientation_error, opts.orientation_tolerance
+        ),
+        stop => format!(
+            "not converged ({}): best position error {:.3e} m, orientation error {:.3e} rad, tolerances \
+             {:.1e} m and {:.1e} rad ({attempts}); the target may be out of reach or blocked by joint limits",
+            stop.name(),
+            r.position_error,
+            r.orientation_error,
+            opts.position_tolerance,
+            opts.orientation_tolerance
+        ),
+    }
+}
+
+fn to_branch(py: Python<'_>, s: &Solution, names: &[&str]) -> PyResult<Py<IkBranch>> {
+    let (blocked_by, message) = match s.blocked {
+        None => (None, None),
+        Some(hit) => (
+            Some(names[hit.joint].to_string()),
+            Some(ik::Unreachable::Blocked(hit).describe(names)),
+        ),
+    };
+    Py::new(
+        py,
+        IkBranch {
+            branch: s.branch.name(),
+            q: s.q,
+            within_limits: s.within_limits(),
+            blocked_by,
+            message,
+        },
+    )
+}
+
+fn vec3(v: Option<Vec<f64>>, what: &str) -> PyResult<Option<[f64; 3]>> {
+    match v {
+        None => Ok(None),
+        Some(v) if v.len() == 3 => Ok(Some([v[0], v[1], v[2]])),
+        Some(v) => Err(ShapeError::new_err(format!(
+            "{what} has {} values, give 3",
+            v.len()
+        ))),
+    }
+}
+
+impl Robot {
+    fn geometry(&self) -> PyResult<RrprGeometry> {
+        RrprGeometry::from_model(&self.model).or_py()
+    }
+
+    fn names(&self) -> Vec<&str> {
+        self.model
+            .joints()
+            .iter()
+            .map(|j| j.name.as_str())
+            .collect()
+    }
+
+    fn q_near(&self, q: Option<Vec<f64>>, what: &str) -> PyResult<Option<Vec<f64>>> {
+        if let Some(q) = &q {
+            self.model.check_q(q).map_err(|e| match e {
+                Error::Shape { got, .. } => ShapeError::new_err(format!(
+                    "{what} has {got} values, the arm has {} joints",
+                    self.model.dof()
+                )),
+                e => to_py(e),
+            })?;
+        }
+        Ok(q)
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// Inverse kinematics. `task` is "pose" (target a 4×4 base_T_tool), "position"
+    /// (a 3-vector, or a pose whose position is used) or "axis" (a point and the tool
+    /// axis' direction: give `axis=`, or a pose whose `tool_axis` column is used).
+    ///
+    /// method="lm": damped least squares (Levenberg–Marquardt) for any chain, joint
+    /// limits kept inside the iteration, from `q0` (default 0 within limits) and then
+    /// up to `restarts` seeded random starts; `all_solutions=True` spends them all and
+    /// collects the distinct solutions. Converged means FK within position_tolerance
+    /// (m) and orientation_tolerance (rad).
+    ///
+    /// method="gradient": the seed report's gradient descent on the planar (radial,
+    /// height) position from θ = 0 with `rate` and stopping `threshold`
+    /// (gradient_stop="step": ‖θ_{k+1} − θ_k‖, the seed's rule; "error": ‖x − X‖), yaw
+    /// from atan2; nut-arm-shaped chains and task="position" only; `history` holds its
+    /// error per iteration.
+    #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *, position_tolerance = 1e-9,
+                        orientation_tolerance = 1e-9, max_iterations = None, restarts = 20, seed = 0,
+                        tool_axis = None, axis = None, all_solutions = false, rate = 1e-3,
+                        threshold = 1e-4, gradient_stop = "step"))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik(
+        &self,
+        py: Python<'_>,
+        target: &Bound<'_, PyAny>,
+        task: &str,
+        q0: Option<Vec<f64>>,
+        method: &str,
+        position_tolerance: f64,
+        orientation_tolerance: f64,
+        max_iterations: Option<usize>,
+        restarts: usize,
+        seed: u64,
+        tool_axis: Option<Vec<f64>>,
+        axis: Option<Vec<f64>>,
+        all_solutions: bool,
+        rate: f64,
+        threshold: f64,
+        gradient_stop: &str,
+    ) -> PyResult<IkResult> {
+        let rows = read_targets(target, false)?;
+        let q0 = self.q_near(q0, "q0")?;
+        match method {
+            "lm" => {
+                let opts = IkOptions {
+                    position_tolerance,
+                    orientation_tolerance,
+                    max_iterations: max_iterations.unwrap_or(100),
+                    restarts,
+                    seed,
+                    tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
+                    all_solutions,
+                };
+                let t = target_of(task, &rows.values, vec3(axis, "axis")?, opts.tool_axis)?;
+                let model = &*self.model;
+                let r = py.detach(|| ik::solve(model, &t, q0.as_deref(), &opts)).or_py()?;
+                Ok(IkResult {
+                    converged: r.converged,
+                    position_error: r.position_error,
+                    orientation_error: r.orientation_error,
+                    iterations: r.iterations,
+                    restarts: r.restarts,
+                    stop: r.stop.name(),
+                    reason: lm_reason(&r, &opts),
+                    method: "lm",
+                    q: r.q,
+                    solutions: r.solutions,
+                    history: None,
+                })
+            }
+            "gradient" => {
+                if task != "position" {
+                    return Err(to_py(Error::InvalidArgument(format!(
+                        "method='gradient' (the seed's method) solves task='position' only, not '{task}'"
+                    ))));
+                }
+                let stop = match gradient_stop {
+                    "step" => GradientStop::Step,
+                    "error" => GradientStop::Error,
+                    other => {
+                        return Err(to_py(Error::InvalidArgument(format!(
+                            "gradient_stop='{other}': give \"step\" (the seed's rule) or \"error\""
+                        ))))
+                    }
+                };
+                let g = self.geometry()?;
+                let p = if rows.per_row == 16 { Se3::from_matrix_slice(&rows.values).trans } else { point(&rows.values) };
+                let opts = GradientOptions { rate, threshold, stop, max_iterations: max_iterations.unwrap_or(1_000_000) };
+                let r = py.detach(|| ik::gradient_descent(&g, p, &opts)).or_py()?;
+                let converged = r.position_error <= position_tolerance && r.blocked.is_none();
+                let rule = match stop {
+                    GradientStop::Step => "‖θ_{k+1} − θ_k‖",
+                    GradientStop::Error => "‖x − X‖",
+                };
+                let mut reason = if r.diverged {
+                    format!("diverged after {} iterations: rate {rate} is too large", r.iterations)
+                } else if r.threshold_met {
+                    format!("stopped after {} iterations: {rule} < {threshold} (the seed's rule)", r.iterations)
+                } else {
+                    format!("stopped at the budget of {} iterations", r.iterations)
+                };
+                reason += &format!(
+                    "; position error {:.3e} m {} the tolerance {:.1e} m",
+                    r.position_error,
+                    if r.position_error <= position_tolerance { "within" } else { "above" },
+                    position_tolerance
+                );
+                if let Some(hit) = r.blocked {
+                    reason += &format!("; {}", ik::Unreachable::Blocked(hit).describe(&self.names()));
+                }
+                Ok(IkResult {
+                    q: r.q.to_vec(),
+                    converged,
+                    position_error: r.position_error,
+                    orientation_error: 0.0,
+                    iterations: r.iterations,
+                    restarts: 0,
+                    stop: if r.diverged { "diverged" } else if r.threshold_met { "threshold" } else { "iteration limit" },
+                    reason,
+                    method: "gradient",
+                    solutions: if converged { vec![r.q.to_vec()] } else { vec![] },
+                    history: Some(r.history),
+                })
+            }
+            other => Err(to_py(Error::InvalidArgument(format!(
+                "method='{other}': give \"lm\" (Levenberg–Marquardt) or \"gradient\" (the seed's method)"
+            )))),
+        }
+    }
+
+    /// Numeric IK (Levenberg–Marquardt) for many targets at once, in Rust on all cores
+    /// with the GIL released: `targets` (N, 3) positions or (N, 4, 4) poses; `axis`
+    /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik`.
+    #[pyo3(signature = (targets, task = "pose", q0 = None, *, position_tolerance = 1e-9,
+                        orientation_tolerance = 1e-9, max_iterations = 100, restarts = 20, seed = 0,
+                        tool_axis = None, axis = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik_batch(
+        &self,
+        py: Python<'_>,
+        targets: &Bound<'_, PyAny>,
+        task: &str,
+        q0: Option<Vec<f64>>,
+        position_tolerance: f64,
+        orientation_tolerance: f64,
+        max_iterations: usize,
+        restarts: usize,
+        seed: u64,
+        tool_axis: Option<Vec<f64>>,
+        axis: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<IkBatchResult> {
+        let rows = read_targets(targets, true)?;
+        let q0 = self.q_near(q0, "q0")?;
+        let n = rows.values.len() / rows.per_row;
+        let opts = IkOptions {
+            position_tolerance,
+            orientation_tolerance,
+            max_iterations,
+            restarts,
+            seed,
+            tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
+            all_solutions: false,
+        };
+        let axes: Option<Vec<f64>> = match axis {
+            None => None,
+            Some(a) => {
+                let v = read(a, "axis")?;
+                let flat = v.as_slice().to_vec();
+                match v.shape().as_slice() {
+                    [3] => Some(flat.iter().copied().cycle().take(3 * n).collect()),
+                    [m, 3] if *m == n => Some(flat),
+                    s => {
+                        return Err(ShapeError::new_err(format!(
+                            "axis has shape {}: give (3,) or ({n}, 3)",
+                            shape_str(s)
+                        )))
+                    }
+                }
+            }
+        };
+        let list: Vec<Target> = rows
+            .values
+            .chunks_exact(rows.per_row)
+            .enumerate()
+            .map(|(k, row)| {
+                target_of(
+                    task,
+                    row,
+                    axes.as_ref().map(|a| point(&a[3 * k..])),
+                    opts.tool_axis,
+                )
+            })
+            .collect::<PyResult<_>>()?;
+        let model = &*self.model;
+        let solve = || ik::batch::solve_many(model, &list, q0.as_deref(), &opts);
+        let results = if n >= DETACH_ROWS {
+            py.detach(solve)
+        } else {
+            solve()
+        }
+        .or_py()?;
+        Ok(IkBatchResult {
+            rows: n,
+            dof: model.dof(),
+            q: results.iter().flat_map(|r| r.q.iter().copied()).collect(),
+            converged: results.iter().map(|r| r.converged).collect(),
+            position_error: results.iter().map(|r| r.position_error).collect(),
+            orientation_error: results.iter().map(|r| r.orientation_error).collect(),
+            iterations: results.iter().map(|r| r.iterations as f64).collect(),
+            stop: results.iter().map(|r| r.stop.name()).collect(),
+        })
+    }
+
+    /// Closed-form IK for nut-arm-shaped chains (base yaw, then pitch–slide–pitch in
+    /// a vertical plane), exact and with every branch:
+    /// - a 3-vector with `pitch` (rad; the tool axis' elevation in the vertical plane
+    ///   through the target, i.e. q1 + q3 of the front branch): both branches, front
+    ///   (boom towards the target) and back (yaw + π, mirrored pitch), each flagged;
+    /// - a 3-vector alone: the family over the tool pitch, the allowed pitch intervals
+    ///   per branch and one pick (with `q_near`: its side and tool pitch if allowed,
+    ///   else the nearest allowed pitch; without: the middle of the widest interval);
+    /// - a 4×4 pose: the unique solution, or the nearest reachable orientation and
+    ///   `orientation_error`, how far off it is.
+    ///
+    /// On the base axis the yaw is free: it comes from `q_near` (or 0) and `yaw_free`
+    /// says so. Unreachable targets get a `reason` with numbers.
+    #[pyo3(signature = (target, pitch = None, q_near = None))]
+    fn ik_closed_form(
+        &self,
+        py: Python<'_>,
+        target: &Bound<'_, PyAny>,
+        pitch: Option<f64>,
+        q_near: Option<Vec<f64>>,
+    ) -> PyResult<ClosedFormIk> {
+        let g = self.geometry()?;
+        let rows = read_targets(target, false)?;
+        let near = self
+            .q_near(q_near, "q_near")?
+            .map(|q| [q[0], q[1], q[2], q[3]]);
+        let names = self.names();
+        let describe = |r: Option<ik::Unreachable>| r.map(|r| r.describe(&names));
+        debug_assert!(rows.single);
+        if rows.per_row == 16 {
+            if pitch.is_some() {
+                return Err(to_py(Error::InvalidArgument(
+                    "pitch is given by the pose's orientation; pass a 3-vector to set it".into(),
+                )));
+            }
+            let PoseSolution {
+                solution,
+                orientation_error,
+                yaw_free,
+                reason,
+            } = g
+                .solve_pose(&Se3::from_matrix_slice(&rows.values), near.as_ref())
+                .or_py()?;
+            let branches = solution
+                .iter()
+                .map(|s| to_branch(py, s, &names))
+                .collect::<PyResult<_>>()?;
+            return Ok(ClosedFormIk {
+                task: "pose",
+                pick: solution.map(|s| s.q),
+                branches,
+                pitch_intervals: None,
+                yaw_free,
+                orientation_error,
+                reason: describe(reason),
+            });
+        }
+        let p = point(&rows.values);
+        if let Some(phi) = pitch {
+            let PitchSolutions {
+                solutions,
+                yaw_free,
+                reason,
+            } = g.solve_with_pitch(p, phi, near.as_ref()).or_py()?;
+            let pick = solutions.iter().find(|s| s.within_limits()).map(|s| s.q);
+            let branches = solutions
+                .iter()
+                .map(|s| to_branch(py, s, &names))
+                .collect::<PyResult<_>>()?;
+            return Ok(ClosedFormIk {
+                task: "pitch",
+                pick,
+                branches,
+                pitch_intervals: None,
+                yaw_free,
+                orientation_error: 0.0,
+                reason: describe(reason),
+            });
+        }
+        let Family {
+            branches: families,
+            yaw_free,
+            pick,
+            reason,
+        } = g.family(p, near.as_ref()).or_py()?;
+        let mut branches = Vec::new();
+        for f in &families {
+            // Each branch at the middle of its own widest arc, to show it.
+            if let Some(&[from, to]) = f
+                .pitch_intervals
+                .iter()
+                .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
+            {
+                let s = g
+                    .solve_with_pitch(p, 0.5 * (from + to), near.as_ref())
+                    .or_py()?;
+                let k = if f.branch == Branch::Front { 0 } else { 1 };
+                branches.push(to_branch(py, &s.solutions[k], &names)?);
+            }
+        }
+        let intervals = families
+            .iter()
+            .map(|f| {
+                (
+                    f.branch.name(),
+                    f.pitch_intervals.iter().map(|a| (a[0], a[1])).collect(),
+                )
+            })
+            .collect();
+        Ok(ClosedFormIk {
+            task: "position",
+            pick: pick.map(|s| s.q),
+            branches,
+            pitch_intervals: Some(intervals),
+            yaw_free,
+            orientation_error: 0.0,
+            reason: describe(reason),
+        })
+    }
+
+    /// Closed-form IK for many targets in Rust on all cores, GIL released: (N, 3)
+    /// positions (each the family's default pick) or (N, 4, 4) poses.
+    fn ik_closed_form_batch(
+        &self,
+        py: Python<'_>,
+        targets: &Bound<'_, PyAny>,
+    ) -> PyResult<ClosedFormBatch> {
+        let g = self.geometry()?;
+        let rows = read_targets(targets, true)?;
+        let n = rows.values.len() / rows.per_row;
+        let mut q = vec![0.0; 4 * n];
+        let mut status = vec![RowStatus::Solved; n];
+        let values = &rows.values;
+        if rows.per_row == 3 {
+            py.detach(|| ik::batch::closed_form_positions(&g, values, &mut q, &mut status))
+                .or_py()?;
+            return Ok(ClosedFormBatch {
+                rows: n,
+                q,
+                status,
+                orientation_error: None,
+            });
+        }
+        let mut err = vec![0.0; n];
+        py.detach(|| ik::batch::closed_form_poses(&g, values, &mut q, &mut err, &mut status))
+            .or_py()?;
+        Ok(ClosedFormBatch {
+            rows: n,
+            q,
+            status,
+            orientation_error: Some(err),
+        })
+    }
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<IkResult>()?;
+    m.add_class::<IkBatchResult>()?;
+    m.add_class::<IkBranch>()?;
+    m.add_class::<ClosedFormIk>()?;
+    m.add_class::<ClosedFormBatch>()?;
+    Ok(())
+}
