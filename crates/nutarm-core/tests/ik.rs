@@ -454,6 +454,21 @@ fn batches_match_single_solves() {
             .unwrap();
         assert_eq!(&q[4 * k..4 * k + 4], &single.q);
     }
+    let pitches: Vec<f64> = qs
+        .iter()
+        .map(|q| front_pitch(&fk(&model, q).unwrap()))
+        .chain([0.0])
+        .collect();
+    let mut q = vec![0.0; 16];
+    ik::batch::closed_form_with_pitch(&g, &points, &pitches, &mut q, &mut status).unwrap();
+    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    assert!(q[12..].iter().all(|v| v.is_nan()));
+    for (k, qk) in qs.iter().enumerate() {
+        assert!(q[4 * k..4 * k + 4]
+            .iter()
+            .zip(qk)
+            .all(|(a, b)| (a - b).abs() < 1e-9));
+    }
     let mut q = vec![0.0; 12];
     let mut err = vec![0.0; 3];
     let mut status = vec![ik::batch::RowStatus::Solved; 3];

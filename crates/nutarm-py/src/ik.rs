@@ -774,11 +774,14 @@ impl Robot {
     }
 
     /// Closed-form IK for many targets in Rust on all cores, GIL released: (N, 3)
-    /// positions (each the family's default pick) or (N, 4, 4) poses.
+    /// positions (each the family's default pick, or with `pitch` — one number or (N,)
+    /// — the first branch within limits, front before back) or (N, 4, 4) poses.
+    #[pyo3(signature = (targets, pitch = None))]
     fn ik_closed_form_batch(
         &self,
         py: Python<'_>,
         targets: &Bound<'_, PyAny>,
+        pitch: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<ClosedFormBatch> {
         let g = self.geometry()?;
         let rows = read_targets(targets, true)?;
@@ -786,24 +789,47 @@ impl Robot {
         let mut q = vec![0.0; 4 * n];
         let mut status = vec![RowStatus::Solved; n];
         let values = &rows.values;
-        if rows.per_row == 3 {
-            py.detach(|| ik::batch::closed_form_positions(&g, values, &mut q, &mut status))
+        if rows.per_row == 16 {
+            if pitch.is_some() {
+                return Err(to_py(Error::InvalidArgument(
+                    "pitch is given by the poses' orientations; pass (N, 3) positions to set it"
+                        .into(),
+                )));
+            }
+            let mut err = vec![0.0; n];
+            py.detach(|| ik::batch::closed_form_poses(&g, values, &mut q, &mut err, &mut status))
                 .or_py()?;
             return Ok(ClosedFormBatch {
                 rows: n,
                 q,
                 status,
-                orientation_error: None,
+                orientation_error: Some(err),
             });
         }
-        let mut err = vec![0.0; n];
-        py.detach(|| ik::batch::closed_form_poses(&g, values, &mut q, &mut err, &mut status))
-            .or_py()?;
+        match pitch {
+            None => py
+                .detach(|| ik::batch::closed_form_positions(&g, values, &mut q, &mut status))
+                .or_py()?,
+            Some(pitch) => {
+                let v = read(pitch, "pitch")?;
+                let pitches = v.as_slice();
+                if pitches.len() != 1 && pitches.len() != n {
+                    return Err(ShapeError::new_err(format!(
+                        "pitch has shape {}: give one number or one per target ({n},)",
+                        shape_str(&v.shape())
+                    )));
+                }
+                py.detach(|| {
+                    ik::batch::closed_form_with_pitch(&g, values, pitches, &mut q, &mut status)
+                })
+                .or_py()?
+            }
+        }
         Ok(ClosedFormBatch {
             rows: n,
             q,
             status,
-            orientation_error: Some(err),
+            orientation_error: None,
         })
     }
 }

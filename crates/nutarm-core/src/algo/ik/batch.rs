@@ -84,6 +84,56 @@ type PoseRows<'a> = (
     (&'a mut [f64], (&'a mut [f64], &'a mut [RowStatus])),
 );
 
+/// Position + front-plane pitch per row (`pitches` one per row, or one for all): the
+/// first branch within limits (front before back) into `q` (NaN where none is) and the
+/// row's status.
+pub fn closed_form_with_pitch(
+    g: &RrprGeometry,
+    points: &[f64],
+    pitches: &[f64],
+    q: &mut [f64],
+    status: &mut [RowStatus],
+) -> Result<()> {
+    let rows = points.len() / 3;
+    check_len("points", points.len(), rows, 3)?;
+    if pitches.len() != 1 {
+        check_len("pitch", pitches.len(), rows, 1)?;
+    }
+    check_len("q", q.len(), rows, 4)?;
+    check_len("status", status.len(), rows, 1)?;
+    crate::error::check_finite("points", points)?;
+    crate::error::check_finite("pitch", pitches)?;
+    let run = |(task, (pc, (qc, sc))): (usize, PitchRows<'_>)| -> Result<()> {
+        let rows = pc
+            .chunks_exact(3)
+            .zip(qc.chunks_exact_mut(4))
+            .zip(sc.iter_mut());
+        for (k, ((p, qr), s)) in rows.enumerate() {
+            let phi = if pitches.len() == 1 {
+                pitches[0]
+            } else {
+                pitches[task * ROWS_PER_TASK + k]
+            };
+            let r = g.solve_with_pitch([p[0], p[1], p[2]], phi, None)?;
+            let best = r.solutions.iter().find(|s| s.within_limits());
+            qr.copy_from_slice(&best.map_or([f64::NAN; 4], |s| s.q));
+            *s = RowStatus::of(r.reason);
+        }
+        Ok(())
+    };
+    points
+        .par_chunks(3 * ROWS_PER_TASK)
+        .zip(
+            q.par_chunks_mut(4 * ROWS_PER_TASK)
+                .zip(status.par_chunks_mut(ROWS_PER_TASK)),
+        )
+        .enumerate()
+        .try_for_each(run)
+}
+
+/// One task's share of a pitch batch: points, q, statuses.
+type PitchRows<'a> = (&'a [f64], (&'a mut [f64], &'a mut [RowStatus]));
+
 /// Full-pose closed form per row of `poses` (16 values each, row-major 4×4): q (NaN
 /// where unreachable), the orientation error (rad) and the status.
 pub fn closed_form_poses(

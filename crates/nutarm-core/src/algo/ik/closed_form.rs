@@ -602,6 +602,9 @@ impl RrprGeometry {
         check_finite("target rotation", &target.rot.concat())?;
         let r = &target.rot;
         let p = target.trans;
+        if let Some(exact) = self.solve_reachable_pose(target, near) {
+            return Ok(exact);
+        }
         let on_axis = self.yaw_of(p, Some(0.0)).1;
         let mut hint = near.copied();
         if on_axis {
@@ -653,6 +656,43 @@ impl RrprGeometry {
             solution,
             orientation_error,
             yaw_free: family.yaw_free,
+            reason: None,
+        })
+    }
+}
+
+impl RrprGeometry {
+    /// The fast path of `solve_pose` for a pose the arm reaches exactly: a reachable
+    /// orientation Rz(q0) R₋y(ψ) gives q0 from its horizontal y axis and ψ from its x
+    /// axis, and the position then gives q1, q2, q3. `None` when the pose is not
+    /// reached within 1e-9 m and 1e-9 rad inside the limits, which the general path then
+    /// sorts out.
+    fn solve_reachable_pose(&self, target: &Se3, near: Option<&[f64; 4]>) -> Option<PoseSolution> {
+        let (r, p) = (&target.rot, target.trans);
+        let (ys, yc) = (-r[0][1], r[1][1]);
+        if ys.hypot(yc) < 0.5 {
+            return None;
+        }
+        let yaw = ys.atan2(yc);
+        let r0 = rz_t_mul(yaw, r);
+        let psi = (r0[2][0] - r0[0][2]).atan2(r0[0][0] + r0[2][2]);
+        // The target's signed radius in the plane at this yaw: negative is behind.
+        let (sy, cy) = yaw.sin_cos();
+        let radius = p[0] * cy + p[1] * sy;
+        let near_q = near.copied().unwrap_or([f64::NAN; 4]);
+        let mut s = self.branch_solution(Branch::Front, yaw, radius, p[2] - self.l0, psi, &near_q);
+        let (_, yaw_free, _) = self.yaw_of(p, Some(yaw));
+        if radius < 0.0 && !yaw_free {
+            s.branch = Branch::Back;
+        }
+        let reached = self.fk(&s.q);
+        let dp = norm(crate::lie::vec_sub(reached.trans, p));
+        let dr = norm(log_so3(&mat_t_mul(&reached.rot, r)));
+        let size = 1.0 + norm(p);
+        (s.within_limits() && dp <= 1e-9 * size && dr <= 1e-9).then_some(PoseSolution {
+            solution: Some(s),
+            orientation_error: dr,
+            yaw_free,
             reason: None,
         })
     }
