@@ -6,7 +6,12 @@ radians for angles, metres for prismatic joints. Jacobian frames are always name
 """
 
 from nutarm._core import (
+    ClosedFormBatch,
+    ClosedFormIk,
     ConventionError,
+    IkBatchResult,
+    IkBranch,
+    IkResult,
     JointLimitError,
     JointLimitWarning,
     ModelError,
@@ -18,7 +23,12 @@ from nutarm._core import (
 )
 
 __all__ = [
+    "ClosedFormBatch",
+    "ClosedFormIk",
     "ConventionError",
+    "IkBatchResult",
+    "IkBranch",
+    "IkResult",
     "JointLimitError",
     "JointLimitWarning",
     "ModelError",

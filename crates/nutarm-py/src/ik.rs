@@ -2,10 +2,9 @@
 //! descent), `ik_batch`, and for nut-arm-shaped chains `ik_closed_form` (every branch
 //! with its limit status) and `ik_closed_form_batch`.
 
-use std::collections::BTreeMap;
-
 use numpy::{PyArray1, PyArrayDyn};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use nutarm_core::algo::ik::{
     self, batch::RowStatus, Branch, Family, GradientOptions, GradientStop, IkOptions,
@@ -181,8 +180,7 @@ pub struct ClosedFormIk {
     branches: Vec<Py<IkBranch>>,
     /// For "position": allowed front-plane tool pitches (rad) per branch as
     /// {"front": [(from, to), ...], "back": [...]} with from ∈ [−π, π) and to ≥ from; None otherwise.
-    #[pyo3(get)]
-    pitch_intervals: Option<BTreeMap<&'static str, Arcs>>,
+    pitch_intervals: Option<Vec<(&'static str, Arcs)>>,
     /// True when the target is on the base axis and the yaw came from q_near (or 0).
     #[pyo3(get)]
     yaw_free: bool,
@@ -206,6 +204,20 @@ impl ClosedFormIk {
     #[getter]
     fn reachable(&self) -> bool {
         self.pick.is_some()
+    }
+    /// For "position": the allowed front-plane tool pitches (rad) per branch,
+    /// {"front": [(from, to), ...], "back": [...]}, from ∈ [−π, π) and to ≥ from (a
+    /// single point has from = to); None for the other tasks.
+    #[getter]
+    fn pitch_intervals<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(arcs) = &self.pitch_intervals else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        for (side, a) in arcs {
+            d.set_item(side, a.clone())?;
+        }
+        Ok(Some(d))
     }
     fn __repr__(&self) -> String {
         match (&self.pick, &self.reason) {
@@ -740,17 +752,25 @@ impl Robot {
         } = g.family(p, near.as_ref()).or_py()?;
         let mut branches = Vec::new();
         for f in &families {
-            // Each branch at the middle of its own widest arc, to show it.
-            if let Some(&[from, to]) = f
-                .pitch_intervals
-                .iter()
-                .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
-            {
-                let s = g
-                    .solve_with_pitch(p, 0.5 * (from + to), near.as_ref())
-                    .or_py()?;
-                let k = if f.branch == Branch::Front { 0 } else { 1 };
-                branches.push(to_branch(py, &s.solutions[k], &names)?);
+            // The pick on its own branch; the other branch at the middle of its widest arc.
+            let shown = match pick {
+                Some(s) if s.branch == f.branch => Some(s),
+                _ => match f
+                    .pitch_intervals
+                    .iter()
+                    .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
+                {
+                    Some(&[from, to]) => {
+                        let s = g
+                            .solve_with_pitch(p, 0.5 * (from + to), near.as_ref())
+                            .or_py()?;
+                        Some(s.solutions[if f.branch == Branch::Front { 0 } else { 1 }])
+                    }
+                    None => None,
+                },
+            };
+            if let Some(s) = shown {
+                branches.push(to_branch(py, &s, &names)?);
             }
         }
         let intervals = families

@@ -9,9 +9,9 @@ import argparse
 import sys
 
 from nutarm import NutarmError
-from nutarm.cli import fk, jacobian, report, statics
+from nutarm.cli import fk, ik, jacobian, report, statics
 
-COMMANDS = [fk, jacobian, statics, report]
+COMMANDS = [fk, jacobian, statics, ik, report]
 
 
 def build_parser() -> argparse.ArgumentParser:
