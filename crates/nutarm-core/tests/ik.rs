@@ -205,9 +205,29 @@ fn unreachable_targets_say_why_with_numbers() {
         }
         other => panic!("{other:?}"),
     }
-    // With a pitch: straight up at 2 m above the shoulder needs the elbow 1.5 m out of
-    // the boom's 2.1 m reach? No: straight up, elbow at 1.5 m, fine; pointing straight
-    // down puts the elbow 2.5 m up, beyond the boom's 2.1 m.
+    // Yaw limited to ±0.5 rad: a target at yaw 0.2 has no back branch, one at yaw 2.0
+    // (back branch at 2.0 − π) has neither, and the yaw is named.
+    let mut limits = g.limits;
+    limits[0] = [-0.5, 0.5];
+    let narrow = RrprGeometry::new([g.l0, g.l1, g.l3], limits).unwrap();
+    let f = narrow
+        .family([1.2 * 0.2f64.cos(), 1.2 * 0.2f64.sin(), 0.8], None)
+        .unwrap();
+    assert!(
+        f.pick.is_some()
+            && f.branches[1].pitch_intervals.is_empty()
+            && !f.branches[0].pitch_intervals.is_empty()
+    );
+    match narrow
+        .family([1.2 * 2.0f64.cos(), 1.2 * 2.0f64.sin(), 0.8], None)
+        .unwrap()
+        .reason
+    {
+        Some(Unreachable::Blocked(hit)) => assert_eq!((hit.joint, hit.value), (0, 2.0)),
+        other => panic!("{other:?}"),
+    }
+    // With a pitch: 2 m above the shoulder with the tool pointing straight down puts the
+    // elbow 2.5 m up, beyond the boom's L1 + 1 = 2.1 m: the slider blocks both branches.
     let s = g
         .solve_with_pitch([0.0, 0.0, 2.5], -FRAC_PI_2, None)
         .unwrap();

@@ -57,7 +57,9 @@ pub struct RrprGeometry {
 pub enum Branch {
     /// The boom leans towards the target: q0 = atan2(py, px).
     Front,
-    /// The boom reaches over the back: q0 + π and the mirrored pitch.
+    /// The base turned half a turn away from the target: q0 + π and the mirrored
+    /// pitch. The boom leans back over the base (|q1| > 90°) or the elbow folds the
+    /// tool back to the target, where the limits allow.
     Back,
 }
 
@@ -374,18 +376,15 @@ impl RrprGeometry {
         let (yaw, yaw_free, rho) = self.yaw_of(p, near[0].is_finite().then_some(near[0]));
         let h = p[2] - self.l0;
         let solutions = Branch::BOTH.map(|b| self.branch_solution(b, yaw, rho, h, phi, &near));
-        let reason = if solutions.iter().any(Solution::within_limits) {
-            None
-        } else {
-            Some(self.reach_reason(rho.hypot(h)).unwrap_or_else(|| {
-                let hit = solutions[0].blocked.or(solutions[1].blocked);
-                Unreachable::Blocked(hit.unwrap_or(LimitHit {
-                    joint: 0,
-                    value: yaw,
-                    lower: 0.0,
-                    upper: 0.0,
-                }))
-            }))
+        // Neither branch within limits: out of reach, else the first blocked joint.
+        let reason = match solutions.iter().any(Solution::within_limits) {
+            true => None,
+            false => self.reach_reason(rho.hypot(h)).or_else(|| {
+                solutions
+                    .iter()
+                    .find_map(|s| s.blocked)
+                    .map(Unreachable::Blocked)
+            }),
         };
         Ok(PitchSolutions {
             solutions,
@@ -444,9 +443,11 @@ impl RrprGeometry {
                 push_cos(psi_p, (dist * dist + l3 * l3 - b * b) / (2.0 * l3 * dist));
             }
         }
-        // The tool on the boom's axis: where the elbow crosses the shoulder (|e| = 0).
-        out.push(psi_p);
-        out.push(psi_p + PI);
+        // Where the elbow crosses the shoulder (|e| = 0, q1 jumps by π); only a target
+        // L3 from the shoulder has such a pitch.
+        if (dist - l3).abs() <= UNIT_SLACK * (1.0 + dist) {
+            out.push(psi_p);
+        }
         // Shoulder: the elbow on the ray at angle α, L3 sin(ψ − α) = D sin(ψ_P − α).
         let [lo1, hi1] = self.limits[1];
         if l3 > 0.0 && hi1 - lo1 < TAU {
@@ -483,6 +484,20 @@ impl RrprGeometry {
     /// The closed arcs of front-plane pitch φ that `branch` allows for a target at
     /// radius `rho`, height `h` above the shoulder.
     fn pitch_arcs(&self, branch: Branch, yaw: f64, rho: f64, h: f64) -> Vec<[f64; 2]> {
+        let [lo, hi] = self.limits[0];
+        let q0 = angle_in_limits(
+            if branch == Branch::Front {
+                yaw
+            } else {
+                yaw + PI
+            },
+            [lo, hi],
+            f64::NAN,
+        );
+        if q0 < lo - LIMIT_SLACK || q0 > hi + LIMIT_SLACK {
+            // The yaw is the same at every pitch: its limits shut out the whole branch.
+            return Vec::new();
+        }
         let near = [f64::NAN; 4];
         let feasible = |phi: f64| {
             self.branch_solution(branch, yaw, rho, h, phi, &near)
@@ -581,14 +596,29 @@ impl RrprGeometry {
         // No single joint is to blame: report the first one violated with every
         // revolute joint free.
         let g = relaxed(&[0, 1, 3]);
-        let phi = pick_widest(&g.branch_families(yaw, rho, h)).map_or(0.0, |(_, phi)| phi);
-        let s = self.branch_solution(Branch::Front, yaw, rho, h, phi, &near);
-        Unreachable::Blocked(s.blocked.unwrap_or(LimitHit {
-            joint: 2,
-            value: s.q[2],
-            lower: self.limits[2][0],
-            upper: self.limits[2][1],
-        }))
+        let hit = pick_widest(&g.branch_families(yaw, rho, h)).and_then(|(k, phi)| {
+            self.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near)
+                .blocked
+        });
+        match hit {
+            Some(hit) => Unreachable::Blocked(hit),
+            // Only the slider is left: the target is at the edge of reach, within the
+            // reach test's slack; name the nearer edge.
+            None => {
+                let ((inner, outer), distance) = (self.reach(), rho.hypot(h));
+                if (distance - outer).abs() <= (distance - inner).abs() {
+                    Unreachable::BeyondOuterReach {
+                        distance,
+                        reach: outer,
+                    }
+                } else {
+                    Unreachable::InsideInnerReach {
+                        distance,
+                        reach: inner,
+                    }
+                }
+            }
+        }
     }
 
     /// Full pose → the solution that reaches the position with the orientation nearest
