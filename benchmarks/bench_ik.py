@@ -1,0 +1,275 @@
+"""Inverse kinematics on the nut arm: nutarm against Robotics Toolbox, ikpy and TRAC-IK.
+
+    python benchmarks/bench_ik.py [--targets N] [--seed S]
+
+Every peer gets the same targets (FK of seeded random q within the joint limits) and its
+answers are judged by nutarm's own FK: success means position error < 1e-9 m, orientation
+error < 1e-9 rad (pose task only) and q within the limits. Times are per solve, from
+Python, one target at a time (median and p95); the ratio is the median against Robotics
+Toolbox's. Batched throughputs (all cores, GIL released) are printed separately. A peer
+that is not installed is reported as such and skipped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import math
+import os
+import tempfile
+import time
+from collections.abc import Callable
+
+import numpy as np
+import nutarm
+
+POS_TOL = 1e-9
+ROT_TOL = 1e-9
+L0, L1, L3 = 0.5, 1.1, 0.5
+
+
+def rotation_angle(a: np.ndarray, b: np.ndarray) -> float:
+    m = a[:3, :3].T @ b[:3, :3]
+    skew = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    return math.atan2(np.linalg.norm(skew) / 2, (np.trace(m) - 1) / 2)
+
+
+def judge(arm: nutarm.Robot, q: np.ndarray | None, target: np.ndarray, task: str) -> bool:
+    if q is None or not np.all(np.isfinite(q)):
+        return False
+    lim = arm.limits
+    if np.any(q < lim[:, 0] - 1e-9) or np.any(q > lim[:, 1] + 1e-9):
+        return False
+    reached = arm.fk(q, limits="ignore")
+    if np.linalg.norm(reached[:3, 3] - target[:3, 3]) >= POS_TOL:
+        return False
+    return task == "position" or rotation_angle(reached, target) < ROT_TOL
+
+
+def run(arm, name: str, task: str, targets: np.ndarray, solve: Callable) -> dict:
+    times, ok = [], 0
+    for t in targets:
+        start = time.perf_counter()
+        q = solve(t)
+        times.append(time.perf_counter() - start)
+        ok += judge(arm, q, t, task)
+    ms = np.array(times) * 1e3
+    return {
+        "peer": name,
+        "task": task,
+        "n": len(targets),
+        "success": 100.0 * ok / len(targets),
+        "median_ms": float(np.median(ms)),
+        "p95_ms": float(np.percentile(ms, 95)),
+    }
+
+
+def nutarm_solvers(arm):
+    return {
+        "pose": lambda t: arm.ik(t, task="pose").q,
+        "position": lambda t: arm.ik(t[:3, 3], task="position").q,
+    }
+
+
+def rtb_solvers(arm):
+    rtb = importlib.import_module("roboticstoolbox")
+    lim = arm.limits
+    ets = (
+        rtb.ET.tz(L0)
+        * rtb.ET.Rz(qlim=lim[0])
+        * rtb.ET.Ry(flip=True, qlim=lim[1])
+        * rtb.ET.tx(L1)
+        * rtb.ET.tx(qlim=lim[2])
+        * rtb.ET.Ry(flip=True, qlim=lim[3])
+        * rtb.ET.tx(L3)
+    )
+    robot = rtb.Robot(ets, name="nut_arm")
+    check_same_arm(arm, lambda q: robot.fkine(q).A, "Robotics Toolbox")
+
+    def solve(t, mask=None):
+        s = robot.ik_LM(t, tol=1e-12, mask=mask)
+        return np.asarray(s.q, dtype=float)
+
+    solvers = {"pose": solve, "position": lambda t: solve(t, mask=[1, 1, 1, 0, 0, 0])}
+    return solvers, rtb.__version__
+
+
+def ikpy_solvers(arm):
+    chain_mod = importlib.import_module("ikpy.chain")
+    link = importlib.import_module("ikpy.link")
+    ikpy = importlib.import_module("ikpy")
+    lim = arm.limits
+
+    def joint(name, xyz, bounds, rotation=None, translation=None, kind="revolute"):
+        return link.URDFLink(
+            name=name,
+            origin_translation=xyz,
+            origin_orientation=[0, 0, 0],
+            rotation=rotation,
+            translation=translation,
+            joint_type=kind,
+            bounds=tuple(bounds),
+        )
+
+    links = [
+        link.OriginLink(),
+        joint("base_yaw", [0, 0, L0], lim[0], rotation=[0, 0, 1]),
+        joint("shoulder_pitch", [0, 0, 0], lim[1], rotation=[0, -1, 0]),
+        joint("boom_extension", [L1, 0, 0], lim[2], translation=[1, 0, 0], kind="prismatic"),
+        joint("elbow_pitch", [0, 0, 0], lim[3], rotation=[0, -1, 0]),
+        link.URDFLink(
+            name="tool",
+            origin_translation=[L3, 0, 0],
+            origin_orientation=[0, 0, 0],
+            joint_type="fixed",
+        ),
+    ]
+    chain = chain_mod.Chain(links, active_links_mask=[False, True, True, True, True, False])
+    check_same_arm(arm, lambda q: chain.forward_kinematics([0, *q, 0]), "ikpy")
+
+    def solve(t, mode):
+        full = chain.inverse_kinematics(
+            target_position=t[:3, 3],
+            target_orientation=t[:3, :3] if mode else None,
+            orientation_mode=mode,
+        )
+        return np.asarray(full[1:5], dtype=float)
+
+    return {
+        "pose": lambda t: solve(t, "all"),
+        "position": lambda t: solve(t, None),
+    }, ikpy.__version__
+
+
+NUT_ARM_URDF = """<?xml version="1.0"?>
+<robot name="nut_arm">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tool"/>
+  <joint name="base_yaw" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 {l0}"/><axis xyz="0 0 1"/>
+    <limit lower="{a0}" upper="{b0}" effort="1" velocity="1"/></joint>
+  <joint name="shoulder_pitch" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0 0 0"/><axis xyz="0 -1 0"/>
+    <limit lower="{a1}" upper="{b1}" effort="1" velocity="1"/></joint>
+  <joint name="boom_extension" type="prismatic"><parent link="l2"/><child link="l3"/>
+    <origin xyz="{l1} 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="{a2}" upper="{b2}" effort="1" velocity="1"/></joint>
+  <joint name="elbow_pitch" type="revolute"><parent link="l3"/><child link="tool_link"/>
+    <origin xyz="0 0 0"/><axis xyz="0 -1 0"/>
+    <limit lower="{a3}" upper="{b3}" effort="1" velocity="1"/></joint>
+  <link name="tool_link"/>
+  <joint name="tool_fixed" type="fixed"><parent link="tool_link"/><child link="tool"/>
+    <origin xyz="{l3} 0 0"/></joint>
+</robot>
+"""
+
+
+def tracik_solvers(arm):
+    trac_ik = importlib.import_module("pytracik.trac_ik")
+    lim = arm.limits
+    text = NUT_ARM_URDF.format(
+        l0=L0, l1=L1, l3=L3, **{f"{k}{i}": lim[i, j] for i in range(4) for j, k in enumerate("ab")}
+    )
+    path = os.path.join(tempfile.mkdtemp(), "nut_arm.urdf")
+    with open(path, "w") as f:
+        f.write(text)
+    solver = trac_ik.TracIK(
+        base_link_name="base", tip_link_name="tool", urdf_path=path, epsilon=1e-6
+    )
+    seed = np.zeros(4)
+
+    def solve(t):
+        q = solver.ik(t[:3, 3], t[:3, :3], seed_jnt_values=seed)
+        return None if q is None else np.asarray(q, dtype=float)
+
+    version = getattr(importlib.import_module("pytracik"), "__version__", "?")
+    return {"pose": solve}, version
+
+
+def check_same_arm(arm, peer_fk: Callable, who: str) -> None:
+    """Refuse to benchmark a peer model that is not the nut arm (FK at random q)."""
+    rng = np.random.default_rng(0)
+    lim = arm.limits
+    for q in rng.uniform(lim[:, 0], lim[:, 1], size=(20, 4)):
+        err = np.abs(np.asarray(peer_fk(q)) - arm.fk(q)).max()
+        if err > 1e-12:
+            raise RuntimeError(f"{who}'s nut arm differs from nutarm's by {err:.3e} at q = {q}")
+
+
+def batch_rates(arm, targets: np.ndarray) -> list[str]:
+    lines = []
+    big = np.repeat(targets, max(1, 200_000 // len(targets)), axis=0)
+    points = np.ascontiguousarray(big[:, :3, 3])
+    yaw = np.arctan2(points[:, 1], points[:, 0])
+    x = big[:, :3, 0]
+    pitch = np.arctan2(x[:, 2], x[:, 0] * np.cos(yaw) + x[:, 1] * np.sin(yaw))
+    cases = [
+        ("closed form, pose", lambda: arm.ik_closed_form_batch(big)),
+        ("closed form, position + pitch", lambda: arm.ik_closed_form_batch(points, pitch=pitch)),
+        ("closed form, position (family pick)", lambda: arm.ik_closed_form_batch(points[:50_000])),
+        ("LM, pose", lambda: arm.ik_batch(big[:20_000])),
+        ("LM, position", lambda: arm.ik_batch(points[:20_000], task="position")),
+    ]
+    for name, f in cases:
+        f()
+        start = time.perf_counter()
+        n = len(f())
+        rate = n / (time.perf_counter() - start)
+        lines.append(f"  {name:38s} {rate / 1e6:8.3f} M solves/s  ({n} targets)")
+    return lines
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--targets", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+
+    arm = nutarm.nut_arm()
+    rng = np.random.default_rng(args.seed)
+    lim = arm.limits
+    targets = arm.fk(rng.uniform(lim[:, 0], lim[:, 1], size=(args.targets, 4)))
+
+    peers: list[tuple[str, Callable, int]] = [
+        ("roboticstoolbox ik_LM", rtb_solvers, len(targets)),
+        ("ikpy", ikpy_solvers, min(len(targets), 100)),
+        ("pytracik", tracik_solvers, len(targets)),
+    ]
+    rows = [run(arm, "nutarm LM", task, targets, s) for task, s in nutarm_solvers(arm).items()]
+    rows[0]["version"] = rows[1]["version"] = (
+        nutarm.__version__ if hasattr(nutarm, "__version__") else "dev"
+    )
+    notes = []
+    for name, make, n in peers:
+        try:
+            solvers, version = make(arm)
+        except ImportError:
+            notes.append(f"{name}: not installed")
+            continue
+        except Exception as e:  # a peer whose API or model does not fit is reported, not hidden
+            notes.append(f"{name}: could not be set up ({type(e).__name__}: {e})")
+            continue
+        for task, s in solvers.items():
+            row = run(arm, name, task, targets[:n], s)
+            row["version"] = version
+            rows.append(row)
+
+    reference = {r["task"]: r["median_ms"] for r in rows if r["peer"] == "roboticstoolbox ik_LM"}
+    print(f"IK on the nut arm, {len(targets)} targets (seed {args.seed}); success = FK within ")
+    print(f"{POS_TOL:g} m and {ROT_TOL:g} rad (pose) and q within limits, judged by nutarm's FK")
+    header = f"  {'peer':24s} {'version':9s} {'task':9s} {'n':>5s} {'success':>8s} "
+    print(header + f"{'median ms':>10s} {'p95 ms':>8s} {'vs RTB':>7s}")
+    for r in rows:
+        ratio = r["median_ms"] / reference[r["task"]] if r["task"] in reference else float("nan")
+        print(
+            f"  {r['peer']:24s} {str(r['version']):9s} {r['task']:9s} {r['n']:5d} "
+            f"{r['success']:7.1f}% {r['median_ms']:10.4f} {r['p95_ms']:8.4f} {ratio:7.3f}"
+        )
+    for n in notes:
+        print(f"  {n}")
+    print("nutarm batches (all cores, GIL released):")
+    for line in batch_rates(arm, targets):
+        print(line)
+
+
+if __name__ == "__main__":
+    main()
