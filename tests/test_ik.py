@@ -273,6 +273,10 @@ def test_bad_input_raises_typed_errors():
         ARM.ik(np.eye(4), task="pose", method="gradient")
     with pytest.raises(nutarm.ShapeError, match="q0 has 3 values"):
         ARM.ik([1.0, 0.0, 0.5], task="position", q0=[0, 0, 0])
+    squashed = np.diag([1.0, 2.0, 1.0, 1.0])
+    for solve in [ARM.ik, ARM.ik_closed_form]:
+        with pytest.raises(nutarm.NutarmError, match="not a rotation"):
+            solve(squashed)
     planar = nutarm.Robot.from_poe(
         [[0, 0, 1, 0, 0, 0], [0, 0, 1, 0, -1, 0]],
         np.array([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]]),

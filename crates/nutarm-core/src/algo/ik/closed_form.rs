@@ -628,8 +628,7 @@ impl RrprGeometry {
     /// the distance from it, so the best allowed pitch is ψ* or the nearest arc end.
     /// On the base axis q0 is free too and is read from the tool's y axis.
     pub fn solve_pose(&self, target: &Se3, near: Option<&[f64; 4]>) -> Result<PoseSolution> {
-        check_finite("target", &target.trans)?;
-        check_finite("target rotation", &target.rot.concat())?;
+        super::numeric::check_target_pose(target)?;
         let r = &target.rot;
         let p = target.trans;
         if let Some(exact) = self.solve_reachable_pose(target, near) {

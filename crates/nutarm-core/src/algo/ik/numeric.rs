@@ -37,14 +37,7 @@ impl Target {
     fn check(&self) -> Result<Target> {
         match *self {
             Target::Pose(t) => {
-                check_finite("target", &t.trans)?;
-                check_finite("target rotation", &t.rot.concat())?;
-                let err = crate::lie::orthonormality_error(&t.rot);
-                if err > 1e-6 || crate::lie::se3_rotation_det(&t) <= 0.0 {
-                    return Err(Error::InvalidArgument(format!(
-                        "the target pose's rotation block is not a rotation (|RᵀR − I| = {err:.3e})"
-                    )));
-                }
+                check_target_pose(&t)?;
                 Ok(*self)
             }
             Target::Position(p) => {
@@ -67,6 +60,21 @@ impl Target {
             Target::Position(_) => 3,
         }
     }
+}
+
+/// Fails unless a target pose is finite and its rotation block is a rotation (within
+/// 1e-6, looser than a model's placements: targets often come from rounded files).
+pub(crate) fn check_target_pose(t: &Se3) -> Result<()> {
+    check_finite("target", &t.trans)?;
+    check_finite("target rotation", &t.rot.concat())?;
+    let err = crate::lie::orthonormality_error(&t.rot);
+    if err > 1e-6 || crate::lie::se3_rotation_det(t) <= 0.0 {
+        return Err(Error::InvalidArgument(format!(
+            "the target pose's rotation block is not a rotation (|RᵀR − I| = {err:.3e}, det = {:.6})",
+            crate::lie::se3_rotation_det(t)
+        )));
+    }
+    Ok(())
 }
 
 fn unit_vector(what: &str, v: Vec3) -> Result<Vec3> {
