@@ -500,3 +500,68 @@ fn batches_match_single_solves() {
             .all(|(a, b)| (a - b).abs() < 1e-9));
     }
 }
+
+/// A rotation from three angles, to build orientations the arm cannot reach.
+fn any_rotation(a: f64, b: f64, c: f64) -> Se3 {
+    Se3::rotation_about([0.0, 0.0, 1.0], a)
+        .compose(&Se3::rotation_about([0.0, 1.0, 0.0], b))
+        .compose(&Se3::rotation_about([1.0, 0.0, 0.0], c))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    /// The pitch intervals are exact: each end is allowed, a hair beyond it is not,
+    /// checked by the direct position + pitch solve (not by the interval machinery).
+    /// The default pick sits at the middle of the widest interval.
+    #[test]
+    fn pitch_intervals_are_exact(q in q_in_limits()) {
+        let (model, g) = arm();
+        let p = fk(&model, &q).unwrap().trans;
+        let f = g.family(p, None).unwrap();
+        let allowed = |k: usize, phi: f64| g.solve_with_pitch(p, phi, None).unwrap().solutions[k].within_limits();
+        let mut widest = (-1.0, 0.0);
+        for (k, b) in f.branches.iter().enumerate() {
+            for &[from, to] in &b.pitch_intervals {
+                if to - from >= 2.0 * PI - 1e-12 {
+                    continue;
+                }
+                prop_assert!(allowed(k, from) && allowed(k, to) && allowed(k, 0.5 * (from + to)), "{:?}", b);
+                prop_assert!(!allowed(k, from - 1e-6) && !allowed(k, to + 1e-6), "{:?} not tight", b);
+                if to - from > widest.0 {
+                    widest = (to - from, 0.5 * (from + to));
+                }
+            }
+        }
+        let pick = f.pick.unwrap();
+        let t = fk(&model, &pick.q).unwrap();
+        prop_assert!((front_pitch(&t) - widest.1).sin().abs() < 1e-9, "pick {:?} vs middle {}", pick, widest.1);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+
+    /// For an orientation the arm cannot take, the pose solve reaches the position and
+    /// its orientation is at least as close as any allowed pitch on a fine grid.
+    #[test]
+    fn nearest_orientation_beats_a_grid(q in q_in_limits(), a in -PI..PI, b in -1.5f64..1.5, c in -PI..PI) {
+        let (model, g) = arm();
+        let p = fk(&model, &q).unwrap().trans;
+        let mut target = any_rotation(a, b, c);
+        target.trans = p;
+        let r = g.solve_pose(&target, None).unwrap();
+        let sol = r.solution.expect("the position is reachable");
+        let reached = fk(&model, &sol.q).unwrap();
+        prop_assert!(dist(reached.trans, p) < TOL);
+        prop_assert!((rot_angle(&reached, &target) - r.orientation_error).abs() < 1e-12);
+        let mut grid_best = f64::INFINITY;
+        for i in 0..2000 {
+            let phi = -PI + 2.0 * PI * i as f64 / 2000.0;
+            for s in g.solve_with_pitch(p, phi, None).unwrap().solutions.iter().filter(|s| s.within_limits()) {
+                grid_best = grid_best.min(rot_angle(&fk(&model, &s.q).unwrap(), &target));
+            }
+        }
+        prop_assert!(r.orientation_error <= grid_best + 1e-9, "{} > grid {}", r.orientation_error, grid_best);
+    }
+}
