@@ -193,6 +193,16 @@ fn unreachable_targets_say_why_with_numbers() {
         }
         other => panic!("{other:?}"),
     }
+    // A tool link longer than the boom: the tool stays at least L3 − (L1 + 0.3) = 1 m away.
+    let mut limits = g.limits;
+    limits[2] = [0.0, 0.3];
+    let long_tool = RrprGeometry::new([0.5, 0.2, 1.5], limits).unwrap();
+    match long_tool.family([0.8, 0.0, 0.5], None).unwrap().reason {
+        Some(Unreachable::InsideInnerReach { distance, reach }) => {
+            assert!((distance - 0.8).abs() < 1e-15 && (reach - 1.0).abs() < 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
     // Shoulder limited to [0, 90°]: the elbow stays at or above the shoulder and the tool
     // at most L3 = 0.5 m below it, so a point 1 m below the shoulder is blocked by it.
     let mut limits = g.limits;

@@ -393,12 +393,14 @@ impl RrprGeometry {
         })
     }
 
-    /// The outer and inner reach of the tool point about the shoulder.
+    /// (inner, outer): the nearest and farthest the tool point gets from the shoulder
+    /// over the slider's range, the elbow free: |d − L3| to d + L3 for boom lengths d
+    /// in [L1 + lower, L1 + upper].
     pub fn reach(&self) -> (f64, f64) {
         let [lo, hi] = self.limits[2];
-        let outer = self.l1 + hi + self.l3;
-        let inner = (self.l1 + lo - self.l3).max(0.0);
-        (inner, outer)
+        let (shortest, longest) = (self.l1 + lo, self.l1 + hi);
+        let inner = (shortest - self.l3).max(self.l3 - longest).max(0.0);
+        (inner, longest + self.l3)
     }
 
     /// The reach reason for a target `distance` from the shoulder, if it is out of reach.
