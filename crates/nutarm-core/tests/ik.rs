@@ -407,6 +407,20 @@ fn numeric_ik_works_for_other_chains() {
     .unwrap();
     assert!(r.converged, "{r:?}");
     assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= 1e-9);
+    // Its joints have no limits: a start ten turns away still ends in [−π, π).
+    let start = [20.0 * PI + 0.3, -1.0, 0.7];
+    let r = ik::solve(
+        &model,
+        &Target::Position(target),
+        Some(&start),
+        &IkOptions::default(),
+    )
+    .unwrap();
+    assert!(
+        r.converged && r.q.iter().all(|v| (-PI..PI).contains(v)),
+        "{r:?}"
+    );
+    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= 1e-9);
 }
 
 #[test]

@@ -495,6 +495,39 @@ fn attempt(
     }
 }
 
+/// The attempt with each revolute joint's value moved into [−π, π) where its limits
+/// allow (unlimited joints drift by whole turns), and its errors checked again by FK:
+/// a converged answer that the move would push past a tolerance is kept as it was.
+fn canonical(model: &Model, target: &Target, opts: &IkOptions, a: Attempt) -> Attempt {
+    let q: Vec<f64> = model
+        .joints()
+        .iter()
+        .zip(&a.q)
+        .map(|(j, &v)| {
+            let w = (v + PI).rem_euclid(TAU) - PI;
+            let inside = w >= j.limits[0] && w <= j.limits[1];
+            if j.kind == JointKind::Revolute && inside {
+                w
+            } else {
+                v
+            }
+        })
+        .collect();
+    if q == a.q {
+        return a;
+    }
+    let errors = task_errors(
+        target,
+        opts.tool_axis,
+        &crate::algo::fk::fk_unchecked(model, &q),
+    );
+    let still = errors.0 <= opts.position_tolerance && errors.1 <= opts.orientation_tolerance;
+    if a.stop == Stop::Converged && !still {
+        return a;
+    }
+    Attempt { q, errors, ..a }
+}
+
 /// Two converged solutions are the same if every joint agrees within this (rad or m;
 /// revolute joints modulo 2π).
 const SAME_SOLUTION: f64 = 1e-6;
@@ -557,7 +590,12 @@ pub fn solve(
             random_start(model, &mut rng, &mut start);
             restarts = k;
         }
-        let a = attempt(model, &target, &opts, &start, &mut ws);
+        let a = canonical(
+            model,
+            &target,
+            &opts,
+            attempt(model, &target, &opts, &start, &mut ws),
+        );
         iterations += a.iterations;
         if a.stop == Stop::Converged && !solutions.iter().any(|s| same_solution(model, s, &a.q)) {
             solutions.push(a.q.clone());
