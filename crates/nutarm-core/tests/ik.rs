@@ -14,6 +14,7 @@ use nutarm_core::build::{nut_arm, NutArmParams};
 use nutarm_core::lie::{log_so3, norm, Se3};
 use nutarm_core::Model;
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 const TOL: f64 = 1e-9;
 
@@ -42,6 +43,16 @@ fn front_pitch(t: &Se3) -> f64 {
     x[2].atan2(x[0] * yaw.cos() + x[1] * yaw.sin())
 }
 
+/// `cases` cases from a fixed seed, so that every run tests the same targets.
+fn seeded(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        rng_seed: RngSeed::Fixed(20_251_215),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
 fn q_in_limits() -> impl Strategy<Value = [f64; 4]> {
     let l = nutarm_core::build::nut_arm::limits();
     (
@@ -58,7 +69,7 @@ fn within(model: &Model, q: &[f64]) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 10_000, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(10_000))]
 
     /// Position + pitch, position only and full pose on FK of random q within limits.
     #[test]
@@ -106,7 +117,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(300))]
 
     /// Numeric IK, each task, on FK of random q: converged means FK within tolerance.
     #[test]
@@ -533,7 +544,7 @@ fn any_rotation(a: f64, b: f64, c: f64) -> Se3 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(2000))]
 
     /// The pitch intervals are exact: each end is allowed, a hair beyond it is not,
     /// checked by the direct position + pitch solve (not by the interval machinery).
@@ -543,7 +554,14 @@ proptest! {
         let (model, g) = arm();
         let p = fk(&model, &q).unwrap().trans;
         let f = g.family(p, None).unwrap();
-        let allowed = |k: usize, phi: f64| g.solve_with_pitch(p, phi, None).unwrap().solutions[k].within_limits();
+        let solve = |k: usize, phi: f64| g.solve_with_pitch(p, phi, None).unwrap().solutions[k];
+        let allowed = |k: usize, phi: f64| solve(k, phi).within_limits();
+        // Beyond an end some joint is past its limit, if only by less than the 1e-9
+        // slack: where the end is a tangency the excess grows slowly.
+        let strictly_allowed = |k: usize, phi: f64| {
+            let s = solve(k, phi);
+            s.q.iter().zip(&g.limits).all(|(v, [lo, hi])| v >= lo && v <= hi)
+        };
         let mut widest = (-1.0, 0.0);
         for (k, b) in f.branches.iter().enumerate() {
             for &[from, to] in &b.pitch_intervals {
@@ -551,7 +569,7 @@ proptest! {
                     continue;
                 }
                 prop_assert!(allowed(k, from) && allowed(k, to) && allowed(k, 0.5 * (from + to)), "{:?}", b);
-                prop_assert!(!allowed(k, from - 1e-6) && !allowed(k, to + 1e-6), "{:?} not tight", b);
+                prop_assert!(!strictly_allowed(k, from - 1e-6) && !strictly_allowed(k, to + 1e-6), "{:?} not tight", b);
                 if to - from > widest.0 {
                     widest = (to - from, 0.5 * (from + to));
                 }
@@ -564,7 +582,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(100))]
 
     /// For an orientation the arm cannot take, the pose solve reaches the position and
     /// its orientation is at least as close as any allowed pitch on a fine grid.

@@ -6,6 +6,7 @@ pub mod batch;
 pub mod closed_form;
 pub mod gradient;
 pub mod numeric;
+mod pitch_family;
 
 pub use closed_form::{
     Branch, BranchFamily, Family, LimitHit, PitchSolutions, PoseSolution, RrprGeometry, Solution,
