@@ -184,6 +184,9 @@ fn unit(a: f64, b: f64) -> Vec3 {
 
 /// An angle in [−π, π).
 pub(super) fn wrap(a: f64) -> f64 {
+    if (-PI..PI).contains(&a) {
+        return a; // most angles, e.g. from atan2: skip the division
+    }
     let w = (a + PI).rem_euclid(TAU) - PI;
     if w >= PI {
         -PI
@@ -197,6 +200,9 @@ pub(super) fn wrap(a: f64) -> f64 {
 /// the middle of the limits. A range of 2π or more takes every angle.
 pub(super) fn angle_in_limits(a: f64, [lo, hi]: [f64; 2], near: f64) -> f64 {
     let base = wrap(a);
+    if base >= lo - LIMIT_SLACK && base <= hi + LIMIT_SLACK && hi - lo < TAU - 2.0 * LIMIT_SLACK {
+        return base; // inside a range shorter than a turn: the only representative
+    }
     let bounded = lo.is_finite() && hi.is_finite();
     let mid = if bounded { 0.5 * (lo + hi) } else { base };
     let target = if near.is_finite() { near } else { mid };
