@@ -14,6 +14,8 @@ from nutarm import Robot
 
 DEFAULT_LENGTHS = (0.5, 1.1, 0.5)
 DEFAULT_MASSES = (0.05, 0.10, 0.05)
+
+
 def dh_table(lengths=DEFAULT_LENGTHS, as_printed: bool = False) -> list[dict[str, float]]:
     """The nut arm's modified-DH rows (a, alpha, d, theta in m and degrees).
 
