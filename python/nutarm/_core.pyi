@@ -1,0 +1,229 @@
+"""Type stubs of the Rust extension ``nutarm._core``."""
+
+from collections.abc import Sequence
+from typing import Literal
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = npt.ArrayLike
+FloatArray = npt.NDArray[np.float64]
+Frame = Literal["space", "body", "world"]
+LimitPolicy = Literal["raise", "warn", "ignore"]
+PointMassSpec = tuple[int, float, tuple[float, float, float]]
+
+class NutarmError(ValueError): ...
+class ShapeError(NutarmError): ...
+class NonFiniteError(NutarmError): ...
+class JointLimitError(NutarmError): ...
+class ModelError(NutarmError): ...
+class ConventionError(ModelError): ...
+class JointLimitWarning(UserWarning): ...
+
+class IkResult:
+    """One IK solve; `converged` only if FK of `q` meets both tolerances."""
+
+    @property
+    def q(self) -> FloatArray: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def position_error(self) -> float: ...
+    @property
+    def orientation_error(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def restarts(self) -> int: ...
+    @property
+    def stop(self) -> str: ...
+    @property
+    def reason(self) -> str: ...
+    @property
+    def method(self) -> str: ...
+    @property
+    def solutions(self) -> list[FloatArray]: ...
+    @property
+    def history(self) -> list[float] | None: ...
+
+class IkBatchResult:
+    @property
+    def q(self) -> FloatArray: ...
+    @property
+    def converged(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def position_error(self) -> FloatArray: ...
+    @property
+    def orientation_error(self) -> FloatArray: ...
+    @property
+    def iterations(self) -> FloatArray: ...
+    @property
+    def stop(self) -> list[str]: ...
+    def __len__(self) -> int: ...
+
+class IkBranch:
+    @property
+    def branch(self) -> Literal["front", "back"]: ...
+    @property
+    def q(self) -> FloatArray: ...
+    @property
+    def within_limits(self) -> bool: ...
+    @property
+    def blocked_by(self) -> str | None: ...
+    @property
+    def message(self) -> str | None: ...
+
+class ClosedFormIk:
+    @property
+    def task(self) -> Literal["pitch", "position", "pose"]: ...
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def reachable(self) -> bool: ...
+    @property
+    def branches(self) -> list[IkBranch]: ...
+    @property
+    def pitch_intervals(self) -> dict[str, list[tuple[float, float]]] | None: ...
+    @property
+    def yaw_free(self) -> bool: ...
+    @property
+    def orientation_error(self) -> float: ...
+    @property
+    def reason(self) -> str | None: ...
+
+class ClosedFormBatch:
+    @property
+    def q(self) -> FloatArray: ...
+    @property
+    def reachable(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def status(self) -> list[str]: ...
+    @property
+    def orientation_error(self) -> FloatArray | None: ...
+    def __len__(self) -> int: ...
+
+class Robot:
+    """A serial chain of revolute, prismatic and helical joints."""
+
+    @property
+    def dof(self) -> int: ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def joint_types(self) -> list[Literal["revolute", "prismatic", "helical"]]: ...
+    @property
+    def limits(self) -> FloatArray:
+        """(dof, 2) of [lower, upper], rad or m."""
+    @property
+    def pitches(self) -> list[float]: ...
+    @property
+    def home(self) -> FloatArray:
+        """The tool pose at q = 0, (4, 4)."""
+    @property
+    def masses(self) -> list[tuple[int, float, tuple[float, float, float]]]:
+        """(link, kg, position in the link's frame); link 0 is the base."""
+    def screws(self, frame: Literal["space", "body"] = "space") -> FloatArray:
+        """(dof, 6) screw axes (ω, v) at home."""
+    def fk(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
+        """(..., 4, 4) tool poses for q of shape (..., dof)."""
+    def fk_frames(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
+        """(..., dof + 1, 4, 4): every link frame, then the tool."""
+    def jacobian(
+        self, q: ArrayLike, frame: Frame = "space", *, limits: LimitPolicy = "warn"
+    ) -> FloatArray:
+        """(..., 6, dof), rows (ω, v)."""
+    def joint_torques(
+        self,
+        q: ArrayLike,
+        wrench: ArrayLike,
+        frame: Frame = "space",
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): τ = Jᵀ F for the wrench (m, f) the tool applies."""
+    def gravity_torques(
+        self,
+        q: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof) efforts holding the point masses; g along −z or a 3-vector."""
+    def potential_energy(
+        self,
+        q: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray: ...
+    def with_masses(
+        self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
+    ) -> Robot:
+        """The same chain with these point masses; positions in the base frame at home
+        or in each link's frame."""
+    @staticmethod
+    def from_poe(
+        screws: ArrayLike,
+        home: ArrayLike,
+        *,
+        limits: ArrayLike | None = None,
+        names: Sequence[str] | None = None,
+        masses: Sequence[PointMassSpec] | None = None,
+    ) -> Robot: ...
+    @staticmethod
+    def from_dh(
+        rows: ArrayLike | Sequence[dict[str, float]],
+        *,
+        convention: Literal["standard", "modified"],
+        joint_types: str | Sequence[str],
+        offsets: Sequence[float] | None = None,
+        degrees: bool = False,
+        tool: ArrayLike | None = None,
+        limits: ArrayLike | None = None,
+        names: Sequence[str] | None = None,
+        masses: Sequence[PointMassSpec] | None = None,
+    ) -> Robot: ...
+    def ik(
+        self,
+        target: ArrayLike,
+        task: Literal["pose", "position", "axis"] = "pose",
+        q0: ArrayLike | None = None,
+        method: Literal["lm", "gradient"] = "lm",
+        *,
+        position_tolerance: float = 1e-9,
+        orientation_tolerance: float = 1e-9,
+        max_iterations: int | None = None,
+        restarts: int = 20,
+        seed: int = 0,
+        tool_axis: ArrayLike | None = None,
+        axis: ArrayLike | None = None,
+        all_solutions: bool = False,
+        rate: float = 1e-3,
+        threshold: float = 1e-4,
+        gradient_stop: Literal["step", "error"] = "step",
+    ) -> IkResult: ...
+    def ik_batch(
+        self,
+        targets: ArrayLike,
+        task: Literal["pose", "position", "axis"] = "pose",
+        q0: ArrayLike | None = None,
+        *,
+        position_tolerance: float = 1e-9,
+        orientation_tolerance: float = 1e-9,
+        max_iterations: int = 100,
+        restarts: int = 20,
+        seed: int = 0,
+        tool_axis: ArrayLike | None = None,
+        axis: ArrayLike | None = None,
+    ) -> IkBatchResult: ...
+    def ik_closed_form(
+        self, target: ArrayLike, pitch: float | None = None, q_near: ArrayLike | None = None
+    ) -> ClosedFormIk: ...
+    def ik_closed_form_batch(
+        self, targets: ArrayLike, pitch: float | ArrayLike | None = None
+    ) -> ClosedFormBatch: ...
+
+def nut_arm(
+    lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
+    masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
+) -> Robot: ...
