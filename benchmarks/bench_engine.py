@@ -27,6 +27,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+
 import nutarm
 
 L0, L1, L3 = 0.5, 1.1, 0.5

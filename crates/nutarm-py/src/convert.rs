@@ -70,7 +70,7 @@ pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
     let a = converted
         .cast_into::<PyArrayDyn<f64>>()
         .map_err(|_| type_error(obj, what, "not an array"))?;
-    Ok(Values::Array(a.readonly()))
+    Ok(Values::Array(a.try_readonly()?))
 }
 
 fn type_error(obj: &Bound<'_, PyAny>, what: &str, why: &str) -> PyErr {
