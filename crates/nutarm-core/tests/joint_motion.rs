@@ -1,6 +1,7 @@
-//! `Joint::move_link` takes shortcuts for joints along or about a coordinate axis; it
-//! must equal the general product parent · placement · exp([S] q), built here from
-//! Rodrigues' matrix (`Joint::motion`), for every kind, axis ±e_k and random poses.
+//! `Joint::move_link` takes shortcuts for translation-only placements and for joints
+//! along or about a coordinate axis; it must equal the general product
+//! parent · placement · exp([S] q), built here from Rodrigues' matrix (`Joint::motion`),
+//! for every kind, axis ±e_k and random poses.
 
 mod common;
 
@@ -12,12 +13,17 @@ use proptest::prelude::*;
 /// Products of a few unit-size factors, so rounding differences stay near 1e-15.
 const TOL: f64 = 1e-13;
 
+/// A random pose; a third of them pure translations, as every PoE placement is.
 fn pose() -> impl Strategy<Value = Se3> {
     (
         prop::array::uniform3(-2.0..2.0f64),
         prop::array::uniform3(-3.2..3.2f64),
+        0..3,
     )
-        .prop_map(|(xyz, rpy)| Se3::from_rpy(xyz, rpy))
+        .prop_map(|(xyz, rpy, kind)| match kind {
+            0 => Se3::from_translation(xyz),
+            _ => Se3::from_rpy(xyz, rpy),
+        })
 }
 
 proptest! {
