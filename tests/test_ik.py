@@ -148,7 +148,9 @@ def test_numeric_solutions_are_all_closed_form_branches():
             assert any(np.allclose(s, c, atol=1e-6) for c in closed), (s, closed)
 
 
-def seed_gradient_descent(target, lengths=(5.0, 11.0, 5.0), rate=1e-3, threshold=1e-4):
+def seed_gradient_descent(
+    target, lengths=(5.0, 11.0, 5.0), rate=1e-3, threshold=1e-4, max_iterations=10**6
+):
     """The seed's method written out in NumPy (its Eq. 1-5, with ∂z/∂θ1 corrected)."""
     l0, l1, l3 = lengths
     goal = np.array([math.hypot(target[0], target[1]), target[2]])
@@ -175,20 +177,22 @@ def seed_gradient_descent(target, lengths=(5.0, 11.0, 5.0), rate=1e-3, threshold
             ]
         )
 
+    yaw = math.atan2(target[1], target[0])
     t = np.zeros(3)
-    history = [np.linalg.norm(x(t) - goal)]
+    history, iterates = [np.linalg.norm(x(t) - goal)], [np.array([yaw, *t])]
     while True:
         new = t - rate * jac(t).T @ (x(t) - goal)
         step, t = np.linalg.norm(new - t), new
         history.append(np.linalg.norm(x(t) - goal))
-        if step < threshold:
-            return np.array([math.atan2(target[1], target[0]), *t]), history
+        iterates.append(np.array([yaw, *t]))
+        if step < threshold or len(iterates) > max_iterations:
+            return iterates[-1], history, np.array(iterates)
 
 
 def test_the_seeds_gradient_descent_on_its_own_target():
     seed_arm = nutarm.nut_arm(lengths=(5, 11, 5))
     r = seed_arm.ik([16, 0, 6], task="position", method="gradient")
-    q, history = seed_gradient_descent([16, 0, 6])
+    q, history, _ = seed_gradient_descent([16, 0, 6])
     assert r.method == "gradient" and r.stop == "threshold"
     assert r.iterations == len(history) - 1
     assert np.allclose(r.q, q, atol=1e-12)
@@ -205,6 +209,38 @@ def test_the_seeds_gradient_descent_on_its_own_target():
     # Stopping on the error instead runs until the error is below the threshold.
     e = seed_arm.ik([16, 0, 6], task="position", method="gradient", gradient_stop="error")
     assert e.history[-1] < 1e-4 < e.history[-2]
+
+
+def test_the_gradient_method_records_every_iterate_on_request():
+    seed_arm = nutarm.nut_arm(lengths=(5, 11, 5))
+    plain = seed_arm.ik([16, 0, 6], task="position", method="gradient")
+    assert plain.q_history is None
+    r = seed_arm.ik([16, 0, 6], task="position", method="gradient", record_q_history=True)
+    _, _, iterates = seed_gradient_descent([16, 0, 6])
+    assert r.q_history.shape == (r.iterations + 1, 4) == iterates.shape
+    np.testing.assert_allclose(r.q_history, iterates, atol=1e-12)
+    np.testing.assert_array_equal(r.q_history[-1], r.q)
+    # threshold=0 runs the whole budget: the seed's θ̂ region, iteration 1218.
+    long = seed_arm.ik(
+        [16, 0, 6],
+        task="position",
+        method="gradient",
+        threshold=0,
+        max_iterations=1300,
+        record_q_history=True,
+    )
+    assert long.stop == "iteration limit" and long.q_history.shape == (1301, 4)
+    _, _, iterates = seed_gradient_descent([16, 0, 6], threshold=0, max_iterations=1300)
+    np.testing.assert_allclose(long.q_history, iterates, atol=1e-12)
+    # The history is the forward kinematics' distance at each recorded q (target at yaw 0).
+    reached = seed_arm.fk(long.q_history, limits="ignore")[:, :3, 3]
+    np.testing.assert_allclose(
+        np.linalg.norm(reached - [16, 0, 6], axis=1), long.history, atol=1e-12
+    )
+    with pytest.raises(nutarm.NutarmError, match="record_q_history"):
+        seed_arm.ik([16, 0, 6], task="position", record_q_history=True)
+    with pytest.raises(nutarm.NutarmError, match="threshold"):
+        seed_arm.ik([16, 0, 6], task="position", method="gradient", threshold=-1)
 
 
 def test_unreachable_targets_give_reasons_with_numbers():

@@ -45,6 +45,8 @@ class IkResult:
     def solutions(self) -> list[FloatArray]: ...
     @property
     def history(self) -> list[float] | None: ...
+    @property
+    def q_history(self) -> FloatArray | None: ...
 
 class IkBatchResult:
     @property
@@ -201,6 +203,7 @@ class Robot:
         rate: float = 1e-3,
         threshold: float = 1e-4,
         gradient_stop: Literal["step", "error"] = "step",
+        record_q_history: bool = False,
     ) -> IkResult: ...
     def ik_batch(
         self,

@@ -480,6 +480,77 @@ fn the_seeds_gradient_descent_stops_on_its_rule() {
 }
 
 #[test]
+fn the_seeds_gradient_descent_records_every_iterate_on_request() {
+    let model = nut_arm(&NutArmParams {
+        lengths: [5.0, 11.0, 5.0],
+        ..Default::default()
+    })
+    .unwrap();
+    let g = RrprGeometry::from_model(&model).unwrap();
+    let target = [16.0, 0.0, 6.0];
+    let plain = ik::GradientOptions::default();
+    let recorded = ik::GradientOptions {
+        record_q: true,
+        ..plain
+    };
+    let a = ik::gradient_descent(&g, target, &plain).unwrap();
+    let b = ik::gradient_descent(&g, target, &recorded).unwrap();
+    // Recording changes nothing else.
+    assert!(a.q_history.is_empty());
+    assert_eq!(
+        (a.q, &a.history, a.iterations),
+        (b.q, &b.history, b.iterations)
+    );
+    assert_eq!(b.q_history.len(), b.iterations + 1);
+    assert_eq!(b.q_history[0], [0.0; 4]);
+    assert_eq!(*b.q_history.last().unwrap(), b.q);
+    // Threshold 0 runs the whole budget; the first iterates are the same run's.
+    let long = ik::gradient_descent(
+        &g,
+        target,
+        &ik::GradientOptions {
+            threshold: 0.0,
+            max_iterations: 1300,
+            ..recorded
+        },
+    )
+    .unwrap();
+    assert!(!long.threshold_met && long.iterations == 1300);
+    assert_eq!(long.q_history[..b.q_history.len()], b.q_history[..]);
+    // Independently of the planar model: the error history is the forward kinematics'
+    // distance at each recorded q (the target is in the yaw-0 plane), and each step is
+    // −α ∇E with ∇E by central differences of E(q) = ½‖p(q) − X‖² (tolerance 1e-9 on
+    // the step, the differences' error times α).
+    let e = |q: &[f64; 4]| 0.5 * dist(fk(&model, q).unwrap().trans, target).powi(2);
+    for (k, q) in long.q_history.iter().enumerate().step_by(97) {
+        assert!((dist(fk(&model, q).unwrap().trans, target) - long.history[k]).abs() < 1e-12);
+        let Some(next) = long.q_history.get(k + 1) else {
+            continue;
+        };
+        for i in 1..4 {
+            let h = 1e-6;
+            let (mut up, mut down) = (*q, *q);
+            up[i] += h;
+            down[i] -= h;
+            let grad = (e(&up) - e(&down)) / (2.0 * h);
+            assert!(
+                (next[i] - (q[i] - plain.rate * grad)).abs() < 1e-9,
+                "k = {k}, i = {i}"
+            );
+        }
+    }
+    // Negative thresholds are refused with the name of the option.
+    let bad = ik::GradientOptions {
+        threshold: -1.0,
+        ..plain
+    };
+    assert!(matches!(
+        ik::gradient_descent(&g, target, &bad),
+        Err(nutarm_core::Error::InvalidArgument(m)) if m.contains("threshold")
+    ));
+}
+
+#[test]
 fn batches_match_single_solves() {
     let (model, g) = arm();
     let qs = [

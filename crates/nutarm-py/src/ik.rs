@@ -49,6 +49,8 @@ pub struct IkResult {
     /// The gradient method's ‖x(θ_k) − X‖ per iteration (planar, m); None for LM.
     #[pyo3(get)]
     history: Option<Vec<f64>>,
+    /// The gradient method's q_k for k = 0..=iterations, with record_q_history=True.
+    q_history: Option<Vec<[f64; 4]>>,
 }
 
 #[pymethods]
@@ -57,6 +59,20 @@ impl IkResult {
     #[getter]
     fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.q)
+    }
+
+    /// (iterations + 1, 4) joint values q_k of the gradient method, q_0 = (yaw, 0, 0, 0)
+    /// first and `q` last; None unless asked with record_q_history=True.
+    #[getter]
+    fn q_history<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArrayDyn<f64>>>> {
+        let Some(h) = &self.q_history else {
+            return Ok(None);
+        };
+        new_array(py, &[h.len(), 4], |o| {
+            o.copy_from_slice(h.as_flattened());
+            Ok(())
+        })
+        .map(Some)
     }
 
     /// Every distinct converged solution found (with all_solutions=True, all restarts).
@@ -467,11 +483,12 @@ impl Robot {
     /// height) position from θ = 0 with `rate` and stopping `threshold`
     /// (gradient_stop="step": ‖θ_{k+1} − θ_k‖, the seed's rule; "error": ‖x − X‖), yaw
     /// from atan2; nut-arm-shaped chains and task="position" only; `history` holds its
-    /// error per iteration.
+    /// error per iteration, and with `record_q_history=True` `q_history` its every
+    /// iterate. threshold=0 never stops on the rule: the descent runs max_iterations.
     #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *, position_tolerance = 1e-9,
                         orientation_tolerance = 1e-9, max_iterations = None, restarts = 20, seed = 0,
                         tool_axis = None, axis = None, all_solutions = false, rate = 1e-3,
-                        threshold = 1e-4, gradient_stop = "step"))]
+                        threshold = 1e-4, gradient_stop = "step", record_q_history = false))]
     #[allow(clippy::too_many_arguments)]
     fn ik(
         &self,
@@ -491,11 +508,17 @@ impl Robot {
         rate: f64,
         threshold: f64,
         gradient_stop: &str,
+        record_q_history: bool,
     ) -> PyResult<IkResult> {
         let rows = read_targets(target, false)?;
         let q0 = self.q_near(q0, "q0")?;
         match method {
             "lm" => {
+                if record_q_history {
+                    return Err(to_py(Error::InvalidArgument(
+                        "record_q_history=True is for method='gradient'; method='lm' keeps no per-iteration history".into(),
+                    )));
+                }
                 let opts = IkOptions {
                     position_tolerance,
                     orientation_tolerance,
@@ -520,6 +543,7 @@ impl Robot {
                     q: r.q,
                     solutions: r.solutions,
                     history: None,
+                    q_history: None,
                 })
             }
             "gradient" => {
@@ -539,7 +563,7 @@ impl Robot {
                 };
                 let g = self.geometry()?;
                 let p = if rows.per_row == 16 { Se3::from_matrix_slice(&rows.values).trans } else { point(&rows.values) };
-                let opts = GradientOptions { rate, threshold, stop, max_iterations: max_iterations.unwrap_or(1_000_000) };
+                let opts = GradientOptions { rate, threshold, stop, max_iterations: max_iterations.unwrap_or(1_000_000), record_q: record_q_history };
                 let r = py.detach(|| ik::gradient_descent(&g, p, &opts)).or_py()?;
                 let converged = r.position_error <= position_tolerance && r.blocked.is_none();
                 let rule = match stop {
@@ -574,6 +598,7 @@ impl Robot {
                     method: "gradient",
                     solutions: if converged { vec![r.q.to_vec()] } else { vec![] },
                     history: Some(r.history),
+                    q_history: record_q_history.then_some(r.q_history),
                 })
             }
             other => Err(to_py(Error::InvalidArgument(format!(

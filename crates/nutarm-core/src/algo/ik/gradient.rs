@@ -7,6 +7,8 @@
 //! ∂z/∂θ1 has sin θ1 where cos θ1 belongs; the correct one is used here).
 //! The seed stops when two iterates differ by less than its threshold (1e-4), which
 //! bounds the gradient, not the error; `GradientStop::Error` stops on the error instead.
+//! With `record_q` every iterate is kept, so that other readings of the seed's rule can
+//! be evaluated on the same run.
 
 use super::closed_form::{LimitHit, RrprGeometry};
 use crate::error::{check_finite, Error, Result};
@@ -25,11 +27,14 @@ pub enum GradientStop {
 pub struct GradientOptions {
     /// The learning rate α (the seed's 0.001).
     pub rate: f64,
-    /// The stopping threshold (the seed's 1e-4).
+    /// The stopping threshold (the seed's 1e-4); 0 never stops on the rule, so the
+    /// descent runs its whole budget.
     pub threshold: f64,
     pub stop: GradientStop,
     /// A budget so that a slow or divergent descent ends.
     pub max_iterations: usize,
+    /// Keep every iterate in `GradientResult::q_history`.
+    pub record_q: bool,
 }
 
 impl Default for GradientOptions {
@@ -39,6 +44,7 @@ impl Default for GradientOptions {
             threshold: 1e-4,
             stop: GradientStop::Step,
             max_iterations: 1_000_000,
+            record_q: false,
         }
     }
 }
@@ -54,6 +60,9 @@ pub struct GradientResult {
     pub iterations: usize,
     /// ‖x(θ_k) − X‖ for k = 0..=iterations.
     pub history: Vec<f64>,
+    /// With `record_q`: the joint values q_k = (atan2(y, x), θ_k) for k = 0..=iterations
+    /// (the last is `q`); empty otherwise.
+    pub q_history: Vec<[f64; 4]>,
     /// ‖p(q) − p*‖ in 3-D by the forward kinematics, m.
     pub position_error: f64,
     /// The first joint outside its limits (the seed's method ignores them).
@@ -80,18 +89,29 @@ pub fn gradient_descent(
     opts: &GradientOptions,
 ) -> Result<GradientResult> {
     check_finite("target", &target)?;
-    for (what, v) in [("rate", opts.rate), ("threshold", opts.threshold)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::InvalidArgument(format!(
-                "{what} = {v}: give a positive number"
-            )));
-        }
+    if !(opts.rate.is_finite() && opts.rate > 0.0) {
+        return Err(Error::InvalidArgument(format!(
+            "rate = {}: give a positive number",
+            opts.rate
+        )));
+    }
+    if !(opts.threshold.is_finite() && opts.threshold >= 0.0) {
+        return Err(Error::InvalidArgument(format!(
+            "threshold = {}: give a number ≥ 0 (0 runs the whole budget)",
+            opts.threshold
+        )));
     }
     let goal = [target[0].hypot(target[1]), target[2]];
     let err = |x: [f64; 2]| (x[0] - goal[0]).hypot(x[1] - goal[1]);
+    let yaw = target[1].atan2(target[0]);
+    let joints = |t: [f64; 3]| [yaw, t[0], t[1], t[2]];
     let mut t = [0.0; 3];
     let (mut x, mut j) = planar(g, t);
     let mut history = vec![err(x)];
+    let mut q_history = Vec::new();
+    if opts.record_q {
+        q_history.push(joints(t));
+    }
     let (mut threshold_met, mut diverged) = (false, false);
     while history.len() <= opts.max_iterations {
         let e = [x[0] - goal[0], x[1] - goal[1]];
@@ -105,6 +125,9 @@ pub fn gradient_descent(
         }
         (t, x, j) = (next, x_next, j_next);
         history.push(err(x));
+        if opts.record_q {
+            q_history.push(joints(t));
+        }
         let measure = match opts.stop {
             GradientStop::Step => step.iter().map(|s| s * s).sum::<f64>().sqrt(),
             GradientStop::Error => err(x),
@@ -114,7 +137,7 @@ pub fn gradient_descent(
             break;
         }
     }
-    let q = [target[1].atan2(target[0]), t[0], t[1], t[2]];
+    let q = joints(t);
     let position_error = crate::lie::norm(crate::lie::vec_sub(g.fk(&q).trans, target));
     let blocked = g.limit_hit(&q);
     Ok(GradientResult {
@@ -123,6 +146,7 @@ pub fn gradient_descent(
         diverged,
         iterations: history.len() - 1,
         history,
+        q_history,
         position_error,
         blocked,
     })
