@@ -12,10 +12,11 @@ import json
 import math
 
 import numpy as np
-import nutarm
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+import nutarm
 from nutarm.builtin import nut_arm_dh
 from nutarm.cli import main
 

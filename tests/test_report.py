@@ -11,15 +11,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 import nutarm
 from nutarm.cli import main
 from nutarm.report import figures, forensics, seed
 from nutarm.report import seed_errors as se
 from nutarm.report.build import build_report
-from nutarm.report.closed_form import nut_arm_ik
 
 EXPECTED_FIGURES = {
     "model_home.png",
@@ -70,10 +67,11 @@ def test_quick_report_writes_html_markdown_and_summary(quick_report):
     ):
         assert f"## {title}" in md
     assert "seed vs nutarm:" in stdout and "report.html" in stdout
-    # nutarm's numeric IK, or the marked seam while it is not built in.
-    has_ik = hasattr(nutarm.Robot, "ik")
-    assert ("nutarm's numeric IK" in md) == has_ik
-    assert ("IK section unavailable: nutarm built without IK" in md) == (not has_ik)
+    assert "nutarm's numeric IK" in md and "unavailable" not in md
+    # Both readings of the seed's stopping rule, with the engine's numbers.
+    stated = se.seed_descent([16.0, 0.0, 6.0]).stop(se.THETA_STEP_RULE)
+    assert f"read as a step on θ, stops at iteration {stated} " in md
+    assert "only at iterations 1212–1221 (and p̂ with it at 1216–1221)" in md
 
 
 def test_every_figure_is_a_png_of_the_expected_size(quick_report):
@@ -254,24 +252,46 @@ def test_the_seeds_gradient_descent_reproduces_its_ik_results():
         ((-16.0, 0.0, 6.0), seed.IK_THETA_CASE1, seed.IK_P_CASE1),
         ((16.0, 0.0, 6.0), seed.IK_THETA_CASE2, seed.IK_P_CASE2),
     ):
-        gd = se.seed_gradient_descent(np.array(target))
-        assert theta.matches(gd.theta)
-        assert p_hat.matches(se.seed_fk_robot().fk(gd.theta)[:3, 3])
-        assert seed.REPROJECTION_ERROR.matches([gd.squared_residual])
+        gd = se.seed_descent(target)
+        at_stop = gd.q[gd.seed_stop]
+        assert theta.matches(at_stop)
+        assert p_hat.matches(se.seed_fk_robot().fk(at_stop)[:3, 3])
+        assert seed.REPROJECTION_ERROR.matches([gd.squared[gd.seed_stop]])
 
 
-def test_the_seeds_gradient_is_the_gradient_of_its_objective():
-    """Eq. 3's Jacobian against central differences of Eq. 1 (tolerance 1e-6)."""
-    goal = np.array([16.0, 1.0])
-    rng = np.random.default_rng(3)
-    for theta in rng.uniform(-1, 1, size=(10, 3)):
+def test_the_seeds_descent_is_gradient_descent_on_eq1():
+    """The run the forensics read (nutarm's gradient method) against the closed form: its
+    planar positions are Eq. 1's, and each step is −0.001 ∇E with ∇E by central
+    differences of E = ½‖x(θ) − X‖² (tolerance 1e-9 on the step)."""
+    target = (-16.0, 0.0, 6.0)  # yaw π: the radial reading matters
+    gd = se.seed_descent(target, iterations=400)
+    goal = np.array([16.0, 6.0])
 
-        def energy(t):
-            return 0.5 * np.sum((se.planar_position(t) - goal) ** 2)
+    def planar(q):
+        p = closed_form_tool(q)
+        return np.array([np.hypot(p[0], p[1]), p[2]])
 
-        fd = [(energy(theta + 1e-6 * e) - energy(theta - 1e-6 * e)) / 2e-6 for e in np.eye(3)]
-        analytic = se.planar_jacobian(theta).T @ (se.planar_position(theta) - goal)
-        np.testing.assert_allclose(analytic, fd, atol=1e-6)
+    def energy(q):
+        return 0.5 * np.sum((planar(q) - goal) ** 2)
+
+    np.testing.assert_array_equal(gd.goal, goal)
+    for k in range(0, 400, 37):
+        q = gd.q[k]
+        np.testing.assert_allclose(gd.planar[k], planar(q), atol=1e-12)
+        grad = [(energy(q + 1e-6 * e) - energy(q - 1e-6 * e)) / 2e-6 for e in np.eye(4)[1:]]
+        np.testing.assert_allclose(gd.q[k + 1, 1:], q[1:] - 1e-3 * np.array(grad), atol=1e-9)
+    np.testing.assert_allclose(gd.q[:, 0], np.pi)
+
+
+def test_the_stated_rule_read_as_a_step_on_theta_is_nutarms_default_stop():
+    """The report's reading of `gradient_stop="step"` on the recorded run is where the
+    engine itself stops, far before the printed θ̂."""
+    target = [16.0, 0.0, 6.0]
+    engine = se.seed_ik_robot().ik(target, task="position", method="gradient")
+    gd = se.seed_descent(target)
+    assert gd.stop(se.THETA_STEP_RULE) == engine.iterations
+    np.testing.assert_allclose(gd.q[engine.iterations], engine.q, atol=1e-15)
+    assert not seed.IK_THETA_CASE2.matches(engine.q)
 
 
 def test_the_seeds_statics_reproduces_its_wrenches_and_torques():
@@ -286,28 +306,6 @@ def test_the_seeds_statics_reproduces_its_wrenches_and_torques():
 
 def test_eq12_and_eq21_print_the_same_columns_in_opposite_orders():
     np.testing.assert_array_equal(seed.JACOBIAN_T_EQ21.value, seed.JACOBIAN_EQ12.value[:, ::-1].T)
-
-
-# --- the closed-form IK used by the report --------------------------------------------
-
-
-@settings(max_examples=200, deadline=None, derandomize=True)
-@given(
-    st.lists(st.floats(-3.0, 3.0), min_size=4, max_size=4),
-    st.floats(0.0, 1.0),
-)
-def test_closed_form_ik_branches_reach_the_target_with_the_pitch(q, slider):
-    arm = nutarm.nut_arm()
-    q = np.array([q[0], q[1], slider, q[3]])
-    pose = arm.fk(q, limits="ignore")
-    pitch = q[1] + q[3]
-    branches = nut_arm_ik(pose[:3, 3], pitch, (0.5, 1.1, 0.5), arm.limits)
-    assert [b.name for b in branches] == ["front", "over the top"]
-    for b in branches:
-        np.testing.assert_allclose(arm.fk(b.q, limits="ignore")[:3, 3], pose[:3, 3], atol=1e-9)
-    # The configuration itself is one of the branches (its yaw faces the tool or not).
-    if np.hypot(*pose[:2, 3]) > 1e-6:
-        assert any(np.allclose(arm.fk(b.q, limits="ignore"), pose, atol=1e-9) for b in branches)
 
 
 def test_only_the_elbow_about_the_shoulder_among_the_printed_screws_gives_fig7():
@@ -326,25 +324,41 @@ def test_printed_numbers_match_within_one_unit_of_their_last_digit():
 
 
 def test_the_printed_ik_results_pin_the_seeds_stop_to_iterations_1216_to_1221():
-    """The docstring's claim: θ̂ and p̂ both print as the seed's only in that window, which
-    the inferred stop rule (iteration 1218) falls in and the stated 1e-4 rules miss."""
+    """The docstring's claim: θ̂ prints as the seed's for iterations 1212–1221, θ̂ and p̂
+    both only for 1216–1221, which the inferred stop rule (iteration 1218) falls in and
+    the stated 1e-4 rules miss. Computed here from the engine's iterates directly."""
     target = np.array([16.0, 0.0, 6.0])
-    run = se.seed_gradient_descent(target, step_tolerance=0.0, max_iterations=1300)
-    planar = np.array(run.theta_history)
-    theta = np.column_stack([np.zeros(len(planar)), planar])
+    run = se.seed_ik_robot().ik(
+        target,
+        task="position",
+        method="gradient",
+        threshold=0,
+        max_iterations=1300,
+        record_q_history=True,
+    )
+    theta = run.q_history
     p_hat = se.seed_fk_robot().fk(theta)[:, :3, 3]
 
     def rounds_to(x, printed):  # numpy's 4-decimal printing, strictly
         return np.array_equal(np.round(x, 4) + 0.0, printed.value)
 
-    window = [
-        k
-        for k in range(len(theta))
-        if rounds_to(theta[k], seed.IK_THETA_CASE2) and rounds_to(p_hat[k], seed.IK_P_CASE2)
-    ]
+    at_theta = [k for k in range(len(theta)) if rounds_to(theta[k], seed.IK_THETA_CASE2)]
+    window = [k for k in at_theta if rounds_to(p_hat[k], seed.IK_P_CASE2)]
+    assert at_theta == list(range(1212, 1222))
     assert window == list(range(1216, 1222))
-    assert se.seed_gradient_descent(target).iterations in window
-    goal = np.array([16.0, 1.0])
-    residual = [se.planar_position(t) - goal for t in planar]
-    first = next(k for k, e in enumerate(residual) if np.sum(e**2) < 1e-4)
-    assert first not in window
+    readings, windows = forensics.stop_readings()
+    assert (windows.theta, windows.both) == (at_theta, window)
+    stops = {r.rule: r.iteration for r in readings}
+    assert stops[se.INFERRED_RULE.name] == 1218 and readings[-1].prints_as_seed
+    assert [r.prints_as_seed for r in readings] == [False, False, False, True]
+    # The stated 1e-4, on the squared residual (from the engine's own error history) and
+    # on its sum squared (from the closed form's planar positions): outside the window.
+    first = int(np.flatnonzero(np.asarray(run.history) ** 2 < 1e-4)[0])
+    assert first == stops[se.STOP_RULES[1].name] == 1154
+    tool = np.array([closed_form_tool(q) for q in theta])
+    residual = tool[:, [0, 2]] - [16.0, 6.0]
+    slip = int(np.flatnonzero(residual.sum(axis=1) ** 2 < 1e-4)[0])
+    assert slip == stops[se.STOP_RULES[2].name] == 1214
+    step = np.abs(np.diff(tool[:, [0, 2]], axis=0)).sum(axis=1)
+    assert int(np.flatnonzero(step < 1e-5)[0]) + 1 == 1218
+    assert {first, slip}.isdisjoint(window)

@@ -17,7 +17,6 @@ import nutarm
 from nutarm.builtin import DEFAULT_MASSES
 from nutarm.report import seed
 from nutarm.report import seed_errors as se
-from nutarm.report.closed_form import nut_arm_ik, nut_arm_lengths
 
 AGREES = "agrees"
 REPRODUCED = "reproduced"
@@ -84,13 +83,47 @@ FK_CAUSE = (
     "The seed's PoE used the shoulder screw for the elbow (S3 = S1 = (0, −1, 0, L0, 0, 0)): "
     "the elbow turns about the shoulder, so the boom length adds along the final pitch."
 )
-GD_CAUSE = (
-    "The seed's gradient descent as described (planar Eq. 1/3, target (√(x²+y²), z − L0), "
-    "lr 0.001 from θ = 0) stopped early: the printed θ̂ and p̂ hold only for iterations "
-    "1216–1221, and the stop rule ‖Δx‖₁ < 1e-5 (inferred; the stated 1e-4 on Σ(x − X)² stops "
-    "at 1154) gives {k}. A position target leaves a one-parameter family; ours keeps the "
-    "tool level (pitch 0), exactly on target."
+IK_TARGETS = (
+    ("case 1", (-16.0, 0.0, 6.0), seed.IK_THETA_CASE1, seed.IK_P_CASE1),
+    ("case 2", (16.0, 0.0, 6.0), seed.IK_THETA_CASE2, seed.IK_P_CASE2),
 )
+"""Fig. 7's IK targets (its FK's output) with the printed θ̂ and p̂, seed units."""
+
+
+@dataclass(frozen=True)
+class Windows:
+    """The iterations k of the seed's descent at which its printed results appear."""
+
+    theta: list[int]
+    """θ_k rounds to the printed θ̂."""
+    both: list[int]
+    """θ_k does, and the erroneous FK at θ_k rounds to the printed p̂."""
+
+
+def printed_windows(
+    descent: se.SeedDescent, theta: seed.Printed, p_hat: seed.Printed, erroneous
+) -> Windows:
+    reached = erroneous.fk(descent.q)[:, :3, 3]
+    at_theta = [k for k, q in enumerate(descent.q) if theta.rounds_to(q)]
+    return Windows(at_theta, [k for k in at_theta if p_hat.rounds_to(reached[k])])
+
+
+def span(ks: list[int]) -> str:
+    return f"{ks[0]}–{ks[-1]}" if ks else "none"
+
+
+def gd_cause(descent: se.SeedDescent, windows: Windows) -> str:
+    stated = descent.stop(se.THETA_STEP_RULE)
+    squared = descent.stop(se.STOP_RULES[1])
+    return (
+        "The seed's gradient descent as described (planar Eq. 1/3, target (√(x²+y²), z − L0), "
+        f"lr 0.001 from θ = 0), run by nutarm: the printed θ̂ holds only for iterations "
+        f"{span(windows.theta)}, and with p̂ for {span(windows.both)}. Its stated 1e-4 read "
+        f"as a step on θ stops at {stated} (θ = {np.round(descent.q[stated], 4).tolist()}), "
+        f"read on Σ(x − X)² at {squared}; the inferred rule ‖Δx‖₁ < 1e-5 gives "
+        f"{descent.seed_stop}. A position target leaves a one-parameter family; ours keeps "
+        "the tool level (pitch 0), exactly on target."
+    )
 
 
 def fk_rows(arm, erroneous) -> list[Row]:
@@ -120,23 +153,14 @@ def fk_hypotheses() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
 
 def ik_rows(arm, erroneous) -> list[Row]:
     rows = []
-    for label, target, theta_p, p_p in (
-        ("case 1", (-16.0, 0.0, 6.0), seed.IK_THETA_CASE1, seed.IK_P_CASE1),
-        ("case 2", (16.0, 0.0, 6.0), seed.IK_THETA_CASE2, seed.IK_P_CASE2),
-    ):
-        gd = se.seed_gradient_descent(np.array(target))
-        level = [
-            b.q for b in nut_arm_ik(target, 0.0, nut_arm_lengths(arm), arm.limits) if b.in_limits
-        ]
+    for label, target, theta_p, p_p in IK_TARGETS:
+        descent = se.seed_descent(target)
+        theta = descent.q[descent.seed_stop]
+        level = [b.q for b in arm.ik_closed_form(target, pitch=0.0).branches if b.within_limits]
         level.append(np.full(4, np.nan))  # NaN when no branch is within the limits
+        windows = printed_windows(descent, theta_p, p_p, erroneous)
         rows.append(
-            judge(
-                f"Fig. 7 {label}: IK θ̂",
-                theta_p,
-                level[0],
-                GD_CAUSE.format(k=gd.iterations),
-                gd.theta,
-            )
+            judge(f"Fig. 7 {label}: IK θ̂", theta_p, level[0], gd_cause(descent, windows), theta)
         )
         rows.append(
             judge(
@@ -145,23 +169,59 @@ def ik_rows(arm, erroneous) -> list[Row]:
                 arm.fk(theta_p.value, limits="ignore")[:3, 3],
                 "p̂ is the seed's erroneous PoE (elbow about the shoulder) at θ̂; ours is the "
                 "described arm at the same θ̂.",
-                erroneous.fk(gd.theta)[:3, 3],
+                erroneous.fk(theta)[:3, 3],
             )
         )
-    gd = se.seed_gradient_descent(np.array([16.0, 0.0, 6.0]))
-    true_error = np.linalg.norm(arm.fk(gd.theta, limits="ignore")[:3, 3] - [16.0, 0.0, 6.0])
+    target = IK_TARGETS[1][1]
+    descent = se.seed_descent(target)
+    theta = descent.q[descent.seed_stop]
+    squared = descent.squared[descent.seed_stop]
+    true_error = np.linalg.norm(arm.fk(theta, limits="ignore")[:3, 3] - target)
     rows.append(
         judge(
             "Sec. III-A: reprojection error",
             seed.REPROJECTION_ERROR,
             [true_error],
             f"Not a measured distance: it is the stopping threshold; Σ(x − X)² of the planar "
-            f"model at the stop is {gd.squared_residual:.1e}. ‖p − p̂‖ in the seed's own "
+            f"model at the stop is {squared:.1e}. ‖p − p̂‖ in the seed's own "
             "numbers is 0.18 units; ours is ‖p − FK(θ̂)‖ on the described arm.",
-            [gd.squared_residual],
+            [squared],
         )
     )
     return rows
+
+
+@dataclass(frozen=True)
+class StopReading:
+    rule: str
+    iteration: int
+    theta: np.ndarray
+    p_hat: np.ndarray
+    """The erroneous FK at θ (what the seed would have printed as p̂)."""
+    prints_as_seed: bool
+    """θ and p̂ both round to the printed ones."""
+
+
+def stop_readings() -> tuple[list[StopReading], Windows]:
+    """Fig. 7 case 2 under each reading of the seed's stopping rule, and the window of
+    iterations that print as its θ̂ and p̂."""
+    _, target, theta_p, p_p = IK_TARGETS[1]
+    erroneous = se.seed_fk_robot()
+    descent = se.seed_descent(target)
+    windows = printed_windows(descent, theta_p, p_p, erroneous)
+    readings = []
+    for rule in se.STOP_RULES:
+        k = descent.stop(rule)
+        readings.append(
+            StopReading(
+                rule.name,
+                k,
+                descent.q[k],
+                erroneous.fk(descent.q[k])[:3, 3],
+                k in windows.both,
+            )
+        )
+    return readings, windows
 
 
 def jacobian_rows(arm, erroneous) -> list[Row]:
@@ -199,7 +259,8 @@ def statics_rows(arm) -> list[Row]:
     seed_r = se.seed_mass_points(q)
     shoulder, elbow, tool = mass_positions(arm, q)
     boom = (elbow - shoulder) / np.linalg.norm(elbow - shoulder)
-    correct_points = [np.zeros(3), shoulder, shoulder + nut_arm_lengths(arm)[1] * boom, elbow, tool]
+    # The boom's fixed end is the elbow with the slider retracted by its extension q2.
+    correct_points = [np.zeros(3), shoulder, elbow - q[2] * boom, elbow, tool]
     for k in range(5):
         formula = seed.printed(seed_r[k], 1e-9)  # the printed formula, evaluated
         cause = ""

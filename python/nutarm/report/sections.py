@@ -14,11 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from nutarm import NutarmError, Robot
+from nutarm import Robot
 from nutarm.builtin import DH_JOINT_TYPES, dh_table, nut_arm_dh
 from nutarm.report import figures, seed
 from nutarm.report import seed_errors as se
-from nutarm.report.closed_form import nut_arm_ik, nut_arm_lengths
 from nutarm.report.document import Figure, Pre, Section, Table, Text
 from nutarm.report.forensics import (
     AGREES,
@@ -27,6 +26,8 @@ from nutarm.report.forensics import (
     fk_hypotheses,
     mass_positions,
     seed_vs_nutarm,
+    span,
+    stop_readings,
 )
 
 G = 9.81
@@ -177,6 +178,41 @@ def forensics_section(ctx: Context) -> Section:
             ],
         ),
     )
+    readings, windows = stop_readings()
+    s.add(
+        Text(
+            "When did the seed's gradient descent stop? nutarm runs it (`Robot.ik(..., "
+            "method='gradient', record_q_history=True)`) towards Fig. 7 case 2 and keeps every "
+            f"iterate: θ_k rounds to the printed θ̂ {vec(seed.IK_THETA_CASE2.value)} only at "
+            f"iterations {span(windows.theta)}, and the seed's erroneous FK at θ_k also gives "
+            f"the printed p̂ only at {span(windows.both)}. The seed states a threshold of 1e-4 "
+            "without saying on what; each reading of it, applied to the same run:"
+        ),
+        Table(
+            [
+                "stopping rule",
+                "stops at iteration",
+                "θ there",
+                "erroneous FK p̂ there",
+                "prints as θ̂, p̂",
+            ],
+            [
+                [
+                    r.rule,
+                    str(r.iteration),
+                    vec(r.theta),
+                    vec(r.p_hat),
+                    "yes" if r.prints_as_seed else "no",
+                ]
+                for r in readings
+            ],
+        ),
+        Text(
+            "So the stated rule read as a step on θ (nutarm's own `gradient_stop='step'`) stops "
+            f"at iteration {readings[0].iteration}, far from the printed θ̂; the rule that "
+            "lands in the printed window is inferred from the printed numbers, not stated."
+        ),
+    )
     return s
 
 
@@ -283,34 +319,34 @@ def ik_section(ctx: Context) -> Section:
     s = Section("Inverse kinematics")
     if not ctx.is_nut_arm:
         return s.add(Text("The seed's targets and closed form belong to the nut arm; skipped."))
-    lengths = nut_arm_lengths(robot)
     targets = ik_targets()
     s.add(
         Text(
             "The seed's targets are positions. A position leaves a one-parameter family of "
             "solutions (4 joints, 3 equations); fixing the tool pitch φ = q1 + q3 makes it "
-            "finite: two branches (front, over the top) per pitch. Every branch for the "
-            "pitches 0 (tool level), −90° (tool pointing down at a nut) and +90°, each "
-            "checked by forward kinematics:"
+            "finite: two branches per pitch, front (boom towards the target) and back (base "
+            "turned half a turn). nutarm's closed form (`Robot.ik_closed_form(p, pitch=φ)`) "
+            "gives both for the pitches 0 (tool level), −90° (tool pointing down at a nut) and "
+            "+90°, each checked by forward kinematics:"
         )
     )
     rows, drawn = [], {}
     for tname, p in targets.items():
         for pitch in (0.0, -np.pi / 2, np.pi / 2):
-            for b in nut_arm_ik(p, pitch, lengths, robot.limits):
+            for b in robot.ik_closed_form(p, pitch=pitch).branches:
                 err = np.linalg.norm(robot.fk(b.q, limits="ignore")[:3, 3] - p)
                 rows.append(
                     [
                         tname,
                         f"{math.degrees(pitch):g}°",
-                        b.name,
+                        b.branch,
                         q_text(robot, b.q),
-                        "yes" if b.in_limits else "no",
+                        "yes" if b.within_limits else f"no: {b.message}",
                         f"{err:.1e}",
                     ]
                 )
-                if b.in_limits:
-                    drawn[f"{tname[:6]} φ={math.degrees(pitch):g}° {b.name}"] = b.q
+                if b.within_limits:
+                    drawn[f"{tname[:6]} φ={math.degrees(pitch):g}° {b.branch}"] = b.q
     s.add(Table(["target", "pitch φ", "branch", "q", "within limits", "‖FK(q) − p‖ (m)"], rows))
     s.add(
         Figure(
@@ -319,25 +355,34 @@ def ik_section(ctx: Context) -> Section:
         )
     )
 
-    # The seed's gradient descent, as described, on the seed-unit arm (errors → metres).
-    gd = se.seed_gradient_descent(seed.FK_T_CASE2.value[:3, 3])
-    gd_err = np.array(gd.residual_history) * seed.SEED_UNIT_M
+    # The seed's gradient descent, run by nutarm on the seed-unit arm (errors → metres).
+    run_on = 2000 if ctx.quick else 20000
+    descent = se.seed_descent(seed.FK_T_CASE2.value[:3, 3], iterations=run_on)
+    error = descent.error * seed.SEED_UNIT_M
+    stated, inferred = descent.stop(se.THETA_STEP_RULE), descent.seed_stop
+    _, windows = stop_readings()
     curves = {
-        f"seed's GD as described (lr 0.001, {gd.iterations} it.)": (np.arange(len(gd_err)), gd_err)
+        f"seed's GD, stopped by the inferred rule (it. {inferred})": (
+            np.arange(inferred + 1),
+            error[: inferred + 1],
+        ),
+        "the same GD run on (no stop)": (np.arange(len(error)), error),
+        f"stated 1e-4 as a step on θ: stops at it. {stated}": (
+            np.array([stated]),
+            error[stated : stated + 1],
+        ),
     }
-    longer = se.seed_gradient_descent(
-        seed.FK_T_CASE2.value[:3, 3],
-        step_tolerance=0.0,
-        max_iterations=2000 if ctx.quick else 20000,
-    )
-    long_err = np.array(longer.residual_history) * seed.SEED_UNIT_M
-    curves["the same GD run on (no stop)"] = (np.arange(len(long_err)), long_err)
     s.add(
         Text(
-            f"The seed's gradient descent (reimplemented from its Sec. II-C, not nutarm's IK) "
-            f"for target case 2 stops after {gd.iterations} iterations with a position error "
-            f"of {gd_err[-1]:.2e} m; run on, it reaches {long_err[-1]:.1e} m after "
-            f"{len(long_err) - 1} iterations. The seed's θ̂ is {vec(gd.theta)} (θ2 in u)."
+            "The seed's gradient descent (its Sec. II-C, run by nutarm's "
+            "`Robot.ik(method='gradient')` on the seed-unit arm) for target case 2. Its "
+            f"stated threshold 1e-4, read as a step on θ, stops at iteration {stated} with a "
+            f"position error of {error[stated]:.2e} m and θ = {vec(descent.q[stated])} "
+            f"(θ2 in u), far from the printed θ̂ {vec(seed.IK_THETA_CASE2.value)}. The "
+            f"printed θ̂ appears only at iterations {span(windows.theta)} (and p̂ with it at "
+            f"{span(windows.both)}); the rule that lands there, ‖x_(k+1) − x_k‖₁ < 1e-5 "
+            f"(iteration {inferred}, error {error[inferred]:.2e} m), is an inference. Run on, "
+            f"the descent reaches {error[-1]:.1e} m after {len(error) - 1} iterations."
         )
     )
     s.add(*numeric_ik(ctx, targets, curves))
@@ -345,51 +390,41 @@ def ik_section(ctx: Context) -> Section:
         Figure(
             figures.ik_convergence(curves, ctx.figure("ik_convergence.png")),
             "Tool position error against iteration: the seed's gradient descent beside "
-            "nutarm's solvers (when built with IK).",
+            "nutarm's solvers (LM keeps no per-iteration history: its final point is shown).",
         )
     )
     return s
 
 
 def numeric_ik(ctx: Context, targets, curves) -> list:
-    """nutarm's numeric IK via the planned `Robot.ik` API. The `hasattr` guard is a
-    temporary integration seam until the IK branch is merged."""
+    """nutarm's numeric IK for the seed's targets: Levenberg–Marquardt and, for
+    comparison, the seed's gradient descent with nutarm's default stop."""
     robot = ctx.robot
-    if not hasattr(robot, "ik"):
-        return [
-            Text(
-                "IK section unavailable: nutarm built without IK (`Robot.ik` is missing), "
-                "so only the closed form and the seed's method are shown."
-            )
-        ]
     rows = []
-    try:
-        for tname, p in targets.items():
-            for method in ("lm", "gradient"):
-                r = robot.ik(p, task="position", method=method)
-                rows.append(
-                    [
-                        tname,
-                        method,
-                        q_text(robot, r.q),
-                        str(bool(r.converged)),
-                        f"{r.position_error:.1e}",
-                        str(r.iterations),
-                    ]
+    for tname, p in targets.items():
+        for method in ("lm", "gradient"):
+            r = robot.ik(p, task="position", method=method)
+            rows.append(
+                [
+                    tname,
+                    method,
+                    q_text(robot, r.q),
+                    str(bool(r.converged)),
+                    f"{r.position_error:.1e}",
+                    str(r.iterations),
+                ]
+            )
+            if not tname.startswith("case 2"):
+                continue
+            if r.history is not None:  # the gradient method's error per iteration
+                curves[f"nutarm {method} (metre arm)"] = (np.arange(len(r.history)), r.history)
+            else:
+                curves[f"nutarm {method} (final)"] = (
+                    np.array([r.iterations]),
+                    np.array([r.position_error]),
                 )
-                history = getattr(r, "history", None)
-                if history is not None and len(history) and tname.startswith("case 2"):
-                    h = np.asarray(history, dtype=float)
-                    curves[f"nutarm {method}"] = (np.arange(len(h)), h)
-                elif tname.startswith("case 2"):
-                    curves[f"nutarm {method} (final)"] = (
-                        np.array([r.iterations]),
-                        np.array([r.position_error]),
-                    )
-    except (TypeError, AttributeError, NutarmError) as e:
-        return [Text(f"IK section unavailable: `Robot.ik` differs from the planned API ({e}).")]
     return [
-        Text("nutarm's numeric IK (position task, from q = 0):"),
+        Text("nutarm's numeric IK (position task, from q = 0, on the arm in metres):"),
         Table(["target", "method", "q", "converged", "position error (m)", "iterations"], rows),
     ]
 

@@ -45,6 +45,15 @@ class Printed:
             return False
         return bool(np.all(np.abs(computed - self.value) < self.resolution * (1 + 1e-9)))
 
+    def rounds_to(self, computed: np.ndarray) -> bool:
+        """True when `computed`, rounded to the printed digits, is exactly the seed's value
+        (strict: no truncation slack, unlike `matches`)."""
+        computed = np.asarray(computed, dtype=float)
+        if computed.shape != self.value.shape:
+            return False
+        digits = np.round(computed / self.resolution)
+        return bool(np.array_equal(digits, np.round(self.value / self.resolution)))
+
     def part(self, index) -> Printed:
         """A slice of the block, with its resolutions."""
         return Printed(self.value[index], self.resolution[index])

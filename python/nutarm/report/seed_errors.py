@@ -18,15 +18,18 @@ with the printed literals):
 2. Fig. 7 inverse kinematics. θ̂ = (·, 0.0572, 0.0223, 0.0166) is the gradient descent of
    Sec. II-C exactly as described: the planar model of Eq. 1 with the Jacobian of Eq. 3
    (θ1 + θ3 in the L3 term; Eq. 1's printed θ1 + θ2 gives 0.0555 instead), target
-   X = (√(x² + y²), z − L0) = (16, 1), start θ = 0, learning rate 0.001. The iterate
-   rounds to the printed θ̂ for iterations 1212–1221 and also gives the printed p̂ for
-   1216–1221. The stated threshold 1e-4 on the squared residual Σ(x − X)² stops at 1154
-   (θ̂2 = 0.0217) and on (Σ(x − X))² — a precedence slip — at 1214, two iterations
-   early for p̂ (6.1814). The rule that lands in the window is the step size
-   ‖x_{k+1} − x_k‖₁ < 1e-5 (iteration 1218), which we use; the seed's exact rule is
-   unknown. θ̂0 = atan2(y, x) (π for x < 0). p̂ is the erroneous PoE of finding 1 at θ̂,
-   which is why it misses the target by 0.18 units although the planar residual is
-   0.0094: the GD model (correct geometry) and the FK (elbow at the shoulder) disagree.
+   X = (√(x² + y²), z − L0) = (16, 1), start θ = 0, learning rate 0.001. nutarm runs it
+   (`Robot.ik(method="gradient", record_q_history=True)`); the iterate rounds to the
+   printed θ̂ for iterations 1212–1221 and also gives the printed p̂ for 1216–1221. The
+   stated threshold 1e-4 does not say on what. Read as a step on θ, ‖θ_{k+1} − θ_k‖ <
+   1e-4 (nutarm's own `gradient_stop="step"`), it stops at iteration 17 with θ2 = 0.0005,
+   far from θ̂; on the squared residual Σ(x − X)² at 1154 (θ̂2 = 0.0217); on (Σ(x − X))²
+   — a precedence slip — at 1214, two iterations early for p̂ (6.1814). The rule that
+   lands in the window is the step size ‖x_{k+1} − x_k‖₁ < 1e-5 (iteration 1218), which
+   we use: an inference, the seed's exact rule is unknown. θ̂0 = atan2(y, x) (π for
+   x < 0). p̂ is the erroneous PoE of finding 1 at θ̂, which is why it misses the target
+   by 0.18 units although the planar residual is 0.0094: the GD model (correct geometry)
+   and the FK (elbow at the shoulder) disagree.
 3. "The reprojection error is 1e-4" is no measured error: it is the stopping threshold.
    The squared planar residual at the stop is 8.8e-5 (≈ 1e-4); ‖p − p̂‖ in the seed's own
    numbers is 0.183 units.
@@ -58,11 +61,12 @@ with the printed literals):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
-from nutarm import Robot
+from nutarm import Robot, nut_arm
 from nutarm.report.seed import SEED_LENGTHS
 
 
@@ -115,81 +119,122 @@ def printed_screw_hypotheses(lengths=SEED_LENGTHS) -> dict[str, np.ndarray]:
     }
 
 
-# --- Inverse kinematics: Sec. II-C's gradient descent -----------------------------------
-
-
-def planar_position(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
-    """Eq. 1 with Eq. 3's θ1 + θ3 in the tool term: (x, z) relative to the shoulder."""
-    _, l1, l3 = lengths
-    t1, t2, t3 = theta
-    return np.array(
-        [
-            (l1 + t2) * np.cos(t1) + l3 * np.cos(t1 + t3),
-            (l1 + t2) * np.sin(t1) + l3 * np.sin(t1 + t3),
-        ]
-    )
-
-
-def planar_jacobian(theta: np.ndarray, lengths=SEED_LENGTHS) -> np.ndarray:
-    """Eq. 3 (its z row printed with sin θ1 (L1 + θ2) where cos is meant; cos is used)."""
-    _, l1, l3 = lengths
-    t1, t2, t3 = theta
-    s1, c1, s13, c13 = np.sin(t1), np.cos(t1), np.sin(t1 + t3), np.cos(t1 + t3)
-    return np.array(
-        [
-            [-s1 * (l1 + t2) - s13 * l3, c1, -s13 * l3],
-            [c1 * (l1 + t2) + c13 * l3, s1, c13 * l3],
-        ]
-    )
-
-
-@dataclass
-class SeedGradientResult:
-    theta: np.ndarray
-    """(θ0, θ1, θ2, θ3) with θ0 = atan2(y, x)."""
-    iterations: int
-    residual_history: list[float] = field(default_factory=list)
-    """‖x(θ_k) − X‖ of the planar model, one entry per iteration (k = 0 first)."""
-    theta_history: list[np.ndarray] = field(default_factory=list)
-    squared_residual: float = 0.0
-    """Σ(x(θ̂) − X)² at the stop: the seed's "reprojection error" (finding 3)."""
-
+# --- Inverse kinematics: Sec. II-C's gradient descent ----------------------------------
+# nutarm runs the descent itself (`Robot.ik(method="gradient")`, the seed's Eqs. 1–5 with
+# Eq. 3's typo fixed); here it keeps every iterate so that each reading of the seed's
+# stopping rule can be evaluated on one and the same run.
 
 SEED_LEARNING_RATE = 1e-3
+SEED_THRESHOLD = 1e-4
+"""The threshold the seed states, without saying on what."""
 SEED_STEP_TOLERANCE = 1e-5
 """‖x_{k+1} − x_k‖₁ below which we stop (finding 2: lands in the seed's window)."""
 
 
-def seed_gradient_descent(
-    target: np.ndarray,
-    lengths=SEED_LENGTHS,
-    learning_rate: float = SEED_LEARNING_RATE,
-    step_tolerance: float = SEED_STEP_TOLERANCE,
-    max_iterations: int = 20000,
-) -> SeedGradientResult:
-    """The seed's method as described (Sec. II-C), reimplemented: not nutarm's IK."""
-    l0 = lengths[0]
-    x, y, z = target
-    goal = np.array([np.hypot(x, y), z - l0])
-    theta = np.zeros(3)
-    result = SeedGradientResult(theta=np.zeros(4), iterations=0)
-    position = planar_position(theta, lengths)
-    result.residual_history.append(float(np.linalg.norm(position - goal)))
-    result.theta_history.append(theta.copy())
-    for k in range(1, max_iterations + 1):
-        gradient = planar_jacobian(theta, lengths).T @ (position - goal)  # Eq. 4: Jᵀ K
-        theta = theta - learning_rate * gradient  # Eq. 5
-        new_position = planar_position(theta, lengths)
-        result.residual_history.append(float(np.linalg.norm(new_position - goal)))
-        result.theta_history.append(theta.copy())
-        step = np.abs(new_position - position).sum()
-        position = new_position
-        result.iterations = k
-        if step < step_tolerance:
-            break
-    result.theta = np.array([np.arctan2(y, x), *theta])
-    result.squared_residual = float(np.sum((position - goal) ** 2))
-    return result
+def seed_ik_robot(lengths=SEED_LENGTHS) -> Robot:
+    """The arm the seed's gradient descent modelled: the described one (Eqs. 1 and 3 have
+    the right geometry, unlike its forward kinematics)."""
+    return nut_arm(lengths)
+
+
+@dataclass(frozen=True)
+class SeedDescent:
+    """Every iterate k = 0 … K of the seed's gradient descent towards one target."""
+
+    q: np.ndarray
+    """(K + 1, 4): q_k = (atan2(y, x), θ_k), from nutarm's `IkResult.q_history`."""
+    planar: np.ndarray
+    """(K + 1, 2): x(θ_k) = (radial, height) of the tool by nutarm's forward kinematics."""
+    goal: np.ndarray
+    """X = (√(x² + y²), z)."""
+
+    @property
+    def error(self) -> np.ndarray:
+        """‖x − X‖, the planar position error."""
+        return np.linalg.norm(self.planar - self.goal, axis=1)
+
+    @property
+    def squared(self) -> np.ndarray:
+        """Σ(x − X)², the seed's "reprojection error" (finding 3)."""
+        return np.sum((self.planar - self.goal) ** 2, axis=1)
+
+    @property
+    def sum_squared(self) -> np.ndarray:
+        return np.sum(self.planar - self.goal, axis=1) ** 2
+
+    @property
+    def theta_step(self) -> np.ndarray:
+        """‖θ_k − θ_{k−1}‖ (inf at k = 0, where no step was taken)."""
+        return np.r_[np.inf, np.linalg.norm(np.diff(self.q[:, 1:], axis=0), axis=1)]
+
+    @property
+    def planar_step(self) -> np.ndarray:
+        """‖x_k − x_{k−1}‖₁ (inf at k = 0)."""
+        return np.r_[np.inf, np.abs(np.diff(self.planar, axis=0)).sum(axis=1)]
+
+    def stop(self, rule: StopRule) -> int:
+        """The iteration at which `rule` stops the descent."""
+        met = np.flatnonzero(rule.measure(self) < rule.threshold)
+        if not len(met):
+            raise ValueError(f"{rule.name} is not met within {len(self.q) - 1} iterations")
+        return int(met[0])
+
+    @property
+    def seed_stop(self) -> int:
+        """Where the seed stopped, as far as its printed numbers tell (finding 2)."""
+        return self.stop(INFERRED_RULE)
+
+
+@dataclass(frozen=True)
+class StopRule:
+    name: str
+    measure: Callable[[SeedDescent], np.ndarray]
+    """One entry per iteration, compared with `threshold`."""
+    threshold: float
+
+
+STOP_RULES = (
+    StopRule(
+        "‖θ_{k+1} − θ_k‖ < 1e-4: the stated rule read as a step on θ (nutarm's gradient_stop)",
+        lambda d: d.theta_step,
+        SEED_THRESHOLD,
+    ),
+    StopRule(
+        "Σ(x − X)² < 1e-4: the stated threshold on the squared residual",
+        lambda d: d.squared,
+        SEED_THRESHOLD,
+    ),
+    StopRule(
+        "(Σ(x − X))² < 1e-4: the same with a precedence slip",
+        lambda d: d.sum_squared,
+        SEED_THRESHOLD,
+    ),
+    StopRule(
+        "‖x_{k+1} − x_k‖₁ < 1e-5: inferred, the rule that lands in the printed window",
+        lambda d: d.planar_step,
+        SEED_STEP_TOLERANCE,
+    ),
+)
+THETA_STEP_RULE, *_, INFERRED_RULE = STOP_RULES
+
+
+def seed_descent(target, iterations: int = 1300, lengths=SEED_LENGTHS) -> SeedDescent:
+    """`iterations` steps of the seed's descent from θ = 0 (no stopping rule applied)."""
+    robot = seed_ik_robot(lengths)
+    run = robot.ik(
+        target,
+        task="position",
+        method="gradient",
+        rate=SEED_LEARNING_RATE,
+        threshold=0.0,  # run the whole budget; the rules are applied afterwards
+        max_iterations=iterations,
+        record_q_history=True,
+    )
+    q = run.q_history
+    p = robot.fk(q, limits="ignore")[:, :3, 3]
+    radial = p[:, 0] * np.cos(q[:, 0]) + p[:, 1] * np.sin(q[:, 0])
+    x, y, z = np.asarray(target, dtype=float)
+    return SeedDescent(q, np.column_stack([radial, p[:, 2]]), np.array([np.hypot(x, y), z]))
 
 
 # --- Statics: Eqs. 15–23 ---------------------------------------------------------------
