@@ -179,6 +179,7 @@ def forensics_section(ctx: Context) -> Section:
         ),
     )
     readings, windows = stop_readings()
+    (stated,) = [r for r in readings if r.rule == se.THETA_STEP_RULE.name]
     s.add(
         Text(
             "When did the seed's gradient descent stop? nutarm runs it (`Robot.ik(..., "
@@ -209,7 +210,7 @@ def forensics_section(ctx: Context) -> Section:
         ),
         Text(
             "So the stated rule read as a step on θ (nutarm's own `gradient_stop='step'`) stops "
-            f"at iteration {readings[0].iteration}, far from the printed θ̂; the rule that "
+            f"at iteration {stated.iteration}, far from the printed θ̂; the rule that "
             "lands in the printed window is inferred from the printed numbers, not stated."
         ),
     )
