@@ -21,6 +21,7 @@ import time
 from collections.abc import Callable
 
 import numpy as np
+
 import nutarm
 
 POS_TOL = 1e-9
