@@ -74,7 +74,11 @@ fn main() {
     let rows = 100_000;
     let qs = configs(&model, rows);
     let mut out = vec![0.0; 16 * rows];
+    time("check 100k rows", || {
+        black_box(batch::Rows::new(&model, black_box(&qs)).ok());
+    });
+    let checked = batch::Rows::new(&model, &qs).expect("configurations within limits");
     time("fk batch, 100k rows", || {
-        black_box(batch::fk_batch(&model, black_box(&qs), &mut out).ok());
+        black_box(batch::fk_batch(&model, black_box(&checked), &mut out).ok());
     });
 }

@@ -5,7 +5,8 @@
 mod common;
 
 use common::*;
-use nutarm_core::algo::{self, batch, Frame};
+use nutarm_core::algo::batch::{self, Rows};
+use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{self, DhConvention, JointOptions, NutArmParams};
 use nutarm_core::lie::Se3;
 use nutarm_core::{Error, Joint, JointKind, Model};
@@ -18,16 +19,36 @@ fn wrong_length_and_non_finite_q() {
     let e = algo::fk(&model, &[0.0, f64::NAN, 0.0, 0.0]).unwrap_err();
     assert!(matches!(e, Error::NonFinite { .. }));
     assert!(e.to_string().starts_with("q[1] = NaN"), "{e}");
-    let mut out = vec![0.0; 32];
-    let e = batch::fk_batch(
-        &model,
-        &[0.0, 0.0, 0.0, 0.0, 0.0, f64::INFINITY, 0.0, 0.0],
-        &mut out,
-    )
-    .unwrap_err();
+    let e = Rows::new(&model, &[0.0, 0.0, 0.0, 0.0, 0.0, f64::INFINITY, 0.0, 0.0]).unwrap_err();
     assert!(e.to_string().starts_with("q[1, 1] = inf"), "{e}");
-    let e = batch::fk_batch(&model, &[0.0; 6], &mut out).unwrap_err();
+    let e = Rows::new(&model, &[0.0; 6]).unwrap_err();
     assert!(matches!(e, Error::Shape { .. }), "{e}");
+    // A long batch is checked in parallel: the error still names the first bad row.
+    let mut qs = vec![0.0; 4 * 100_000];
+    qs[4 * 70_001 + 3] = f64::NAN;
+    qs[4 * 90_000] = f64::NAN;
+    let e = Rows::new(&model, &qs).unwrap_err();
+    assert!(e.to_string().starts_with("q[70001, 3] = NaN"), "{e}");
+    // The output must fit the batch.
+    let rows = Rows::new(&model, &[0.0; 8]).unwrap();
+    let e = batch::fk_batch(&model, &rows, &mut [0.0; 31]).unwrap_err();
+    assert!(e.to_string().contains("2 rows need 32"), "{e}");
+}
+
+/// One pass counts the configurations outside the limits and finds the first, in a
+/// short batch and in a long, parallel one.
+#[test]
+fn rows_count_limit_violations() {
+    let model = nut_arm();
+    for n in [10, 100_000] {
+        let mut qs = vec![0.0; 4 * n];
+        for row in [3, 7, n - 1] {
+            qs[4 * row + 2] = 1.5; // the slider past its 1 m
+        }
+        let rows = Rows::new(&model, &qs).unwrap();
+        assert_eq!(rows.outside_limits(), (3, Some(3)));
+        assert_eq!(rows.len(), n);
+    }
 }
 
 #[test]

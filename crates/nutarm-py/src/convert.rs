@@ -153,16 +153,21 @@ pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyR
     }
 }
 
-/// A new float64 array of `shape`, filled by `fill` (which must write every entry).
+/// A new float64 array of `shape`, filled by `fill`, which must write every entry:
+/// the array starts uninitialised (zeroing 12.8 MB for a 100k-row FK batch costs a
+/// tenth of the batch), and Python sees it only after `fill` succeeded.
 pub fn new_array<'py>(
     py: Python<'py>,
     shape: &[usize],
     fill: impl FnOnce(&mut [f64]) -> PyResult<()>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
-    // SAFETY: `arr` was made just above and no other code, Python or Rust, has a
-    // reference to it, so nothing can read or write its data while `fill` runs; a
-    // new array is C-contiguous, so `as_slice_mut` succeeds.
+    // SAFETY: `new` hands out memory that NumPy allocated and has not initialised; any
+    // bit pattern is a valid f64, so a slice over it is sound to write. The array was
+    // made just here and no other code, Python or Rust, has a reference to it while
+    // `fill` runs. A new array is C-contiguous, so `as_slice_mut` succeeds. If `fill`
+    // fails, the array is dropped unseen; if it succeeds, every entry was written.
+    #[allow(unsafe_code)]
+    let arr = unsafe { PyArrayDyn::<f64>::new(py, shape, false) };
     #[allow(unsafe_code)]
     let out = unsafe { arr.as_slice_mut() }.map_err(|e| PyTypeError::new_err(e.to_string()))?;
     fill(out)?;

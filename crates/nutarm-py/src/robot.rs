@@ -8,7 +8,8 @@ use std::sync::Arc;
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
-use nutarm_core::algo::{self, batch, Frame};
+use nutarm_core::algo::batch::{self, Rows};
+use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::{Error, JointKind, Model};
 
@@ -48,22 +49,16 @@ impl LimitPolicy {
     }
 }
 
-/// A validated batch of joint configurations.
+/// Joint configurations read from Python with their shape checked; their values are
+/// checked (finite, within limits) once, by `Robot::run_batch`, in the core's `Rows`.
 pub struct Configs<'py> {
     pub values: Values<'py>,
     /// The shape before the joint axis: () for one configuration.
     pub lead: Vec<usize>,
+    pub policy: LimitPolicy,
 }
 
 impl Configs<'_> {
-    pub fn rows(&self) -> usize {
-        self.lead.iter().product()
-    }
-
-    pub fn q(&self) -> &[f64] {
-        self.values.as_slice()
-    }
-
     /// The output shape: the leading shape followed by `tail`.
     pub fn out_shape(&self, tail: &[usize]) -> Vec<usize> {
         self.lead.iter().chain(tail).copied().collect()
@@ -77,7 +72,7 @@ impl Robot {
         }
     }
 
-    /// Reads q of shape (..., dof): right shape, finite, and within limits per `policy`.
+    /// Reads q of shape (..., dof) and the limit policy.
     pub fn configs<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Configs<'py>> {
         let policy = LimitPolicy::parse(limits)?;
         let values = read(q, "q")?;
@@ -87,57 +82,80 @@ impl Robot {
             Values::Flat(v) if v.len() == n => Vec::new(),
             _ => leading_shape(&values.shape(), n, "q", &format!("the arm has {n} joints"))?,
         };
-        check_finite(values.as_slice(), n, &lead, "q")?;
-        let configs = Configs { values, lead };
-        self.check_limits(q.py(), &configs, policy)?;
-        Ok(configs)
+        Ok(Configs {
+            values,
+            lead,
+            policy,
+        })
     }
 
-    fn check_limits(&self, py: Python<'_>, c: &Configs<'_>, policy: LimitPolicy) -> PyResult<()> {
-        if policy == LimitPolicy::Ignore {
-            return Ok(());
-        }
-        let n = self.model.dof().max(1);
-        // The usual case, every row inside, without building an error per row.
-        if c.q().chunks_exact(n).all(|q| self.model.within_limits(q)) {
-            return Ok(());
-        }
-        let mut first = None;
-        let mut count = 0usize;
-        for (row, q) in c.q().chunks_exact(n).enumerate() {
-            if let Some(e) = self.model.limit_violation(q) {
-                count += 1;
-                first.get_or_insert((row, e));
+    /// Checks the configurations in one pass (finite; limits per the policy), then runs
+    /// a row-wise batch function into a new array of shape (..., *tail), with the GIL
+    /// released for long batches.
+    pub fn run_batch<'py>(
+        &self,
+        py: Python<'py>,
+        c: &Configs<'py>,
+        tail: &[usize],
+        f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let model = &*self.model;
+        let count = c.lead.iter().product();
+        let rows = Rows::with_count(model, c.values.as_slice(), count).map_err(|e| match e {
+            // Name the entry by the caller's own axes, not the flattened row.
+            Error::NonFinite { .. } => {
+                match check_finite(c.values.as_slice(), model.dof(), &c.lead, "q") {
+                    Err(named) => named,
+                    Ok(()) => to_py(e),
+                }
             }
-        }
-        let Some((
-            row,
-            Error::OutOfLimits {
-                index,
-                joint,
-                value,
-                lower,
-                upper,
-            },
-        )) = first
+            e => to_py(e),
+        })?;
+        self.apply_limit_policy(py, c, &rows)?;
+        new_array(py, &c.out_shape(tail), |out| {
+            if rows.len() >= DETACH_ROWS {
+                py.detach(|| f(model, &rows, out)).or_py()
+            } else {
+                f(model, &rows, out).or_py()
+            }
+        })
+    }
+
+    /// Raises or warns about the configurations outside the joint limits, naming the
+    /// first and counting them all.
+    fn apply_limit_policy(&self, py: Python<'_>, c: &Configs<'_>, rows: &Rows<'_>) -> PyResult<()> {
+        let (count, first) = rows.outside_limits();
+        let Some(row) = first.filter(|_| c.policy != LimitPolicy::Ignore) else {
+            return Ok(());
+        };
+        let n = self.model.dof();
+        let Some(Error::OutOfLimits {
+            index,
+            joint,
+            value,
+            lower,
+            upper,
+        }) = self
+            .model
+            .limit_violation(&rows.as_slice()[row * n..(row + 1) * n])
         else {
             return Ok(());
         };
+        let entry = if c.lead.is_empty() {
+            format!("q[{index}]")
+        } else {
+            entry_name("q", &c.lead, row, index)
+        };
         let mut msg = format!(
-            "{} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'",
-            if c.lead.is_empty() {
-                format!("q[{index}]")
-            } else {
-                entry_name("q", &c.lead, row, index)
-            }
+            "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
         );
-        if c.rows() > 1 {
+        if rows.len() > 1 {
             msg += &format!(
                 " ({count} of {} configurations are outside their limits)",
-                c.rows()
+                rows.len()
             );
         }
-        match policy {
+        match c.policy {
             LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
             _ => {
                 msg +=
@@ -147,25 +165,6 @@ impl Robot {
                 PyErr::warn(py, category.as_any(), &cmsg, 2)
             }
         }
-    }
-
-    /// Runs a row-wise batch function, with the GIL released for long batches.
-    fn run_batch<'py>(
-        &self,
-        py: Python<'py>,
-        c: &Configs<'py>,
-        tail: &[usize],
-        f: impl Fn(&Model, &[f64], &mut [f64]) -> Result<(), Error> + Send + Sync,
-    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let model = &*self.model;
-        let q = c.q();
-        new_array(py, &c.out_shape(tail), |out| {
-            if c.rows() >= DETACH_ROWS {
-                py.detach(|| f(model, q, out)).or_py()
-            } else {
-                f(model, q, out).or_py()
-            }
-        })
     }
 }
 
@@ -388,12 +387,8 @@ impl Robot {
             None => [0.0, 0.0, -9.81],
         };
         let c = self.configs(q, limits)?;
-        let n = self.model.dof().max(1);
-        self.run_batch(q.py(), &c, &[], move |m, q, o| {
-            for (qi, oi) in q.chunks_exact(n).zip(o.iter_mut()) {
-                *oi = algo::potential_energy(m, qi, g)?;
-            }
-            Ok(())
+        self.run_batch(q.py(), &c, &[], move |m, rows, o| {
+            batch::potential_energy_batch(m, rows, g, o)
         })
     }
 

@@ -13,42 +13,135 @@ use crate::model::Model;
 const PARALLEL_ROWS: usize = 256;
 /// Rows per rayon task, so that each task does a few microseconds of work.
 const ROWS_PER_TASK: usize = 128;
+/// Checking a row costs nanoseconds, so checks split only for long batches.
+const PARALLEL_CHECK_ROWS: usize = 16_384;
 
-/// Checks a flat batch of configurations: a whole number of rows, all finite.
-/// Errors name the row and the joint, e.g. "q[17, 2] = nan".
-pub fn check_rows(model: &Model, qs: &[f64]) -> Result<usize> {
-    let n = model.dof().max(1);
-    if qs.len() % n != 0 || (model.dof() == 0 && !qs.is_empty()) {
-        return Err(Error::Shape {
-            what: "q".into(),
-            got: qs.len(),
-            expected_what: format!(
-                "not a whole number of rows of {} (the arm's joints)",
-                model.dof()
-            ),
-        });
+/// A batch of configurations that has passed its checks: a whole number of rows of the
+/// model's joints, every value finite. The batch functions take it instead of a slice,
+/// so a batch is checked once, in one pass that also counts the rows outside the
+/// joint limits (what to do about those is the caller's policy).
+#[derive(Clone, Copy, Debug)]
+pub struct Rows<'a> {
+    qs: &'a [f64],
+    dof: usize,
+    count: usize,
+    outside_limits: usize,
+    first_outside_limits: Option<usize>,
+}
+
+/// What one pass over some rows found.
+#[derive(Clone, Copy, Default)]
+struct Scan {
+    first_non_finite: Option<usize>,
+    outside_limits: usize,
+    first_outside_limits: Option<usize>,
+}
+
+impl Scan {
+    /// `self` for the rows before `later`'s.
+    fn then(self, later: Scan) -> Scan {
+        Scan {
+            first_non_finite: self.first_non_finite.or(later.first_non_finite),
+            outside_limits: self.outside_limits + later.outside_limits,
+            first_outside_limits: self.first_outside_limits.or(later.first_outside_limits),
+        }
     }
-    if let Some(k) = qs.iter().position(|v| !v.is_finite()) {
-        return Err(Error::NonFinite {
-            what: format!("q[{}, {}]", k / n, k % n),
-            value: qs[k],
-        });
+}
+
+impl<'a> Rows<'a> {
+    /// Checks `qs` as rows of `model.dof()` values. Errors name the row and the joint,
+    /// e.g. "q[17, 2] = NaN". (An arm without joints has one configuration, the empty
+    /// one; give a count for more: `with_count`.)
+    pub fn new(model: &Model, qs: &'a [f64]) -> Result<Rows<'a>> {
+        let count = qs.len().checked_div(model.dof()).unwrap_or(1);
+        Rows::with_count(model, qs, count)
     }
-    Ok(qs.len() / n)
+
+    /// As `new`, for `count` configurations.
+    pub fn with_count(model: &Model, qs: &'a [f64], count: usize) -> Result<Rows<'a>> {
+        let dof = model.dof();
+        if qs.len() != count * dof {
+            return Err(Error::Shape {
+                what: "q".into(),
+                got: qs.len(),
+                expected_what: format!(
+                    "{count} rows of {dof} (the arm's joints) need {}",
+                    count * dof
+                ),
+            });
+        }
+        let scan_rows = |first_row: usize, chunk: &[f64]| {
+            let mut scan = Scan::default();
+            for (r, q) in chunk.chunks_exact(dof.max(1)).enumerate() {
+                if scan.first_non_finite.is_none() && !q.iter().all(|v| v.is_finite()) {
+                    scan.first_non_finite = Some(first_row + r);
+                }
+                if !model.within_limits(q) {
+                    scan.outside_limits += 1;
+                    scan.first_outside_limits.get_or_insert(first_row + r);
+                }
+            }
+            scan
+        };
+        let scan = if count < PARALLEL_CHECK_ROWS || dof == 0 {
+            scan_rows(0, qs)
+        } else {
+            let per_task = dof * PARALLEL_CHECK_ROWS / 4;
+            qs.par_chunks(per_task)
+                .enumerate()
+                .map(|(k, chunk)| scan_rows(k * PARALLEL_CHECK_ROWS / 4, chunk))
+                .reduce(Scan::default, Scan::then)
+        };
+        if let Some(row) = scan.first_non_finite {
+            let q = &qs[row * dof..(row + 1) * dof];
+            let col = q.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return Err(Error::NonFinite {
+                what: format!("q[{row}, {col}]"),
+                value: q[col],
+            });
+        }
+        Ok(Rows {
+            qs,
+            dof,
+            count,
+            outside_limits: scan.outside_limits,
+            first_outside_limits: scan.first_outside_limits,
+        })
+    }
+
+    /// The number of configurations.
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    pub fn as_slice(&self) -> &'a [f64] {
+        self.qs
+    }
+
+    /// How many rows have a joint outside its limits, and the first such row.
+    pub fn outside_limits(&self) -> (usize, Option<usize>) {
+        (self.outside_limits, self.first_outside_limits)
+    }
 }
 
 /// Runs `f(row, q_row, out_row)` for every row, `out` holding `out_stride` values a row.
-/// The rows must already have passed `check_rows`.
-fn for_each_row<F>(dof: usize, qs: &[f64], out: &mut [f64], out_stride: usize, f: F)
+fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
 where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
+    let (qs, dof) = (rows.qs, rows.dof);
+    debug_assert_eq!(out.len(), rows.count * out_stride);
     if dof == 0 {
+        // No joints: every row is the one empty configuration.
+        let outs = out.chunks_exact_mut(out_stride.max(1)).take(rows.count);
+        outs.enumerate().for_each(|(r, o)| f(r, &[], o));
         return;
     }
-    let rows = qs.len() / dof;
-    debug_assert_eq!(out.len(), rows * out_stride);
-    if rows < PARALLEL_ROWS {
+    if rows.count < PARALLEL_ROWS {
         let rows = qs.chunks_exact(dof).zip(out.chunks_exact_mut(out_stride));
         rows.enumerate().for_each(|(r, (q, o))| f(r, q, o));
         return;
@@ -63,33 +156,41 @@ where
         });
 }
 
-/// Checks the batch and the output's size: `per_row` output values for each row.
-fn prepare(model: &Model, qs: &[f64], out: &[f64], per_row: usize) -> Result<()> {
-    let rows = check_rows(model, qs)?;
-    if out.len() != rows * per_row {
+/// Checks that `rows` were made for this model and that `out` holds `per_row` values
+/// for each row.
+fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Result<()> {
+    if rows.dof != model.dof() {
+        return Err(Error::Shape {
+            what: "q's rows".into(),
+            got: rows.dof,
+            expected_what: format!("the arm has {} joints", model.dof()),
+        });
+    }
+    let n = rows.len();
+    if out.len() != n * per_row {
         return Err(Error::Shape {
             what: "the output".into(),
             got: out.len(),
-            expected_what: format!("{rows} rows need {}", rows * per_row),
+            expected_what: format!("{n} rows need {}", n * per_row),
         });
     }
     Ok(())
 }
 
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
-pub fn fk_batch(model: &Model, qs: &[f64], out: &mut [f64]) -> Result<()> {
-    prepare(model, qs, out, 16)?;
-    for_each_row(model.dof(), qs, out, 16, |_, q, o| {
+pub fn fk_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+    prepare(model, rows, out, 16)?;
+    for_each_row(rows, out, 16, |_, q, o| {
         fk_unchecked(model, q).write_matrix(o)
     });
     Ok(())
 }
 
 /// Every link frame and the tool, 16·(dof + 1) values per row.
-pub fn fk_frames_batch(model: &Model, qs: &[f64], out: &mut [f64]) -> Result<()> {
+pub fn fk_frames_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
     let per_row = 16 * (model.dof() + 1);
-    prepare(model, qs, out, per_row)?;
-    for_each_row(model.dof(), qs, out, per_row, |_, q, o| {
+    prepare(model, rows, out, per_row)?;
+    for_each_row(rows, out, per_row, |_, q, o| {
         let mut k = 0;
         let tool = super::fk::walk(model, q, |_, t, _| {
             t.write_matrix(&mut o[k..k + 16]);
@@ -101,10 +202,10 @@ pub fn fk_frames_batch(model: &Model, qs: &[f64], out: &mut [f64]) -> Result<()>
 }
 
 /// Jacobians in `frame`, 6·dof values (row-major 6 × dof) per row.
-pub fn jacobian_batch(model: &Model, qs: &[f64], frame: Frame, out: &mut [f64]) -> Result<()> {
+pub fn jacobian_batch(model: &Model, rows: &Rows<'_>, frame: Frame, out: &mut [f64]) -> Result<()> {
     let per_row = 6 * model.dof();
-    prepare(model, qs, out, per_row)?;
-    for_each_row(model.dof(), qs, out, per_row, |_, q, o| {
+    prepare(model, rows, out, per_row)?;
+    for_each_row(rows, out, per_row, |_, q, o| {
         jacobian_unchecked(model, q, frame, o)
     });
     Ok(())
@@ -114,27 +215,29 @@ pub fn jacobian_batch(model: &Model, qs: &[f64], frame: Frame, out: &mut [f64]) 
 /// wrench for every row.
 pub fn joint_torques_batch(
     model: &Model,
-    qs: &[f64],
+    rows: &Rows<'_>,
     wrenches: &[f64],
     frame: Frame,
     out: &mut [f64],
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, qs, out, n)?;
-    let rows = qs.len() / n.max(1);
+    prepare(model, rows, out, n)?;
     let per_row = match wrenches.len() {
         6 => false,
-        len if len == 6 * rows => true,
+        len if len == 6 * rows.len() => true,
         len => {
             return Err(Error::Shape {
                 what: "wrench".into(),
                 got: len,
-                expected_what: format!("give 6 (one wrench) or 6 per configuration ({})", 6 * rows),
+                expected_what: format!(
+                    "give 6 (one wrench) or 6 per configuration ({})",
+                    6 * rows.len()
+                ),
             })
         }
     };
     check_finite("wrench", wrenches)?;
-    for_each_row(n, qs, out, n, |row, q, o| {
+    for_each_row(rows, out, n, |row, q, o| {
         let w = if per_row {
             &wrenches[6 * row..6 * row + 6]
         } else {
@@ -147,11 +250,31 @@ pub fn joint_torques_batch(
 }
 
 /// Gravity-holding efforts, dof values per row.
-pub fn gravity_torques_batch(model: &Model, qs: &[f64], g: Vec3, out: &mut [f64]) -> Result<()> {
-    prepare(model, qs, out, model.dof())?;
+pub fn gravity_torques_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    g: Vec3,
+    out: &mut [f64],
+) -> Result<()> {
+    prepare(model, rows, out, model.dof())?;
     check_finite("g", &g)?;
-    for_each_row(model.dof(), qs, out, model.dof(), |_, q, o| {
+    for_each_row(rows, out, model.dof(), |_, q, o| {
         gravity_torques_unchecked(model, q, g, o)
+    });
+    Ok(())
+}
+
+/// The potential energy of the point masses, one value per row.
+pub fn potential_energy_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    g: Vec3,
+    out: &mut [f64],
+) -> Result<()> {
+    prepare(model, rows, out, 1)?;
+    check_finite("g", &g)?;
+    for_each_row(rows, out, 1, |_, q, o| {
+        o[0] = super::statics::potential_energy_unchecked(model, q, g)
     });
     Ok(())
 }

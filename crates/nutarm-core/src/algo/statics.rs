@@ -87,18 +87,24 @@ pub(crate) fn gravity_torques_unchecked(model: &Model, q: &[f64], g: Vec3, out: 
 /// is `gravity_torques`.
 pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
     model.check_q(q)?;
-    let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
-    super::fk::fk_frames(model, q, &mut frames)?;
-    Ok(model
-        .masses()
-        .iter()
-        .map(|m| {
-            let p = if m.link == 0 {
-                m.com
+    check_finite("g", &g)?;
+    Ok(potential_energy_unchecked(model, q, g))
+}
+
+pub(crate) fn potential_energy_unchecked(model: &Model, q: &[f64], g: Vec3) -> f64 {
+    with_scratch(model.dof(), Se3::IDENTITY, |links| {
+        walk(model, q, |i, t, _| links[i] = *t);
+        let position = |link: usize, com| {
+            if link == 0 {
+                com
             } else {
-                frames[m.link - 1].act_point(m.com)
-            };
-            -m.mass * dot(g, p)
-        })
-        .sum())
+                links[link - 1].act_point(com)
+            }
+        };
+        model
+            .masses()
+            .iter()
+            .map(|m| -m.mass * dot(g, position(m.link, m.com)))
+            .sum()
+    })
 }
