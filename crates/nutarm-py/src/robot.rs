@@ -177,17 +177,34 @@ fn joint_type_name(kind: JointKind) -> &'static str {
 }
 
 /// The gravity vector from `g`: a number is a magnitude along −z, else a 3-vector.
-fn gravity_vector(g: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
-    if let Ok(m) = g.extract::<f64>() {
-        return Ok([0.0, 0.0, -m]);
-    }
-    let v = read(g, "g")?;
-    match v.as_slice() {
-        [x, y, z] if v.shape().len() == 1 => Ok([*x, *y, *z]),
-        _ => Err(crate::errors::ShapeError::new_err(format!(
-            "g has shape {}: give a number (m/s² along −z) or a 3-vector",
-            shape_str(&v.shape())
-        ))),
+/// Gravity from the `g` argument: None is 9.81 m/s² along −z, a number a magnitude
+/// along −z, else a finite 3-vector.
+fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
+    let g = match g {
+        None => return Ok([0.0, 0.0, -9.81]),
+        Some(g) => g,
+    };
+    let v = match g.extract::<f64>() {
+        Ok(m) => [0.0, 0.0, -m],
+        Err(_) => {
+            let v = read(g, "g")?;
+            match v.as_slice() {
+                [x, y, z] if v.shape().len() == 1 => [*x, *y, *z],
+                _ => {
+                    return Err(crate::errors::ShapeError::new_err(format!(
+                        "g has shape {}: give a number (m/s² along −z) or a 3-vector",
+                        shape_str(&v.shape())
+                    )))
+                }
+            }
+        }
+    };
+    match v.iter().position(|x| !x.is_finite()) {
+        None => Ok(v),
+        Some(i) => Err(to_py(Error::NonFinite {
+            what: format!("g[{i}]"),
+            value: v[i],
+        })),
     }
 }
 
@@ -358,16 +375,7 @@ impl Robot {
         g: Option<&Bound<'py, PyAny>>,
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let g = match g {
-            Some(g) => gravity_vector(g)?,
-            None => [0.0, 0.0, -9.81],
-        };
-        if let Some(i) = g.iter().position(|v| !v.is_finite()) {
-            return Err(to_py(Error::NonFinite {
-                what: format!("g[{i}]"),
-                value: g[i],
-            }));
-        }
+        let g = gravity_vector(g)?;
         let c = self.configs(q, limits)?;
         self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| {
             batch::gravity_torques_batch(m, q, g, o)
@@ -382,10 +390,7 @@ impl Robot {
         g: Option<&Bound<'py, PyAny>>,
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let g = match g {
-            Some(g) => gravity_vector(g)?,
-            None => [0.0, 0.0, -9.81],
-        };
+        let g = gravity_vector(g)?;
         let c = self.configs(q, limits)?;
         self.run_batch(q.py(), &c, &[], move |m, rows, o| {
             batch::potential_energy_batch(m, rows, g, o)
