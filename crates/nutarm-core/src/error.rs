@@ -36,6 +36,15 @@ pub enum Error {
     #[error("{0}")]
     InvalidArgument(String),
 
+    /// A model file (URDF text) that cannot be read, with the line and the element at fault,
+    /// e.g. "line 12, <axis> in <joint name=\"elbow\">: the axis has zero length".
+    #[error("line {line}, {element}: {message}")]
+    Parse {
+        line: usize,
+        element: String,
+        message: String,
+    },
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),

@@ -1,13 +1,15 @@
-//! Doors into the one chain representation: PoE screws, DH tables, and the
-//! built-in nut arm. (URDF text is read in its own module.)
+//! Doors into the one chain representation: PoE screws, DH tables, URDF text, and
+//! the built-in nut arm; and one door out, back to URDF text.
 
 pub mod dh;
 pub mod nut_arm;
 pub mod poe;
+pub mod urdf;
 
 pub use dh::{from_dh, DhConvention, DhJoint, DhRow};
 pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
 pub use poe::{from_poe, screws, ScrewFrame};
+pub use urdf::{from_urdf, to_urdf, UrdfChain};
 
 use crate::error::{Error, Result};
 

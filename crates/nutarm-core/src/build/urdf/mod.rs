@@ -1,0 +1,42 @@
+//! URDF, the ROS exchange format, in and out: text only (the bindings read files).
+//!
+//! Read: revolute, continuous (limits ±∞), prismatic and fixed joints; `<origin xyz rpy>`
+//! with R = Rz(yaw) Ry(pitch) Rx(roll); axes normalised (zero rejected on moving joints);
+//! `<limit>` required on revolute and prismatic joints; each link's `<inertial>` mass at
+//! its centre of mass becomes a point mass (rotational inertia does not enter statics).
+//! Visuals, collisions, meshes, materials, transmissions and gazebo tags are skipped.
+//! The chain runs from a base link (default: the root) to a tip link (default: the
+//! one leaf); its tool frame is the tip link's frame.
+//!
+//! Refused, with the line and element at fault: malformed XML, any DTD (entity bombs,
+//! external entities), text over `MAX_TEXT_BYTES` or `MAX_NODES`, non-finite or
+//! ill-counted numbers, trees that are not trees (two parents, cycles, several roots),
+//! duplicate names, and mimic joints in the chain.
+
+mod parse;
+mod tree;
+mod write;
+
+pub use write::to_urdf;
+
+use crate::error::Result;
+use crate::model::Model;
+
+/// The largest URDF text read: 10 MiB (real arm files are a few hundred kB).
+pub const MAX_TEXT_BYTES: usize = 10 * 1024 * 1024;
+/// The most XML nodes (elements, attributes' text, comments) a URDF text may have.
+pub const MAX_NODES: u32 = 1_000_000;
+
+/// Which serial chain of the URDF tree to read: link names, `None` for the defaults
+/// (the root link, and the single leaf link below the base).
+#[derive(Clone, Debug, Default)]
+pub struct UrdfChain {
+    pub base: Option<String>,
+    pub tip: Option<String>,
+}
+
+/// Reads the chain `chain` of the URDF `text`.
+pub fn from_urdf(text: &str, chain: &UrdfChain) -> Result<Model> {
+    let description = parse::parse(text)?;
+    tree::build(&description, chain)
+}

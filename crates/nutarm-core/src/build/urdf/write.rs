@@ -1,0 +1,144 @@
+//! Any chain → URDF text that `from_urdf` (and urdfdom, hence Pinocchio) reads back
+//! to the same kinematics and statics.
+//!
+//! Links are `link0` (the base) … `linkN`, then a fixed joint to a `tool` link that
+//! carries the tool frame, so the default chain (root to the single leaf) is the arm.
+//! Point masses on one link merge into one inertial at their centre of mass, which
+//! leaves gravity torques unchanged; rotational inertia is written as zero.
+//! URDF has no helical joint and no infinite limit: a helical joint is an error, a
+//! revolute joint without limits becomes continuous, and an unbounded side of any
+//! other limit is written as ±f64::MAX.
+
+use std::fmt::Write;
+
+use crate::error::{Error, Result};
+use crate::lie::{Mat3, Se3, Vec3};
+use crate::model::{JointKind, Model};
+
+/// The URDF text of `model`, with `<robot name="{name}">`.
+pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
+    if let Some(j) = model
+        .joints()
+        .iter()
+        .find(|j| matches!(j.kind, JointKind::Helical { .. }))
+    {
+        return Err(Error::InvalidArgument(format!(
+            "joint '{}' is helical, and URDF has no helical joint type: such a robot cannot be written as URDF",
+            j.name
+        )));
+    }
+    let mut out = String::new();
+    let mut line = |s: String| {
+        out.push_str(&s);
+        out.push('\n');
+    };
+    line("<?xml version=\"1.0\" encoding=\"utf-8\"?>".into());
+    line("<!-- Written by nutarm (Robot.to_urdf). Tool frame: link \"tool\". -->".into());
+    line(format!("<robot name=\"{}\">", escape(name)));
+    let n = model.dof();
+    for link in 0..=n {
+        line(link_element(model, link, &format!("link{link}")));
+        if let Some(j) = model.joints().get(link) {
+            let (kind, limit) = match (j.kind, j.limits) {
+                (JointKind::Prismatic, [lo, hi]) => ("prismatic", Some([lo, hi])),
+                (_, [lo, hi]) if lo == f64::NEG_INFINITY && hi == f64::INFINITY => {
+                    ("continuous", None)
+                }
+                (_, limits) => ("revolute", Some(limits)),
+            };
+            line(format!(
+                "  <joint name=\"{}\" type=\"{kind}\">",
+                escape(&j.name)
+            ));
+            line(format!(
+                "    <parent link=\"link{link}\"/>\n    <child link=\"link{}\"/>",
+                link + 1
+            ));
+            line(format!("    {}", origin(&j.placement)));
+            line(format!("    <axis xyz=\"{}\"/>", numbers(&j.axis)));
+            if let Some([lo, hi]) = limit {
+                // urdfdom requires effort and velocity; nutarm knows neither, and 0 claims nothing.
+                line(format!(
+                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
+                    number(lo.max(f64::MIN)),
+                    number(hi.min(f64::MAX))
+                ));
+            }
+            line("  </joint>".into());
+        }
+    }
+    let mut tool_joint = "tool_joint".to_string();
+    while model.joints().iter().any(|j| j.name == tool_joint) {
+        tool_joint.push('_');
+    }
+    line(format!("  <joint name=\"{tool_joint}\" type=\"fixed\">"));
+    line(format!(
+        "    <parent link=\"link{n}\"/>\n    <child link=\"tool\"/>"
+    ));
+    line(format!("    {}", origin(model.tool())));
+    line("  </joint>".into());
+    line("  <link name=\"tool\"/>".into());
+    line("</robot>".into());
+    Ok(out)
+}
+
+/// `<link>` with one inertial for all the point masses on `link`, if any.
+fn link_element(model: &Model, link: usize, name: &str) -> String {
+    let on_link = || model.masses().iter().filter(|m| m.link == link);
+    let total: f64 = on_link().map(|m| m.mass).sum();
+    if total <= 0.0 {
+        return format!("  <link name=\"{name}\"/>");
+    }
+    let mut com = [0.0; 3];
+    for m in on_link() {
+        for (c, x) in com.iter_mut().zip(m.com) {
+            *c += m.mass * x / total;
+        }
+    }
+    let mut s = format!("  <link name=\"{name}\">\n    <inertial>\n");
+    let _ = writeln!(s, "      <origin xyz=\"{}\" rpy=\"0 0 0\"/>", numbers(&com));
+    let _ = writeln!(s, "      <mass value=\"{}\"/>", number(total));
+    s.push_str("      <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>\n");
+    s.push_str("    </inertial>\n  </link>");
+    s
+}
+
+fn origin(t: &Se3) -> String {
+    format!(
+        "<origin xyz=\"{}\" rpy=\"{}\"/>",
+        numbers(&t.trans),
+        numbers(&rpy(&t.rot))
+    )
+}
+
+/// Roll, pitch, yaw with R = Rz(yaw) Ry(pitch) Rx(roll). At pitch = ±90° only
+/// roll ∓ yaw is determined; yaw is then taken as 0.
+pub(crate) fn rpy(r: &Mat3) -> Vec3 {
+    let cos_pitch = r[0][0].hypot(r[1][0]);
+    let pitch = (-r[2][0]).atan2(cos_pitch);
+    if cos_pitch < 1e-12 {
+        return [(-r[1][2]).atan2(r[1][1]), pitch, 0.0];
+    }
+    [r[2][1].atan2(r[2][2]), pitch, r[1][0].atan2(r[0][0])]
+}
+
+fn numbers(v: &[f64]) -> String {
+    v.iter().map(|&x| number(x)).collect::<Vec<_>>().join(" ")
+}
+
+/// The shortest text that reads back to exactly `x`, plain for everyday magnitudes.
+fn number(x: f64) -> String {
+    let x = if x == 0.0 { 0.0 } else { x };
+    if x == 0.0 || (1e-5..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
