@@ -38,6 +38,12 @@ create_exception!(
 );
 create_exception!(
     nutarm,
+    ParseError,
+    ModelError,
+    "A model file (URDF or TOML) that cannot be read; the message names the file, line and element."
+);
+create_exception!(
+    nutarm,
     ConventionError,
     ModelError,
     "A DH convention other than 'standard' or 'modified'."
@@ -57,6 +63,7 @@ pub fn to_py(e: Error) -> PyErr {
         Error::NonFinite { .. } => NonFiniteError::new_err(msg),
         Error::OutOfLimits { .. } => JointLimitError::new_err(msg),
         Error::Model(_) => ModelError::new_err(msg),
+        Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
         _ => NutarmError::new_err(msg),
     }
@@ -80,6 +87,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
     m.add("JointLimitError", py.get_type::<JointLimitError>())?;
     m.add("ModelError", py.get_type::<ModelError>())?;
+    m.add("ParseError", py.get_type::<ParseError>())?;
     m.add("ConventionError", py.get_type::<ConventionError>())?;
     m.add("JointLimitWarning", py.get_type::<JointLimitWarning>())?;
     Ok(())

@@ -6,6 +6,7 @@ mod convert;
 mod errors;
 mod ik;
 mod robot;
+mod urdf;
 
 use pyo3::prelude::*;
 

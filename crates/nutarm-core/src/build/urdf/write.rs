@@ -22,7 +22,7 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
         .iter()
         .find(|j| matches!(j.kind, JointKind::Helical { .. }))
     {
-        return Err(Error::InvalidArgument(format!(
+        return Err(Error::Model(format!(
             "joint '{}' is helical, and URDF has no helical joint type: such a robot cannot be written as URDF",
             j.name
         )));

@@ -1,0 +1,100 @@
+//! `Robot.from_urdf` and `Robot.to_urdf`: the file reading (bounded) happens here,
+//! the parsing in the core. Parse errors name the file, the line and the element.
+
+use std::io::Read;
+use std::path::PathBuf;
+
+use pyo3::prelude::*;
+use pyo3::types::PyString;
+
+use nutarm_core::build::urdf::MAX_TEXT_BYTES;
+use nutarm_core::build::{from_urdf, to_urdf, UrdfChain};
+use nutarm_core::Error;
+
+use crate::errors::{OrPy, ParseError};
+use crate::robot::Robot;
+
+/// A `ParseError` with the message "{source}: line N, element: message" and the
+/// attributes `source`, `line` and `element` for programs to read.
+fn parse_error(py: Python<'_>, source: &str, line: usize, element: &str, message: &str) -> PyErr {
+    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
+    let value = err.value(py);
+    // Setting attributes on a fresh exception instance cannot fail in practice; if it
+    // did, the message still carries everything.
+    let _ = value.setattr("source", source);
+    let _ = value.setattr("line", line);
+    let _ = value.setattr("element", element);
+    err
+}
+
+/// The text of a URDF file, refusing files over the bound before reading them whole.
+fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
+    let source = path.display().to_string();
+    let file = std::fs::File::open(path)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_TEXT_BYTES as u64 + 1).read_to_end(&mut bytes)?;
+    if bytes.len() > MAX_TEXT_BYTES {
+        let message = format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
+        return Err(parse_error(py, &source, 1, "the document", &message));
+    }
+    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
+    match std::str::from_utf8(bytes) {
+        Ok(text) => Ok(text.to_string()),
+        Err(e) => {
+            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            Err(parse_error(py, &source, line, "the document", "the file is not UTF-8 text"))
+        }
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// A chain read from URDF: a path (str or os.PathLike) or the XML text itself (a
+    /// str starting with '<'). `base` and `tip` name the chain's end links; by default
+    /// the root link and the only leaf (several leaves: the error lists them).
+    ///
+    /// Revolute, continuous, prismatic and fixed joints are read; each link's inertial
+    /// mass at its centre of mass becomes a point mass (fixed links included); links off
+    /// the chain ride along with their joints at 0. DTDs are refused. A bad file raises
+    /// `ParseError` naming the file, line and element.
+    #[staticmethod]
+    #[pyo3(signature = (path_or_text, base = None, tip = None))]
+    fn from_urdf(
+        py: Python<'_>,
+        path_or_text: &Bound<'_, PyAny>,
+        base: Option<String>,
+        tip: Option<String>,
+    ) -> PyResult<Robot> {
+        let inline = match path_or_text.cast::<PyString>() {
+            Ok(s) => {
+                let s = s.to_str()?;
+                let start = s.trim_start();
+                (start.is_empty() || start.starts_with('<')).then(|| s.to_string())
+            }
+            Err(_) => None,
+        };
+        let (source, text) = match inline {
+            Some(text) => ("<string>".to_string(), text),
+            None => {
+                let path: PathBuf = path_or_text.extract()?;
+                (path.display().to_string(), read_file(py, &path)?)
+            }
+        };
+        let chain = UrdfChain { base, tip };
+        let model = py.detach(|| from_urdf(&text, &chain));
+        match model {
+            Ok(m) => Ok(Robot::wrap(m)),
+            Err(Error::Parse { line, element, message }) => Err(parse_error(py, &source, line, &element, &message)),
+            Err(e) => Err(e).or_py(),
+        }
+    }
+
+    /// The robot as URDF text: links `link0` (base) … `linkN` and a `tool` link on a
+    /// fixed joint, point masses as inertials (zero rotational inertia). Reading it back
+    /// (here or with urdfdom/Pinocchio) gives the same FK, Jacobians and gravity torques.
+    /// Helical joints have no URDF type and raise `ModelError`.
+    #[pyo3(signature = (name = "robot"))]
+    fn to_urdf(&self, name: &str) -> PyResult<String> {
+        to_urdf(&self.model, name).or_py()
+    }
+}
