@@ -1,5 +1,6 @@
 """Type stubs of the Rust extension ``nutarm._core``."""
 
+import os
 from collections.abc import Sequence
 from typing import Literal
 
@@ -18,6 +19,12 @@ class NonFiniteError(NutarmError): ...
 class JointLimitError(NutarmError): ...
 class ModelError(NutarmError): ...
 class ConventionError(ModelError): ...
+
+class ParseError(ModelError):
+    source: str
+    line: int
+    element: str
+
 class JointLimitWarning(UserWarning): ...
 
 class IkResult:
@@ -185,6 +192,11 @@ class Robot:
         names: Sequence[str] | None = None,
         masses: Sequence[PointMassSpec] | None = None,
     ) -> Robot: ...
+    @staticmethod
+    def from_urdf(
+        path_or_text: str | os.PathLike[str], base: str | None = None, tip: str | None = None
+    ) -> Robot: ...
+    def to_urdf(self, name: str = "robot") -> str: ...
     def ik(
         self,
         target: ArrayLike,
