@@ -116,7 +116,8 @@ class _Reader:
     def _header_line(self, table: str, index: int | None = None) -> int:
         """The line of ``[table]``, or of the ``index``-th ``[[table]]``; 1 if absent."""
         pattern = (
-            re.compile(rf"^\s*\[\[\s*{table}\s*\]\]") if index is not None
+            re.compile(rf"^\s*\[\[\s*{table}\s*\]\]")
+            if index is not None
             else re.compile(rf"^\s*\[\s*{table}\s*\]")
         )
         hits = [i + 1 for i, line in enumerate(self.lines) if pattern.match(line)]
@@ -178,7 +179,9 @@ class _Reader:
 
     def choice(self, t: dict, table: str, key: str, choices, what: str) -> str:
         if key not in t:
-            self.fail(table, None, None, f"{what} is required: give {key} = one of {sorted(choices)}")
+            self.fail(
+                table, None, None, f"{what} is required: give {key} = one of {sorted(choices)}"
+            )
         v = t[key]
         if v not in choices:
             self.fail(table, None, key, f"unknown {what} {v!r}: give one of {sorted(choices)}")
@@ -190,7 +193,9 @@ class _Reader:
         model = self.table("model")
         kind = self.choice(model, "model", "kind", {"poe", "dh"}, "model kind")
         units = self.table("units")
-        self.length = LENGTH_UNITS[self.choice(units, "units", "length", LENGTH_UNITS, "length unit")]
+        self.length = LENGTH_UNITS[
+            self.choice(units, "units", "length", LENGTH_UNITS, "length unit")
+        ]
         self.angle = ANGLE_UNITS[self.choice(units, "units", "angle", ANGLE_UNITS, "angle unit")]
         self.mass = MASS_UNITS[self.choice(units, "units", "mass", MASS_UNITS, "mass unit")]
         joints = self.doc.get("joint", [])
@@ -241,7 +246,9 @@ class _Reader:
         for k, m in enumerate(self.doc.get("mass", [])):
             link = m.get("link")
             if isinstance(link, bool) or not isinstance(link, int) or link < 0:
-                self.fail("mass", k, "link" if "link" in m else None, "link must be a whole number ≥ 0")
+                self.fail(
+                    "mass", k, "link" if "link" in m else None, "link must be a whole number ≥ 0"
+                )
             kg = self.number(m, "mass", k, "mass") * self.mass
             if kg < 0:
                 self.fail("mass", k, "mass", "a mass must not be negative")
@@ -259,7 +266,9 @@ class _Reader:
                 kind = "helical"
             if "type" in j and j["type"] != kind:
                 self.fail(
-                    "joint", i, "type",
+                    "joint",
+                    i,
+                    "type",
                     f"type = {j['type']!r}, but the screw {s.tolist()} is {kind} "
                     "(ω = 0: prismatic; ω·v = 0: revolute; else helical)",
                 )
@@ -284,11 +293,21 @@ class _Reader:
             if "type" not in j:
                 self.fail("joint", i, None, f"the key 'type' is required: one of {list(DH_TYPES)}")
             if j["type"] not in DH_TYPES:
-                self.fail("joint", i, "type", f"unknown joint type {j['type']!r}: give one of {list(DH_TYPES)}")
+                self.fail(
+                    "joint",
+                    i,
+                    "type",
+                    f"unknown joint type {j['type']!r}: give one of {list(DH_TYPES)}",
+                )
             types += DH_TYPES[j["type"]]
             for col in DH_COLUMNS:
                 if col not in j:
-                    self.fail("joint", i, None, f"the DH column '{col}' is missing (a row has {', '.join(DH_COLUMNS)})")
+                    self.fail(
+                        "joint",
+                        i,
+                        None,
+                        f"the DH column '{col}' is missing (a row has {', '.join(DH_COLUMNS)})",
+                    )
             a, d = (self.number(j, "joint", i, c) * self.length for c in ("a", "d"))
             alpha, theta = (self.number(j, "joint", i, c) * self.angle for c in ("alpha", "theta"))
             rows.append((a, alpha, d, theta))
@@ -296,8 +315,13 @@ class _Reader:
         names, limits = self.names_and_limits(joints, moving, [types[i] == "P" for i in moving])
         tool = self.pose("tool")
         return Robot.from_dh(
-            np.array(rows), convention=convention, joint_types=types,
-            tool=tool, limits=limits, names=names, masses=self.masses(),
+            np.array(rows),
+            convention=convention,
+            joint_types=types,
+            tool=tool,
+            limits=limits,
+            names=names,
+            masses=self.masses(),
         )
 
 

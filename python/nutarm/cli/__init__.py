@@ -9,9 +9,9 @@ import argparse
 import sys
 
 from nutarm import NutarmError
-from nutarm.cli import fk, ik, jacobian, report, statics
+from nutarm.cli import check, fk, ik, jacobian, report, statics
 
-COMMANDS = [fk, jacobian, statics, ik, report]
+COMMANDS = [fk, jacobian, statics, ik, report, check]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,305 @@
+"""``nutarm check MODEL [MODEL2]``: the model doctor.
+
+One model: its joints (axes as lines in the base frame at home), limits, masses, reach
+and warnings. Two models: whether they describe the same arm. Both are compared joint
+by joint as lines in space (from the columns of the space Jacobian, S_i = (ω_i, v_i):
+a revolute joint is the line along ω through ω × v, a prismatic one the direction v),
+at home and at random q, and by the distance between their tool poses.
+
+Random q are drawn uniformly within the joint limits; a joint without limits is drawn
+from [-180°, 180°] (rotations) or [-1, 1] m (slides).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+import numpy as np
+
+from nutarm import Robot
+from nutarm.cli.common import fmt, print_json, table
+from nutarm.models import load
+
+TOL = 1e-9
+"""Lines, directions and poses closer than this (m, rad) count as the same."""
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "check",
+        help="the model doctor: joints, limits, masses, reach, warnings; or compare two models",
+    )
+    p.add_argument("model", metavar="MODEL", help="a .urdf or .toml model file")
+    p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
+    p.add_argument("--samples", type=int, default=1000, help="random q to try (default 1000)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random q (default 0)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.samples < 1:
+        raise SystemExit("nutarm check: error: --samples must be at least 1")
+    rng = np.random.default_rng(args.seed)
+    a = load(args.model)
+    if args.model2 is None:
+        report = examine(a, random_q(a, args.samples, rng))
+        report["model"] = args.model
+        if args.json:
+            print_json(report)
+        else:
+            print_examination(args.model, a, report)
+        return 0
+    b = load(args.model2)
+    result = compare(a, b, args.samples, rng)
+    result["models"] = [args.model, args.model2]
+    if args.json:
+        print_json(result)
+    else:
+        print_comparison(args.model, args.model2, result)
+    return 0 if result["agree"] else 1
+
+
+# --- sampling and axes -----------------------------------------------------------------
+
+
+def random_q(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
+    """n configurations uniform within the limits (bounded as the module says)."""
+    lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
+    default = np.where(np.array(robot.joint_types) == "prismatic", 1.0, math.pi)
+    lo = np.where(np.isfinite(lo), lo, -default)
+    hi = np.where(np.isfinite(hi), hi, default)
+    return lo + rng.random((n, robot.dof)) * (hi - lo)
+
+
+def axis_lines(robot: Robot, q: np.ndarray) -> list[dict]:
+    """Each joint's axis at q in the base frame: kind, unit direction, and (for
+    rotations) the point of the line nearest the base origin."""
+    s = robot.jacobian(q, "space", limits="ignore")
+    lines = []
+    for i, kind in enumerate(robot.joint_types):
+        w, v = s[:3, i], s[3:, i]
+        if kind == "prismatic":
+            lines.append({"kind": kind, "direction": v, "point": None})
+        else:
+            # v = −ω × r + h ω, so ω × v is the point of the line nearest the origin.
+            lines.append({"kind": kind, "direction": w, "point": np.cross(w, v)})
+    return lines
+
+
+def line_difference(a: dict, b: dict) -> tuple[float, float]:
+    """(angle between directions in rad, distance between the lines in m)."""
+    # atan2 keeps its digits for nearly equal directions, where arccos of the dot loses half.
+    u, w = a["direction"], b["direction"]
+    angle = float(np.arctan2(np.linalg.norm(np.cross(u, w)), u @ w))
+    if a["point"] is None or b["point"] is None:
+        return angle, 0.0
+    d = b["point"] - a["point"]
+    n = np.cross(a["direction"], b["direction"])
+    if np.linalg.norm(n) < TOL:
+        distance = float(np.linalg.norm(np.cross(d, a["direction"])))
+    else:
+        distance = float(abs(d @ n) / np.linalg.norm(n))
+    return angle, distance
+
+
+# --- one model -------------------------------------------------------------------------
+
+
+def examine(robot: Robot, qs: np.ndarray) -> dict:
+    home = axis_lines(robot, np.zeros(robot.dof))
+    joints = []
+    for i, (name, kind, (lo, hi), line) in enumerate(
+        zip(robot.joint_names, robot.joint_types, robot.limits, home, strict=True)
+    ):
+        joints.append(
+            {
+                "index": i,
+                "name": name,
+                "type": kind,
+                "limits": [lo, hi],
+                "direction": line["direction"],
+                "point": line["point"],
+            }
+        )
+    frames = robot.fk_frames(np.zeros(robot.dof), limits="ignore")
+    masses = [
+        {"link": link, "kg": kg, "at_home": frames_point(frames, link, com)}
+        for link, kg, com in robot.masses
+    ]
+    return {
+        "dof": robot.dof,
+        "joints": joints,
+        "masses": masses,
+        "reach": reach(robot, qs, home[0] if robot.dof else None, frames),
+        "warnings": warnings(robot, qs, home),
+        "samples": len(qs),
+    }
+
+
+def frames_point(frames: np.ndarray, link: int, com) -> np.ndarray:
+    """A point given in link `link`'s frame, in the base frame at home."""
+    t = np.eye(4) if link == 0 else frames[link - 1]
+    return t[:3, :3] @ np.asarray(com) + t[:3, 3]
+
+
+def reach(robot: Robot, qs: np.ndarray, first: dict | None, frames: np.ndarray) -> dict:
+    """Min and max distance of the tool point from the first joint's axis line."""
+    if first is None:
+        return {"min": None, "max": None}
+    p = robot.fk(qs, limits="ignore")[:, :3, 3]
+    u = first["direction"]
+    # A slide's line runs through its joint origin, which at home is link 1's origin.
+    point = first["point"] if first["point"] is not None else frames[0][:3, 3]
+    d = np.linalg.norm(np.cross(p - point, u), axis=1)
+    return {"min": float(d.min()), "max": float(d.max())}
+
+
+def warnings(robot: Robot, qs: np.ndarray, home: list[dict]) -> list[str]:
+    out = []
+    j = robot.jacobian(qs, "world", limits="ignore")  # rows (ω, ṗ) of the tool point
+    for i, name in enumerate(robot.joint_names):
+        if np.abs(j[:, 3:, i]).max() < TOL:
+            out.append(f"joint {i} ('{name}') never moves the tool point (it only turns the tool)")
+    lines = [axis_lines(robot, q) for q in qs[: min(len(qs), 100)]]
+    for a in range(robot.dof):
+        for b in range(a + 1, robot.dof):
+            same = [
+                home[a]["kind"] == home[b]["kind"] and max(line_difference(x[a], x[b])) < TOL
+                for x in lines
+            ]
+            names = f"joints {a} and {b} ('{robot.joint_names[a]}', '{robot.joint_names[b]}')"
+            if all(same):
+                out.append(
+                    f"{names} have coincident axes at every q tried: one of them is redundant"
+                )
+            elif (
+                max(line_difference(home[a], home[b])) < TOL and home[a]["kind"] == home[b]["kind"]
+            ):
+                out.append(f"{names} have coincident axes at home (a singular home pose)")
+    for i, (kind, (lo, hi)) in enumerate(zip(robot.joint_types, robot.limits, strict=True)):
+        if kind != "prismatic" and np.isfinite(hi - lo) and hi - lo > 2 * math.pi + TOL:
+            out.append(
+                f"joint {i} ('{robot.joint_names[i]}') limits span {math.degrees(hi - lo):.1f}°, "
+                "more than a full turn"
+            )
+    if not robot.masses:
+        out.append("the model has no masses: its gravity torques are zero")
+    return out
+
+
+def print_examination(path: str, robot: Robot, r: dict) -> None:
+    print(f"{path}: {robot.dof} joints")
+    rows = []
+    for j in r["joints"]:
+        unit = "m" if j["type"] == "prismatic" else "deg"
+        lo, hi = j["limits"]
+        if unit == "deg":
+            lo, hi = math.degrees(lo), math.degrees(hi)
+        point = "—" if j["point"] is None else vec(j["point"])
+        rows.append(
+            [
+                j["index"],
+                j["name"],
+                j["type"],
+                vec(j["direction"]),
+                point,
+                f"[{fmt(lo, 2)}, {fmt(hi, 2)}] {unit}",
+            ]
+        )
+    print("Joints at home (base frame, m):")
+    print(table(["#", "name", "type", "axis", "through", "limits"], rows))
+    if r["masses"]:
+        print("Masses (position at home, base frame, m):")
+        print(
+            table(
+                ["link", "kg", "at"],
+                [[m["link"], fmt(m["kg"], 4), vec(m["at_home"])] for m in r["masses"]],
+            )
+        )
+    if r["reach"]["min"] is not None:
+        lo, hi = fmt(r["reach"]["min"], 4), fmt(r["reach"]["max"], 4)
+        print(
+            f"Reach: the tool point is {lo} to {hi} m from the first joint's axis "
+            f"({r['samples']} random q within the limits)"
+        )
+    for w in r["warnings"]:
+        print(f"warning: {w}")
+    if not r["warnings"]:
+        print("No warnings.")
+
+
+# --- two models ------------------------------------------------------------------------
+
+
+def compare(a: Robot, b: Robot, samples: int, rng: np.random.Generator) -> dict:
+    """Whether two descriptions are the same arm; if not, the first joint that differs."""
+    result: dict = {"agree": False, "samples": samples}
+    if a.dof != b.dof:
+        result["difference"] = f"the models have {a.dof} and {b.dof} joints"
+        return result
+    qs = np.vstack([np.zeros(a.dof), random_q(a, samples, rng)])
+    first = None
+    for k, q in enumerate(qs):
+        for i, (la, lb) in enumerate(zip(axis_lines(a, q), axis_lines(b, q), strict=True)):
+            angle, distance = line_difference(la, lb)
+            if la["kind"] != lb["kind"] or angle > TOL or distance > TOL:
+                first = {
+                    "joint": i,
+                    "name": a.joint_names[i],
+                    "at_home": k == 0,
+                    "q": q,
+                    "a": la,
+                    "b": lb,
+                    "angle_deg": math.degrees(angle),
+                    "distance": distance,
+                }
+                break
+        if first is not None:
+            break
+    ta, tb = a.fk(qs, limits="ignore"), b.fk(qs, limits="ignore")
+    dp = np.linalg.norm(ta[:, :3, 3] - tb[:, :3, 3], axis=1)
+    # ‖Ra − Rb‖_F = 2√2 sin(θ/2) for the angle θ of Raᵀ Rb, exact also for small θ.
+    chord = np.linalg.norm(ta[:, :3, :3] - tb[:, :3, :3], axis=(1, 2)) / (2 * math.sqrt(2))
+    dr = np.degrees(2 * np.arcsin(np.clip(chord, 0.0, 1.0)))
+    result.update(
+        agree=first is None and dp.max() < TOL and dr.max() < math.degrees(TOL),
+        first_difference=first,
+        tool_position_max=float(dp.max()),
+        tool_rotation_max_deg=float(dr.max()),
+        tool_position_at_home=float(dp[0]),
+    )
+    return result
+
+
+def describe_line(line: dict) -> str:
+    if line["point"] is None:
+        return f"{line['kind']} along {vec(line['direction'])}"
+    return f"{line['kind']} about {vec(line['direction'])} through {vec(line['point'])}"
+
+
+def print_comparison(path_a: str, path_b: str, r: dict) -> None:
+    print(f"A: {path_a}\nB: {path_b}")
+    if "difference" in r:
+        print(f"The models differ: {r['difference']}.")
+        return
+    f = r["first_difference"]
+    if f is not None:
+        where = "at home" if f["at_home"] else f"at q = {vec(f['q'])} (rad, m)"
+        print(f"First difference: joint {f['joint']} ('{f['name']}') {where}:")
+        print(f"  A: {describe_line(f['a'])}")
+        print(f"  B: {describe_line(f['b'])}")
+        kinds = "" if f["a"]["kind"] == f["b"]["kind"] else "joint kinds differ; "
+        print(
+            f"  {kinds}axes {fmt(f['angle_deg'], 3)}° apart, lines {fmt(f['distance'], 6)} m apart"
+        )
+    print(
+        f"Tool poses over home and {r['samples']} random q: up to {r['tool_position_max']:.3g} m "
+        f"and {r['tool_rotation_max_deg']:.3g}° apart ({r['tool_position_at_home']:.3g} m at home)"
+    )
+    print("The models agree." if r["agree"] else "The models DISAGREE.")
+
+
+def vec(v) -> str:
+    return "(" + ", ".join(fmt(x, 4) for x in v) + ")"
