@@ -194,9 +194,7 @@ fn writer_refuses_helical_joints_and_writes_continuous_and_unbounded_sliders() {
         [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
     ];
     let helical = from_poe(&screws, &Se3::IDENTITY, &JointOptions::default()).unwrap();
-    assert!(
-        matches!(to_urdf(&helical, "h"), Err(Error::Model(m)) if m.contains("helical"))
-    );
+    assert!(matches!(to_urdf(&helical, "h"), Err(Error::Model(m)) if m.contains("helical")));
     let screws = [
         [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
         [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],

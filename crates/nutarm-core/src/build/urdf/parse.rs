@@ -73,7 +73,7 @@ pub(super) fn parse(text: &str) -> Result<Description> {
         nodes_limit: MAX_NODES,
         ..ParsingOptions::default()
     };
-    let doc = Document::parse_with_options(text, options).map_err(xml_error)?;
+    let doc = Document::parse_with_options(text, options).map_err(|e| xml_error(text, e))?;
     let robot = doc.root_element();
     let at = Context { doc: &doc };
     if robot.tag_name().name() != "robot" {
@@ -95,13 +95,22 @@ pub(super) fn parse(text: &str) -> Result<Description> {
     })
 }
 
-fn xml_error(e: roxmltree::Error) -> Error {
-    let line = e.pos().row as usize;
+fn xml_error(text: &str, e: roxmltree::Error) -> Error {
+    let mut line = e.pos().row as usize;
     let message = match e {
         roxmltree::Error::DtdDetected => {
+            // roxmltree reports no position for this one; the DTD starts at "<!DOCTYPE".
+            if let Some(at) = text.find("<!DOCTYPE") {
+                line = 1 + text[..at].matches('\n').count();
+            }
             "the document has a DTD (<!DOCTYPE>), which is refused: DTDs carry entity bombs and \
              external entities, and URDF does not use them"
                 .to_string()
+        }
+        roxmltree::Error::UnexpectedEndOfStream => {
+            // Reported without a position: the text ends too early, so blame its last line.
+            line = 1 + text.trim_end().matches('\n').count();
+            "malformed XML: the text ends before the document does (truncated?)".to_string()
         }
         roxmltree::Error::NodesLimitReached => {
             format!("the document has more than {MAX_NODES} XML nodes, the bound for a URDF file")
@@ -177,13 +186,15 @@ impl Context<'_, '_> {
             "continuous" => (Motion::Revolute, true),
             "prismatic" => (Motion::Prismatic, false),
             "fixed" => (Motion::Fixed, false),
-            other => return Err(self.fail(
-                node,
-                format!(
+            other => {
+                return Err(self.fail(
+                    node,
+                    format!(
                     "type = \"{other}\" is not supported: a serial arm has revolute, continuous, \
                          prismatic and fixed joints"
                 ),
-            )),
+                ))
+            }
         };
         let parent = self.link_ref(node, "parent")?;
         let child_link = self.link_ref(node, "child")?;
