@@ -155,6 +155,34 @@ class _Reader:
             _fail(self.source, 1, f"[{name}]", f"a [{name}] table is required")
         return t
 
+    def optional_table(self, name: str) -> dict | None:
+        t = self.doc.get(name)
+        if t is not None and not isinstance(t, dict):
+            _fail(self.source, self._key_line_top(name), name, f"{name} must be a [{name}] table")
+        return t
+
+    def tables(self, name: str) -> list[dict]:
+        """The ``[[name]]`` tables, each checked to be a table."""
+        ts = self.doc.get(name, [])
+        if not isinstance(ts, list) or not all(isinstance(t, dict) for t in ts):
+            _fail(self.source, self._key_line_top(name), name, f"{name} must be [[{name}]] tables")
+        return ts
+
+    def _key_line_top(self, key: str) -> int:
+        """The line of a top-level ``key = …`` (before any table header), else 1."""
+        for i, line in enumerate(self.lines):
+            if re.match(r"^\s*\[", line):
+                break
+            if re.match(rf"^\s*{re.escape(key)}\s*=", line):
+                return i + 1
+        return 1
+
+    def text(self, t: dict, table: str, index: int | None, key: str, default: str) -> str:
+        v = t.get(key, default)
+        if not isinstance(v, str):
+            self.fail(table, index, key, f"{key} = {v!r} is not a string")
+        return v
+
     def number(self, t: dict, table: str, index: int | None, key: str, default=None) -> float:
         if key not in t:
             if default is not None:
@@ -183,7 +211,7 @@ class _Reader:
                 table, None, None, f"{what} is required: give {key} = one of {sorted(choices)}"
             )
         v = t[key]
-        if v not in choices:
+        if not isinstance(v, str) or v not in choices:
             self.fail(table, None, key, f"unknown {what} {v!r}: give one of {sorted(choices)}")
         return v
 
@@ -198,8 +226,8 @@ class _Reader:
         ]
         self.angle = ANGLE_UNITS[self.choice(units, "units", "angle", ANGLE_UNITS, "angle unit")]
         self.mass = MASS_UNITS[self.choice(units, "units", "mass", MASS_UNITS, "mass unit")]
-        joints = self.doc.get("joint", [])
-        if not isinstance(joints, list) or not joints:
+        joints = self.tables("joint")
+        if not joints:
             _fail(self.source, 1, "[[joint]]", "the model has no [[joint]] tables")
         try:
             if kind == "poe":
@@ -212,7 +240,7 @@ class _Reader:
             self.fail("model", None, None, str(e))
 
     def pose(self, name: str) -> np.ndarray | None:
-        t = self.doc.get(name)
+        t = self.optional_table(name)
         if t is None:
             return None
         xyz = np.array(self.numbers(t, name, None, "xyz", 3)) * self.length
@@ -226,7 +254,7 @@ class _Reader:
         names, limits = [], []
         for i, is_prismatic in zip(moving, prismatic, strict=True):
             j = joints[i]
-            names.append(str(j.get("name", f"joint{len(names)}")))
+            names.append(self.text(j, "joint", i, "name", f"joint{len(names)}"))
             if "limits" in j:
                 lo, hi = self.numbers(j, "joint", i, "limits", 2)
                 if lo > hi:
@@ -243,7 +271,7 @@ class _Reader:
 
     def masses(self):
         out = []
-        for k, m in enumerate(self.doc.get("mass", [])):
+        for k, m in enumerate(self.tables("mass")):
             link = m.get("link")
             if isinstance(link, bool) or not isinstance(link, int) or link < 0:
                 self.fail(
@@ -264,7 +292,7 @@ class _Reader:
             kind = "prismatic" if np.linalg.norm(w) < 1e-9 else "revolute"
             if kind == "revolute" and abs(w @ s[3:]) > 1e-12:
                 kind = "helical"
-            if "type" in j and j["type"] != kind:
+            if "type" in j and self.text(j, "joint", i, "type", kind) != kind:
                 self.fail(
                     "joint",
                     i,
@@ -292,7 +320,7 @@ class _Reader:
         for i, j in enumerate(joints):
             if "type" not in j:
                 self.fail("joint", i, None, f"the key 'type' is required: one of {list(DH_TYPES)}")
-            if j["type"] not in DH_TYPES:
+            if self.text(j, "joint", i, "type", "") not in DH_TYPES:
                 self.fail(
                     "joint",
                     i,
