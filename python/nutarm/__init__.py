@@ -40,3 +40,5 @@ __all__ = [
     "ShapeError",
     "nut_arm",
 ]
+
+from nutarm import models  # noqa: E402, F401  (a submodule; it needs the names above)

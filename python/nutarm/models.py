@@ -68,6 +68,10 @@ def load(path: str | os.PathLike[str], base: str | None = None, tip: str | None 
     if suffix == ".urdf":
         return Robot.from_urdf(os.fspath(path), base=base, tip=tip)
     if suffix == ".toml":
+        if base is not None or tip is not None:
+            raise ModelError(
+                f"{path}: base and tip choose a chain of a URDF tree, not of a TOML model"
+            )
         return load_toml(path)
     raise ModelError(f"{path}: unknown model file type '{suffix}': give a .urdf or .toml file")
 

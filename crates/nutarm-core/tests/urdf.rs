@@ -317,3 +317,12 @@ fn text_over_the_bound_is_refused_before_parsing() {
     let (_, _, msg) = parse_error(&big);
     assert!(msg.contains("over the bound"), "{msg}");
 }
+
+#[test]
+fn element_count_is_bounded() {
+    let n = nutarm_core::build::urdf::MAX_NODES as usize;
+    let many = format!("<robot name=\"r\"><link name=\"a\"/>{}</robot>", "<x/>".repeat(n));
+    assert!(many.len() < nutarm_core::build::urdf::MAX_TEXT_BYTES);
+    let (_, _, msg) = parse_error(&many);
+    assert!(msg.contains("more than 1000000 XML nodes"), "{msg}");
+}

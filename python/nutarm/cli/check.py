@@ -32,6 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("model", metavar="MODEL", help="a .urdf or .toml model file")
     p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
+    p.add_argument("--base", help="URDF: the chain's base link (default: the root)")
+    p.add_argument("--tip", help="URDF: the chain's tip link (default: the only leaf)")
     p.add_argument("--samples", type=int, default=1000, help="random q to try (default 1000)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random q (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON instead of text")
@@ -42,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     if args.samples < 1:
         raise SystemExit("nutarm check: error: --samples must be at least 1")
     rng = np.random.default_rng(args.seed)
-    a = load(args.model)
+    a = load(args.model, base=args.base, tip=args.tip)
     if args.model2 is None:
         report = examine(a, random_q(a, args.samples, rng))
         report["model"] = args.model
@@ -51,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         else:
             print_examination(args.model, a, report)
         return 0
-    b = load(args.model2)
+    b = load(args.model2, base=args.base, tip=args.tip)
     result = compare(a, b, args.samples, rng)
     result["models"] = [args.model, args.model2]
     if args.json:
