@@ -137,3 +137,11 @@ def test_the_cli_reports_bad_files_without_hanging(name):
     )
     assert out.returncode == 2
     assert f"{BAD / name}: line " in out.stderr
+
+
+def test_deep_nesting_does_not_overflow_the_stack():
+    depth = 900_000  # under the node bound, far over any recursion limit
+    text = '<robot name="r"><link name="a"/>' + "<x>" * depth + "</x>" * depth + "</robot>"
+    assert nutarm.Robot.from_urdf(text).dof == 0
+    with pytest.raises(nutarm.ParseError, match="more than 1000000 XML nodes"):
+        nutarm.Robot.from_urdf(text.replace("<x>" * depth, "<x>" * (depth + 200_000), 1))

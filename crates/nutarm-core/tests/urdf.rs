@@ -321,8 +321,34 @@ fn text_over_the_bound_is_refused_before_parsing() {
 #[test]
 fn element_count_is_bounded() {
     let n = nutarm_core::build::urdf::MAX_NODES as usize;
-    let many = format!("<robot name=\"r\"><link name=\"a\"/>{}</robot>", "<x/>".repeat(n));
+    let many = format!(
+        "<robot name=\"r\"><link name=\"a\"/>{}</robot>",
+        "<x/>".repeat(n)
+    );
     assert!(many.len() < nutarm_core::build::urdf::MAX_TEXT_BYTES);
     let (_, _, msg) = parse_error(&many);
     assert!(msg.contains("more than 1000000 XML nodes"), "{msg}");
+}
+
+/// Found by the fuzzer: a turn about y alone was written as (π, π − p, π), and sin π =
+/// 1.2e-16 leaked into the other axes (1e291 m of error behind a 1e308 m offset).
+#[test]
+fn a_turn_about_one_axis_is_written_as_one() {
+    for pitch in [2.0, -2.0, 3.0] {
+        let tool = Se3::from_rpy([0.0, 1e300, 0.0], [0.0, pitch, 0.0]);
+        let model = from_poe(
+            &[[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]],
+            &tool,
+            &JointOptions::default(),
+        )
+        .unwrap();
+        let back = read(&to_urdf(&model, "y").unwrap()).unwrap();
+        let r = back.tool().rot;
+        assert_eq!(
+            [r[0][1], r[1][0], r[1][2], r[2][1]],
+            [0.0; 4],
+            "pitch {pitch}: {r:?}"
+        );
+        assert!((r[0][0] - pitch.cos()).abs() < 1e-15 && (r[0][2] - pitch.sin()).abs() < 1e-15);
+    }
 }

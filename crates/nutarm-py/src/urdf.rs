@@ -32,17 +32,28 @@ fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
     let source = path.display().to_string();
     let file = std::fs::File::open(path)?;
     let mut bytes = Vec::new();
-    file.take(MAX_TEXT_BYTES as u64 + 1).read_to_end(&mut bytes)?;
+    file.take(MAX_TEXT_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)?;
     if bytes.len() > MAX_TEXT_BYTES {
-        let message = format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
+        let message =
+            format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
         return Err(parse_error(py, &source, 1, "the document", &message));
     }
     let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
     match std::str::from_utf8(bytes) {
         Ok(text) => Ok(text.to_string()),
         Err(e) => {
-            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
-            Err(parse_error(py, &source, line, "the document", "the file is not UTF-8 text"))
+            let line = 1 + bytes[..e.valid_up_to()]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            Err(parse_error(
+                py,
+                &source,
+                line,
+                "the document",
+                "the file is not UTF-8 text",
+            ))
         }
     }
 }
@@ -84,7 +95,11 @@ impl Robot {
         let model = py.detach(|| from_urdf(&text, &chain));
         match model {
             Ok(m) => Ok(Robot::wrap(m)),
-            Err(Error::Parse { line, element, message }) => Err(parse_error(py, &source, line, &element, &message)),
+            Err(Error::Parse {
+                line,
+                element,
+                message,
+            }) => Err(parse_error(py, &source, line, &element, &message)),
             Err(e) => Err(e).or_py(),
         }
     }
