@@ -352,3 +352,15 @@ fn a_turn_about_one_axis_is_written_as_one() {
         assert!((r[0][0] - pitch.cos()).abs() < 1e-15 && (r[0][2] - pitch.sin()).abs() < 1e-15);
     }
 }
+
+#[test]
+fn fixed_offsets_that_overflow_when_folded_are_a_parse_error() {
+    let text = r#"<robot name="r">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/><origin xyz="1e308 0 0"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/><origin xyz="1e308 0 0"/></joint>
+</robot>"#;
+    let (line, element, msg) = parse_error(text);
+    assert_eq!((line, element.as_str()), (1, "<robot>"));
+    assert!(msg.contains("finite"), "{msg}");
+}

@@ -304,7 +304,9 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
             })
         })
         .collect();
-    Model::new(joints, tool, masses)
+    // What the chain's own checks still find (say, fixed offsets that overflow when
+    // folded together) belongs to no one element: it is put on <robot>.
+    Model::new(joints, tool, masses).map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
 }
 
 /// The one link below the base without children, or an error listing them all.

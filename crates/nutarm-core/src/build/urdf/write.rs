@@ -118,7 +118,7 @@ fn origin(t: &Se3) -> String {
 /// one with the smaller |roll| + |yaw| is written: a turn about y alone then reads back
 /// as one (rpy = (0, 2, 0), not (π, π − 2, π), whose sin π = 1.2e-16 would leak into
 /// the other axes).
-pub(crate) fn rpy(r: &Mat3) -> Vec3 {
+fn rpy(r: &Mat3) -> Vec3 {
     use std::f64::consts::PI;
     let cos_pitch = r[0][0].hypot(r[1][0]);
     let pitch = (-r[2][0]).atan2(cos_pitch);
@@ -128,7 +128,8 @@ pub(crate) fn rpy(r: &Mat3) -> Vec3 {
     let (roll, yaw) = (r[2][1].atan2(r[2][2]), r[1][0].atan2(r[0][0]));
     let flip = |a: f64| if a > 0.0 { a - PI } else { a + PI };
     let other = [flip(roll), (PI - pitch.abs()).copysign(pitch), flip(yaw)];
-    if other[0].abs() + other[2].abs() < roll.abs() + yaw.abs() {
+    // The margin keeps the usual solution (pitch within ±90°) in ties.
+    if other[0].abs() + other[2].abs() + 1e-9 < roll.abs() + yaw.abs() {
         other
     } else {
         [roll, pitch, yaw]
