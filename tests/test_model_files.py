@@ -91,6 +91,8 @@ def test_units_scale_lengths_but_not_slider_directions(random_q):
         ('kind = "poe"', 'kind = "urdf"', "unknown model kind 'urdf'", 3),
         ("limits = [0, 1000]", "limits = [1000, 0]", "lower exceeds upper", 17),
         ("at = [1600, 0, 500]", "at = [1600, 0]", "not a list of 3 numbers", 23),
+        ("[0, 0, 1, 0, 0, 0]", "[0, 0, 2, 0, 0, 0]", "‖ω‖ = 2, not 1", 11),
+        ("[0, 0, 0, 1, 0, 0]", "[0, 0, 0, 0, 0, 0]", r"‖v \(ω = 0\)‖ = 0, not 1", 16),
     ],
 )
 def test_toml_errors_name_line_and_table(old, new, fault, line):

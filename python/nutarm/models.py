@@ -294,6 +294,13 @@ class _Reader:
             s = np.array(self.numbers(j, "joint", i, "screw", 6))
             w = s[:3]
             kind = "prismatic" if np.linalg.norm(w) < 1e-9 else "revolute"
+            # A screw axis is normalised: ‖ω‖ = 1, or ω = 0 and ‖v‖ = 1 (a slider).
+            unit = np.linalg.norm(s[3:] if kind == "prismatic" else w)
+            if abs(unit - 1) > 1e-9:
+                part = "v (ω = 0)" if kind == "prismatic" else "ω"
+                self.fail(
+                    "joint", i, "screw", f"screw = {s.tolist()}: ‖{part}‖ = {unit:.6g}, not 1"
+                )
             if kind == "revolute" and abs(w @ s[3:]) > 1e-12:
                 kind = "helical"
             if "type" in j and self.text(j, "joint", i, "type", kind) != kind:
