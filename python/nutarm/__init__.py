@@ -17,6 +17,7 @@ from nutarm._core import (
     ModelError,
     NonFiniteError,
     NutarmError,
+    ParseError,
     Robot,
     ShapeError,
     nut_arm,
@@ -34,7 +35,10 @@ __all__ = [
     "ModelError",
     "NonFiniteError",
     "NutarmError",
+    "ParseError",
     "Robot",
     "ShapeError",
     "nut_arm",
 ]
+
+from nutarm import models  # noqa: E402, F401  (a submodule; it needs the names above)
