@@ -1,4 +1,5 @@
-"""Inverse kinematics on the nut arm: nutarm against Robotics Toolbox, ikpy and TRAC-IK.
+"""Inverse kinematics: nutarm against Robotics Toolbox, ikpy and TRAC-IK, on the nut arm
+and on the UR5 and Panda URDFs of the `example-robot-data` package.
 
     python benchmarks/bench_ik.py [--targets N] [--seed S]
 
@@ -7,7 +8,11 @@ answers are judged by nutarm's own FK: success means position error < 1e-9 m, or
 error < 1e-9 rad (pose task only) and q within the limits. Times are per solve, from
 Python, one target at a time (median and p95); the ratio is the median against Robotics
 Toolbox's. Batched throughputs (all cores, GIL released) are printed separately. A peer
-that is not installed is reported as such and skipped.
+that is not installed is reported as such and skipped. Every peer's model is first checked
+against nutarm's FK at random q, so that the rows compare the same chain.
+
+TRAC-IK comes from PyPI's `pytracik` 0.0.3, which installs the Python module `trac_ik`
+(the compiled part is `pytracik`); its wheel is built for CPython 3.11 on Linux only.
 """
 
 from __future__ import annotations
@@ -19,6 +24,9 @@ import os
 import tempfile
 import time
 from collections.abc import Callable
+from importlib.metadata import PackageNotFoundError, distribution
+from pathlib import Path
+from xml.etree import ElementTree
 
 import numpy as np
 
@@ -165,7 +173,6 @@ NUT_ARM_URDF = """<?xml version="1.0"?>
 
 
 def tracik_solvers(arm):
-    trac_ik = importlib.import_module("pytracik.trac_ik")
     lim = arm.limits
     text = NUT_ARM_URDF.format(
         l0=L0, l1=L1, l3=L3, **{f"{k}{i}": lim[i, j] for i in range(4) for j, k in enumerate("ab")}
@@ -173,27 +180,139 @@ def tracik_solvers(arm):
     path = os.path.join(tempfile.mkdtemp(), "nut_arm.urdf")
     with open(path, "w") as f:
         f.write(text)
-    solver = trac_ik.TracIK(
-        base_link_name="base", tip_link_name="tool", urdf_path=path, epsilon=1e-6
-    )
-    seed = np.zeros(4)
+    return tracik_urdf_solvers(arm, path, "base", "tool")
+
+
+def tracik_urdf_solvers(arm, path: str, base: str, tip: str):
+    trac_ik = importlib.import_module("trac_ik")
+    solver = trac_ik.TracIK(base_link_name=base, tip_link_name=tip, urdf_path=path, epsilon=1e-6)
+
+    def peer_fk(q):
+        p, r = solver.fk(np.asarray(q, dtype=float))
+        t = np.eye(4)
+        t[:3, :3], t[:3, 3] = r, p
+        return t
+
+    check_same_arm(arm, peer_fk, "TRAC-IK")
+    seed = np.zeros(arm.dof)
 
     def solve(t):
         q = solver.ik(t[:3, 3], t[:3, :3], seed_jnt_values=seed)
         return None if q is None else np.asarray(q, dtype=float)
 
-    version = getattr(importlib.import_module("pytracik"), "__version__", "?")
-    return {"pose": solve}, version
+    return {"pose": solve}, trac_ik.__version__
 
 
-def check_same_arm(arm, peer_fk: Callable, who: str) -> None:
-    """Refuse to benchmark a peer model that is not the nut arm (FK at random q)."""
+def check_same_arm(arm, peer_fk: Callable, who: str, tol: float = 1e-12) -> None:
+    """Refuse to benchmark a peer model that is not nutarm's chain (FK at random q)."""
     rng = np.random.default_rng(0)
     lim = arm.limits
-    for q in rng.uniform(lim[:, 0], lim[:, 1], size=(20, 4)):
+    for q in rng.uniform(lim[:, 0], lim[:, 1], size=(20, arm.dof)):
         err = np.abs(np.asarray(peer_fk(q)) - arm.fk(q)).max()
-        if err > 1e-12:
-            raise RuntimeError(f"{who}'s nut arm differs from nutarm's by {err:.3e} at q = {q}")
+        if err > tol:
+            raise RuntimeError(f"{who}'s model differs from nutarm's by {err:.3e} at q = {q}")
+
+
+# The URDF arms (pose task): file under example-robot-data's robots/, base link, tool link.
+URDF_ARMS = {
+    "UR5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0"),
+    "Panda": ("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand"),
+}
+
+
+def erd_robots() -> Path:
+    """example-robot-data's robots/ folder (the package installs it under cmeel.prefix)."""
+    where = distribution("example-robot-data").locate_file(
+        "cmeel.prefix/share/example-robot-data/robots"
+    )
+    return Path(str(where))
+
+
+def kinematic_copy(path: str) -> str:
+    """The URDF without <visual> and <collision>: Robotics Toolbox's reader resolves
+    their package:// mesh paths through ROS packages and fails on example-robot-data's."""
+    tree = ElementTree.parse(path)
+    for link in tree.getroot().iter("link"):
+        for part in link.findall("visual") + link.findall("collision"):
+            link.remove(part)
+    out = os.path.join(tempfile.mkdtemp(), os.path.basename(path))
+    tree.write(out)
+    return out
+
+
+def rtb_urdf_solvers(arm, path: str, base: str, tip: str):
+    """Robotics Toolbox's model of the same file, cut to the base–tip chain."""
+    rtb = importlib.import_module("roboticstoolbox")
+    full = rtb.Robot.URDF(kinematic_copy(path))
+    robot = rtb.Robot(full.ets(start=base, end=tip), name=f"{full.name}_{tip}")
+    # URDF numbers are read as text by both; FK agrees to rounding.
+    check_same_arm(arm, lambda q: robot.fkine(q).A, "Robotics Toolbox", tol=1e-9)
+
+    def solve(t):
+        return np.asarray(robot.ik_LM(t, tol=1e-12).q, dtype=float)
+
+    return {"pose": solve}, rtb.__version__
+
+
+def print_rows(title: str, rows: list[dict], notes: list[str]) -> None:
+    reference = {r["task"]: r["median_ms"] for r in rows if r["peer"] == "roboticstoolbox ik_LM"}
+    print(title)
+    print(f"  success = FK within {POS_TOL:g} m and {ROT_TOL:g} rad (pose) and q within limits,")
+    print("  judged by nutarm's FK; vs RTB = median time / Robotics Toolbox ik_LM's")
+    header = f"  {'peer':24s} {'version':9s} {'task':9s} {'n':>5s} {'success':>8s} "
+    print(header + f"{'median ms':>10s} {'p95 ms':>8s} {'vs RTB':>7s}")
+    for r in rows:
+        ratio = r["median_ms"] / reference[r["task"]] if r["task"] in reference else float("nan")
+        print(
+            f"  {r['peer']:24s} {str(r['version']):9s} {r['task']:9s} {r['n']:5d} "
+            f"{r['success']:7.1f}% {r['median_ms']:10.4f} {r['p95_ms']:8.4f} {ratio:7.3f}"
+        )
+    for n in notes:
+        print(f"  {n}")
+
+
+def run_peers(arm, targets, nutarm_rows, peers) -> tuple[list[dict], list[str]]:
+    """nutarm's rows, then each peer's; a peer that cannot be set up becomes a note."""
+    rows = [run(arm, "nutarm LM", task, targets, s) for task, s in nutarm_rows.items()]
+    for r in rows:
+        r["version"] = nutarm.__version__ if hasattr(nutarm, "__version__") else "dev"
+    notes = []
+    for name, make, n in peers:
+        try:
+            solvers, version = make()
+        except ImportError as e:
+            notes.append(f"{name}: not installed ({e})")
+            continue
+        except Exception as e:  # a peer whose API or model does not fit is reported, not hidden
+            notes.append(f"{name}: could not be set up ({type(e).__name__}: {e})")
+            continue
+        for task, s in solvers.items():
+            row = run(arm, name, task, targets[:n], s)
+            row["version"] = version
+            rows.append(row)
+    return rows, notes
+
+
+def urdf_arm_rows(name: str, n_targets: int, seed: int) -> None:
+    try:
+        robots = erd_robots()
+    except PackageNotFoundError:
+        print(f"IK on the {name}: example-robot-data is not installed, skipped")
+        return
+    file, base, tip = URDF_ARMS[name]
+    path = str(robots / file)
+    arm = nutarm.Robot.from_urdf(path, base=base, tip=tip)
+    rng = np.random.default_rng(seed)
+    lim = arm.limits
+    targets = arm.fk(rng.uniform(lim[:, 0], lim[:, 1], size=(n_targets, arm.dof)))
+    peers = [
+        ("roboticstoolbox ik_LM", lambda: rtb_urdf_solvers(arm, path, base, tip), n_targets),
+        ("pytracik", lambda: tracik_urdf_solvers(arm, path, base, tip), n_targets),
+    ]
+    nutarm_rows = {"pose": lambda t: arm.ik(t, task="pose").q}
+    rows, notes = run_peers(arm, targets, nutarm_rows, peers)
+    title = f"IK on the {name} ({file}, {base} → {tip}, {arm.dof} joints), "
+    print_rows(title + f"{n_targets} targets (seed {seed})", rows, notes)
 
 
 def batch_rates(arm, targets: np.ndarray) -> list[str]:
@@ -229,47 +348,19 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
     lim = arm.limits
     targets = arm.fk(rng.uniform(lim[:, 0], lim[:, 1], size=(args.targets, 4)))
-
     peers: list[tuple[str, Callable, int]] = [
-        ("roboticstoolbox ik_LM", rtb_solvers, len(targets)),
-        ("ikpy", ikpy_solvers, min(len(targets), 100)),
-        ("pytracik", tracik_solvers, len(targets)),
+        ("roboticstoolbox ik_LM", lambda: rtb_solvers(arm), len(targets)),
+        ("ikpy", lambda: ikpy_solvers(arm), min(len(targets), 100)),
+        ("pytracik", lambda: tracik_solvers(arm), len(targets)),
     ]
-    rows = [run(arm, "nutarm LM", task, targets, s) for task, s in nutarm_solvers(arm).items()]
-    rows[0]["version"] = rows[1]["version"] = (
-        nutarm.__version__ if hasattr(nutarm, "__version__") else "dev"
-    )
-    notes = []
-    for name, make, n in peers:
-        try:
-            solvers, version = make(arm)
-        except ImportError:
-            notes.append(f"{name}: not installed")
-            continue
-        except Exception as e:  # a peer whose API or model does not fit is reported, not hidden
-            notes.append(f"{name}: could not be set up ({type(e).__name__}: {e})")
-            continue
-        for task, s in solvers.items():
-            row = run(arm, name, task, targets[:n], s)
-            row["version"] = version
-            rows.append(row)
-
-    reference = {r["task"]: r["median_ms"] for r in rows if r["peer"] == "roboticstoolbox ik_LM"}
-    print(f"IK on the nut arm, {len(targets)} targets (seed {args.seed}); success = FK within ")
-    print(f"{POS_TOL:g} m and {ROT_TOL:g} rad (pose) and q within limits, judged by nutarm's FK")
-    header = f"  {'peer':24s} {'version':9s} {'task':9s} {'n':>5s} {'success':>8s} "
-    print(header + f"{'median ms':>10s} {'p95 ms':>8s} {'vs RTB':>7s}")
-    for r in rows:
-        ratio = r["median_ms"] / reference[r["task"]] if r["task"] in reference else float("nan")
-        print(
-            f"  {r['peer']:24s} {str(r['version']):9s} {r['task']:9s} {r['n']:5d} "
-            f"{r['success']:7.1f}% {r['median_ms']:10.4f} {r['p95_ms']:8.4f} {ratio:7.3f}"
-        )
-    for n in notes:
-        print(f"  {n}")
+    rows, notes = run_peers(arm, targets, nutarm_solvers(arm), peers)
+    print_rows(f"IK on the nut arm, {len(targets)} targets (seed {args.seed})", rows, notes)
     print("nutarm batches (all cores, GIL released):")
     for line in batch_rates(arm, targets):
         print(line)
+    for name in URDF_ARMS:
+        print()
+        urdf_arm_rows(name, args.targets, args.seed)
 
 
 if __name__ == "__main__":

@@ -1,11 +1,13 @@
 //! Timings of the core on the nut arm: one FK, one space Jacobian, one gravity-torque
-//! call and a 100,000-row FK batch (rayon). `cargo bench -p nutarm-core` prints the
+//! call, a 100,000-row FK batch (rayon), and IK: one closed-form solve (pose, position
+//! + pitch), one LM solve, and 100,000-row closed-form batches (solves per second). `cargo bench -p nutarm-core` prints the
 //! median of several repeats; `cargo test` does not build it. Peers are compared from
 //! Python in `benchmarks/`.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
+use nutarm_core::algo::ik::{self, batch::RowStatus, IkOptions, RrprGeometry, Target};
 use nutarm_core::algo::{self, batch, Frame};
 use nutarm_core::build::{nut_arm, NutArmParams};
 use nutarm_core::Model;
@@ -34,8 +36,8 @@ fn configs(model: &Model, rows: usize) -> Vec<f64> {
     q
 }
 
-/// Median time of one call of `f`.
-fn time(name: &str, mut f: impl FnMut()) {
+/// Median time of one call of `f` (ns), printed.
+fn time(name: &str, mut f: impl FnMut()) -> f64 {
     let mut calls = 1u32;
     while {
         let start = Instant::now();
@@ -53,7 +55,8 @@ fn time(name: &str, mut f: impl FnMut()) {
         .collect();
     ns_per_call.sort_by(f64::total_cmp);
     let median = ns_per_call[REPEATS / 2];
-    println!("{name:24} {median:>14.1} ns  (median of {REPEATS})");
+    println!("{name:32} {median:>14.1} ns  (median of {REPEATS})");
+    median
 }
 
 fn main() {
@@ -81,4 +84,51 @@ fn main() {
     time("fk batch, 100k rows", || {
         black_box(batch::fk_batch(&model, black_box(&checked), &mut out).ok());
     });
+    batch::fk_batch(&model, &checked, &mut out).expect("FK of checked rows");
+    ik_rows(&model, &out);
+}
+
+/// IK timings on targets = FK of the configurations (`poses`: row-major 4×4 per row).
+fn ik_rows(model: &Model, poses: &[f64]) {
+    let g = RrprGeometry::from_model(model).expect("the built-in arm is nut-arm shaped");
+    let rows = poses.len() / 16;
+    let points: Vec<f64> = poses
+        .chunks_exact(16)
+        .flat_map(|m| [m[3], m[7], m[11]])
+        .collect();
+    // The front-plane pitch: the tool x axis (column 0) in the vertical plane through
+    // the target, as bench_ik.py computes it.
+    let pitches: Vec<f64> = poses
+        .chunks_exact(16)
+        .map(|m| {
+            let (s, c) = m[7].atan2(m[3]).sin_cos();
+            m[8].atan2(m[0] * c + m[4] * s)
+        })
+        .collect();
+    let pose0 = nutarm_core::lie::Se3::from_matrix_slice(&poses[..16]);
+    let p0 = [points[0], points[1], points[2]];
+    time("ik closed form, pose", || {
+        black_box(g.solve_pose(black_box(&pose0), None).ok());
+    });
+    time("ik closed form, position+pitch", || {
+        black_box(g.solve_with_pitch(black_box(p0), pitches[0], None).ok());
+    });
+    let opts = IkOptions::default();
+    time("ik LM, pose", || {
+        black_box(ik::solve(model, black_box(&Target::Pose(pose0)), None, &opts).ok());
+    });
+    let mut q = vec![0.0; 4 * rows];
+    let mut err = vec![0.0; rows];
+    let mut status = vec![RowStatus::Solved; rows];
+    let per_row = |ns: f64| rows as f64 / ns * 1e3;
+    let ns = time("ik closed form batch, pose", || {
+        black_box(ik::batch::closed_form_poses(&g, poses, &mut q, &mut err, &mut status).ok());
+    });
+    println!("{:32} {:>14.3} M solves/s", "", per_row(ns));
+    let ns = time("ik closed form batch, pitch", || {
+        black_box(
+            ik::batch::closed_form_with_pitch(&g, &points, &pitches, &mut q, &mut status).ok(),
+        );
+    });
+    println!("{:32} {:>14.3} M solves/s", "", per_row(ns));
 }
