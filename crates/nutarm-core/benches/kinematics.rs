@@ -1,6 +1,7 @@
 //! Timings of the core on the nut arm: one FK, one space Jacobian, one gravity-torque
-//! call, a 100,000-row FK batch (rayon), and IK: one closed-form solve (pose, position
-//! + pitch), one LM solve, and 100,000-row closed-form batches (solves per second). `cargo bench -p nutarm-core` prints the
+//! call, a 100,000-row FK batch (rayon), and IK: one closed-form solve (pose, and
+//! position with pitch), one LM solve, and 100,000-row closed-form batches (solves per
+//! second). `cargo bench -p nutarm-core` prints the
 //! median of several repeats; `cargo test` does not build it. Peers are compared from
 //! Python in `benchmarks/`.
 

@@ -175,11 +175,16 @@ pub struct PoseSolution {
     pub reason: Option<Unreachable>,
 }
 
-/// u(a, b) = (cos a cos b, sin a cos b, sin b).
-fn unit(a: f64, b: f64) -> Vec3 {
-    let (sa, ca) = a.sin_cos();
+/// u(a, b) = (cos a cos b, sin a cos b, sin b), from (sin a, cos a) and b.
+fn unit((sa, ca): (f64, f64), b: f64) -> Vec3 {
     let (sb, cb) = b.sin_cos();
     [ca * cb, sa * cb, sb]
+}
+
+/// (sin, cos) of the angle of the direction (x, y) ≠ 0, i.e. of atan2(y, x), without trig.
+fn direction_sin_cos(y: f64, x: f64) -> (f64, f64) {
+    let n = x.hypot(y);
+    (y / n, x / n)
 }
 
 /// An angle in [−π, π).
@@ -296,15 +301,15 @@ impl RrprGeometry {
     /// The tool pose at q (the forward kinematics the inversion inverts).
     pub fn fk(&self, q: &[f64; 4]) -> Se3 {
         let [q0, q1, q2, q3] = *q;
-        let boom = unit(q0, q1);
-        let x = unit(q0, q1 + q3);
+        let (s0, c0) = q0.sin_cos();
+        let boom = unit((s0, c0), q1);
+        let x = unit((s0, c0), q1 + q3);
         let reach = self.l1 + q2;
         let trans = [
             reach * boom[0] + self.l3 * x[0],
             reach * boom[1] + self.l3 * x[1],
             self.l0 + reach * boom[2] + self.l3 * x[2],
         ];
-        let (s0, c0) = q0.sin_cos();
         let y = [-s0, c0, 0.0];
         let z = crate::lie::cross(x, y);
         Se3 {
@@ -349,12 +354,27 @@ impl RrprGeometry {
         phi: f64,
         near: &[f64; 4],
     ) -> Solution {
-        let (q0, r, psi) = match branch {
-            Branch::Front => (yaw, rho, phi),
-            Branch::Back => (yaw + PI, -rho, PI - phi),
+        self.branch_solution_trig(branch, yaw, rho, h, phi, phi.sin_cos(), near)
+    }
+
+    /// `branch_solution` given (sin φ, cos φ) too, for callers that have them already
+    /// (both branches of one pitch share them: sin(π − φ) = sin φ, cos(π − φ) = −cos φ).
+    #[allow(clippy::too_many_arguments)]
+    fn branch_solution_trig(
+        &self,
+        branch: Branch,
+        yaw: f64,
+        rho: f64,
+        h: f64,
+        phi: f64,
+        (sin_phi, cos_phi): (f64, f64),
+        near: &[f64; 4],
+    ) -> Solution {
+        let (q0, r, psi, sp, cp) = match branch {
+            Branch::Front => (yaw, rho, phi, sin_phi, cos_phi),
+            Branch::Back => (yaw + PI, -rho, PI - phi, sin_phi, -cos_phi),
         };
         // Step 2: the elbow in the arm's plane; step 3: the boom's angle and length.
-        let (sp, cp) = psi.sin_cos();
         let (er, eh) = (r - self.l3 * cp, h - self.l3 * sp);
         let q1 = eh.atan2(er);
         let q2 = er.hypot(eh) - self.l1;
@@ -383,7 +403,9 @@ impl RrprGeometry {
         let near = near.copied().unwrap_or([f64::NAN; 4]);
         let (yaw, yaw_free, rho) = self.yaw_of(p, near[0].is_finite().then_some(near[0]));
         let h = p[2] - self.l0;
-        let solutions = Branch::BOTH.map(|b| self.branch_solution(b, yaw, rho, h, phi, &near));
+        let trig = phi.sin_cos();
+        let solutions =
+            Branch::BOTH.map(|b| self.branch_solution_trig(b, yaw, rho, h, phi, trig, &near));
         // Neither branch within limits: out of reach, else the first blocked joint.
         let reason = match solutions.iter().any(Solution::within_limits) {
             true => None,
@@ -509,14 +531,22 @@ impl RrprGeometry {
         if ys.hypot(yc) < 0.5 {
             return None;
         }
+        // The angles' sines and cosines come from the same directions as the angles,
+        // not from trig on them; FK below checks the answer anyway.
         let yaw = ys.atan2(yc);
-        let r0 = rz_t_mul(yaw, r);
-        let psi = (r0[2][0] - r0[0][2]).atan2(r0[0][0] + r0[2][2]);
+        let (sy, cy) = direction_sin_cos(ys, yc);
+        let r0 = rz_t_mul_trig((sy, cy), r);
+        let (ps, pc) = (r0[2][0] - r0[0][2], r0[0][0] + r0[2][2]);
+        if ps == 0.0 && pc == 0.0 {
+            return None; // the pitch is undefined: not a reachable orientation
+        }
+        let psi = ps.atan2(pc);
         // The target's signed radius in the plane at this yaw: negative is behind.
-        let (sy, cy) = yaw.sin_cos();
         let radius = p[0] * cy + p[1] * sy;
         let near_q = near.copied().unwrap_or([f64::NAN; 4]);
-        let mut s = self.branch_solution(Branch::Front, yaw, radius, p[2] - self.l0, psi, &near_q);
+        let h = p[2] - self.l0;
+        let trig = direction_sin_cos(ps, pc);
+        let mut s = self.branch_solution_trig(Branch::Front, yaw, radius, h, psi, trig, &near_q);
         let (_, yaw_free, _) = self.yaw_of(p, Some(yaw));
         if radius < 0.0 && !yaw_free {
             s.branch = Branch::Back;
@@ -550,7 +580,11 @@ fn mat_t_mul(a: &Mat3, b: &Mat3) -> Mat3 {
 
 /// Rz(yaw)ᵀ R.
 fn rz_t_mul(yaw: f64, r: &Mat3) -> Mat3 {
-    let (s, c) = yaw.sin_cos();
+    rz_t_mul_trig(yaw.sin_cos(), r)
+}
+
+/// Rz(yaw)ᵀ R from (sin yaw, cos yaw).
+fn rz_t_mul_trig((s, c): (f64, f64), r: &Mat3) -> Mat3 {
     let rz = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]];
     mat_t_mul(&rz, r)
 }
