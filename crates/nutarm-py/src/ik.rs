@@ -13,7 +13,7 @@ use nutarm_core::algo::ik::{
 use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
-use crate::convert::{check_finite, new_array, read, shape_str};
+use crate::convert::{check_finite, new_array, read, shape_str, Values};
 use crate::errors::{to_py, OrPy, ShapeError};
 use crate::robot::Robot;
 
@@ -302,15 +302,22 @@ impl ClosedFormBatch {
     }
 }
 
-/// Target rows read from Python: (3,) points or (4, 4) poses, one or (N, ...).
-struct TargetRows {
+/// Target rows read from Python: (3,) points or (4, 4) poses, one or (N, ...). A
+/// float64 C-contiguous array is borrowed, not copied (a 200k-pose batch is 25.6 MB).
+struct TargetRows<'py> {
     /// 3 or 16 values per row.
     per_row: usize,
-    values: Vec<f64>,
+    data: Values<'py>,
     single: bool,
 }
 
-fn read_targets(obj: &Bound<'_, PyAny>, batch: bool) -> PyResult<TargetRows> {
+impl TargetRows<'_> {
+    fn values(&self) -> &[f64] {
+        self.data.as_slice()
+    }
+}
+
+fn read_targets<'py>(obj: &Bound<'py, PyAny>, batch: bool) -> PyResult<TargetRows<'py>> {
     let v = read(obj, "target")?;
     let shape = v.shape();
     let (per_row, single) = match shape.as_slice() {
@@ -330,9 +337,9 @@ fn read_targets(obj: &Bound<'_, PyAny>, batch: bool) -> PyResult<TargetRows> {
             )));
         }
     };
-    let values = v.as_slice().to_vec();
+    let values = v.as_slice();
     let lead = if single { vec![] } else { vec![shape[0]] };
-    check_finite(&values, per_row, &lead, "target")?;
+    check_finite(values, per_row, &lead, "target")?;
     if per_row == 16 {
         for (k, m) in values.chunks_exact(16).enumerate() {
             if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
@@ -350,7 +357,7 @@ fn read_targets(obj: &Bound<'_, PyAny>, batch: bool) -> PyResult<TargetRows> {
     }
     Ok(TargetRows {
         per_row,
-        values,
+        data: v,
         single,
     })
 }
@@ -528,7 +535,7 @@ impl Robot {
                     tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
                     all_solutions,
                 };
-                let t = target_of(task, &rows.values, vec3(axis, "axis")?, opts.tool_axis)?;
+                let t = target_of(task, rows.values(), vec3(axis, "axis")?, opts.tool_axis)?;
                 let model = &*self.model;
                 let r = py.detach(|| ik::solve(model, &t, q0.as_deref(), &opts)).or_py()?;
                 Ok(IkResult {
@@ -562,7 +569,7 @@ impl Robot {
                     }
                 };
                 let g = self.geometry()?;
-                let p = if rows.per_row == 16 { Se3::from_matrix_slice(&rows.values).trans } else { point(&rows.values) };
+                let p = if rows.per_row == 16 { Se3::from_matrix_slice(rows.values()).trans } else { point(rows.values()) };
                 let opts = GradientOptions { rate, threshold, stop, max_iterations: max_iterations.unwrap_or(1_000_000), record_q: record_q_history };
                 let r = py.detach(|| ik::gradient_descent(&g, p, &opts)).or_py()?;
                 let converged = r.position_error <= position_tolerance && r.blocked.is_none();
@@ -630,7 +637,7 @@ impl Robot {
     ) -> PyResult<IkBatchResult> {
         let rows = read_targets(targets, true)?;
         let q0 = self.q_near(q0, "q0")?;
-        let n = rows.values.len() / rows.per_row;
+        let n = rows.values().len() / rows.per_row;
         let opts = IkOptions {
             position_tolerance,
             orientation_tolerance,
@@ -658,7 +665,7 @@ impl Robot {
             }
         };
         let list: Vec<Target> = rows
-            .values
+            .values()
             .chunks_exact(rows.per_row)
             .enumerate()
             .map(|(k, row)| {
@@ -731,7 +738,7 @@ impl Robot {
                 yaw_free,
                 reason,
             } = g
-                .solve_pose(&Se3::from_matrix_slice(&rows.values), near.as_ref())
+                .solve_pose(&Se3::from_matrix_slice(rows.values()), near.as_ref())
                 .or_py()?;
             let branches = solution
                 .iter()
@@ -747,7 +754,7 @@ impl Robot {
                 reason: describe(reason),
             });
         }
-        let p = point(&rows.values);
+        let p = point(rows.values());
         if let Some(phi) = pitch {
             let PitchSolutions {
                 solutions,
@@ -830,10 +837,10 @@ impl Robot {
     ) -> PyResult<ClosedFormBatch> {
         let g = self.geometry()?;
         let rows = read_targets(targets, true)?;
-        let n = rows.values.len() / rows.per_row;
+        let n = rows.values().len() / rows.per_row;
         let mut q = vec![0.0; 4 * n];
         let mut status = vec![RowStatus::Solved; n];
-        let values = &rows.values;
+        let values = rows.values();
         if rows.per_row == 16 {
             if pitch.is_some() {
                 return Err(to_py(Error::InvalidArgument(
