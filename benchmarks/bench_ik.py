@@ -34,6 +34,8 @@ import nutarm
 
 POS_TOL = 1e-9
 ROT_TOL = 1e-9
+# A second, looser success column (m and rad): TRAC-IK is asked for 1e-6.
+LOOSE_TOL = 1e-6
 L0, L1, L3 = 0.5, 1.1, 0.5
 
 
@@ -43,31 +45,34 @@ def rotation_angle(a: np.ndarray, b: np.ndarray) -> float:
     return math.atan2(np.linalg.norm(skew) / 2, (np.trace(m) - 1) / 2)
 
 
-def judge(arm: nutarm.Robot, q: np.ndarray | None, target: np.ndarray, task: str) -> bool:
+def errors(arm: nutarm.Robot, q, target: np.ndarray, task: str) -> tuple[float, float]:
+    """Position error (m) and, for poses, orientation error (rad; 0 for positions) by
+    nutarm's FK; inf if q is missing, not finite or outside the limits."""
     if q is None or not np.all(np.isfinite(q)):
-        return False
+        return math.inf, math.inf
     lim = arm.limits
     if np.any(q < lim[:, 0] - 1e-9) or np.any(q > lim[:, 1] + 1e-9):
-        return False
+        return math.inf, math.inf
     reached = arm.fk(q, limits="ignore")
-    if np.linalg.norm(reached[:3, 3] - target[:3, 3]) >= POS_TOL:
-        return False
-    return task == "position" or rotation_angle(reached, target) < ROT_TOL
+    dp = float(np.linalg.norm(reached[:3, 3] - target[:3, 3]))
+    return dp, 0.0 if task == "position" else rotation_angle(reached, target)
 
 
 def run(arm, name: str, task: str, targets: np.ndarray, solve: Callable) -> dict:
-    times, ok = [], 0
+    times, errs = [], []
     for t in targets:
         start = time.perf_counter()
         q = solve(t)
         times.append(time.perf_counter() - start)
-        ok += judge(arm, q, t, task)
+        errs.append(errors(arm, q, t, task))
     ms = np.array(times) * 1e3
+    dp, dr = np.array(errs).T
     return {
         "peer": name,
         "task": task,
         "n": len(targets),
-        "success": 100.0 * ok / len(targets),
+        "success": 100.0 * np.mean((dp < POS_TOL) & (dr < ROT_TOL)),
+        "loose": 100.0 * np.mean((dp < LOOSE_TOL) & (dr < LOOSE_TOL)),
         "median_ms": float(np.median(ms)),
         "p95_ms": float(np.percentile(ms, 95)),
     }
@@ -186,6 +191,9 @@ def tracik_solvers(arm):
 def tracik_urdf_solvers(arm, path: str, base: str, tip: str):
     trac_ik = importlib.import_module("trac_ik")
     solver = trac_ik.TracIK(base_link_name=base, tip_link_name=tip, urdf_path=path, epsilon=1e-6)
+    # pytracik 0.0.3 misreads some files' limits (the Panda's come out as [0, 0]); it is
+    # given the limits nutarm read, which the other peers read from the file alike.
+    solver.joint_limits = (arm.limits[:, 0].copy(), arm.limits[:, 1].copy())
 
     def peer_fk(q):
         p, r = solver.fk(np.asarray(q, dtype=float))
@@ -194,7 +202,9 @@ def tracik_urdf_solvers(arm, path: str, base: str, tip: str):
         return t
 
     check_same_arm(arm, peer_fk, "TRAC-IK")
-    seed = np.zeros(arm.dof)
+    # The seed must be within the limits (the Panda's elbow excludes 0): 0 clamped, the
+    # start nutarm's LM uses too.
+    seed = np.clip(np.zeros(arm.dof), arm.limits[:, 0], arm.limits[:, 1])
 
     def solve(t):
         q = solver.ik(t[:3, 3], t[:3, :3], seed_jnt_values=seed)
@@ -258,14 +268,16 @@ def print_rows(title: str, rows: list[dict], notes: list[str]) -> None:
     reference = {r["task"]: r["median_ms"] for r in rows if r["peer"] == "roboticstoolbox ik_LM"}
     print(title)
     print(f"  success = FK within {POS_TOL:g} m and {ROT_TOL:g} rad (pose) and q within limits,")
-    print("  judged by nutarm's FK; vs RTB = median time / Robotics Toolbox ik_LM's")
+    print(f"  judged by nutarm's FK; column {LOOSE_TOL:g}: success at {LOOSE_TOL:g} m and rad")
+    print("  instead; vs RTB = median time / Robotics Toolbox ik_LM's")
     header = f"  {'peer':24s} {'version':9s} {'task':9s} {'n':>5s} {'success':>8s} "
-    print(header + f"{'median ms':>10s} {'p95 ms':>8s} {'vs RTB':>7s}")
+    print(header + f"{LOOSE_TOL:>8g} {'median ms':>10s} {'p95 ms':>8s} {'vs RTB':>7s}")
     for r in rows:
         ratio = r["median_ms"] / reference[r["task"]] if r["task"] in reference else float("nan")
         print(
             f"  {r['peer']:24s} {str(r['version']):9s} {r['task']:9s} {r['n']:5d} "
-            f"{r['success']:7.1f}% {r['median_ms']:10.4f} {r['p95_ms']:8.4f} {ratio:7.3f}"
+            f"{r['success']:7.1f}% {r['loose']:7.1f}% {r['median_ms']:10.4f} "
+            f"{r['p95_ms']:8.4f} {ratio:7.3f}"
         )
     for n in notes:
         print(f"  {n}")
