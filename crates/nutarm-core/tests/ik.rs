@@ -399,6 +399,45 @@ fn numeric_ik_never_wraps_the_slider() {
 }
 
 #[test]
+fn numeric_ik_starts_at_zero_or_the_middle_of_limits_that_exclude_it() {
+    // A planar 3R arm whose second and third joints' limits exclude 0.
+    let screws = [
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, -2.0, 0.0],
+    ];
+    let home = Se3::from_translation([3.0, 0.0, 0.0]);
+    let limits = vec![[-1.0, 1.0], [0.5, 2.5], [-3.0, -1.0]];
+    let opts = nutarm_core::build::JointOptions {
+        names: None,
+        limits: Some(limits),
+    };
+    let model = nutarm_core::build::from_poe(&screws, &home, &opts).unwrap();
+    // No trials and no restarts: the answer is the start itself, within the limits.
+    let none = IkOptions {
+        max_iterations: 0,
+        restarts: 0,
+        ..IkOptions::default()
+    };
+    let target = Target::Position([0.0, 2.0, 0.0]);
+    let r = ik::solve(&model, &target, None, &none).unwrap();
+    assert_eq!(r.q, vec![0.0, 1.5, -2.0]);
+    // From there the default options reach a target made by q within the limits.
+    let made = [0.4, 1.9, -1.4];
+    let target = fk(&model, &made).unwrap().trans;
+    let r = ik::solve(
+        &model,
+        &Target::Position(target),
+        None,
+        &IkOptions::default(),
+    )
+    .unwrap();
+    assert!(r.converged, "{r:?}");
+    assert!(within(&model, &r.q), "{r:?}");
+    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= TOL);
+}
+
+#[test]
 fn numeric_ik_works_for_other_chains() {
     // A planar 3R arm from PoE screws: position task, redundant in the plane.
     let screws = [

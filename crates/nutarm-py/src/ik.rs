@@ -481,10 +481,11 @@ impl Robot {
     /// axis' direction: give `axis=`, or a pose whose `tool_axis` column is used).
     ///
     /// method="lm": damped least squares (Levenberg–Marquardt) for any chain, joint
-    /// limits kept inside the iteration, from `q0` (default 0 within limits) and then
-    /// up to `restarts` seeded random starts; `all_solutions=True` spends them all and
-    /// collects the distinct solutions. Converged means FK within position_tolerance
-    /// (m) and orientation_tolerance (rad).
+    /// limits kept inside the iteration, from `q0` (default: each joint at 0, or at the
+    /// middle of its limits where they exclude 0) and then up to `restarts` seeded random
+    /// starts, each attempt `max_iterations` trials (default 30); `all_solutions=True`
+    /// spends them all and collects the distinct solutions. Converged means FK within
+    /// position_tolerance (m) and orientation_tolerance (rad).
     ///
     /// method="gradient": the seed report's gradient descent on the planar (radial,
     /// height) position from θ = 0 with `rate` and stopping `threshold`
@@ -493,7 +494,7 @@ impl Robot {
     /// error per iteration, and with `record_q_history=True` `q_history` its every
     /// iterate. threshold=0 never stops on the rule: the descent runs max_iterations.
     #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *, position_tolerance = 1e-9,
-                        orientation_tolerance = 1e-9, max_iterations = None, restarts = 20, seed = 0,
+                        orientation_tolerance = 1e-9, max_iterations = None, restarts = 60, seed = 0,
                         tool_axis = None, axis = None, all_solutions = false, rate = 1e-3,
                         threshold = 1e-4, gradient_stop = "step", record_q_history = false))]
     #[allow(clippy::too_many_arguments)]
@@ -529,7 +530,7 @@ impl Robot {
                 let opts = IkOptions {
                     position_tolerance,
                     orientation_tolerance,
-                    max_iterations: max_iterations.unwrap_or(100),
+                    max_iterations: max_iterations.unwrap_or(30),
                     restarts,
                     seed,
                     tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
@@ -618,7 +619,7 @@ impl Robot {
     /// with the GIL released: `targets` (N, 3) positions or (N, 4, 4) poses; `axis`
     /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik`.
     #[pyo3(signature = (targets, task = "pose", q0 = None, *, position_tolerance = 1e-9,
-                        orientation_tolerance = 1e-9, max_iterations = 100, restarts = 20, seed = 0,
+                        orientation_tolerance = 1e-9, max_iterations = 30, restarts = 60, seed = 0,
                         tool_axis = None, axis = None))]
     #[allow(clippy::too_many_arguments)]
     fn ik_batch(
