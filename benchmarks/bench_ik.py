@@ -202,9 +202,10 @@ def tracik_urdf_solvers(arm, path: str, base: str, tip: str):
         return t
 
     check_same_arm(arm, peer_fk, "TRAC-IK")
-    # The seed must be within the limits (the Panda's elbow excludes 0): 0 clamped, the
-    # start nutarm's LM uses too.
-    seed = np.clip(np.zeros(arm.dof), arm.limits[:, 0], arm.limits[:, 1])
+    # The seed must be within the limits (the Panda's elbow excludes 0): nutarm's own
+    # default start, each joint at 0 or at the middle of limits that exclude 0.
+    lim = arm.limits
+    seed = np.where((lim[:, 0] <= 0) & (lim[:, 1] >= 0), 0.0, lim.mean(axis=1))
 
     def solve(t):
         q = solver.ik(t[:3, 3], t[:3, :3], seed_jnt_values=seed)
