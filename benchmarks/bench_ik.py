@@ -344,10 +344,14 @@ def batch_rates(arm, targets: np.ndarray) -> list[str]:
     ]
     for name, f in cases:
         f()
-        start = time.perf_counter()
-        n = len(f())
-        rate = n / (time.perf_counter() - start)
-        lines.append(f"  {name:38s} {rate / 1e6:8.3f} M solves/s  ({n} targets)")
+        # The best of 5 runs: on a shared machine one slow run says more about the
+        # neighbours than about the solver.
+        best = math.inf
+        for _ in range(5):
+            start = time.perf_counter()
+            n = len(f())
+            best = min(best, time.perf_counter() - start)
+        lines.append(f"  {name:38s} {n / best / 1e6:8.3f} M solves/s  ({n} targets, best of 5)")
     return lines
 
 
