@@ -1,6 +1,6 @@
 //! Timings of the core on the nut arm: one FK, one space Jacobian, one gravity-torque
-//! call, a 100,000-row FK batch (rayon), and IK: one closed-form solve (pose, and
-//! position with pitch), one LM solve, and 100,000-row closed-form batches (solves per
+//! call, a 100,000-row FK batch (rayon), and IK: one closed-form solve (pose, position
+//! with pitch, position alone), one LM solve, and 100,000-row closed-form batches (solves per
 //! second). `cargo bench -p nutarm-core` prints the
 //! median of several repeats; `cargo test` does not build it. Peers are compared from
 //! Python in `benchmarks/`.
@@ -113,6 +113,9 @@ fn ik_rows(model: &Model, poses: &[f64]) {
     });
     time("ik closed form, position+pitch", || {
         black_box(g.solve_with_pitch(black_box(p0), pitches[0], None).ok());
+    });
+    time("ik closed form, position family", || {
+        black_box(g.family(black_box(p0), None).ok());
     });
     let opts = IkOptions::default();
     time("ik LM, pose", || {
