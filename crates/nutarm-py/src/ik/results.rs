@@ -1,0 +1,291 @@
+//! The result classes of inverse kinematics, as Python sees them.
+
+use numpy::{PyArray1, PyArrayDyn};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use nutarm_core::algo::ik::batch::RowStatus;
+
+use crate::convert::new_array;
+
+/// The outcome of one IK solve. `converged` is true only if the forward kinematics of
+/// `q` meets both tolerances; `reason` says in words why the solver stopped.
+#[pyclass(frozen, module = "nutarm", name = "IkResult")]
+pub struct IkResult {
+    pub(super) q: Vec<f64>,
+    #[pyo3(get)]
+    pub(super) converged: bool,
+    /// ‖p(q) − p*‖ in m.
+    #[pyo3(get)]
+    pub(super) position_error: f64,
+    /// Angle (rad) to the target orientation (pose) or tool axis (axis); 0 for position.
+    #[pyo3(get)]
+    pub(super) orientation_error: f64,
+    #[pyo3(get)]
+    pub(super) iterations: usize,
+    #[pyo3(get)]
+    pub(super) restarts: usize,
+    /// "converged", "iteration limit", "stalled", or for the gradient method
+    /// "threshold", "diverged".
+    #[pyo3(get)]
+    pub(super) stop: &'static str,
+    #[pyo3(get)]
+    pub(super) reason: String,
+    #[pyo3(get)]
+    pub(super) method: &'static str,
+    pub(super) solutions: Vec<Vec<f64>>,
+    /// The gradient method's ‖x(θ_k) − X‖ per iteration (planar, m); None for LM.
+    #[pyo3(get)]
+    pub(super) history: Option<Vec<f64>>,
+    /// The gradient method's q_k for k = 0..=iterations, with record_q_history=True.
+    pub(super) q_history: Option<Vec<[f64; 4]>>,
+}
+
+#[pymethods]
+impl IkResult {
+    /// The joint values (rad, m for prismatic joints), always within the limits for LM.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.q)
+    }
+
+    /// (iterations + 1, 4) joint values q_k of the gradient method, q_0 = (yaw, 0, 0, 0)
+    /// first and `q` last; None unless asked with record_q_history=True.
+    #[getter]
+    fn q_history<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArrayDyn<f64>>>> {
+        let Some(h) = &self.q_history else {
+            return Ok(None);
+        };
+        new_array(py, &[h.len(), 4], |o| {
+            o.copy_from_slice(h.as_flattened());
+            Ok(())
+        })
+        .map(Some)
+    }
+
+    /// Every distinct converged solution found (with all_solutions=True, all restarts).
+    #[getter]
+    fn solutions<'py>(&self, py: Python<'py>) -> Vec<Bound<'py, PyArray1<f64>>> {
+        self.solutions
+            .iter()
+            .map(|s| PyArray1::from_slice(py, s))
+            .collect()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "IkResult(converged={}, position_error={:.3e}, orientation_error={:.3e}, iterations={}, \
+             restarts={}, stop='{}', q={:?})",
+            if self.converged { "True" } else { "False" },
+            self.position_error,
+            self.orientation_error,
+            self.iterations,
+            self.restarts,
+            self.stop,
+            self.q
+        )
+    }
+}
+
+/// Numeric IK for many targets: arrays with one row per target.
+#[pyclass(frozen, module = "nutarm", name = "IkBatchResult")]
+pub struct IkBatchResult {
+    pub(super) rows: usize,
+    pub(super) dof: usize,
+    pub(super) q: Vec<f64>,
+    pub(super) converged: Vec<bool>,
+    pub(super) position_error: Vec<f64>,
+    pub(super) orientation_error: Vec<f64>,
+    pub(super) iterations: Vec<f64>,
+    #[pyo3(get)]
+    pub(super) stop: Vec<&'static str>,
+}
+
+#[pymethods]
+impl IkBatchResult {
+    /// (N, dof) joint values.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.rows, self.dof], |o| {
+            o.copy_from_slice(&self.q);
+            Ok(())
+        })
+    }
+    /// (N,) bool: FK of that row meets both tolerances.
+    #[getter]
+    fn converged<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_slice(py, &self.converged)
+    }
+    #[getter]
+    fn position_error<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.position_error)
+    }
+    #[getter]
+    fn orientation_error<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.orientation_error)
+    }
+    #[getter]
+    fn iterations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.iterations)
+    }
+    fn __len__(&self) -> usize {
+        self.rows
+    }
+    fn __repr__(&self) -> String {
+        let ok = self.converged.iter().filter(|c| **c).count();
+        format!("IkBatchResult({} targets, {ok} converged)", self.rows)
+    }
+}
+
+/// One closed-form solution and whether the joint limits allow it.
+#[pyclass(frozen, module = "nutarm", name = "IkBranch")]
+pub struct IkBranch {
+    /// "front" (boom towards the target) or "back" (yaw + π, over the back).
+    #[pyo3(get)]
+    pub(super) branch: &'static str,
+    pub(super) q: [f64; 4],
+    #[pyo3(get)]
+    pub(super) within_limits: bool,
+    /// The name of the first joint outside its limits, or None.
+    #[pyo3(get)]
+    pub(super) blocked_by: Option<String>,
+    /// The limit it breaks, in words, or None.
+    #[pyo3(get)]
+    pub(super) message: Option<String>,
+}
+
+#[pymethods]
+impl IkBranch {
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.q)
+    }
+    fn __repr__(&self) -> String {
+        match &self.message {
+            None => format!("IkBranch('{}', q={:?}, within limits)", self.branch, self.q),
+            Some(m) => format!("IkBranch('{}', q={:?}, {m})", self.branch, self.q),
+        }
+    }
+}
+
+/// Closed arcs (from, to) of tool pitch, rad.
+type Arcs = Vec<(f64, f64)>;
+
+/// The closed form's answer for a nut-arm-shaped chain.
+#[pyclass(frozen, module = "nutarm", name = "ClosedFormIk")]
+pub struct ClosedFormIk {
+    /// "pitch" (position + tool pitch), "position" or "pose".
+    #[pyo3(get)]
+    pub(super) task: &'static str,
+    pub(super) pick: Option<[f64; 4]>,
+    /// Every solution: both branches for "pitch"; for "position" each branch at its
+    /// own middle of its widest pitch arc; for "pose" the one solution.
+    #[pyo3(get)]
+    pub(super) branches: Vec<Py<IkBranch>>,
+    /// For "position": allowed front-plane tool pitches (rad) per branch as
+    /// {"front": [(from, to), ...], "back": [...]} with from ∈ [−π, π) and to ≥ from; None otherwise.
+    pub(super) pitch_intervals: Option<Vec<(&'static str, Arcs)>>,
+    /// True when the target is on the base axis and the yaw came from q_near (or 0).
+    #[pyo3(get)]
+    pub(super) yaw_free: bool,
+    /// For "pose": angle (rad) between the reached and the target orientation.
+    #[pyo3(get)]
+    pub(super) orientation_error: f64,
+    /// Why nothing within limits exists, with numbers; None if reachable.
+    #[pyo3(get)]
+    pub(super) reason: Option<String>,
+}
+
+#[pymethods]
+impl ClosedFormIk {
+    /// The chosen solution within limits (None if unreachable): for "pitch" the front
+    /// branch if allowed, else the back; for "position" the family's pick; for "pose"
+    /// the unique solution.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.pick.map(|q| PyArray1::from_slice(py, &q))
+    }
+    #[getter]
+    fn reachable(&self) -> bool {
+        self.pick.is_some()
+    }
+    /// For "position": the allowed front-plane tool pitches (rad) per branch,
+    /// {"front": [(from, to), ...], "back": [...]}, from ∈ [−π, π) and to ≥ from (a
+    /// single point has from = to); None for the other tasks.
+    #[getter]
+    fn pitch_intervals<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(arcs) = &self.pitch_intervals else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        for (side, a) in arcs {
+            d.set_item(side, a.clone())?;
+        }
+        Ok(Some(d))
+    }
+    fn __repr__(&self) -> String {
+        match (&self.pick, &self.reason) {
+            (Some(q), _) => format!(
+                "ClosedFormIk(task='{}', q={q:?}, {} branches)",
+                self.task,
+                self.branches.len()
+            ),
+            (None, Some(r)) => format!("ClosedFormIk(task='{}', unreachable: {r})", self.task),
+            (None, None) => format!("ClosedFormIk(task='{}')", self.task),
+        }
+    }
+}
+
+/// The closed form's batch answer: q (N, 4) with NaN rows where unreachable.
+#[pyclass(frozen, module = "nutarm", name = "ClosedFormBatch")]
+pub struct ClosedFormBatch {
+    pub(super) rows: usize,
+    pub(super) q: Vec<f64>,
+    pub(super) status: Vec<RowStatus>,
+    pub(super) orientation_error: Option<Vec<f64>>,
+}
+
+fn status_name(s: RowStatus) -> &'static str {
+    match s {
+        RowStatus::Solved => "solved",
+        RowStatus::BeyondOuterReach => "beyond outer reach",
+        RowStatus::InsideInnerReach => "inside inner reach",
+        RowStatus::Blocked => "blocked by a joint limit",
+    }
+}
+
+#[pymethods]
+impl ClosedFormBatch {
+    /// (N, 4) joint values; rows that are unreachable are NaN (see `reachable`).
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.rows, 4], |o| {
+            o.copy_from_slice(&self.q);
+            Ok(())
+        })
+    }
+    #[getter]
+    fn reachable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        let r: Vec<bool> = self
+            .status
+            .iter()
+            .map(|s| *s == RowStatus::Solved)
+            .collect();
+        PyArray1::from_vec(py, r)
+    }
+    /// Per row: "solved", "beyond outer reach", "inside inner reach" or "blocked by a joint limit".
+    #[getter]
+    fn status(&self) -> Vec<&'static str> {
+        self.status.iter().map(|s| status_name(*s)).collect()
+    }
+    /// (N,) angles (rad) to the target orientations, for pose batches; None for positions.
+    #[getter]
+    fn orientation_error<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.orientation_error
+            .as_ref()
+            .map(|e| PyArray1::from_slice(py, e))
+    }
+    fn __len__(&self) -> usize {
+        self.rows
+    }
+}
