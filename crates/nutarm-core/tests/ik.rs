@@ -398,21 +398,25 @@ fn numeric_ik_never_wraps_the_slider() {
     assert!((r.position_error - 0.9).abs() < 1e-6, "{r:?}");
 }
 
-#[test]
-fn numeric_ik_starts_at_zero_or_the_middle_of_limits_that_exclude_it() {
-    // A planar 3R arm whose second and third joints' limits exclude 0.
+/// A planar 3R arm of unit links along x, joints about z, from its PoE screws.
+fn planar_3r(limits: Option<Vec<[f64; 2]>>) -> nutarm_core::Model {
     let screws = [
         [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
         [0.0, 0.0, 1.0, 0.0, -1.0, 0.0],
         [0.0, 0.0, 1.0, 0.0, -2.0, 0.0],
     ];
     let home = Se3::from_translation([3.0, 0.0, 0.0]);
-    let limits = vec![[-1.0, 1.0], [0.5, 2.5], [-3.0, -1.0]];
     let opts = nutarm_core::build::JointOptions {
         names: None,
-        limits: Some(limits),
+        limits,
     };
-    let model = nutarm_core::build::from_poe(&screws, &home, &opts).unwrap();
+    nutarm_core::build::from_poe(&screws, &home, &opts).unwrap()
+}
+
+#[test]
+fn numeric_ik_starts_at_zero_or_the_middle_of_limits_that_exclude_it() {
+    // A planar 3R arm whose second and third joints' limits exclude 0.
+    let model = planar_3r(Some(vec![[-1.0, 1.0], [0.5, 2.5], [-3.0, -1.0]]));
     // No trials and no restarts: the answer is the start itself, within the limits.
     let none = IkOptions {
         max_iterations: 0,
@@ -440,13 +444,7 @@ fn numeric_ik_starts_at_zero_or_the_middle_of_limits_that_exclude_it() {
 #[test]
 fn numeric_ik_works_for_other_chains() {
     // A planar 3R arm from PoE screws: position task, redundant in the plane.
-    let screws = [
-        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0, -2.0, 0.0],
-    ];
-    let home = Se3::from_translation([3.0, 0.0, 0.0]);
-    let model = nutarm_core::build::from_poe(&screws, &home, &Default::default()).unwrap();
+    let model = planar_3r(None);
     let target = fk(&model, &[0.3, -1.1, 0.8]).unwrap().trans;
     let r = ik::solve(
         &model,
