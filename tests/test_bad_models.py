@@ -120,9 +120,11 @@ def test_a_file_that_is_not_utf8_names_its_line(tmp_path):
     assert info.value.line == 2
 
 
-def test_unknown_extension_and_missing_file():
+def test_unknown_extension_and_missing_file(tmp_path):
+    sdf = tmp_path / "arm.sdf"
+    sdf.write_text("just some text\n")
     with pytest.raises(nutarm.ModelError, match="unknown model file type"):
-        models.load("arm.sdf")
+        models.load(sdf)
     with pytest.raises(FileNotFoundError):
         models.load(BAD / "no_such_file.urdf")
 

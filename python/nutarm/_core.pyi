@@ -145,11 +145,12 @@ class Robot:
         self,
         q: ArrayLike,
         wrench: ArrayLike,
-        frame: Frame = "space",
+        frame: Frame = "world",
         *,
         limits: LimitPolicy = "warn",
     ) -> FloatArray:
-        """(..., dof): τ = Jᵀ F for the wrench (m, f) the tool applies."""
+        """(..., dof): τ = Jᵀ F for the wrench (m, f) the tool applies, by default in
+        the world frame (at the tool point, base axes)."""
     def gravity_torques(
         self,
         q: ArrayLike,

@@ -63,8 +63,13 @@ def load(path: str | os.PathLike[str], base: str | None = None, tip: str | None 
     """The robot described by the file at ``path``: ``.urdf`` or ``.toml``.
 
     ``base`` and ``tip`` choose the chain of a URDF tree (see ``Robot.from_urdf``).
+    Another suffix (``.xml``, none) is read by its content: XML is URDF, else TOML.
     """
+    if not os.fspath(path):
+        raise ModelError("the model path is empty: give a .urdf or .toml file")
     suffix = Path(path).suffix.lower()
+    if suffix not in (".urdf", ".toml"):
+        suffix = _sniff(path) or suffix
     if suffix == ".urdf":
         return Robot.from_urdf(os.fspath(path), base=base, tip=tip)
     if suffix == ".toml":
@@ -73,7 +78,22 @@ def load(path: str | os.PathLike[str], base: str | None = None, tip: str | None 
                 f"{path}: base and tip choose a chain of a URDF tree, not of a TOML model"
             )
         return load_toml(path)
-    raise ModelError(f"{path}: unknown model file type '{suffix}': give a .urdf or .toml file")
+    raise ModelError(
+        f"{path}: unknown model file type '{suffix}', and the text is neither XML (URDF) nor "
+        "a TOML model (no [model] table): give a .urdf or .toml file"
+    )
+
+
+def _sniff(path: str | os.PathLike[str]) -> str | None:
+    """ ".urdf" for text starting with '<' (after a byte-order mark and white space),
+    ".toml" for text with a [model] table, else None."""
+    with open(path, "rb") as f:
+        head = f.read(MAX_FILE_BYTES)
+    if head.removeprefix(b"\xef\xbb\xbf").lstrip().startswith(b"<"):
+        return ".urdf"
+    if re.search(rb"^\s*\[model\]", head, re.MULTILINE):
+        return ".toml"
+    return None
 
 
 def load_toml(path: str | os.PathLike[str]) -> Robot:
@@ -84,7 +104,7 @@ def load_toml(path: str | os.PathLike[str]) -> Robot:
     if len(data) > MAX_FILE_BYTES:
         _fail(source, 1, "the document", f"the file is over the bound of {MAX_FILE_BYTES} bytes")
     try:
-        text = data.decode("utf-8")
+        text = data.decode("utf-8-sig")  # a byte-order mark is not part of the text
     except UnicodeDecodeError as e:
         line = data[: e.start].count(b"\n") + 1
         _fail(source, line, "the document", "the file is not UTF-8 text")

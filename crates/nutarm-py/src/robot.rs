@@ -339,8 +339,10 @@ impl Robot {
 
     /// τ = Jᵀ F, shape (..., dof): the joint efforts (N·m, N for prismatic joints) with
     /// which the tool applies the wrench F = (m, f) to its environment. F is expressed
-    /// in `frame` like the Jacobian; give one wrench (6,) or one per configuration (..., 6).
-    #[pyo3(signature = (q, wrench, frame = "space", *, limits = "warn"))]
+    /// in `frame` like the Jacobian: "world" by default (a force at the tool point in base
+    /// axes, what "press 10 N down at the tool" means), or "space" or "body"; give one
+    /// wrench (6,) or one per configuration (..., 6).
+    #[pyo3(signature = (q, wrench, frame = "world", *, limits = "warn"))]
     fn joint_torques<'py>(
         &self,
         q: &Bound<'py, PyAny>,

@@ -2,8 +2,9 @@
 //! the parsing in the core. Parse errors name the file, the line and the element.
 
 use std::io::Read;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
+use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
@@ -27,13 +28,32 @@ fn parse_error(py: Python<'_>, source: &str, line: usize, element: &str, message
     err
 }
 
+/// An `OSError` naming the file: `OSError(errno, strerror, filename)`, which Python
+/// turns into the matching subclass (`FileNotFoundError`, `IsADirectoryError`, ...).
+fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
+    let filename = path.display().to_string();
+    match e.raw_os_error() {
+        Some(errno) => {
+            // The C library's text without Rust's " (os error N)" suffix.
+            let text = e.to_string();
+            let strerror = text
+                .strip_suffix(&format!(" (os error {errno})"))
+                .unwrap_or(&text)
+                .to_string();
+            PyOSError::new_err((errno, strerror, filename))
+        }
+        None => PyOSError::new_err(format!("{filename}: {e}")),
+    }
+}
+
 /// The text of a URDF file, refusing files over the bound before reading them whole.
 fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
     let source = path.display().to_string();
-    let file = std::fs::File::open(path)?;
+    let file = std::fs::File::open(path).map_err(|e| os_error(path, &e))?;
     let mut bytes = Vec::new();
     file.take(MAX_TEXT_BYTES as u64 + 1)
-        .read_to_end(&mut bytes)?;
+        .read_to_end(&mut bytes)
+        .map_err(|e| os_error(path, &e))?;
     if bytes.len() > MAX_TEXT_BYTES {
         let message =
             format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
@@ -64,7 +84,9 @@ impl Robot {
     /// str starting with '<'). `base` and `tip` name the chain's end links; by default
     /// the root link and the only leaf (several leaves: the error lists them).
     ///
-    /// Revolute, continuous, prismatic and fixed joints are read; each link's inertial
+    /// Revolute, continuous, prismatic and fixed joints make the chain; floating and
+    /// planar joints and mimic joints may sit off the chain (a chain holding one is
+    /// refused, naming the joint); each link's inertial
     /// mass at its centre of mass becomes a point mass (fixed links included); links off
     /// the chain ride along with their joints at 0. DTDs are refused. A bad file raises
     /// `ParseError` naming the file, line and element.
@@ -78,7 +100,8 @@ impl Robot {
     ) -> PyResult<Robot> {
         let inline = match path_or_text.cast::<PyString>() {
             Ok(s) => {
-                let s = s.to_str()?;
+                // A byte-order mark is an encoding's signature, not part of the text.
+                let s = s.to_str()?.trim_start_matches('\u{feff}');
                 let start = s.trim_start();
                 (start.is_empty() || start.starts_with('<')).then(|| s.to_string())
             }

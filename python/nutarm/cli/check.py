@@ -18,44 +18,58 @@ import math
 import numpy as np
 
 from nutarm import Robot
-from nutarm.cli.common import fmt, print_json, table
-from nutarm.models import load
+from nutarm.cli.common import (
+    add_chain_options,
+    add_command,
+    fmt,
+    load_model,
+    positive_int,
+    print_json,
+    table,
+)
 
 TOL = 1e-9
 """Lines, directions and poses closer than this (m, rad) count as the same."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "check",
         help="the model doctor: joints, limits, masses, reach, warnings; or compare two models",
     )
     p.add_argument("model", metavar="MODEL", help="a .urdf or .toml model file")
     p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
-    p.add_argument("--base", help="URDF: the chain's base link (default: the root)")
-    p.add_argument("--tip", help="URDF: the chain's tip link (default: the only leaf)")
-    p.add_argument("--samples", type=int, default=1000, help="random q to try (default 1000)")
+    add_chain_options(p)
+    p.add_argument(
+        "--samples", type=positive_int, default=1000, help="random q to try (default 1000)"
+    )
     p.add_argument("--seed", type=int, default=0, help="seed of the random q (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON instead of text")
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.samples < 1:
-        raise SystemExit("nutarm check: error: --samples must be at least 1")
     rng = np.random.default_rng(args.seed)
-    a = load(args.model, base=args.base, tip=args.tip)
+    a = load_model(args.model, args.base, args.tip)
     if args.model2 is None:
         report = examine(a, random_q(a, args.samples, rng))
         report["model"] = args.model
+        report["units"] = {
+            "limits": ["m" if k == "prismatic" else "rad" for k in a.joint_types],
+            "point": "m",
+            "mass": "kg",
+            "reach": "m",
+        }
         if args.json:
             print_json(report)
         else:
             print_examination(args.model, a, report)
         return 0
-    b = load(args.model2, base=args.base, tip=args.tip)
+    b = load_model(args.model2, args.base, args.tip)
     result = compare(a, b, args.samples, rng)
     result["models"] = [args.model, args.model2]
+    result["units"] = {"q": "rad, m", "distance": "m", "angle": "deg"}
     if args.json:
         print_json(result)
     else:
@@ -119,8 +133,9 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
             {
                 "index": i,
                 "name": name,
-                "type": kind,
-                "limits": [lo, hi],
+                "type": kind_name(kind, lo, hi),
+                # JSON has no infinity: a continuous joint's limits are null.
+                "limits": [lo, hi] if np.isfinite(hi - lo) else None,
                 "direction": line["direction"],
                 "point": line["point"],
             }
@@ -138,6 +153,11 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
         "warnings": warnings(robot, qs, home),
         "samples": len(qs),
     }
+
+
+def kind_name(kind: str, lo: float, hi: float) -> str:
+    """The joint's type as URDF names it: a revolute joint without limits is continuous."""
+    return "continuous" if kind == "revolute" and not np.isfinite(hi - lo) else kind
 
 
 def frames_point(frames: np.ndarray, link: int, com) -> np.ndarray:
@@ -186,19 +206,24 @@ def warnings(robot: Robot, qs: np.ndarray, home: list[dict]) -> list[str]:
                 f"joint {i} ('{robot.joint_names[i]}') limits span {math.degrees(hi - lo):.1f}°, "
                 "more than a full turn"
             )
+    for i, (kind, (lo, hi)) in enumerate(zip(robot.joint_types, robot.limits, strict=True)):
+        if lo == hi:
+            unit = "m" if kind == "prismatic" else "°"
+            value = lo if kind == "prismatic" else math.degrees(lo)
+            out.append(
+                f"joint {i} ('{robot.joint_names[i]}') has the limits [{value:g}, {value:g}] "
+                f"{unit}: it cannot move (a URDF <limit> without lower and upper reads as "
+                "[0, 0])"
+            )
     if not robot.masses:
         out.append("the model has no masses: its gravity torques are zero")
     return out
 
 
 def print_examination(path: str, robot: Robot, r: dict) -> None:
-    print(f"{path}: {robot.dof} joints")
+    print(f"{path}: {robot.dof} joint{'' if robot.dof == 1 else 's'}")
     rows = []
     for j in r["joints"]:
-        unit = "m" if j["type"] == "prismatic" else "deg"
-        lo, hi = j["limits"]
-        if unit == "deg":
-            lo, hi = math.degrees(lo), math.degrees(hi)
         point = "—" if j["point"] is None else vec(j["point"])
         rows.append(
             [
@@ -207,7 +232,7 @@ def print_examination(path: str, robot: Robot, r: dict) -> None:
                 j["type"],
                 vec(j["direction"]),
                 point,
-                f"[{fmt(lo, 2)}, {fmt(hi, 2)}] {unit}",
+                limits_text(j),
             ]
         )
     print("Joints at home (base frame, m):")
@@ -230,6 +255,15 @@ def print_examination(path: str, robot: Robot, r: dict) -> None:
         print(f"warning: {w}")
     if not r["warnings"]:
         print("No warnings.")
+
+
+def limits_text(joint: dict) -> str:
+    if joint["limits"] is None:
+        return "none (continuous)"
+    lo, hi = joint["limits"]
+    if joint["type"] == "prismatic":
+        return f"[{fmt(lo, 2)}, {fmt(hi, 2)}] m"
+    return f"[{fmt(math.degrees(lo), 2)}, {fmt(math.degrees(hi), 2)}] deg"
 
 
 # --- two models ------------------------------------------------------------------------

@@ -1,11 +1,13 @@
-"""What every subcommand shares: the model option, joint values in the user's units,
-and output as aligned tables or JSON."""
+"""What every subcommand shares: the parser, the model options, joint values and limits
+in the user's units, and output as aligned tables or JSON."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import re
+import sys
 from collections.abc import Sequence
 
 import numpy as np
@@ -13,12 +15,58 @@ import numpy as np
 import nutarm
 from nutarm import Robot
 
+NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-inf(inity)?$", re.IGNORECASE)
+"""A negative number as a user types it: argparse alone takes '-1e308' for an option."""
+
+LIMIT_SLACK = 1e-9
+"""Joint values within this much (rad or m) of a limit count as inside, as in the core."""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse that reads every negative number (-1e308, -.5) as a value."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NUMBER
+
+
+class UsageError(Exception):
+    """A bad combination of arguments found after parsing: reported with the command's
+    usage line and exit status 2, like the errors argparse finds itself."""
+
+
+def add_command(sub: argparse._SubParsersAction, name: str, **kwargs) -> argparse.ArgumentParser:
+    """A subcommand's parser, remembered in the namespace so that `UsageError`s can
+    print its usage."""
+    p = sub.add_parser(name, **kwargs)
+    p.set_defaults(parser=p)
+    return p
+
+
+def positive_int(text: str) -> int:
+    """An argparse type: an integer ≥ 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not an integer") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"{n}: must be at least 1")
+    return n
+
 
 def add_model_option(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--model",
         metavar="FILE",
-        help="the arm to use (default: the built-in nut arm)",
+        help="the arm to use: a URDF or TOML model file (default: the built-in nut arm)",
+    )
+    add_chain_options(p)
+
+
+def add_chain_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--base", metavar="LINK", help="URDF: the chain's base link (default: the root)")
+    p.add_argument(
+        "--tip", metavar="LINK", help="URDF: the chain's tool link (default: the only leaf)"
     )
 
 
@@ -27,25 +75,47 @@ def add_q_options(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--rad", action="store_true", help="revolute joints in radians (default: degrees)"
     )
+    add_limits_option(p)
+    add_output_options(p)
+
+
+def add_limits_option(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--limits",
         choices=["raise", "warn", "ignore"],
         default="warn",
-        help="what q outside the joint limits does (default: warn)",
+        help="what q outside the joint limits does: an error, a warning (default) or nothing",
     )
-    add_output_options(p)
 
 
 def add_output_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--json", action="store_true", help="print JSON instead of tables")
+    p.add_argument(
+        "--json", action="store_true", help="print JSON instead of tables (with a units key)"
+    )
+
+
+def load_model(path: str, base: str | None, tip: str | None) -> Robot:
+    """A model file, with errors that speak of the command line's flags."""
+    from nutarm.models import load
+
+    if not path.strip():
+        raise UsageError("--model needs a file name, not an empty string")
+    try:
+        return load(path, base=base, tip=tip)
+    except nutarm.ParseError as e:
+        # The reader names the Python keywords; here the user typed flags.
+        message = str(e).replace("with tip=", "with --tip LINK")
+        if message == str(e):
+            raise
+        raise nutarm.ParseError(message) from None
 
 
 def load_robot(args: argparse.Namespace) -> Robot:
-    """The arm named by ``--model``, else the built-in nut arm."""
-    if getattr(args, "model", None):
-        from nutarm.models import load
-
-        return load(args.model)
+    """The arm named by ``--model`` (and ``--base``, ``--tip``), else the built-in nut arm."""
+    if args.model is not None:
+        return load_model(args.model, args.base, args.tip)
+    if args.base is not None or args.tip is not None:
+        raise UsageError("--base and --tip choose a chain of a URDF --model")
     return nutarm.nut_arm()
 
 
@@ -53,7 +123,7 @@ def q_in_si(robot: Robot, values: Sequence[float], rad: bool) -> np.ndarray:
     """Joint values from the command line in rad and m (degrees → rad for rotations)."""
     q = np.array(values, dtype=float)
     if len(q) != robot.dof:
-        raise nutarm.ShapeError(f"q has {len(q)} values, the arm has {robot.dof} joints")
+        raise UsageError(f"q has {len(q)} values, the arm has {robot.dof} joints")
     if not rad:
         for i, kind in enumerate(robot.joint_types):
             if kind != "prismatic":
@@ -74,6 +144,40 @@ def joint_units(robot: Robot, rad: bool) -> list[str]:
 
 def effort_units(robot: Robot) -> list[str]:
     return ["N" if k == "prismatic" else "N·m" for k in robot.joint_types]
+
+
+def limit_violations(robot: Robot, q: np.ndarray, rad: bool) -> list[str]:
+    """One sentence per joint of q (rad, m) outside its limits, in the user's units."""
+    out = []
+    user = q_in_user_units(robot, q, rad)
+    lows = q_in_user_units(robot, robot.limits[:, 0], rad)
+    highs = q_in_user_units(robot, robot.limits[:, 1], rad)
+    units = joint_units(robot, rad)
+    for i, (value, (lo, hi)) in enumerate(zip(q, robot.limits, strict=True)):
+        if lo - LIMIT_SLACK <= value <= hi + LIMIT_SLACK:
+            continue
+        u = units[i]
+        out.append(
+            f"joint {i} '{robot.joint_names[i]}' = {user[i]:g} {u} is outside its limits "
+            f"[{lows[i]:g}, {highs[i]:g}] {u}"
+        )
+    return out
+
+
+def check_limits(robot: Robot, q: np.ndarray, args: argparse.Namespace) -> None:
+    """Applies ``--limits`` to q (rad, m): raise, one warning line per joint, or nothing.
+    The core is then called with limits="ignore"."""
+    if args.limits == "ignore":
+        return
+    problems = limit_violations(robot, q, args.rad)
+    if problems and args.limits == "raise":
+        raise nutarm.JointLimitError("; ".join(problems))
+    for p in problems:
+        print(
+            f"nutarm {args.command}: warning: {p} (--limits raise makes this an error, "
+            "--limits ignore silences it)",
+            file=sys.stderr,
+        )
 
 
 def fmt(x: float, digits: int = 6) -> str:

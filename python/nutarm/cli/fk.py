@@ -5,17 +5,21 @@ from __future__ import annotations
 import argparse
 
 from nutarm.cli.common import (
+    add_command,
     add_model_option,
     add_q_options,
+    check_limits,
+    joint_units,
     load_robot,
     matrix,
     print_json,
     q_in_si,
+    q_in_user_units,
 )
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("fk", help="forward kinematics: the tool pose at q")
+    p = add_command(sub, "fk", help="forward kinematics: the tool pose at q")
     add_q_options(p)
     add_model_option(p)
     p.set_defaults(run=run)
@@ -24,9 +28,17 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     robot = load_robot(args)
     q = q_in_si(robot, args.q, args.rad)
-    pose = robot.fk(q, limits=args.limits)
+    check_limits(robot, q, args)
+    pose = robot.fk(q, limits="ignore")
     if args.json:
-        print_json({"q": q, "base_T_tool": pose, "position_m": pose[:3, 3]})
+        print_json(
+            {
+                "q": q_in_user_units(robot, q, args.rad),
+                "units": {"q": joint_units(robot, args.rad), "position": "m"},
+                "base_T_tool": pose,
+                "position_m": pose[:3, 3],
+            }
+        )
         return 0
     print("base_T_tool (position in m):")
     print(matrix(pose))

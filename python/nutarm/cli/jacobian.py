@@ -7,12 +7,16 @@ import argparse
 import numpy as np
 
 from nutarm.cli.common import (
+    add_command,
     add_model_option,
     add_q_options,
+    check_limits,
     fmt,
+    joint_units,
     load_robot,
     print_json,
     q_in_si,
+    q_in_user_units,
     table,
 )
 
@@ -20,7 +24,7 @@ ROWS = ["ωx", "ωy", "ωz", "vx", "vy", "vz"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("jacobian", help="the Jacobian at q, rows (ω, v)")
+    p = add_command(sub, "jacobian", help="the Jacobian at q, rows (ω, v)")
     add_q_options(p)
     p.add_argument(
         "--frame",
@@ -36,10 +40,22 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     robot = load_robot(args)
     q = q_in_si(robot, args.q, args.rad)
-    j = robot.jacobian(q, args.frame, limits=args.limits)
+    check_limits(robot, q, args)
+    j = robot.jacobian(q, args.frame, limits="ignore")
     rank = int(np.linalg.matrix_rank(j, tol=1e-10))
     if args.json:
-        print_json({"q": q, "frame": args.frame, "jacobian": j, "rank": rank})
+        print_json(
+            {
+                "q": q_in_user_units(robot, q, args.rad),
+                "units": {
+                    "q": joint_units(robot, args.rad),
+                    "jacobian": "ω rows rad/s, v rows m/s, per rad/s or m/s of each joint",
+                },
+                "frame": args.frame,
+                "jacobian": j,
+                "rank": rank,
+            }
+        )
         return 0
     print(f"{args.frame} Jacobian (columns: joints; ω rows in rad/s, v rows in m/s per unit q̇):")
     rows = [[name] + [fmt(v) for v in j[i]] for i, name in enumerate(ROWS)]

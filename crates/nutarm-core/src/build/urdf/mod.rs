@@ -1,6 +1,7 @@
 //! URDF, the ROS exchange format, in and out: text only (the bindings read files).
 //!
-//! Read: revolute, continuous (limits ±∞), prismatic and fixed joints; `<origin xyz rpy>`
+//! Read: revolute, continuous (limits ±∞), prismatic and fixed joints on the chain;
+//! floating and planar joints elsewhere in the tree (frozen at 0); `<origin xyz rpy>`
 //! with R = Rz(yaw) Ry(pitch) Rx(roll); axes normalised (zero rejected on moving joints);
 //! `<limit>` required on revolute and prismatic joints; each link's `<inertial>` mass at
 //! its centre of mass becomes a point mass (rotational inertia does not enter statics).
@@ -11,7 +12,8 @@
 //! Refused, with the line and element at fault: malformed XML, any DTD (entity bombs,
 //! external entities), text over `MAX_TEXT_BYTES` or `MAX_NODES`, non-finite or
 //! ill-counted numbers, trees that are not trees (two parents, cycles, several roots),
-//! duplicate names, and mimic joints in the chain.
+//! duplicate names; and on the chain only, mimic, floating and planar joints (a
+//! `<mimic>` on a fixed joint is ignored). Parsing is linear in the text's length.
 
 mod parse;
 mod tree;

@@ -27,6 +27,10 @@ pub(super) enum Motion {
     Revolute,
     Prismatic,
     Fixed,
+    /// `floating` (6 DOF) and `planar` (3 DOF): read so that a tree holding them can be
+    /// used, frozen at 0 like any joint off the chain; a chain cannot hold them.
+    Floating,
+    Planar,
 }
 
 #[derive(Debug)]
@@ -75,7 +79,9 @@ pub(super) fn parse(text: &str) -> Result<Description> {
     };
     let doc = Document::parse_with_options(text, options).map_err(|e| xml_error(text, e))?;
     let robot = doc.root_element();
-    let at = Context { doc: &doc };
+    let at = Context {
+        newlines: text.match_indices('\n').map(|(i, _)| i).collect(),
+    };
     if robot.tag_name().name() != "robot" {
         return Err(at.fail(robot, "the root element must be <robot>"));
     }
@@ -125,13 +131,15 @@ fn xml_error(text: &str, e: roxmltree::Error) -> Error {
 }
 
 /// Turns a node and a message into a `Parse` error with the node's line.
-struct Context<'a, 'input> {
-    doc: &'a Document<'input>,
+struct Context {
+    /// Byte offsets of the text's line breaks: a node's line by binary search, where
+    /// `Document::text_pos_at` rescans the text from its start (quadratic over a file).
+    newlines: Vec<usize>,
 }
 
-impl Context<'_, '_> {
+impl Context {
     fn line(&self, node: Node) -> usize {
-        self.doc.text_pos_at(node.range().start).row as usize
+        1 + self.newlines.partition_point(|&at| at < node.range().start)
     }
 
     fn fail(&self, node: Node, message: impl Into<String>) -> Error {
@@ -186,13 +194,15 @@ impl Context<'_, '_> {
             "continuous" => (Motion::Revolute, true),
             "prismatic" => (Motion::Prismatic, false),
             "fixed" => (Motion::Fixed, false),
+            "floating" => (Motion::Floating, false),
+            "planar" => (Motion::Planar, false),
             other => {
                 return Err(self.fail(
                     node,
                     format!(
-                    "type = \"{other}\" is not supported: a serial arm has revolute, continuous, \
-                         prismatic and fixed joints"
-                ),
+                        "type = \"{other}\" is not a URDF joint type: give revolute, continuous, \
+                         prismatic, fixed, floating or planar"
+                    ),
                 ))
             }
         };
@@ -201,7 +211,7 @@ impl Context<'_, '_> {
         let origin = self.origin(node)?;
         let axis = self.axis(node, motion)?;
         let limits = match motion {
-            Motion::Fixed => [0.0, 0.0],
+            Motion::Fixed | Motion::Floating | Motion::Planar => [0.0, 0.0],
             _ if continuous => [f64::NEG_INFINITY, f64::INFINITY],
             _ => self.limits(node, kind)?,
         };
@@ -247,14 +257,14 @@ impl Context<'_, '_> {
     }
 
     /// The unit axis; (1, 0, 0) when absent (the URDF default). Zero is an error on a
-    /// moving joint and ignored on a fixed one.
+    /// revolute or prismatic joint and ignored on the others (they never use it).
     fn axis(&self, joint: Node, motion: Motion) -> Result<Vec3> {
         let Some(node) = child(joint, "axis") else {
             return Ok([1.0, 0.0, 0.0]);
         };
         let xyz = self.optional::<3>(node, "xyz")?.unwrap_or([1.0, 0.0, 0.0]);
         let n = norm(xyz);
-        if motion == Motion::Fixed {
+        if motion != Motion::Revolute && motion != Motion::Prismatic {
             return Ok(xyz);
         }
         if n < 1e-12 {

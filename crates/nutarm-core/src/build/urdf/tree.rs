@@ -19,6 +19,7 @@ struct Tree<'d> {
     /// Each joint's (parent, child) link indices.
     ends: Vec<(usize, usize)>,
     link_index: HashMap<&'d str, usize>,
+    joint_names: HashMap<&'d str, usize>,
 }
 
 fn err(line: usize, element: String, message: String) -> Error {
@@ -88,41 +89,43 @@ impl<'d> Tree<'d> {
             child_joints[parent].push(j);
             ends.push((parent, child));
         }
-        for joint in &d.joints {
-            if let Some(m) = &joint.mimics {
-                if !joint_names.contains_key(m.as_str()) {
-                    return Err(err(
-                        joint.line,
-                        joint_element(joint),
-                        format!("its <mimic> names joint '{m}', which this robot does not have"),
-                    ));
-                }
-            }
-        }
         let tree = Tree {
             d,
             parent_joint,
             child_joints,
             ends,
             link_index,
+            joint_names,
         };
         tree.check_acyclic()?;
         Ok(tree)
     }
 
-    /// Every link must reach a root by walking up its parents; one that walks longer
-    /// than there are links is on a cycle. Then there must be exactly one root.
+    /// Every link must reach a root by walking up its parents, and a walk that comes
+    /// back to a link it passed is on a cycle. Each link is walked from once (walks stop
+    /// at links already known to reach a root), so this is linear in the links. Then
+    /// there must be exactly one root.
     fn check_acyclic(&self) -> Result<()> {
         let n = self.d.links.len();
+        // 0: not seen; 1 + start: on the walk from `start`; usize::MAX: reaches a root.
+        const ROOTED: usize = usize::MAX;
+        let mut mark = vec![0; n];
+        let mut walk = Vec::new();
         for start in 0..n {
             let mut link = start;
-            let mut steps = 0;
-            while let Some(j) = self.parent_joint[link] {
-                link = self.ends[j].0;
-                steps += 1;
-                if steps > n {
-                    return Err(self.cycle_error(start));
+            while mark[link] == 0 {
+                mark[link] = 1 + start;
+                walk.push(link);
+                match self.parent_joint[link] {
+                    Some(j) => link = self.ends[j].0,
+                    None => break,
                 }
+            }
+            if mark[link] == 1 + start && self.parent_joint[link].is_some() {
+                return Err(self.cycle_error(start));
+            }
+            for l in walk.drain(..) {
+                mark[l] = ROOTED;
             }
         }
         let roots: Vec<&str> = (0..n)
@@ -266,19 +269,12 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
             continue;
         };
         let placement = frame.compose(&joint.origin);
-        rides_on[link] = if on_path[j] && joint.motion != Motion::Fixed {
-            if let Some(m) = &joint.mimics {
-                return Err(err(
-                    joint.line,
-                    joint_element(joint),
-                    format!("it mimics joint '{m}': coupled joints cannot be part of the chain"),
-                ));
-            }
-            let kind = if joint.motion == Motion::Revolute {
-                JointKind::Revolute
-            } else {
-                JointKind::Prismatic
-            };
+        let moving = if on_path[j] {
+            tree.chain_kind(joint)?
+        } else {
+            None
+        };
+        rides_on[link] = if let Some(kind) = moving {
             joints.push(Joint {
                 name: joint.name.clone(),
                 kind,
@@ -307,6 +303,40 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
     // What the chain's own checks still find (say, fixed offsets that overflow when
     // folded together) belongs to no one element: it is put on <robot>.
     Model::new(joints, tool, masses).map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
+}
+
+impl Tree<'_> {
+    /// What a joint on the chain becomes (`None`: a fixed joint, folded into the next
+    /// placement); the joints a serial chain of independent one-axis joints cannot hold
+    /// are refused, saying why.
+    fn chain_kind(&self, joint: &UrdfJoint) -> Result<Option<JointKind>> {
+        let refuse = |why: String| err(joint.line, joint_element(joint), why);
+        if joint.motion == Motion::Fixed {
+            return Ok(None); // a <mimic> on a fixed joint couples nothing
+        }
+        if let Some(m) = &joint.mimics {
+            let missing = if self.joint_names.contains_key(m.as_str()) {
+                ""
+            } else {
+                ", which this robot does not have"
+            };
+            return Err(refuse(format!(
+                "it mimics joint '{m}'{missing}: a coupled joint cannot be part of the chain, \
+                 whose joints move independently (choose a base and tip that leave it out)"
+            )));
+        }
+        let (what, dof) = match joint.motion {
+            Motion::Revolute => return Ok(Some(JointKind::Revolute)),
+            Motion::Prismatic => return Ok(Some(JointKind::Prismatic)),
+            Motion::Fixed => return Ok(None),
+            Motion::Floating => ("floating", 6),
+            Motion::Planar => ("planar", 3),
+        };
+        Err(refuse(format!(
+            "it is a {what} joint ({dof} degrees of freedom) on the chain, which holds \
+             one-axis joints only: choose a base link below it"
+        )))
+    }
 }
 
 /// The one link below the base without children, or an error listing them all.
