@@ -65,8 +65,10 @@ impl Model {
         for (i, j) in joints.iter_mut().enumerate() {
             j.validate(i)?;
         }
+        // A map, not a scan of the earlier names: long chains (URDF) stay linear.
+        let mut seen = std::collections::HashMap::with_capacity(joints.len());
         for (i, a) in joints.iter().enumerate() {
-            if let Some(k) = joints[..i].iter().position(|b| b.name == a.name) {
+            if let Some(k) = seen.insert(a.name.as_str(), i) {
                 return Err(Error::Model(format!(
                     "joints {k} and {i} are both named '{}': joint names must be unique",
                     a.name
