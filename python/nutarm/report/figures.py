@@ -98,8 +98,12 @@ def configurations(robot: Robot, configs: dict[str, np.ndarray], path: Path, tit
     return _save(fig, path)
 
 
-def ik_convergence(curves: dict[str, tuple[np.ndarray, np.ndarray]], path: Path) -> Path:
-    """Position error against iteration for each method (log scale)."""
+def ik_convergence(
+    curves: dict[str, tuple[np.ndarray, np.ndarray]],
+    path: Path,
+    ylabel: str = "tool position error (m)",
+) -> Path:
+    """Error against iteration for each curve (log scale); the legend below the panels."""
     fig, (ax, ax2) = _figure(2)
     for k, (name, (it, err)) in enumerate(curves.items()):
         style = "-" if len(it) > 1 else "o"
@@ -121,9 +125,11 @@ def ik_convergence(curves: dict[str, tuple[np.ndarray, np.ndarray]], path: Path)
     ax2.set_yscale("log")
     for a, scale in ((ax, "linear"), (ax2, "log")):
         a.set_xlabel(f"iteration ({scale} scale)")
-        a.set_ylabel("tool position error (m)")
+        a.set_ylabel(ylabel)
         a.grid(alpha=0.3, which="both")
-        a.legend(fontsize=8)
+    # One legend below both panels, where it cannot cover a curve.
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize=8)
     ax.set_title("IK convergence")
     ax2.set_title("IK convergence, log–log")
     return _save(fig, path)
@@ -147,9 +153,13 @@ def ik_solutions(
     return _save(fig, path)
 
 
-def velocity_ellipse(robot: Robot, q: np.ndarray, jacobian_world: np.ndarray, path: Path) -> Path:
-    """The tool's linear-velocity ellipsoid {J_v q̇ : ‖q̇‖ ≤ 1} on the arm."""
+def velocity_ellipse(
+    robot: Robot, q: np.ndarray, jacobian_world: np.ndarray, pose: str, path: Path
+) -> Path:
+    """The tool's linear-velocity ellipsoid {J_v q̇ : ‖q̇‖ ≤ 1} on the arm at `pose`;
+    arrows are the x–z ellipse's principal semi-axes."""
     fig, (a3, a2) = _figure(2, three_d=(0,))
+    fig.suptitle(f"tool velocities for joint rates ‖q̇‖ ≤ 1 at {pose}", fontsize=9)
     jv = jacobian_world[3:, :]
     tool = robot.fk(q, limits="ignore")[:3, 3]
     scale = 0.25 / max(np.linalg.svd(jv, compute_uv=False).max(), 1e-12) * reach_of(robot)
@@ -170,8 +180,10 @@ def velocity_ellipse(robot: Robot, q: np.ndarray, jacobian_world: np.ndarray, pa
     for k in range(2):
         d = u2[:, k] * s2[k] * scale
         a2.annotate("", tool[[0, 2]] + d, tool[[0, 2]], arrowprops={"arrowstyle": "->"})
-    _plane_axes(a2, f"x–z section; ellipse drawn ×{scale:.2g} s (m/s → m)")
-    a2.legend(fontsize=8)
+        a2.annotate(f"{s2[k]:.3g} m/s", tool[[0, 2]] + d, fontsize=8)
+    a2.plot([], [], "k-", label="arrows: principal semi-axes (fastest, slowest direction)")
+    _plane_axes(a2, f"x–z section; 1 m/s drawn as {scale:.2g} m")
+    a2.legend(fontsize=8, loc="best")
     return _save(fig, path)
 
 
@@ -181,12 +193,16 @@ def statics(
     points: np.ndarray,
     forces: np.ndarray,
     torques: dict[str, np.ndarray],
+    title: str,
     path: Path,
 ) -> Path:
-    """Holding forces on the arm, and the joint efforts as bars."""
+    """Holding forces on the arm (none without masses), and the joint efforts as bars;
+    `title` names the pose and the wrench."""
     fig, (ax, bars) = _figure(2)
+    fig.suptitle(title, fontsize=9)
     draw_plane(ax, robot, q, COLOURS[0], "arm")
-    scale = 0.3 * reach_of(robot) / max(np.abs(forces[:, 2]).max(), 1e-12)
+    biggest = max(np.abs(forces[:, 2]).max(), 1e-12) if len(forces) else 1.0
+    scale = 0.3 * reach_of(robot) / biggest
     for p, f in zip(points, forces, strict=True):
         tip = (p[0], p[2] + f[2] * scale)
         ax.annotate(
@@ -198,7 +214,10 @@ def statics(
         )
         ax.annotate(f"{f[2]:.3g} N", tip, fontsize=8, annotation_clip=False)
         ax.plot(*tip, alpha=0)  # so that the limits include the arrow
-    _plane_axes(ax, f"holding forces +m·g (arrows: 1 N = {scale:.2g} m)")
+    _plane_axes(
+        ax,
+        f"holding forces +m·g (arrows: 1 N = {scale:.2g} m)" if len(forces) else "no masses",
+    )
     names = robot.joint_names
     width = 0.8 / len(torques)
     x = np.arange(len(names))
@@ -213,8 +232,10 @@ def statics(
             for n, t in zip(names, robot.joint_types, strict=True)
         ],
         fontsize=8,
+        rotation=0 if len(names) <= 4 else 30,
+        ha="center" if len(names) <= 4 else "right",
     )
-    bars.set_ylabel("joint effort (N·m; N for the slider)")
+    bars.set_ylabel("joint effort (N·m; N for prismatic joints)")
     bars.axhline(0, color="k", lw=0.8)
     bars.grid(alpha=0.3, axis="y")
     bars.legend(fontsize=8)

@@ -14,7 +14,9 @@ from nutarm.report.forensics import AGREES, REPRODUCED, UNEXPLAINED, seed_vs_nut
 from nutarm.report.sections import configurations, q_text, vec
 
 
-def terminal_summary(robot: Robot, is_nut_arm: bool, sections: list[Section], out: Path) -> str:
+def terminal_summary(
+    robot: Robot, is_nut_arm: bool, sections: list[Section], out: Path, chosen=None
+) -> str:
     lines = [f"{robot!r}"]
     if is_nut_arm:
         rows = seed_vs_nutarm()
@@ -26,7 +28,7 @@ def terminal_summary(robot: Robot, is_nut_arm: bool, sections: list[Section], ou
         )
         lines += [f"  unexplained: {r.item}" for r in rows if r.status == UNEXPLAINED]
     dh_robot = nut_arm_dh() if is_nut_arm else None
-    for name, q in configurations(robot, is_nut_arm).items():
+    for name, q in configurations(robot, is_nut_arm, chosen).items():
         pose = robot.fk(q, limits="ignore")
         lines.append(f"{name} {q_text(robot, q)}: tool at {vec(pose[:3, 3])} m")
         if dh_robot is not None:

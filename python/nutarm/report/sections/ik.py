@@ -1,4 +1,6 @@
-"""Inverse kinematics: closed-form branches, numeric IK and the seed's gradient descent."""
+"""Inverse kinematics: for the nut arm closed-form branches, numeric IK and the seed's
+gradient descent; for any other chain numeric IK (Levenberg–Marquardt) of poses it can
+reach, each answer checked by forward kinematics."""
 
 from __future__ import annotations
 
@@ -10,7 +12,17 @@ from nutarm.report import figures, seed
 from nutarm.report import seed_errors as se
 from nutarm.report.document import Figure, Section, Table, Text
 from nutarm.report.forensics import span, stop_readings
-from nutarm.report.sections.common import Context, q_text, vec
+from nutarm.report.sections.common import (
+    DEFAULT_POSE,
+    DEFAULT_POSE_RULE,
+    Context,
+    finite_limits,
+    q_text,
+    vec,
+)
+
+CURVE_ITERATIONS = 40
+"""The convergence curve of another arm: the error after 1 … this many iterations."""
 
 
 def ik_targets() -> dict[str, np.ndarray]:
@@ -25,7 +37,7 @@ def ik_section(ctx: Context) -> Section:
     robot = ctx.robot
     s = Section("Inverse kinematics")
     if not ctx.is_nut_arm:
-        return s.add(Text("The seed's targets and closed form belong to the nut arm; skipped."))
+        return any_chain_ik(ctx, s)
     targets = ik_targets()
     s.add(
         Text(
@@ -134,3 +146,113 @@ def numeric_ik(ctx: Context, targets, curves) -> list:
         Text("nutarm's numeric IK (position task, from q = 0, on the arm in metres):"),
         Table(["target", "method", "q", "converged", "position error (m)", "iterations"], rows),
     ]
+
+
+def any_chain_targets(ctx: Context) -> dict[str, np.ndarray]:
+    """Two reachable targets: the tool pose at the analysis pose and at its mirror image
+    within the limits (q → lower + upper − q); name → base_T_tool."""
+    robot = ctx.robot
+    name, q = ctx.pose(DEFAULT_POSE)
+    lo, hi = finite_limits(robot)
+    out = {}
+    for label, qq in ((name, q), (f"{name} mirrored", lo + hi - q)):
+        out[label] = robot.fk(qq, limits="ignore")
+    return out
+
+
+def any_chain_ik(ctx: Context, s: Section) -> Section:
+    robot = ctx.robot
+    targets = any_chain_targets(ctx)
+    first = next(iter(targets))
+    rule = f" ({DEFAULT_POSE_RULE})" if first == DEFAULT_POSE else ""
+    s.add(
+        Text(
+            f"Numeric IK (Levenberg–Marquardt, `Robot.ik`, joint limits kept) of two reachable "
+            f"targets: the tool pose at {first}{rule}, and at its mirror image within the "
+            "limits (each joint's q → lower + upper − q). Each is solved as a full pose and as "
+            "a position only, from nutarm's default start; `converged` means forward "
+            "kinematics of the answer meets both tolerances (1e-9 m, 1e-9 rad)."
+        )
+    )
+    rows, drawn = [], {}
+    for tname, pose in targets.items():
+        for task, target in (("pose", pose), ("position", pose[:3, 3])):
+            r = robot.ik(target, task=task)
+            reached = robot.fk(r.q, limits="ignore")
+            dp = float(np.linalg.norm(reached[:3, 3] - pose[:3, 3]))
+            dr = rotation_angle(reached[:3, :3].T @ pose[:3, :3])
+            rows.append(
+                [
+                    tname,
+                    task,
+                    q_text(robot, r.q),
+                    "yes" if r.converged else "no",
+                    f"{dp:.1e}",
+                    f"{math.degrees(dr):.1e}" if task == "pose" else "—",
+                    str(r.iterations),
+                    str(r.restarts),
+                ]
+            )
+            if r.converged:
+                drawn[f"{tname}, {task}"] = r.q
+    s.add(
+        Table(
+            [
+                "target",
+                "task",
+                "q",
+                "converged",
+                "‖FK(q) − p‖ (m)",
+                "orientation error (°)",
+                "iterations",
+                "restarts",
+            ],
+            rows,
+        ),
+        Text(
+            "A position task leaves the extra joints free: its answer need not be the pose "
+            "the target came from."
+        ),
+        Figure(
+            figures.ik_solutions(
+                robot,
+                {t: pose[:3, 3] for t, pose in targets.items()},
+                drawn,
+                ctx.figure("ik_solutions.png"),
+            ),
+            "The converged IK answers drawn on the arm, the targets' tool points as × marks.",
+        ),
+    )
+    iterations, position, orientation = convergence(robot, targets[first])
+    curves = {
+        "position error (m)": (iterations, position),
+        "orientation error (rad)": (iterations, orientation),
+    }
+    s.add(
+        Figure(
+            figures.ik_convergence(curves, ctx.figure("ik_convergence.png"), "error (m or rad)"),
+            f"Levenberg–Marquardt on the pose target at {first}: the errors of one attempt "
+            f"(no restarts) stopped after k = 1 … {CURVE_ITERATIONS} iterations; the curve "
+            "ends where the attempt converged.",
+        )
+    )
+    return s
+
+
+def convergence(robot, pose: np.ndarray):
+    """Errors of one LM attempt after k iterations, k = 1 … until it converges."""
+    its, dp, dr = [], [], []
+    for k in range(1, CURVE_ITERATIONS + 1):
+        r = robot.ik(pose, task="pose", restarts=0, max_iterations=k)
+        its.append(r.iterations)
+        dp.append(r.position_error)
+        dr.append(r.orientation_error)
+        if r.converged:
+            break
+    return np.array(its), np.array(dp), np.array(dr)
+
+
+def rotation_angle(r: np.ndarray) -> float:
+    """The angle of a rotation matrix (rad), by atan2 so that small angles keep digits."""
+    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    return float(np.arctan2(np.linalg.norm(w), np.trace(r) - 1.0))

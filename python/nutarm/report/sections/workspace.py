@@ -1,4 +1,5 @@
-"""The workspace: reach, manipulability and the shoulder's gravity torque over it."""
+"""The workspace: reach, a dimensionless manipulability index and the shoulder's gravity
+torque over it."""
 
 from __future__ import annotations
 
@@ -6,7 +7,15 @@ import numpy as np
 
 from nutarm.report import figures
 from nutarm.report.document import Figure, Section, Text
-from nutarm.report.sections.common import Context, effort_unit, finite_limits
+from nutarm.report.sections.common import (
+    Context,
+    characteristic_length,
+    effort_unit,
+    finite_limits,
+    manipulability_index,
+)
+
+INDEX_LABEL = "max manipulability index w̃ (dimensionless)"
 
 
 def sample(ctx: Context, n: int, planar: bool, rng) -> np.ndarray:
@@ -24,6 +33,7 @@ def workspace_section(ctx: Context) -> Section:
     n = 20_000 if ctx.quick else 1_600_000
     bins = 40 if ctx.quick else 150
     chunks = 1 if ctx.quick else 8
+    length = characteristic_length(robot)
     pos, w, tau = [], [], []
     top_pos, top_w = [], []
     for k in range(chunks):
@@ -31,11 +41,10 @@ def workspace_section(ctx: Context) -> Section:
         for planar, p_out, w_out in ((True, pos, w), (False, top_pos, top_w)):
             q = sample(ctx, n // chunks, planar, rng)
             p_out.append(robot.fk(q, limits="ignore")[:, :3, 3])
-            jv = robot.jacobian(q, "world", limits="ignore")[:, 3:, :]
-            w_out.append(np.sqrt(np.abs(np.linalg.det(jv @ np.swapaxes(jv, -1, -2)))))
-            if planar:
+            w_out.append(manipulability_index(robot, q, length))
+            if planar and robot.masses:
                 tau.append(robot.gravity_torques(q, limits="ignore"))
-    pos, w, tau = np.concatenate(pos), np.concatenate(w), np.concatenate(tau)
+    pos, w = np.concatenate(pos), np.concatenate(w)
     top_pos, top_w = np.concatenate(top_pos), np.concatenate(top_w)
     joint = 1 if robot.dof > 1 else 0
     jname = robot.joint_names[joint]
@@ -46,7 +55,12 @@ def workspace_section(ctx: Context) -> Section:
             f"{len(pos) + len(top_pos)} random configurations within the joint limits "
             f"(seeded); each map cell shows the largest value among the configurations whose "
             f"tool falls in it. Reach: |x| ≤ {np.abs(pos[:, 0]).max():.3f} m, "
-            f"z ∈ [{pos[:, 2].min():.3f}, {pos[:, 2].max():.3f}] m."
+            f"z ∈ [{pos[:, 2].min():.3f}, {pos[:, 2].max():.3f}] m. The colour is the "
+            f"translational manipulability index w̃ = √det(J̃ J̃ᵀ), J̃ the tool-point velocity "
+            f"rows of the world Jacobian with each revolute column divided by the arm's "
+            f"length at home L = {length:.3g} m (prismatic columns are m/m already), so that "
+            "w̃ has no unit and does not change when the arm is scaled; w̃ = 0 is a singular "
+            "posture, and larger w̃ means the tool moves more readily in every direction."
         )
     )
     s.add(
@@ -59,7 +73,7 @@ def workspace_section(ctx: Context) -> Section:
                         w,
                         "x (m)",
                         "z (m)",
-                        "max √det(J_v J_vᵀ) (m³/s³)",
+                        INDEX_LABEL,
                         f"reachable region, {plane}",
                         "max",
                     ),
@@ -69,7 +83,7 @@ def workspace_section(ctx: Context) -> Section:
                         top_w,
                         "x (m)",
                         "y (m)",
-                        "max √det(J_v J_vᵀ) (m³/s³)",
+                        INDEX_LABEL,
                         "reachable region seen from above",
                         "max",
                     ),
@@ -78,15 +92,18 @@ def workspace_section(ctx: Context) -> Section:
                 bins,
                 robot,
             ),
-            "The reachable region coloured by translational manipulability.",
+            "The reachable region coloured by the dimensionless manipulability index w̃ "
+            f"(revolute columns of J_v divided by L = {length:.3g} m).",
         )
     )
-    torque = tau[:, joint]
+    if not robot.masses:
+        return s.add(Text("The model has no masses: it needs no holding torque anywhere."))
+    torque = np.abs(np.concatenate(tau)[:, joint])
     s.add(
         Text(
-            f"Motor sizing: the {jname} holding torque over the same sweep ranges from "
-            f"{torque.min():.3f} to {torque.max():.3f} {unit}; the map shows, per tool position, "
-            f"the worst (largest) and the best (smallest) torque any posture needs there."
+            f"Motor sizing: the {jname} holding torque |τ| over the same sweep ranges from "
+            f"{torque.min():.3f} to {torque.max():.3f} {unit}; the maps show, per tool "
+            f"position, the worst (largest |τ|) and the best (smallest |τ|) posture there."
         )
     )
     s.add(
@@ -99,8 +116,8 @@ def workspace_section(ctx: Context) -> Section:
                         torque,
                         "x (m)",
                         "z (m)",
-                        f"max τ {jname} ({unit})",
-                        f"{jname} gravity torque, worst posture",
+                        f"max |τ| {jname} ({unit})",
+                        f"{jname} holding torque, worst posture (largest |τ|)",
                         "max",
                     ),
                     (
@@ -109,8 +126,8 @@ def workspace_section(ctx: Context) -> Section:
                         torque,
                         "x (m)",
                         "z (m)",
-                        f"min τ {jname} ({unit})",
-                        f"{jname} gravity torque, best posture",
+                        f"min |τ| {jname} ({unit})",
+                        f"{jname} holding torque, best posture (smallest |τ|)",
                         "min",
                     ),
                 ],
@@ -118,7 +135,8 @@ def workspace_section(ctx: Context) -> Section:
                 bins,
                 robot,
             ),
-            f"Holding torque of {jname} over the reachable region (point masses only).",
+            f"Holding torque magnitude |τ| of {jname} over the reachable region (point masses "
+            "only): left the largest any posture reaching the cell needs, right the smallest.",
         )
     )
     return s
