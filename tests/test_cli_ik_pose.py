@@ -116,3 +116,13 @@ def test_the_base_axis_note_agrees_with_the_printed_yaw(capsys):
     for yaw in (0.0, 1.0, -2.5):
         q[0] = yaw
         np.testing.assert_allclose(ARM.fk(q)[:3, 3], [0, 0, 2.0], atol=1e-12)
+
+
+def test_an_orientation_the_arm_cannot_take_is_approximated_and_said(capsys):
+    # The nut arm's tool y axis stays horizontal: a roll of 20° cannot be reached.
+    p = ARM.fk(Q)[:3, 3]
+    yaw = math.degrees(Q[0])
+    code, out, _ = run(capsys, "ik", *p, "--rpy", 20, math.degrees(-(Q[1] + Q[3])), yaw)
+    assert code == 0 and "orientation error 20 deg" in out and "the nearest" in out
+    code, out, _ = run(capsys, "ik", *p, "--rpy", 0, math.degrees(-(Q[1] + Q[3])), yaw)
+    assert "the nearest" not in out

@@ -28,6 +28,9 @@ from nutarm.cli.common import (
 )
 from nutarm.cli.pose import read_pose_file, rpy_matrix
 
+ORIENTATION_TOLERANCE = 1e-9
+"""rad: a pose reached closer than this is reached, as the numeric solver's default."""
+
 USAGE = """nutarm ik X Y Z [--pitch DEG | --rpy ROLL PITCH YAW] [options]
        nutarm ik --pose FILE [options]"""
 
@@ -198,10 +201,17 @@ def _print_closed_form(robot: nutarm.Robot, record: dict, picked, args) -> None:
             )
         )
         if "orientation_error" in record:
-            print(
-                f"orientation error {record['orientation_error']:.6g} {angle} (a 4-joint arm "
-                "reaches every position but not every orientation: this is the nearest)"
+            error = record["orientation_error"]
+            exact = _angle_in(error, args.rad) <= ORIENTATION_TOLERANCE
+            note = (
+                ""
+                if exact
+                else (
+                    " (a 4-joint arm reaches every position but not every orientation: this is "
+                    "the nearest)"
+                )
             )
+            print(f"orientation error {error:.3g} {angle}{note}")
         if "pitch" in record and not record["pitch_given"]:
             arcs = record["pitch_intervals"][picked.branch]
             where = ", ".join(f"[{a:.6g}, {b:.6g}]" for a, b in arcs)
