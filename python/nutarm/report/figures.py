@@ -93,7 +93,7 @@ def configurations(robot: Robot, configs: dict[str, np.ndarray], path: Path, tit
         draw_3d(a3, robot, q, COLOURS[k % len(COLOURS)], name)
         draw_plane(a2, robot, q, COLOURS[k % len(COLOURS)], name)
     _axes_3d(a3, f"{title}: 3-D", reach)
-    _plane_axes(a2, f"{title}: x–z plane (y = 0 side view)")
+    _plane_axes(a2, f"{title}: x–z projection (side view)")
     a2.legend(fontsize=8, loc="best")
     return _save(fig, path)
 
