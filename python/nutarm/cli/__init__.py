@@ -26,7 +26,8 @@ SIGPIPE_STATUS = 128 + 13
 def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="nutarm",
-        description="Kinematics and statics of serial arms; the seed's RRPR nut arm is built in.",
+        description="Kinematics and statics of serial arms (URDF or TOML models); the seed's "
+        "RRPR nut arm is built in.",
     )
     parser.add_argument(
         "--version", action="version", version=f"nutarm {importlib.metadata.version('nutarm')}"

@@ -1,7 +1,9 @@
-"""The seed's analysis redone on an arm: ``nutarm report``.
+"""An arm's analysis — model, kinematics, IK, statics, workspace — as ``nutarm report``;
+for the built-in nut arm, the seed's printed numbers checked after it.
 
-Modules: `seed` (the seed's printed numbers, transcribed), `seed_errors` (its mistakes as
-code), `forensics` (seed vs nutarm, each difference reproduced or marked unexplained),
-`analysis` (the sections' numbers), `figures`, `document` (Markdown and HTML) and
-`terminal` (the short summary). Import `nutarm.report.build.build_report` to run it all.
+Modules: `sections` (one per section, the arm's own numbers), `seed` (the seed's printed
+numbers, transcribed), `seed_errors` (its mistakes as code), `forensics` (seed vs nutarm,
+each difference reproduced or marked unexplained), `figures`, `document` (Markdown and
+HTML) and `terminal` (the short summary). Import `nutarm.report.build.build_report` to run
+it all.
 """

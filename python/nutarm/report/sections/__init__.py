@@ -1,5 +1,5 @@
-"""The report's sections, mirroring the seed, one module each; every number in them is
-computed, none typed (the seed's own printed numbers come from `seed.py`)."""
+"""The report's sections, one module each; every number in them is computed, none typed
+(the seed's own printed numbers, shown for the nut arm only, come from `seed.py`)."""
 
 from nutarm.report.sections.common import Context, configurations, q_text, vec
 from nutarm.report.sections.ik import ik_section
