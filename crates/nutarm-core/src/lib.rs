@@ -10,8 +10,10 @@
 pub mod algo;
 pub mod build;
 pub mod error;
+pub mod geometry;
 pub mod lie;
 pub mod model;
+pub mod scene;
 
 pub use error::{Error, Result};
 pub use model::{Joint, JointKind, Model, PointMass};

@@ -1,6 +1,7 @@
 //! The algorithms, as free functions over `&Model`.
 
 pub mod batch;
+pub mod collision;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;

@@ -1,0 +1,249 @@
+//! Collision and distance between a robot (its `RobotGeometry` at q) and a `Scene`,
+//! and between the robot's own links: free functions over `&Model`, one q or a batch.
+//!
+//! Signed distance: the gap between two shapes when apart, minus the penetration depth
+//! when they overlap; `distance` is the minimum over every tested pair. Shapes on the
+//! base link (where the arm is mounted) meet the scene only with `check_base`.
+
+use super::batch::{for_each_row, prepare, Rows};
+use crate::error::Result;
+use crate::geometry::adapter::{Bounds, Placed};
+use crate::geometry::RobotGeometry;
+use crate::lie::{Se3, Vec3};
+use crate::model::Model;
+use crate::scene::Scene;
+
+/// Which pairs a query tests.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CollisionOptions {
+    /// Test the robot's links against each other (the enabled pairs).
+    pub self_collision: bool,
+    /// Test the shapes on the base link against the scene too.
+    pub check_base: bool,
+}
+
+impl Default for CollisionOptions {
+    fn default() -> Self {
+        CollisionOptions {
+            self_collision: true,
+            check_base: false,
+        }
+    }
+}
+
+/// What a robot shape met: an obstacle of the scene or another robot shape.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Other {
+    Obstacle(usize),
+    Shape(usize),
+}
+
+/// A pair within the margin: robot shape `shape`, what it met, the signed distance,
+/// and the witness points in the base frame (on the shape, on the other).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Contact {
+    pub shape: usize,
+    pub other: Other,
+    pub distance: f64,
+    pub on_shape: Vec3,
+    pub on_other: Vec3,
+}
+
+/// The shapes at q, with their boxes.
+struct Posed<'g> {
+    placed: Vec<Placed<'g>>,
+    bounds: Vec<Bounds>,
+}
+
+fn pose<'g>(model: &Model, geometry: &'g RobotGeometry, q: &[f64]) -> Posed<'g> {
+    let mut frames: Vec<Se3> = Vec::with_capacity(model.dof() + 1);
+    let placed = geometry.placed(model, q, &mut frames);
+    let bounds = placed.iter().map(Placed::bounds).collect();
+    Posed { placed, bounds }
+}
+
+/// The robot shapes tested against the scene.
+fn scene_shapes(
+    geometry: &RobotGeometry,
+    options: CollisionOptions,
+) -> impl Iterator<Item = usize> + '_ {
+    let shapes = geometry.shapes();
+    (0..shapes.len()).filter(move |&i| options.check_base || shapes[i].link != 0)
+}
+
+fn check(model: &Model, geometry: &RobotGeometry, q: &[f64]) -> Result<()> {
+    geometry.check_model(model)?;
+    model.check_q(q)
+}
+
+/// Whether any tested pair touches or overlaps at `q`.
+pub fn collides(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> Result<bool> {
+    check(model, geometry, q)?;
+    Ok(collides_unchecked(model, geometry, scene, q, options))
+}
+
+fn collides_unchecked(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> bool {
+    let posed = pose(model, geometry, q);
+    for i in scene_shapes(geometry, options) {
+        let shape = &posed.placed[i];
+        if scene
+            .unbounded()
+            .iter()
+            .any(|&k| shape.intersects(&scene.placed(k)))
+        {
+            return true;
+        }
+        let mut hit = false;
+        scene.broadphase().overlapping(&posed.bounds[i], |k| {
+            hit = shape.intersects(&scene.placed(k));
+            !hit
+        });
+        if hit {
+            return true;
+        }
+    }
+    options.self_collision
+        && geometry.self_pairs().iter().any(|&[i, j]| {
+            posed.bounds[i].overlaps(&posed.bounds[j])
+                && posed.placed[i].intersects(&posed.placed[j])
+        })
+}
+
+/// The signed minimum distance over every tested pair at `q` (+∞ when none is tested).
+pub fn distance(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> Result<f64> {
+    check(model, geometry, q)?;
+    Ok(distance_unchecked(model, geometry, scene, q, options))
+}
+
+fn distance_unchecked(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> f64 {
+    let posed = pose(model, geometry, q);
+    let mut best = f64::INFINITY;
+    for i in scene_shapes(geometry, options) {
+        let shape = &posed.placed[i];
+        for &k in scene.unbounded() {
+            best = best.min(shape.distance(&scene.placed(k)));
+        }
+        scene
+            .broadphase()
+            .within(&posed.bounds[i], &mut best, |k, best| {
+                *best = best.min(shape.distance(&scene.placed(k)));
+            });
+    }
+    if options.self_collision {
+        for &[i, j] in geometry.self_pairs() {
+            let gap = posed.bounds[i].gap(&posed.bounds[j]);
+            if gap > 0.0 && gap >= best {
+                continue;
+            }
+            best = best.min(posed.placed[i].distance(&posed.placed[j]));
+        }
+    }
+    best
+}
+
+/// Every tested pair whose signed distance is at most `margin` at `q`, closest first.
+pub fn contacts(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+    margin: f64,
+) -> Result<Vec<Contact>> {
+    check(model, geometry, q)?;
+    crate::error::check_finite("margin", &[margin])?;
+    let posed = pose(model, geometry, q);
+    let mut found = Vec::new();
+    let mut keep = |shape: usize, other: Other, a: &Placed<'_>, b: &Placed<'_>| {
+        let w = a.witness(b);
+        if w.distance <= margin {
+            found.push(Contact {
+                shape,
+                other,
+                distance: w.distance,
+                on_shape: w.on_a,
+                on_other: w.on_b,
+            });
+        }
+    };
+    for i in scene_shapes(geometry, options) {
+        let shape = &posed.placed[i];
+        for &k in scene.unbounded() {
+            keep(i, Other::Obstacle(k), shape, &scene.placed(k));
+        }
+        let reach = posed.bounds[i].grown(margin.max(0.0));
+        scene.broadphase().overlapping(&reach, |k| {
+            keep(i, Other::Obstacle(k), shape, &scene.placed(k));
+            true
+        });
+    }
+    if options.self_collision {
+        for &[i, j] in geometry.self_pairs() {
+            if posed.bounds[i].gap(&posed.bounds[j]) <= margin.max(0.0) {
+                keep(i, Other::Shape(j), &posed.placed[i], &posed.placed[j]);
+            }
+        }
+    }
+    found.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    Ok(found)
+}
+
+/// `collides` per row: 1.0 where a pair touches, 0.0 where none does.
+pub fn collides_batch(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    rows: &Rows<'_>,
+    options: CollisionOptions,
+    out: &mut [f64],
+) -> Result<()> {
+    geometry.check_model(model)?;
+    prepare(model, rows, out, 1)?;
+    for_each_row(rows, out, 1, |_, q, o| {
+        o[0] = f64::from(u8::from(collides_unchecked(
+            model, geometry, scene, q, options,
+        )))
+    });
+    Ok(())
+}
+
+/// `distance` per row.
+pub fn distance_batch(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    rows: &Rows<'_>,
+    options: CollisionOptions,
+    out: &mut [f64],
+) -> Result<()> {
+    geometry.check_model(model)?;
+    prepare(model, rows, out, 1)?;
+    for_each_row(rows, out, 1, |_, q, o| {
+        o[0] = distance_unchecked(model, geometry, scene, q, options)
+    });
+    Ok(())
+}

@@ -1,0 +1,284 @@
+//! The one door to parry3d-f64: every other module speaks `Shape` and `Se3`, so a new
+//! parry minor (its API moves) touches this file only.
+//!
+//! Conventions kept here: parry's cylinder runs along y, ours along z (a fixed quarter
+//! turn about x); a half-space has no bounds, so the broad phase keeps half-spaces
+//! apart and tests them every time (one support point each).
+
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::{Mat3, Pose, Rot3, Vector};
+use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, TraversalAction};
+use parry3d_f64::query::{self, ClosestPoints};
+use parry3d_f64::shape::SharedShape;
+
+use super::shape::{Shape, ShapeProblem};
+use crate::lie::{Se3, Vec3};
+
+/// A shape compiled for queries.
+#[derive(Clone)]
+pub(crate) struct Collider {
+    shape: SharedShape,
+    /// From the owner's frame to parry's frame of the shape (cylinders only).
+    local: Option<Pose>,
+    half_space: bool,
+}
+
+impl std::fmt::Debug for Collider {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Collider({:?})", self.shape.shape_type())
+    }
+}
+
+fn vector(v: Vec3) -> Vector {
+    Vector::new(v[0], v[1], v[2])
+}
+
+fn vec3(v: Vector) -> Vec3 {
+    [v.x, v.y, v.z]
+}
+
+/// Our rigid transform as parry's pose (rotation as a unit quaternion).
+pub(crate) fn pose(t: &Se3) -> Pose {
+    // `from_cols_array_2d` reads columns; `rot` is row-major.
+    let m = Mat3::from_cols_array_2d(&t.rot).transpose();
+    Pose::from_parts(vector(t.trans), Rot3::from_mat3(&m).normalize())
+}
+
+impl Collider {
+    /// Compiles a validated shape; a convex hull of flat or coincident points, or a
+    /// mesh parry refuses, is a problem with the shape's points.
+    pub(crate) fn new(shape: &Shape) -> Result<Collider, ShapeProblem> {
+        let mut local = None;
+        let compiled = match shape {
+            Shape::Box { size } => SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+            Shape::Sphere { radius } => SharedShape::ball(*radius),
+            Shape::Cylinder { radius, length } => {
+                local = Some(Pose::from_rotation(Rot3::from_rotation_x(
+                    std::f64::consts::FRAC_PI_2,
+                )));
+                SharedShape::cylinder(length / 2.0, *radius)
+            }
+            Shape::Capsule { a, b, radius } => {
+                SharedShape::capsule(vector(*a), vector(*b), *radius)
+            }
+            Shape::HalfSpace { normal } => SharedShape::halfspace(vector(*normal).normalize()),
+            Shape::ConvexHull { points } => {
+                let points: Vec<Vector> = points.iter().map(|p| vector(*p)).collect();
+                SharedShape::convex_hull(&points).ok_or_else(|| ShapeProblem {
+                    key: "points",
+                    message: "the points span no volume, so they have no convex hull".into(),
+                })?
+            }
+            Shape::Mesh {
+                vertices,
+                triangles,
+            } => {
+                let vertices = vertices.iter().map(|p| vector(*p)).collect();
+                SharedShape::trimesh(vertices, triangles.clone()).map_err(|e| ShapeProblem {
+                    key: "file",
+                    message: format!("the mesh cannot be used: {e}"),
+                })?
+            }
+        };
+        Ok(Collider {
+            shape: compiled,
+            local,
+            half_space: matches!(shape, Shape::HalfSpace { .. }),
+        })
+    }
+
+    /// The collider at the owner's pose `at` (base frame).
+    pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
+        let mut p = pose(at);
+        if let Some(local) = &self.local {
+            p = p * *local;
+        }
+        Placed { c: self, pose: p }
+    }
+}
+
+/// A collider kept at one pose (an obstacle), its parry pose computed once.
+#[derive(Clone, Debug)]
+pub(crate) struct Anchored {
+    collider: Collider,
+    pose: Pose,
+}
+
+impl Anchored {
+    pub(crate) fn new(collider: Collider, at: &Se3) -> Anchored {
+        let pose = collider.at(at).pose;
+        Anchored { collider, pose }
+    }
+
+    pub(crate) fn placed(&self) -> Placed<'_> {
+        Placed {
+            c: &self.collider,
+            pose: self.pose,
+        }
+    }
+
+    pub(crate) fn is_half_space(&self) -> bool {
+        self.collider.half_space
+    }
+}
+
+/// A collider at a pose in the base frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Placed<'a> {
+    c: &'a Collider,
+    pose: Pose,
+}
+
+/// An axis-aligned box in the base frame (infinite for half-spaces).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounds(Aabb);
+
+impl Bounds {
+    pub(crate) fn overlaps(&self, other: &Bounds) -> bool {
+        self.0.intersects(&other.0)
+    }
+
+    /// The distance between the boxes: a lower bound on the distance of what they hold.
+    pub(crate) fn gap(&self, other: &Bounds) -> f64 {
+        gap(&self.0, &other.0)
+    }
+
+    /// The box grown by `margin` on every side.
+    pub(crate) fn grown(&self, margin: f64) -> Bounds {
+        Bounds(self.0.loosened(margin))
+    }
+}
+
+fn gap(a: &Aabb, b: &Aabb) -> f64 {
+    let d = (a.mins - b.maxs).max(b.mins - a.maxs).max(Vector::ZERO);
+    d.length()
+}
+
+/// The signed distance between two placed shapes and their witness points (base
+/// frame): negative is the penetration depth, the points then the deepest ones.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Witness {
+    pub distance: f64,
+    pub on_a: Vec3,
+    pub on_b: Vec3,
+}
+
+impl Placed<'_> {
+    pub(crate) fn bounds(&self) -> Bounds {
+        Bounds(self.c.shape.compute_aabb(&self.pose))
+    }
+
+    /// Whether the shapes overlap or touch.
+    pub(crate) fn intersects(&self, other: &Placed<'_>) -> bool {
+        query::intersection_test(&self.pose, &*self.c.shape, &other.pose, &*other.c.shape)
+            .map(|hit| hit.intersecting)
+            .unwrap_or_else(|_| self.distance(other) <= 0.0)
+    }
+
+    /// The signed distance: the gap when apart, minus the penetration depth when not.
+    pub(crate) fn distance(&self, other: &Placed<'_>) -> f64 {
+        let apart = query::distance(&self.pose, &*self.c.shape, &other.pose, &*other.c.shape)
+            .map(|d| d.distance)
+            .unwrap_or(0.0);
+        if apart > 0.0 {
+            apart
+        } else {
+            self.penetration(other).map_or(0.0, |w| w.distance)
+        }
+    }
+
+    /// The signed distance with its witness points.
+    pub(crate) fn witness(&self, other: &Placed<'_>) -> Witness {
+        let (a, b) = (&*self.c.shape, &*other.c.shape);
+        match query::closest_points(&self.pose, a, &other.pose, b, f64::MAX) {
+            Ok(ClosestPoints::WithinMargin(p, q)) => Witness {
+                distance: (q - p).length(),
+                on_a: vec3(p),
+                on_b: vec3(q),
+            },
+            _ => self.penetration(other).unwrap_or(Witness {
+                distance: 0.0,
+                on_a: vec3(self.pose.translation),
+                on_b: vec3(other.pose.translation),
+            }),
+        }
+    }
+
+    fn penetration(&self, other: &Placed<'_>) -> Option<Witness> {
+        // parry 0.31.1's contact(support map, half-space) uses the half-space's pose
+        // in the other's frame where it needs the inverse; asked with the half-space
+        // first it is right, so ask that way and swap the points back.
+        if other.c.half_space {
+            let w = other.penetration(self)?;
+            return Some(Witness {
+                distance: w.distance,
+                on_a: w.on_b,
+                on_b: w.on_a,
+            });
+        }
+        let (a, b) = (&*self.c.shape, &*other.c.shape);
+        let c = query::contact(&self.pose, a, &other.pose, b, 0.0).ok()??;
+        Some(Witness {
+            distance: c.dist.min(0.0),
+            on_a: vec3(c.point1),
+            on_b: vec3(c.point2),
+        })
+    }
+}
+
+/// An AABB tree over bounded shapes, so that far obstacles cost one box test per
+/// subtree rather than one each.
+#[derive(Clone)]
+pub(crate) struct Broadphase {
+    bvh: Bvh,
+    /// The index of each leaf's shape in the caller's list.
+    ids: Vec<usize>,
+}
+
+impl std::fmt::Debug for Broadphase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Broadphase({} leaves)", self.ids.len())
+    }
+}
+
+impl Broadphase {
+    /// A tree over `(id, bounds)`.
+    pub(crate) fn new(leaves: &[(usize, Bounds)]) -> Broadphase {
+        let boxes: Vec<Aabb> = leaves.iter().map(|(_, b)| b.0).collect();
+        Broadphase {
+            bvh: Bvh::from_leaves(BvhBuildStrategy::default(), &boxes),
+            ids: leaves.iter().map(|(id, _)| *id).collect(),
+        }
+    }
+
+    /// Calls `visit(id)` for each leaf whose box overlaps `query`, until it returns false.
+    pub(crate) fn overlapping(&self, query: &Bounds, mut visit: impl FnMut(usize) -> bool) {
+        for leaf in self.bvh.intersect_aabb(&query.0) {
+            if !visit(self.ids[leaf as usize]) {
+                return;
+            }
+        }
+    }
+
+    /// Calls `visit(id, best)` for each leaf whose box may hold something closer to
+    /// `query` than `best` (which `visit` lowers): subtrees whose box is farther are
+    /// skipped. Once `best` ≤ 0, only overlapping boxes are visited, as a deeper
+    /// penetration may still lie in them.
+    pub(crate) fn within(
+        &self,
+        query: &Bounds,
+        best: &mut f64,
+        mut visit: impl FnMut(usize, &mut f64),
+    ) {
+        self.bvh.traverse(|node| {
+            let g = gap(&node.aabb(), &query.0);
+            if g > 0.0 && g >= *best {
+                return TraversalAction::Prune;
+            }
+            if let Some(leaf) = node.leaf_data() {
+                visit(self.ids[leaf as usize], best);
+            }
+            TraversalAction::Continue
+        });
+    }
+}

@@ -1,0 +1,148 @@
+//! The nut arm's default collision geometry, every part a flat-ended cylinder:
+//!
+//! - the column, base to shoulder (on the base link: it is where the arm is mounted);
+//! - the boom sleeve, from the shoulder along the boom, stopping short of L1 by the
+//!   forearm's radius plus 1 cm so that the elbow can turn at q2 = 0;
+//! - the slider, a tube as long as the slider's travel ending at the elbow, thinner
+//!   than the sleeve, so that retracted it hides inside it;
+//! - the forearm, from the elbow to the socket;
+//! - the socket, ending exactly at the tool point: a socket seated on a nut touches the
+//!   nut, not the surface the nut stands on.
+
+use super::robot::{LinkShape, RobotGeometry};
+use super::shape::Shape;
+use crate::build::NutArmParams;
+use crate::error::{Error, Result};
+use crate::lie::Se3;
+use crate::model::Model;
+
+/// Radii (m) of the nut arm's parts, and the socket's length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NutArmRadii {
+    pub column: f64,
+    pub sleeve: f64,
+    pub slider: f64,
+    pub forearm: f64,
+    pub socket: f64,
+    /// The socket's length along the tool axis, ending at the tool point.
+    pub socket_length: f64,
+}
+
+impl Default for NutArmRadii {
+    fn default() -> Self {
+        NutArmRadii {
+            column: 0.08,
+            sleeve: 0.05,
+            slider: 0.035,
+            forearm: 0.03,
+            socket: 0.02,
+            socket_length: 0.06,
+        }
+    }
+}
+
+/// The link names: the base, then the link each joint moves.
+pub const LINK_NAMES: [&str; 5] = ["base", "turret", "boom", "slider", "forearm"];
+
+fn check(radii: &NutArmRadii) -> Result<()> {
+    let named = [
+        ("column", radii.column),
+        ("sleeve", radii.sleeve),
+        ("slider", radii.slider),
+        ("forearm", radii.forearm),
+        ("socket", radii.socket),
+        ("socket_length", radii.socket_length),
+    ];
+    for (name, r) in named {
+        if !(r.is_finite() && r > 0.0) {
+            return Err(Error::Model(format!(
+                "radii['{name}'] = {r}: it must be a positive finite length in metres"
+            )));
+        }
+    }
+    if radii.slider >= radii.sleeve {
+        return Err(Error::Model(format!(
+            "radii['slider'] = {} is not below radii['sleeve'] = {}: the slider runs inside the sleeve",
+            radii.slider, radii.sleeve
+        )));
+    }
+    Ok(())
+}
+
+/// A cylinder along the base x axis from x0 to x1 at height z (at home).
+fn along_boom(x0: f64, x1: f64, z: f64, radius: f64) -> (Se3, Shape) {
+    // Ry(+90°) turns the cylinder's z axis onto x.
+    let rot = [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]];
+    let pose = Se3 {
+        rot,
+        trans: [(x0 + x1) / 2.0, 0.0, z],
+    };
+    let shape = Shape::Cylinder {
+        radius,
+        length: x1 - x0,
+    };
+    (pose, shape)
+}
+
+/// The geometry of `nut_arm(params)` (which `model` must be), pairs disabled by sampling.
+pub fn nut_arm_geometry(
+    model: &Model,
+    params: &NutArmParams,
+    radii: &NutArmRadii,
+) -> Result<RobotGeometry> {
+    check(radii)?;
+    if model.dof() != 4 {
+        return Err(Error::Model(format!(
+            "the nut arm's geometry needs the nut arm's 4 joints, this model has {}",
+            model.dof()
+        )));
+    }
+    let [l0, l1, l3] = params.lengths;
+    let [lo, hi] = model.joints()[2].limits;
+    let travel = if (hi - lo).is_finite() { hi - lo } else { l1 };
+    let gap = radii.forearm + 0.01;
+    let forearm_end = l1 + l3 - radii.socket_length;
+    if forearm_end <= l1 {
+        return Err(Error::Model(format!(
+            "radii['socket_length'] = {} leaves no forearm: L3 = {l3} must exceed it",
+            radii.socket_length
+        )));
+    }
+    // (name, link, pose at home in the base frame, shape)
+    let mut parts = Vec::new();
+    if l0 > 0.0 {
+        let pose = Se3::from_translation([0.0, 0.0, l0 / 2.0]);
+        let column = Shape::Cylinder {
+            radius: radii.column,
+            length: l0,
+        };
+        parts.push(("column", 0, pose, column));
+    }
+    if l1 > gap {
+        let (pose, sleeve) = along_boom(0.0, l1 - gap, l0, radii.sleeve);
+        parts.push(("sleeve", 2, pose, sleeve));
+    }
+    if travel > 0.0 {
+        let (pose, slider) = along_boom(l1 - travel, l1, l0, radii.slider);
+        parts.push(("slider", 3, pose, slider));
+    }
+    let (pose, forearm) = along_boom(l1, forearm_end, l0, radii.forearm);
+    parts.push(("forearm", 4, pose, forearm));
+    let (pose, socket) = along_boom(forearm_end, l1 + l3, l0, radii.socket);
+    parts.push(("socket", 4, pose, socket));
+
+    let mut frames = Vec::new();
+    RobotGeometry::link_frames(model, &[0.0; 4], &mut frames);
+    let shapes = parts
+        .into_iter()
+        .map(|(name, link, home, shape)| LinkShape {
+            name: name.to_string(),
+            link,
+            placement: frames[link].inverse().compose(&home),
+            shape,
+        })
+        .collect();
+    let names = LINK_NAMES.iter().map(|s| s.to_string()).collect();
+    let geometry = RobotGeometry::new(model, names, shapes)?;
+    Ok(geometry.disable_by_sampling(model, super::sampling::SAMPLES, 11))
+}

@@ -1,0 +1,219 @@
+//! The collision shapes a robot carries: each fixed to a link at a placement, and the
+//! pairs of shapes tested for self-collision. Immutable, like `Model`, and built for one.
+
+use super::adapter::{Collider, Placed};
+use super::shape::Shape;
+use crate::error::{Error, Result};
+use crate::lie::Se3;
+use crate::model::Model;
+
+/// One shape on one link: `link` 0 is the base, `link` i + 1 is moved by joint i;
+/// `placement` is the shape's frame in the link's frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkShape {
+    pub name: String,
+    pub link: usize,
+    pub placement: Se3,
+    pub shape: Shape,
+}
+
+/// Why a pair of links is not tested for self-collision.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PairVerdict {
+    /// Joined by one joint: their shapes meet at the joint by construction.
+    Adjacent,
+    /// Never touched in any sampled configuration.
+    Never,
+    /// Touched in every sampled configuration.
+    Always,
+    /// Disabled by the caller (or an SRDF file).
+    ByHand,
+}
+
+/// A link pair left out of the self-collision test, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DisabledPair {
+    pub links: [usize; 2],
+    pub verdict: PairVerdict,
+}
+
+#[derive(Clone, Debug)]
+pub struct RobotGeometry {
+    shapes: Vec<LinkShape>,
+    colliders: Vec<Collider>,
+    link_names: Vec<String>,
+    /// Shape index pairs (i < j) tested for self-collision.
+    self_pairs: Vec<[usize; 2]>,
+    disabled: Vec<DisabledPair>,
+    dof: usize,
+}
+
+impl RobotGeometry {
+    /// Geometry for `model`: `link_names` names links 0..=dof. Every pair of shapes on
+    /// non-adjacent links is tested for self-collision until disabled.
+    pub fn new(model: &Model, link_names: Vec<String>, shapes: Vec<LinkShape>) -> Result<Self> {
+        let dof = model.dof();
+        model.check_len(
+            "the link names (less the base)",
+            link_names.len().saturating_sub(1),
+        )?;
+        let mut colliders = Vec::with_capacity(shapes.len());
+        for (i, s) in shapes.iter().enumerate() {
+            let who = format!("shape {i} ('{}')", s.name);
+            if s.link > dof {
+                return Err(Error::Model(format!(
+                    "{who} is on link {}, but the arm has links 0..={dof} (0 is the base)",
+                    s.link
+                )));
+            }
+            crate::model::check_pose(&format!("{who} placement"), &s.placement)?;
+            let shape = s.shape.clone().checked(&who)?;
+            if matches!(shape, Shape::HalfSpace { .. }) {
+                return Err(Error::Model(format!(
+                    "{who} is a half-space: a robot's links must be bounded"
+                )));
+            }
+            colliders.push(
+                Collider::new(&shape).map_err(|p| Error::Model(format!("{who}: {}", p.message)))?,
+            );
+        }
+        let mut geometry = RobotGeometry {
+            shapes,
+            colliders,
+            link_names,
+            self_pairs: Vec::new(),
+            disabled: Vec::new(),
+            dof,
+        };
+        let links = geometry.links_with_shapes();
+        for (k, &a) in links.iter().enumerate() {
+            for &b in &links[k + 1..] {
+                if b == a + 1 {
+                    geometry.disabled.push(DisabledPair {
+                        links: [a, b],
+                        verdict: PairVerdict::Adjacent,
+                    });
+                }
+            }
+        }
+        geometry.rebuild_pairs();
+        Ok(geometry)
+    }
+
+    /// The links that carry at least one shape, in order.
+    fn links_with_shapes(&self) -> Vec<usize> {
+        let mut links: Vec<usize> = self.shapes.iter().map(|s| s.link).collect();
+        links.sort_unstable();
+        links.dedup();
+        links
+    }
+
+    fn is_disabled(&self, a: usize, b: usize) -> bool {
+        let key = [a.min(b), a.max(b)];
+        self.disabled.iter().any(|d| d.links == key)
+    }
+
+    /// The shape pairs on distinct links that are not disabled.
+    fn rebuild_pairs(&mut self) {
+        let mut pairs = Vec::new();
+        for i in 0..self.shapes.len() {
+            for j in i + 1..self.shapes.len() {
+                let (a, b) = (self.shapes[i].link, self.shapes[j].link);
+                if a != b && !self.is_disabled(a, b) {
+                    pairs.push([i, j]);
+                }
+            }
+        }
+        self.self_pairs = pairs;
+    }
+
+    /// The same geometry with these link pairs (by name) left out of self-collision.
+    pub fn with_disabled(mut self, pairs: &[(String, String)]) -> Result<Self> {
+        for (a, b) in pairs {
+            let (a, b) = (self.link_index(a)?, self.link_index(b)?);
+            if a != b && !self.is_disabled(a, b) {
+                self.disabled.push(DisabledPair {
+                    links: [a.min(b), a.max(b)],
+                    verdict: PairVerdict::ByHand,
+                });
+            }
+        }
+        self.rebuild_pairs();
+        Ok(self)
+    }
+
+    /// Records sampled verdicts (see `sampling`) and drops those pairs.
+    pub(crate) fn with_verdicts(mut self, verdicts: Vec<DisabledPair>) -> Self {
+        self.disabled.extend(verdicts);
+        self.rebuild_pairs();
+        self
+    }
+
+    pub fn link_index(&self, name: &str) -> Result<usize> {
+        self.link_names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| {
+                Error::InvalidArgument(format!(
+                    "no link is named '{name}'; the links are {}",
+                    self.link_names.join(", ")
+                ))
+            })
+    }
+
+    pub fn shapes(&self) -> &[LinkShape] {
+        &self.shapes
+    }
+
+    pub fn link_names(&self) -> &[String] {
+        &self.link_names
+    }
+
+    /// Shape index pairs tested for self-collision.
+    pub fn self_pairs(&self) -> &[[usize; 2]] {
+        &self.self_pairs
+    }
+
+    pub fn disabled_pairs(&self) -> &[DisabledPair] {
+        &self.disabled
+    }
+
+    /// The number of joints of the model this geometry was built for.
+    pub fn dof(&self) -> usize {
+        self.dof
+    }
+
+    /// The pose (base frame) of every link at `q`: link 0 is the base.
+    pub(crate) fn link_frames(model: &Model, q: &[f64], frames: &mut Vec<Se3>) {
+        frames.clear();
+        frames.push(Se3::IDENTITY);
+        crate::algo::fk::walk(model, q, |_, t, _| frames.push(*t));
+    }
+
+    /// Every shape placed at `q` (with `frames` as scratch).
+    pub(crate) fn placed(
+        &self,
+        model: &Model,
+        q: &[f64],
+        frames: &mut Vec<Se3>,
+    ) -> Vec<Placed<'_>> {
+        Self::link_frames(model, q, frames);
+        self.shapes
+            .iter()
+            .zip(&self.colliders)
+            .map(|(s, c)| c.at(&frames[s.link].compose(&s.placement)))
+            .collect()
+    }
+
+    /// Fails unless this geometry was built for a model with `model`'s joints.
+    pub fn check_model(&self, model: &Model) -> Result<()> {
+        if model.dof() != self.dof {
+            return Err(Error::Shape {
+                what: "the collision geometry's links (less the base)".into(),
+                got: self.dof,
+                expected_what: format!("the arm has {} joints", model.dof()),
+            });
+        }
+        Ok(())
+    }
+}

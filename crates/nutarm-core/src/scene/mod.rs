@@ -1,0 +1,128 @@
+//! A scene: named obstacles at poses in the robot's base frame, and the nuts to
+//! tighten. Immutable once built; the broad phase (an AABB tree over the bounded
+//! obstacles) is built with it, so that far obstacles cost little per query.
+
+mod nut;
+pub mod reader;
+
+pub use nut::Nut;
+pub use reader::{parse_scene, MeshSource};
+
+use crate::error::{Error, Result};
+use crate::geometry::adapter::{Anchored, Broadphase, Collider, Placed};
+use crate::geometry::Shape;
+use crate::lie::Se3;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Obstacle {
+    pub name: String,
+    pub shape: Shape,
+    /// The shape's frame in the base frame.
+    pub pose: Se3,
+}
+
+#[derive(Clone, Debug)]
+pub struct Scene {
+    obstacles: Vec<Obstacle>,
+    nuts: Vec<Nut>,
+    /// The obstacles compiled for queries, placed once (obstacles do not move).
+    fixed: Vec<Anchored>,
+    /// Indices of the unbounded obstacles (half-spaces), tested every time.
+    unbounded: Vec<usize>,
+    broadphase: Broadphase,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            obstacles: Vec::new(),
+            nuts: Vec::new(),
+            fixed: Vec::new(),
+            unbounded: Vec::new(),
+            broadphase: Broadphase::new(&[]),
+        }
+    }
+}
+
+fn duplicate(kind: &str, name: &str) -> Error {
+    Error::Model(format!(
+        "two {kind}s are named '{name}': names must be unique"
+    ))
+}
+
+impl Scene {
+    /// Checks every obstacle (sizes, unique names) and nut, and builds the broad phase.
+    pub fn new(obstacles: Vec<Obstacle>, nuts: Vec<Nut>) -> Result<Scene> {
+        let mut checked = Vec::with_capacity(obstacles.len());
+        let mut fixed = Vec::with_capacity(obstacles.len());
+        for (i, o) in obstacles.into_iter().enumerate() {
+            if checked.iter().any(|c: &Obstacle| c.name == o.name) {
+                return Err(duplicate("obstacle", &o.name));
+            }
+            let who = format!("obstacle {i} ('{}')", o.name);
+            crate::model::check_pose(&format!("{who} pose"), &o.pose)?;
+            let shape = o.shape.checked(&who)?;
+            let collider =
+                Collider::new(&shape).map_err(|p| Error::Model(format!("{who}: {}", p.message)))?;
+            fixed.push(Anchored::new(collider, &o.pose));
+            checked.push(Obstacle { shape, ..o });
+        }
+        let mut kept = Vec::with_capacity(nuts.len());
+        for n in nuts {
+            if kept.iter().any(|k: &Nut| k.name == n.name) {
+                return Err(duplicate("nut", &n.name));
+            }
+            kept.push(n.checked()?);
+        }
+        let mut unbounded = Vec::new();
+        let mut leaves = Vec::new();
+        for (i, f) in fixed.iter().enumerate() {
+            if f.is_half_space() {
+                unbounded.push(i);
+            } else {
+                leaves.push((i, f.placed().bounds()));
+            }
+        }
+        Ok(Scene {
+            obstacles: checked,
+            nuts: kept,
+            fixed,
+            unbounded,
+            broadphase: Broadphase::new(&leaves),
+        })
+    }
+
+    /// This scene and one more obstacle.
+    pub fn with_obstacle(&self, obstacle: Obstacle) -> Result<Scene> {
+        let mut obstacles = self.obstacles.clone();
+        obstacles.push(obstacle);
+        Scene::new(obstacles, self.nuts.clone())
+    }
+
+    /// This scene and one more nut.
+    pub fn with_nut(&self, nut: Nut) -> Result<Scene> {
+        let mut nuts = self.nuts.clone();
+        nuts.push(nut);
+        Scene::new(self.obstacles.clone(), nuts)
+    }
+
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    pub fn nuts(&self) -> &[Nut] {
+        &self.nuts
+    }
+
+    pub(crate) fn placed(&self, i: usize) -> Placed<'_> {
+        self.fixed[i].placed()
+    }
+
+    pub(crate) fn unbounded(&self) -> &[usize] {
+        &self.unbounded
+    }
+
+    pub(crate) fn broadphase(&self) -> &Broadphase {
+        &self.broadphase
+    }
+}

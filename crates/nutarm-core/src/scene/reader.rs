@@ -1,0 +1,573 @@
+//! The TOML scene file, text in (the bindings read files):
+//!
+//! ```toml
+//! units = { length = "m", angle = "deg" }   # m | cm | mm; deg | rad (defaults m, deg)
+//! [[obstacle]]
+//! name = "shelf"
+//! type = "box"            # plane | box | sphere | cylinder | capsule | mesh
+//! size = [0.6, 1.2, 0.04] # full extents
+//! position = [1.2, 0, 0.9]
+//! rpy = [0, 0, 0]         # roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)
+//! [[nut]]
+//! name = "n1"
+//! position = [1.2, 0.3, 0.62]
+//! axis = [0, 0, 1]
+//! ```
+//! plane: point, normal · box: size · sphere: radius · cylinder: radius, length (axis
+//! = the pose's z) · capsule: a, b, radius · mesh: file, scale (a number or three).
+//! Every type but the plane takes position and rpy (default zero). A nut takes torque
+//! (N·m), push (N), tolerance (an angle), standoff and seat (lengths).
+//!
+//! Every error is a `Parse` error with the line and the key: unknown keys (with the
+//! nearest known one), duplicate names, sizes that are not positive, NaN, a zero normal
+//! or axis, an rpy of the wrong length, a mesh that cannot be read or has no triangles.
+
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+use super::{Nut, Obstacle, Scene};
+use crate::error::{Error, Result};
+use crate::geometry::mesh::{parse_mesh, MeshFormat};
+use crate::geometry::Shape;
+use crate::lie::{Se3, Vec3};
+
+/// Where mesh files come from: the bindings resolve the name against the scene
+/// file's folder and read it; a failure is a message naming the file.
+pub trait MeshSource {
+    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String>;
+}
+
+/// A scene without meshes needs no files.
+impl MeshSource for () {
+    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String> {
+        Err(format!(
+            "'{file}' cannot be read: this scene was given as text, without a folder"
+        ))
+    }
+}
+
+type Value<'i> = Spanned<DeValue<'i>>;
+
+const TOP_KEYS: &[&str] = &["units", "obstacle", "nut"];
+const UNIT_KEYS: &[&str] = &["length", "angle"];
+const NUT_KEYS: &[&str] = &[
+    "name",
+    "position",
+    "axis",
+    "torque",
+    "push",
+    "tolerance",
+    "standoff",
+    "seat",
+];
+const TYPES: &[&str] = &["plane", "box", "sphere", "cylinder", "capsule", "mesh"];
+
+/// The keys each obstacle type takes, besides name and type.
+fn obstacle_keys(kind: &str) -> &'static [&'static str] {
+    match kind {
+        "plane" => &["point", "normal"],
+        "box" => &["size", "position", "rpy"],
+        "sphere" => &["radius", "position", "rpy"],
+        "cylinder" => &["radius", "length", "position", "rpy"],
+        "capsule" => &["a", "b", "radius", "position", "rpy"],
+        _ => &["file", "scale", "position", "rpy"],
+    }
+}
+
+/// Reads a scene file's text; `meshes` supplies the bytes of the mesh files it names.
+pub fn parse_scene(text: &str, meshes: &dyn MeshSource) -> Result<Scene> {
+    let r = Reader { text };
+    let root = DeTable::parse(text).map_err(|e| {
+        let line = e.span().map_or(1, |s| r.line(s.start));
+        let message = e.message().trim().to_string();
+        r.fail(line, "the TOML", message)
+    })?;
+    let root = root.get_ref();
+    r.known_keys(root, TOP_KEYS, "the file")?;
+    let units = match root.get("units") {
+        None => Units {
+            length: 1.0,
+            angle: std::f64::consts::PI / 180.0,
+        },
+        Some(v) => r.units(v)?,
+    };
+    let mut obstacles = Vec::new();
+    let mut obstacle_lines = Vec::new();
+    for (table, line) in r.tables(root, "obstacle")? {
+        let o = r.obstacle(table, &units, meshes)?;
+        if let Some(k) = obstacles.iter().position(|p: &Obstacle| p.name == o.name) {
+            let message = format!(
+                "name = \"{}\" is taken by the obstacle on line {}: names must be unique",
+                o.name, obstacle_lines[k]
+            );
+            return Err(r.fail(
+                r.key_line(table, "name"),
+                &r.element("name", "obstacle", &o.name),
+                message,
+            ));
+        }
+        obstacles.push(o);
+        obstacle_lines.push(line);
+    }
+    let mut nuts = Vec::new();
+    let mut nut_lines: Vec<usize> = Vec::new();
+    for (table, line) in r.tables(root, "nut")? {
+        let n = r.nut(table, &units)?;
+        if let Some(k) = nuts.iter().position(|p: &Nut| p.name == n.name) {
+            let message = format!(
+                "name = \"{}\" is taken by the nut on line {}: names must be unique",
+                n.name, nut_lines[k]
+            );
+            return Err(r.fail(
+                r.key_line(table, "name"),
+                &r.element("name", "nut", &n.name),
+                message,
+            ));
+        }
+        nuts.push(n);
+        nut_lines.push(line);
+    }
+    Scene::new(obstacles, nuts)
+}
+
+struct Units {
+    /// Metres per unit of length.
+    length: f64,
+    /// Radians per unit of angle.
+    angle: f64,
+}
+
+struct Reader<'t> {
+    text: &'t str,
+}
+
+/// The Levenshtein distance, for "did you mean" on unknown keys.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let here = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(here + 1);
+            prev = here;
+        }
+    }
+    row[b.len()]
+}
+
+impl Reader<'_> {
+    fn line(&self, offset: usize) -> usize {
+        1 + self.text.as_bytes()[..offset.min(self.text.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    }
+
+    fn fail(&self, line: usize, element: &str, message: impl Into<String>) -> Error {
+        Error::Parse {
+            line,
+            element: element.to_string(),
+            message: message.into(),
+        }
+    }
+
+    /// "radius in [[obstacle]] \"pipe\"": the key first, as errors name it.
+    fn element(&self, key: &str, table: &str, name: &str) -> String {
+        if name.is_empty() {
+            format!("{key} in [[{table}]]")
+        } else {
+            format!("{key} in [[{table}]] \"{name}\"")
+        }
+    }
+
+    fn key_line(&self, table: &DeTable<'_>, key: &str) -> usize {
+        table
+            .get_key_value(key)
+            .map_or(1, |(k, _)| self.line(k.span().start))
+    }
+
+    /// Fails on the first key of `table` not in `known`, suggesting the nearest.
+    fn known_keys(&self, table: &DeTable<'_>, known: &[&str], element: &str) -> Result<()> {
+        for key in table.keys() {
+            let k = key.get_ref().as_ref();
+            if known.contains(&k) {
+                continue;
+            }
+            let nearest = known.iter().min_by_key(|c| edit_distance(k, c));
+            let hint = match nearest {
+                Some(c) if edit_distance(k, c) <= 2 => format!(" (did you mean '{c}'?)"),
+                _ => String::new(),
+            };
+            let message = format!(
+                "unknown key '{k}'{hint}; the known keys here are {}",
+                known.join(", ")
+            );
+            return Err(self.fail(
+                self.line(key.span().start),
+                &format!("{k} in {element}"),
+                message,
+            ));
+        }
+        Ok(())
+    }
+
+    /// The tables of the array `[[key]]`, each with its line.
+    fn tables<'a, 'i>(
+        &self,
+        root: &'a DeTable<'i>,
+        key: &str,
+    ) -> Result<Vec<(&'a DeTable<'i>, usize)>> {
+        let Some(v) = root.get(key) else {
+            return Ok(Vec::new());
+        };
+        let Some(items) = v.get_ref().as_array() else {
+            let line = self.line(v.span().start);
+            return Err(self.fail(
+                line,
+                key,
+                format!("{key} must be an array of tables: write [[{key}]]"),
+            ));
+        };
+        items
+            .iter()
+            .map(|item| match item.get_ref().as_table() {
+                Some(t) => Ok((t, self.line(item.span().start))),
+                None => Err(self.fail(
+                    self.line(item.span().start),
+                    key,
+                    format!("each {key} must be a table"),
+                )),
+            })
+            .collect()
+    }
+
+    fn units(&self, v: &Value<'_>) -> Result<Units> {
+        let line = self.line(v.span().start);
+        let Some(t) = v.get_ref().as_table() else {
+            return Err(self.fail(
+                line,
+                "units",
+                "units must be a table: units = { length = \"m\", angle = \"deg\" }",
+            ));
+        };
+        self.known_keys(t, UNIT_KEYS, "units")?;
+        let word = |key: &str, default: &'static str| -> Result<String> {
+            match t.get(key) {
+                None => Ok(default.to_string()),
+                Some(v) => v.get_ref().as_str().map(str::to_string).ok_or_else(|| {
+                    self.fail(
+                        self.line(v.span().start),
+                        &format!("{key} in units"),
+                        format!("{key} must be a string"),
+                    )
+                }),
+            }
+        };
+        let length = match word("length", "m")?.as_str() {
+            "m" => 1.0,
+            "cm" => 0.01,
+            "mm" => 0.001,
+            other => {
+                return Err(self.fail(
+                    self.key_line(t, "length"),
+                    "length in units",
+                    format!("length = \"{other}\": give \"m\", \"cm\" or \"mm\""),
+                ))
+            }
+        };
+        let angle = match word("angle", "deg")?.as_str() {
+            "deg" => std::f64::consts::PI / 180.0,
+            "rad" => 1.0,
+            other => {
+                return Err(self.fail(
+                    self.key_line(t, "angle"),
+                    "angle in units",
+                    format!("angle = \"{other}\": give \"deg\" or \"rad\""),
+                ))
+            }
+        };
+        Ok(Units { length, angle })
+    }
+
+    fn name(&self, t: &DeTable<'_>, table: &str) -> Result<String> {
+        match t.get("name") {
+            None => Err(self.fail(
+                self.table_line(t),
+                &format!("[[{table}]]"),
+                "a name is required",
+            )),
+            Some(v) => match v.get_ref().as_str() {
+                Some(s) if !s.trim().is_empty() => Ok(s.to_string()),
+                _ => Err(self.fail(
+                    self.line(v.span().start),
+                    &self.element("name", table, ""),
+                    "name must be a non-empty string",
+                )),
+            },
+        }
+    }
+
+    /// The line of a table: that of its first key.
+    fn table_line(&self, t: &DeTable<'_>) -> usize {
+        t.keys()
+            .map(|k| self.line(k.span().start))
+            .min()
+            .unwrap_or(1)
+    }
+}
+
+/// One obstacle or nut table being read: errors name its key and the table.
+struct Entry<'r, 't, 'a, 'i> {
+    r: &'r Reader<'t>,
+    t: &'a DeTable<'i>,
+    table: &'static str,
+    name: String,
+}
+
+impl Entry<'_, '_, '_, '_> {
+    fn fail(&self, key: &str, message: impl Into<String>) -> Error {
+        self.r.fail(
+            self.r.key_line(self.t, key),
+            &self.r.element(key, self.table, &self.name),
+            message,
+        )
+    }
+
+    fn number_of(&self, key: &str, v: &DeValue<'_>) -> Result<f64> {
+        let parsed = match v {
+            DeValue::Integer(i) => {
+                let digits = i.as_str().replace('_', "");
+                let (sign, digits) = match digits.strip_prefix('-') {
+                    Some(rest) => (-1.0, rest.to_string()),
+                    None => (1.0, digits.trim_start_matches('+').to_string()),
+                };
+                let body = if i.radix() == 10 {
+                    digits.as_str()
+                } else {
+                    &digits[2..]
+                };
+                i64::from_str_radix(body, i.radix())
+                    .ok()
+                    .map(|n| sign * n as f64)
+            }
+            DeValue::Float(f) => {
+                let s = f.as_str().replace('_', "");
+                s.trim_start_matches('+')
+                    .parse::<f64>()
+                    .ok()
+                    .or(match s.as_str() {
+                        "-nan" => Some(f64::NAN),
+                        _ => None,
+                    })
+            }
+            _ => None,
+        };
+        let x = parsed.ok_or_else(|| {
+            self.fail(key, format!("{key} must be a number, not {}", v.type_str()))
+        })?;
+        if !x.is_finite() {
+            return Err(self.fail(key, format!("{key} = {x}: values must be finite")));
+        }
+        Ok(x)
+    }
+
+    fn number(&self, key: &str) -> Result<Option<f64>> {
+        self.t
+            .get(key)
+            .map(|v| self.number_of(key, v.get_ref()))
+            .transpose()
+    }
+
+    fn required_number(&self, key: &str) -> Result<f64> {
+        self.number(key)?.ok_or_else(|| self.missing(key))
+    }
+
+    fn missing(&self, key: &str) -> Error {
+        let element = self.r.element(key, self.table, &self.name);
+        self.r.fail(
+            self.r.table_line(self.t),
+            &element,
+            format!("{key} is required"),
+        )
+    }
+
+    fn triple(&self, key: &str) -> Result<Option<Vec3>> {
+        let Some(v) = self.t.get(key) else {
+            return Ok(None);
+        };
+        let Some(items) = v.get_ref().as_array() else {
+            return Err(self.fail(key, format!("{key} must be an array of 3 numbers")));
+        };
+        if items.len() != 3 {
+            return Err(self.fail(key, format!("{key} has {} values, it needs 3", items.len())));
+        }
+        let mut out = [0.0; 3];
+        for (slot, item) in out.iter_mut().zip(items.iter()) {
+            *slot = self.number_of(key, item.get_ref())?;
+        }
+        Ok(Some(out))
+    }
+
+    fn required_triple(&self, key: &str) -> Result<Vec3> {
+        self.triple(key)?.ok_or_else(|| self.missing(key))
+    }
+
+    /// A length, scaled to metres: required to be positive.
+    fn size(&self, key: &str, units: &Units) -> Result<f64> {
+        let x = self.required_number(key)?;
+        if x <= 0.0 {
+            return Err(self.fail(key, format!("{key} = {x}: it must be positive")));
+        }
+        Ok(x * units.length)
+    }
+
+    fn pose(&self, units: &Units) -> Result<Se3> {
+        let p = self.triple("position")?.unwrap_or([0.0; 3]);
+        let rpy = self.triple("rpy")?.unwrap_or([0.0; 3]);
+        Ok(Se3::from_rpy(
+            p.map(|c| c * units.length),
+            rpy.map(|a| a * units.angle),
+        ))
+    }
+}
+
+impl Reader<'_> {
+    fn obstacle(
+        &self,
+        t: &DeTable<'_>,
+        units: &Units,
+        meshes: &dyn MeshSource,
+    ) -> Result<Obstacle> {
+        let name = self.name(t, "obstacle")?;
+        let e = Entry {
+            r: self,
+            t,
+            table: "obstacle",
+            name: name.clone(),
+        };
+        let kind = match t.get("type") {
+            None => return Err(e.missing("type")),
+            Some(v) => v.get_ref().as_str().unwrap_or("").to_string(),
+        };
+        if !TYPES.contains(&kind.as_str()) {
+            return Err(e.fail(
+                "type",
+                format!("type = \"{kind}\": give one of {}", TYPES.join(", ")),
+            ));
+        }
+        let mut known = vec!["name", "type"];
+        known.extend_from_slice(obstacle_keys(&kind));
+        self.known_keys(t, &known, &format!("[[obstacle]] \"{name}\""))?;
+        let len = units.length;
+        let (shape, pose) = match kind.as_str() {
+            "plane" => {
+                let point = e.triple("point")?.unwrap_or([0.0; 3]).map(|c| c * len);
+                let normal = e.required_triple("normal")?;
+                (Shape::HalfSpace { normal }, Se3::from_translation(point))
+            }
+            "box" => {
+                let size = e.required_triple("size")?;
+                if let Some(s) = size.iter().find(|s| **s <= 0.0) {
+                    return Err(e.fail(
+                        "size",
+                        format!("size = {size:?} has {s}: every extent must be positive"),
+                    ));
+                }
+                (
+                    Shape::Box {
+                        size: size.map(|c| c * len),
+                    },
+                    e.pose(units)?,
+                )
+            }
+            "sphere" => (
+                Shape::Sphere {
+                    radius: e.size("radius", units)?,
+                },
+                e.pose(units)?,
+            ),
+            "cylinder" => {
+                let shape = Shape::Cylinder {
+                    radius: e.size("radius", units)?,
+                    length: e.size("length", units)?,
+                };
+                (shape, e.pose(units)?)
+            }
+            "capsule" => {
+                let a = e.required_triple("a")?.map(|c| c * len);
+                let b = e.required_triple("b")?.map(|c| c * len);
+                (
+                    Shape::Capsule {
+                        a,
+                        b,
+                        radius: e.size("radius", units)?,
+                    },
+                    e.pose(units)?,
+                )
+            }
+            _ => (self.mesh(&e, units, meshes)?, e.pose(units)?),
+        };
+        let shape = shape.validated().map_err(|p| e.fail(p.key, p.message))?;
+        Ok(Obstacle { name, shape, pose })
+    }
+
+    fn mesh(
+        &self,
+        e: &Entry<'_, '_, '_, '_>,
+        units: &Units,
+        meshes: &dyn MeshSource,
+    ) -> Result<Shape> {
+        let file = match e.t.get("file") {
+            None => return Err(e.missing("file")),
+            Some(v) => v
+                .get_ref()
+                .as_str()
+                .map(str::to_string)
+                .ok_or_else(|| e.fail("file", "file must be a string"))?,
+        };
+        let format = MeshFormat::of(&file).ok_or_else(|| {
+            e.fail(
+                "file",
+                format!("file = \"{file}\": give an .stl or .obj file"),
+            )
+        })?;
+        let scale = match e.t.get("scale").map(Spanned::get_ref) {
+            None => [1.0; 3],
+            Some(DeValue::Array(_)) => e.triple("scale")?.unwrap_or([1.0; 3]),
+            Some(v) => [e.number_of("scale", v)?; 3],
+        };
+        if let Some(s) = scale.iter().find(|s| **s <= 0.0) {
+            return Err(e.fail("scale", format!("scale has {s}: a scale must be positive")));
+        }
+        let bytes = meshes.bytes(&file).map_err(|m| e.fail("file", m))?;
+        parse_mesh(&bytes, format, scale.map(|s| s * units.length))
+            .map_err(|m| e.fail("file", format!("file = \"{file}\": {m}")))
+    }
+
+    fn nut(&self, t: &DeTable<'_>, units: &Units) -> Result<Nut> {
+        let name = self.name(t, "nut")?;
+        self.known_keys(t, NUT_KEYS, &format!("[[nut]] \"{name}\""))?;
+        let e = Entry {
+            r: self,
+            t,
+            table: "nut",
+            name: name.clone(),
+        };
+        let position = e.required_triple("position")?.map(|c| c * units.length);
+        let axis = e.required_triple("axis")?;
+        let mut nut = Nut::new(&name, position, axis);
+        nut.torque = e.number("torque")?.unwrap_or(nut.torque);
+        nut.push = e.number("push")?.unwrap_or(nut.push);
+        nut.tolerance = e
+            .number("tolerance")?
+            .map_or(nut.tolerance, |a| a * units.angle);
+        nut.standoff = e
+            .number("standoff")?
+            .map_or(nut.standoff, |l| l * units.length);
+        nut.seat = e.number("seat")?.map_or(nut.seat, |l| l * units.length);
+        nut.validated()
+            .map_err(|(key, message)| e.fail(key, message))
+    }
+}
