@@ -16,9 +16,11 @@ from nutarm._core import (
     JointLimitWarning,
     ModelError,
     NonFiniteError,
+    Nut,
     NutarmError,
     ParseError,
     Robot,
+    Scene,
     ShapeError,
     nut_arm,
 )
@@ -34,9 +36,11 @@ __all__ = [
     "JointLimitWarning",
     "ModelError",
     "NonFiniteError",
+    "Nut",
     "NutarmError",
     "ParseError",
     "Robot",
+    "Scene",
     "ShapeError",
     "nut_arm",
 ]

@@ -24,6 +24,7 @@ class ParseError(ModelError):
     source: str
     line: int
     element: str
+    key: str  # scene files: the key at fault
 
 class JointLimitWarning(UserWarning): ...
 
@@ -137,6 +138,38 @@ class Robot:
         """(..., 4, 4) tool poses for q of shape (..., dof)."""
     def fk_frames(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
         """(..., dof + 1, 4, 4): every link frame, then the tool."""
+    def collides(
+        self,
+        q: ArrayLike,
+        scene: Scene,
+        self_collision: bool = True,
+        check_base: bool = False,
+        limits: LimitPolicy = "warn",
+    ) -> bool | npt.NDArray[np.bool_]:
+        """Whether the robot touches the scene or itself; a bool array over q's leading axes."""
+    def distance(
+        self,
+        q: ArrayLike,
+        scene: Scene,
+        self_collision: bool = True,
+        check_base: bool = False,
+        limits: LimitPolicy = "warn",
+    ) -> float | FloatArray:
+        """Signed minimum distance (m; negative = penetration depth)."""
+    def contacts(
+        self,
+        q: Sequence[float],
+        scene: Scene,
+        margin: float = 0.0,
+        self_collision: bool = True,
+        check_base: bool = False,
+    ) -> list[dict[str, object]]:
+        """Every pair within `margin`: shape, link, other, other_link, distance, points."""
+    @property
+    def collision_shapes(self) -> list[dict[str, object]]: ...
+    @property
+    def disabled_collision_pairs(self) -> list[tuple[str, str, str]]: ...
+    def with_disabled_collisions(self, pairs: Sequence[tuple[str, str]]) -> Robot: ...
     def jacobian(
         self, q: ArrayLike, frame: Frame = "space", *, limits: LimitPolicy = "warn"
     ) -> FloatArray:
@@ -241,4 +274,67 @@ class Robot:
 def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
     masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
+    radii: dict[str, float] | None = None,
 ) -> Robot: ...
+
+class Nut:
+    """A nut kept for the task: SI units, angles in radians."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def position(self) -> tuple[float, float, float]: ...
+    @property
+    def axis(self) -> tuple[float, float, float]: ...
+    @property
+    def torque(self) -> float: ...
+    @property
+    def push(self) -> float: ...
+    @property
+    def tolerance(self) -> float: ...
+    @property
+    def standoff(self) -> float: ...
+    @property
+    def seat(self) -> float: ...
+
+Vec3 = Sequence[float]
+
+class Scene:
+    """Obstacles and nuts in the robot's base frame (metres)."""
+
+    def __init__(self) -> None: ...
+    def add_box(self, name: str, size: Vec3, pose: ArrayLike | None = None) -> None: ...
+    def add_sphere(self, name: str, radius: float, position: Vec3 = (0.0, 0.0, 0.0)) -> None: ...
+    def add_cylinder(
+        self, name: str, radius: float, length: float, pose: ArrayLike | None = None
+    ) -> None: ...
+    def add_capsule(self, name: str, a: Vec3, b: Vec3, radius: float) -> None: ...
+    def add_plane(self, name: str, point: Vec3, normal: Vec3) -> None: ...
+    def add_mesh(
+        self,
+        name: str,
+        path: str | os.PathLike[str],
+        pose: ArrayLike | None = None,
+        scale: float = 1.0,
+    ) -> None: ...
+    def add_nut(
+        self,
+        name: str,
+        position: Vec3,
+        axis: Vec3,
+        torque: float = 0.0,
+        push: float = 0.0,
+        tolerance: float = 0.0,
+        standoff: float = 0.05,
+        seat: float = 0.0,
+    ) -> None: ...
+    @staticmethod
+    def load(path: str | os.PathLike[str]) -> Scene: ...
+    @staticmethod
+    def from_toml(text: str) -> Scene: ...
+    @property
+    def obstacles(self) -> list[dict[str, object]]: ...
+    @property
+    def nuts(self) -> list[Nut]: ...
+    def nut(self, name: str) -> Nut: ...
+    def __len__(self) -> int: ...

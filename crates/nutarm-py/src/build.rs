@@ -12,7 +12,7 @@ use crate::errors::{to_py, ModelError, OrPy, ShapeError};
 use crate::robot::Robot;
 
 /// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
-fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
+pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     let v = read(obj, what)?;
     if v.shape() != [4, 4] {
         return Err(ShapeError::new_err(format!(
@@ -289,13 +289,19 @@ fn apply_offsets(
 
 /// The seed's 4-DOF RRPR nut-tightening arm: base yaw, shoulder pitch, boom
 /// extension, elbow pitch. `lengths` = (L0, L1, L3) in m, `masses` = point masses
-/// (kg) at the shoulder, the elbow and the tool point.
+/// (kg) at the shoulder, the elbow and the tool point. `radii` (m) overrides any of the
+/// collision geometry's column, sleeve, slider, forearm, socket and socket_length.
 #[pyfunction]
-#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05)))]
-pub fn nut_arm(lengths: (f64, f64, f64), masses: (f64, f64, f64)) -> PyResult<Robot> {
+#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None))]
+pub fn nut_arm(
+    lengths: (f64, f64, f64),
+    masses: (f64, f64, f64),
+    radii: Option<std::collections::HashMap<String, f64>>,
+) -> PyResult<Robot> {
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
-    Ok(Robot::wrap(build::nut_arm(&params).or_py()?))
+    let model = build::nut_arm(&params).or_py()?;
+    crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())
 }

@@ -2,10 +2,12 @@
 //! releases the GIL for batches and turns core errors into typed exceptions.
 
 mod build;
+mod collision;
 mod convert;
 mod errors;
 mod ik;
 mod robot;
+mod scene;
 mod urdf;
 
 use pyo3::prelude::*;
@@ -15,6 +17,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<robot::Robot>()?;
     ik::register(m)?;
+    m.add_class::<scene::Scene>()?;
+    m.add_class::<scene::Nut>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

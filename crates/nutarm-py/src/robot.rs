@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 use nutarm_core::algo::batch::{self, Rows};
 use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
+use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::{Error, JointKind, Model};
 
 use crate::convert::{check_finite, entry_name, leading_shape, new_array, read, shape_str, Values};
@@ -26,6 +27,8 @@ const DETACH_ROWS: usize = 256;
 #[pyclass(frozen, module = "nutarm", name = "Robot")]
 pub struct Robot {
     pub model: Arc<Model>,
+    /// The collision shapes on the links, where the robot has them (see collision.rs).
+    pub geometry: Option<Arc<RobotGeometry>>,
 }
 
 /// What to do with q outside the joint limits.
@@ -69,6 +72,7 @@ impl Robot {
     pub fn wrap(model: Model) -> Robot {
         Robot {
             model: Arc::new(model),
+            geometry: None,
         }
     }
 

@@ -150,7 +150,7 @@ fn distance_unchecked(
         scene
             .broadphase()
             .within(&posed.bounds[i], &mut best, |k, best| {
-                *best = best.min(shape.distance(&scene.placed(k)));
+                *best = closer(shape, &scene.placed(k), *best);
             });
     }
     if options.self_collision {
@@ -159,10 +159,20 @@ fn distance_unchecked(
             if gap > 0.0 && gap >= best {
                 continue;
             }
-            best = best.min(posed.placed[i].distance(&posed.placed[j]));
+            best = closer(&posed.placed[i], &posed.placed[j], best);
         }
     }
     best
+}
+
+/// min(best, distance(a, b)), skipping the exact distance where the bounding
+/// capsules already show it cannot be lower.
+fn closer(a: &Placed<'_>, b: &Placed<'_>, best: f64) -> f64 {
+    let bound = a.lower_bound(b);
+    if bound > 0.0 && bound >= best {
+        return best;
+    }
+    best.min(a.distance(b))
 }
 
 /// Every tested pair whose signed distance is at most `margin` at `q`, closest first.

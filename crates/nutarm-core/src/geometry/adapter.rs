@@ -18,6 +18,10 @@ use crate::lie::{Se3, Vec3};
 #[derive(Clone)]
 pub(crate) struct Collider {
     shape: SharedShape,
+    /// Capsules (in parry's frame of the shape) around and inside it: cheap bounds
+    /// that settle most pairs before GJK is asked.
+    outer: Capsule,
+    inner: Option<Capsule>,
     /// From the owner's frame to parry's frame of the shape (cylinders only).
     local: Option<Pose>,
     half_space: bool,
@@ -80,8 +84,11 @@ impl Collider {
                 })?
             }
         };
+        let (outer, inner) = hulls(shape, &compiled);
         Ok(Collider {
             shape: compiled,
+            outer,
+            inner,
             local,
             half_space: matches!(shape, Shape::HalfSpace { .. }),
         })
@@ -91,9 +98,117 @@ impl Collider {
     pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
         let mut p = pose(at);
         if let Some(local) = &self.local {
-            p = p * *local;
+            p *= *local;
         }
         Placed { c: self, pose: p }
+    }
+}
+
+/// The points within `r` of the segment a–b.
+#[derive(Clone, Copy, Debug)]
+struct Capsule {
+    a: Vector,
+    b: Vector,
+    r: f64,
+}
+
+impl Capsule {
+    fn ball(c: Vector, r: f64) -> Capsule {
+        Capsule { a: c, b: c, r }
+    }
+
+    fn moved(&self, pose: &Pose) -> Capsule {
+        Capsule {
+            a: pose * self.a,
+            b: pose * self.b,
+            r: self.r,
+        }
+    }
+
+    /// The distance between the capsules (negative when they overlap).
+    fn gap(&self, other: &Capsule) -> f64 {
+        segment_distance(self.a, self.b, other.a, other.b) - self.r - other.r
+    }
+}
+
+/// The distance between segments p1–q1 and p2–q2 (Ericson, *Real-Time Collision
+/// Detection*, 5.1.9), degenerate segments included.
+fn segment_distance(p1: Vector, q1: Vector, p2: Vector, q2: Vector) -> f64 {
+    let (d1, d2, r) = (q1 - p1, q2 - p2, p1 - p2);
+    let (a, e, f) = (d1.dot(d1), d2.dot(d2), d2.dot(r));
+    const EPS: f64 = 1e-18;
+    let (s, t) = if a <= EPS && e <= EPS {
+        (0.0, 0.0)
+    } else if a <= EPS {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = d1.dot(r);
+        if e <= EPS {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = d1.dot(d2);
+            let denom = a * e - b * b;
+            let mut s = if denom > EPS {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    ((p1 + d1 * s) - (p2 + d2 * t)).length()
+}
+
+/// A capsule around the shape and, where one is simple, a capsule inside it.
+fn hulls(shape: &Shape, compiled: &SharedShape) -> (Capsule, Option<Capsule>) {
+    let o = Vector::ZERO;
+    match shape {
+        Shape::Sphere { radius } => (Capsule::ball(o, *radius), Some(Capsule::ball(o, *radius))),
+        Shape::Capsule { a, b, radius } => {
+            let c = Capsule {
+                a: vector(*a),
+                b: vector(*b),
+                r: *radius,
+            };
+            (c, Some(c))
+        }
+        Shape::Cylinder { radius, length } => {
+            // parry's cylinder runs along y. Outside: the axis with the radius; inside:
+            // the axis shortened by the radius at each end (its caps stay within).
+            let h = length / 2.0;
+            let y = Vector::new(0.0, h, 0.0);
+            let outer = Capsule {
+                a: -y,
+                b: y,
+                r: *radius,
+            };
+            let hi = (h - radius).max(0.0);
+            let yi = Vector::new(0.0, hi, 0.0);
+            let r = radius.min(h);
+            (outer, Some(Capsule { a: -yi, b: yi, r }))
+        }
+        Shape::Box { size } => {
+            let half = vector(*size) / 2.0;
+            (
+                Capsule::ball(o, half.length()),
+                Some(Capsule::ball(o, half.min_element())),
+            )
+        }
+        _ => {
+            let aabb = compiled.compute_local_aabb();
+            (
+                Capsule::ball(aabb.center(), aabb.half_extents().length()),
+                None,
+            )
+        }
     }
 }
 
@@ -168,8 +283,30 @@ impl Placed<'_> {
         Bounds(self.c.shape.compute_aabb(&self.pose))
     }
 
-    /// Whether the shapes overlap or touch.
+    /// A lower bound on the distance to `other` (bounding capsules), −∞ for half-spaces.
+    pub(crate) fn lower_bound(&self, other: &Placed<'_>) -> f64 {
+        if self.c.half_space || other.c.half_space {
+            return f64::NEG_INFINITY;
+        }
+        self.c
+            .outer
+            .moved(&self.pose)
+            .gap(&other.c.outer.moved(&other.pose))
+    }
+
+    /// Whether the shapes overlap or touch: settled by the capsules around and inside
+    /// them where they can, by parry otherwise.
     pub(crate) fn intersects(&self, other: &Placed<'_>) -> bool {
+        if !self.c.half_space && !other.c.half_space {
+            if self.lower_bound(other) > 0.0 {
+                return false;
+            }
+            if let (Some(a), Some(b)) = (self.c.inner, other.c.inner) {
+                if a.moved(&self.pose).gap(&b.moved(&other.pose)) <= 0.0 {
+                    return true;
+                }
+            }
+        }
         query::intersection_test(&self.pose, &*self.c.shape, &other.pose, &*other.c.shape)
             .map(|hit| hit.intersecting)
             .unwrap_or_else(|_| self.distance(other) <= 0.0)

@@ -1,0 +1,243 @@
+//! Collision queries on `Robot`: `collides`, `distance` (batched over the leading axes
+//! of q, GIL released) and `contacts` (one q), against a `Scene` and the robot's own
+//! links; and the robot's collision geometry for drawing and cross-checks.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use nutarm_core::algo::batch::Rows;
+use nutarm_core::algo::collision::{self, CollisionOptions, Other};
+use nutarm_core::build::NutArmParams;
+use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, PairVerdict, RobotGeometry};
+use nutarm_core::{Error, Model};
+
+use crate::errors::{to_py, OrPy};
+use crate::robot::Robot;
+use crate::scene::{shape_dict, Scene};
+
+/// The nut arm with its collision geometry, `radii` overriding the defaults by name.
+pub fn with_nut_arm_geometry(
+    model: Model,
+    params: &NutArmParams,
+    radii: HashMap<String, f64>,
+) -> PyResult<Robot> {
+    let mut r = NutArmRadii::default();
+    for (key, value) in radii {
+        let slot = match key.as_str() {
+            "column" => &mut r.column,
+            "sleeve" => &mut r.sleeve,
+            "slider" => &mut r.slider,
+            "forearm" => &mut r.forearm,
+            "socket" => &mut r.socket,
+            "socket_length" => &mut r.socket_length,
+            other => {
+                return Err(to_py(Error::InvalidArgument(format!(
+                    "radii['{other}']: the nut arm's parts are column, sleeve, slider, forearm, socket (and socket_length)"
+                ))))
+            }
+        };
+        *slot = value;
+    }
+    let geometry = nut_arm_geometry(&model, params, &r).or_py()?;
+    let mut robot = Robot::wrap(model);
+    robot.geometry = Some(Arc::new(geometry));
+    Ok(robot)
+}
+
+impl Robot {
+    fn collision_geometry(&self) -> PyResult<&RobotGeometry> {
+        self.geometry.as_deref().ok_or_else(|| {
+            to_py(Error::InvalidArgument(
+                "this robot has no collision geometry (nut_arm() has one, and URDF files with <collision> elements)".into(),
+            ))
+        })
+    }
+
+    /// A row-wise query over q's leading axes: a float for one q, an array otherwise.
+    fn query<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        limits: &str,
+        f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
+    ) -> PyResult<(bool, Bound<'py, PyArrayDyn<f64>>)> {
+        let c = self.configs(q, limits)?;
+        let out = self.run_batch(py, &c, &[], f)?;
+        Ok((c.lead.is_empty(), out))
+    }
+}
+
+fn options(self_collision: bool, check_base: bool) -> CollisionOptions {
+    CollisionOptions {
+        self_collision,
+        check_base,
+    }
+}
+
+fn verdict_name(v: PairVerdict) -> &'static str {
+    match v {
+        PairVerdict::Adjacent => "adjacent",
+        PairVerdict::Never => "never",
+        PairVerdict::Always => "always",
+        PairVerdict::ByHand => "by hand",
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// Whether the robot at q touches the scene or (with `self_collision`) itself:
+    /// a bool for one q, a bool array of q's leading shape otherwise.
+    #[pyo3(signature = (q, scene, self_collision = true, check_base = false, limits = "warn"))]
+    fn collides<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        scene: &Scene,
+        self_collision: bool,
+        check_base: bool,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (g, s, o) = (
+            self.collision_geometry()?,
+            &*scene.scene,
+            options(self_collision, check_base),
+        );
+        let (one, out) = self.query(py, q, limits, |m, rows, out| {
+            collision::collides_batch(m, g, s, rows, o, out)
+        })?;
+        if one {
+            return out.call_method0("item")?.call_method0("__bool__");
+        }
+        out.call_method1("astype", ("bool",))
+    }
+
+    /// The signed minimum distance (m; negative = penetration depth) between the robot
+    /// and the scene and, with `self_collision`, between its own links.
+    #[pyo3(signature = (q, scene, self_collision = true, check_base = false, limits = "warn"))]
+    fn distance<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        scene: &Scene,
+        self_collision: bool,
+        check_base: bool,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (g, s, o) = (
+            self.collision_geometry()?,
+            &*scene.scene,
+            options(self_collision, check_base),
+        );
+        let (one, out) = self.query(py, q, limits, |m, rows, out| {
+            collision::distance_batch(m, g, s, rows, o, out)
+        })?;
+        if one {
+            return out.call_method0("item");
+        }
+        Ok(out.into_any())
+    }
+
+    /// For one q, every pair within `margin` (m), closest first: dicts with the robot
+    /// shape and its link, the other (an obstacle, or a shape and its link), the signed
+    /// distance and the witness points in the base frame.
+    #[pyo3(signature = (q, scene, margin = 0.0, self_collision = true, check_base = false))]
+    fn contacts<'py>(
+        &self,
+        py: Python<'py>,
+        q: Vec<f64>,
+        scene: &Scene,
+        margin: f64,
+        self_collision: bool,
+        check_base: bool,
+    ) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let g = self.collision_geometry()?;
+        let found = collision::contacts(
+            &self.model,
+            g,
+            &scene.scene,
+            &q,
+            options(self_collision, check_base),
+            margin,
+        )
+        .or_py()?;
+        let shapes = g.shapes();
+        let links = g.link_names();
+        found
+            .iter()
+            .map(|c| {
+                let d = PyDict::new(py);
+                d.set_item("shape", &shapes[c.shape].name)?;
+                d.set_item("link", &links[shapes[c.shape].link])?;
+                match c.other {
+                    Other::Obstacle(k) => {
+                        d.set_item("other", &scene.scene.obstacles()[k].name)?;
+                        d.set_item("other_link", py.None())?;
+                    }
+                    Other::Shape(j) => {
+                        d.set_item("other", &shapes[j].name)?;
+                        d.set_item("other_link", &links[shapes[j].link])?;
+                    }
+                }
+                d.set_item("distance", c.distance)?;
+                d.set_item("point", c.on_shape)?;
+                d.set_item("other_point", c.on_other)?;
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// The collision shapes: dicts with name, link (index), link_name, type, the
+    /// shape's parameters, and pose (4×4, its placement in the link's frame).
+    #[getter]
+    fn collision_shapes<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let Some(g) = self.geometry.as_deref() else {
+            return Ok(Vec::new());
+        };
+        g.shapes()
+            .iter()
+            .map(|s| {
+                let d = shape_dict(py, &s.name, &s.shape, &s.placement)?;
+                d.set_item("link", s.link)?;
+                d.set_item("link_name", &g.link_names()[s.link])?;
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// The link pairs left out of self-collision: (link, link, why), why one of
+    /// "adjacent", "never", "always" (by sampling) or "by hand".
+    #[getter]
+    fn disabled_collision_pairs(&self) -> Vec<(String, String, &'static str)> {
+        let Some(g) = self.geometry.as_deref() else {
+            return Vec::new();
+        };
+        let names = g.link_names();
+        g.disabled_pairs()
+            .iter()
+            .map(|d| {
+                (
+                    names[d.links[0]].clone(),
+                    names[d.links[1]].clone(),
+                    verdict_name(d.verdict),
+                )
+            })
+            .collect()
+    }
+
+    /// The same robot with these link pairs (by name) left out of self-collision.
+    fn with_disabled_collisions(&self, pairs: Vec<(String, String)>) -> PyResult<Robot> {
+        let g = self
+            .collision_geometry()?
+            .clone()
+            .with_disabled(&pairs)
+            .or_py()?;
+        Ok(Robot {
+            model: self.model.clone(),
+            geometry: Some(Arc::new(g)),
+        })
+    }
+}

@@ -1,0 +1,486 @@
+//! `nutarm.Scene`: obstacles and nuts in the robot's base frame. The core holds the
+//! scene (immutable, with its broad phase); each `add_*` builds the next one. Files
+//! (the scene and its meshes) are read here, parsed in the core.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+use nutarm_core::geometry::mesh::{parse_mesh, MeshFormat};
+use nutarm_core::geometry::Shape;
+use nutarm_core::lie::{Se3, Vec3};
+use nutarm_core::scene::{self as core, MeshSource, Obstacle};
+use nutarm_core::Error;
+
+use crate::build::read_pose;
+use crate::errors::{to_py, OrPy, ParseError};
+
+/// The largest scene or mesh file read: 64 MiB.
+const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
+/// A nut to tighten (see `Scene.add_nut`): SI units, angles in radians.
+#[pyclass(frozen, module = "nutarm", name = "Nut")]
+pub struct Nut {
+    #[pyo3(get)]
+    name: String,
+    #[pyo3(get)]
+    position: Vec3,
+    #[pyo3(get)]
+    axis: Vec3,
+    #[pyo3(get)]
+    torque: f64,
+    #[pyo3(get)]
+    push: f64,
+    #[pyo3(get)]
+    tolerance: f64,
+    #[pyo3(get)]
+    standoff: f64,
+    #[pyo3(get)]
+    seat: f64,
+}
+
+#[pymethods]
+impl Nut {
+    fn __repr__(&self) -> String {
+        format!(
+            "Nut('{}', position={:?}, axis={:?}, torque={}, push={})",
+            self.name, self.position, self.axis, self.torque, self.push
+        )
+    }
+}
+
+impl From<&core::Nut> for Nut {
+    fn from(n: &core::Nut) -> Nut {
+        Nut {
+            name: n.name.clone(),
+            position: n.position,
+            axis: n.axis,
+            torque: n.torque,
+            push: n.push,
+            tolerance: n.tolerance,
+            standoff: n.standoff,
+            seat: n.seat,
+        }
+    }
+}
+
+/// Obstacles and nuts around a robot, in its base frame (metres).
+#[pyclass(module = "nutarm", name = "Scene")]
+pub struct Scene {
+    pub scene: Arc<core::Scene>,
+}
+
+/// Reads a file whole, refusing files over the bound.
+fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(format!(
+            "'{}' is over {MAX_FILE_BYTES} bytes",
+            path.display()
+        ));
+    }
+    Ok(bytes)
+}
+
+/// Mesh files named relative to a folder (the scene file's).
+struct Folder(PathBuf);
+
+impl MeshSource for Folder {
+    fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
+        read_bytes(&self.0.join(file))
+    }
+}
+
+/// A `ParseError` "{source}: line N, element: message" with those as attributes.
+fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
+    let Error::Parse {
+        line,
+        element,
+        message,
+    } = e
+    else {
+        return to_py(e);
+    };
+    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
+    let value = err.value(py);
+    let _ = value.setattr("source", source);
+    let _ = value.setattr("line", line);
+    let _ = value.setattr("element", element.as_str());
+    // The key is the element's first word ("radius in [[obstacle]] \"pipe\"").
+    let _ = value.setattr("key", element.split(' ').next().unwrap_or(""));
+    err
+}
+
+/// A pose from None (identity), a 3-vector (a position) or a 4×4 transform.
+fn pose_arg(pose: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Se3> {
+    match pose {
+        None => Ok(Se3::IDENTITY),
+        Some(p) => match p.extract::<[f64; 3]>() {
+            Ok(position) => Ok(Se3::from_translation(position)),
+            Err(_) => read_pose(p, what),
+        },
+    }
+}
+
+fn shape_state<'py>(py: Python<'py>, shape: &Shape) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("type", shape.kind())?;
+    match shape {
+        Shape::Box { size } => d.set_item("size", size)?,
+        Shape::Sphere { radius } => d.set_item("radius", radius)?,
+        Shape::Cylinder { radius, length } => {
+            d.set_item("radius", radius)?;
+            d.set_item("length", length)?;
+        }
+        Shape::Capsule { a, b, radius } => {
+            d.set_item("a", a)?;
+            d.set_item("b", b)?;
+            d.set_item("radius", radius)?;
+        }
+        Shape::HalfSpace { normal } => d.set_item("normal", normal)?,
+        Shape::ConvexHull { points } => d.set_item("points", points)?,
+        Shape::Mesh {
+            vertices,
+            triangles,
+        } => {
+            d.set_item("vertices", vertices)?;
+            d.set_item("triangles", triangles)?;
+        }
+    }
+    Ok(d)
+}
+
+fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
+    let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {
+        d.get_item(k)?
+            .ok_or_else(|| to_py(Error::InvalidArgument(format!("a shape needs '{k}'"))))
+    };
+    let kind: String = get("type")?.extract()?;
+    Ok(match kind.as_str() {
+        "box" => Shape::Box {
+            size: get("size")?.extract()?,
+        },
+        "sphere" => Shape::Sphere {
+            radius: get("radius")?.extract()?,
+        },
+        "cylinder" => Shape::Cylinder {
+            radius: get("radius")?.extract()?,
+            length: get("length")?.extract()?,
+        },
+        "capsule" => Shape::Capsule {
+            a: get("a")?.extract()?,
+            b: get("b")?.extract()?,
+            radius: get("radius")?.extract()?,
+        },
+        "plane" => Shape::HalfSpace {
+            normal: get("normal")?.extract()?,
+        },
+        "convex" => Shape::ConvexHull {
+            points: get("points")?.extract()?,
+        },
+        "mesh" => Shape::Mesh {
+            vertices: get("vertices")?.extract()?,
+            triangles: get("triangles")?.extract()?,
+        },
+        other => {
+            return Err(to_py(Error::InvalidArgument(format!(
+                "unknown shape type '{other}'"
+            ))))
+        }
+    })
+}
+
+/// A shape's description for Python: its parameters and its pose as a 4×4 list.
+pub fn shape_dict<'py>(
+    py: Python<'py>,
+    name: &str,
+    shape: &Shape,
+    pose: &Se3,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = shape_state(py, shape)?;
+    d.set_item("name", name)?;
+    d.set_item("pose", pose.to_matrix())?;
+    Ok(d)
+}
+
+impl Scene {
+    fn add(&mut self, name: &str, shape: Shape, pose: Se3) -> PyResult<()> {
+        let obstacle = Obstacle {
+            name: name.to_string(),
+            shape,
+            pose,
+        };
+        self.scene = Arc::new(self.scene.with_obstacle(obstacle).or_py()?);
+        Ok(())
+    }
+}
+
+#[pymethods]
+impl Scene {
+    #[new]
+    fn new() -> Scene {
+        Scene {
+            scene: Arc::new(core::Scene::default()),
+        }
+    }
+
+    /// A box of full extents `size` (m) at `pose` (4×4, or a position; default identity).
+    #[pyo3(signature = (name, size, pose = None))]
+    fn add_box(
+        &mut self,
+        name: &str,
+        size: [f64; 3],
+        pose: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        self.add(name, Shape::Box { size }, pose_arg(pose, "pose")?)
+    }
+
+    #[pyo3(signature = (name, radius, position = [0.0; 3]))]
+    fn add_sphere(&mut self, name: &str, radius: f64, position: [f64; 3]) -> PyResult<()> {
+        self.add(
+            name,
+            Shape::Sphere { radius },
+            Se3::from_translation(position),
+        )
+    }
+
+    /// A flat-ended cylinder along the pose's z axis, centred on the pose's origin.
+    #[pyo3(signature = (name, radius, length, pose = None))]
+    fn add_cylinder(
+        &mut self,
+        name: &str,
+        radius: f64,
+        length: f64,
+        pose: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        self.add(
+            name,
+            Shape::Cylinder { radius, length },
+            pose_arg(pose, "pose")?,
+        )
+    }
+
+    /// The points within `radius` of the segment a–b.
+    fn add_capsule(&mut self, name: &str, a: [f64; 3], b: [f64; 3], radius: f64) -> PyResult<()> {
+        self.add(name, Shape::Capsule { a, b, radius }, Se3::IDENTITY)
+    }
+
+    /// The half-space below the plane through `point`; `normal` points into free space.
+    #[pyo3(signature = (name, point, normal))]
+    fn add_plane(&mut self, name: &str, point: [f64; 3], normal: [f64; 3]) -> PyResult<()> {
+        self.add(
+            name,
+            Shape::HalfSpace { normal },
+            Se3::from_translation(point),
+        )
+    }
+
+    /// A triangle mesh read from an STL or OBJ file, its vertices times `scale`.
+    #[pyo3(signature = (name, path, pose = None, scale = 1.0))]
+    fn add_mesh(
+        &mut self,
+        name: &str,
+        path: PathBuf,
+        pose: Option<&Bound<'_, PyAny>>,
+        scale: f64,
+    ) -> PyResult<()> {
+        let source = path.display().to_string();
+        let format = MeshFormat::of(&source).ok_or_else(|| {
+            to_py(Error::InvalidArgument(format!(
+                "'{source}': give an .stl or .obj file"
+            )))
+        })?;
+        let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
+        let shape = parse_mesh(&bytes, format, [scale; 3])
+            .map_err(|m| to_py(Error::Model(format!("'{source}': {m}"))))?;
+        self.add(name, shape, pose_arg(pose, "pose")?)
+    }
+
+    /// A nut (kept for the task): `axis` along the bolt out of the surface (normalised),
+    /// `torque` N·m, `push` N, `tolerance` rad, `standoff` and `seat` m.
+    #[pyo3(signature = (name, position, axis, torque = 0.0, push = 0.0, tolerance = 0.0, standoff = 0.05, seat = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn add_nut(
+        &mut self,
+        name: &str,
+        position: [f64; 3],
+        axis: [f64; 3],
+        torque: f64,
+        push: f64,
+        tolerance: f64,
+        standoff: f64,
+        seat: f64,
+    ) -> PyResult<()> {
+        let nut = core::Nut {
+            torque,
+            push,
+            tolerance,
+            standoff,
+            seat,
+            ..core::Nut::new(name, position, axis)
+        };
+        self.scene = Arc::new(self.scene.with_nut(nut).or_py()?);
+        Ok(())
+    }
+
+    /// A scene read from a TOML scene file; mesh files are found relative to it. A bad
+    /// file raises `ParseError` naming the file, line and key.
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Scene> {
+        let source = path.display().to_string();
+        let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
+        let text = String::from_utf8(bytes).map_err(|_| {
+            parse_error(
+                py,
+                &source,
+                Error::Parse {
+                    line: 1,
+                    element: "the file".into(),
+                    message: "the file is not UTF-8 text".into(),
+                },
+            )
+        })?;
+        let folder = Folder(path.parent().map(Path::to_path_buf).unwrap_or_default());
+        let scene = py
+            .detach(|| core::parse_scene(&text, &folder))
+            .map_err(|e| parse_error(py, &source, e))?;
+        Ok(Scene {
+            scene: Arc::new(scene),
+        })
+    }
+
+    /// A scene from the text of a scene file (no meshes: they need a folder).
+    #[staticmethod]
+    fn from_toml(py: Python<'_>, text: &str) -> PyResult<Scene> {
+        let scene = core::parse_scene(text, &()).map_err(|e| parse_error(py, "<string>", e))?;
+        Ok(Scene {
+            scene: Arc::new(scene),
+        })
+    }
+
+    /// Every obstacle as a dict: name, type, its parameters, pose (4×4).
+    #[getter]
+    fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.scene
+            .obstacles()
+            .iter()
+            .map(|o| shape_dict(py, &o.name, &o.shape, &o.pose))
+            .collect()
+    }
+
+    #[getter]
+    fn nuts(&self) -> Vec<Nut> {
+        self.scene.nuts().iter().map(Nut::from).collect()
+    }
+
+    fn nut(&self, name: &str) -> PyResult<Nut> {
+        self.scene
+            .nuts()
+            .iter()
+            .find(|n| n.name == name)
+            .map(Nut::from)
+            .ok_or_else(|| {
+                to_py(Error::InvalidArgument(format!(
+                    "the scene has no nut named '{name}'"
+                )))
+            })
+    }
+
+    fn __len__(&self) -> usize {
+        self.scene.obstacles().len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scene({} obstacles, {} nuts)",
+            self.scene.obstacles().len(),
+            self.scene.nuts().len()
+        )
+    }
+
+    /// Pickling: the obstacles and nuts as plain data.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let py = slf.py();
+        let me = slf.borrow();
+        let obstacles: Vec<Bound<'py, PyDict>> = me.obstacles(py)?;
+        let nuts: Vec<_> = me
+            .scene
+            .nuts()
+            .iter()
+            .map(|n| {
+                (
+                    n.name.clone(),
+                    n.position,
+                    n.axis,
+                    [n.torque, n.push, n.tolerance, n.standoff, n.seat],
+                )
+            })
+            .collect();
+        let rebuild = slf.get_type().getattr("_from_state")?;
+        PyTuple::new(
+            py,
+            [
+                rebuild,
+                PyTuple::new(
+                    py,
+                    [
+                        obstacles.into_pyobject(py)?.into_any(),
+                        nuts.into_pyobject(py)?.into_any(),
+                    ],
+                )?
+                .into_any(),
+            ],
+        )
+    }
+
+    #[staticmethod]
+    #[allow(clippy::type_complexity)]
+    fn _from_state(
+        obstacles: Vec<Bound<'_, PyDict>>,
+        nuts: Vec<(String, Vec3, Vec3, [f64; 5])>,
+    ) -> PyResult<Scene> {
+        let mut list = Vec::with_capacity(obstacles.len());
+        for d in &obstacles {
+            let name: String = d
+                .get_item("name")?
+                .map(|n| n.extract())
+                .transpose()?
+                .unwrap_or_default();
+            let pose: [[f64; 4]; 4] = d
+                .get_item("pose")?
+                .map(|p| p.extract())
+                .transpose()?
+                .unwrap_or_default();
+            let flat: Vec<f64> = pose.iter().flatten().copied().collect();
+            list.push(Obstacle {
+                name,
+                shape: shape_from_state(d)?,
+                pose: Se3::from_matrix_slice(&flat),
+            });
+        }
+        let nuts = nuts
+            .into_iter()
+            .map(
+                |(name, p, a, [torque, push, tolerance, standoff, seat])| core::Nut {
+                    torque,
+                    push,
+                    tolerance,
+                    standoff,
+                    seat,
+                    ..core::Nut::new(&name, p, a)
+                },
+            )
+            .collect();
+        Ok(Scene {
+            scene: Arc::new(core::Scene::new(list, nuts).or_py()?),
+        })
+    }
+}
