@@ -114,8 +114,10 @@ fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
     let _ = value.setattr("source", source);
     let _ = value.setattr("line", line);
     let _ = value.setattr("element", element.as_str());
-    // The key is the element's first word ("radius in [[obstacle]] \"pipe\"").
-    let _ = value.setattr("key", element.split(' ').next().unwrap_or(""));
+    // The key comes first in the element ("radius in [[obstacle]] \"pipe\""); a TOML
+    // syntax error has none.
+    let key = element.split_once(" in ").map_or("", |(k, _)| k);
+    let _ = value.setattr("key", key);
     err
 }
 

@@ -25,6 +25,8 @@ pub(crate) struct Collider {
     /// From the owner's frame to parry's frame of the shape (cylinders only).
     local: Option<Pose>,
     half_space: bool,
+    /// Convex shapes get their closest points refined (see `Placed::separation`).
+    convex: bool,
 }
 
 impl std::fmt::Debug for Collider {
@@ -91,6 +93,7 @@ impl Collider {
             inner,
             local,
             half_space: matches!(shape, Shape::HalfSpace { .. }),
+            convex: !matches!(shape, Shape::Mesh { .. }),
         })
     }
 
@@ -237,6 +240,9 @@ impl Anchored {
     }
 }
 
+/// The most alternating projections in a refinement (each a closed form).
+const REFINE_STEPS: usize = 64;
+
 /// A collider at a pose in the base frame.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Placed<'a> {
@@ -314,31 +320,57 @@ impl Placed<'_> {
 
     /// The signed distance: the gap when apart, minus the penetration depth when not.
     pub(crate) fn distance(&self, other: &Placed<'_>) -> f64 {
-        let apart = query::distance(&self.pose, &*self.c.shape, &other.pose, &*other.c.shape)
-            .map(|d| d.distance)
-            .unwrap_or(0.0);
-        if apart > 0.0 {
-            apart
-        } else {
-            self.penetration(other).map_or(0.0, |w| w.distance)
-        }
+        self.witness(other).distance
     }
 
     /// The signed distance with its witness points.
     pub(crate) fn witness(&self, other: &Placed<'_>) -> Witness {
-        let (a, b) = (&*self.c.shape, &*other.c.shape);
-        match query::closest_points(&self.pose, a, &other.pose, b, f64::MAX) {
-            Ok(ClosestPoints::WithinMargin(p, q)) => Witness {
-                distance: (q - p).length(),
-                on_a: vec3(p),
-                on_b: vec3(q),
-            },
-            _ => self.penetration(other).unwrap_or(Witness {
+        self.separation(other)
+            .or_else(|| self.penetration(other))
+            .unwrap_or(Witness {
                 distance: 0.0,
                 on_a: vec3(self.pose.translation),
                 on_b: vec3(other.pose.translation),
-            }),
+            })
+    }
+
+    /// The closest points of two shapes apart, `None` when they touch or overlap.
+    ///
+    /// parry 0.31's GJK stops early on curved pairs (a cylinder's rim against
+    /// another's): its distance can be ~1e-5 of the distance too long. For convex
+    /// shapes the points are then refined by alternating exact projections (each
+    /// point onto the other shape), which converges to the closest pair of two
+    /// disjoint convex sets and never lengthens the distance.
+    fn separation(&self, other: &Placed<'_>) -> Option<Witness> {
+        let (a, b) = (&*self.c.shape, &*other.c.shape);
+        let (mut p, mut q) = match query::closest_points(&self.pose, a, &other.pose, b, f64::MAX) {
+            Ok(ClosestPoints::WithinMargin(p, q)) => (p, q),
+            _ => return None,
+        };
+        let mut d = (q - p).length();
+        if d <= 0.0 {
+            return None;
         }
+        if self.c.convex && other.c.convex {
+            for _ in 0..REFINE_STEPS {
+                let p2 = a.project_point(&self.pose, q, true).point;
+                let q2 = b.project_point(&other.pose, p2, true).point;
+                let d2 = (q2 - p2).length();
+                if !(d2 < d) {
+                    break;
+                }
+                let gain = d - d2;
+                (p, q, d) = (p2, q2, d2);
+                if gain <= 1e-15 * d.max(1.0) {
+                    break;
+                }
+            }
+        }
+        Some(Witness {
+            distance: d,
+            on_a: vec3(p),
+            on_b: vec3(q),
+        })
     }
 
     fn penetration(&self, other: &Placed<'_>) -> Option<Witness> {
