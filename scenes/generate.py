@@ -38,12 +38,22 @@ def flange() -> str:
     ring of 8 bolts on a 0.24 m circle; each bolt's nut faces the arm (axis −x)."""
     out = "# A pipe flange with a ring of 8 bolts, facing the arm.\n" + HEADER + floor()
     out += table(
-        "obstacle", name="pipe", type="cylinder", radius=0.15, length=1.0,
-        position=[2.4, 0, 0.7], rpy=[0, 90, 0],
+        "obstacle",
+        name="pipe",
+        type="cylinder",
+        radius=0.15,
+        length=1.0,
+        position=[2.4, 0, 0.7],
+        rpy=[0, 90, 0],
     )
     out += table(
-        "obstacle", name="flange", type="cylinder", radius=0.32, length=0.05,
-        position=[1.875, 0, 0.7], rpy=[0, 90, 0],
+        "obstacle",
+        name="flange",
+        type="cylinder",
+        radius=0.32,
+        length=0.05,
+        position=[1.875, 0, 0.7],
+        rpy=[0, 90, 0],
     )
     for k in range(8):
         a = 2 * math.pi * k / 8
@@ -51,12 +61,22 @@ def flange() -> str:
         # The nut stands 3 cm proud of the flange face (x = 1.85); its outer face is
         # where the socket seats.
         out += table(
-            "obstacle", name=f"nut{k}", type="cylinder", radius=0.015, length=0.03,
-            position=[1.835, y, z], rpy=[0, 90, 0],
+            "obstacle",
+            name=f"nut{k}",
+            type="cylinder",
+            radius=0.015,
+            length=0.03,
+            position=[1.835, y, z],
+            rpy=[0, 90, 0],
         )
         out += table(
-            "nut", name=f"bolt{k}", position=[1.82, y, z], axis=[-1, 0, 0],
-            torque=25, push=10, standoff=0.05,
+            "nut",
+            name=f"bolt{k}",
+            position=[1.82, y, z],
+            axis=[-1, 0, 0],
+            torque=25,
+            push=10,
+            standoff=0.05,
         )
     return out
 
@@ -65,19 +85,30 @@ def under_shelf() -> str:
     """A nut on a plate under a shelf 0.75 m up: the arm must reach in below it."""
     out = "# A nut under a shelf.\n" + HEADER + floor()
     out += table(
-        "obstacle", name="shelf", type="box", size=[0.6, 1.2, 0.04],
+        "obstacle",
+        name="shelf",
+        type="box",
+        size=[0.6, 1.2, 0.04],
         position=[1.5, 0, 0.75],
     )
     for side in (-1, 1):
         out += table(
-            "obstacle", name=f"leg{'lr'[side > 0]}", type="box", size=[0.6, 0.04, 0.73],
+            "obstacle",
+            name=f"leg{'lr'[side > 0]}",
+            type="box",
+            size=[0.6, 0.04, 0.73],
             position=[1.5, 0.58 * side, 0.365],
         )
     out += table(
-        "obstacle", name="plate", type="box", size=[0.3, 0.3, 0.02], position=[1.6, 0, 0.3],
+        "obstacle",
+        name="plate",
+        type="box",
+        size=[0.3, 0.3, 0.02],
+        position=[1.6, 0, 0.3],
     )
-    out += table("obstacle", name="nut_body", type="box", size=[0.03, 0.03, 0.02],
-                 position=[1.6, 0, 0.32])
+    out += table(
+        "obstacle", name="nut_body", type="box", size=[0.03, 0.03, 0.02], position=[1.6, 0, 0.32]
+    )
     out += table("nut", name="n1", position=[1.6, 0, 0.33], axis=[0, 0, 1], torque=12, push=5)
     return out
 
@@ -86,30 +117,64 @@ def random_obstacle(rng: np.random.Generator, name: str, centre: np.ndarray) -> 
     kind = rng.choice(["box", "sphere", "cylinder", "capsule"])
     rpy = rng.uniform(-90, 90, 3)
     if kind == "box":
-        return table("obstacle", name=name, type="box", size=rng.uniform(0.03, 0.25, 3),
-                     position=centre, rpy=rpy)
+        return table(
+            "obstacle",
+            name=name,
+            type="box",
+            size=rng.uniform(0.03, 0.25, 3),
+            position=centre,
+            rpy=rpy,
+        )
     if kind == "sphere":
-        return table("obstacle", name=name, type="sphere", radius=rng.uniform(0.02, 0.1),
-                     position=centre)
+        return table(
+            "obstacle", name=name, type="sphere", radius=rng.uniform(0.02, 0.1), position=centre
+        )
     if kind == "cylinder":
-        return table("obstacle", name=name, type="cylinder", radius=rng.uniform(0.02, 0.08),
-                     length=rng.uniform(0.05, 0.4), position=centre, rpy=rpy)
+        return table(
+            "obstacle",
+            name=name,
+            type="cylinder",
+            radius=rng.uniform(0.02, 0.08),
+            length=rng.uniform(0.05, 0.4),
+            position=centre,
+            rpy=rpy,
+        )
     d = rng.normal(size=3)
     d *= rng.uniform(0.05, 0.2) / np.linalg.norm(d)
-    return table("obstacle", name=name, type="capsule", a=centre - d, b=centre + d,
-                 radius=rng.uniform(0.02, 0.06))
+    return table(
+        "obstacle",
+        name=name,
+        type="capsule",
+        a=centre - d,
+        b=centre + d,
+        radius=rng.uniform(0.02, 0.06),
+    )
 
 
 def engine_bay() -> str:
     """60 parts packed in a 1 m × 1.2 m × 0.6 m bay in front of the arm, and 3 nuts."""
     rng = np.random.default_rng(11)
     out = "# An engine-bay-like clutter of 60 parts (generated, seed 11).\n" + HEADER + floor()
-    out += table("obstacle", name="block", type="box", size=[0.5, 0.6, 0.3],
-                 position=[1.6, 0, 0.15])
-    out += table("obstacle", name="bracket", type="mesh", file="meshes/bracket.obj",
-                 position=[1.3, -0.45, 0.35], rpy=[0, 0, 30], scale=1.0)
-    out += table("obstacle", name="cover", type="mesh", file="meshes/cover.stl",
-                 position=[1.9, 0.45, 0.35], scale=0.001)
+    out += table(
+        "obstacle", name="block", type="box", size=[0.5, 0.6, 0.3], position=[1.6, 0, 0.15]
+    )
+    out += table(
+        "obstacle",
+        name="bracket",
+        type="mesh",
+        file="meshes/bracket.obj",
+        position=[1.3, -0.45, 0.35],
+        rpy=[0, 0, 30],
+        scale=1.0,
+    )
+    out += table(
+        "obstacle",
+        name="cover",
+        type="mesh",
+        file="meshes/cover.stl",
+        position=[1.9, 0.45, 0.35],
+        scale=0.001,
+    )
     for k in range(57):
         centre = np.array([rng.uniform(1.1, 2.1), rng.uniform(-0.6, 0.6), rng.uniform(0.3, 0.9)])
         out += random_obstacle(rng, f"part{k}", centre)
@@ -140,7 +205,9 @@ def bracket_obj() -> str:
     lines = ["# an L bracket, metres"]
     faces = []
     for k, (lo, hi) in enumerate([((0, 0, 0), (0.2, 0.03, 0.15)), ((0, 0, 0), (0.2, 0.12, 0.03))]):
-        corners = [(x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        corners = [
+            (x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])
+        ]
         lines += [f"v {x} {y} {z}" for x, y, z in corners]
         b = 8 * k + 1
         quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]

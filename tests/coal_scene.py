@@ -59,9 +59,7 @@ class CoalWorld:
     def __init__(self, robot: nutarm.Robot, scene: nutarm.Scene, check_base: bool = False):
         self.robot = robot
         self.shapes = robot.collision_shapes
-        self.obstacles = [
-            coal_placed(o, np.asarray(o["pose"], float)) for o in scene.obstacles
-        ]
+        self.obstacles = [coal_placed(o, np.asarray(o["pose"], float)) for o in scene.obstacles]
         self.names = [o["name"] for o in scene.obstacles]
         disabled = {frozenset((a, b)) for a, b, _ in robot.disabled_collision_pairs}
         n = len(self.shapes)

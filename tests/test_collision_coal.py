@@ -66,7 +66,9 @@ def arm():
     return nutarm.nut_arm()
 
 
-@pytest.mark.parametrize("name,scene,count", list(cases()), ids=lambda v: v if isinstance(v, str) else "")
+@pytest.mark.parametrize(
+    "name,scene,count", list(cases()), ids=lambda v: v if isinstance(v, str) else ""
+)
 def test_minimum_distance_and_verdict_match_coal(arm, name, scene, count):
     world = coal_scene.CoalWorld(arm, scene)
     rng = np.random.default_rng(abs(hash(name)) % 2**32)
@@ -93,7 +95,9 @@ def test_every_pair_distance_matches_coal(arm, name):
     rng = np.random.default_rng(5)
     for q in rng.uniform(*arm.limits.T, size=(40, 4)):
         expected = world.pair_distances(q)
-        found = {(c["shape"], c["other"]): c["distance"] for c in arm.contacts(q, scene, margin=100)}
+        found = {
+            (c["shape"], c["other"]): c["distance"] for c in arm.contacts(q, scene, margin=100)
+        }
         assert set(found) == set(expected)
         for key, d_coal in expected.items():
             if d_coal > TOUCH:
