@@ -9,9 +9,9 @@ import argparse
 import sys
 
 from nutarm import NutarmError
-from nutarm.cli import check, fk, ik, jacobian, report, statics
+from nutarm.cli import check, collide, fk, ik, jacobian, report, scene, statics
 
-COMMANDS = [fk, jacobian, statics, ik, report, check]
+COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene]
 
 
 def build_parser() -> argparse.ArgumentParser:

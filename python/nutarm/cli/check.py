@@ -30,7 +30,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "check",
         help="the model doctor: joints, limits, masses, reach, warnings; or compare two models",
     )
-    p.add_argument("model", metavar="MODEL", help="a .urdf or .toml model file")
+    p.add_argument("model", nargs="?", metavar="MODEL", help="a .urdf or .toml model file")
+    p.add_argument("--scene", metavar="FILE", help="validate a TOML scene file instead")
     p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
     p.add_argument("--base", help="URDF: the chain's base link (default: the root)")
     p.add_argument("--tip", help="URDF: the chain's tip link (default: the only leaf)")
@@ -41,6 +42,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.scene is not None:
+        from nutarm.cli import scene_check
+
+        return scene_check.run(args)
+    if args.model is None:
+        raise SystemExit("nutarm check: error: give a MODEL file (or --scene FILE)")
     if args.samples < 1:
         raise SystemExit("nutarm check: error: --samples must be at least 1")
     rng = np.random.default_rng(args.seed)
