@@ -25,6 +25,7 @@ from nutarm.cli.common import (
     load_model,
     positive_int,
     print_json,
+    UsageError,
     table,
 )
 
@@ -38,7 +39,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "check",
         help="the model doctor: joints, limits, masses, reach, warnings; or compare two models",
     )
-    p.add_argument("model", metavar="MODEL", help="a .urdf or .toml model file")
+    p.add_argument("model", nargs="?", metavar="MODEL", help="a .urdf or .toml model file")
+    p.add_argument("--scene", metavar="FILE", help="validate a TOML scene file instead")
     p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
     add_chain_options(p)
     p.add_argument(
@@ -50,6 +52,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.scene is not None:
+        from nutarm.cli import scene_check
+
+        return scene_check.run(args)
+    if args.model is None:
+        raise UsageError("give a MODEL file (or --scene FILE)")
     rng = np.random.default_rng(args.seed)
     a = load_model(args.model, args.base, args.tip)
     if args.model2 is None:
