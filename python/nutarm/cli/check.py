@@ -19,13 +19,13 @@ import numpy as np
 
 from nutarm import Robot
 from nutarm.cli.common import (
+    UsageError,
     add_chain_options,
     add_command,
     fmt,
     load_model,
     positive_int,
     print_json,
-    UsageError,
     table,
 )
 
