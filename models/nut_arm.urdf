@@ -7,7 +7,7 @@
     <child link="link1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="0" velocity="0"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="1.7976931348623157e308" velocity="1.7976931348623157e308"/>
   </joint>
   <link name="link1">
     <inertial>
@@ -21,7 +21,7 @@
     <child link="link2"/>
     <origin xyz="0 0 0.5" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-1.5533430342749532" upper="1.5707963267948966" effort="0" velocity="0"/>
+    <limit lower="-1.5533430342749532" upper="1.5707963267948966" effort="1.7976931348623157e308" velocity="1.7976931348623157e308"/>
   </joint>
   <link name="link2"/>
   <joint name="boom_extension" type="prismatic">
@@ -29,7 +29,7 @@
     <child link="link3"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1" effort="0" velocity="0"/>
+    <limit lower="0" upper="1" effort="1.7976931348623157e308" velocity="1.7976931348623157e308"/>
   </joint>
   <link name="link3">
     <inertial>
@@ -43,7 +43,7 @@
     <child link="link4"/>
     <origin xyz="1.1 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-3.12413936106985" upper="3.12413936106985" effort="0" velocity="0"/>
+    <limit lower="-3.12413936106985" upper="3.12413936106985" effort="1.7976931348623157e308" velocity="1.7976931348623157e308"/>
   </joint>
   <link name="link4">
     <inertial>

@@ -165,6 +165,65 @@ class Robot:
         *,
         limits: LimitPolicy = "warn",
     ) -> FloatArray: ...
+    @property
+    def effort_limits(self) -> FloatArray:
+        """(dof,) N·m (N for prismatic joints), inf where unlimited."""
+    @property
+    def velocity_limits(self) -> FloatArray:
+        """(dof,) rad/s or m/s, inf where unlimited."""
+    @property
+    def acceleration_limits(self) -> FloatArray:
+        """(dof,) rad/s² or m/s², inf where unlimited."""
+    @property
+    def inertias(
+        self,
+    ) -> list[tuple[int, float, tuple[float, float, float], list[list[float]]]]:
+        """(link, kg, centre of mass, 3×3 kg·m² about it), in the link's frame."""
+    def with_motion_limits(
+        self,
+        *,
+        efforts: Sequence[float | None] | None = None,
+        velocities: Sequence[float | None] | None = None,
+        accelerations: Sequence[float | None] | None = None,
+    ) -> Robot:
+        """The same chain with other limits; an argument left None keeps the robot's own."""
+    def inverse_dynamics(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        wrench: ArrayLike | None = None,
+        frame: Frame = "space",
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): τ = M q̈ + C q̇ + g(q) (+ Jᵀ F for the wrench the tool applies)."""
+    def mass_matrix(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
+        """(..., dof, dof) joint-space mass matrix M(q)."""
+    def nonlinear_effects(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): C(q, q̇) q̇ + g(q)."""
+    def coriolis_matrix(
+        self, q: ArrayLike, qd: ArrayLike, *, limits: LimitPolicy = "warn"
+    ) -> FloatArray:
+        """(..., dof, dof): C(q, q̇), Ṁ − 2C skew-symmetric."""
+    def forward_dynamics(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        tau: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): q̈ = M⁻¹ (τ − C q̇ − g(q))."""
     def with_masses(
         self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
     ) -> Robot:
@@ -241,4 +300,8 @@ class Robot:
 def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
     masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
+    *,
+    efforts: Sequence[float | None] | None = None,
+    velocities: Sequence[float | None] | None = None,
+    accelerations: Sequence[float | None] | None = None,
 ) -> Robot: ...

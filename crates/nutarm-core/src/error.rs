@@ -45,6 +45,23 @@ pub enum Error {
         message: String,
     },
 
+    /// An effort, velocity or acceleration limit that is not a positive number or inf.
+    #[error("joint {index} ('{joint}'): {kind} limit = {value}: give a positive number, or inf for no limit")]
+    MotionLimit {
+        index: usize,
+        joint: String,
+        kind: &'static str,
+        value: f64,
+    },
+
+    /// Forward dynamics where the mass matrix is singular: a joint that moves no mass.
+    #[error("forward dynamics{}: joint {index} ('{joint}') moves no mass or inertia here, so the mass matrix is singular and its acceleration is undetermined", row.map(|r| format!(" of row {r}")).unwrap_or_default())]
+    SingularMassMatrix {
+        row: Option<usize>,
+        index: usize,
+        joint: String,
+    },
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),

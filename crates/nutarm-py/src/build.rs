@@ -289,13 +289,24 @@ fn apply_offsets(
 
 /// The seed's 4-DOF RRPR nut-tightening arm: base yaw, shoulder pitch, boom
 /// extension, elbow pitch. `lengths` = (L0, L1, L3) in m, `masses` = point masses
-/// (kg) at the shoulder, the elbow and the tool point.
+/// (kg) at the shoulder, the elbow and the tool point. `efforts` (N·m, N for the
+/// slider), `velocities` and `accelerations` give one limit per joint (`None`, or a
+/// `None` entry: unlimited).
 #[pyfunction]
-#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05)))]
-pub fn nut_arm(lengths: (f64, f64, f64), masses: (f64, f64, f64)) -> PyResult<Robot> {
+#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), *,
+                    efforts = None, velocities = None, accelerations = None))]
+pub fn nut_arm(
+    lengths: (f64, f64, f64),
+    masses: (f64, f64, f64),
+    efforts: Option<Vec<Option<f64>>>,
+    velocities: Option<Vec<Option<f64>>>,
+    accelerations: Option<Vec<Option<f64>>>,
+) -> PyResult<Robot> {
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
-    Ok(Robot::wrap(build::nut_arm(&params).or_py()?))
+    let model = build::nut_arm(&params).or_py()?;
+    let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
+    Ok(Robot::wrap(model))
 }

@@ -3,6 +3,7 @@
 
 mod build;
 mod convert;
+mod dynamics;
 mod errors;
 mod ik;
 mod robot;

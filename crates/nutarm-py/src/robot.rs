@@ -179,7 +179,7 @@ fn joint_type_name(kind: JointKind) -> &'static str {
 /// The gravity vector from `g`: a number is a magnitude along −z, else a 3-vector.
 /// Gravity from the `g` argument: None is 9.81 m/s² along −z, a number a magnitude
 /// along −z, else a finite 3-vector.
-fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
+pub(crate) fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
     let g = match g {
         None => return Ok([0.0, 0.0, -9.81]),
         Some(g) => g,

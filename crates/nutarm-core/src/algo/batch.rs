@@ -129,7 +129,7 @@ impl<'a> Rows<'a> {
 }
 
 /// Runs `f(row, q_row, out_row)` for every row, `out` holding `out_stride` values a row.
-fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
+pub(crate) fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
 where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
@@ -158,7 +158,7 @@ where
 
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values
 /// for each row.
-fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Result<()> {
+pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Result<()> {
     if rows.dof != model.dof() {
         return Err(Error::Shape {
             what: "q's rows".into(),

@@ -1,12 +1,16 @@
 //! The algorithms, as free functions over `&Model`.
 
 pub mod batch;
+pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
 mod scratch;
 pub mod statics;
 
+pub use dynamics::{
+    coriolis_matrix, forward_dynamics, inverse_dynamics, mass_matrix, nonlinear_effects, ToolWrench,
+};
 pub use fk::{fk, fk_frames};
 pub use jacobian::{jacobian, space_columns, Frame};
 pub use statics::{gravity_torques, joint_torques, potential_energy};

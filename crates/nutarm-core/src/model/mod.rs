@@ -5,16 +5,23 @@
 //! unit `axis` through its own origin. A fixed `tool` transform closes the chain.
 //! PoE screws, DH tables and URDF files are doors into this form (see `build`).
 
+mod inertia;
 mod joint;
+mod limits;
 mod step;
 
+pub(crate) use inertia::SpatialInertia;
+pub use inertia::{Body, Inertia};
 pub use joint::{Joint, JointKind};
+pub use limits::MotionLimits;
 pub(crate) use step::{Offset, Step};
 
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{orthonormality_error, Se3, Vec3};
 
 /// A point mass fixed to a link: `link` 0 is the base, `link` i + 1 is moved by joint i.
+/// (As a `Body`, it is an `Inertia` without rotational inertia; `Model::masses` views
+/// every body this way, which is all that gravity needs.)
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointMass {
     pub link: usize,
@@ -29,7 +36,12 @@ pub struct PointMass {
 pub struct Model {
     joints: Vec<Joint>,
     tool: Se3,
+    bodies: Vec<Body>,
+    /// Each body's mass and centre of mass, in the order of `bodies`.
     masses: Vec<PointMass>,
+    /// The bodies of each moving link merged, links 1..=dof, about the link's origin.
+    link_inertias: Vec<SpatialInertia>,
+    motion_limits: Vec<MotionLimits>,
     /// `joints` and `tool` sorted for the FK loop (see `step`).
     steps: Vec<Step>,
     tool_offset: Offset,
@@ -77,15 +89,18 @@ impl Model {
         let model = Model {
             steps: joints.iter().map(Step::of).collect(),
             tool_offset: Offset::of(&tool),
+            motion_limits: vec![MotionLimits::UNLIMITED; joints.len()],
+            link_inertias: vec![SpatialInertia::ZERO; joints.len()],
             joints,
             tool,
+            bodies: Vec::new(),
             masses: Vec::new(),
         };
         model.with_point_masses(masses)
     }
 
-    /// The same chain with these point masses (replacing any it had).
-    pub fn with_point_masses(mut self, masses: Vec<PointMass>) -> Result<Model> {
+    /// The same chain with these point masses (replacing any bodies it had).
+    pub fn with_point_masses(self, masses: Vec<PointMass>) -> Result<Model> {
         for (i, m) in masses.iter().enumerate() {
             check_finite(&format!("masses[{i}].com"), &m.com)?;
             if !(m.mass.is_finite() && m.mass >= 0.0) {
@@ -94,15 +109,57 @@ impl Model {
                     m.mass
                 )));
             }
-            if m.link > self.dof() {
+        }
+        let bodies = masses
+            .into_iter()
+            .map(|m| Body {
+                link: m.link,
+                inertia: Inertia::point(m.mass, m.com),
+            })
+            .collect();
+        self.with_bodies_named(bodies, "masses")
+    }
+
+    /// The same chain with these rigid bodies (replacing any it had).
+    pub fn with_bodies(self, bodies: Vec<Body>) -> Result<Model> {
+        self.with_bodies_named(bodies, "bodies")
+    }
+
+    fn with_bodies_named(mut self, bodies: Vec<Body>, what: &str) -> Result<Model> {
+        for (i, b) in bodies.iter().enumerate() {
+            b.inertia.validate(&format!("{what}[{i}]"))?;
+            if b.link > self.dof() {
                 return Err(Error::Model(format!(
-                    "masses[{i}] is on link {}, but the arm has links 0..={} (0 is the base)",
-                    m.link,
+                    "{what}[{i}] is on link {}, but the arm has links 0..={} (0 is the base)",
+                    b.link,
                     self.dof()
                 )));
             }
         }
-        self.masses = masses;
+        self.link_inertias = vec![SpatialInertia::ZERO; self.dof()];
+        for b in bodies.iter().filter(|b| b.link > 0) {
+            let slot = &mut self.link_inertias[b.link - 1];
+            *slot = slot.add(&SpatialInertia::of(&b.inertia));
+        }
+        self.masses = bodies
+            .iter()
+            .map(|b| PointMass {
+                link: b.link,
+                mass: b.inertia.mass,
+                com: b.inertia.com,
+            })
+            .collect();
+        self.bodies = bodies;
+        Ok(self)
+    }
+
+    /// The same chain with these effort, velocity and acceleration limits, one per joint.
+    pub fn with_motion_limits(mut self, limits: Vec<MotionLimits>) -> Result<Model> {
+        self.check_len("the motion limits", limits.len())?;
+        for (i, (l, j)) in limits.iter().zip(&self.joints).enumerate() {
+            l.validate(i, &j.name)?;
+        }
+        self.motion_limits = limits;
         Ok(self)
     }
 
@@ -129,8 +186,24 @@ impl Model {
         &self.tool_offset
     }
 
+    /// Every body's mass and centre of mass (in its link's frame), as point masses.
     pub fn masses(&self) -> &[PointMass] {
         &self.masses
+    }
+
+    /// The rigid bodies fixed to the links, with their rotational inertia.
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    /// Effort, velocity and acceleration limits, one per joint.
+    pub fn motion_limits(&self) -> &[MotionLimits] {
+        &self.motion_limits
+    }
+
+    /// Link i + 1's bodies merged, about its frame's origin (the dynamics' input).
+    pub(crate) fn link_inertias(&self) -> &[SpatialInertia] {
+        &self.link_inertias
     }
 
     /// Checks that `q` has one finite value per joint.

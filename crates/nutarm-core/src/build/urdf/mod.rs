@@ -2,8 +2,9 @@
 //!
 //! Read: revolute, continuous (limits ±∞), prismatic and fixed joints; `<origin xyz rpy>`
 //! with R = Rz(yaw) Ry(pitch) Rx(roll); axes normalised (zero rejected on moving joints);
-//! `<limit>` required on revolute and prismatic joints; each link's `<inertial>` mass at
-//! its centre of mass becomes a point mass (rotational inertia does not enter statics).
+//! `<limit>` required on revolute and prismatic joints, its effort and velocity read
+//! where given (∞ otherwise); each link's `<inertial>` (mass, centre of mass, rotational
+//! inertia in the axes of its `<origin rpy>`) becomes a body of the link it rides on.
 //! Visuals, collisions, meshes, materials, transmissions and gazebo tags are skipped.
 //! The chain runs from a base link (default: the root) to a tip link (default: the
 //! one leaf); its tool frame is the tip link's frame.

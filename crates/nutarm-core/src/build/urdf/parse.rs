@@ -1,18 +1,21 @@
 //! URDF text → the links and joints it declares, each with its line, every number
 //! checked. Nothing here knows about chains; `tree` assembles them.
 
+mod dynamics;
+
 use roxmltree::{Document, Node, ParsingOptions};
 
 use super::{MAX_NODES, MAX_TEXT_BYTES};
 use crate::error::{Error, Result};
-use crate::lie::{norm, Se3, Vec3};
+use crate::lie::{norm, Mat3, Se3, Vec3};
 
-/// A point mass: the link's inertial mass at its centre of mass (link frame).
-/// The rotational inertia does not enter statics under gravity and is not read.
+/// The link's `<inertial>`: mass, centre of mass and rotational inertia about it, both
+/// in the link frame (the `<origin rpy>` of the inertial already applied).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Inertial {
     pub mass: f64,
     pub com: Vec3,
+    pub rotational: Mat3,
 }
 
 #[derive(Debug)]
@@ -44,6 +47,9 @@ pub(super) struct UrdfJoint {
     pub limits: [f64; 2],
     /// The joint this one mimics, if any.
     pub mimics: Option<String>,
+    /// `<limit effort velocity>`; ∞ where not given (see `dynamics`).
+    pub effort: f64,
+    pub velocity: f64,
 }
 
 #[derive(Debug)]
@@ -163,7 +169,8 @@ impl Context<'_, '_> {
     }
 
     fn inertial(&self, node: Node) -> Result<Inertial> {
-        let com = self.origin(node)?.trans;
+        let origin = self.origin(node)?;
+        let com = origin.trans;
         let mass_node =
             child(node, "mass").ok_or_else(|| self.fail(node, "an <inertial> needs a <mass>"))?;
         let [mass] = self.numbers::<1>(mass_node, "value")?;
@@ -173,7 +180,12 @@ impl Context<'_, '_> {
                 format!("value = {mass}: a mass must not be negative"),
             ));
         }
-        Ok(Inertial { mass, com })
+        let rotational = self.rotational_inertia(node, &origin.rot)?;
+        Ok(Inertial {
+            mass,
+            com,
+            rotational,
+        })
     }
 
     fn joint(&self, node: Node) -> Result<UrdfJoint> {
@@ -205,6 +217,7 @@ impl Context<'_, '_> {
             _ if continuous => [f64::NEG_INFINITY, f64::INFINITY],
             _ => self.limits(node, kind)?,
         };
+        let [effort, velocity] = self.effort_velocity(node, motion)?;
         let mimics = match child(node, "mimic") {
             None => None,
             Some(m) => Some(
@@ -223,6 +236,8 @@ impl Context<'_, '_> {
             axis,
             limits,
             mimics,
+            effort,
+            velocity,
         })
     }
 

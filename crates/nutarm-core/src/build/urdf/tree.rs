@@ -7,7 +7,7 @@ use super::parse::{Description, Motion, UrdfJoint};
 use super::UrdfChain;
 use crate::error::{Error, Result};
 use crate::lie::Se3;
-use crate::model::{Joint, JointKind, Model, PointMass};
+use crate::model::{Body, Inertia, Joint, JointKind, Model, MotionLimits};
 
 /// Link and joint indices of a checked description.
 struct Tree<'d> {
@@ -236,8 +236,8 @@ impl<'d> Tree<'d> {
 /// The serial chain of `chain` in a checked description.
 ///
 /// Fixed joints fold into the next placement (or the tool). Every link below the
-/// base carries its inertial as a point mass, expressed in the frame of the moving
-/// link it rides on; joints off the chain (a gripper's fingers, say) are frozen at 0.
+/// base carries its inertial as a body, expressed in the frame of the moving link it
+/// rides on; joints off the chain (a gripper's fingers, say) are frozen at 0.
 pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
     let tree = Tree::new(d)?;
     let base = match &chain.base {
@@ -259,6 +259,7 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
     let mut rides_on: Vec<Option<(usize, Se3)>> = vec![None; d.links.len()];
     rides_on[base] = Some((0, Se3::IDENTITY));
     let mut joints = Vec::new();
+    let mut motion_limits = Vec::new();
     for &link in &below[1..] {
         let j = tree.parent_joint[link].unwrap_or_default();
         let joint = &d.joints[j];
@@ -286,27 +287,40 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
                 axis: joint.axis,
                 limits: joint.limits,
             });
+            motion_limits.push(MotionLimits {
+                effort: joint.effort,
+                velocity: joint.velocity,
+                acceleration: f64::INFINITY,
+            });
             Some((joints.len(), Se3::IDENTITY))
         } else {
             Some((carrier, placement))
         };
     }
     let tool = rides_on[tip].map_or(Se3::IDENTITY, |(_, t)| t);
-    let masses = below
+    let bodies = below
         .iter()
         .filter_map(|&l| {
             let inertial = d.links[l].inertial?;
             let (link, frame) = rides_on[l]?;
-            (inertial.mass > 0.0).then(|| PointMass {
-                link,
+            let own = Inertia {
                 mass: inertial.mass,
-                com: frame.act_point(inertial.com),
+                com: inertial.com,
+                rotational: inertial.rotational,
+            };
+            let has_inertia = inertial.mass > 0.0 || own.rotational != Inertia::ZERO.rotational;
+            has_inertia.then(|| Body {
+                link,
+                inertia: own.transformed(&frame),
             })
         })
         .collect();
     // What the chain's own checks still find (say, fixed offsets that overflow when
     // folded together) belongs to no one element: it is put on <robot>.
-    Model::new(joints, tool, masses).map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
+    Model::new(joints, tool, Vec::new())
+        .and_then(|m| m.with_bodies(bodies))
+        .and_then(|m| m.with_motion_limits(motion_limits))
+        .map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
 }
 
 /// The one link below the base without children, or an error listing them all.

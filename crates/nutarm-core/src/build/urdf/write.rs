@@ -3,13 +3,13 @@
 //!
 //! Links are `link0` (the base) … `linkN`, then a fixed joint to a `tool` link that
 //! carries the tool frame, so the default chain (root to the single leaf) is the arm.
-//! Point masses on one link merge into one inertial at their centre of mass, which
-//! leaves gravity torques unchanged; rotational inertia is written as zero.
+//! The bodies on one link merge into one inertial at their centre of mass (see
+//! `dynamics`), effort and velocity limits go into `<limit>`.
 //! URDF has no helical joint and no infinite limit: a helical joint is an error, a
 //! revolute joint without limits becomes continuous, and an unbounded side of any
 //! other limit is written as ±f64::MAX.
 
-use std::fmt::Write;
+mod dynamics;
 
 use crate::error::{Error, Result};
 use crate::lie::{Mat3, Se3, Vec3};
@@ -37,7 +37,7 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
     line(format!("<robot name=\"{}\">", escape(name)));
     let n = model.dof();
     for link in 0..=n {
-        line(link_element(model, link, &format!("link{link}")));
+        line(dynamics::link_element(model, link, &format!("link{link}")));
         if let Some(j) = model.joints().get(link) {
             let (kind, limit) = match (j.kind, j.limits) {
                 (JointKind::Prismatic, [lo, hi]) => ("prismatic", Some([lo, hi])),
@@ -56,13 +56,14 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
             ));
             line(format!("    {}", origin(&j.placement)));
             line(format!("    <axis xyz=\"{}\"/>", numbers(&j.axis)));
-            if let Some([lo, hi]) = limit {
-                // urdfdom requires effort and velocity; nutarm knows neither, and 0 claims nothing.
-                line(format!(
-                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
+            let motion = dynamics::effort_velocity(model, link);
+            match limit {
+                Some([lo, hi]) => line(format!(
+                    "    <limit lower=\"{}\" upper=\"{}\"{motion}/>",
                     number(lo.max(f64::MIN)),
                     number(hi.min(f64::MAX))
-                ));
+                )),
+                None => line(format!("    <limit{motion}/>")),
             }
             line("  </joint>".into());
         }
@@ -80,27 +81,6 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
     line("  <link name=\"tool\"/>".into());
     line("</robot>".into());
     Ok(out)
-}
-
-/// `<link>` with one inertial for all the point masses on `link`, if any.
-fn link_element(model: &Model, link: usize, name: &str) -> String {
-    let on_link = || model.masses().iter().filter(|m| m.link == link);
-    let total: f64 = on_link().map(|m| m.mass).sum();
-    if total <= 0.0 {
-        return format!("  <link name=\"{name}\"/>");
-    }
-    let mut com = [0.0; 3];
-    for m in on_link() {
-        for (c, x) in com.iter_mut().zip(m.com) {
-            *c += m.mass * x / total;
-        }
-    }
-    let mut s = format!("  <link name=\"{name}\">\n    <inertial>\n");
-    let _ = writeln!(s, "      <origin xyz=\"{}\" rpy=\"0 0 0\"/>", numbers(&com));
-    let _ = writeln!(s, "      <mass value=\"{}\"/>", number(total));
-    s.push_str("      <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>\n");
-    s.push_str("    </inertial>\n  </link>");
-    s
 }
 
 fn origin(t: &Se3) -> String {

@@ -1,0 +1,173 @@
+//! Dynamics over batches of rows, spread over cores like the kinematics
+//! (`algo::batch`): `q` comes as checked `Rows`, every other per-joint input as a
+//! `PerRow`, one row for all configurations or one per configuration.
+
+use super::{
+    aba_unchecked, check_accelerations, coriolis_unchecked, crba_unchecked,
+    inverse_dynamics_unchecked, nonlinear_effects_unchecked, ToolWrench,
+};
+use crate::algo::batch::{for_each_row, prepare, Rows};
+use crate::error::{check_finite, Error, Result};
+use crate::lie::Vec3;
+use crate::model::Model;
+
+/// A checked input of `width` values per configuration: one row shared by every
+/// configuration, or one row each.
+#[derive(Clone, Copy, Debug)]
+pub struct PerRow<'a> {
+    values: &'a [f64],
+    width: usize,
+    shared: bool,
+}
+
+impl<'a> PerRow<'a> {
+    /// Checks that `values` holds one row or `count` rows of `width` finite values;
+    /// errors name the input `what` and the entry, e.g. "qd[17, 2] = NaN".
+    pub fn new(what: &str, values: &'a [f64], width: usize, count: usize) -> Result<PerRow<'a>> {
+        let shared = values.len() == width;
+        if !shared && values.len() != width * count {
+            return Err(Error::Shape {
+                what: what.into(),
+                got: values.len(),
+                expected_what: format!(
+                    "give {width} (one row for every configuration) or {width} per configuration ({})",
+                    width * count
+                ),
+            });
+        }
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            let name = if shared {
+                format!("{what}[{k}]")
+            } else {
+                format!("{what}[{}, {}]", k / width.max(1), k % width.max(1))
+            };
+            return Err(Error::NonFinite {
+                what: name,
+                value: values[k],
+            });
+        }
+        Ok(PerRow {
+            values,
+            width,
+            shared,
+        })
+    }
+
+    #[inline(always)]
+    fn row(&self, r: usize) -> &'a [f64] {
+        if self.shared {
+            self.values
+        } else {
+            &self.values[r * self.width..(r + 1) * self.width]
+        }
+    }
+}
+
+/// Checks that a `PerRow` input has one value per joint.
+fn check_width(model: &Model, what: &str, input: &PerRow<'_>) -> Result<()> {
+    model.check_len(&format!("each row of {what}"), input.width)
+}
+
+/// Inverse dynamics per row, dof values per row; `wrench` (6 values per row, or one
+/// for every row) in `frame` is applied by the tool when given.
+pub fn inverse_dynamics_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    qdd: &PerRow<'_>,
+    g: Vec3,
+    wrench: Option<(&PerRow<'_>, crate::algo::Frame)>,
+    out: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    prepare(model, rows, out, n)?;
+    check_width(model, "qd", qd)?;
+    check_width(model, "qdd", qdd)?;
+    check_finite("g", &g)?;
+    if let Some((w, _)) = wrench {
+        if w.width != 6 {
+            return Err(Error::Shape {
+                what: "each wrench".into(),
+                got: w.width,
+                expected_what: "a wrench has 6 values (m, f)".into(),
+            });
+        }
+    }
+    for_each_row(rows, out, n, |r, q, o| {
+        let tool = wrench.map(|(w, frame)| ToolWrench {
+            wrench: std::array::from_fn(|k| w.row(r)[k]),
+            frame,
+        });
+        inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
+    });
+    Ok(())
+}
+
+/// Mass matrices, dof² values (row-major) per row.
+pub fn mass_matrix_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+    let n = model.dof();
+    prepare(model, rows, out, n * n)?;
+    for_each_row(rows, out, n * n, |_, q, o| crba_unchecked(model, q, o));
+    Ok(())
+}
+
+/// C(q, q̇) q̇ + g(q), dof values per row.
+pub fn nonlinear_effects_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    g: Vec3,
+    out: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    prepare(model, rows, out, n)?;
+    check_width(model, "qd", qd)?;
+    check_finite("g", &g)?;
+    for_each_row(rows, out, n, |r, q, o| {
+        nonlinear_effects_unchecked(model, q, qd.row(r), g, o)
+    });
+    Ok(())
+}
+
+/// Coriolis matrices C(q, q̇), dof² values (row-major) per row.
+pub fn coriolis_matrix_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    out: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    prepare(model, rows, out, n * n)?;
+    check_width(model, "qd", qd)?;
+    for_each_row(rows, out, n * n, |r, q, o| {
+        coriolis_unchecked(model, q, qd.row(r), o)
+    });
+    Ok(())
+}
+
+/// Forward dynamics q̈, dof values per row; fails naming the first row where the
+/// mass matrix is singular.
+pub fn forward_dynamics_batch(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    tau: &PerRow<'_>,
+    g: Vec3,
+    out: &mut [f64],
+) -> Result<()> {
+    let n = model.dof();
+    prepare(model, rows, out, n)?;
+    check_width(model, "qd", qd)?;
+    check_width(model, "tau", tau)?;
+    check_finite("g", &g)?;
+    for_each_row(rows, out, n, |r, q, o| {
+        aba_unchecked(model, q, qd.row(r), tau.row(r), g, o)
+    });
+    match out.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => {
+            let row = k / n.max(1);
+            check_accelerations(model, &out[row * n..(row + 1) * n], Some(row))
+        }
+    }
+}

@@ -1,0 +1,272 @@
+//! Dynamics on `Robot`: inverse and forward dynamics, the mass and Coriolis matrices,
+//! the bodies' inertias and the effort, velocity and acceleration limits. Every
+//! per-joint input (qd, qdd, tau) and the wrench is one row for all configurations
+//! or one row per configuration, shaped like q.
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+
+use nutarm_core::algo::dynamics::batch::{self, PerRow};
+use nutarm_core::algo::Frame;
+use nutarm_core::{Model, MotionLimits};
+
+use crate::convert::{leading_shape, new_array, read, shape_str, Values};
+use crate::errors::{OrPy, ShapeError};
+use crate::robot::{gravity_vector, Configs, Robot};
+
+/// Reads an input of `width` values per configuration: (width,) or the shape of q's
+/// leading axes followed by (width,).
+fn per_row<'py>(
+    obj: &Bound<'py, PyAny>,
+    what: &str,
+    width: usize,
+    expected: &str,
+    c: &Configs<'_>,
+) -> PyResult<Values<'py>> {
+    let v = read(obj, what)?;
+    let lead = leading_shape(&v.shape(), width, what, expected)?;
+    if !lead.is_empty() && lead != c.lead {
+        return Err(ShapeError::new_err(format!(
+            "{what} has shape {} but q has leading shape {}: give one row ({width},) or one per configuration",
+            shape_str(&v.shape()),
+            shape_str(&c.lead)
+        )));
+    }
+    Ok(v)
+}
+
+/// The count of configurations, for `PerRow`.
+fn count(c: &Configs<'_>) -> usize {
+    c.lead.iter().product()
+}
+
+/// A per-joint input checked for the batch.
+fn joint_rows<'a>(
+    model: &Model,
+    what: &str,
+    v: &'a Values<'_>,
+    c: &Configs<'_>,
+) -> PyResult<PerRow<'a>> {
+    PerRow::new(what, v.as_slice(), model.dof(), count(c)).or_py()
+}
+
+/// Limits from an optional sequence, one per joint; `None` keeps `own`.
+fn limit_list(
+    model: &Model,
+    what: &str,
+    given: Option<Vec<Option<f64>>>,
+    own: impl Fn(&MotionLimits) -> f64,
+) -> PyResult<Vec<f64>> {
+    match given {
+        None => Ok(model.motion_limits().iter().map(own).collect()),
+        Some(v) => {
+            model.check_len(what, v.len()).or_py()?;
+            Ok(v.into_iter().map(|x| x.unwrap_or(f64::INFINITY)).collect())
+        }
+    }
+}
+
+/// The model with these effort, velocity and acceleration limits (`None`: keep the
+/// model's own; a `None` entry: unlimited).
+pub fn with_motion_limits(
+    model: Model,
+    efforts: Option<Vec<Option<f64>>>,
+    velocities: Option<Vec<Option<f64>>>,
+    accelerations: Option<Vec<Option<f64>>>,
+) -> PyResult<Model> {
+    let e = limit_list(&model, "efforts", efforts, |l| l.effort)?;
+    let v = limit_list(&model, "velocities", velocities, |l| l.velocity)?;
+    let a = limit_list(&model, "accelerations", accelerations, |l| l.acceleration)?;
+    let limits = (0..model.dof())
+        .map(|i| MotionLimits {
+            effort: e[i],
+            velocity: v[i],
+            acceleration: a[i],
+        })
+        .collect();
+    model.with_motion_limits(limits).or_py()
+}
+
+impl Robot {
+    fn limit_array<'py>(
+        &self,
+        py: Python<'py>,
+        pick: impl Fn(&MotionLimits) -> f64,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let limits = self.model.motion_limits();
+        new_array(py, &[limits.len()], |out| {
+            out.iter_mut().zip(limits).for_each(|(o, l)| *o = pick(l));
+            Ok(())
+        })
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// Effort limits per joint (N·m, N for prismatic joints), `inf` where unlimited.
+    #[getter]
+    fn effort_limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        self.limit_array(py, |l| l.effort)
+    }
+
+    /// Velocity limits per joint (rad/s or m/s), `inf` where unlimited.
+    #[getter]
+    fn velocity_limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        self.limit_array(py, |l| l.velocity)
+    }
+
+    /// Acceleration limits per joint (rad/s² or m/s²), `inf` where unlimited.
+    #[getter]
+    fn acceleration_limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        self.limit_array(py, |l| l.acceleration)
+    }
+
+    /// The rigid bodies as (link, mass in kg, centre of mass, 3×3 rotational inertia
+    /// about the centre of mass in kg·m²), both in the link's frame; link 0 is the base.
+    #[getter]
+    #[allow(clippy::type_complexity)]
+    fn inertias(&self) -> Vec<(usize, f64, [f64; 3], [[f64; 3]; 3])> {
+        self.model
+            .bodies()
+            .iter()
+            .map(|b| (b.link, b.inertia.mass, b.inertia.com, b.inertia.rotational))
+            .collect()
+    }
+
+    /// The same chain with other effort, velocity or acceleration limits: a sequence of
+    /// one value per joint (`None` or `inf` in it: unlimited); an argument left `None`
+    /// keeps the robot's own.
+    #[pyo3(signature = (*, efforts = None, velocities = None, accelerations = None))]
+    fn with_motion_limits(
+        &self,
+        efforts: Option<Vec<Option<f64>>>,
+        velocities: Option<Vec<Option<f64>>>,
+        accelerations: Option<Vec<Option<f64>>>,
+    ) -> PyResult<Robot> {
+        let model = (*self.model).clone();
+        Ok(Robot::wrap(with_motion_limits(
+            model,
+            efforts,
+            velocities,
+            accelerations,
+        )?))
+    }
+
+    /// Inverse dynamics (recursive Newton–Euler), shape (..., dof): the efforts τ = M q̈
+    /// + C q̇ + g(q) that give the motion, under gravity `g` (a magnitude along −z,
+    /// default 9.81 m/s², or a 3-vector). With `wrench` F = (m, f), the wrench the tool
+    /// applies to its environment expressed in `frame` as for `jacobian`, τ gains Jᵀ F.
+    #[pyo3(signature = (q, qd, qdd, g = None, *, wrench = None, frame = "space", limits = "warn"))]
+    #[allow(clippy::too_many_arguments)]
+    fn inverse_dynamics<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        g: Option<&Bound<'py, PyAny>>,
+        wrench: Option<&Bound<'py, PyAny>>,
+        frame: &str,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let (g, frame): (_, Frame) = (gravity_vector(g)?, frame.parse().or_py()?);
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof();
+        let joints = format!("the arm has {n} joints");
+        let (qd, qdd) = (
+            per_row(qd, "qd", n, &joints, &c)?,
+            per_row(qdd, "qdd", n, &joints, &c)?,
+        );
+        let w = match wrench {
+            Some(w) => Some(per_row(w, "wrench", 6, "a wrench has 6 values (m, f)", &c)?),
+            None => None,
+        };
+        let (qd, qdd) = (
+            joint_rows(&self.model, "qd", &qd, &c)?,
+            joint_rows(&self.model, "qdd", &qdd, &c)?,
+        );
+        let w = match &w {
+            Some(w) => Some(PerRow::new("wrench", w.as_slice(), 6, count(&c)).or_py()?),
+            None => None,
+        };
+        self.run_batch(q.py(), &c, &[n], move |m, rows, o| {
+            batch::inverse_dynamics_batch(m, rows, &qd, &qdd, g, w.as_ref().map(|w| (w, frame)), o)
+        })
+    }
+
+    /// The joint-space mass matrix M(q) (composite rigid body), shape (..., dof, dof).
+    #[pyo3(signature = (q, *, limits = "warn"))]
+    fn mass_matrix<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof();
+        self.run_batch(q.py(), &c, &[n, n], batch::mass_matrix_batch)
+    }
+
+    /// C(q, q̇) q̇ + g(q), shape (..., dof): inverse dynamics at q̈ = 0.
+    #[pyo3(signature = (q, qd, g = None, *, limits = "warn"))]
+    fn nonlinear_effects<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        g: Option<&Bound<'py, PyAny>>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let g = gravity_vector(g)?;
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof();
+        let qd = per_row(qd, "qd", n, &format!("the arm has {n} joints"), &c)?;
+        let qd = joint_rows(&self.model, "qd", &qd, &c)?;
+        self.run_batch(q.py(), &c, &[n], move |m, rows, o| {
+            batch::nonlinear_effects_batch(m, rows, &qd, g, o)
+        })
+    }
+
+    /// The Coriolis matrix C(q, q̇), shape (..., dof, dof), with C q̇ the velocity-product
+    /// efforts and Ṁ − 2C skew-symmetric (Pinocchio's `computeCoriolisMatrix`).
+    #[pyo3(signature = (q, qd, *, limits = "warn"))]
+    fn coriolis_matrix<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof();
+        let qd = per_row(qd, "qd", n, &format!("the arm has {n} joints"), &c)?;
+        let qd = joint_rows(&self.model, "qd", &qd, &c)?;
+        self.run_batch(q.py(), &c, &[n, n], move |m, rows, o| {
+            batch::coriolis_matrix_batch(m, rows, &qd, o)
+        })
+    }
+
+    /// Forward dynamics (articulated body), shape (..., dof): the accelerations q̈ that
+    /// the efforts `tau` give at (q, q̇) under gravity `g`.
+    #[pyo3(signature = (q, qd, tau, g = None, *, limits = "warn"))]
+    fn forward_dynamics<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        g: Option<&Bound<'py, PyAny>>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let g = gravity_vector(g)?;
+        let c = self.configs(q, limits)?;
+        let n = self.model.dof();
+        let joints = format!("the arm has {n} joints");
+        let (qd, tau) = (
+            per_row(qd, "qd", n, &joints, &c)?,
+            per_row(tau, "tau", n, &joints, &c)?,
+        );
+        let (qd, tau) = (
+            joint_rows(&self.model, "qd", &qd, &c)?,
+            joint_rows(&self.model, "tau", &tau, &c)?,
+        );
+        self.run_batch(q.py(), &c, &[n], move |m, rows, o| {
+            batch::forward_dynamics_batch(m, rows, &qd, &tau, g, o)
+        })
+    }
+}
