@@ -1,0 +1,338 @@
+//! Dynamics against physical identities and closed forms, on random chains of every
+//! joint kind with random rigid bodies (rotational inertia included):
+//! M symmetric positive definite; τ = M q̈ + n; forward(inverse(q̈)) = q̈; Ṁ − 2C
+//! skew-symmetric (Ṁ by central differences along q̇); C q̇ + g = n; q̇ = q̈ = 0 gives the
+//! statics' gravity torques and, with a tool wrench, τ = g(q) + Jᵀ F; ½ q̇ᵀ M q̇ equals
+//! the bodies' kinetic energy from link twists found by differencing FK. Tolerances are
+//! stated per test (relative to the scale of the compared quantity).
+
+#![allow(clippy::needless_range_loop)] // index loops compare matrices entry by entry
+
+mod common;
+
+use common::*;
+use nutarm_core::algo::{self, Frame, ToolWrench};
+use nutarm_core::lie::{cross, dot, Se3};
+use nutarm_core::{Body, Inertia, Joint, JointKind, Model, PointMass};
+use proptest::prelude::*;
+
+const G: [f64; 3] = [0.0, 0.0, -9.81];
+
+/// A random chain whose links carry random rigid bodies: mass, offset centre and a
+/// rotational inertia tr(S)E − S for S = A Aᵀ (every such matrix is a body's).
+fn chain_with_bodies() -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>, Vec<f64>)> {
+    random_chain().prop_flat_map(|(model, q)| {
+        let n = model.dof();
+        let body = (
+            0.1..2.0f64,
+            prop::array::uniform3(-0.5..0.5f64),
+            prop::array::uniform9(-0.6..0.6f64),
+        );
+        (
+            Just((model, q)),
+            prop::collection::vec(body, n),
+            prop::collection::vec(-2.0..2.0f64, n),
+            prop::collection::vec(-2.0..2.0f64, n),
+        )
+            .prop_map(|((model, q), bodies, qd, qdd)| {
+                let bodies = bodies
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, (mass, com, a))| Body {
+                        link: i + 1,
+                        inertia: Inertia {
+                            mass,
+                            com,
+                            rotational: rotational_from(a),
+                        },
+                    })
+                    .collect();
+                (model.with_bodies(bodies).unwrap(), q, qd, qdd)
+            })
+    })
+}
+
+fn rotational_from(a: [f64; 9]) -> [[f64; 3]; 3] {
+    let row = |r: usize| [a[3 * r], a[3 * r + 1], a[3 * r + 2]];
+    let s: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| dot(row(r), row(c))));
+    let tr = s[0][0] + s[1][1] + s[2][2];
+    std::array::from_fn(|r| std::array::from_fn(|c| if r == c { tr } else { 0.0 } - s[r][c]))
+}
+
+fn rnea(m: &Model, q: &[f64], qd: &[f64], qdd: &[f64], g: [f64; 3]) -> Vec<f64> {
+    let mut out = vec![0.0; m.dof()];
+    algo::inverse_dynamics(m, q, qd, qdd, g, None, &mut out).unwrap();
+    out
+}
+
+fn mass(m: &Model, q: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; m.dof() * m.dof()];
+    algo::mass_matrix(m, q, &mut out).unwrap();
+    out
+}
+
+fn nle(m: &Model, q: &[f64], qd: &[f64], g: [f64; 3]) -> Vec<f64> {
+    let mut out = vec![0.0; m.dof()];
+    algo::nonlinear_effects(m, q, qd, g, &mut out).unwrap();
+    out
+}
+
+fn coriolis(m: &Model, q: &[f64], qd: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; m.dof() * m.dof()];
+    algo::coriolis_matrix(m, q, qd, &mut out).unwrap();
+    out
+}
+
+fn mat_vec(a: &[f64], x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    (0..n)
+        .map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum())
+        .collect()
+}
+
+fn scale(v: &[f64]) -> f64 {
+    v.iter().fold(1.0f64, |a, x| a.max(x.abs()))
+}
+
+fn assert_close(a: &[f64], b: &[f64], tol: f64, what: &str) {
+    let s = scale(b);
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            (x - y).abs() <= tol * s,
+            "{what}[{k}]: {x} vs {y} (scale {s})"
+        );
+    }
+}
+
+/// Cholesky succeeds with pivots above `eps` times the largest diagonal entry.
+fn positive_definite(m: &[f64], n: usize, eps: f64) -> bool {
+    let mut l = vec![0.0f64; n * n];
+    let top = (0..n).map(|i| m[i * n + i]).fold(0.0f64, f64::max);
+    for j in 0..n {
+        let d = m[j * n + j] - (0..j).map(|k| l[j * n + k].powi(2)).sum::<f64>();
+        if d <= eps * top {
+            return false;
+        }
+        l[j * n + j] = d.sqrt();
+        for i in j + 1..n {
+            let s = m[i * n + j] - (0..j).map(|k| l[i * n + k] * l[j * n + k]).sum::<f64>();
+            l[i * n + j] = s / l[j * n + j];
+        }
+    }
+    true
+}
+
+proptest! {
+    #![proptest_config(config(200))]
+
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite((m, q, _, _) in chain_with_bodies()) {
+        let n = m.dof();
+        let mm = mass(&m, &q);
+        for i in 0..n {
+            for j in 0..n {
+                prop_assert!((mm[i * n + j] - mm[j * n + i]).abs() <= 1e-12 * scale(&mm));
+            }
+        }
+        prop_assert!(positive_definite(&mm, n, 1e-12));
+    }
+
+    /// 1e-10 relative: the three algorithms share only the model.
+    #[test]
+    fn inverse_is_mass_matrix_times_acceleration_plus_bias((m, q, qd, qdd) in chain_with_bodies()) {
+        let tau = rnea(&m, &q, &qd, &qdd, G);
+        let mq = mat_vec(&mass(&m, &q), &qdd);
+        let n_ = nle(&m, &q, &qd, G);
+        let sum: Vec<f64> = mq.iter().zip(&n_).map(|(a, b)| a + b).collect();
+        assert_close(&tau, &sum, 1e-10, "τ − (M q̈ + n)");
+    }
+
+    /// ABA and RNEA invert each other; 1e-8 relative to q̈ (M's conditioning enters).
+    #[test]
+    fn forward_dynamics_inverts_inverse_dynamics((m, q, qd, qdd) in chain_with_bodies()) {
+        let tau = rnea(&m, &q, &qd, &qdd, G);
+        let mut back = vec![0.0; m.dof()];
+        algo::forward_dynamics(&m, &q, &qd, &tau, G, &mut back).unwrap();
+        assert_close(&back, &qdd, 1e-8, "q̈");
+    }
+
+    /// Ṁ − 2C is skew-symmetric and C q̇ = n − g; Ṁ by central differences along q̇
+    /// (h = 1e-6, error O(h²) against values of order 1: 1e-6 relative).
+    #[test]
+    fn coriolis_matrix_is_consistent((m, q, qd, _) in chain_with_bodies()) {
+        let n = m.dof();
+        let h = 1e-6;
+        let shifted = |s: f64| -> Vec<f64> { q.iter().zip(&qd).map(|(a, b)| a + s * b).collect() };
+        let (mp, mn) = (mass(&m, &shifted(h)), mass(&m, &shifted(-h)));
+        let c = coriolis(&m, &q, &qd);
+        let n_dot: Vec<f64> = mp.iter().zip(&mn).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+        let s = scale(&n_dot).max(scale(&c));
+        for i in 0..n {
+            for j in 0..n {
+                let a = n_dot[i * n + j] - 2.0 * c[i * n + j];
+                let b = n_dot[j * n + i] - 2.0 * c[j * n + i];
+                prop_assert!((a + b).abs() <= 1e-6 * s, "(Ṁ − 2C) + (Ṁ − 2C)ᵀ at {i},{j}: {}", a + b);
+            }
+        }
+        let cqd = mat_vec(&c, &qd);
+        let bias: Vec<f64> = nle(&m, &q, &qd, [0.0; 3]);
+        assert_close(&cqd, &bias, 1e-10, "C q̇ − (n − g)");
+    }
+
+    /// At rest the dynamics are the statics: gravity torques, and with a tool wrench
+    /// g(q) + Jᵀ F in every frame. 1e-10 relative.
+    #[test]
+    fn at_rest_dynamics_is_statics((m, q, _, _) in chain_with_bodies(), w in prop::array::uniform6(-5.0..5.0f64)) {
+        let zero = vec![0.0; m.dof()];
+        let mut g = vec![0.0; m.dof()];
+        algo::gravity_torques(&m, &q, G, &mut g).unwrap();
+        assert_close(&rnea(&m, &q, &zero, &zero, G), &g, 1e-10, "τ(q̇ = q̈ = 0) − g(q)");
+        for frame in [Frame::Space, Frame::Body, Frame::World] {
+            let mut statics = vec![0.0; m.dof()];
+            algo::joint_torques(&m, &q, w, frame, &mut statics).unwrap();
+            let expected: Vec<f64> = statics.iter().zip(&g).map(|(a, b)| a + b).collect();
+            let mut tau = vec![0.0; m.dof()];
+            let tool = Some(ToolWrench { wrench: w, frame });
+            algo::inverse_dynamics(&m, &q, &zero, &zero, G, tool, &mut tau).unwrap();
+            assert_close(&tau, &expected, 1e-10, "τ − (g + Jᵀ F)");
+        }
+    }
+
+    /// ½ q̇ᵀ M q̇ = Σ ½ (m |v_c|² + ωᵀ I_c ω) with each link's body twist (ω, v) from
+    /// central differences of FK: log(T(q − h q̇)⁻¹ T(q + h q̇)) / 2h (error O(h²), 1e-7).
+    #[test]
+    fn kinetic_energy_from_link_twists((m, q, qd, _) in chain_with_bodies()) {
+        let n = m.dof();
+        let h = 1e-5;
+        let frames = |s: f64| {
+            let qs: Vec<f64> = q.iter().zip(&qd).map(|(a, b)| a + s * b).collect();
+            let mut f = vec![Se3::IDENTITY; n + 1];
+            algo::fk_frames(&m, &qs, &mut f).unwrap();
+            f
+        };
+        let (fp, fm) = (frames(h), frames(-h));
+        let mut energy = 0.0;
+        for b in m.bodies() {
+            let k = b.link - 1;
+            let t = fm[k].inverse().compose(&fp[k]).log();
+            let w: [f64; 3] = std::array::from_fn(|i| t.w[i] / (2.0 * h));
+            let v: [f64; 3] = std::array::from_fn(|i| t.v[i] / (2.0 * h));
+            let i = &b.inertia;
+            let wc = cross(w, i.com);
+            let vc = [v[0] + wc[0], v[1] + wc[1], v[2] + wc[2]];
+            let iw: [f64; 3] = std::array::from_fn(|r| dot(i.rotational[r], w));
+            energy += 0.5 * (i.mass * dot(vc, vc) + dot(w, iw));
+        }
+        let mq = mat_vec(&mass(&m, &q), &qd);
+        let quadratic = 0.5 * dot_n(&qd, &mq);
+        prop_assert!((quadratic - energy).abs() <= 1e-7 * energy.max(1.0), "{quadratic} vs {energy}");
+    }
+}
+
+fn dot_n(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// One joint about or along +z carrying a point mass at (r, 0, 0).
+fn one_joint(kind: JointKind, r: f64, mass: f64) -> Model {
+    let joint = Joint {
+        name: "j".into(),
+        kind,
+        placement: Se3::IDENTITY,
+        axis: [0.0, 0.0, 1.0],
+        limits: [f64::NEG_INFINITY, f64::INFINITY],
+    };
+    let masses = vec![PointMass {
+        link: 1,
+        mass,
+        com: [r, 0.0, 0.0],
+    }];
+    Model::new(vec![joint], Se3::IDENTITY, masses).unwrap()
+}
+
+#[test]
+fn pendulum_in_a_vertical_plane_has_its_closed_form() {
+    // Axis +z, gravity along −y: height y = r sin q, τ = m r² q̈ + m g r cos q.
+    let (r, mass_, g) = (0.7, 1.3, 9.81);
+    let m = one_joint(JointKind::Revolute, r, mass_);
+    for (q, qd, qdd) in [
+        (0.3, 1.0, -2.0),
+        (-2.0, 0.0, 0.5),
+        (std::f64::consts::PI, 3.0, 0.0),
+    ] {
+        let tau = rnea(&m, &[q], &[qd], &[qdd], [0.0, -g, 0.0])[0];
+        let expected = mass_ * r * r * qdd + mass_ * g * r * q.cos();
+        assert!((tau - expected).abs() < 1e-12, "{tau} vs {expected}");
+    }
+}
+
+#[test]
+fn slider_and_screw_have_their_closed_forms() {
+    // A slider along z lifts its mass: τ = m (q̈ + g).
+    let m = one_joint(JointKind::Prismatic, 0.4, 2.0);
+    let tau = rnea(&m, &[0.3], &[5.0], &[1.5], G)[0];
+    assert!((tau - 2.0 * (1.5 + 9.81)).abs() < 1e-12, "{tau}");
+    // A screw of pitch p: the mass at radius r moves r q̇ around and p q̇ up, so
+    // M = m (r² + p²) and the weight costs m g p; the Coriolis term is 0.
+    let (p, r, mass_) = (0.05, 0.4, 2.0);
+    let m = one_joint(JointKind::Helical { pitch: p }, r, mass_);
+    let tau = rnea(&m, &[0.3], &[5.0], &[1.5], G)[0];
+    let expected = mass_ * (r * r + p * p) * 1.5 + mass_ * 9.81 * p;
+    assert!((tau - expected).abs() < 1e-12, "{tau} vs {expected}");
+}
+
+#[test]
+fn a_joint_that_moves_no_mass_is_named_by_forward_dynamics() {
+    let m = one_joint(JointKind::Revolute, 0.0, 1.0);
+    let mut out = [0.0];
+    let err = algo::forward_dynamics(&m, &[0.0], &[0.0], &[1.0], G, &mut out).unwrap_err();
+    assert!(err.to_string().contains("joint 0 ('j')"), "{err}");
+}
+
+#[test]
+fn bad_inputs_are_named() {
+    let m = nut_arm();
+    let mut out = [0.0; 4];
+    let e = algo::inverse_dynamics(
+        &m,
+        &[0.0; 4],
+        &[0.0, f64::NAN, 0.0, 0.0],
+        &[0.0; 4],
+        G,
+        None,
+        &mut out,
+    );
+    assert_eq!(
+        e.unwrap_err().to_string(),
+        "qd[1] = NaN: values must be finite"
+    );
+    let e = algo::inverse_dynamics(&m, &[0.0; 4], &[0.0; 3], &[0.0; 4], G, None, &mut out);
+    assert_eq!(
+        e.unwrap_err().to_string(),
+        "qd has 3 values, the arm has 4 joints"
+    );
+    let e = algo::mass_matrix(&m, &[0.0; 4], &mut out);
+    assert!(e.unwrap_err().to_string().contains("needs 16"));
+}
+
+#[test]
+fn inertias_validate_and_combine() {
+    let bad = Inertia {
+        mass: 1.0,
+        com: [0.0; 3],
+        rotational: [[3.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    };
+    assert!(bad
+        .validate("b")
+        .unwrap_err()
+        .to_string()
+        .contains("none exceeds"));
+    // Two point masses of 1 kg at ±x: one body of 2 kg at 0 with I_yy = I_zz = 2.
+    let two = Inertia::point(1.0, [1.0, 0.0, 0.0]).combined(&Inertia::point(1.0, [-1.0, 0.0, 0.0]));
+    assert_eq!(two.mass, 2.0);
+    assert_eq!(two.com, [0.0; 3]);
+    assert_eq!(
+        two.rotational,
+        [[0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]
+    );
+}
