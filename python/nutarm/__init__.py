@@ -41,4 +41,4 @@ __all__ = [
     "nut_arm",
 ]
 
-from nutarm import models  # noqa: E402, F401  (a submodule; it needs the names above)
+from nutarm import lie, models  # noqa: E402, F401  (submodules; they need the names above)

@@ -224,6 +224,26 @@ class Robot:
         limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., dof): q̈ = M⁻¹ (τ − C q̇ − g(q))."""
+    def with_tool(self, tip_T_tool: ArrayLike) -> Robot:
+        """The same chain, its tool frame moved by tip_T_tool (4×4) in the old one."""
+    def manipulability(
+        self,
+        q: ArrayLike,
+        frame: Frame = "world",
+        rows: Literal["all", "angular", "linear"] = "all",
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(...): Yoshikawa's ∏σ of the Jacobian's rows (√det(J Jᵀ) for dof ≥ rows)."""
+    def inverse_condition_number(
+        self,
+        q: ArrayLike,
+        length: float,
+        frame: Frame = "world",
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(...): σ_min / σ_max of the length-normalised Jacobian."""
     def with_masses(
         self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
     ) -> Robot:
@@ -305,3 +325,13 @@ def nut_arm(
     velocities: Sequence[float | None] | None = None,
     accelerations: Sequence[float | None] | None = None,
 ) -> Robot: ...
+
+def se3_exp(xi: ArrayLike) -> FloatArray: ...
+def se3_log(t: ArrayLike) -> FloatArray: ...
+def so3_exp(omega: ArrayLike) -> FloatArray: ...
+def so3_log(r: ArrayLike) -> FloatArray: ...
+def adjoint(t: ArrayLike) -> FloatArray: ...
+def rpy_to_rotation(rpy: ArrayLike) -> FloatArray: ...
+def rotation_to_rpy(r: ArrayLike) -> FloatArray: ...
+def quaternion_to_rotation(q: ArrayLike) -> FloatArray: ...
+def rotation_to_quaternion(r: ArrayLike) -> FloatArray: ...

@@ -12,7 +12,7 @@ use crate::errors::{to_py, ModelError, OrPy, ShapeError};
 use crate::robot::Robot;
 
 /// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
-fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
+pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     let v = read(obj, what)?;
     if v.shape() != [4, 4] {
         return Err(ShapeError::new_err(format!(

@@ -6,6 +6,8 @@ mod convert;
 mod dynamics;
 mod errors;
 mod ik;
+mod kinematics;
+mod lie;
 mod robot;
 mod urdf;
 
@@ -16,6 +18,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<robot::Robot>()?;
     ik::register(m)?;
+    lie::register(m)?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

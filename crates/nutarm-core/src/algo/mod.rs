@@ -5,6 +5,7 @@ pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod measures;
 mod scratch;
 pub mod statics;
 
@@ -13,4 +14,5 @@ pub use dynamics::{
 };
 pub use fk::{fk, fk_frames};
 pub use jacobian::{jacobian, space_columns, Frame};
+pub use measures::{inverse_condition_number, manipulability, Rows6};
 pub use statics::{gravity_torques, joint_torques, potential_energy};

@@ -3,10 +3,12 @@
 //! Conventions follow Lynch & Park, *Modern Robotics*: a twist is (ω, v) and a wrench
 //! is (m, f), both as 6-vectors with the angular part first.
 
+mod angles;
 mod se3;
 mod so3;
 mod vec3;
 
+pub use angles::{quaternion_of, rotation_of_quaternion, rotation_of_rpy, rpy_of};
 pub(crate) use se3::se3_rotation_det;
 pub use se3::{adjoint, Se3, Twist, Wrench};
 pub use so3::{exp_so3, log_so3, orthonormality_error, Mat3};

@@ -106,14 +106,10 @@ impl Se3 {
 
     /// Rotation from roll-pitch-yaw angles, R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF rule).
     pub fn from_rpy(xyz: Vec3, rpy: Vec3) -> Self {
-        let rot = mat_mul(
-            &so3::rotation_about([0.0, 0.0, 1.0], rpy[2]),
-            &mat_mul(
-                &so3::rotation_about([0.0, 1.0, 0.0], rpy[1]),
-                &so3::rotation_about([1.0, 0.0, 0.0], rpy[0]),
-            ),
-        );
-        Se3 { rot, trans: xyz }
+        Se3 {
+            rot: super::angles::rotation_of_rpy(rpy),
+            trans: xyz,
+        }
     }
 
     #[inline]

@@ -51,7 +51,7 @@ pub struct Model {
 const ROTATION_TOLERANCE: f64 = 1e-9;
 
 /// Fails unless `t` is a finite rigid transform whose rotation block is a rotation.
-pub(crate) fn check_pose(what: &str, t: &Se3) -> Result<()> {
+pub fn check_pose(what: &str, t: &Se3) -> Result<()> {
     let flat: Vec<f64> = t
         .rot
         .iter()
@@ -150,6 +150,15 @@ impl Model {
             })
             .collect();
         self.bodies = bodies;
+        Ok(self)
+    }
+
+    /// The same chain with a tool further on: the new tool frame is `tip_T_tool` in the
+    /// old one's (a gripper's fingertip, a socket's end).
+    pub fn with_tool(mut self, tip_t_tool: &Se3) -> Result<Model> {
+        check_pose("the tool offset", tip_t_tool)?;
+        self.tool = self.tool.compose(tip_t_tool);
+        self.tool_offset = Offset::of(&self.tool);
         Ok(self)
     }
 

@@ -12,7 +12,7 @@
 mod dynamics;
 
 use crate::error::{Error, Result};
-use crate::lie::{Mat3, Se3, Vec3};
+use crate::lie::{rpy_of, Se3};
 use crate::model::{JointKind, Model};
 
 /// The URDF text of `model`, with `<robot name="{name}">`.
@@ -87,33 +87,8 @@ fn origin(t: &Se3) -> String {
     format!(
         "<origin xyz=\"{}\" rpy=\"{}\"/>",
         numbers(&t.trans),
-        numbers(&rpy(&t.rot))
+        numbers(&rpy_of(&t.rot))
     )
-}
-
-/// Roll, pitch, yaw with R = Rz(yaw) Ry(pitch) Rx(roll). At pitch = ±90° only
-/// roll ∓ yaw is determined; yaw is then taken as 0.
-///
-/// Every other R has two solutions, (r, p, y) and (r + π, π − p, y + π). Of the two the
-/// one with the smaller |roll| + |yaw| is written: a turn about y alone then reads back
-/// as one (rpy = (0, 2, 0), not (π, π − 2, π), whose sin π = 1.2e-16 would leak into
-/// the other axes).
-fn rpy(r: &Mat3) -> Vec3 {
-    use std::f64::consts::PI;
-    let cos_pitch = r[0][0].hypot(r[1][0]);
-    let pitch = (-r[2][0]).atan2(cos_pitch);
-    if cos_pitch < 1e-12 {
-        return [(-r[1][2]).atan2(r[1][1]), pitch, 0.0];
-    }
-    let (roll, yaw) = (r[2][1].atan2(r[2][2]), r[1][0].atan2(r[0][0]));
-    let flip = |a: f64| if a > 0.0 { a - PI } else { a + PI };
-    let other = [flip(roll), (PI - pitch.abs()).copysign(pitch), flip(yaw)];
-    // The margin keeps the usual solution (pitch within ±90°) in ties.
-    if other[0].abs() + other[2].abs() + 1e-9 < roll.abs() + yaw.abs() {
-        other
-    } else {
-        [roll, pitch, yaw]
-    }
 }
 
 fn numbers(v: &[f64]) -> String {
