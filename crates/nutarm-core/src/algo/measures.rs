@@ -82,10 +82,9 @@ fn singular_values(cols: &mut [[f64; 6]], m: usize, sigma: &mut [f64]) {
                 let t = sign / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
                 let cs = 1.0 / (1.0 + t * t).sqrt();
                 let sn = cs * t;
-                for k in 0..m {
-                    let (x, y) = (cols[i][k], cols[j][k]);
-                    cols[i][k] = cs * x - sn * y;
-                    cols[j][k] = sn * x + cs * y;
+                let (head, tail) = cols.split_at_mut(j);
+                for (x, y) in head[i][..m].iter_mut().zip(&mut tail[0][..m]) {
+                    (*x, *y) = (cs * *x - sn * *y, sn * *x + cs * *y);
                 }
             }
         }
