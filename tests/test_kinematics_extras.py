@@ -125,3 +125,48 @@ def test_lie_corner_cases_and_errors():
         lie.quaternion_to_rotation([0, 0, 0, 0])
     with pytest.raises(nutarm.ShapeError, match=r"xi has shape \(5,\), it needs \(6,\)"):
         lie.exp(np.zeros(5))
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5"])
+def test_link_poses_and_jacobians_match_pinocchio(name):
+    from test_pinocchio import pin_chain, pin_q, swap
+
+    relative, tip = ARMS[name]
+    path = erd_robots() / relative
+    robot = ROBOTS[name]
+    model, _ = pin_chain(path, tip, robot.joint_names)
+    data = model.createData()
+    frames = {"space": pin.WORLD, "body": pin.LOCAL, "world": pin.LOCAL_WORLD_ALIGNED}
+    links = [n for n in robot.link_names if model.existFrame(n)]
+    assert len(links) >= robot.dof
+    q = configs(robot, 10, 4)
+    for link in links:
+        fid = model.getFrameId(link)
+        poses = robot.fk(q, link=link)
+        jac = {f: robot.jacobian(q, f, link=link) for f in frames}
+        for k in range(len(q)):
+            pq = pin_q(model, q[k])
+            pin.computeJointJacobians(model, data, pq)
+            pin.updateFramePlacements(model, data)
+            np.testing.assert_allclose(poses[k], data.oMf[fid].homogeneous, rtol=0, atol=1e-12)
+            for f, ref in frames.items():
+                j = swap(pin.getFrameJacobian(model, data, fid, ref))
+                np.testing.assert_allclose(jac[f][k], j, rtol=0, atol=1e-12)
+
+
+def test_the_tool_is_a_link_and_unknown_links_are_named():
+    q = configs(ARM, 5, 6)
+    assert ARM.link_names == ["link0", "link1", "link2", "link3", "link4", "tool"]
+    np.testing.assert_array_equal(ARM.fk(q, link="tool"), ARM.fk(q))
+    np.testing.assert_array_equal(ARM.jacobian(q, "body", link="tool"), ARM.jacobian(q, "body"))
+    # The elbow's link (moved by joint 3) does not move with joint 3's successors: none.
+    j = ARM.jacobian(q, "space", link="link3")
+    np.testing.assert_array_equal(j[..., 3], 0.0)
+    np.testing.assert_array_equal(j[..., :3], ARM.jacobian(q, "space")[..., :3])
+    shifted = ARM.with_tool(lie.exp([0, 0, 0, 0.1, 0, 0]))
+    np.testing.assert_array_equal(shifted.fk(q, link="tool"), shifted.fk(q))
+    with pytest.raises(nutarm.NutarmError, match="no link 'forearm'; its links are: link0, "):
+        ARM.fk(q, link="forearm")
+    np.testing.assert_allclose(
+        UR5.fk(q[:, :1].repeat(6, axis=1), link="tool0"), UR5.fk(q[:, :1].repeat(6, axis=1))
+    )

@@ -133,12 +133,22 @@ class Robot:
         """(link, kg, position in the link's frame); link 0 is the base."""
     def screws(self, frame: Literal["space", "body"] = "space") -> FloatArray:
         """(dof, 6) screw axes (ω, v) at home."""
-    def fk(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
-        """(..., 4, 4) tool poses for q of shape (..., dof)."""
+    @property
+    def link_names(self) -> list[str]:
+        """The link frames `fk` and `jacobian` take as link=, and "tool"."""
+    def fk(
+        self, q: ArrayLike, *, link: str | None = None, limits: LimitPolicy = "warn"
+    ) -> FloatArray:
+        """(..., 4, 4) tool (or `link`) poses for q of shape (..., dof)."""
     def fk_frames(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
         """(..., dof + 1, 4, 4): every link frame, then the tool."""
     def jacobian(
-        self, q: ArrayLike, frame: Frame = "space", *, limits: LimitPolicy = "warn"
+        self,
+        q: ArrayLike,
+        frame: Frame = "space",
+        *,
+        link: str | None = None,
+        limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., 6, dof), rows (ω, v)."""
     def joint_torques(

@@ -62,6 +62,10 @@ pub enum Error {
         joint: String,
     },
 
+    /// A link name the model does not have.
+    #[error("the arm has no link '{name}'; its links are: {known}")]
+    UnknownLink { name: String, known: String },
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),

@@ -14,4 +14,4 @@ pub mod lie;
 pub mod model;
 
 pub use error::{Error, Result};
-pub use model::{Body, Inertia, Joint, JointKind, Model, MotionLimits, PointMass};
+pub use model::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimits, PointMass};

@@ -13,6 +13,13 @@ use crate::robot::Robot;
 
 #[pymethods]
 impl Robot {
+    /// The names of the link frames that `fk(q, link=...)` and `jacobian(q, link=...)`
+    /// take: a URDF's links, else link0 (the base) … linkN; and "tool".
+    #[getter]
+    fn link_names(&self) -> Vec<String> {
+        self.model.frames().iter().map(|f| f.name.clone()).collect()
+    }
+
     /// The same chain with its tool moved: the new tool frame is `tip_T_tool` (4×4) in
     /// the current tool frame (a gripper's fingertip, a socket's end).
     #[allow(non_snake_case)] // the Python keyword reads as the pose it is

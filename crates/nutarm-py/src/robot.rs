@@ -294,14 +294,21 @@ impl Robot {
     /// `limits` says what q outside the joint limits does: "warn" (the default: the
     /// kinematics is defined there and sweeps visit it, but it is usually a slip),
     /// "raise" (JointLimitError) or "ignore".
-    #[pyo3(signature = (q, *, limits = "warn"))]
+    /// `link` names another frame than the tool's (see `link_names`).
+    #[pyo3(signature = (q, *, link = None, limits = "warn"))]
     fn fk<'py>(
         &self,
         q: &Bound<'py, PyAny>,
+        link: Option<&str>,
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch)
+        match link {
+            None => self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch),
+            Some(name) => self.run_batch(q.py(), &c, &[4, 4], move |m, r, o| {
+                algo::links::link_pose_batch(m, r, name, o)
+            }),
+        }
     }
 
     /// Every link frame and then the tool: shape (..., dof + 1, 4, 4).
@@ -323,18 +330,27 @@ impl Robot {
     /// Geometric Jacobian, shape (..., 6, dof), rows (ω, v), in a named frame:
     /// "space" (spatial twist, base frame), "body" (tool frame) or "world" (ω and the
     /// tool origin's velocity in base axes, Pinocchio's LOCAL_WORLD_ALIGNED).
-    #[pyo3(signature = (q, frame = "space", *, limits = "warn"))]
+    /// With `link`, the Jacobian of that link's frame ("body": the link frame; "world":
+    /// its origin), zero in the columns of the joints outboard of it.
+    #[pyo3(signature = (q, frame = "space", *, link = None, limits = "warn"))]
     fn jacobian<'py>(
         &self,
         q: &Bound<'py, PyAny>,
         frame: &str,
+        link: Option<&str>,
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let frame: Frame = frame.parse().or_py()?;
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[6, self.model.dof()], move |m, q, o| {
-            batch::jacobian_batch(m, q, frame, o)
-        })
+        let tail = [6, self.model.dof()];
+        match link {
+            None => self.run_batch(q.py(), &c, &tail, move |m, q, o| {
+                batch::jacobian_batch(m, q, frame, o)
+            }),
+            Some(name) => self.run_batch(q.py(), &c, &tail, move |m, q, o| {
+                algo::links::link_jacobian_batch(m, q, name, frame, o)
+            }),
+        }
     }
 
     /// τ = Jᵀ F, shape (..., dof): the joint efforts (N·m, N for prismatic joints) with

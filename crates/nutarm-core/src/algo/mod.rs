@@ -5,6 +5,7 @@ pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod links;
 pub mod measures;
 mod scratch;
 pub mod statics;

@@ -5,11 +5,13 @@
 //! unit `axis` through its own origin. A fixed `tool` transform closes the chain.
 //! PoE screws, DH tables and URDF files are doors into this form (see `build`).
 
+mod frames;
 mod inertia;
 mod joint;
 mod limits;
 mod step;
 
+pub use frames::LinkFrame;
 pub(crate) use inertia::SpatialInertia;
 pub use inertia::{Body, Inertia};
 pub use joint::{Joint, JointKind};
@@ -42,6 +44,8 @@ pub struct Model {
     /// The bodies of each moving link merged, links 1..=dof, about the link's origin.
     link_inertias: Vec<SpatialInertia>,
     motion_limits: Vec<MotionLimits>,
+    /// Named frames on the links (see `frames`).
+    frames: Vec<LinkFrame>,
     /// `joints` and `tool` sorted for the FK loop (see `step`).
     steps: Vec<Step>,
     tool_offset: Offset,
@@ -91,6 +95,7 @@ impl Model {
             tool_offset: Offset::of(&tool),
             motion_limits: vec![MotionLimits::UNLIMITED; joints.len()],
             link_inertias: vec![SpatialInertia::ZERO; joints.len()],
+            frames: frames::default_frames(joints.len(), &tool),
             joints,
             tool,
             bodies: Vec::new(),
@@ -159,7 +164,44 @@ impl Model {
         check_pose("the tool offset", tip_t_tool)?;
         self.tool = self.tool.compose(tip_t_tool);
         self.tool_offset = Offset::of(&self.tool);
+        // "tool" names the tool frame, whatever the link frames are called.
+        let tool = LinkFrame {
+            name: "tool".into(),
+            link: self.dof(),
+            offset: self.tool,
+        };
+        match self.frames.iter_mut().find(|f| f.name == "tool") {
+            Some(f) => *f = tool,
+            None => self.frames.push(tool),
+        }
         Ok(self)
+    }
+
+    /// The same chain with these named link frames (replacing the defaults).
+    pub fn with_frames(mut self, frames: Vec<LinkFrame>) -> Result<Model> {
+        for f in &frames {
+            check_pose(&format!("the frame of link '{}'", f.name), &f.offset)?;
+            if f.link > self.dof() {
+                return Err(Error::Model(format!(
+                    "link frame '{}' is on link {}, but the arm has links 0..={}",
+                    f.name,
+                    f.link,
+                    self.dof()
+                )));
+            }
+        }
+        self.frames = frames;
+        Ok(self)
+    }
+
+    /// The named frames on the links.
+    pub fn frames(&self) -> &[LinkFrame] {
+        &self.frames
+    }
+
+    /// The frame named `name`.
+    pub fn frame(&self, name: &str) -> Result<&LinkFrame> {
+        frames::find(&self.frames, name)
     }
 
     /// The same chain with these effort, velocity and acceleration limits, one per joint.

@@ -7,7 +7,7 @@ use super::parse::{Description, Motion, UrdfJoint};
 use super::UrdfChain;
 use crate::error::{Error, Result};
 use crate::lie::Se3;
-use crate::model::{Body, Inertia, Joint, JointKind, Model, MotionLimits};
+use crate::model::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimits};
 
 /// Link and joint indices of a checked description.
 struct Tree<'d> {
@@ -317,8 +317,25 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
         .collect();
     // What the chain's own checks still find (say, fixed offsets that overflow when
     // folded together) belongs to no one element: it is put on <robot>.
+    let mut frames: Vec<LinkFrame> = below
+        .iter()
+        .filter_map(|&l| {
+            let (link, offset) = rides_on[l]?;
+            let name = d.links[l].name.clone();
+            Some(LinkFrame { name, link, offset })
+        })
+        .collect();
+    if !frames.iter().any(|f| f.name == "tool") {
+        let link = joints.len();
+        frames.push(LinkFrame {
+            name: "tool".into(),
+            link,
+            offset: tool,
+        });
+    }
     Model::new(joints, tool, Vec::new())
         .and_then(|m| m.with_bodies(bodies))
+        .and_then(|m| m.with_frames(frames))
         .and_then(|m| m.with_motion_limits(motion_limits))
         .map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
 }
