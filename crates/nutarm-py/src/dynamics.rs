@@ -20,11 +20,19 @@ fn per_row<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
     width: usize,
-    expected: &str,
     c: &Configs<'_>,
 ) -> PyResult<Values<'py>> {
     let v = read(obj, what)?;
-    let lead = leading_shape(&v.shape(), width, what, expected)?;
+    if matches!(&v, Values::Flat(f) if f.len() == width) {
+        // One row, the common call: no shape list and no message to build.
+        return Ok(v);
+    }
+    let expected = if width == 6 {
+        "a wrench has 6 values (m, f)".to_string()
+    } else {
+        format!("the arm has {width} joints")
+    };
+    let lead = leading_shape(&v.shape(), width, what, &expected)?;
     if !lead.is_empty() && lead != c.lead {
         return Err(ShapeError::new_err(format!(
             "{what} has shape {} but q has leading shape {}: give one row ({width},) or one per configuration",
@@ -171,13 +179,9 @@ impl Robot {
         let (g, frame): (_, Frame) = (gravity_vector(g)?, frame.parse().or_py()?);
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        let joints = format!("the arm has {n} joints");
-        let (qd, qdd) = (
-            per_row(qd, "qd", n, &joints, &c)?,
-            per_row(qdd, "qdd", n, &joints, &c)?,
-        );
+        let (qd, qdd) = (per_row(qd, "qd", n, &c)?, per_row(qdd, "qdd", n, &c)?);
         let w = match wrench {
-            Some(w) => Some(per_row(w, "wrench", 6, "a wrench has 6 values (m, f)", &c)?),
+            Some(w) => Some(per_row(w, "wrench", 6, &c)?),
             None => None,
         };
         let (qd, qdd) = (
@@ -217,7 +221,7 @@ impl Robot {
         let g = gravity_vector(g)?;
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        let qd = per_row(qd, "qd", n, &format!("the arm has {n} joints"), &c)?;
+        let qd = per_row(qd, "qd", n, &c)?;
         let qd = joint_rows(&self.model, "qd", &qd, &c)?;
         self.run_batch(q.py(), &c, &[n], move |m, rows, o| {
             batch::nonlinear_effects_batch(m, rows, &qd, g, o)
@@ -235,7 +239,7 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        let qd = per_row(qd, "qd", n, &format!("the arm has {n} joints"), &c)?;
+        let qd = per_row(qd, "qd", n, &c)?;
         let qd = joint_rows(&self.model, "qd", &qd, &c)?;
         self.run_batch(q.py(), &c, &[n, n], move |m, rows, o| {
             batch::coriolis_matrix_batch(m, rows, &qd, o)
@@ -256,11 +260,7 @@ impl Robot {
         let g = gravity_vector(g)?;
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        let joints = format!("the arm has {n} joints");
-        let (qd, tau) = (
-            per_row(qd, "qd", n, &joints, &c)?,
-            per_row(tau, "tau", n, &joints, &c)?,
-        );
+        let (qd, tau) = (per_row(qd, "qd", n, &c)?, per_row(tau, "tau", n, &c)?);
         let (qd, tau) = (
             joint_rows(&self.model, "qd", &qd, &c)?,
             joint_rows(&self.model, "tau", &tau, &c)?,

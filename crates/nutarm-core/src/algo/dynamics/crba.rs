@@ -1,14 +1,20 @@
 //! The joint-space mass matrix by the composite rigid body algorithm (Featherstone
-//! §6.2): each link's inertia merged with everything outboard of it, then column i
-//! is the momentum of that composite moving along joint i, read by the joints inboard.
+//! §6.2), in base-frame spatial vectors: each link's inertia is carried to the base
+//! once and merged with everything outboard of it (Î_j), and then
+//!   M_ij = S_iᵀ Î_j S_j   for i ≤ j,
+//! since the bodies that joints i and j both move are those outboard of j. Compared
+//! with the link-frame recursion this needs n inertia transforms instead of n²/2
+//! wrench transforms.
 
+use crate::algo::fk::walk;
 use crate::algo::scratch::with_scratch;
-use crate::lie::Se3;
+use crate::lie::Twist;
 use crate::model::{Model, SpatialInertia};
 
 #[derive(Clone, Copy)]
 struct Link {
-    x: Se3,
+    /// Joint i's unit twist in the base frame.
+    s: Twist,
     composite: SpatialInertia,
 }
 
@@ -16,30 +22,26 @@ struct Link {
 pub(crate) fn crba_unchecked(model: &Model, q: &[f64], out: &mut [f64]) {
     let n = model.dof();
     let init = Link {
-        x: Se3::IDENTITY,
+        s: Twist::default(),
         composite: SpatialInertia::ZERO,
     };
     with_scratch(n, init, |links| {
-        let parts = model.steps().iter().zip(model.link_inertias());
-        for (i, (step, inertia)) in parts.enumerate() {
+        let inertias = model.link_inertias();
+        walk(model, q, |i, t, joint| {
             links[i] = Link {
-                x: step.move_link(&Se3::IDENTITY, q[i]),
-                composite: *inertia,
+                s: t.act_twist(joint.unit_twist()),
+                composite: inertias[i].transformed(t),
             };
-        }
-        let joints = model.joints();
-        for i in (0..n).rev() {
-            let mut f = links[i].composite.momentum(&joints[i].unit_twist());
-            out[i * n + i] = joints[i].unit_twist().power(f);
-            for j in (0..i).rev() {
-                f = links[j + 1].x.act_wrench(f);
-                let m = joints[j].unit_twist().power(f);
+        });
+        for j in (0..n).rev() {
+            if j + 1 < n {
+                links[j].composite = links[j].composite.add(&links[j + 1].composite);
+            }
+            let f = links[j].composite.momentum(&links[j].s);
+            for i in 0..=j {
+                let m = links[i].s.power(f);
                 out[i * n + j] = m;
                 out[j * n + i] = m;
-            }
-            if i > 0 {
-                let up = links[i].composite.transformed(&links[i].x);
-                links[i - 1].composite = links[i - 1].composite.add(&up);
             }
         }
     });
