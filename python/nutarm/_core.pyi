@@ -134,8 +134,13 @@ class Robot:
         """(link, kg, position in the link's frame); link 0 is the base."""
     def screws(self, frame: Literal["space", "body"] = "space") -> FloatArray:
         """(dof, 6) screw axes (ω, v) at home."""
-    def fk(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
-        """(..., 4, 4) tool poses for q of shape (..., dof)."""
+    @property
+    def link_names(self) -> list[str]:
+        """The link frames `fk` and `jacobian` take as link=, and "tool"."""
+    def fk(
+        self, q: ArrayLike, *, link: str | None = None, limits: LimitPolicy = "warn"
+    ) -> FloatArray:
+        """(..., 4, 4) tool (or `link`) poses for q of shape (..., dof)."""
     def fk_frames(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
         """(..., dof + 1, 4, 4): every link frame, then the tool."""
     def collides(
@@ -171,7 +176,12 @@ class Robot:
     def disabled_collision_pairs(self) -> list[tuple[str, str, str]]: ...
     def with_disabled_collisions(self, pairs: Sequence[tuple[str, str]]) -> Robot: ...
     def jacobian(
-        self, q: ArrayLike, frame: Frame = "space", *, limits: LimitPolicy = "warn"
+        self,
+        q: ArrayLike,
+        frame: Frame = "space",
+        *,
+        link: str | None = None,
+        limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., 6, dof), rows (ω, v)."""
     def joint_torques(
@@ -199,6 +209,85 @@ class Robot:
         *,
         limits: LimitPolicy = "warn",
     ) -> FloatArray: ...
+    @property
+    def effort_limits(self) -> FloatArray:
+        """(dof,) N·m (N for prismatic joints), inf where unlimited."""
+    @property
+    def velocity_limits(self) -> FloatArray:
+        """(dof,) rad/s or m/s, inf where unlimited."""
+    @property
+    def acceleration_limits(self) -> FloatArray:
+        """(dof,) rad/s² or m/s², inf where unlimited."""
+    @property
+    def inertias(
+        self,
+    ) -> list[tuple[int, float, tuple[float, float, float], list[list[float]]]]:
+        """(link, kg, centre of mass, 3×3 kg·m² about it), in the link's frame."""
+    def with_motion_limits(
+        self,
+        *,
+        efforts: Sequence[float | None] | None = None,
+        velocities: Sequence[float | None] | None = None,
+        accelerations: Sequence[float | None] | None = None,
+    ) -> Robot:
+        """The same chain with other limits; an argument left None keeps the robot's own."""
+    def inverse_dynamics(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        wrench: ArrayLike | None = None,
+        frame: Frame = "space",
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): τ = M q̈ + C q̇ + g(q) (+ Jᵀ F for the wrench the tool applies)."""
+    def mass_matrix(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
+        """(..., dof, dof) joint-space mass matrix M(q)."""
+    def nonlinear_effects(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): C(q, q̇) q̇ + g(q)."""
+    def coriolis_matrix(
+        self, q: ArrayLike, qd: ArrayLike, *, limits: LimitPolicy = "warn"
+    ) -> FloatArray:
+        """(..., dof, dof): C(q, q̇), Ṁ − 2C skew-symmetric."""
+    def forward_dynamics(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        tau: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof): q̈ = M⁻¹ (τ − C q̇ − g(q))."""
+    def with_tool(self, tip_T_tool: ArrayLike) -> Robot:
+        """The same chain, its tool frame moved by tip_T_tool (4×4) in the old one."""
+    def manipulability(
+        self,
+        q: ArrayLike,
+        frame: Frame = "world",
+        rows: Literal["all", "angular", "linear"] = "all",
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(...): Yoshikawa's ∏σ of the Jacobian's rows (√det(J Jᵀ) for dof ≥ rows)."""
+    def inverse_condition_number(
+        self,
+        q: ArrayLike,
+        length: float,
+        frame: Frame = "world",
+        *,
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(...): σ_min / σ_max of the length-normalised Jacobian."""
     def with_masses(
         self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
     ) -> Robot:
@@ -276,7 +365,20 @@ def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
     masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
     radii: dict[str, float] | None = None,
+    *,
+    efforts: Sequence[float | None] | None = None,
+    velocities: Sequence[float | None] | None = None,
+    accelerations: Sequence[float | None] | None = None,
 ) -> Robot: ...
+def se3_exp(xi: ArrayLike) -> FloatArray: ...
+def se3_log(t: ArrayLike) -> FloatArray: ...
+def so3_exp(omega: ArrayLike) -> FloatArray: ...
+def so3_log(r: ArrayLike) -> FloatArray: ...
+def adjoint(t: ArrayLike) -> FloatArray: ...
+def rpy_to_rotation(rpy: ArrayLike) -> FloatArray: ...
+def rotation_to_rpy(r: ArrayLike) -> FloatArray: ...
+def quaternion_to_rotation(q: ArrayLike) -> FloatArray: ...
+def rotation_to_quaternion(r: ArrayLike) -> FloatArray: ...
 
 class Nut:
     """A nut kept for the task: SI units, angles in radians."""

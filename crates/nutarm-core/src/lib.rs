@@ -16,4 +16,4 @@ pub mod model;
 pub mod scene;
 
 pub use error::{Error, Result};
-pub use model::{Joint, JointKind, Model, PointMass};
+pub use model::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimits, PointMass};

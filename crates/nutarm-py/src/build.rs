@@ -291,17 +291,24 @@ fn apply_offsets(
 /// extension, elbow pitch. `lengths` = (L0, L1, L3) in m, `masses` = point masses
 /// (kg) at the shoulder, the elbow and the tool point. `radii` (m) overrides any of the
 /// collision geometry's column, sleeve, slider, forearm, socket and socket_length.
+/// `efforts` (N·m, N for the slider), `velocities` and `accelerations` give one limit per
+/// joint (`None`, or a `None` entry: unlimited).
 #[pyfunction]
-#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None))]
+#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None, *,
+                    efforts = None, velocities = None, accelerations = None))]
 pub fn nut_arm(
     lengths: (f64, f64, f64),
     masses: (f64, f64, f64),
     radii: Option<std::collections::HashMap<String, f64>>,
+    efforts: Option<Vec<Option<f64>>>,
+    velocities: Option<Vec<Option<f64>>>,
+    accelerations: Option<Vec<Option<f64>>>,
 ) -> PyResult<Robot> {
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
     let model = build::nut_arm(&params).or_py()?;
+    let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
     crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())
 }

@@ -4,8 +4,11 @@
 mod build;
 mod collision;
 mod convert;
+mod dynamics;
 mod errors;
 mod ik;
+mod kinematics;
+mod lie;
 mod robot;
 mod scene;
 mod urdf;
@@ -19,6 +22,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     ik::register(m)?;
     m.add_class::<scene::Scene>()?;
     m.add_class::<scene::Nut>()?;
+    lie::register(m)?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

@@ -3,16 +3,16 @@
 //!
 //! Links are `link0` (the base) … `linkN`, then a fixed joint to a `tool` link that
 //! carries the tool frame, so the default chain (root to the single leaf) is the arm.
-//! Point masses on one link merge into one inertial at their centre of mass, which
-//! leaves gravity torques unchanged; rotational inertia is written as zero.
+//! The bodies on one link merge into one inertial at their centre of mass (see
+//! `dynamics`), effort and velocity limits go into `<limit>`.
 //! URDF has no helical joint and no infinite limit: a helical joint is an error, a
 //! revolute joint without limits becomes continuous, and an unbounded side of any
 //! other limit is written as ±f64::MAX.
 
-use std::fmt::Write;
+mod dynamics;
 
 use crate::error::{Error, Result};
-use crate::lie::{Mat3, Se3, Vec3};
+use crate::lie::{rpy_of, Se3};
 use crate::model::{JointKind, Model};
 
 /// The URDF text of `model`, with `<robot name="{name}">`.
@@ -37,7 +37,7 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
     line(format!("<robot name=\"{}\">", escape(name)));
     let n = model.dof();
     for link in 0..=n {
-        line(link_element(model, link, &format!("link{link}")));
+        line(dynamics::link_element(model, link, &format!("link{link}")));
         if let Some(j) = model.joints().get(link) {
             let (kind, limit) = match (j.kind, j.limits) {
                 (JointKind::Prismatic, [lo, hi]) => ("prismatic", Some([lo, hi])),
@@ -56,13 +56,14 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
             ));
             line(format!("    {}", origin(&j.placement)));
             line(format!("    <axis xyz=\"{}\"/>", numbers(&j.axis)));
-            if let Some([lo, hi]) = limit {
-                // urdfdom requires effort and velocity; nutarm knows neither, and 0 claims nothing.
-                line(format!(
-                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
+            let motion = dynamics::effort_velocity(model, link);
+            match limit {
+                Some([lo, hi]) => line(format!(
+                    "    <limit lower=\"{}\" upper=\"{}\"{motion}/>",
                     number(lo.max(f64::MIN)),
                     number(hi.min(f64::MAX))
-                ));
+                )),
+                None => line(format!("    <limit{motion}/>")),
             }
             line("  </joint>".into());
         }
@@ -82,58 +83,12 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
     Ok(out)
 }
 
-/// `<link>` with one inertial for all the point masses on `link`, if any.
-fn link_element(model: &Model, link: usize, name: &str) -> String {
-    let on_link = || model.masses().iter().filter(|m| m.link == link);
-    let total: f64 = on_link().map(|m| m.mass).sum();
-    if total <= 0.0 {
-        return format!("  <link name=\"{name}\"/>");
-    }
-    let mut com = [0.0; 3];
-    for m in on_link() {
-        for (c, x) in com.iter_mut().zip(m.com) {
-            *c += m.mass * x / total;
-        }
-    }
-    let mut s = format!("  <link name=\"{name}\">\n    <inertial>\n");
-    let _ = writeln!(s, "      <origin xyz=\"{}\" rpy=\"0 0 0\"/>", numbers(&com));
-    let _ = writeln!(s, "      <mass value=\"{}\"/>", number(total));
-    s.push_str("      <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>\n");
-    s.push_str("    </inertial>\n  </link>");
-    s
-}
-
 fn origin(t: &Se3) -> String {
     format!(
         "<origin xyz=\"{}\" rpy=\"{}\"/>",
         numbers(&t.trans),
-        numbers(&rpy(&t.rot))
+        numbers(&rpy_of(&t.rot))
     )
-}
-
-/// Roll, pitch, yaw with R = Rz(yaw) Ry(pitch) Rx(roll). At pitch = ±90° only
-/// roll ∓ yaw is determined; yaw is then taken as 0.
-///
-/// Every other R has two solutions, (r, p, y) and (r + π, π − p, y + π). Of the two the
-/// one with the smaller |roll| + |yaw| is written: a turn about y alone then reads back
-/// as one (rpy = (0, 2, 0), not (π, π − 2, π), whose sin π = 1.2e-16 would leak into
-/// the other axes).
-fn rpy(r: &Mat3) -> Vec3 {
-    use std::f64::consts::PI;
-    let cos_pitch = r[0][0].hypot(r[1][0]);
-    let pitch = (-r[2][0]).atan2(cos_pitch);
-    if cos_pitch < 1e-12 {
-        return [(-r[1][2]).atan2(r[1][1]), pitch, 0.0];
-    }
-    let (roll, yaw) = (r[2][1].atan2(r[2][2]), r[1][0].atan2(r[0][0]));
-    let flip = |a: f64| if a > 0.0 { a - PI } else { a + PI };
-    let other = [flip(roll), (PI - pitch.abs()).copysign(pitch), flip(yaw)];
-    // The margin keeps the usual solution (pitch within ±90°) in ties.
-    if other[0].abs() + other[2].abs() + 1e-9 < roll.abs() + yaw.abs() {
-        other
-    } else {
-        [roll, pitch, yaw]
-    }
 }
 
 fn numbers(v: &[f64]) -> String {
