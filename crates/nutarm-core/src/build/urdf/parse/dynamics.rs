@@ -11,7 +11,7 @@ use crate::error::Result;
 use crate::lie::Mat3;
 use crate::model::Inertia;
 
-impl Context<'_, '_> {
+impl Context {
     /// The `<inertia ixx ixy ixz iyy iyz izz>` of an `<inertial>`, given in the axes of
     /// its `<origin rpy>` (rotation `rot` from the link frame), returned in the link's
     /// axes: R I Rᵀ. A missing element or attribute is 0.
