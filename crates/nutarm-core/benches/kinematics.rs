@@ -8,7 +8,8 @@
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use nutarm_core::algo::ik::{self, batch::RowStatus, IkOptions, RrprGeometry, Target};
+use nutarm_core::algo::ik::rrpr::{batch::RowSolution, RrprGeometry};
+use nutarm_core::algo::ik::{self, IkOptions, Target};
 use nutarm_core::algo::{self, batch, Frame};
 use nutarm_core::build::{nut_arm, NutArmParams};
 use nutarm_core::Model;
@@ -121,17 +122,15 @@ fn ik_rows(model: &Model, poses: &[f64]) {
     time("ik LM, pose", || {
         black_box(ik::solve(model, black_box(&Target::Pose(pose0)), None, &opts).ok());
     });
-    let mut q = vec![0.0; 4 * rows];
-    let mut err = vec![0.0; rows];
-    let mut status = vec![RowStatus::Solved; rows];
+    let mut out = vec![RowSolution::default(); rows];
     let per_row = |ns: f64| rows as f64 / ns * 1e3;
     let ns = time("ik closed form batch, pose", || {
-        black_box(ik::batch::closed_form_poses(&g, poses, &mut q, &mut err, &mut status).ok());
+        black_box(ik::rrpr::batch::closed_form_poses(&g, poses, &mut out).ok());
     });
     println!("{:32} {:>14.3} M solves/s", "", per_row(ns));
     let ns = time("ik closed form batch, pitch", || {
         black_box(
-            ik::batch::closed_form_with_pitch(&g, &points, &pitches, &mut q, &mut status).ok(),
+            ik::rrpr::batch::closed_form_with_pitch(&g, &points, &pitches, &mut out).ok(),
         );
     });
     println!("{:32} {:>14.3} M solves/s", "", per_row(ns));

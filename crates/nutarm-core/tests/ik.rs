@@ -9,7 +9,8 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use nutarm_core::algo::fk;
-use nutarm_core::algo::ik::{self, Branch, IkOptions, RrprGeometry, Stop, Target, Unreachable};
+use nutarm_core::algo::ik::rrpr::{batch, seed_descent, Branch, RrprGeometry, Unreachable};
+use nutarm_core::algo::ik::{self, IkOptions, Stop, Target};
 use nutarm_core::build::{nut_arm, NutArmParams};
 use nutarm_core::lie::{log_so3, norm, Se3};
 use nutarm_core::Model;
@@ -481,29 +482,29 @@ fn the_seeds_gradient_descent_stops_on_its_rule() {
         .unwrap(),
     )
     .unwrap();
-    let opts = ik::GradientOptions::default();
-    let r = ik::gradient_descent(&g, [16.0, 0.0, 6.0], &opts).unwrap();
+    let opts = seed_descent::GradientOptions::default();
+    let r = seed_descent::gradient_descent(&g, [16.0, 0.0, 6.0], &opts).unwrap();
     assert!(r.threshold_met && !r.diverged);
     assert_eq!(r.history.len(), r.iterations + 1);
     // The last step was below the threshold: α‖∇E‖ < 1e-4 — so the error is small but
     // far above 1e-9, as the seed found.
     assert!(r.position_error > 1e-3 && r.position_error < 0.1, "{r:?}");
     assert!(r.history.last().unwrap() < &r.history[0]);
-    let e = ik::gradient_descent(
+    let e = seed_descent::gradient_descent(
         &g,
         [16.0, 0.0, 6.0],
-        &ik::GradientOptions {
-            stop: ik::GradientStop::Error,
+        &seed_descent::GradientOptions {
+            stop: seed_descent::GradientStop::Error,
             ..opts
         },
     )
     .unwrap();
     assert!(e.threshold_met && *e.history.last().unwrap() < 1e-4);
     // A rate far too large never settles; the answer stays finite and says so.
-    let d = ik::gradient_descent(
+    let d = seed_descent::gradient_descent(
         &g,
         [16.0, 0.0, 6.0],
-        &ik::GradientOptions {
+        &seed_descent::GradientOptions {
             rate: 1.0,
             max_iterations: 10_000,
             ..opts
@@ -525,13 +526,13 @@ fn the_seeds_gradient_descent_records_every_iterate_on_request() {
     .unwrap();
     let g = RrprGeometry::from_model(&model).unwrap();
     let target = [16.0, 0.0, 6.0];
-    let plain = ik::GradientOptions::default();
-    let recorded = ik::GradientOptions {
+    let plain = seed_descent::GradientOptions::default();
+    let recorded = seed_descent::GradientOptions {
         record_q: true,
         ..plain
     };
-    let a = ik::gradient_descent(&g, target, &plain).unwrap();
-    let b = ik::gradient_descent(&g, target, &recorded).unwrap();
+    let a = seed_descent::gradient_descent(&g, target, &plain).unwrap();
+    let b = seed_descent::gradient_descent(&g, target, &recorded).unwrap();
     // Recording changes nothing else.
     assert!(a.q_history.is_empty());
     assert_eq!(
@@ -542,10 +543,10 @@ fn the_seeds_gradient_descent_records_every_iterate_on_request() {
     assert_eq!(b.q_history[0], [0.0; 4]);
     assert_eq!(*b.q_history.last().unwrap(), b.q);
     // Threshold 0 runs the whole budget; the first iterates are the same run's.
-    let long = ik::gradient_descent(
+    let long = seed_descent::gradient_descent(
         &g,
         target,
-        &ik::GradientOptions {
+        &seed_descent::GradientOptions {
             threshold: 0.0,
             max_iterations: 1300,
             ..recorded
@@ -577,12 +578,12 @@ fn the_seeds_gradient_descent_records_every_iterate_on_request() {
         }
     }
     // Negative thresholds are refused with the name of the option.
-    let bad = ik::GradientOptions {
+    let bad = seed_descent::GradientOptions {
         threshold: -1.0,
         ..plain
     };
     assert!(matches!(
-        ik::gradient_descent(&g, target, &bad),
+        seed_descent::gradient_descent(&g, target, &bad),
         Err(nutarm_core::Error::InvalidArgument(m)) if m.contains("threshold")
     ));
 }
@@ -605,10 +606,11 @@ fn batches_match_single_solves() {
         poses.extend_from_slice(&m);
     }
     points.extend_from_slice(&[9.0, 0.0, 0.0]);
-    let mut q = vec![0.0; 16];
-    let mut status = vec![ik::batch::RowStatus::Solved; 4];
-    ik::batch::closed_form_positions(&g, &points, &mut q, &mut status).unwrap();
-    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    let q_of = |out: &[batch::RowSolution]| -> Vec<f64> { out.iter().flat_map(|r| r.q).collect() };
+    let mut out = vec![batch::RowSolution::default(); 4];
+    batch::closed_form_positions(&g, &points, &mut out).unwrap();
+    let q = q_of(&out);
+    assert_eq!(out[3].status, batch::RowStatus::BeyondOuterReach);
     for k in 0..3 {
         let single = g
             .family([points[3 * k], points[3 * k + 1], points[3 * k + 2]], None)
@@ -622,9 +624,10 @@ fn batches_match_single_solves() {
         .map(|q| front_pitch(&fk(&model, q).unwrap()))
         .chain([0.0])
         .collect();
-    let mut q = vec![0.0; 16];
-    ik::batch::closed_form_with_pitch(&g, &points, &pitches, &mut q, &mut status).unwrap();
-    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    let mut out = vec![batch::RowSolution::default(); 4];
+    batch::closed_form_with_pitch(&g, &points, &pitches, &mut out).unwrap();
+    let q = q_of(&out);
+    assert_eq!(out[3].status, batch::RowStatus::BeyondOuterReach);
     assert!(q[12..].iter().all(|v| v.is_nan()));
     for (k, qk) in qs.iter().enumerate() {
         assert!(q[4 * k..4 * k + 4]
@@ -632,10 +635,9 @@ fn batches_match_single_solves() {
             .zip(qk)
             .all(|(a, b)| (a - b).abs() < 1e-9));
     }
-    let mut q = vec![0.0; 12];
-    let mut err = vec![0.0; 3];
-    let mut status = vec![ik::batch::RowStatus::Solved; 3];
-    ik::batch::closed_form_poses(&g, &poses, &mut q, &mut err, &mut status).unwrap();
+    let mut out = vec![batch::RowSolution::default(); 3];
+    batch::closed_form_poses(&g, &poses, &mut out).unwrap();
+    let q = q_of(&out);
     for (k, qk) in qs.iter().enumerate() {
         assert!(q[4 * k..4 * k + 4]
             .iter()

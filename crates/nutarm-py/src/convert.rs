@@ -153,23 +153,26 @@ pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyR
     }
 }
 
-/// A new float64 array of `shape`, filled by `fill`, which must write every entry:
-/// the array starts uninitialised (zeroing 12.8 MB for a 100k-row FK batch costs a
-/// tenth of the batch), and Python sees it only after `fill` succeeded.
+/// A new float64 array of `shape`, filled by `fill`. The array starts zeroed, not
+/// uninitialised: a `&mut [f64]` over uninitialised memory is undefined behaviour even
+/// if every entry is written before it is read, and NumPy zeroes with `calloc`, which
+/// for a large batch gets pages the kernel has zeroed already (a 100k-row FK batch, 12.8
+/// MB, costs the same as with an uninitialised array; see `benchmarks/bench_engine.py`).
+/// Python sees the array only after `fill` succeeded; if it fails, the array is dropped.
 pub fn new_array<'py>(
     py: Python<'py>,
     shape: &[usize],
     fill: impl FnOnce(&mut [f64]) -> PyResult<()>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    // SAFETY: `new` hands out memory that NumPy allocated and has not initialised; any
-    // bit pattern is a valid f64, so a slice over it is sound to write. The array was
-    // made just here and no other code, Python or Rust, has a reference to it while
-    // `fill` runs. A new array is C-contiguous, so `as_slice_mut` succeeds. If `fill`
-    // fails, the array is dropped unseen; if it succeeds, every entry was written.
-    #[allow(unsafe_code)]
-    let arr = unsafe { PyArrayDyn::<f64>::new(py, shape, false) };
-    #[allow(unsafe_code)]
-    let out = unsafe { arr.as_slice_mut() }.map_err(|e| PyTypeError::new_err(e.to_string()))?;
-    fill(out)?;
+    let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
+    {
+        // A new array is C-contiguous and nothing else holds it: neither the borrow
+        // nor the slice can fail.
+        let mut view = arr.try_readwrite()?;
+        let out = view
+            .as_slice_mut()
+            .map_err(|e| PyTypeError::new_err(e.to_string()))?;
+        fill(out)?;
+    }
     Ok(arr)
 }

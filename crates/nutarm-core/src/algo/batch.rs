@@ -133,27 +133,57 @@ fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
 where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
-    let (qs, dof) = (rows.qs, rows.dof);
     debug_assert_eq!(out.len(), rows.count * out_stride);
-    if dof == 0 {
+    if rows.dof == 0 {
         // No joints: every row is the one empty configuration.
         let outs = out.chunks_exact_mut(out_stride.max(1)).take(rows.count);
         outs.enumerate().for_each(|(r, o)| f(r, &[], o));
         return;
     }
-    if rows.count < PARALLEL_ROWS {
-        let rows = qs.chunks_exact(dof).zip(out.chunks_exact_mut(out_stride));
-        rows.enumerate().for_each(|(r, (q, o))| f(r, q, o));
-        return;
+    let run = |row: usize, q: &[f64], o: &mut [f64]| -> Result<()> {
+        f(row, q, o);
+        Ok(())
+    };
+    // Infallible rows: the result is always Ok.
+    let _ = try_for_each_row(rows.qs, rows.dof, out, out_stride, run);
+}
+
+/// Runs `f(row, input_row, out_row)` over rows of `input` (`in_stride` values each,
+/// > 0) and `out` (`out_stride` each), on the calling thread below `PARALLEL_ROWS`
+/// rows and in rayon tasks of `ROWS_PER_TASK` rows above. Every batch of the crate
+/// runs here. The error is that of the first failing row in row order (a task stops at
+/// its first error; the others run to their end).
+pub(crate) fn try_for_each_row<I, O, F>(
+    input: &[I],
+    in_stride: usize,
+    out: &mut [O],
+    out_stride: usize,
+    f: F,
+) -> Result<()>
+where
+    I: Sync,
+    O: Send,
+    F: Fn(usize, &[I], &mut [O]) -> Result<()> + Sync,
+{
+    let count = input.len() / in_stride;
+    debug_assert_eq!(out.len(), count * out_stride);
+    let task = |first: usize, ic: &[I], oc: &mut [O]| -> Result<()> {
+        let rows = ic.chunks_exact(in_stride).zip(oc.chunks_exact_mut(out_stride));
+        for (r, (i, o)) in rows.enumerate() {
+            f(first + r, i, o)?;
+        }
+        Ok(())
+    };
+    if count < PARALLEL_ROWS {
+        return task(0, input, out);
     }
-    qs.par_chunks(dof * ROWS_PER_TASK)
+    let outcomes: Vec<Result<()>> = input
+        .par_chunks(in_stride * ROWS_PER_TASK)
         .zip(out.par_chunks_mut(out_stride * ROWS_PER_TASK))
         .enumerate()
-        .for_each(|(task, (qc, oc))| {
-            let rows = qc.chunks_exact(dof).zip(oc.chunks_exact_mut(out_stride));
-            rows.enumerate()
-                .for_each(|(r, (q, o))| f(task * ROWS_PER_TASK + r, q, o));
-        });
+        .map(|(k, (ic, oc))| task(k * ROWS_PER_TASK, ic, oc))
+        .collect();
+    outcomes.into_iter().collect()
 }
 
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values

@@ -40,7 +40,7 @@ impl FromStr for Frame {
 /// The axis is invariant under the joint's own motion, so the link frame just after
 /// the motion carries the twist as well as the joint frame before it.
 #[inline]
-pub fn space_columns(model: &Model, q: &[f64], cols: &mut [Twist]) -> Se3 {
+pub(crate) fn space_columns(model: &Model, q: &[f64], cols: &mut [Twist]) -> Se3 {
     walk(model, q, |i, t, joint| {
         cols[i] = t.act_twist(joint.unit_twist())
     })

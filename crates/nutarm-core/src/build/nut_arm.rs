@@ -1,5 +1,5 @@
 //! The built-in RRPR nut-tightening arm of the seed report, with the geometry of
-//! DESIGN.md: base yaw about +z; shoulder pitch about −y through (0, 0, L0), positive
+//! docs/conventions.md: base yaw about +z; shoulder pitch about −y through (0, 0, L0), positive
 //! raising the boom; extension along the boom; elbow pitch about −y through the elbow
 //! at L1 + q2 along the boom; tool L3 beyond the elbow, identity rotation at home.
 //!
@@ -51,14 +51,21 @@ pub fn limits() -> [[f64; 2]; 4] {
     ]
 }
 
-pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
-    check_finite("lengths", &params.lengths)?;
-    if let Some(i) = params.lengths.iter().position(|l| *l < 0.0) {
+/// Fails unless the lengths (L0, L1, L3) are finite and not negative; the closed form
+/// checks its own lengths here too.
+pub(crate) fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
+    check_finite("lengths", lengths)?;
+    if let Some(i) = lengths.iter().position(|l| *l < 0.0) {
         return Err(Error::Model(format!(
             "lengths[{i}] = {}: the arm's lengths (L0, L1, L3) must not be negative",
-            params.lengths[i]
+            lengths[i]
         )));
     }
+    Ok(())
+}
+
+pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
+    check_lengths(&params.lengths)?;
     let [l0, l1, l3] = params.lengths;
     let screws = [
         [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],

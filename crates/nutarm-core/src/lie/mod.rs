@@ -3,11 +3,13 @@
 //! Conventions follow Lynch & Park, *Modern Robotics*: a twist is (ω, v) and a wrench
 //! is (m, f), both as 6-vectors with the angular part first.
 
+mod linalg;
 mod se3;
 mod so3;
 mod vec3;
 
-pub(crate) use se3::se3_rotation_det;
+pub(crate) use linalg::rotation_defect;
+pub use linalg::{rot_t_mul, solve_spd};
 pub use se3::{adjoint, Se3, Twist, Wrench};
 pub use so3::{exp_so3, log_so3, orthonormality_error, Mat3};
 pub(crate) use vec3::{add as vec_add, sub as vec_sub};

@@ -286,8 +286,3 @@ pub fn adjoint(t: &Se3) -> [[f64; 6]; 6] {
     }
     ad
 }
-
-/// The determinant of the rotation block, exposed for model validation.
-pub(crate) fn se3_rotation_det(t: &Se3) -> f64 {
-    so3::det(&t.rot)
-}

@@ -15,6 +15,17 @@ pub enum JointKind {
     Helical { pitch: f64 },
 }
 
+impl JointKind {
+    /// "revolute", "prismatic" or "helical", as URDF and the Python face name them.
+    pub fn name(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+            JointKind::Helical { .. } => "helical",
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub name: String,

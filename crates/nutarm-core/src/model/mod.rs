@@ -12,7 +12,7 @@ pub use joint::{Joint, JointKind};
 pub(crate) use step::{Offset, Step};
 
 use crate::error::{check_finite, Error, Result};
-use crate::lie::{orthonormality_error, Se3, Vec3};
+use crate::lie::{Se3, Vec3};
 
 /// A point mass fixed to a link: `link` 0 is the base, `link` i + 1 is moved by joint i.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,6 +35,11 @@ pub struct Model {
     tool_offset: Offset,
 }
 
+/// Joint values within this much (rad or m) of a limit count as inside, so that a
+/// limit converted from degrees and back still holds its own value. Every limit test
+/// of the crate (FK's policy, the IK solvers) uses it.
+pub const LIMIT_SLACK: f64 = 1e-9;
+
 /// How far a matrix may be from orthonormal and still count as a rotation.
 const ROTATION_TOLERANCE: f64 = 1e-9;
 
@@ -48,9 +53,7 @@ pub(crate) fn check_pose(what: &str, t: &Se3) -> Result<()> {
         .copied()
         .collect();
     check_finite(what, &flat)?;
-    let err = orthonormality_error(&t.rot);
-    let det = crate::lie::se3_rotation_det(t);
-    if err > ROTATION_TOLERANCE || det <= 0.0 {
+    if let Some((err, det)) = crate::lie::rotation_defect(&t.rot, ROTATION_TOLERANCE) {
         return Err(Error::Model(format!(
             "{what} is not a rigid transform: its rotation block has |RᵀR − I| = {err:.3e} and det = {det:.6} \
              (a rotation needs RᵀR = I within {ROTATION_TOLERANCE:e} and det = +1)"
@@ -174,10 +177,9 @@ impl Model {
     /// Limits are compared with a slack of 1e-9 (rad or m) so that a limit converted
     /// from degrees and back still counts as inside.
     fn first_outside_limits(&self, q: &[f64]) -> Option<usize> {
-        const SLACK: f64 = 1e-9;
         self.joints.iter().zip(q).position(|(j, &value)| {
             let [lower, upper] = j.limits;
-            value < lower - SLACK || value > upper + SLACK
+            value < lower - LIMIT_SLACK || value > upper + LIMIT_SLACK
         })
     }
 }

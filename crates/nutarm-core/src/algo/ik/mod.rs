@@ -1,16 +1,13 @@
-//! Inverse kinematics: the nut arm family's closed form (every branch, exact), a
-//! numeric solver for any chain (Levenberg–Marquardt within the joint limits), the seed
-//! report's gradient descent for comparison, and batches of each.
+//! Inverse kinematics.
+//!
+//! - `lm`: damped least squares (Levenberg–Marquardt) for any chain, joint limits kept
+//!   inside the iteration, seeded restarts; batches over cores.
+//! - `rrpr`: the nut arm family's closed form (every branch, exact), and the seed
+//!   report's gradient descent on that arm (`rrpr::seed_descent`), for comparison.
+//! - `common`: what both share (the limit slack, angle wrapping, target checks).
 
-pub mod batch;
-pub mod closed_form;
-pub mod gradient;
-pub mod numeric;
-mod pitch_family;
+pub mod common;
+pub mod lm;
+pub mod rrpr;
 
-pub use closed_form::{
-    Branch, BranchFamily, Family, LimitHit, PitchSolutions, PoseSolution, RrprGeometry, Solution,
-    Unreachable, LIMIT_SLACK,
-};
-pub use gradient::{gradient_descent, GradientOptions, GradientResult, GradientStop};
-pub use numeric::{solve, IkOptions, IkResult, Stop, Target};
+pub use lm::{solve, solve_many, IkOptions, IkResult, Stop, Target};

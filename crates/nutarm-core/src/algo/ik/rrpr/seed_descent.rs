@@ -8,9 +8,13 @@
 //! The seed stops when two iterates differ by less than its threshold (1e-4), which
 //! bounds the gradient, not the error; `GradientStop::Error` stops on the error instead.
 //! With `record_q` every iterate is kept, so that other readings of the seed's rule can
-//! be evaluated on the same run.
+//! be evaluated on the same run. It is no general IK method: it lives with the nut arm's
+//! closed form, which it is compared against, and the report's seed forensics call it.
 
-use super::closed_form::{LimitHit, RrprGeometry};
+use std::fmt;
+
+use super::geometry::RrprGeometry;
+use super::solution::{LimitHit, Unreachable};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::Vec3;
 
@@ -35,6 +39,9 @@ pub struct GradientOptions {
     pub max_iterations: usize,
     /// Keep every iterate in `GradientResult::q_history`.
     pub record_q: bool,
+    /// `converged` means the 3-D tool position is within this distance (m) of the
+    /// target, within the limits, whatever the stopping rule said.
+    pub position_tolerance: f64,
 }
 
 impl Default for GradientOptions {
@@ -45,6 +52,7 @@ impl Default for GradientOptions {
             stop: GradientStop::Step,
             max_iterations: 1_000_000,
             record_q: false,
+            position_tolerance: 1e-9,
         }
     }
 }
@@ -67,6 +75,73 @@ pub struct GradientResult {
     pub position_error: f64,
     /// The first joint outside its limits (the seed's method ignores them).
     pub blocked: Option<LimitHit>,
+    /// The position is within the tolerance and q within the limits.
+    pub converged: bool,
+    /// The options of the run, for its account (`describe`).
+    pub options: GradientOptions,
+}
+
+/// How a descent ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GradientEnd {
+    /// The stopping rule was met.
+    Threshold,
+    /// The budget of iterations ran out.
+    IterationLimit,
+    /// The next iterate would not have been finite.
+    Diverged,
+}
+
+/// "threshold", "iteration limit" or "diverged".
+impl fmt::Display for GradientEnd {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            GradientEnd::Threshold => "threshold",
+            GradientEnd::IterationLimit => "iteration limit",
+            GradientEnd::Diverged => "diverged",
+        })
+    }
+}
+
+impl GradientResult {
+    /// How the descent ended.
+    pub fn end(&self) -> GradientEnd {
+        if self.diverged {
+            GradientEnd::Diverged
+        } else if self.threshold_met {
+            GradientEnd::Threshold
+        } else {
+            GradientEnd::IterationLimit
+        }
+    }
+
+    /// The run in a sentence: why it stopped, its error against the tolerance, and the
+    /// joint whose limits it broke; `names` name the joints.
+    pub fn describe(&self, names: &[&str]) -> String {
+        let (o, k) = (&self.options, self.iterations);
+        let rule = match o.stop {
+            GradientStop::Step => "‖θ_{k+1} − θ_k‖",
+            GradientStop::Error => "‖x − X‖",
+        };
+        let mut text = match self.end() {
+            GradientEnd::Diverged => format!("diverged after {k} iterations: rate {} is too large", o.rate),
+            GradientEnd::Threshold => {
+                format!("stopped after {k} iterations: {rule} < {} (the seed's rule)", o.threshold)
+            }
+            GradientEnd::IterationLimit => format!("stopped at the budget of {k} iterations"),
+        };
+        let within = self.position_error <= o.position_tolerance;
+        text += &format!(
+            "; position error {:.3e} m {} the tolerance {:.1e} m",
+            self.position_error,
+            if within { "within" } else { "above" },
+            o.position_tolerance
+        );
+        if let Some(hit) = self.blocked {
+            text += &format!("; {}", Unreachable::Blocked(hit).describe(names));
+        }
+        text
+    }
 }
 
 /// The planar position and Jacobian at θ = (θ1, θ2, θ3).
@@ -83,6 +158,17 @@ fn planar(g: &RrprGeometry, t: [f64; 3]) -> ([f64; 2], [[f64; 3]; 2]) {
 }
 
 /// The seed's gradient descent towards the tool position `target`.
+///
+/// ```
+/// use nutarm_core::algo::ik::rrpr::{seed_descent, RrprGeometry};
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let seed_arm = nut_arm(&NutArmParams { lengths: [5.0, 11.0, 5.0], ..Default::default() })?;
+/// let g = RrprGeometry::from_model(&seed_arm)?;
+/// let r = seed_descent::gradient_descent(&g, [16.0, 0.0, 6.0], &Default::default())?;
+/// assert_eq!(r.end().to_string(), "threshold");
+/// assert!(!r.converged); // its rule bounds the step, not the error
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn gradient_descent(
     g: &RrprGeometry,
     target: Vec3,
@@ -93,6 +179,12 @@ pub fn gradient_descent(
         return Err(Error::InvalidArgument(format!(
             "rate = {}: give a positive number",
             opts.rate
+        )));
+    }
+    if !(opts.position_tolerance.is_finite() && opts.position_tolerance > 0.0) {
+        return Err(Error::InvalidArgument(format!(
+            "position_tolerance = {}: give a positive number",
+            opts.position_tolerance
         )));
     }
     if !(opts.threshold.is_finite() && opts.threshold >= 0.0) {
@@ -149,5 +241,7 @@ pub fn gradient_descent(
         q_history,
         position_error,
         blocked,
+        converged: position_error <= opts.position_tolerance && blocked.is_none(),
+        options: *opts,
     })
 }

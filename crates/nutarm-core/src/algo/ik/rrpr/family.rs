@@ -8,12 +8,12 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::closed_form::{
-    angle_in_limits, is_revolute, wrap, Branch, BranchFamily, Family, LimitHit, RrprGeometry,
-    Unreachable, LIMIT_SLACK, UNIT_SLACK,
-};
+use super::geometry::{angle_in_limits, RrprGeometry, KINDS, UNIT_SLACK};
+use super::solution::{Branch, BranchFamily, Family, LimitHit, Solution, Unreachable};
+use crate::algo::ik::common::{wrap, LIMIT_SLACK};
 use crate::error::{check_finite, Result};
 use crate::lie::Vec3;
+use crate::model::JointKind;
 
 impl RrprGeometry {
     /// The pitches (joint pitch ψ of `branch`'s plane) at which some joint meets a limit:
@@ -157,6 +157,32 @@ impl RrprGeometry {
         })
     }
 
+    /// One solution per branch that has any, for showing the family: the pick on its
+    /// own branch, each other branch at the middle of its widest pitch arc.
+    pub fn branch_representatives(
+        &self,
+        p: Vec3,
+        family: &Family,
+        near: Option<&[f64; 4]>,
+    ) -> Result<Vec<Solution>> {
+        let mut shown = Vec::with_capacity(2);
+        for (k, f) in family.branches.iter().enumerate() {
+            let widest = f
+                .pitch_intervals
+                .iter()
+                .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])));
+            match (family.pick, widest) {
+                (Some(s), _) if s.branch == f.branch => shown.push(s),
+                (_, Some(&[from, to])) => {
+                    let s = self.solve_with_pitch(p, 0.5 * (from + to), near)?;
+                    shown.push(s.solutions[k]);
+                }
+                _ => {}
+            }
+        }
+        Ok(shown)
+    }
+
     /// Why a position has no solution: out of reach, or the joint whose limits alone
     /// stand in the way (found by relaxing one joint at a time).
     fn family_reason(&self, rho: f64, h: f64, yaw: f64) -> Unreachable {
@@ -176,7 +202,7 @@ impl RrprGeometry {
             if let Some((k, phi)) = pick_widest(&g.branch_families(yaw, rho, h)) {
                 let s = g.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near);
                 let [lower, upper] = self.limits[joint];
-                let value = if is_revolute(joint) {
+                let value = if KINDS[joint] == JointKind::Revolute {
                     angle_in_limits(s.q[joint], [lower, upper], f64::NAN)
                 } else {
                     s.q[joint]
