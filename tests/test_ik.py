@@ -192,7 +192,7 @@ def seed_gradient_descent(
 
 def test_the_seeds_gradient_descent_on_its_own_target():
     seed_arm = nutarm.nut_arm(lengths=(5, 11, 5))
-    r = seed_arm.ik([16, 0, 6], task="position", method="gradient")
+    r = seed_arm.ik_gradient([16, 0, 6])
     q, history, _ = seed_gradient_descent([16, 0, 6])
     assert r.method == "gradient" and r.stop == "threshold"
     assert r.iterations == len(history) - 1
@@ -208,24 +208,22 @@ def test_the_seeds_gradient_descent_on_its_own_target():
     cf = seed_arm.ik_closed_form([16, 0, 6])
     assert np.linalg.norm(seed_arm.fk(cf.q)[:3, 3] - [16, 0, 6]) < 1e-9 * 16
     # Stopping on the error instead runs until the error is below the threshold.
-    e = seed_arm.ik([16, 0, 6], task="position", method="gradient", gradient_stop="error")
+    e = seed_arm.ik_gradient([16, 0, 6], gradient_stop="error")
     assert e.history[-1] < 1e-4 < e.history[-2]
 
 
 def test_the_gradient_method_records_every_iterate_on_request():
     seed_arm = nutarm.nut_arm(lengths=(5, 11, 5))
-    plain = seed_arm.ik([16, 0, 6], task="position", method="gradient")
+    plain = seed_arm.ik_gradient([16, 0, 6])
     assert plain.q_history is None
-    r = seed_arm.ik([16, 0, 6], task="position", method="gradient", record_q_history=True)
+    r = seed_arm.ik_gradient([16, 0, 6], record_q_history=True)
     _, _, iterates = seed_gradient_descent([16, 0, 6])
     assert r.q_history.shape == (r.iterations + 1, 4) == iterates.shape
     np.testing.assert_allclose(r.q_history, iterates, atol=1e-12)
     np.testing.assert_array_equal(r.q_history[-1], r.q)
     # threshold=0 runs the whole budget: the seed's θ̂ region, iteration 1218.
-    long = seed_arm.ik(
+    long = seed_arm.ik_gradient(
         [16, 0, 6],
-        task="position",
-        method="gradient",
         threshold=0,
         max_iterations=1300,
         record_q_history=True,
@@ -238,10 +236,11 @@ def test_the_gradient_method_records_every_iterate_on_request():
     np.testing.assert_allclose(
         np.linalg.norm(reached - [16, 0, 6], axis=1), long.history, atol=1e-12
     )
-    with pytest.raises(nutarm.NutarmError, match="record_q_history"):
+    # Levenberg–Marquardt keeps no per-iteration history: ik has no such option.
+    with pytest.raises(TypeError, match="record_q_history"):
         seed_arm.ik([16, 0, 6], task="position", record_q_history=True)
     with pytest.raises(nutarm.NutarmError, match="threshold"):
-        seed_arm.ik([16, 0, 6], task="position", method="gradient", threshold=-1)
+        seed_arm.ik_gradient([16, 0, 6], threshold=-1)
 
 
 def test_unreachable_targets_give_reasons_with_numbers():

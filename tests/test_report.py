@@ -287,7 +287,7 @@ def test_the_stated_rule_read_as_a_step_on_theta_is_nutarms_default_stop():
     """The report's reading of `gradient_stop="step"` on the recorded run is where the
     engine itself stops, far before the printed θ̂."""
     target = [16.0, 0.0, 6.0]
-    engine = se.seed_ik_robot().ik(target, task="position", method="gradient")
+    engine = se.seed_ik_robot().ik_gradient(target)
     gd = se.seed_descent(target)
     assert gd.stop(se.THETA_STEP_RULE) == engine.iterations
     np.testing.assert_allclose(gd.q[engine.iterations], engine.q, atol=1e-15)
@@ -328,10 +328,8 @@ def test_the_printed_ik_results_pin_the_seeds_stop_to_iterations_1216_to_1221():
     both only for 1216–1221, which the inferred stop rule (iteration 1218) falls in and
     the stated 1e-4 rules miss. Computed here from the engine's iterates directly."""
     target = np.array([16.0, 0.0, 6.0])
-    run = se.seed_ik_robot().ik(
+    run = se.seed_ik_robot().ik_gradient(
         target,
-        task="position",
-        method="gradient",
         threshold=0,
         max_iterations=1300,
         record_q_history=True,

@@ -54,6 +54,8 @@ class IkResult:
     def history(self) -> list[float] | None: ...
     @property
     def q_history(self) -> FloatArray | None: ...
+    @property
+    def solutions_summary(self) -> str: ...
 
 class IkBatchResult:
     @property
@@ -150,6 +152,7 @@ class Robot:
         limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., dof): τ = Jᵀ F for the wrench (m, f) the tool applies."""
+    def mass_positions(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray: ...
     def gravity_torques(
         self,
         q: ArrayLike,
@@ -202,20 +205,27 @@ class Robot:
         target: ArrayLike,
         task: Literal["pose", "position", "axis"] = "pose",
         q0: ArrayLike | None = None,
-        method: Literal["lm", "gradient"] = "lm",
+        method: Literal["lm"] = "lm",
         *,
         position_tolerance: float = 1e-9,
         orientation_tolerance: float = 1e-9,
-        max_iterations: int | None = None,
+        max_iterations: int = 30,
         restarts: int = 60,
         seed: int = 0,
         tool_axis: ArrayLike | None = None,
         axis: ArrayLike | None = None,
         all_solutions: bool = False,
-        rate: float = 1e-3,
-        threshold: float = 1e-4,
+    ) -> IkResult: ...
+    def ik_gradient(
+        self,
+        target: ArrayLike,
+        *,
+        rate: float = 0.001,
+        threshold: float = 0.0001,
         gradient_stop: Literal["step", "error"] = "step",
+        max_iterations: int = 1000000,
         record_q_history: bool = False,
+        position_tolerance: float = 1e-9,
     ) -> IkResult: ...
     def ik_batch(
         self,
@@ -242,3 +252,5 @@ def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
     masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
 ) -> Robot: ...
+def option_defaults() -> dict[str, dict[str, float | int | bool]]:
+    """The core's option defaults of ik, ik_batch and ik_gradient, by keyword."""

@@ -129,9 +129,7 @@ fn ik_rows(model: &Model, poses: &[f64]) {
     });
     println!("{:32} {:>14.3} M solves/s", "", per_row(ns));
     let ns = time("ik closed form batch, pitch", || {
-        black_box(
-            ik::rrpr::batch::closed_form_with_pitch(&g, &points, &pitches, &mut out).ok(),
-        );
+        black_box(ik::rrpr::batch::closed_form_with_pitch(&g, &points, &pitches, &mut out).ok());
     });
     println!("{:32} {:>14.3} M solves/s", "", per_row(ns));
 }

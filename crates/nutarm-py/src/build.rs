@@ -172,7 +172,7 @@ impl Robot {
         let screws: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|k| r[k])).collect();
         let home = read_pose(home, "home")?;
         let model = build::from_poe(&screws, &home, &joint_options(names, limits)?).or_py()?;
-        Ok(Robot::wrap(with_masses(model, masses)?))
+        Ok(Robot::wrap(with_masses(model, masses)?).named_source("from_poe(...)"))
     }
 
     /// A chain from a Denavit–Hartenberg table. `convention` is required: "standard"
@@ -198,6 +198,7 @@ impl Robot {
         names: Option<Vec<String>>,
         masses: Option<Vec<(usize, f64, [f64; 3])>>,
     ) -> PyResult<Robot> {
+        let source = format!("from_dh(convention='{convention}', ...)");
         let convention: DhConvention = convention.parse().or_py()?;
         let types = read_joint_types(joint_types)?;
         let mut rows = read_dh_rows(rows)?;
@@ -225,7 +226,7 @@ impl Robot {
             &joint_options(names, limits)?,
         )
         .or_py()?;
-        Ok(Robot::wrap(with_masses(model, masses)?))
+        Ok(Robot::wrap(with_masses(model, masses)?).named_source(source))
     }
 
     /// The same chain with these point masses instead of its own: a list of
@@ -249,7 +250,7 @@ impl Robot {
                 ))))
             }
         };
-        Ok(Robot::wrap(model))
+        Ok(Robot::wrap(model).named_source(format!("{}.with_masses(...)", self.source)))
     }
 }
 
@@ -297,5 +298,6 @@ pub fn nut_arm(lengths: (f64, f64, f64), masses: (f64, f64, f64)) -> PyResult<Ro
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
-    Ok(Robot::wrap(build::nut_arm(&params).or_py()?))
+    let source = format!("nut_arm(lengths={lengths:?}, masses={masses:?})");
+    Ok(Robot::wrap(build::nut_arm(&params).or_py()?).named_source(source))
 }

@@ -10,6 +10,7 @@ use pyo3::types::{IntoPyDict, PyList, PyTuple};
 use crate::errors::{NonFiniteError, ShapeError};
 
 /// Values read from Python, with their shape.
+#[derive(Debug)]
 pub enum Values<'py> {
     Array(PyReadonlyArrayDyn<'py, f64>),
     Flat(Vec<f64>),
@@ -41,6 +42,12 @@ const COPY_VALUES: usize = 64;
 /// anything else goes through `numpy.asarray(obj, dtype=float64, order="C")` (which,
 /// unlike `ascontiguousarray`, keeps a scalar 0-dimensional so that its shape can be named).
 pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
+    if obj.is_none() {
+        // NumPy reads None as a 0-dimensional NaN: say what was given instead.
+        return Err(PyTypeError::new_err(format!(
+            "{what} must be an array of real numbers; got None"
+        )));
+    }
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         if a.is_c_contiguous() {
             if a.ndim() == 1 && a.len() <= COPY_VALUES {
@@ -99,8 +106,8 @@ pub fn shape_str(shape: &[usize]) -> String {
     }
 }
 
-/// Checks that the last axis has `n` entries and returns the leading shape.
-/// `unit` says what one entry is, for the message ("joints", "values (m, f)").
+/// Checks that the last axis has `n` entries and returns the leading shape; `expected`
+/// ends the message ("the arm has 4 joints", "a wrench has 6 values (m, f)").
 pub fn leading_shape(
     shape: &[usize],
     n: usize,

@@ -6,6 +6,8 @@ mod convert;
 mod errors;
 mod ik;
 mod robot;
+mod robot_compare;
+mod robot_state;
 mod urdf;
 
 use pyo3::prelude::*;

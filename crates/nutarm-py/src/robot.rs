@@ -3,12 +3,13 @@
 //! batches run in Rust with the GIL released, spread over cores.
 
 use std::ffi::CString;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 use nutarm_core::algo::batch::{self, Rows};
+use nutarm_core::algo::ik::rrpr::RrprGeometry;
 use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::{Error, JointKind, Model};
@@ -24,12 +25,17 @@ const DETACH_ROWS: usize = 256;
 /// Build one with `nutarm.nut_arm()`, `Robot.from_poe`, `Robot.from_dh` or
 /// `Robot.from_urdf`. Twists are (ω, v) and wrenches (m, f), as in Lynch & Park.
 #[pyclass(frozen, module = "nutarm", name = "Robot")]
+#[derive(Debug)]
 pub struct Robot {
     pub model: Arc<Model>,
+    /// The closed form's geometry (or why the chain has none), derived once on first use.
+    pub rrpr: OnceLock<Result<RrprGeometry, Error>>,
+    /// Where the chain came from, for `repr`: "nut_arm(...)", "from_urdf('ur5.urdf')", …
+    pub source: String,
 }
 
 /// What to do with q outside the joint limits.
-#[derive(Clone, Copy, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LimitPolicy {
     Raise,
     Warn,
@@ -51,6 +57,7 @@ impl LimitPolicy {
 
 /// Joint configurations read from Python with their shape checked; their values are
 /// checked (finite, within limits) once, by `Robot::run_batch`, in the core's `Rows`.
+#[derive(Debug)]
 pub struct Configs<'py> {
     pub values: Values<'py>,
     /// The shape before the joint axis: () for one configuration.
@@ -69,6 +76,16 @@ impl Robot {
     pub fn wrap(model: Model) -> Robot {
         Robot {
             model: Arc::new(model),
+            rrpr: OnceLock::new(),
+            source: "a chain".into(),
+        }
+    }
+
+    /// The same robot, its source named (for `repr`).
+    pub fn named_source(self, source: impl Into<String>) -> Robot {
+        Robot {
+            source: source.into(),
+            ..self
         }
     }
 
@@ -168,15 +185,6 @@ impl Robot {
     }
 }
 
-fn joint_type_name(kind: JointKind) -> &'static str {
-    match kind {
-        JointKind::Revolute => "revolute",
-        JointKind::Prismatic => "prismatic",
-        JointKind::Helical { .. } => "helical",
-    }
-}
-
-/// The gravity vector from `g`: a number is a magnitude along −z, else a 3-vector.
 /// Gravity from the `g` argument: None is 9.81 m/s² along −z, a number a magnitude
 /// along −z, else a finite 3-vector.
 fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
@@ -224,11 +232,7 @@ impl Robot {
     /// "revolute", "prismatic" or "helical" per joint.
     #[getter]
     fn joint_types(&self) -> Vec<&'static str> {
-        self.model
-            .joints()
-            .iter()
-            .map(|j| joint_type_name(j.kind))
-            .collect()
+        self.model.joints().iter().map(|j| j.kind.name()).collect()
     }
 
     /// Joint limits as a (dof, 2) array of [lower, upper], rad or m.
@@ -402,12 +406,13 @@ impl Robot {
             .model
             .joints()
             .iter()
-            .map(|j| format!("{} ({})", j.name, joint_type_name(j.kind)))
+            .map(|j| format!("{} ({})", j.name, j.kind.name()))
             .collect();
         format!(
-            "Robot(dof={}, joints=[{}])",
+            "Robot(dof={}, joints=[{}], source={})",
             self.model.dof(),
-            joints.join(", ")
+            joints.join(", "),
+            self.source
         )
     }
 }

@@ -91,10 +91,16 @@ impl Robot {
                 (path.display().to_string(), read_file(py, &path)?)
             }
         };
+        let named = |k: &str, v: &Option<String>| v.as_ref().map(|v| format!(", {k}='{v}'"));
+        let origin = format!(
+            "from_urdf('{source}'{}{})",
+            named("base", &base).unwrap_or_default(),
+            named("tip", &tip).unwrap_or_default()
+        );
         let chain = UrdfChain { base, tip };
         let model = py.detach(|| from_urdf(&text, &chain));
         match model {
-            Ok(m) => Ok(Robot::wrap(m)),
+            Ok(m) => Ok(Robot::wrap(m).named_source(origin)),
             Err(Error::Parse {
                 line,
                 element,

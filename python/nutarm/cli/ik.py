@@ -165,7 +165,7 @@ def _run_numeric(robot: nutarm.Robot, target: np.ndarray, pitch, args) -> int:
         )
     )
     if args.all:
-        print(f"{len(record['solutions'])} distinct solutions found over the restarts:")
+        print(f"{result.solutions_summary}:")
         for s in record["solutions"]:
             print("  " + "  ".join(fmt(v, 4) for v in s))
     return 0 if result.converged else 1

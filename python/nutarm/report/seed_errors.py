@@ -19,7 +19,7 @@ with the printed literals):
    Sec. II-C exactly as described: the planar model of Eq. 1 with the Jacobian of Eq. 3
    (θ1 + θ3 in the L3 term; Eq. 1's printed θ1 + θ2 gives 0.0555 instead), target
    X = (√(x² + y²), z − L0) = (16, 1), start θ = 0, learning rate 0.001. nutarm runs it
-   (`Robot.ik(method="gradient", record_q_history=True)`); the iterate rounds to the
+   (`Robot.ik_gradient(target, record_q_history=True)`); the iterate rounds to the
    printed θ̂ for iterations 1212–1221 and also gives the printed p̂ for 1216–1221. The
    stated threshold 1e-4 does not say on what. Read as a step on θ, ‖θ_{k+1} − θ_k‖ <
    1e-4 (nutarm's own `gradient_stop="step"`), it stops at iteration 17 with θ2 = 0.0005,
@@ -120,7 +120,7 @@ def printed_screw_hypotheses(lengths=SEED_LENGTHS) -> dict[str, np.ndarray]:
 
 
 # --- Inverse kinematics: Sec. II-C's gradient descent ----------------------------------
-# nutarm runs the descent itself (`Robot.ik(method="gradient")`, the seed's Eqs. 1–5 with
+# nutarm runs the descent itself (`Robot.ik_gradient`, the seed's Eqs. 1–5 with
 # Eq. 3's typo fixed); here it keeps every iterate so that each reading of the seed's
 # stopping rule can be evaluated on one and the same run.
 
@@ -221,10 +221,8 @@ THETA_STEP_RULE, *_, INFERRED_RULE = STOP_RULES
 def seed_descent(target, iterations: int = 1300, lengths=SEED_LENGTHS) -> SeedDescent:
     """`iterations` steps of the seed's descent from θ = 0 (no stopping rule applied)."""
     robot = seed_ik_robot(lengths)
-    run = robot.ik(
+    run = robot.ik_gradient(
         target,
-        task="position",
-        method="gradient",
         rate=SEED_LEARNING_RATE,
         threshold=0.0,  # run the whole budget; the rules are applied afterwards
         max_iterations=iterations,

@@ -148,8 +148,8 @@ where
     let _ = try_for_each_row(rows.qs, rows.dof, out, out_stride, run);
 }
 
-/// Runs `f(row, input_row, out_row)` over rows of `input` (`in_stride` values each,
-/// > 0) and `out` (`out_stride` each), on the calling thread below `PARALLEL_ROWS`
+/// Runs `f(row, input_row, out_row)` over rows of `input` (`in_stride` values each, at
+/// least 1) and `out` (`out_stride` each), on the calling thread below `PARALLEL_ROWS`
 /// rows and in rayon tasks of `ROWS_PER_TASK` rows above. Every batch of the crate
 /// runs here. The error is that of the first failing row in row order (a task stops at
 /// its first error; the others run to their end).
@@ -168,7 +168,9 @@ where
     let count = input.len() / in_stride;
     debug_assert_eq!(out.len(), count * out_stride);
     let task = |first: usize, ic: &[I], oc: &mut [O]| -> Result<()> {
-        let rows = ic.chunks_exact(in_stride).zip(oc.chunks_exact_mut(out_stride));
+        let rows = ic
+            .chunks_exact(in_stride)
+            .zip(oc.chunks_exact_mut(out_stride));
         for (r, (i, o)) in rows.enumerate() {
             f(first + r, i, o)?;
         }
@@ -305,6 +307,22 @@ pub fn potential_energy_batch(
     check_finite("g", &g)?;
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = super::statics::potential_energy_unchecked(model, q, g)
+    });
+    Ok(())
+}
+
+/// The base-frame positions of the point masses, 3 values per mass per row (in the
+/// model's order of `masses()`).
+pub fn mass_positions_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+    let per_row = 3 * model.masses().len();
+    prepare(model, rows, out, per_row)?;
+    if per_row == 0 {
+        return Ok(());
+    }
+    for_each_row(rows, out, per_row, |_, q, o| {
+        super::statics::for_each_mass_position(model, q, |k, p| {
+            o[3 * k..3 * k + 3].copy_from_slice(&p)
+        })
     });
     Ok(())
 }

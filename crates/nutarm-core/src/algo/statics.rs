@@ -92,19 +92,22 @@ pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
 }
 
 pub(crate) fn potential_energy_unchecked(model: &Model, q: &[f64], g: Vec3) -> f64 {
+    let mut v = 0.0;
+    for_each_mass_position(model, q, |k, p| v -= model.masses()[k].mass * dot(g, p));
+    v
+}
+
+/// Calls `f(k, p)` with the base-frame position p of every point mass k at q.
+pub(crate) fn for_each_mass_position(model: &Model, q: &[f64], mut f: impl FnMut(usize, Vec3)) {
     with_scratch(model.dof(), Se3::IDENTITY, |links| {
         walk(model, q, |i, t, _| links[i] = *t);
-        let position = |link: usize, com| {
-            if link == 0 {
-                com
+        for (k, m) in model.masses().iter().enumerate() {
+            let p = if m.link == 0 {
+                m.com
             } else {
-                links[link - 1].act_point(com)
-            }
-        };
-        model
-            .masses()
-            .iter()
-            .map(|m| -m.mass * dot(g, position(m.link, m.com)))
-            .sum()
+                links[m.link - 1].act_point(m.com)
+            };
+            f(k, p);
+        }
     })
 }

@@ -1,13 +1,14 @@
-//! Inverse kinematics on `Robot`: `ik` (numeric for any chain, or the seed's gradient
-//! descent), `ik_batch`, and for nut-arm-shaped chains `ik_closed_form` (every branch
-//! with its limit status) and `ik_closed_form_batch`.
+//! Inverse kinematics on `Robot`: `ik` and `ik_batch` (Levenberg–Marquardt, any
+//! chain), and for nut-arm-shaped chains `ik_closed_form` (every branch with its limit
+//! status) and `ik_closed_form_batch`. The seed's gradient descent is `ik_gradient`
+//! (`gradient.rs`). Options and their defaults are the core's `IkOptions`.
 
 use pyo3::prelude::*;
 
-use nutarm_core::algo::ik::{
-    self, batch::RowStatus, Branch, Family, GradientOptions, GradientStop, IkOptions,
-    PitchSolutions, PoseSolution, RrprGeometry, Solution, Target,
+use nutarm_core::algo::ik::rrpr::{
+    self, batch::RowSolution, Family, PitchSolutions, PoseSolution, RrprGeometry, Solution,
 };
+use nutarm_core::algo::ik::{self, IkOptions, Target};
 use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
@@ -15,6 +16,7 @@ use crate::convert::{check_finite, read, shape_str, Values};
 use crate::errors::{to_py, OrPy, ShapeError};
 use crate::robot::Robot;
 
+mod gradient;
 mod results;
 
 pub use results::{ClosedFormBatch, ClosedFormIk, IkBatchResult, IkBranch, IkResult};
@@ -117,31 +119,12 @@ fn target_of(
     }
 }
 
-fn lm_reason(r: &ik::IkResult, opts: &IkOptions) -> String {
-    let attempts = format!("{} iterations, {} restarts", r.iterations, r.restarts);
-    match r.stop {
-        ik::Stop::Converged => format!(
-            "converged: position error {:.3e} m ≤ {:.1e} m, orientation error {:.3e} rad ≤ {:.1e} rad ({attempts})",
-            r.position_error, opts.position_tolerance, r.orientation_error, opts.orientation_tolerance
-        ),
-        stop => format!(
-            "not converged ({}): best position error {:.3e} m, orientation error {:.3e} rad, tolerances \
-             {:.1e} m and {:.1e} rad ({attempts}); the target may be out of reach or blocked by joint limits",
-            stop.name(),
-            r.position_error,
-            r.orientation_error,
-            opts.position_tolerance,
-            opts.orientation_tolerance
-        ),
-    }
-}
-
 fn to_branch(py: Python<'_>, s: &Solution, names: &[&str]) -> PyResult<Py<IkBranch>> {
     let (blocked_by, message) = match s.blocked {
         None => (None, None),
         Some(hit) => (
             Some(names[hit.joint].to_string()),
-            Some(ik::Unreachable::Blocked(hit).describe(names)),
+            Some(rrpr::Unreachable::Blocked(hit).describe(names)),
         ),
     };
     Py::new(
@@ -168,11 +151,15 @@ fn vec3(v: Option<Vec<f64>>, what: &str) -> PyResult<Option<[f64; 3]>> {
 }
 
 impl Robot {
-    fn geometry(&self) -> PyResult<RrprGeometry> {
-        RrprGeometry::from_model(&self.model).or_py()
+    /// The closed form's geometry, read off the chain on first use and kept.
+    pub(crate) fn geometry(&self) -> PyResult<&RrprGeometry> {
+        self.rrpr
+            .get_or_init(|| RrprGeometry::from_model(&self.model))
+            .as_ref()
+            .map_err(|e| to_py(e.clone()))
     }
 
-    fn names(&self) -> Vec<&str> {
+    pub(crate) fn names(&self) -> Vec<&str> {
         self.model
             .joints()
             .iter()
@@ -180,7 +167,7 @@ impl Robot {
             .collect()
     }
 
-    fn q_near(&self, q: Option<Vec<f64>>, what: &str) -> PyResult<Option<Vec<f64>>> {
+    pub(crate) fn q_near(&self, q: Option<Vec<f64>>, what: &str) -> PyResult<Option<Vec<f64>>> {
         if let Some(q) = &q {
             self.model.check_q(q).map_err(|e| match e {
                 Error::Shape { got, .. } => ShapeError::new_err(format!(
@@ -196,27 +183,26 @@ impl Robot {
 
 #[pymethods]
 impl Robot {
-    /// Inverse kinematics. `task` is "pose" (target a 4×4 base_T_tool), "position"
-    /// (a 3-vector, or a pose whose position is used) or "axis" (a point and the tool
-    /// axis' direction: give `axis=`, or a pose whose `tool_axis` column is used).
+    /// Inverse kinematics by damped least squares (Levenberg–Marquardt) for any chain,
+    /// joint limits kept inside the iteration. `task` is "pose" (target a 4×4
+    /// base_T_tool), "position" (a 3-vector, or a pose whose position is used) or "axis"
+    /// (a point and the tool axis' direction: give `axis=`, or a pose whose `tool_axis`
+    /// column is used).
     ///
-    /// method="lm": damped least squares (Levenberg–Marquardt) for any chain, joint
-    /// limits kept inside the iteration, from `q0` (default: each joint at 0, or at the
-    /// middle of its limits where they exclude 0) and then up to `restarts` seeded random
-    /// starts, each attempt `max_iterations` trials (default 30); `all_solutions=True`
-    /// spends them all and collects the distinct solutions. Converged means FK within
-    /// position_tolerance (m) and orientation_tolerance (rad).
-    ///
-    /// method="gradient": the seed report's gradient descent on the planar (radial,
-    /// height) position from θ = 0 with `rate` and stopping `threshold`
-    /// (gradient_stop="step": ‖θ_{k+1} − θ_k‖, the seed's rule; "error": ‖x − X‖), yaw
-    /// from atan2; nut-arm-shaped chains and task="position" only; `history` holds its
-    /// error per iteration, and with `record_q_history=True` `q_history` its every
-    /// iterate. threshold=0 never stops on the rule: the descent runs max_iterations.
-    #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *, position_tolerance = 1e-9,
-                        orientation_tolerance = 1e-9, max_iterations = None, restarts = 60, seed = 0,
-                        tool_axis = None, axis = None, all_solutions = false, rate = 1e-3,
-                        threshold = 1e-4, gradient_stop = "step", record_q_history = false))]
+    /// From `q0` (default: each joint at 0, or at the middle of its limits where they
+    /// exclude 0) and then up to `restarts` seeded random starts, each attempt
+    /// `max_iterations` trials; `all_solutions=True` spends them all and collects the
+    /// distinct solutions. Converged means FK within position_tolerance (m) and
+    /// orientation_tolerance (rad). `method` is "lm", the only one; the seed's gradient
+    /// descent is `ik_gradient`.
+    #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *,
+                        position_tolerance = IkOptions::default().position_tolerance,
+                        orientation_tolerance = IkOptions::default().orientation_tolerance,
+                        max_iterations = IkOptions::default().max_iterations as i64,
+                        restarts = IkOptions::default().restarts as i64,
+                        seed = IkOptions::default().seed as i64,
+                        tool_axis = None, axis = None,
+                        all_solutions = IkOptions::default().all_solutions))]
     #[allow(clippy::too_many_arguments)]
     fn ik(
         &self,
@@ -227,119 +213,42 @@ impl Robot {
         method: &str,
         position_tolerance: f64,
         orientation_tolerance: f64,
-        max_iterations: Option<usize>,
-        restarts: usize,
-        seed: u64,
+        max_iterations: i64,
+        restarts: i64,
+        seed: i64,
         tool_axis: Option<Vec<f64>>,
         axis: Option<Vec<f64>>,
         all_solutions: bool,
-        rate: f64,
-        threshold: f64,
-        gradient_stop: &str,
-        record_q_history: bool,
     ) -> PyResult<IkResult> {
+        check_method(method)?;
         let rows = read_targets(target, false)?;
         let q0 = self.q_near(q0, "q0")?;
-        match method {
-            "lm" => {
-                if record_q_history {
-                    return Err(to_py(Error::InvalidArgument(
-                        "record_q_history=True is for method='gradient'; method='lm' keeps no per-iteration history".into(),
-                    )));
-                }
-                let opts = IkOptions {
-                    position_tolerance,
-                    orientation_tolerance,
-                    max_iterations: max_iterations.unwrap_or(30),
-                    restarts,
-                    seed,
-                    tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
-                    all_solutions,
-                };
-                let t = target_of(task, rows.values(), vec3(axis, "axis")?, opts.tool_axis)?;
-                let model = &*self.model;
-                let r = py.detach(|| ik::solve(model, &t, q0.as_deref(), &opts)).or_py()?;
-                Ok(IkResult {
-                    converged: r.converged,
-                    position_error: r.position_error,
-                    orientation_error: r.orientation_error,
-                    iterations: r.iterations,
-                    restarts: r.restarts,
-                    stop: r.stop.name(),
-                    reason: lm_reason(&r, &opts),
-                    method: "lm",
-                    q: r.q,
-                    solutions: r.solutions,
-                    history: None,
-                    q_history: None,
-                })
-            }
-            "gradient" => {
-                if task != "position" {
-                    return Err(to_py(Error::InvalidArgument(format!(
-                        "method='gradient' (the seed's method) solves task='position' only, not '{task}'"
-                    ))));
-                }
-                let stop = match gradient_stop {
-                    "step" => GradientStop::Step,
-                    "error" => GradientStop::Error,
-                    other => {
-                        return Err(to_py(Error::InvalidArgument(format!(
-                            "gradient_stop='{other}': give \"step\" (the seed's rule) or \"error\""
-                        ))))
-                    }
-                };
-                let g = self.geometry()?;
-                let p = if rows.per_row == 16 { Se3::from_matrix_slice(rows.values()).trans } else { point(rows.values()) };
-                let opts = GradientOptions { rate, threshold, stop, max_iterations: max_iterations.unwrap_or(1_000_000), record_q: record_q_history };
-                let r = py.detach(|| ik::gradient_descent(&g, p, &opts)).or_py()?;
-                let converged = r.position_error <= position_tolerance && r.blocked.is_none();
-                let rule = match stop {
-                    GradientStop::Step => "‖θ_{k+1} − θ_k‖",
-                    GradientStop::Error => "‖x − X‖",
-                };
-                let mut reason = if r.diverged {
-                    format!("diverged after {} iterations: rate {rate} is too large", r.iterations)
-                } else if r.threshold_met {
-                    format!("stopped after {} iterations: {rule} < {threshold} (the seed's rule)", r.iterations)
-                } else {
-                    format!("stopped at the budget of {} iterations", r.iterations)
-                };
-                reason += &format!(
-                    "; position error {:.3e} m {} the tolerance {:.1e} m",
-                    r.position_error,
-                    if r.position_error <= position_tolerance { "within" } else { "above" },
-                    position_tolerance
-                );
-                if let Some(hit) = r.blocked {
-                    reason += &format!("; {}", ik::Unreachable::Blocked(hit).describe(&self.names()));
-                }
-                Ok(IkResult {
-                    q: r.q.to_vec(),
-                    converged,
-                    position_error: r.position_error,
-                    orientation_error: 0.0,
-                    iterations: r.iterations,
-                    restarts: 0,
-                    stop: if r.diverged { "diverged" } else if r.threshold_met { "threshold" } else { "iteration limit" },
-                    reason,
-                    method: "gradient",
-                    solutions: if converged { vec![r.q.to_vec()] } else { vec![] },
-                    history: Some(r.history),
-                    q_history: record_q_history.then_some(r.q_history),
-                })
-            }
-            other => Err(to_py(Error::InvalidArgument(format!(
-                "method='{other}': give \"lm\" (Levenberg–Marquardt) or \"gradient\" (the seed's method)"
-            )))),
-        }
+        let opts = IkOptions {
+            position_tolerance,
+            orientation_tolerance,
+            max_iterations: count("max_iterations", max_iterations)?,
+            restarts: count("restarts", restarts)?,
+            seed: count("seed", seed)? as u64,
+            tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or(IkOptions::default().tool_axis),
+            all_solutions,
+        };
+        let t = target_of(task, rows.values(), vec3(axis, "axis")?, opts.tool_axis)?;
+        let model = &*self.model;
+        let r = py
+            .detach(|| ik::solve(model, &t, q0.as_deref(), &opts))
+            .or_py()?;
+        Ok(IkResult::from_lm(r))
     }
 
     /// Numeric IK (Levenberg–Marquardt) for many targets at once, in Rust on all cores
     /// with the GIL released: `targets` (N, 3) positions or (N, 4, 4) poses; `axis`
     /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik`.
-    #[pyo3(signature = (targets, task = "pose", q0 = None, *, position_tolerance = 1e-9,
-                        orientation_tolerance = 1e-9, max_iterations = 30, restarts = 60, seed = 0,
+    #[pyo3(signature = (targets, task = "pose", q0 = None, *,
+                        position_tolerance = IkOptions::default().position_tolerance,
+                        orientation_tolerance = IkOptions::default().orientation_tolerance,
+                        max_iterations = IkOptions::default().max_iterations as i64,
+                        restarts = IkOptions::default().restarts as i64,
+                        seed = IkOptions::default().seed as i64,
                         tool_axis = None, axis = None))]
     #[allow(clippy::too_many_arguments)]
     fn ik_batch(
@@ -350,9 +259,9 @@ impl Robot {
         q0: Option<Vec<f64>>,
         position_tolerance: f64,
         orientation_tolerance: f64,
-        max_iterations: usize,
-        restarts: usize,
-        seed: u64,
+        max_iterations: i64,
+        restarts: i64,
+        seed: i64,
         tool_axis: Option<Vec<f64>>,
         axis: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<IkBatchResult> {
@@ -362,10 +271,10 @@ impl Robot {
         let opts = IkOptions {
             position_tolerance,
             orientation_tolerance,
-            max_iterations,
-            restarts,
-            seed,
-            tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or([1.0, 0.0, 0.0]),
+            max_iterations: count("max_iterations", max_iterations)?,
+            restarts: count("restarts", restarts)?,
+            seed: count("seed", seed)? as u64,
+            tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or(IkOptions::default().tool_axis),
             all_solutions: false,
         };
         let axes: Option<Vec<f64>> = match axis {
@@ -399,7 +308,7 @@ impl Robot {
             })
             .collect::<PyResult<_>>()?;
         let model = &*self.model;
-        let solve = || ik::batch::solve_many(model, &list, q0.as_deref(), &opts);
+        let solve = || ik::solve_many(model, &list, q0.as_deref(), &opts);
         let results = if n >= DETACH_ROWS {
             py.detach(solve)
         } else {
@@ -445,7 +354,7 @@ impl Robot {
             .q_near(q_near, "q_near")?
             .map(|q| [q[0], q[1], q[2], q[3]]);
         let names = self.names();
-        let describe = |r: Option<ik::Unreachable>| r.map(|r| r.describe(&names));
+        let describe = |r: Option<rrpr::Unreachable>| r.map(|r| r.describe(&names));
         debug_assert!(rows.single);
         if rows.per_row == 16 {
             if pitch.is_some() {
@@ -503,29 +412,21 @@ impl Robot {
             pick,
             reason,
         } = g.family(p, near.as_ref()).or_py()?;
-        let mut branches = Vec::new();
-        for f in &families {
-            // The pick on its own branch; the other branch at the middle of its widest arc.
-            let shown = match pick {
-                Some(s) if s.branch == f.branch => Some(s),
-                _ => match f
-                    .pitch_intervals
-                    .iter()
-                    .max_by(|a, b| (a[1] - a[0]).total_cmp(&(b[1] - b[0])))
-                {
-                    Some(&[from, to]) => {
-                        let s = g
-                            .solve_with_pitch(p, 0.5 * (from + to), near.as_ref())
-                            .or_py()?;
-                        Some(s.solutions[if f.branch == Branch::Front { 0 } else { 1 }])
-                    }
-                    None => None,
-                },
-            };
-            if let Some(s) = shown {
-                branches.push(to_branch(py, &s, &names)?);
-            }
-        }
+        let family = Family {
+            branches: families,
+            yaw_free,
+            pick,
+            reason,
+        };
+        let branches = g
+            .branch_representatives(p, &family, near.as_ref())
+            .or_py()?
+            .iter()
+            .map(|s| to_branch(py, s, &names))
+            .collect::<PyResult<_>>()?;
+        let Family {
+            branches: families, ..
+        } = family;
         let intervals = families
             .iter()
             .map(|f| {
@@ -559,31 +460,23 @@ impl Robot {
         let g = self.geometry()?;
         let rows = read_targets(targets, true)?;
         let n = rows.values().len() / rows.per_row;
-        let mut q = vec![0.0; 4 * n];
-        let mut status = vec![RowStatus::Solved; n];
+        let mut out = vec![RowSolution::default(); n];
         let values = rows.values();
-        if rows.per_row == 16 {
-            if pitch.is_some() {
+        let pose = rows.per_row == 16;
+        match (pose, pitch) {
+            (true, Some(_)) => {
                 return Err(to_py(Error::InvalidArgument(
                     "pitch is given by the poses' orientations; pass (N, 3) positions to set it"
                         .into(),
-                )));
+                )))
             }
-            let mut err = vec![0.0; n];
-            py.detach(|| ik::batch::closed_form_poses(&g, values, &mut q, &mut err, &mut status))
-                .or_py()?;
-            return Ok(ClosedFormBatch {
-                rows: n,
-                q,
-                status,
-                orientation_error: Some(err),
-            });
-        }
-        match pitch {
-            None => py
-                .detach(|| ik::batch::closed_form_positions(&g, values, &mut q, &mut status))
+            (true, None) => py
+                .detach(|| rrpr::batch::closed_form_poses(g, values, &mut out))
                 .or_py()?,
-            Some(pitch) => {
+            (false, None) => py
+                .detach(|| rrpr::batch::closed_form_positions(g, values, &mut out))
+                .or_py()?,
+            (false, Some(pitch)) => {
                 let v = read(pitch, "pitch")?;
                 let pitches = v.as_slice();
                 if pitches.len() != 1 && pitches.len() != n {
@@ -592,19 +485,35 @@ impl Robot {
                         shape_str(&v.shape())
                     )));
                 }
-                py.detach(|| {
-                    ik::batch::closed_form_with_pitch(&g, values, pitches, &mut q, &mut status)
-                })
-                .or_py()?
+                py.detach(|| rrpr::batch::closed_form_with_pitch(g, values, pitches, &mut out))
+                    .or_py()?
             }
         }
-        Ok(ClosedFormBatch {
-            rows: n,
-            q,
-            status,
-            orientation_error: None,
-        })
+        Ok(ClosedFormBatch { rows: out, pose })
     }
+}
+
+/// `method` of `ik`: "lm" is the only method; the seed's gradient descent has its own.
+fn check_method(method: &str) -> PyResult<()> {
+    match method {
+        "lm" => Ok(()),
+        "gradient" => Err(to_py(Error::InvalidArgument(
+            "method='gradient': the seed's gradient descent is Robot.ik_gradient(target, ...)"
+                .into(),
+        ))),
+        other => Err(to_py(Error::InvalidArgument(format!(
+            "method='{other}': give \"lm\" (Levenberg–Marquardt, the only method of ik)"
+        )))),
+    }
+}
+
+/// A count option (`restarts`, `seed`, `max_iterations`) as usize, or an error naming it.
+pub(crate) fn count(what: &str, v: i64) -> PyResult<usize> {
+    usize::try_from(v).map_err(|_| {
+        to_py(Error::InvalidArgument(format!(
+            "{what} = {v}: give a whole number ≥ 0"
+        )))
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -613,5 +522,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<IkBranch>()?;
     m.add_class::<ClosedFormIk>()?;
     m.add_class::<ClosedFormBatch>()?;
+    m.add_function(wrap_pyfunction!(gradient::option_defaults, m)?)?;
     Ok(())
 }

@@ -4,7 +4,9 @@ use numpy::{PyArray1, PyArrayDyn};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use nutarm_core::algo::ik::batch::RowStatus;
+use nutarm_core::algo::ik;
+use nutarm_core::algo::ik::rrpr::batch::{RowSolution, RowStatus};
+use nutarm_core::algo::ik::rrpr::seed_descent::GradientResult;
 
 use crate::convert::new_array;
 
@@ -25,8 +27,8 @@ pub struct IkResult {
     pub(super) iterations: usize,
     #[pyo3(get)]
     pub(super) restarts: usize,
-    /// "converged", "iteration limit", "stalled", or for the gradient method
-    /// "threshold", "diverged".
+    /// "converged", "iteration limit", "stalled", or for `ik_gradient` "threshold",
+    /// "iteration limit", "diverged".
     #[pyo3(get)]
     pub(super) stop: &'static str,
     #[pyo3(get)]
@@ -39,6 +41,52 @@ pub struct IkResult {
     pub(super) history: Option<Vec<f64>>,
     /// The gradient method's q_k for k = 0..=iterations, with record_q_history=True.
     pub(super) q_history: Option<Vec<[f64; 4]>>,
+    /// What `solutions` are: distinct ones, or samples of a continuous family.
+    #[pyo3(get)]
+    pub(super) solutions_summary: String,
+}
+
+impl IkResult {
+    pub(super) fn from_lm(r: ik::IkResult) -> IkResult {
+        IkResult {
+            converged: r.converged,
+            position_error: r.position_error,
+            orientation_error: r.orientation_error,
+            iterations: r.iterations,
+            restarts: r.restarts,
+            stop: r.stop.name(),
+            reason: r.to_string(),
+            method: "lm",
+            solutions_summary: r.solutions_summary(),
+            q: r.q,
+            solutions: r.solutions,
+            history: None,
+            q_history: None,
+        }
+    }
+
+    pub(super) fn from_gradient(r: GradientResult, names: &[&str]) -> IkResult {
+        let solutions = if r.converged {
+            vec![r.q.to_vec()]
+        } else {
+            vec![]
+        };
+        IkResult {
+            q: r.q.to_vec(),
+            converged: r.converged,
+            position_error: r.position_error,
+            orientation_error: 0.0,
+            iterations: r.iterations,
+            restarts: 0,
+            stop: r.end().name(),
+            reason: r.describe(names),
+            method: "gradient",
+            solutions_summary: "the descent gives one answer".into(),
+            solutions,
+            history: Some(r.history),
+            q_history: r.options.record_q.then_some(r.q_history),
+        }
+    }
 }
 
 #[pymethods]
@@ -239,19 +287,9 @@ impl ClosedFormIk {
 /// The closed form's batch answer: q (N, 4) with NaN rows where unreachable.
 #[pyclass(frozen, module = "nutarm", name = "ClosedFormBatch")]
 pub struct ClosedFormBatch {
-    pub(super) rows: usize,
-    pub(super) q: Vec<f64>,
-    pub(super) status: Vec<RowStatus>,
-    pub(super) orientation_error: Option<Vec<f64>>,
-}
-
-fn status_name(s: RowStatus) -> &'static str {
-    match s {
-        RowStatus::Solved => "solved",
-        RowStatus::BeyondOuterReach => "beyond outer reach",
-        RowStatus::InsideInnerReach => "inside inner reach",
-        RowStatus::Blocked => "blocked by a joint limit",
-    }
+    pub(super) rows: Vec<RowSolution>,
+    /// A batch of poses (orientation errors) rather than positions.
+    pub(super) pose: bool,
 }
 
 #[pymethods]
@@ -259,33 +297,48 @@ impl ClosedFormBatch {
     /// (N, 4) joint values; rows that are unreachable are NaN (see `reachable`).
     #[getter]
     fn q<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        new_array(py, &[self.rows, 4], |o| {
-            o.copy_from_slice(&self.q);
+        new_array(py, &[self.rows.len(), 4], |o| {
+            for (o, r) in o.chunks_exact_mut(4).zip(&self.rows) {
+                o.copy_from_slice(&r.q);
+            }
             Ok(())
         })
     }
     #[getter]
     fn reachable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
         let r: Vec<bool> = self
-            .status
+            .rows
             .iter()
-            .map(|s| *s == RowStatus::Solved)
+            .map(|r| r.status == RowStatus::Solved)
             .collect();
         PyArray1::from_vec(py, r)
     }
     /// Per row: "solved", "beyond outer reach", "inside inner reach" or "blocked by a joint limit".
     #[getter]
-    fn status(&self) -> Vec<&'static str> {
-        self.status.iter().map(|s| status_name(*s)).collect()
+    fn status(&self) -> Vec<String> {
+        self.rows.iter().map(|r| r.status.to_string()).collect()
     }
     /// (N,) angles (rad) to the target orientations, for pose batches; None for positions.
     #[getter]
     fn orientation_error<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.orientation_error
-            .as_ref()
-            .map(|e| PyArray1::from_slice(py, e))
+        self.pose.then(|| {
+            let e: Vec<f64> = self.rows.iter().map(|r| r.orientation_error).collect();
+            PyArray1::from_vec(py, e)
+        })
     }
     fn __len__(&self) -> usize {
-        self.rows
+        self.rows.len()
+    }
+    fn __repr__(&self) -> String {
+        let solved = self
+            .rows
+            .iter()
+            .filter(|r| r.status == RowStatus::Solved)
+            .count();
+        format!(
+            "ClosedFormBatch({} {}, {solved} solved)",
+            self.rows.len(),
+            if self.pose { "poses" } else { "positions" }
+        )
     }
 }

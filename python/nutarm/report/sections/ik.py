@@ -82,7 +82,7 @@ def ik_section(ctx: Context) -> Section:
     s.add(
         Text(
             "The seed's gradient descent (its Sec. II-C, run by nutarm's "
-            "`Robot.ik(method='gradient')` on the seed-unit arm) for target case 2. Its "
+            "`Robot.ik_gradient` on the seed-unit arm) for target case 2. Its "
             f"stated threshold 1e-4, read as a step on θ, stops at iteration {stated} with a "
             f"position error of {error[stated]:.2e} m and θ = {vec(descent.q[stated])} "
             f"(θ2 in u), far from the printed θ̂ {vec(seed.IK_THETA_CASE2.value)}. The "
@@ -110,7 +110,7 @@ def numeric_ik(ctx: Context, targets, curves) -> list:
     rows = []
     for tname, p in targets.items():
         for method in ("lm", "gradient"):
-            r = robot.ik(p, task="position", method=method)
+            r = robot.ik(p, task="position") if method == "lm" else robot.ik_gradient(p)
             rows.append(
                 [
                     tname,

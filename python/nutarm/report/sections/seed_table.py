@@ -82,8 +82,8 @@ def forensics_section(ctx: Context) -> Section:
     (stated,) = [r for r in readings if r.rule == se.THETA_STEP_RULE.name]
     s.add(
         Text(
-            "When did the seed's gradient descent stop? nutarm runs it (`Robot.ik(..., "
-            "method='gradient', record_q_history=True)`) towards Fig. 7 case 2 and keeps every "
+            "When did the seed's gradient descent stop? nutarm runs it (`Robot.ik_gradient(..., "
+            "record_q_history=True)`) towards Fig. 7 case 2 and keeps every "
             f"iterate: θ_k rounds to the printed θ̂ {vec(seed.IK_THETA_CASE2.value)} only at "
             f"iterations {span(windows.theta)}, and the seed's erroneous FK at θ_k also gives "
             f"the printed p̂ only at {span(windows.both)}. The seed states a threshold of 1e-4 "

@@ -185,9 +185,8 @@ impl IkResult {
     pub fn solutions_summary(&self) -> String {
         let n = self.solutions.len();
         let attempts = self.restarts + 1;
-        let plural = |k: usize, one: &str, many: &str| {
-            format!("{k} {}", if k == 1 { one } else { many })
-        };
+        let plural =
+            |k: usize, one: &str, many: &str| format!("{k} {}", if k == 1 { one } else { many });
         if self.free_dof == 0 {
             return format!(
                 "{} found over {}",
@@ -223,9 +222,16 @@ impl fmt::Display for IkResult {
             }
             return write!(f, " ({attempts})");
         }
-        write!(f, "not converged ({}): best position error {pe:.3e} m", self.stop)?;
+        write!(
+            f,
+            "not converged ({}): best position error {pe:.3e} m",
+            self.stop
+        )?;
         if angle {
-            write!(f, ", orientation error {oe:.3e} rad, tolerances {tp:.1e} m and {to:.1e} rad")?;
+            write!(
+                f,
+                ", orientation error {oe:.3e} rad, tolerances {tp:.1e} m and {to:.1e} rad"
+            )?;
         } else {
             write!(f, ", tolerance {tp:.1e} m")?;
         }

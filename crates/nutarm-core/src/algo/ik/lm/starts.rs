@@ -42,4 +42,3 @@ pub(super) fn random_start(model: &Model, rng: &mut SplitMix64, out: &mut [f64])
         *o = a + (b - a) * rng.next_f64();
     }
 }
-

@@ -315,4 +315,3 @@ pub(super) fn same_solution(model: &Model, a: &[f64], b: &[f64]) -> bool {
             d.abs() <= SAME_SOLUTION
         })
 }
-

@@ -118,8 +118,9 @@ impl RrprGeometry {
     pub fn from_model(model: &Model) -> Result<RrprGeometry> {
         let not_rrpr = |why: String| {
             Error::Model(format!(
-                "the closed form needs a nut-arm-shaped chain (base yaw about +z, then pitch, slide \
-                 along the boom, pitch, in a vertical plane; tool along the boom at home): {why}"
+                "not a nut-arm-shaped chain, which the nut arm's closed form and the seed's gradient \
+                 descent need (base yaw about +z, then pitch, slide along the boom, pitch, in a \
+                 vertical plane; tool along the boom at home): {why}"
             ))
         };
         let kinds: Vec<JointKind> = model.joints().iter().map(|j| j.kind).collect();
@@ -308,9 +309,7 @@ impl RrprGeometry {
             None
         }
     }
-
 }
-
 
 /// Configurations at which `from_model` compares the chain with the closed form:
 /// spread over every joint's range, none special.
@@ -320,4 +319,3 @@ const TEST_CONFIGURATIONS: [[f64; 4]; 4] = [
     [1.7, 0.2, 0.05, 2.8],
     [-0.8, 1.3, 0.95, -2.2],
 ];
-

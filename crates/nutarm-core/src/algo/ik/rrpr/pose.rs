@@ -123,7 +123,6 @@ impl RrprGeometry {
     }
 }
 
-
 /// Rz(yaw)ᵀ R.
 fn rz_t_mul(yaw: f64, r: &Mat3) -> Mat3 {
     rz_t_mul_trig(yaw.sin_cos(), r)

@@ -92,14 +92,20 @@ pub enum GradientEnd {
     Diverged,
 }
 
-/// "threshold", "iteration limit" or "diverged".
-impl fmt::Display for GradientEnd {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
+impl GradientEnd {
+    /// "threshold", "iteration limit" or "diverged".
+    pub fn name(self) -> &'static str {
+        match self {
             GradientEnd::Threshold => "threshold",
             GradientEnd::IterationLimit => "iteration limit",
             GradientEnd::Diverged => "diverged",
-        })
+        }
+    }
+}
+
+impl fmt::Display for GradientEnd {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -124,9 +130,15 @@ impl GradientResult {
             GradientStop::Error => "‖x − X‖",
         };
         let mut text = match self.end() {
-            GradientEnd::Diverged => format!("diverged after {k} iterations: rate {} is too large", o.rate),
+            GradientEnd::Diverged => format!(
+                "diverged after {k} iterations: rate {} is too large",
+                o.rate
+            ),
             GradientEnd::Threshold => {
-                format!("stopped after {k} iterations: {rule} < {} (the seed's rule)", o.threshold)
+                format!(
+                    "stopped after {k} iterations: {rule} < {} (the seed's rule)",
+                    o.threshold
+                )
             }
             GradientEnd::IterationLimit => format!("stopped at the budget of {k} iterations"),
         };

@@ -4,7 +4,6 @@
 
 use std::fmt;
 
-
 /// Which side of the base the boom points to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Branch {

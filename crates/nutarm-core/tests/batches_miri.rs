@@ -1,0 +1,82 @@
+//! Every batch path, small enough to run under Miri (`cargo +nightly miri test -p
+//! nutarm-core --test batches_miri`), which reports any read of uninitialised memory,
+//! out-of-bounds access or data race. 300 rows take the parallel path (rayon tasks);
+//! each row is compared with the single call, exactly (the same arithmetic).
+
+use nutarm_core::algo::batch::{self, Rows};
+use nutarm_core::algo::ik::rrpr::{batch as cf, RrprGeometry};
+use nutarm_core::algo::{self, Frame};
+use nutarm_core::build::{nut_arm, NutArmParams};
+
+const ROWS: usize = 300;
+
+fn configs() -> Vec<f64> {
+    (0..ROWS * 4)
+        .map(|k| {
+            let t = (k as f64 * 0.618_033_988_75).fract();
+            match k % 4 {
+                2 => t,              // slider in [0, 1] m
+                1 => -1.5 + 3.0 * t, // shoulder inside ±89°
+                _ => -3.0 + 6.0 * t, // yaw and elbow inside ±179°
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn every_batch_matches_its_single_call() {
+    let model = nut_arm(&NutArmParams::default()).unwrap();
+    let qs = configs();
+    let rows = Rows::new(&model, &qs).unwrap();
+    let mut poses = vec![f64::NAN; 16 * ROWS];
+    batch::fk_batch(&model, &rows, &mut poses).unwrap();
+    let mut frames = vec![f64::NAN; 16 * 5 * ROWS];
+    batch::fk_frames_batch(&model, &rows, &mut frames).unwrap();
+    let mut jac = vec![f64::NAN; 24 * ROWS];
+    batch::jacobian_batch(&model, &rows, Frame::World, &mut jac).unwrap();
+    let mut tau = vec![f64::NAN; 4 * ROWS];
+    let w = [0.0, 0.0, 0.0, 0.0, 0.0, -10.0];
+    batch::joint_torques_batch(&model, &rows, &w, Frame::World, &mut tau).unwrap();
+    let mut grav = vec![f64::NAN; 4 * ROWS];
+    batch::gravity_torques_batch(&model, &rows, [0.0, 0.0, -9.81], &mut grav).unwrap();
+    let mut masses = vec![f64::NAN; 9 * ROWS];
+    batch::mass_positions_batch(&model, &rows, &mut masses).unwrap();
+    for (r, q) in qs.chunks_exact(4).enumerate() {
+        let mut m = [0.0; 16];
+        algo::fk(&model, q).unwrap().write_matrix(&mut m);
+        assert_eq!(&poses[16 * r..16 * r + 16], &m);
+        assert_eq!(&frames[80 * r + 64..80 * r + 80], &m);
+        let mut j = [0.0; 24];
+        algo::jacobian(&model, q, Frame::World, &mut j).unwrap();
+        assert_eq!(&jac[24 * r..24 * r + 24], &j);
+        let mut t = [0.0; 4];
+        algo::joint_torques(&model, q, w, Frame::World, &mut t).unwrap();
+        assert_eq!(&tau[4 * r..4 * r + 4], &t);
+        algo::gravity_torques(&model, q, [0.0, 0.0, -9.81], &mut t).unwrap();
+        assert_eq!(&grav[4 * r..4 * r + 4], &t);
+        // The tool point mass sits at the tool origin.
+        assert!((0..3).all(|k| (masses[9 * r + 6 + k] - m[4 * k + 3]).abs() < 1e-12));
+    }
+    let g = RrprGeometry::from_model(&model).unwrap();
+    let points: Vec<f64> = poses
+        .chunks_exact(16)
+        .flat_map(|m| [m[3], m[7], m[11]])
+        .collect();
+    let mut out = vec![cf::RowSolution::default(); ROWS];
+    cf::closed_form_poses(&g, &poses, &mut out).unwrap();
+    for (r, o) in out.iter().enumerate() {
+        let single = g
+            .solve_pose(
+                &nutarm_core::lie::Se3::from_matrix_slice(&poses[16 * r..]),
+                None,
+            )
+            .unwrap();
+        assert_eq!(o.q, single.solution.unwrap().q);
+    }
+    cf::closed_form_positions(&g, &points, &mut out).unwrap();
+    assert!(out.iter().all(|o| o.status == cf::RowStatus::Solved));
+    cf::closed_form_with_pitch(&g, &points, &[0.3], &mut out).unwrap();
+    assert!(out
+        .iter()
+        .all(|o| o.q.iter().all(|v| v.is_finite()) || o.status != cf::RowStatus::Solved));
+}

@@ -1,0 +1,39 @@
+//! What callers of `Robot` used to re-derive: the point masses' positions at q, and
+//! equality of two robots.
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+
+use nutarm_core::algo::batch;
+
+use crate::robot::Robot;
+
+#[pymethods]
+impl Robot {
+    /// Base-frame positions of the point masses (m), shape (..., masses, 3), for q of
+    /// shape (..., dof); masses in the order of `masses`.
+    #[pyo3(signature = (q, *, limits = "warn"))]
+    fn mass_positions<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.configs(q, limits)?;
+        let tail = [self.model.masses().len(), 3];
+        self.run_batch(q.py(), &c, &tail, batch::mass_positions_batch)
+    }
+
+    /// Two robots are equal when their chains are: the same joints (names, kinds,
+    /// placements, axes, limits), tool and masses, exactly.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Robot>()
+            .is_ok_and(|o| *o.get().model == *self.model)
+    }
+
+    fn __hash__(&self) -> PyResult<isize> {
+        Err(pyo3::exceptions::PyTypeError::new_err(
+            "Robot is not hashable",
+        ))
+    }
+}
