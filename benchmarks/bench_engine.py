@@ -1,6 +1,6 @@
 """nutarm against Pinocchio, Robotics Toolbox, Modern Robotics and ikpy on the nut arm.
 
-Each peer gets the same arm, built here from the geometry of DESIGN.md (not from
+Each peer gets the same arm, built here from the geometry of docs/conventions.md (not from
 nutarm), and must give nutarm's tool pose and Jacobian at random configurations before
 anything is timed, so that no timing is of a wrong model. Then, from Python:
 
@@ -58,7 +58,7 @@ TOOL_HOME = (rz(0.0), (L1 + L3, 0.0, L0))
 
 
 def tool_position(q: np.ndarray) -> np.ndarray:
-    """DESIGN.md's closed form, an independent check of nutarm itself."""
+    """The closed form of docs/conventions.md, an independent check of nutarm itself."""
 
     def u(a, b):
         return np.array([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)])

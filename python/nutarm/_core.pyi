@@ -152,6 +152,9 @@ class Robot:
         limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., dof): τ = Jᵀ F for the wrench (m, f) the tool applies."""
+    @property
+    def sampling_limits(self) -> FloatArray:
+        """(dof, 2) ranges random configurations are drawn from (finite where limits are not)."""
     def mass_positions(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray: ...
     def gravity_torques(
         self,

@@ -4,7 +4,7 @@ The seed's Fig. 4 is a Craig (modified) table, columns α_{i−1}, a_{i−1}, d_
 fifth, fixed row for the tool. As printed it lacks a +90° offset on θ1 (row 2): without it
 frame 2's x axis lies along the boom instead of across it, row 3's α = 90° then turns the
 slider's z axis straight down, and the table describes an arm whose boom points at the
-floor at home. With the offset the table gives exactly the arm of DESIGN.md, tool
+floor at home. With the offset the table gives exactly the arm of docs/conventions.md, tool
 orientation included (identity at home), so no extra tool transform is needed.
 """
 

@@ -62,3 +62,16 @@ pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
         }),
     }
 }
+
+/// Fails with `Shape` unless an output buffer holds exactly `expected` values
+/// (`of` says what they are, for the message).
+pub(crate) fn check_output(got: usize, expected: usize, of: &str) -> Result<()> {
+    if got != expected {
+        return Err(Error::Shape {
+            what: "the output".into(),
+            got,
+            expected_what: format!("{of} need {expected}"),
+        });
+    }
+    Ok(())
+}

@@ -1,8 +1,8 @@
 //! nutarm-core: kinematics and statics of serial robot arms.
 //!
 //! Pure Rust, no Python and no file I/O. One chain representation (`model::Model`)
-//! is built from PoE screws, DH tables or (in the bindings' crate) URDF text, and
-//! every algorithm in `algo` reads it.
+//! is built from PoE screws, DH tables or URDF text (`build`), and every algorithm
+//! in `algo` reads it. Conventions: docs/conventions.md.
 //!
 //! Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f);
 //! SI units, radians for angles, metres for prismatic joints.

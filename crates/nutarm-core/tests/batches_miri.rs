@@ -1,7 +1,8 @@
 //! Every batch path, small enough to run under Miri (`cargo +nightly miri test -p
 //! nutarm-core --test batches_miri`), which reports any read of uninitialised memory,
 //! out-of-bounds access or data race. 300 rows take the parallel path (rayon tasks);
-//! each row is compared with the single call, exactly (the same arithmetic).
+//! each row is compared with the single call to 1e-12 (natively they agree exactly;
+//! Miri perturbs sin and cos by a few ulps on every call, as platforms may).
 
 use nutarm_core::algo::batch::{self, Rows};
 use nutarm_core::algo::ik::rrpr::{batch as cf, RrprGeometry};
@@ -9,6 +10,10 @@ use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{nut_arm, NutArmParams};
 
 const ROWS: usize = 300;
+
+fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
+}
 
 fn configs() -> Vec<f64> {
     (0..ROWS * 4)
@@ -44,16 +49,16 @@ fn every_batch_matches_its_single_call() {
     for (r, q) in qs.chunks_exact(4).enumerate() {
         let mut m = [0.0; 16];
         algo::fk(&model, q).unwrap().write_matrix(&mut m);
-        assert_eq!(&poses[16 * r..16 * r + 16], &m);
-        assert_eq!(&frames[80 * r + 64..80 * r + 80], &m);
+        assert!(close(&poses[16 * r..16 * r + 16], &m, 1e-12));
+        assert!(close(&frames[80 * r + 64..80 * r + 80], &m, 1e-12));
         let mut j = [0.0; 24];
         algo::jacobian(&model, q, Frame::World, &mut j).unwrap();
-        assert_eq!(&jac[24 * r..24 * r + 24], &j);
+        assert!(close(&jac[24 * r..24 * r + 24], &j, 1e-12));
         let mut t = [0.0; 4];
         algo::joint_torques(&model, q, w, Frame::World, &mut t).unwrap();
-        assert_eq!(&tau[4 * r..4 * r + 4], &t);
+        assert!(close(&tau[4 * r..4 * r + 4], &t, 1e-12));
         algo::gravity_torques(&model, q, [0.0, 0.0, -9.81], &mut t).unwrap();
-        assert_eq!(&grav[4 * r..4 * r + 4], &t);
+        assert!(close(&grav[4 * r..4 * r + 4], &t, 1e-12));
         // The tool point mass sits at the tool origin.
         assert!((0..3).all(|k| (masses[9 * r + 6 + k] - m[4 * k + 3]).abs() < 1e-12));
     }
@@ -71,7 +76,7 @@ fn every_batch_matches_its_single_call() {
                 None,
             )
             .unwrap();
-        assert_eq!(o.q, single.solution.unwrap().q);
+        assert!(close(&o.q, &single.solution.unwrap().q, 1e-9));
     }
     cf::closed_form_positions(&g, &points, &mut out).unwrap();
     assert!(out.iter().all(|o| o.status == cf::RowStatus::Solved));

@@ -142,7 +142,7 @@ fn hand_written_nut_arm_matches_the_closed_form_and_masses() {
             .map(|i| ((k * 7 + i * 3) % 11) as f64 / 10.0)
             .collect();
         let q = sample_q(&urdf, &u);
-        // Closed form of DESIGN.md: p = (0,0,L0) + (L1+q2) u(q0,q1) + L3 u(q0,q1+q3).
+        // Closed form of docs/conventions.md: p = (0,0,L0) + (L1+q2) u(q0,q1) + L3 u(q0,q1+q3).
         let dir = |a: f64, b: f64| [a.cos() * b.cos(), a.sin() * b.cos(), b.sin()];
         let (u1, u2) = (dir(q[0], q[1]), dir(q[0], q[1] + q[3]));
         let p: Vec<f64> = (0..3)

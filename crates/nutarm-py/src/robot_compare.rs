@@ -1,11 +1,12 @@
-//! What callers of `Robot` used to re-derive: the point masses' positions at q, and
-//! equality of two robots.
+//! What callers of `Robot` used to re-derive: the point masses' positions at q, the
+//! ranges to sample configurations from, and equality of two robots.
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 use nutarm_core::algo::batch;
 
+use crate::convert::new_array;
 use crate::robot::Robot;
 
 #[pymethods]
@@ -21,6 +22,18 @@ impl Robot {
         let c = self.configs(q, limits)?;
         let tail = [self.model.masses().len(), 3];
         self.run_batch(q.py(), &c, &tail, batch::mass_positions_batch)
+    }
+
+    /// (dof, 2) ranges to draw random configurations from: the limits where finite, an
+    /// open side 2π (revolute) or 2 beyond the finite one, [−π, π] or [−1, 1] with none.
+    #[getter]
+    fn sampling_limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        new_array(py, &[self.model.dof(), 2], |out| {
+            for (o, j) in out.chunks_exact_mut(2).zip(self.model.joints()) {
+                o.copy_from_slice(&j.sampling_range());
+            }
+            Ok(())
+        })
     }
 
     /// Two robots are equal when their chains are: the same joints (names, kinds,

@@ -67,11 +67,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def random_q(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
-    """n configurations uniform within the limits (bounded as the module says)."""
-    lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
-    default = np.where(np.array(robot.joint_types) == "prismatic", 1.0, math.pi)
-    lo = np.where(np.isfinite(lo), lo, -default)
-    hi = np.where(np.isfinite(hi), hi, default)
+    """n configurations uniform within the limits (`Robot.sampling_limits` where open)."""
+    lo, hi = robot.sampling_limits.T
     return lo + rng.random((n, robot.dof)) * (hi - lo)
 
 

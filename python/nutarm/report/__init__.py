@@ -2,6 +2,6 @@
 
 Modules: `seed` (the seed's printed numbers, transcribed), `seed_errors` (its mistakes as
 code), `forensics` (seed vs nutarm, each difference reproduced or marked unexplained),
-`analysis` (the sections' numbers), `figures`, `document` (Markdown and HTML) and
+`sections` (one module per section of the report), `figures`, `document` (Markdown and HTML) and
 `terminal` (the short summary). Import `nutarm.report.build.build_report` to run it all.
 """

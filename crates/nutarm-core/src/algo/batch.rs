@@ -52,6 +52,18 @@ impl<'a> Rows<'a> {
     /// Checks `qs` as rows of `model.dof()` values. Errors name the row and the joint,
     /// e.g. "q[17, 2] = NaN". (An arm without joints has one configuration, the empty
     /// one; give a count for more: `with_count`.)
+    ///
+    /// ```
+    /// use nutarm_core::algo::batch::{fk_batch, Rows};
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let arm = nut_arm(&NutArmParams::default())?;
+    /// let qs = [0.0, 0.1, 0.2, 0.3, 1.0, 0.5, 0.5, 0.2];
+    /// let rows = Rows::new(&arm, &qs)?;
+    /// let mut poses = [0.0; 32];
+    /// fk_batch(&arm, &rows, &mut poses)?;
+    /// assert_eq!((rows.len(), rows.outside_limits().0), (2, 0));
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn new(model: &Model, qs: &'a [f64]) -> Result<Rows<'a>> {
         let count = qs.len().checked_div(model.dof()).unwrap_or(1);
         Rows::with_count(model, qs, count)

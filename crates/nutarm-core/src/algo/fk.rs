@@ -3,11 +3,19 @@
 //! With X_i the joint placements this is the product of exponentials of Lynch & Park
 //! written in local frames; `build::poe` proves the two agree.
 
-use crate::error::Result;
+use crate::error::{check_output, Result};
 use crate::lie::Se3;
 use crate::model::{Joint, Model};
 
 /// The tool pose base_T_tool at `q`.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let t = nutarm_core::algo::fk(&arm, &[0.0; 4])?;
+/// assert!((t.trans[0] - 1.6).abs() < 1e-15 && (t.trans[2] - 0.5).abs() < 1e-15);
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn fk(model: &Model, q: &[f64]) -> Result<Se3> {
     model.check_q(q)?;
     Ok(fk_unchecked(model, q))
@@ -34,9 +42,18 @@ pub(crate) fn fk_unchecked(model: &Model, q: &[f64]) -> Se3 {
 
 /// The frame of every moving link (base_T_link, links 1..=dof) and then the tool:
 /// `dof + 1` poses, written into `out`.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let mut frames = [nutarm_core::lie::Se3::IDENTITY; 5];
+/// nutarm_core::algo::fk_frames(&arm, &[0.0; 4], &mut frames)?;
+/// assert_eq!(frames[4], nutarm_core::algo::fk(&arm, &[0.0; 4])?);
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn fk_frames(model: &Model, q: &[f64], out: &mut [Se3]) -> Result<()> {
     model.check_q(q)?;
-    model.check_len("the output", out.len().saturating_sub(1))?;
+    check_output(out.len(), model.dof() + 1, "the arm's links and the tool")?;
     out[model.dof()] = walk(model, q, |i, t, _| out[i] = *t);
     Ok(())
 }

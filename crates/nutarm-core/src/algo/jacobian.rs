@@ -8,7 +8,7 @@ use std::str::FromStr;
 
 use super::fk::walk;
 use super::scratch::with_scratch;
-use crate::error::{Error, Result};
+use crate::error::{check_output, Error, Result};
 use crate::lie::{cross, Se3, Twist};
 use crate::model::Model;
 
@@ -61,9 +61,18 @@ pub(crate) fn to_frame(col: Twist, frame: Frame, tool: &Se3, tool_inv: &Se3) -> 
 }
 
 /// The 6 × dof Jacobian at `q` in `frame`, row-major into `out` (6·dof values).
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let mut j = [0.0; 24];
+/// nutarm_core::algo::jacobian(&arm, &[0.0; 4], nutarm_core::algo::Frame::Space, &mut j)?;
+/// assert_eq!(j[2 * 4], 1.0); // ω_z of the base yaw's column
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn jacobian(model: &Model, q: &[f64], frame: Frame, out: &mut [f64]) -> Result<()> {
     model.check_q(q)?;
-    model.check_len("the output / 6", out.len() / 6)?;
+    check_output(out.len(), 6 * model.dof(), "6 rows × the arm's joints")?;
     jacobian_unchecked(model, q, frame, out);
     Ok(())
 }

@@ -49,6 +49,15 @@ pub(crate) fn joint_torques_unchecked(
 ///
 /// Each mass's wrench is summed into its link, the sums run from the tip back, and
 /// joint i feels everything outboard of it: τ_i = S_i · Σ_{k > i} W_k.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let mut tau = [0.0; 4];
+/// nutarm_core::algo::gravity_torques(&arm, &[0.0; 4], [0.0, 0.0, -9.81], &mut tau)?;
+/// assert_eq!(tau[0], 0.0); // gravity pulls along the yaw axis
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn gravity_torques(model: &Model, q: &[f64], g: Vec3, out: &mut [f64]) -> Result<()> {
     model.check_q(q)?;
     model.check_len("the output", out.len())?;
@@ -85,6 +94,14 @@ pub(crate) fn gravity_torques_unchecked(model: &Model, q: &[f64], g: Vec3, out: 
 
 /// The potential energy V = −Σ m g · p of the point masses at `q` (J); its gradient
 /// is `gravity_torques`.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let v = nutarm_core::algo::potential_energy(&arm, &[0.0; 4], [0.0, 0.0, -9.81])?;
+/// assert!((v - 0.2 * 9.81 * 0.5).abs() < 1e-12); // 0.2 kg, all at height L0
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
     model.check_q(q)?;
     check_finite("g", &g)?;

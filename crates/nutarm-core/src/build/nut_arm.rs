@@ -64,6 +64,14 @@ pub(crate) fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
     Ok(())
 }
 
+/// The built-in arm with these lengths and masses.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams { lengths: [5.0, 11.0, 5.0], ..Default::default() })?;
+/// assert_eq!(arm.dof(), 4);
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn nut_arm(params: &NutArmParams) -> Result<Model> {
     check_lengths(&params.lengths)?;
     let [l0, l1, l3] = params.lengths;

@@ -39,6 +39,33 @@ pub struct Joint {
 }
 
 impl Joint {
+    /// The range sampled for random configurations: the limits where they are finite;
+    /// an open side 2π (revolute) or 2 (prismatic and helical) beyond the finite one;
+    /// [−π, π] or [−1, 1] with no limit at all. IK restarts, `nutarm check` and the
+    /// report's sweeps all draw from it.
+    ///
+    /// ```
+    /// # use nutarm_core::{Joint, JointKind, lie::Se3};
+    /// let j = |kind, limits| Joint { name: "j".into(), kind, placement: Se3::IDENTITY, axis: [0.0, 0.0, 1.0], limits };
+    /// let inf = f64::INFINITY;
+    /// assert_eq!(j(JointKind::Revolute, [-inf, inf]).sampling_range(), [-std::f64::consts::PI, std::f64::consts::PI]);
+    /// assert_eq!(j(JointKind::Prismatic, [0.5, inf]).sampling_range(), [0.5, 2.5]);
+    /// ```
+    pub fn sampling_range(&self) -> [f64; 2] {
+        let [lo, hi] = self.limits;
+        let span = if self.kind == JointKind::Revolute {
+            std::f64::consts::PI
+        } else {
+            1.0
+        };
+        match (lo.is_finite(), hi.is_finite()) {
+            (true, true) => [lo, hi],
+            (true, false) => [lo, lo + 2.0 * span],
+            (false, true) => [hi - 2.0 * span, hi],
+            (false, false) => [-span, span],
+        }
+    }
+
     /// The joint's unit twist in its own frame: q̇ times this is the twist of the
     /// next link relative to the previous one, expressed in the joint frame.
     #[inline]

@@ -7,7 +7,8 @@ use nutarm_core::algo::ik::rrpr::seed_descent::{gradient_descent, GradientOption
 use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
-use super::{count, point, read_targets, IkResult};
+use super::targets::{point, read_targets};
+use super::{count, IkResult};
 use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
 

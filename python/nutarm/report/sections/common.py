@@ -88,12 +88,6 @@ def configurations(robot: Robot, is_nut_arm: bool) -> dict[str, np.ndarray]:
 
 
 def finite_limits(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
-    """Joint limits with infinite ones replaced by ±π (revolute) or [0, 1] m."""
-    lim = np.array(robot.limits, dtype=float)
-    for i, kind in enumerate(robot.joint_types):
-        default = (-np.pi, np.pi) if kind != "prismatic" else (0.0, 1.0)
-        lim[i] = [
-            lim[i, 0] if np.isfinite(lim[i, 0]) else default[0],
-            lim[i, 1] if np.isfinite(lim[i, 1]) else default[1],
-        ]
-    return lim[:, 0], lim[:, 1]
+    """Joint limits, finite where a joint has none (`Robot.sampling_limits`)."""
+    lo, hi = robot.sampling_limits.T
+    return lo, hi

@@ -246,6 +246,17 @@ impl fmt::Display for IkResult {
 /// starts until a solution is found (or, with `all_solutions`, until the restarts run
 /// out). The answer is always within the limits; it is `converged` only if its FK meets
 /// both tolerances.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// use nutarm_core::algo::ik::{solve, IkOptions, Target};
+/// let goal = nutarm_core::algo::fk(&arm, &[0.3, 0.2, 0.4, -0.5])?;
+/// let r = solve(&arm, &Target::Pose(goal), None, &IkOptions::default())?;
+/// assert!(r.converged && r.position_error <= 1e-9);
+/// assert!(r.to_string().starts_with("converged"));
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn solve(
     model: &Model,
     target: &Target,

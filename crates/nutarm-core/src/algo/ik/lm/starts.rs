@@ -1,10 +1,8 @@
 //! Where attempts start: a deterministic first start, then seeded random ones inside
 //! the limits.
 
-use std::f64::consts::PI;
-
 use crate::algo::rng::SplitMix64;
-use crate::model::{JointKind, Model};
+use crate::model::Model;
 
 /// The first attempt's start without a q0: each joint at 0 where its limits allow,
 /// else at the middle of its limits (a joint clamped to its stop starts where its
@@ -23,22 +21,10 @@ pub(super) fn default_start(model: &Model, out: &mut [f64]) {
     }
 }
 
-/// A starting point inside the limits (unbounded revolute joints in [−π, π), unbounded
-/// prismatic and helical ones within 1 of a finite limit or of 0).
+/// A starting point inside the limits, uniform over each joint's `sampling_range`.
 pub(super) fn random_start(model: &Model, rng: &mut SplitMix64, out: &mut [f64]) {
     for (o, j) in out.iter_mut().zip(model.joints()) {
-        let [lo, hi] = j.limits;
-        let span = if j.kind == JointKind::Revolute {
-            PI
-        } else {
-            1.0
-        };
-        let (a, b) = match (lo.is_finite(), hi.is_finite()) {
-            (true, true) => (lo, hi),
-            (true, false) => (lo, lo + 2.0 * span),
-            (false, true) => (hi - 2.0 * span, hi),
-            (false, false) => (-span, span),
-        };
+        let [a, b] = j.sampling_range();
         *o = a + (b - a) * rng.next_f64();
     }
 }

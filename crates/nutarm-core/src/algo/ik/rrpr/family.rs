@@ -130,6 +130,18 @@ impl RrprGeometry {
     /// tool pitch if the limits allow, else the nearest allowed pitch on that side (the
     /// other side if near's has none); without `near`, the middle of the widest allowed
     /// arc (front first on a tie), which keeps the most pitch margin on both sides.
+    ///
+    /// ```
+    /// use nutarm_core::algo::ik::rrpr::RrprGeometry;
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let g = RrprGeometry::from_model(&nut_arm(&NutArmParams::default())?)?;
+    /// let f = g.family([1.2, 0.3, 1.0], None)?;
+    /// let q = f.pick.expect("reachable").q;
+    /// let p = g.fk(&q).trans;
+    /// assert!((p[0] - 1.2).abs() < 1e-12 && (p[1] - 0.3).abs() < 1e-12);
+    /// assert!(g.family([3.0, 0.0, 0.5], None)?.reason.unwrap().to_string().starts_with("beyond the outer reach"));
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn family(&self, p: Vec3, near: Option<&[f64; 4]>) -> Result<Family> {
         check_finite("target", &p)?;
         if let Some(n) = near {

@@ -115,6 +115,16 @@ impl RrprGeometry {
 
     /// Reads the geometry of a chain that has the nut arm's structure, and proves it by
     /// comparing the chain's FK with the closed form's at test configurations.
+    ///
+    /// ```
+    /// use nutarm_core::algo::ik::rrpr::RrprGeometry;
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let g = RrprGeometry::from_model(&nut_arm(&NutArmParams::default())?)?;
+    /// assert_eq!((g.l0, g.l1, g.l3), (0.5, 1.1, 0.5));
+    /// let (inner, outer) = g.reach();
+    /// assert!((inner - 0.6).abs() < 1e-15 && (outer - 2.6).abs() < 1e-15);
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn from_model(model: &Model) -> Result<RrprGeometry> {
         let not_rrpr = |why: String| {
             Error::Model(format!(
@@ -250,6 +260,17 @@ impl RrprGeometry {
     /// Position p and front-plane tool pitch φ → both branches, each flagged within or
     /// outside limits. `near` (optional) picks among 2π-equivalent joint values and
     /// gives the yaw when p is on the base axis.
+    ///
+    /// ```
+    /// use nutarm_core::algo::ik::rrpr::{Branch, RrprGeometry};
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let g = RrprGeometry::from_model(&nut_arm(&NutArmParams::default())?)?;
+    /// let r = g.solve_with_pitch([1.2, 0.3, 1.0], -1.0, None)?;
+    /// assert_eq!(r.solutions.map(|s| s.branch), [Branch::Front, Branch::Back]);
+    /// let q = r.solutions[0].q;
+    /// assert!((g.fk(&q).trans[2] - 1.0).abs() < 1e-12);
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn solve_with_pitch(
         &self,
         p: Vec3,

@@ -17,6 +17,17 @@ impl RrprGeometry {
     /// a sinusoid in ψ peaking at ψ* = atan2(R0₂₀ − R0₀₂, R0₀₀ + R0₂₂) and falling with
     /// the distance from it, so the best allowed pitch is ψ* or the nearest arc end.
     /// On the base axis q0 is free too and is read from the tool's y axis.
+    ///
+    /// ```
+    /// use nutarm_core::algo::ik::rrpr::RrprGeometry;
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let g = RrprGeometry::from_model(&nut_arm(&NutArmParams::default())?)?;
+    /// let q = [0.4, 0.3, 0.5, -0.2];
+    /// let r = g.solve_pose(&g.fk(&q), None)?;
+    /// let got = r.solution.expect("reachable").q;
+    /// assert!(got.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn solve_pose(&self, target: &Se3, near: Option<&[f64; 4]>) -> Result<PoseSolution> {
         check_target_pose(target)?;
         let r = &target.rot;
