@@ -75,3 +75,24 @@ pub(crate) fn check_output(got: usize, expected: usize, of: &str) -> Result<()> 
     }
     Ok(())
 }
+
+/// "q[2, 5, 1]": the name of entry `col` of row `row` of a batch whose rows are laid
+/// out over the leading axes `lead` (row-major; `lead` = [] names a single row "q[1]").
+///
+/// ```
+/// use nutarm_core::error::entry_name;
+/// assert_eq!(entry_name("q", &[3, 10], 17, 2), "q[1, 7, 2]");
+/// assert_eq!(entry_name("q", &[], 0, 1), "q[1]");
+/// ```
+pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String {
+    let mut idx = Vec::with_capacity(lead.len() + 1);
+    let mut r = row;
+    for d in lead.iter().rev() {
+        idx.push(r % d.max(&1));
+        r /= d.max(&1);
+    }
+    idx.reverse();
+    idx.push(col);
+    let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    format!("{what}[{}]", idx.join(", "))
+}

@@ -7,6 +7,8 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
+use nutarm_core::error::entry_name;
+
 use crate::errors::{NonFiniteError, ShapeError};
 
 /// Values read from Python, with their shape.
@@ -127,25 +129,6 @@ pub fn leading_shape(
         ))),
         [lead @ .., _] => Ok(lead.to_vec()),
     }
-}
-
-/// "q[2, 5, 1]": the name of entry `col` of row `row` of a batch with leading shape `lead`.
-pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String {
-    let mut idx = Vec::with_capacity(lead.len() + 1);
-    let mut r = row;
-    for d in lead.iter().rev() {
-        idx.push(r % d.max(&1));
-        r /= d.max(&1);
-    }
-    idx.reverse();
-    idx.push(col);
-    format!(
-        "{what}[{}]",
-        idx.iter()
-            .map(|i| i.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
 }
 
 /// Fails naming the first non-finite entry of a batch of rows of `n` values.

@@ -14,7 +14,7 @@ use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::{Error, JointKind, Model};
 
-use crate::convert::{check_finite, entry_name, leading_shape, new_array, read, shape_str, Values};
+use crate::convert::{check_finite, leading_shape, new_array, read, shape_str, Values};
 use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
@@ -117,17 +117,7 @@ impl Robot {
         f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &*self.model;
-        let count = c.lead.iter().product();
-        let rows = Rows::with_count(model, c.values.as_slice(), count).map_err(|e| match e {
-            // Name the entry by the caller's own axes, not the flattened row.
-            Error::NonFinite { .. } => {
-                match check_finite(c.values.as_slice(), model.dof(), &c.lead, "q") {
-                    Err(named) => named,
-                    Ok(()) => to_py(e),
-                }
-            }
-            e => to_py(e),
-        })?;
+        let rows = Rows::with_shape(model, c.values.as_slice(), &c.lead).or_py()?;
         self.apply_limit_policy(py, c, &rows)?;
         new_array(py, &c.out_shape(tail), |out| {
             if rows.len() >= DETACH_ROWS {
@@ -141,37 +131,12 @@ impl Robot {
     /// Raises or warns about the configurations outside the joint limits, naming the
     /// first and counting them all.
     fn apply_limit_policy(&self, py: Python<'_>, c: &Configs<'_>, rows: &Rows<'_>) -> PyResult<()> {
-        let (count, first) = rows.outside_limits();
-        let Some(row) = first.filter(|_| c.policy != LimitPolicy::Ignore) else {
+        if c.policy == LimitPolicy::Ignore {
             return Ok(());
-        };
-        let n = self.model.dof();
-        let Some(Error::OutOfLimits {
-            index,
-            joint,
-            value,
-            lower,
-            upper,
-        }) = self
-            .model
-            .limit_violation(&rows.as_slice()[row * n..(row + 1) * n])
-        else {
-            return Ok(());
-        };
-        let entry = if c.lead.is_empty() {
-            format!("q[{index}]")
-        } else {
-            entry_name("q", &c.lead, row, index)
-        };
-        let mut msg = format!(
-            "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
-        );
-        if rows.len() > 1 {
-            msg += &format!(
-                " ({count} of {} configurations are outside their limits)",
-                rows.len()
-            );
         }
+        let Some(mut msg) = rows.limit_report(&self.model) else {
+            return Ok(());
+        };
         match c.policy {
             LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
             _ => {

@@ -5,7 +5,7 @@ use rayon::prelude::*;
 use super::fk::fk_unchecked;
 use super::jacobian::{jacobian_unchecked, Frame};
 use super::statics::{gravity_torques_unchecked, joint_torques_unchecked};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, entry_name, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -23,6 +23,9 @@ const PARALLEL_CHECK_ROWS: usize = 16_384;
 #[derive(Clone, Copy, Debug)]
 pub struct Rows<'a> {
     qs: &'a [f64],
+    /// The caller's leading axes, which name entries in messages; `None`: one axis of
+    /// `count` rows.
+    lead: Option<&'a [usize]>,
     dof: usize,
     count: usize,
     outside_limits: usize,
@@ -71,6 +74,33 @@ impl<'a> Rows<'a> {
 
     /// As `new`, for `count` configurations.
     pub fn with_count(model: &Model, qs: &'a [f64], count: usize) -> Result<Rows<'a>> {
+        Rows::checked(model, qs, count, None)
+    }
+
+    /// As `new`, for configurations laid out over the leading axes `lead` (the shape
+    /// of q before its joint axis; [] for one configuration): messages name entries by
+    /// those axes, e.g. "q[1, 7, 2]" or "q[2]".
+    ///
+    /// ```
+    /// use nutarm_core::algo::batch::Rows;
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let arm = nut_arm(&NutArmParams::default())?;
+    /// let mut qs = [0.0; 24];
+    /// qs[4 * 5 + 2] = f64::NAN;
+    /// let e = Rows::with_shape(&arm, &qs, &[2, 3]).unwrap_err();
+    /// assert_eq!(e.to_string(), "q[1, 2, 2] = NaN: values must be finite");
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
+    pub fn with_shape(model: &Model, qs: &'a [f64], lead: &'a [usize]) -> Result<Rows<'a>> {
+        Rows::checked(model, qs, lead.iter().product(), Some(lead))
+    }
+
+    fn checked(
+        model: &Model,
+        qs: &'a [f64],
+        count: usize,
+        lead: Option<&'a [usize]>,
+    ) -> Result<Rows<'a>> {
         let dof = model.dof();
         if qs.len() != count * dof {
             return Err(Error::Shape {
@@ -108,12 +138,13 @@ impl<'a> Rows<'a> {
             let q = &qs[row * dof..(row + 1) * dof];
             let col = q.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(Error::NonFinite {
-                what: format!("q[{row}, {col}]"),
+                what: entry_name("q", lead.unwrap_or(&[count]), row, col),
                 value: q[col],
             });
         }
         Ok(Rows {
             qs,
+            lead,
             dof,
             count,
             outside_limits: scan.outside_limits,
@@ -137,6 +168,35 @@ impl<'a> Rows<'a> {
     /// How many rows have a joint outside its limits, and the first such row.
     pub fn outside_limits(&self) -> (usize, Option<usize>) {
         (self.outside_limits, self.first_outside_limits)
+    }
+
+    /// The first value outside its joint's limits, named by the caller's axes, and how
+    /// many configurations are outside, in a sentence; `None` if all are inside. (What
+    /// to do about it, raise or warn, is the caller's policy.)
+    pub fn limit_report(&self, model: &Model) -> Option<String> {
+        let row = self.first_outside_limits?;
+        let q = &self.qs[row * self.dof..(row + 1) * self.dof];
+        let Some(Error::OutOfLimits {
+            index,
+            joint,
+            value,
+            lower,
+            upper,
+        }) = model.limit_violation(q)
+        else {
+            return None;
+        };
+        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, index);
+        let mut text = format!(
+            "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
+        );
+        if self.count > 1 {
+            text += &format!(
+                " ({} of {} configurations are outside their limits)",
+                self.outside_limits, self.count
+            );
+        }
+        Some(text)
     }
 }
 

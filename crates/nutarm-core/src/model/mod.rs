@@ -138,8 +138,14 @@ impl Model {
 
     /// Checks that `q` has one finite value per joint.
     pub fn check_q(&self, q: &[f64]) -> Result<()> {
-        self.check_len("q", q.len())?;
-        check_finite("q", q)
+        self.check_values("q", q)
+    }
+
+    /// Checks that `values`, named `what` in errors (e.g. "q0"), has one finite value
+    /// per joint.
+    pub fn check_values(&self, what: &str, values: &[f64]) -> Result<()> {
+        self.check_len(what, values.len())?;
+        check_finite(what, values)
     }
 
     /// Checks that an input named `what` has `got` values, one per joint.

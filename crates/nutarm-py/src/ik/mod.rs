@@ -42,13 +42,7 @@ impl Robot {
 
     pub(crate) fn q_near(&self, q: Option<Vec<f64>>, what: &str) -> PyResult<Option<Vec<f64>>> {
         if let Some(q) = &q {
-            self.model.check_q(q).map_err(|e| match e {
-                Error::Shape { got, .. } => ShapeError::new_err(format!(
-                    "{what} has {got} values, the arm has {} joints",
-                    self.model.dof()
-                )),
-                e => to_py(e),
-            })?;
+            self.model.check_values(what, q).or_py()?;
         }
         Ok(q)
     }
