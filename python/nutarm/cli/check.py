@@ -123,9 +123,10 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
             }
         )
     frames = robot.fk_frames(np.zeros(robot.dof), limits="ignore")
+    at_home = robot.mass_positions(np.zeros(robot.dof), limits="ignore")
     masses = [
-        {"link": link, "kg": kg, "at_home": frames_point(frames, link, com)}
-        for link, kg, com in robot.masses
+        {"link": link, "kg": kg, "at_home": p}
+        for (link, kg, _), p in zip(robot.masses, at_home, strict=True)
     ]
     return {
         "dof": robot.dof,
@@ -135,12 +136,6 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
         "warnings": warnings(robot, qs, home),
         "samples": len(qs),
     }
-
-
-def frames_point(frames: np.ndarray, link: int, com) -> np.ndarray:
-    """A point given in link `link`'s frame, in the base frame at home."""
-    t = np.eye(4) if link == 0 else frames[link - 1]
-    return t[:3, :3] @ np.asarray(com) + t[:3, 3]
 
 
 def reach(robot: Robot, qs: np.ndarray, first: dict | None, frames: np.ndarray) -> dict:

@@ -61,14 +61,7 @@ def described_arm() -> nutarm.Robot:
 
 def mass_positions(robot: nutarm.Robot, q: np.ndarray) -> np.ndarray:
     """Base-frame position of each point mass at q, shape (n, 3)."""
-    frames = robot.fk_frames(q, limits="ignore")  # frames[i]: the link moved by joint i
-    points = []
-    for link, _, com in robot.masses:
-        com = np.asarray(com)
-        points.append(
-            com if link == 0 else frames[link - 1][:3, :3] @ com + frames[link - 1][:3, 3]
-        )
-    return np.array(points)
+    return robot.mass_positions(q, limits="ignore")
 
 
 def mass_wrenches(robot: nutarm.Robot, q: np.ndarray, g: float = 9.81) -> np.ndarray:

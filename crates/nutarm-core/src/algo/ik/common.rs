@@ -66,5 +66,12 @@ pub fn unit_vector(what: &str, v: Vec3) -> Result<Vec3> {
 /// assert!(nutarm_core::lie::norm([3e200, 4e200, 0.0]).is_infinite()); // x² overflows
 /// ```
 pub fn robust_norm(v: Vec3) -> f64 {
-    v[0].hypot(v[1]).hypot(v[2])
+    // The plain sum of squares where it neither overflows nor loses digits to
+    // underflow (most targets: hypot costs ~10 ns a call), hypot outside that range.
+    let squares = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (1e-290..1e290).contains(&squares) {
+        squares.sqrt()
+    } else {
+        v[0].hypot(v[1]).hypot(v[2])
+    }
 }
