@@ -150,7 +150,7 @@ def u(a, b):
 
 
 def closed_form_tool(q, lengths=seed.SEED_LENGTHS):
-    """The closed form (docs/conventions.md) of the nut arm's tool position (independent of nutarm)."""
+    """The nut arm's tool position by docs/conventions.md's closed form (independent of nutarm)."""
     l0, l1, l3 = lengths
     return np.array([0, 0, l0]) + (l1 + q[2]) * u(q[0], q[1]) + l3 * u(q[0], q[1] + q[3])
 
