@@ -1,8 +1,11 @@
-//! Every batch path, small enough to run under Miri (`cargo +nightly miri test -p
-//! nutarm-core --test batches_miri`), which reports any read of uninitialised memory,
-//! out-of-bounds access or data race. 300 rows take the parallel path (rayon tasks);
+//! Every batch path, small enough to run under Miri (`./dev miri`), which reports any
+//! read of uninitialised memory, out-of-bounds access or data race. The batches write
+//! into uninitialised buffers, as they do into new NumPy arrays from Python, and the
+//! test then reads every value: a value a batch failed to write is a Miri error. 300 rows take the parallel path (rayon tasks);
 //! each row is compared with the single call to 1e-12 (natively they agree exactly;
 //! Miri perturbs sin and cos by a few ulps on every call, as platforms may).
+
+use std::mem::MaybeUninit;
 
 use nutarm_core::algo::batch::{self, Rows};
 use nutarm_core::algo::ik::rrpr::{batch as cf, RrprGeometry};
@@ -10,6 +13,21 @@ use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{nut_arm, NutArmParams};
 
 const ROWS: usize = 300;
+
+/// A buffer nobody has written.
+fn fresh(n: usize) -> Vec<MaybeUninit<f64>> {
+    vec![MaybeUninit::uninit(); n]
+}
+
+/// The values a batch wrote into a `fresh` buffer.
+#[allow(unsafe_code)]
+fn written(buf: Vec<MaybeUninit<f64>>) -> Vec<f64> {
+    // SAFETY: only after a batch returned Ok, which writes every value; if one did
+    // not, this read is what Miri reports.
+    buf.into_iter()
+        .map(|v| unsafe { v.assume_init() })
+        .collect()
+}
 
 fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
@@ -33,19 +51,21 @@ fn every_batch_matches_its_single_call() {
     let model = nut_arm(&NutArmParams::default()).unwrap();
     let qs = configs();
     let rows = Rows::new(&model, &qs).unwrap();
-    let mut poses = vec![f64::NAN; 16 * ROWS];
-    batch::fk_batch(&model, &rows, &mut poses).unwrap();
-    let mut frames = vec![f64::NAN; 16 * 5 * ROWS];
-    batch::fk_frames_batch(&model, &rows, &mut frames).unwrap();
-    let mut jac = vec![f64::NAN; 24 * ROWS];
-    batch::jacobian_batch(&model, &rows, Frame::World, &mut jac).unwrap();
-    let mut tau = vec![f64::NAN; 4 * ROWS];
+    let mut poses = fresh(16 * ROWS);
+    batch::fk_batch(&model, &rows, poses.as_mut_slice()).unwrap();
+    let mut frames = fresh(16 * 5 * ROWS);
+    batch::fk_frames_batch(&model, &rows, frames.as_mut_slice()).unwrap();
+    let mut jac = fresh(24 * ROWS);
+    batch::jacobian_batch(&model, &rows, Frame::World, jac.as_mut_slice()).unwrap();
+    let mut tau = fresh(4 * ROWS);
     let w = [0.0, 0.0, 0.0, 0.0, 0.0, -10.0];
-    batch::joint_torques_batch(&model, &rows, &w, Frame::World, &mut tau).unwrap();
-    let mut grav = vec![f64::NAN; 4 * ROWS];
-    batch::gravity_torques_batch(&model, &rows, [0.0, 0.0, -9.81], &mut grav).unwrap();
-    let mut masses = vec![f64::NAN; 9 * ROWS];
-    batch::mass_positions_batch(&model, &rows, &mut masses).unwrap();
+    batch::joint_torques_batch(&model, &rows, &w, Frame::World, tau.as_mut_slice()).unwrap();
+    let mut grav = fresh(4 * ROWS);
+    batch::gravity_torques_batch(&model, &rows, [0.0, 0.0, -9.81], grav.as_mut_slice()).unwrap();
+    let mut masses = fresh(9 * ROWS);
+    batch::mass_positions_batch(&model, &rows, masses.as_mut_slice()).unwrap();
+    let (poses, frames, jac) = (written(poses), written(frames), written(jac));
+    let (tau, grav, masses) = (written(tau), written(grav), written(masses));
     for (r, q) in qs.chunks_exact(4).enumerate() {
         let mut m = [0.0; 16];
         algo::fk(&model, q).unwrap().write_matrix(&mut m);

@@ -2,6 +2,8 @@
 //! tuples; float64 C-contiguous arrays are read in place, anything else is converted
 //! once by NumPy. Shapes are checked here so that messages can name them.
 
+use std::mem::MaybeUninit;
+
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -143,12 +145,8 @@ pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyR
     }
 }
 
-/// A new float64 array of `shape`, filled by `fill`. The array starts zeroed, not
-/// uninitialised: a `&mut [f64]` over uninitialised memory is undefined behaviour even
-/// if every entry is written before it is read, and NumPy zeroes with `calloc`, which
-/// for a large batch gets pages the kernel has zeroed already (a 100k-row FK batch, 12.8
-/// MB, costs the same as with an uninitialised array; see `benchmarks/bench_engine.py`).
-/// Python sees the array only after `fill` succeeded; if it fails, the array is dropped.
+/// A new float64 array of `shape`, zeroed, filled by `fill`: for small arrays (a pose,
+/// limits, a result's rows), where zeroing costs nothing.
 pub fn new_array<'py>(
     py: Python<'py>,
     shape: &[usize],
@@ -164,5 +162,28 @@ pub fn new_array<'py>(
             .map_err(|e| PyTypeError::new_err(e.to_string()))?;
         fill(out)?;
     }
+    Ok(arr)
+}
+
+/// A new float64 array of `shape` for a batch to write: its memory is handed to `fill`
+/// as slots not yet initialised (a `&mut [f64]` over them would be undefined
+/// behaviour; zeroing a 12.8 MB FK batch first would cost a memset), and `fill` must
+/// write every one (the core's batch functions do, `algo::out`). Python sees the array
+/// only after `fill` succeeded; if it fails, the array is dropped unread.
+pub fn new_batch_array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    fill: impl FnOnce(&mut [MaybeUninit<f64>]) -> PyResult<()>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    // SAFETY: `new` allocates a C-contiguous array that NumPy has not initialised.
+    #[allow(unsafe_code)]
+    let arr = unsafe { PyArrayDyn::<f64>::new(py, shape, false) };
+    let len = shape.iter().product::<usize>();
+    // SAFETY: the array was made on the line above, so no other reference to its
+    // memory exists, Python's or Rust's, while `out` lives; it holds `len` contiguous
+    // f64 slots, and MaybeUninit<f64> makes no claim that they are initialised.
+    #[allow(unsafe_code)]
+    let out = unsafe { std::slice::from_raw_parts_mut(arr.data().cast::<MaybeUninit<f64>>(), len) };
+    fill(out)?;
     Ok(arr)
 }

@@ -3,6 +3,7 @@
 //! batches run in Rust with the GIL released, spread over cores.
 
 use std::ffi::CString;
+use std::mem::MaybeUninit;
 use std::sync::{Arc, OnceLock};
 
 use numpy::PyArrayDyn;
@@ -14,7 +15,9 @@ use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::{Error, JointKind, Model};
 
-use crate::convert::{check_finite, leading_shape, new_array, read, shape_str, Values};
+use crate::convert::{
+    check_finite, leading_shape, new_array, new_batch_array, read, shape_str, Values,
+};
 use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
@@ -114,12 +117,12 @@ impl Robot {
         py: Python<'py>,
         c: &Configs<'py>,
         tail: &[usize],
-        f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
+        f: impl Fn(&Model, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error> + Send + Sync,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &*self.model;
         let rows = Rows::with_shape(model, c.values.as_slice(), &c.lead).or_py()?;
         self.apply_limit_policy(py, c, &rows)?;
-        new_array(py, &c.out_shape(tail), |out| {
+        new_batch_array(py, &c.out_shape(tail), |out| {
             if rows.len() >= DETACH_ROWS {
                 py.detach(|| f(model, &rows, out)).or_py()
             } else {
@@ -270,7 +273,7 @@ impl Robot {
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
-        self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch)
+        self.run_batch(q.py(), &c, &[4, 4], |m, r, o| batch::fk_batch(m, r, o))
     }
 
     /// Every link frame and then the tool: shape (..., dof + 1, 4, 4).
@@ -281,12 +284,9 @@ impl Robot {
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
-        self.run_batch(
-            q.py(),
-            &c,
-            &[self.model.dof() + 1, 4, 4],
-            batch::fk_frames_batch,
-        )
+        self.run_batch(q.py(), &c, &[self.model.dof() + 1, 4, 4], |m, r, o| {
+            batch::fk_frames_batch(m, r, o)
+        })
     }
 
     /// Geometric Jacobian, shape (..., 6, dof), rows (ω, v), in a named frame:

@@ -21,7 +21,9 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         let tail = [self.model.masses().len(), 3];
-        self.run_batch(q.py(), &c, &tail, batch::mass_positions_batch)
+        self.run_batch(q.py(), &c, &tail, |m, r, o| {
+            batch::mass_positions_batch(m, r, o)
+        })
     }
 
     /// (dof, 2) ranges to draw random configurations from: the limits where finite, an

@@ -2,17 +2,16 @@
 
 use rayon::prelude::*;
 
+use std::mem::MaybeUninit;
+
 use super::fk::fk_unchecked;
 use super::jacobian::{jacobian_unchecked, Frame};
+use super::out::{try_for_each_row, Out};
 use super::statics::{gravity_torques_unchecked, joint_torques_unchecked};
 use crate::error::{check_finite, entry_name, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
-/// Below this many rows a batch runs on the calling thread: splitting costs more.
-const PARALLEL_ROWS: usize = 256;
-/// Rows per rayon task, so that each task does a few microseconds of work.
-const ROWS_PER_TASK: usize = 128;
 /// Checking a row costs nanoseconds, so checks split only for long batches.
 const PARALLEL_CHECK_ROWS: usize = 16_384;
 
@@ -201,68 +200,36 @@ impl<'a> Rows<'a> {
 }
 
 /// Runs `f(row, q_row, out_row)` for every row, `out` holding `out_stride` values a row.
-fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
+fn for_each_row<F>(rows: &Rows<'_>, out: &mut [MaybeUninit<f64>], out_stride: usize, f: F)
 where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
     debug_assert_eq!(out.len(), rows.count * out_stride);
-    if rows.dof == 0 {
-        // No joints: every row is the one empty configuration.
-        let outs = out.chunks_exact_mut(out_stride.max(1)).take(rows.count);
-        outs.enumerate().for_each(|(r, o)| f(r, &[], o));
-        return;
+    if out_stride == 0 {
+        return; // nothing to write (e.g. torques of an arm without joints)
     }
     let run = |row: usize, q: &[f64], o: &mut [f64]| -> Result<()> {
         f(row, q, o);
         Ok(())
     };
-    // Infallible rows: the result is always Ok.
-    let _ = try_for_each_row(rows.qs, rows.dof, out, out_stride, run);
-}
-
-/// Runs `f(row, input_row, out_row)` over rows of `input` (`in_stride` values each, at
-/// least 1) and `out` (`out_stride` each), on the calling thread below `PARALLEL_ROWS`
-/// rows and in rayon tasks of `ROWS_PER_TASK` rows above. Every batch of the crate
-/// runs here. The error is that of the first failing row in row order (a task stops at
-/// its first error; the others run to their end).
-pub(crate) fn try_for_each_row<I, O, F>(
-    input: &[I],
-    in_stride: usize,
-    out: &mut [O],
-    out_stride: usize,
-    f: F,
-) -> Result<()>
-where
-    I: Sync,
-    O: Send,
-    F: Fn(usize, &[I], &mut [O]) -> Result<()> + Sync,
-{
-    let count = input.len() / in_stride;
-    debug_assert_eq!(out.len(), count * out_stride);
-    let task = |first: usize, ic: &[I], oc: &mut [O]| -> Result<()> {
-        let rows = ic
-            .chunks_exact(in_stride)
-            .zip(oc.chunks_exact_mut(out_stride));
-        for (r, (i, o)) in rows.enumerate() {
-            f(first + r, i, o)?;
-        }
-        Ok(())
+    // Infallible rows: the results are always Ok. No joints: every row is the one
+    // empty configuration, read from a row of one dummy value.
+    let _ = match rows.dof {
+        0 => try_for_each_row(
+            &vec![0.0; rows.count],
+            1,
+            out,
+            out_stride,
+            0.0,
+            |r, _, o| run(r, &[], o),
+        ),
+        dof => try_for_each_row(rows.qs, dof, out, out_stride, 0.0, run),
     };
-    if count < PARALLEL_ROWS {
-        return task(0, input, out);
-    }
-    let outcomes: Vec<Result<()>> = input
-        .par_chunks(in_stride * ROWS_PER_TASK)
-        .zip(out.par_chunks_mut(out_stride * ROWS_PER_TASK))
-        .enumerate()
-        .map(|(k, (ic, oc))| task(k * ROWS_PER_TASK, ic, oc))
-        .collect();
-    outcomes.into_iter().collect()
 }
 
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values
 /// for each row.
-fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Result<()> {
+fn prepare(model: &Model, rows: &Rows<'_>, out: &Out<'_>, per_row: usize) -> Result<()> {
     if rows.dof != model.dof() {
         return Err(Error::Shape {
             what: "q's rows".into(),
@@ -282,8 +249,10 @@ fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Resul
 }
 
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
-pub fn fk_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
-    prepare(model, rows, out, 16)?;
+pub fn fk_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
+    let out = out.into();
+    prepare(model, rows, &out, 16)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 16, |_, q, o| {
         fk_unchecked(model, q).write_matrix(o)
     });
@@ -291,9 +260,11 @@ pub fn fk_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
 }
 
 /// Every link frame and the tool, 16·(dof + 1) values per row.
-pub fn fk_frames_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+pub fn fk_frames_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
     let per_row = 16 * (model.dof() + 1);
-    prepare(model, rows, out, per_row)?;
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
     for_each_row(rows, out, per_row, |_, q, o| {
         let mut k = 0;
         let tool = super::fk::walk(model, q, |_, t, _| {
@@ -306,9 +277,16 @@ pub fn fk_frames_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Resul
 }
 
 /// Jacobians in `frame`, 6·dof values (row-major 6 × dof) per row.
-pub fn jacobian_batch(model: &Model, rows: &Rows<'_>, frame: Frame, out: &mut [f64]) -> Result<()> {
+pub fn jacobian_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    frame: Frame,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
     let per_row = 6 * model.dof();
-    prepare(model, rows, out, per_row)?;
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
     for_each_row(rows, out, per_row, |_, q, o| {
         jacobian_unchecked(model, q, frame, o)
     });
@@ -317,15 +295,17 @@ pub fn jacobian_batch(model: &Model, rows: &Rows<'_>, frame: Frame, out: &mut [f
 
 /// τ = Jᵀ F per row; `wrenches` holds one wrench (6 values) per row, or a single
 /// wrench for every row.
-pub fn joint_torques_batch(
+pub fn joint_torques_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     wrenches: &[f64],
     frame: Frame,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n)?;
+    let out = out.into_slots();
     let per_row = match wrenches.len() {
         6 => false,
         len if len == 6 * rows.len() => true,
@@ -354,13 +334,15 @@ pub fn joint_torques_batch(
 }
 
 /// Gravity-holding efforts, dof values per row.
-pub fn gravity_torques_batch(
+pub fn gravity_torques_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, model.dof())?;
+    let out = out.into();
+    prepare(model, rows, &out, model.dof())?;
+    let out = out.into_slots();
     check_finite("g", &g)?;
     for_each_row(rows, out, model.dof(), |_, q, o| {
         gravity_torques_unchecked(model, q, g, o)
@@ -369,13 +351,15 @@ pub fn gravity_torques_batch(
 }
 
 /// The potential energy of the point masses, one value per row.
-pub fn potential_energy_batch(
+pub fn potential_energy_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     check_finite("g", &g)?;
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = super::statics::potential_energy_unchecked(model, q, g)
@@ -385,12 +369,15 @@ pub fn potential_energy_batch(
 
 /// The base-frame positions of the point masses, 3 values per mass per row (in the
 /// model's order of `masses()`).
-pub fn mass_positions_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+pub fn mass_positions_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
     let per_row = 3 * model.masses().len();
-    prepare(model, rows, out, per_row)?;
-    if per_row == 0 {
-        return Ok(());
-    }
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
     for_each_row(rows, out, per_row, |_, q, o| {
         super::statics::for_each_mass_position(model, q, |k, p| {
             o[3 * k..3 * k + 3].copy_from_slice(&p)

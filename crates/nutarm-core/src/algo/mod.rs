@@ -4,6 +4,7 @@ pub mod batch;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod out;
 pub mod rng;
 mod scratch;
 pub mod statics;

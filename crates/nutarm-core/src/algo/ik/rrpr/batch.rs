@@ -5,7 +5,7 @@ use std::fmt;
 
 use super::geometry::RrprGeometry;
 use super::solution::Unreachable;
-use crate::algo::batch::try_for_each_row;
+use crate::algo::out::{as_uninit, try_for_each_row};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::Se3;
 
@@ -107,11 +107,18 @@ pub fn closed_form_positions(
     check_len("points", points.len(), rows, 3)?;
     check_len("the output", out.len(), rows, 1)?;
     check_finite("points", points)?;
-    try_for_each_row(points, 3, out, 1, |_, p, o| {
-        let f = g.family([p[0], p[1], p[2]], None)?;
-        o[0] = RowSolution::new(f.pick.map(|s| s.q), 0.0, f.reason);
-        Ok(())
-    })
+    try_for_each_row(
+        points,
+        3,
+        as_uninit(out),
+        1,
+        RowSolution::default(),
+        |_, p, o| {
+            let f = g.family([p[0], p[1], p[2]], None)?;
+            o[0] = RowSolution::new(f.pick.map(|s| s.q), 0.0, f.reason);
+            Ok(())
+        },
+    )
 }
 
 /// Position + front-plane pitch per row (`pitches` one per row, or one for all): the
@@ -130,13 +137,20 @@ pub fn closed_form_with_pitch(
     check_len("the output", out.len(), rows, 1)?;
     check_finite("points", points)?;
     check_finite("pitch", pitches)?;
-    try_for_each_row(points, 3, out, 1, |row, p, o| {
-        let phi = pitches[if pitches.len() == 1 { 0 } else { row }];
-        let r = g.solve_with_pitch([p[0], p[1], p[2]], phi, None)?;
-        let best = r.solutions.iter().find(|s| s.within_limits());
-        o[0] = RowSolution::new(best.map(|s| s.q), 0.0, r.reason);
-        Ok(())
-    })
+    try_for_each_row(
+        points,
+        3,
+        as_uninit(out),
+        1,
+        RowSolution::default(),
+        |row, p, o| {
+            let phi = pitches[if pitches.len() == 1 { 0 } else { row }];
+            let r = g.solve_with_pitch([p[0], p[1], p[2]], phi, None)?;
+            let best = r.solutions.iter().find(|s| s.within_limits());
+            o[0] = RowSolution::new(best.map(|s| s.q), 0.0, r.reason);
+            Ok(())
+        },
+    )
 }
 
 /// Full-pose closed form per row of `poses` (16 values each, row-major 4×4); an error
@@ -145,9 +159,16 @@ pub fn closed_form_poses(g: &RrprGeometry, poses: &[f64], out: &mut [RowSolution
     let rows = poses.len() / 16;
     check_len("poses", poses.len(), rows, 16)?;
     check_len("the output", out.len(), rows, 1)?;
-    try_for_each_row(poses, 16, out, 1, |_, m, o| {
-        let r = g.solve_pose(&Se3::from_matrix_slice(m), None)?;
-        o[0] = RowSolution::new(r.solution.map(|s| s.q), r.orientation_error, r.reason);
-        Ok(())
-    })
+    try_for_each_row(
+        poses,
+        16,
+        as_uninit(out),
+        1,
+        RowSolution::default(),
+        |_, m, o| {
+            let r = g.solve_pose(&Se3::from_matrix_slice(m), None)?;
+            o[0] = RowSolution::new(r.solution.map(|s| s.q), r.orientation_error, r.reason);
+            Ok(())
+        },
+    )
 }
