@@ -3,6 +3,7 @@
 //! links; and the robot's collision geometry for drawing and cross-checks.
 
 use std::collections::HashMap;
+use std::mem::MaybeUninit;
 use std::sync::Arc;
 
 use numpy::PyArrayDyn;
@@ -63,7 +64,7 @@ impl Robot {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         limits: &str,
-        f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
+        f: impl Fn(&Model, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error> + Send + Sync,
     ) -> PyResult<(bool, Bound<'py, PyArrayDyn<f64>>)> {
         let c = self.configs(q, limits)?;
         let out = self.run_batch(py, &c, &[], f)?;
@@ -236,8 +237,8 @@ impl Robot {
             .with_disabled(&pairs)
             .or_py()?;
         Ok(Robot {
-            model: self.model.clone(),
             geometry: Some(Arc::new(g)),
+            ..self.derived((*self.model).clone(), "with_disabled_collisions(...)")
         })
     }
 }

@@ -2,14 +2,19 @@
 //! tuples; float64 C-contiguous arrays are read in place, anything else is converted
 //! once by NumPy. Shapes are checked here so that messages can name them.
 
+use std::mem::MaybeUninit;
+
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
+use nutarm_core::error::entry_name;
+
 use crate::errors::{NonFiniteError, ShapeError};
 
 /// Values read from Python, with their shape.
+#[derive(Debug)]
 pub enum Values<'py> {
     Array(PyReadonlyArrayDyn<'py, f64>),
     Flat(Vec<f64>),
@@ -41,6 +46,12 @@ const COPY_VALUES: usize = 64;
 /// anything else goes through `numpy.asarray(obj, dtype=float64, order="C")` (which,
 /// unlike `ascontiguousarray`, keeps a scalar 0-dimensional so that its shape can be named).
 pub fn read<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
+    if obj.is_none() {
+        // NumPy reads None as a 0-dimensional NaN: say what was given instead.
+        return Err(PyTypeError::new_err(format!(
+            "{what} must be an array of real numbers; got None"
+        )));
+    }
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         if a.is_c_contiguous() {
             if a.ndim() == 1 && a.len() <= COPY_VALUES {
@@ -99,8 +110,8 @@ pub fn shape_str(shape: &[usize]) -> String {
     }
 }
 
-/// Checks that the last axis has `n` entries and returns the leading shape.
-/// `unit` says what one entry is, for the message ("joints", "values (m, f)").
+/// Checks that the last axis has `n` entries and returns the leading shape; `expected`
+/// ends the message ("the arm has 4 joints", "a wrench has 6 values (m, f)").
 pub fn leading_shape(
     shape: &[usize],
     n: usize,
@@ -122,25 +133,6 @@ pub fn leading_shape(
     }
 }
 
-/// "q[2, 5, 1]": the name of entry `col` of row `row` of a batch with leading shape `lead`.
-pub fn entry_name(what: &str, lead: &[usize], row: usize, col: usize) -> String {
-    let mut idx = Vec::with_capacity(lead.len() + 1);
-    let mut r = row;
-    for d in lead.iter().rev() {
-        idx.push(r % d.max(&1));
-        r /= d.max(&1);
-    }
-    idx.reverse();
-    idx.push(col);
-    format!(
-        "{what}[{}]",
-        idx.iter()
-            .map(|i| i.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
-}
-
 /// Fails naming the first non-finite entry of a batch of rows of `n` values.
 pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyResult<()> {
     match values.iter().position(|v| !v.is_finite()) {
@@ -153,23 +145,45 @@ pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyR
     }
 }
 
-/// A new float64 array of `shape`, filled by `fill`, which must write every entry:
-/// the array starts uninitialised (zeroing 12.8 MB for a 100k-row FK batch costs a
-/// tenth of the batch), and Python sees it only after `fill` succeeded.
+/// A new float64 array of `shape`, zeroed, filled by `fill`: for small arrays (a pose,
+/// limits, a result's rows), where zeroing costs nothing.
 pub fn new_array<'py>(
     py: Python<'py>,
     shape: &[usize],
     fill: impl FnOnce(&mut [f64]) -> PyResult<()>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    // SAFETY: `new` hands out memory that NumPy allocated and has not initialised; any
-    // bit pattern is a valid f64, so a slice over it is sound to write. The array was
-    // made just here and no other code, Python or Rust, has a reference to it while
-    // `fill` runs. A new array is C-contiguous, so `as_slice_mut` succeeds. If `fill`
-    // fails, the array is dropped unseen; if it succeeds, every entry was written.
+    let arr = PyArrayDyn::<f64>::zeros(py, shape, false);
+    {
+        // A new array is C-contiguous and nothing else holds it: neither the borrow
+        // nor the slice can fail.
+        let mut view = arr.try_readwrite()?;
+        let out = view
+            .as_slice_mut()
+            .map_err(|e| PyTypeError::new_err(e.to_string()))?;
+        fill(out)?;
+    }
+    Ok(arr)
+}
+
+/// A new float64 array of `shape` for a batch to write: its memory is handed to `fill`
+/// as slots not yet initialised (a `&mut [f64]` over them would be undefined
+/// behaviour; zeroing a 12.8 MB FK batch first would cost a memset), and `fill` must
+/// write every one (the core's batch functions do, `algo::out`). Python sees the array
+/// only after `fill` succeeded; if it fails, the array is dropped unread.
+pub fn new_batch_array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    fill: impl FnOnce(&mut [MaybeUninit<f64>]) -> PyResult<()>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    // SAFETY: `new` allocates a C-contiguous array that NumPy has not initialised.
     #[allow(unsafe_code)]
     let arr = unsafe { PyArrayDyn::<f64>::new(py, shape, false) };
+    let len = shape.iter().product::<usize>();
+    // SAFETY: the array was made on the line above, so no other reference to its
+    // memory exists, Python's or Rust's, while `out` lives; it holds `len` contiguous
+    // f64 slots, and MaybeUninit<f64> makes no claim that they are initialised.
     #[allow(unsafe_code)]
-    let out = unsafe { arr.as_slice_mut() }.map_err(|e| PyTypeError::new_err(e.to_string()))?;
+    let out = unsafe { std::slice::from_raw_parts_mut(arr.data().cast::<MaybeUninit<f64>>(), len) };
     fill(out)?;
     Ok(arr)
 }

@@ -152,12 +152,8 @@ impl Robot {
         accelerations: Option<Vec<Option<f64>>>,
     ) -> PyResult<Robot> {
         let model = (*self.model).clone();
-        Ok(Robot::wrap(with_motion_limits(
-            model,
-            efforts,
-            velocities,
-            accelerations,
-        )?))
+        let model = with_motion_limits(model, efforts, velocities, accelerations)?;
+        Ok(self.derived(model, "with_motion_limits(...)"))
     }
 
     /// Inverse dynamics (recursive Newton–Euler), shape (..., dof): the efforts τ = M q̈
@@ -206,7 +202,7 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        self.run_batch(q.py(), &c, &[n, n], batch::mass_matrix_batch)
+        self.run_batch(q.py(), &c, &[n, n], |m, r, o| batch::mass_matrix_batch(m, r, o))
     }
 
     /// C(q, q̇) q̇ + g(q), shape (..., dof): inverse dynamics at q̈ = 0.

@@ -25,7 +25,8 @@ impl Robot {
     #[allow(non_snake_case)] // the Python keyword reads as the pose it is
     fn with_tool(&self, tip_T_tool: &Bound<'_, PyAny>) -> PyResult<Robot> {
         let t = read_pose(tip_T_tool, "tip_T_tool")?;
-        Ok(Robot::wrap((*self.model).clone().with_tool(&t).or_py()?))
+        let model = (*self.model).clone().with_tool(&t).or_py()?;
+        Ok(self.derived(model, "with_tool(...)"))
     }
 
     /// Yoshikawa's manipulability, shape (...): the product of the singular values of

@@ -11,6 +11,8 @@ mod kinematics;
 mod lie;
 mod robot;
 mod scene;
+mod robot_compare;
+mod robot_state;
 mod urdf;
 
 use pyo3::prelude::*;

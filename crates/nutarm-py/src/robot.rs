@@ -3,18 +3,22 @@
 //! batches run in Rust with the GIL released, spread over cores.
 
 use std::ffi::CString;
-use std::sync::Arc;
+use std::mem::MaybeUninit;
+use std::sync::{Arc, OnceLock};
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 use nutarm_core::algo::batch::{self, Rows};
+use nutarm_core::algo::ik::rrpr::RrprGeometry;
 use nutarm_core::algo::{self, Frame};
 use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::{Error, JointKind, Model};
 
-use crate::convert::{check_finite, entry_name, leading_shape, new_array, read, shape_str, Values};
+use crate::convert::{
+    check_finite, leading_shape, new_array, new_batch_array, read, shape_str, Values,
+};
 use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
@@ -25,14 +29,19 @@ const DETACH_ROWS: usize = 256;
 /// Build one with `nutarm.nut_arm()`, `Robot.from_poe`, `Robot.from_dh` or
 /// `Robot.from_urdf`. Twists are (ω, v) and wrenches (m, f), as in Lynch & Park.
 #[pyclass(frozen, module = "nutarm", name = "Robot")]
+#[derive(Debug)]
 pub struct Robot {
     pub model: Arc<Model>,
     /// The collision shapes on the links, where the robot has them (see collision.rs).
     pub geometry: Option<Arc<RobotGeometry>>,
+    /// The closed form's geometry (or why the chain has none), derived once on first use.
+    pub rrpr: OnceLock<Result<RrprGeometry, Error>>,
+    /// Where the chain came from, for `repr`: "nut_arm(...)", "from_urdf('ur5.urdf')", …
+    pub source: String,
 }
 
 /// What to do with q outside the joint limits.
-#[derive(Clone, Copy, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LimitPolicy {
     Raise,
     Warn,
@@ -54,6 +63,7 @@ impl LimitPolicy {
 
 /// Joint configurations read from Python with their shape checked; their values are
 /// checked (finite, within limits) once, by `Robot::run_batch`, in the core's `Rows`.
+#[derive(Debug)]
 pub struct Configs<'py> {
     pub values: Values<'py>,
     /// The shape before the joint axis: () for one configuration.
@@ -73,6 +83,27 @@ impl Robot {
         Robot {
             model: Arc::new(model),
             geometry: None,
+            rrpr: OnceLock::new(),
+            source: "a chain".into(),
+        }
+    }
+
+    /// The same links with `model` as their chain (new masses, limits or tool): the
+    /// collision geometry stays, the source says how the robot was derived.
+    pub fn derived(&self, model: Model, how: &str) -> Robot {
+        Robot {
+            model: Arc::new(model),
+            geometry: self.geometry.clone(),
+            rrpr: OnceLock::new(),
+            source: format!("{}.{how}", self.source),
+        }
+    }
+
+    /// The same robot, its source named (for `repr`).
+    pub fn named_source(self, source: impl Into<String>) -> Robot {
+        Robot {
+            source: source.into(),
+            ..self
         }
     }
 
@@ -101,22 +132,12 @@ impl Robot {
         py: Python<'py>,
         c: &Configs<'py>,
         tail: &[usize],
-        f: impl Fn(&Model, &Rows<'_>, &mut [f64]) -> Result<(), Error> + Send + Sync,
+        f: impl Fn(&Model, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error> + Send + Sync,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let model = &*self.model;
-        let count = c.lead.iter().product();
-        let rows = Rows::with_count(model, c.values.as_slice(), count).map_err(|e| match e {
-            // Name the entry by the caller's own axes, not the flattened row.
-            Error::NonFinite { .. } => {
-                match check_finite(c.values.as_slice(), model.dof(), &c.lead, "q") {
-                    Err(named) => named,
-                    Ok(()) => to_py(e),
-                }
-            }
-            e => to_py(e),
-        })?;
+        let rows = Rows::with_shape(model, c.values.as_slice(), &c.lead).or_py()?;
         self.apply_limit_policy(py, c, &rows)?;
-        new_array(py, &c.out_shape(tail), |out| {
+        new_batch_array(py, &c.out_shape(tail), |out| {
             if rows.len() >= DETACH_ROWS {
                 py.detach(|| f(model, &rows, out)).or_py()
             } else {
@@ -128,37 +149,12 @@ impl Robot {
     /// Raises or warns about the configurations outside the joint limits, naming the
     /// first and counting them all.
     fn apply_limit_policy(&self, py: Python<'_>, c: &Configs<'_>, rows: &Rows<'_>) -> PyResult<()> {
-        let (count, first) = rows.outside_limits();
-        let Some(row) = first.filter(|_| c.policy != LimitPolicy::Ignore) else {
+        if c.policy == LimitPolicy::Ignore {
             return Ok(());
-        };
-        let n = self.model.dof();
-        let Some(Error::OutOfLimits {
-            index,
-            joint,
-            value,
-            lower,
-            upper,
-        }) = self
-            .model
-            .limit_violation(&rows.as_slice()[row * n..(row + 1) * n])
-        else {
-            return Ok(());
-        };
-        let entry = if c.lead.is_empty() {
-            format!("q[{index}]")
-        } else {
-            entry_name("q", &c.lead, row, index)
-        };
-        let mut msg = format!(
-            "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
-        );
-        if rows.len() > 1 {
-            msg += &format!(
-                " ({count} of {} configurations are outside their limits)",
-                rows.len()
-            );
         }
+        let Some(mut msg) = rows.limit_report(&self.model) else {
+            return Ok(());
+        };
         match c.policy {
             LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
             _ => {
@@ -172,15 +168,6 @@ impl Robot {
     }
 }
 
-fn joint_type_name(kind: JointKind) -> &'static str {
-    match kind {
-        JointKind::Revolute => "revolute",
-        JointKind::Prismatic => "prismatic",
-        JointKind::Helical { .. } => "helical",
-    }
-}
-
-/// The gravity vector from `g`: a number is a magnitude along −z, else a 3-vector.
 /// Gravity from the `g` argument: None is 9.81 m/s² along −z, a number a magnitude
 /// along −z, else a finite 3-vector.
 pub(crate) fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
@@ -228,11 +215,7 @@ impl Robot {
     /// "revolute", "prismatic" or "helical" per joint.
     #[getter]
     fn joint_types(&self) -> Vec<&'static str> {
-        self.model
-            .joints()
-            .iter()
-            .map(|j| joint_type_name(j.kind))
-            .collect()
+        self.model.joints().iter().map(|j| j.kind.name()).collect()
     }
 
     /// Joint limits as a (dof, 2) array of [lower, upper], rad or m.
@@ -308,7 +291,7 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         match link {
-            None => self.run_batch(q.py(), &c, &[4, 4], batch::fk_batch),
+            None => self.run_batch(q.py(), &c, &[4, 4], |m, r, o| batch::fk_batch(m, r, o)),
             Some(name) => self.run_batch(q.py(), &c, &[4, 4], move |m, r, o| {
                 algo::links::link_pose_batch(m, r, name, o)
             }),
@@ -323,12 +306,9 @@ impl Robot {
         limits: &str,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
-        self.run_batch(
-            q.py(),
-            &c,
-            &[self.model.dof() + 1, 4, 4],
-            batch::fk_frames_batch,
-        )
+        self.run_batch(q.py(), &c, &[self.model.dof() + 1, 4, 4], |m, r, o| {
+            batch::fk_frames_batch(m, r, o)
+        })
     }
 
     /// Geometric Jacobian, shape (..., 6, dof), rows (ω, v), in a named frame:
@@ -424,12 +404,13 @@ impl Robot {
             .model
             .joints()
             .iter()
-            .map(|j| format!("{} ({})", j.name, joint_type_name(j.kind)))
+            .map(|j| format!("{} ({})", j.name, j.kind.name()))
             .collect();
         format!(
-            "Robot(dof={}, joints=[{}])",
+            "Robot(dof={}, joints=[{}], source={})",
             self.model.dof(),
-            joints.join(", ")
+            joints.join(", "),
+            self.source
         )
     }
 }

@@ -89,11 +89,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def random_q(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
-    """n configurations uniform within the limits (bounded as the module says)."""
-    lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
-    default = np.where(np.array(robot.joint_types) == "prismatic", 1.0, math.pi)
-    lo = np.where(np.isfinite(lo), lo, -default)
-    hi = np.where(np.isfinite(hi), hi, default)
+    """n configurations uniform within the limits (`Robot.sampling_limits` where open)."""
+    lo, hi = robot.sampling_limits.T
     return lo + rng.random((n, robot.dof)) * (hi - lo)
 
 
@@ -149,9 +146,10 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
             }
         )
     frames = robot.fk_frames(np.zeros(robot.dof), limits="ignore")
+    at_home = robot.mass_positions(np.zeros(robot.dof), limits="ignore")
     masses = [
-        {"link": link, "kg": kg, "at_home": frames_point(frames, link, com)}
-        for link, kg, com in robot.masses
+        {"link": link, "kg": kg, "at_home": p}
+        for (link, kg, _), p in zip(robot.masses, at_home, strict=True)
     ]
     return {
         "dof": robot.dof,
@@ -166,12 +164,6 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
 def kind_name(kind: str, lo: float, hi: float) -> str:
     """The joint's type as URDF names it: a revolute joint without limits is continuous."""
     return "continuous" if kind == "revolute" and not np.isfinite(hi - lo) else kind
-
-
-def frames_point(frames: np.ndarray, link: int, com) -> np.ndarray:
-    """A point given in link `link`'s frame, in the base frame at home."""
-    t = np.eye(4) if link == 0 else frames[link - 1]
-    return t[:3, :3] @ np.asarray(com) + t[:3, 3]
 
 
 def reach(robot: Robot, qs: np.ndarray, first: dict | None, frames: np.ndarray) -> dict:

@@ -2,17 +2,16 @@
 
 use rayon::prelude::*;
 
+use std::mem::MaybeUninit;
+
 use super::fk::fk_unchecked;
 use super::jacobian::{jacobian_unchecked, Frame};
+use super::out::{try_for_each_row, Out};
 use super::statics::{gravity_torques_unchecked, joint_torques_unchecked};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, entry_name, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
-/// Below this many rows a batch runs on the calling thread: splitting costs more.
-const PARALLEL_ROWS: usize = 256;
-/// Rows per rayon task, so that each task does a few microseconds of work.
-const ROWS_PER_TASK: usize = 128;
 /// Checking a row costs nanoseconds, so checks split only for long batches.
 const PARALLEL_CHECK_ROWS: usize = 16_384;
 
@@ -23,6 +22,9 @@ const PARALLEL_CHECK_ROWS: usize = 16_384;
 #[derive(Clone, Copy, Debug)]
 pub struct Rows<'a> {
     qs: &'a [f64],
+    /// The caller's leading axes, which name entries in messages; `None`: one axis of
+    /// `count` rows.
+    lead: Option<&'a [usize]>,
     dof: usize,
     count: usize,
     outside_limits: usize,
@@ -52,6 +54,18 @@ impl<'a> Rows<'a> {
     /// Checks `qs` as rows of `model.dof()` values. Errors name the row and the joint,
     /// e.g. "q[17, 2] = NaN". (An arm without joints has one configuration, the empty
     /// one; give a count for more: `with_count`.)
+    ///
+    /// ```
+    /// use nutarm_core::algo::batch::{fk_batch, Rows};
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let arm = nut_arm(&NutArmParams::default())?;
+    /// let qs = [0.0, 0.1, 0.2, 0.3, 1.0, 0.5, 0.5, 0.2];
+    /// let rows = Rows::new(&arm, &qs)?;
+    /// let mut poses = [0.0; 32];
+    /// fk_batch(&arm, &rows, &mut poses)?;
+    /// assert_eq!((rows.len(), rows.outside_limits().0), (2, 0));
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn new(model: &Model, qs: &'a [f64]) -> Result<Rows<'a>> {
         let count = qs.len().checked_div(model.dof()).unwrap_or(1);
         Rows::with_count(model, qs, count)
@@ -59,6 +73,33 @@ impl<'a> Rows<'a> {
 
     /// As `new`, for `count` configurations.
     pub fn with_count(model: &Model, qs: &'a [f64], count: usize) -> Result<Rows<'a>> {
+        Rows::checked(model, qs, count, None)
+    }
+
+    /// As `new`, for configurations laid out over the leading axes `lead` (the shape
+    /// of q before its joint axis; [] for one configuration): messages name entries by
+    /// those axes, e.g. "q[1, 7, 2]" or "q[2]".
+    ///
+    /// ```
+    /// use nutarm_core::algo::batch::Rows;
+    /// use nutarm_core::build::{nut_arm, NutArmParams};
+    /// let arm = nut_arm(&NutArmParams::default())?;
+    /// let mut qs = [0.0; 24];
+    /// qs[4 * 5 + 2] = f64::NAN;
+    /// let e = Rows::with_shape(&arm, &qs, &[2, 3]).unwrap_err();
+    /// assert_eq!(e.to_string(), "q[1, 2, 2] = NaN: values must be finite");
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
+    pub fn with_shape(model: &Model, qs: &'a [f64], lead: &'a [usize]) -> Result<Rows<'a>> {
+        Rows::checked(model, qs, lead.iter().product(), Some(lead))
+    }
+
+    fn checked(
+        model: &Model,
+        qs: &'a [f64],
+        count: usize,
+        lead: Option<&'a [usize]>,
+    ) -> Result<Rows<'a>> {
         let dof = model.dof();
         if qs.len() != count * dof {
             return Err(Error::Shape {
@@ -96,12 +137,13 @@ impl<'a> Rows<'a> {
             let q = &qs[row * dof..(row + 1) * dof];
             let col = q.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(Error::NonFinite {
-                what: format!("q[{row}, {col}]"),
+                what: entry_name("q", lead.unwrap_or(&[count]), row, col),
                 value: q[col],
             });
         }
         Ok(Rows {
             qs,
+            lead,
             dof,
             count,
             outside_limits: scan.outside_limits,
@@ -126,39 +168,68 @@ impl<'a> Rows<'a> {
     pub fn outside_limits(&self) -> (usize, Option<usize>) {
         (self.outside_limits, self.first_outside_limits)
     }
+
+    /// The first value outside its joint's limits, named by the caller's axes, and how
+    /// many configurations are outside, in a sentence; `None` if all are inside. (What
+    /// to do about it, raise or warn, is the caller's policy.)
+    pub fn limit_report(&self, model: &Model) -> Option<String> {
+        let row = self.first_outside_limits?;
+        let q = &self.qs[row * self.dof..(row + 1) * self.dof];
+        let Some(Error::OutOfLimits {
+            index,
+            joint,
+            value,
+            lower,
+            upper,
+        }) = model.limit_violation(q)
+        else {
+            return None;
+        };
+        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, index);
+        let mut text = format!(
+            "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
+        );
+        if self.count > 1 {
+            text += &format!(
+                " ({} of {} configurations are outside their limits)",
+                self.outside_limits, self.count
+            );
+        }
+        Some(text)
+    }
 }
 
 /// Runs `f(row, q_row, out_row)` for every row, `out` holding `out_stride` values a row.
-pub(crate) fn for_each_row<F>(rows: &Rows<'_>, out: &mut [f64], out_stride: usize, f: F)
+pub(crate) fn for_each_row<F>(rows: &Rows<'_>, out: &mut [MaybeUninit<f64>], out_stride: usize, f: F)
 where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
-    let (qs, dof) = (rows.qs, rows.dof);
     debug_assert_eq!(out.len(), rows.count * out_stride);
-    if dof == 0 {
-        // No joints: every row is the one empty configuration.
-        let outs = out.chunks_exact_mut(out_stride.max(1)).take(rows.count);
-        outs.enumerate().for_each(|(r, o)| f(r, &[], o));
-        return;
+    if out_stride == 0 {
+        return; // nothing to write (e.g. torques of an arm without joints)
     }
-    if rows.count < PARALLEL_ROWS {
-        let rows = qs.chunks_exact(dof).zip(out.chunks_exact_mut(out_stride));
-        rows.enumerate().for_each(|(r, (q, o))| f(r, q, o));
-        return;
-    }
-    qs.par_chunks(dof * ROWS_PER_TASK)
-        .zip(out.par_chunks_mut(out_stride * ROWS_PER_TASK))
-        .enumerate()
-        .for_each(|(task, (qc, oc))| {
-            let rows = qc.chunks_exact(dof).zip(oc.chunks_exact_mut(out_stride));
-            rows.enumerate()
-                .for_each(|(r, (q, o))| f(task * ROWS_PER_TASK + r, q, o));
-        });
+    let run = |row: usize, q: &[f64], o: &mut [f64]| -> Result<()> {
+        f(row, q, o);
+        Ok(())
+    };
+    // Infallible rows: the results are always Ok. No joints: every row is the one
+    // empty configuration, read from a row of one dummy value.
+    let _ = match rows.dof {
+        0 => try_for_each_row(
+            &vec![0.0; rows.count],
+            1,
+            out,
+            out_stride,
+            0.0,
+            |r, _, o| run(r, &[], o),
+        ),
+        dof => try_for_each_row(rows.qs, dof, out, out_stride, 0.0, run),
+    };
 }
 
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values
 /// for each row.
-pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usize) -> Result<()> {
+pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &Out<'_>, per_row: usize) -> Result<()> {
     if rows.dof != model.dof() {
         return Err(Error::Shape {
             what: "q's rows".into(),
@@ -178,8 +249,10 @@ pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &[f64], per_row: usiz
 }
 
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
-pub fn fk_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
-    prepare(model, rows, out, 16)?;
+pub fn fk_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
+    let out = out.into();
+    prepare(model, rows, &out, 16)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 16, |_, q, o| {
         fk_unchecked(model, q).write_matrix(o)
     });
@@ -187,9 +260,11 @@ pub fn fk_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
 }
 
 /// Every link frame and the tool, 16·(dof + 1) values per row.
-pub fn fk_frames_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+pub fn fk_frames_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
     let per_row = 16 * (model.dof() + 1);
-    prepare(model, rows, out, per_row)?;
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
     for_each_row(rows, out, per_row, |_, q, o| {
         let mut k = 0;
         let tool = super::fk::walk(model, q, |_, t, _| {
@@ -202,9 +277,16 @@ pub fn fk_frames_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Resul
 }
 
 /// Jacobians in `frame`, 6·dof values (row-major 6 × dof) per row.
-pub fn jacobian_batch(model: &Model, rows: &Rows<'_>, frame: Frame, out: &mut [f64]) -> Result<()> {
+pub fn jacobian_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    frame: Frame,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
     let per_row = 6 * model.dof();
-    prepare(model, rows, out, per_row)?;
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
     for_each_row(rows, out, per_row, |_, q, o| {
         jacobian_unchecked(model, q, frame, o)
     });
@@ -213,15 +295,17 @@ pub fn jacobian_batch(model: &Model, rows: &Rows<'_>, frame: Frame, out: &mut [f
 
 /// τ = Jᵀ F per row; `wrenches` holds one wrench (6 values) per row, or a single
 /// wrench for every row.
-pub fn joint_torques_batch(
+pub fn joint_torques_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     wrenches: &[f64],
     frame: Frame,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n)?;
+    let out = out.into_slots();
     let per_row = match wrenches.len() {
         6 => false,
         len if len == 6 * rows.len() => true,
@@ -250,13 +334,15 @@ pub fn joint_torques_batch(
 }
 
 /// Gravity-holding efforts, dof values per row.
-pub fn gravity_torques_batch(
+pub fn gravity_torques_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, model.dof())?;
+    let out = out.into();
+    prepare(model, rows, &out, model.dof())?;
+    let out = out.into_slots();
     check_finite("g", &g)?;
     for_each_row(rows, out, model.dof(), |_, q, o| {
         gravity_torques_unchecked(model, q, g, o)
@@ -265,16 +351,37 @@ pub fn gravity_torques_batch(
 }
 
 /// The potential energy of the point masses, one value per row.
-pub fn potential_energy_batch(
+pub fn potential_energy_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     check_finite("g", &g)?;
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = super::statics::potential_energy_unchecked(model, q, g)
+    });
+    Ok(())
+}
+
+/// The base-frame positions of the point masses, 3 values per mass per row (in the
+/// model's order of `masses()`).
+pub fn mass_positions_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
+    let per_row = 3 * model.masses().len();
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    let out = out.into_slots();
+    for_each_row(rows, out, per_row, |_, q, o| {
+        super::statics::for_each_mass_position(model, q, |k, p| {
+            o[3 * k..3 * k + 3].copy_from_slice(&p)
+        })
     });
     Ok(())
 }

@@ -6,6 +6,7 @@
 //! base link (where the arm is mounted) meet the scene only with `check_base`.
 
 use super::batch::{for_each_row, prepare, Rows};
+use super::out::Out;
 use crate::error::Result;
 use crate::geometry::adapter::{Bounds, Placed};
 use crate::geometry::RobotGeometry;
@@ -223,16 +224,18 @@ pub fn contacts(
 }
 
 /// `collides` per row: 1.0 where a pair touches, 0.0 where none does.
-pub fn collides_batch(
+pub fn collides_batch<'o>(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,
     rows: &Rows<'_>,
     options: CollisionOptions,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     geometry.check_model(model)?;
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = f64::from(u8::from(collides_unchecked(
             model, geometry, scene, q, options,
@@ -242,16 +245,18 @@ pub fn collides_batch(
 }
 
 /// `distance` per row.
-pub fn distance_batch(
+pub fn distance_batch<'o>(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,
     rows: &Rows<'_>,
     options: CollisionOptions,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     geometry.check_model(model)?;
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = distance_unchecked(model, geometry, scene, q, options)
     });

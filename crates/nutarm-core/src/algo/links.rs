@@ -5,6 +5,7 @@
 //! as for the tool.
 
 use super::batch::{for_each_row, prepare, Rows};
+use super::out::Out;
 use super::fk::walk;
 use super::jacobian::{to_frame, Frame};
 use crate::error::Result;
@@ -26,9 +27,11 @@ fn pose(model: &Model, q: &[f64], frame: &LinkFrame) -> Se3 {
 }
 
 /// The poses of the link frame `name`, 16 values (row-major 4×4) per row.
-pub fn link_pose_batch(model: &Model, rows: &Rows<'_>, name: &str, out: &mut [f64]) -> Result<()> {
+pub fn link_pose_batch<'o>(model: &Model, rows: &Rows<'_>, name: &str, out: impl Into<Out<'o>>) -> Result<()> {
     let frame = model.frame(name)?;
-    prepare(model, rows, out, 16)?;
+    let out = out.into();
+    prepare(model, rows, &out, 16)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 16, |_, q, o| {
         pose(model, q, frame).write_matrix(o)
     });
@@ -36,16 +39,18 @@ pub fn link_pose_batch(model: &Model, rows: &Rows<'_>, name: &str, out: &mut [f6
 }
 
 /// The Jacobians of the link frame `name` in `jframe`, 6·dof values (6 × dof) per row.
-pub fn link_jacobian_batch(
+pub fn link_jacobian_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     name: &str,
     jframe: Frame,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let frame = model.frame(name)?;
     let n = model.dof();
-    prepare(model, rows, out, 6 * n)?;
+    let out = out.into();
+    prepare(model, rows, &out, 6 * n)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 6 * n, |_, q, o| {
         let target = pose(model, q, frame);
         let target_inv = target.inverse();

@@ -14,6 +14,7 @@
 use std::str::FromStr;
 
 use super::batch::{for_each_row, prepare, Rows as BatchRows};
+use super::out::Out;
 use super::jacobian::{space_columns, to_frame, Frame};
 use super::scratch::with_scratch;
 use crate::error::{Error, Result};
@@ -199,14 +200,16 @@ pub fn inverse_condition_number(
 }
 
 /// `manipulability` per row of a batch, one value per row.
-pub fn manipulability_batch(
+pub fn manipulability_batch<'o>(
     model: &Model,
     rows: &BatchRows<'_>,
     frame: Frame,
     selection: Rows6,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = manipulability_unchecked(model, q, frame, selection)
     });
@@ -214,14 +217,16 @@ pub fn manipulability_batch(
 }
 
 /// `inverse_condition_number` per row of a batch, one value per row.
-pub fn inverse_condition_batch(
+pub fn inverse_condition_batch<'o>(
     model: &Model,
     rows: &BatchRows<'_>,
     frame: Frame,
     length: f64,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    prepare(model, rows, out, 1)?;
+    let out = out.into();
+    prepare(model, rows, &out, 1)?;
+    let out = out.into_slots();
     check_length(length)?;
     for_each_row(rows, out, 1, |_, q, o| {
         o[0] = inverse_condition_unchecked(model, q, frame, length)

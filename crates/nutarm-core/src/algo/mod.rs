@@ -8,6 +8,8 @@ pub mod ik;
 pub mod jacobian;
 pub mod links;
 pub mod measures;
+pub mod out;
+pub mod rng;
 mod scratch;
 pub mod statics;
 
@@ -15,6 +17,6 @@ pub use dynamics::{
     coriolis_matrix, forward_dynamics, inverse_dynamics, mass_matrix, nonlinear_effects, ToolWrench,
 };
 pub use fk::{fk, fk_frames};
-pub use jacobian::{jacobian, space_columns, Frame};
+pub use jacobian::{jacobian, Frame};
 pub use measures::{inverse_condition_number, manipulability, Rows6};
 pub use statics::{gravity_torques, joint_torques, potential_energy};

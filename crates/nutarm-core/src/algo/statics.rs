@@ -49,6 +49,15 @@ pub(crate) fn joint_torques_unchecked(
 ///
 /// Each mass's wrench is summed into its link, the sums run from the tip back, and
 /// joint i feels everything outboard of it: τ_i = S_i · Σ_{k > i} W_k.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let mut tau = [0.0; 4];
+/// nutarm_core::algo::gravity_torques(&arm, &[0.0; 4], [0.0, 0.0, -9.81], &mut tau)?;
+/// assert_eq!(tau[0], 0.0); // gravity pulls along the yaw axis
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn gravity_torques(model: &Model, q: &[f64], g: Vec3, out: &mut [f64]) -> Result<()> {
     model.check_q(q)?;
     model.check_len("the output", out.len())?;
@@ -85,6 +94,14 @@ pub(crate) fn gravity_torques_unchecked(model: &Model, q: &[f64], g: Vec3, out: 
 
 /// The potential energy V = −Σ m g · p of the point masses at `q` (J); its gradient
 /// is `gravity_torques`.
+///
+/// ```
+/// use nutarm_core::build::{nut_arm, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let v = nutarm_core::algo::potential_energy(&arm, &[0.0; 4], [0.0, 0.0, -9.81])?;
+/// assert!((v - 0.2 * 9.81 * 0.5).abs() < 1e-12); // 0.2 kg, all at height L0
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
     model.check_q(q)?;
     check_finite("g", &g)?;
@@ -92,19 +109,22 @@ pub fn potential_energy(model: &Model, q: &[f64], g: Vec3) -> Result<f64> {
 }
 
 pub(crate) fn potential_energy_unchecked(model: &Model, q: &[f64], g: Vec3) -> f64 {
+    let mut v = 0.0;
+    for_each_mass_position(model, q, |k, p| v -= model.masses()[k].mass * dot(g, p));
+    v
+}
+
+/// Calls `f(k, p)` with the base-frame position p of every point mass k at q.
+pub(crate) fn for_each_mass_position(model: &Model, q: &[f64], mut f: impl FnMut(usize, Vec3)) {
     with_scratch(model.dof(), Se3::IDENTITY, |links| {
         walk(model, q, |i, t, _| links[i] = *t);
-        let position = |link: usize, com| {
-            if link == 0 {
-                com
+        for (k, m) in model.masses().iter().enumerate() {
+            let p = if m.link == 0 {
+                m.com
             } else {
-                links[link - 1].act_point(com)
-            }
-        };
-        model
-            .masses()
-            .iter()
-            .map(|m| -m.mass * dot(g, position(m.link, m.com)))
-            .sum()
+                links[m.link - 1].act_point(m.com)
+            };
+            f(k, p);
+        }
     })
 }

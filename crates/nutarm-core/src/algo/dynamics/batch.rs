@@ -7,6 +7,7 @@ use super::{
     inverse_dynamics_unchecked, nonlinear_effects_unchecked, ToolWrench,
 };
 use crate::algo::batch::{for_each_row, prepare, Rows};
+use crate::algo::out::{try_for_each_row, Out};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
@@ -70,17 +71,19 @@ fn check_width(model: &Model, what: &str, input: &PerRow<'_>) -> Result<()> {
 
 /// Inverse dynamics per row, dof values per row; `wrench` (6 values per row, or one
 /// for every row) in `frame` is applied by the tool when given.
-pub fn inverse_dynamics_batch(
+pub fn inverse_dynamics_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     qd: &PerRow<'_>,
     qdd: &PerRow<'_>,
     g: Vec3,
     wrench: Option<(&PerRow<'_>, crate::algo::Frame)>,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n)?;
+    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_width(model, "qdd", qdd)?;
     check_finite("g", &g)?;
@@ -104,23 +107,27 @@ pub fn inverse_dynamics_batch(
 }
 
 /// Mass matrices, dof² values (row-major) per row.
-pub fn mass_matrix_batch(model: &Model, rows: &Rows<'_>, out: &mut [f64]) -> Result<()> {
+pub fn mass_matrix_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n * n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n * n)?;
+    let out = out.into_slots();
     for_each_row(rows, out, n * n, |_, q, o| crba_unchecked(model, q, o));
     Ok(())
 }
 
 /// C(q, q̇) q̇ + g(q), dof values per row.
-pub fn nonlinear_effects_batch(
+pub fn nonlinear_effects_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     qd: &PerRow<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n)?;
+    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_finite("g", &g)?;
     for_each_row(rows, out, n, |r, q, o| {
@@ -130,14 +137,16 @@ pub fn nonlinear_effects_batch(
 }
 
 /// Coriolis matrices C(q, q̇), dof² values (row-major) per row.
-pub fn coriolis_matrix_batch(
+pub fn coriolis_matrix_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     qd: &PerRow<'_>,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n * n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n * n)?;
+    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     for_each_row(rows, out, n * n, |r, q, o| {
         coriolis_unchecked(model, q, qd.row(r), o)
@@ -147,27 +156,27 @@ pub fn coriolis_matrix_batch(
 
 /// Forward dynamics q̈, dof values per row; fails naming the first row where the
 /// mass matrix is singular.
-pub fn forward_dynamics_batch(
+pub fn forward_dynamics_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
     qd: &PerRow<'_>,
     tau: &PerRow<'_>,
     g: Vec3,
-    out: &mut [f64],
+    out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    prepare(model, rows, out, n)?;
+    let out = out.into();
+    prepare(model, rows, &out, n)?;
+    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_width(model, "tau", tau)?;
     check_finite("g", &g)?;
-    for_each_row(rows, out, n, |r, q, o| {
-        aba_unchecked(model, q, qd.row(r), tau.row(r), g, o)
-    });
-    match out.iter().position(|v| !v.is_finite()) {
-        None => Ok(()),
-        Some(k) => {
-            let row = k / n.max(1);
-            check_accelerations(model, &out[row * n..(row + 1) * n], Some(row))
-        }
+    if n == 0 {
+        return Ok(()); // no joints: nothing to accelerate
     }
+    // Row by row, so that the first singular row (in row order) is the one named.
+    try_for_each_row(rows.as_slice(), n, out, n, 0.0, |r, q, o| {
+        aba_unchecked(model, q, qd.row(r), tau.row(r), g, o);
+        check_accelerations(model, o, Some(r))
+    })
 }

@@ -1,4 +1,4 @@
-//! Inverse kinematics against independent computations: the chain's own FK (built
+//! The nut arm's closed-form inverse kinematics against independent computations: the chain's own FK (built
 //! from PoE screws, not from the closed form), the joint values that made the target,
 //! and the numeric solver against the closed form.
 //!
@@ -6,67 +6,17 @@
 //! ~1e-15); numeric solver its stated 1e-9 m / 1e-9 rad; joint limits with the model's
 //! 1e-9 slack.
 
-use std::f64::consts::{FRAC_PI_2, PI};
+mod ik_support;
 
 use nutarm_core::algo::fk;
-use nutarm_core::algo::ik::{self, Branch, IkOptions, RrprGeometry, Stop, Target, Unreachable};
+use nutarm_core::algo::ik::rrpr::{batch, Branch, RrprGeometry, Unreachable};
+use nutarm_core::algo::ik::{self, IkOptions, Target};
 use nutarm_core::build::{nut_arm, NutArmParams};
-use nutarm_core::lie::{log_so3, norm, Se3};
-use nutarm_core::Model;
+use nutarm_core::lie::Se3;
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
+use std::f64::consts::{FRAC_PI_2, PI};
 
-const TOL: f64 = 1e-9;
-
-fn arm() -> (Model, RrprGeometry) {
-    let model = nut_arm(&NutArmParams::default()).unwrap();
-    let g = RrprGeometry::from_model(&model).unwrap();
-    (model, g)
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    norm([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
-}
-
-fn rot_angle(a: &Se3, b: &Se3) -> f64 {
-    let r: [[f64; 3]; 3] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| (0..3).map(|k| a.rot[k][i] * b.rot[k][j]).sum())
-    });
-    norm(log_so3(&r))
-}
-
-/// The tool axis' elevation seen in the vertical plane through the tool point (the
-/// closed form's front-plane pitch φ), from the pose alone.
-fn front_pitch(t: &Se3) -> f64 {
-    let yaw = t.trans[1].atan2(t.trans[0]);
-    let x = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
-    x[2].atan2(x[0] * yaw.cos() + x[1] * yaw.sin())
-}
-
-/// `cases` cases from a fixed seed, so that every run tests the same targets.
-fn seeded(cases: u32) -> ProptestConfig {
-    ProptestConfig {
-        cases,
-        rng_seed: RngSeed::Fixed(20_251_215),
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
-}
-
-fn q_in_limits() -> impl Strategy<Value = [f64; 4]> {
-    let l = nutarm_core::build::nut_arm::limits();
-    (
-        l[0][0]..=l[0][1],
-        l[1][0]..=l[1][1],
-        l[2][0]..=l[2][1],
-        l[3][0]..=l[3][1],
-    )
-        .prop_map(|(a, b, c, d)| [a, b, c, d])
-}
-
-fn within(model: &Model, q: &[f64]) -> bool {
-    model.limit_violation(q).is_none()
-}
+use ik_support::*;
 
 proptest! {
     #![proptest_config(seeded(10_000))]
@@ -113,51 +63,6 @@ proptest! {
         let ts = fk(&model, &sol.q).unwrap();
         prop_assert!(dist(ts.trans, p) < TOL && rot_angle(&ts, &t) < TOL);
         prop_assert!(sol.q.iter().zip(&q).all(|(x, y)| (x - y).abs() < 1e-7), "{:?} vs {q:?}", sol.q);
-    }
-}
-
-proptest! {
-    #![proptest_config(seeded(300))]
-
-    /// Numeric IK, each task, on FK of random q: converged means FK within tolerance.
-    #[test]
-    fn numeric_meets_its_tolerances(q in q_in_limits()) {
-        let (model, _) = arm();
-        let t = fk(&model, &q).unwrap();
-        let axis = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
-        let opts = IkOptions::default();
-        for target in [Target::Pose(t), Target::Position(t.trans), Target::Axis { point: t.trans, axis }] {
-            let r = ik::solve(&model, &target, None, &opts).unwrap();
-            prop_assert!(r.converged, "{target:?}: {r:?}");
-            prop_assert!(within(&model, &r.q));
-            let ts = fk(&model, &r.q).unwrap();
-            prop_assert!(dist(ts.trans, t.trans) <= opts.position_tolerance);
-            let orient = match target {
-                Target::Pose(_) => rot_angle(&ts, &t),
-                Target::Axis { .. } => dist([ts.rot[0][0], ts.rot[1][0], ts.rot[2][0]], axis),
-                Target::Position(_) => 0.0,
-            };
-            prop_assert!(orient <= 1.01 * opts.orientation_tolerance);
-            prop_assert_eq!(r.position_error, dist(ts.trans, t.trans));
-        }
-    }
-
-    /// Every distinct solution numeric IK finds with many restarts is a closed-form branch.
-    #[test]
-    fn closed_form_finds_every_numeric_branch(q in q_in_limits()) {
-        let (model, g) = arm();
-        let t = fk(&model, &q).unwrap();
-        let axis = [t.rot[0][0], t.rot[1][0], t.rot[2][0]];
-        let opts = IkOptions { restarts: 30, all_solutions: true, ..IkOptions::default() };
-        let r = ik::solve(&model, &Target::Axis { point: t.trans, axis }, None, &opts).unwrap();
-        let closed = g.solve_with_pitch(t.trans, front_pitch(&t), None).unwrap();
-        for s in &r.solutions {
-            let matched = closed.solutions.iter().any(|c| {
-                c.within_limits() && c.q.iter().zip(s).all(|(a, b)| (a - b).abs() < 1e-6)
-            });
-            prop_assert!(matched, "numeric {s:?} is not among {:?}", closed.solutions);
-        }
-        prop_assert!(!r.solutions.is_empty());
     }
 }
 
@@ -357,237 +262,6 @@ fn both_branches_are_reported_with_their_limit_status() {
 }
 
 #[test]
-fn numeric_ik_reports_unreachable_pose_honestly() {
-    let (model, _) = arm();
-    // A rolled tool: no 4-DOF configuration gives it.
-    let mut t = fk(&model, &[0.2, 0.3, 0.4, 0.5]).unwrap();
-    t = t.compose(&Se3::rotation_about([1.0, 0.0, 0.0], 0.5));
-    let r = ik::solve(
-        &model,
-        &Target::Pose(t),
-        None,
-        &IkOptions {
-            restarts: 2,
-            ..IkOptions::default()
-        },
-    )
-    .unwrap();
-    assert!(!r.converged);
-    assert_ne!(r.stop, Stop::Converged);
-    assert!(r.orientation_error > 0.1);
-    assert!(within(&model, &r.q));
-    assert_eq!(r.restarts, 2);
-}
-
-#[test]
-fn numeric_ik_never_wraps_the_slider() {
-    let (model, _) = arm();
-    // Beyond reach: the slider must end at its upper limit, not wrapped or past it.
-    let r = ik::solve(
-        &model,
-        &Target::Position([3.5, 0.0, 0.5]),
-        None,
-        &IkOptions {
-            restarts: 0,
-            ..IkOptions::default()
-        },
-    )
-    .unwrap();
-    assert!(!r.converged);
-    assert!((r.q[2] - 1.0).abs() < 1e-9, "{:?}", r.q);
-    assert!((r.position_error - 0.9).abs() < 1e-6, "{r:?}");
-}
-
-/// A planar 3R arm of unit links along x, joints about z, from its PoE screws.
-fn planar_3r(limits: Option<Vec<[f64; 2]>>) -> nutarm_core::Model {
-    let screws = [
-        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0, -1.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0, -2.0, 0.0],
-    ];
-    let home = Se3::from_translation([3.0, 0.0, 0.0]);
-    let opts = nutarm_core::build::JointOptions {
-        names: None,
-        limits,
-    };
-    nutarm_core::build::from_poe(&screws, &home, &opts).unwrap()
-}
-
-#[test]
-fn numeric_ik_starts_at_zero_or_the_middle_of_limits_that_exclude_it() {
-    // A planar 3R arm whose second and third joints' limits exclude 0.
-    let model = planar_3r(Some(vec![[-1.0, 1.0], [0.5, 2.5], [-3.0, -1.0]]));
-    // No trials and no restarts: the answer is the start itself, within the limits.
-    let none = IkOptions {
-        max_iterations: 0,
-        restarts: 0,
-        ..IkOptions::default()
-    };
-    let target = Target::Position([0.0, 2.0, 0.0]);
-    let r = ik::solve(&model, &target, None, &none).unwrap();
-    assert_eq!(r.q, vec![0.0, 1.5, -2.0]);
-    // From there the default options reach a target made by q within the limits.
-    let made = [0.4, 1.9, -1.4];
-    let target = fk(&model, &made).unwrap().trans;
-    let r = ik::solve(
-        &model,
-        &Target::Position(target),
-        None,
-        &IkOptions::default(),
-    )
-    .unwrap();
-    assert!(r.converged, "{r:?}");
-    assert!(within(&model, &r.q), "{r:?}");
-    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= TOL);
-}
-
-#[test]
-fn numeric_ik_works_for_other_chains() {
-    // A planar 3R arm from PoE screws: position task, redundant in the plane.
-    let model = planar_3r(None);
-    let target = fk(&model, &[0.3, -1.1, 0.8]).unwrap().trans;
-    let r = ik::solve(
-        &model,
-        &Target::Position(target),
-        None,
-        &IkOptions::default(),
-    )
-    .unwrap();
-    assert!(r.converged, "{r:?}");
-    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= 1e-9);
-    // Its joints have no limits: a start ten turns away still ends in [−π, π).
-    let start = [20.0 * PI + 0.3, -1.0, 0.7];
-    let r = ik::solve(
-        &model,
-        &Target::Position(target),
-        Some(&start),
-        &IkOptions::default(),
-    )
-    .unwrap();
-    assert!(
-        r.converged && r.q.iter().all(|v| (-PI..PI).contains(v)),
-        "{r:?}"
-    );
-    assert!(dist(fk(&model, &r.q).unwrap().trans, target) <= 1e-9);
-}
-
-#[test]
-fn the_seeds_gradient_descent_stops_on_its_rule() {
-    let g = RrprGeometry::from_model(
-        &nut_arm(&NutArmParams {
-            lengths: [5.0, 11.0, 5.0],
-            ..Default::default()
-        })
-        .unwrap(),
-    )
-    .unwrap();
-    let opts = ik::GradientOptions::default();
-    let r = ik::gradient_descent(&g, [16.0, 0.0, 6.0], &opts).unwrap();
-    assert!(r.threshold_met && !r.diverged);
-    assert_eq!(r.history.len(), r.iterations + 1);
-    // The last step was below the threshold: α‖∇E‖ < 1e-4 — so the error is small but
-    // far above 1e-9, as the seed found.
-    assert!(r.position_error > 1e-3 && r.position_error < 0.1, "{r:?}");
-    assert!(r.history.last().unwrap() < &r.history[0]);
-    let e = ik::gradient_descent(
-        &g,
-        [16.0, 0.0, 6.0],
-        &ik::GradientOptions {
-            stop: ik::GradientStop::Error,
-            ..opts
-        },
-    )
-    .unwrap();
-    assert!(e.threshold_met && *e.history.last().unwrap() < 1e-4);
-    // A rate far too large never settles; the answer stays finite and says so.
-    let d = ik::gradient_descent(
-        &g,
-        [16.0, 0.0, 6.0],
-        &ik::GradientOptions {
-            rate: 1.0,
-            max_iterations: 10_000,
-            ..opts
-        },
-    )
-    .unwrap();
-    assert!(!d.threshold_met && d.iterations <= 10_000);
-    assert!(
-        d.q.iter().all(|v| v.is_finite()) && d.position_error.is_finite() && d.position_error > 1.0
-    );
-}
-
-#[test]
-fn the_seeds_gradient_descent_records_every_iterate_on_request() {
-    let model = nut_arm(&NutArmParams {
-        lengths: [5.0, 11.0, 5.0],
-        ..Default::default()
-    })
-    .unwrap();
-    let g = RrprGeometry::from_model(&model).unwrap();
-    let target = [16.0, 0.0, 6.0];
-    let plain = ik::GradientOptions::default();
-    let recorded = ik::GradientOptions {
-        record_q: true,
-        ..plain
-    };
-    let a = ik::gradient_descent(&g, target, &plain).unwrap();
-    let b = ik::gradient_descent(&g, target, &recorded).unwrap();
-    // Recording changes nothing else.
-    assert!(a.q_history.is_empty());
-    assert_eq!(
-        (a.q, &a.history, a.iterations),
-        (b.q, &b.history, b.iterations)
-    );
-    assert_eq!(b.q_history.len(), b.iterations + 1);
-    assert_eq!(b.q_history[0], [0.0; 4]);
-    assert_eq!(*b.q_history.last().unwrap(), b.q);
-    // Threshold 0 runs the whole budget; the first iterates are the same run's.
-    let long = ik::gradient_descent(
-        &g,
-        target,
-        &ik::GradientOptions {
-            threshold: 0.0,
-            max_iterations: 1300,
-            ..recorded
-        },
-    )
-    .unwrap();
-    assert!(!long.threshold_met && long.iterations == 1300);
-    assert_eq!(long.q_history[..b.q_history.len()], b.q_history[..]);
-    // Independently of the planar model: the error history is the forward kinematics'
-    // distance at each recorded q (the target is in the yaw-0 plane), and each step is
-    // −α ∇E with ∇E by central differences of E(q) = ½‖p(q) − X‖² (tolerance 1e-9 on
-    // the step, the differences' error times α).
-    let e = |q: &[f64; 4]| 0.5 * dist(fk(&model, q).unwrap().trans, target).powi(2);
-    for (k, q) in long.q_history.iter().enumerate().step_by(97) {
-        assert!((dist(fk(&model, q).unwrap().trans, target) - long.history[k]).abs() < 1e-12);
-        let Some(next) = long.q_history.get(k + 1) else {
-            continue;
-        };
-        for i in 1..4 {
-            let h = 1e-6;
-            let (mut up, mut down) = (*q, *q);
-            up[i] += h;
-            down[i] -= h;
-            let grad = (e(&up) - e(&down)) / (2.0 * h);
-            assert!(
-                (next[i] - (q[i] - plain.rate * grad)).abs() < 1e-9,
-                "k = {k}, i = {i}"
-            );
-        }
-    }
-    // Negative thresholds are refused with the name of the option.
-    let bad = ik::GradientOptions {
-        threshold: -1.0,
-        ..plain
-    };
-    assert!(matches!(
-        ik::gradient_descent(&g, target, &bad),
-        Err(nutarm_core::Error::InvalidArgument(m)) if m.contains("threshold")
-    ));
-}
-
-#[test]
 fn batches_match_single_solves() {
     let (model, g) = arm();
     let qs = [
@@ -605,10 +279,11 @@ fn batches_match_single_solves() {
         poses.extend_from_slice(&m);
     }
     points.extend_from_slice(&[9.0, 0.0, 0.0]);
-    let mut q = vec![0.0; 16];
-    let mut status = vec![ik::batch::RowStatus::Solved; 4];
-    ik::batch::closed_form_positions(&g, &points, &mut q, &mut status).unwrap();
-    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    let q_of = |out: &[batch::RowSolution]| -> Vec<f64> { out.iter().flat_map(|r| r.q).collect() };
+    let mut out = vec![batch::RowSolution::default(); 4];
+    batch::closed_form_positions(&g, &points, &mut out).unwrap();
+    let q = q_of(&out);
+    assert_eq!(out[3].status, batch::RowStatus::BeyondOuterReach);
     for k in 0..3 {
         let single = g
             .family([points[3 * k], points[3 * k + 1], points[3 * k + 2]], None)
@@ -622,9 +297,10 @@ fn batches_match_single_solves() {
         .map(|q| front_pitch(&fk(&model, q).unwrap()))
         .chain([0.0])
         .collect();
-    let mut q = vec![0.0; 16];
-    ik::batch::closed_form_with_pitch(&g, &points, &pitches, &mut q, &mut status).unwrap();
-    assert_eq!(status[3], ik::batch::RowStatus::BeyondOuterReach);
+    let mut out = vec![batch::RowSolution::default(); 4];
+    batch::closed_form_with_pitch(&g, &points, &pitches, &mut out).unwrap();
+    let q = q_of(&out);
+    assert_eq!(out[3].status, batch::RowStatus::BeyondOuterReach);
     assert!(q[12..].iter().all(|v| v.is_nan()));
     for (k, qk) in qs.iter().enumerate() {
         assert!(q[4 * k..4 * k + 4]
@@ -632,10 +308,9 @@ fn batches_match_single_solves() {
             .zip(qk)
             .all(|(a, b)| (a - b).abs() < 1e-9));
     }
-    let mut q = vec![0.0; 12];
-    let mut err = vec![0.0; 3];
-    let mut status = vec![ik::batch::RowStatus::Solved; 3];
-    ik::batch::closed_form_poses(&g, &poses, &mut q, &mut err, &mut status).unwrap();
+    let mut out = vec![batch::RowSolution::default(); 3];
+    batch::closed_form_poses(&g, &poses, &mut out).unwrap();
+    let q = q_of(&out);
     for (k, qk) in qs.iter().enumerate() {
         assert!(q[4 * k..4 * k + 4]
             .iter()
