@@ -5,6 +5,8 @@
 //! turn about x); a half-space has no bounds, so the broad phase keeps half-spaces
 //! apart and tests them every time (one support point each).
 
+use std::cell::OnceCell;
+
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::{Mat3, Pose, Rot3, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, TraversalAction};
@@ -25,8 +27,12 @@ pub(crate) struct Collider {
     /// From the owner's frame to parry's frame of the shape (cylinders only).
     local: Option<Pose>,
     half_space: bool,
+    /// A half-space's outward normal in the owner's frame.
+    normal: Option<Vec3>,
     /// Convex shapes get their closest points refined (see `Placed::separation`).
     convex: bool,
+    /// (half length, radius) of a cylinder, whose box has a closed form.
+    cylinder: Option<(f64, f64)>,
 }
 
 impl std::fmt::Debug for Collider {
@@ -93,17 +99,34 @@ impl Collider {
             inner,
             local,
             half_space: matches!(shape, Shape::HalfSpace { .. }),
+            normal: match shape {
+                Shape::HalfSpace { normal } => Some(*normal),
+                _ => None,
+            },
             convex: !matches!(shape, Shape::Mesh { .. }),
+            cylinder: match shape {
+                Shape::Cylinder { radius, length } => Some((length / 2.0, *radius)),
+                _ => None,
+            },
         })
     }
 
     /// The collider at the owner's pose `at` (base frame).
     pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
+        Placed {
+            c: self,
+            at: *at,
+            pose: OnceCell::new(),
+        }
+    }
+
+    /// parry's pose of the shape when its owner is at `at`.
+    fn parry_pose(&self, at: &Se3) -> Pose {
         let mut p = pose(at);
         if let Some(local) = &self.local {
             p *= *local;
         }
-        Placed { c: self, pose: p }
+        p
     }
 }
 
@@ -120,10 +143,11 @@ impl Capsule {
         Capsule { a: c, b: c, r }
     }
 
-    fn moved(&self, pose: &Pose) -> Capsule {
+    fn moved(&self, at: &Se3) -> Capsule {
+        let m = |p: Vector| vector(at.act_point(vec3(p)));
         Capsule {
-            a: pose * self.a,
-            b: pose * self.b,
+            a: m(self.a),
+            b: m(self.b),
             r: self.r,
         }
     }
@@ -170,7 +194,8 @@ fn segment_distance(p1: Vector, q1: Vector, p2: Vector, q2: Vector) -> f64 {
     ((p1 + d1 * s) - (p2 + d2 * t)).length()
 }
 
-/// A capsule around the shape and, where one is simple, a capsule inside it.
+/// A capsule around the shape and, where one is simple, a capsule inside it, in the
+/// owner's frame (a cylinder along z).
 fn hulls(shape: &Shape, compiled: &SharedShape) -> (Capsule, Option<Capsule>) {
     let o = Vector::ZERO;
     match shape {
@@ -184,17 +209,17 @@ fn hulls(shape: &Shape, compiled: &SharedShape) -> (Capsule, Option<Capsule>) {
             (c, Some(c))
         }
         Shape::Cylinder { radius, length } => {
-            // parry's cylinder runs along y. Outside: the axis with the radius; inside:
-            // the axis shortened by the radius at each end (its caps stay within).
+            // Outside: the axis with the radius; inside: the axis shortened by the
+            // radius at each end (its caps stay within).
             let h = length / 2.0;
-            let y = Vector::new(0.0, h, 0.0);
+            let y = Vector::new(0.0, 0.0, h);
             let outer = Capsule {
                 a: -y,
                 b: y,
                 r: *radius,
             };
             let hi = (h - radius).max(0.0);
-            let yi = Vector::new(0.0, hi, 0.0);
+            let yi = Vector::new(0.0, 0.0, hi);
             let r = radius.min(h);
             (outer, Some(Capsule { a: -yi, b: yi, r }))
         }
@@ -219,19 +244,25 @@ fn hulls(shape: &Shape, compiled: &SharedShape) -> (Capsule, Option<Capsule>) {
 #[derive(Clone, Debug)]
 pub(crate) struct Anchored {
     collider: Collider,
+    at: Se3,
     pose: Pose,
 }
 
 impl Anchored {
     pub(crate) fn new(collider: Collider, at: &Se3) -> Anchored {
-        let pose = collider.at(at).pose;
-        Anchored { collider, pose }
+        let pose = collider.parry_pose(at);
+        Anchored {
+            collider,
+            at: *at,
+            pose,
+        }
     }
 
     pub(crate) fn placed(&self) -> Placed<'_> {
         Placed {
             c: &self.collider,
-            pose: self.pose,
+            at: self.at,
+            pose: OnceCell::from(self.pose),
         }
     }
 
@@ -243,11 +274,13 @@ impl Anchored {
 /// The most alternating projections in a refinement (each a closed form).
 const REFINE_STEPS: usize = 64;
 
-/// A collider at a pose in the base frame.
-#[derive(Clone, Copy, Debug)]
+/// A collider at a pose in the base frame. parry's pose (a quaternion) is made only
+/// when a query needs it: the bounds and capsules work from `at`.
+#[derive(Clone, Debug)]
 pub(crate) struct Placed<'a> {
     c: &'a Collider,
-    pose: Pose,
+    at: Se3,
+    pose: OnceCell<Pose>,
 }
 
 /// An axis-aligned box in the base frame (infinite for half-spaces).
@@ -285,8 +318,23 @@ pub(crate) struct Witness {
 }
 
 impl Placed<'_> {
+    fn pose(&self) -> &Pose {
+        self.pose.get_or_init(|| self.c.parry_pose(&self.at))
+    }
+
     pub(crate) fn bounds(&self) -> Bounds {
-        Bounds(self.c.shape.compute_aabb(&self.pose))
+        let Some((h, r)) = self.c.cylinder else {
+            return Bounds(self.c.shape.compute_aabb(self.pose()));
+        };
+        // A cylinder along u: h|u_k| + r √(1 − u_k²) on each side along axis k
+        // (parry finds the box with six support points).
+        let rot = &self.at.rot;
+        let half = Vector::from_array(std::array::from_fn(|k| {
+            let u = rot[k][2];
+            h * u.abs() + r * (1.0 - u * u).max(0.0).sqrt()
+        }));
+        let c = vector(self.at.trans);
+        Bounds(Aabb::new(c - half, c + half))
     }
 
     /// A lower bound on the distance to `other` (bounding capsules), −∞ for half-spaces.
@@ -296,30 +344,48 @@ impl Placed<'_> {
         }
         self.c
             .outer
-            .moved(&self.pose)
-            .gap(&other.c.outer.moved(&other.pose))
+            .moved(&self.at)
+            .gap(&other.c.outer.moved(&other.at))
+    }
+
+    /// The exact signed distance of a cylinder (self) to a half-space, where that is
+    /// the pair: the cylinder's lowest point along the normal n is its centre less
+    /// h |u·n| + r √(1 − (u·n)²), u its axis.
+    fn cylinder_above(&self, plane: &Placed<'_>) -> Option<f64> {
+        let ((h, r), local) = (self.c.cylinder?, plane.c.normal?);
+        let n = plane.at.act_vector(local);
+        let u = [self.at.rot[0][2], self.at.rot[1][2], self.at.rot[2][2]];
+        let un = crate::lie::dot(u, n);
+        let height = crate::lie::dot(n, crate::lie::vec_sub(self.at.trans, plane.at.trans));
+        Some(height - h * un.abs() - r * (1.0 - un * un).max(0.0).sqrt())
     }
 
     /// Whether the shapes overlap or touch: settled by the capsules around and inside
     /// them where they can, by parry otherwise.
     pub(crate) fn intersects(&self, other: &Placed<'_>) -> bool {
+        if let Some(d) = self.cylinder_above(other) {
+            return d <= 0.0;
+        }
         if !self.c.half_space && !other.c.half_space {
             if self.lower_bound(other) > 0.0 {
                 return false;
             }
             if let (Some(a), Some(b)) = (self.c.inner, other.c.inner) {
-                if a.moved(&self.pose).gap(&b.moved(&other.pose)) <= 0.0 {
+                if a.moved(&self.at).gap(&b.moved(&other.at)) <= 0.0 {
                     return true;
                 }
             }
         }
-        query::intersection_test(&self.pose, &*self.c.shape, &other.pose, &*other.c.shape)
+        query::intersection_test(self.pose(), &*self.c.shape, other.pose(), &*other.c.shape)
             .map(|hit| hit.intersecting)
             .unwrap_or_else(|_| self.distance(other) <= 0.0)
     }
 
     /// The signed distance: the gap when apart, minus the penetration depth when not.
     pub(crate) fn distance(&self, other: &Placed<'_>) -> f64 {
+        if let Some(d) = self.cylinder_above(other) {
+            return d;
+        }
         self.witness(other).distance
     }
 
@@ -329,8 +395,8 @@ impl Placed<'_> {
             .or_else(|| self.penetration(other))
             .unwrap_or(Witness {
                 distance: 0.0,
-                on_a: vec3(self.pose.translation),
-                on_b: vec3(other.pose.translation),
+                on_a: self.at.trans,
+                on_b: other.at.trans,
             })
     }
 
@@ -343,7 +409,8 @@ impl Placed<'_> {
     /// disjoint convex sets and never lengthens the distance.
     fn separation(&self, other: &Placed<'_>) -> Option<Witness> {
         let (a, b) = (&*self.c.shape, &*other.c.shape);
-        let (mut p, mut q) = match query::closest_points(&self.pose, a, &other.pose, b, f64::MAX) {
+        let (mut p, mut q) = match query::closest_points(self.pose(), a, other.pose(), b, f64::MAX)
+        {
             Ok(ClosestPoints::WithinMargin(p, q)) => (p, q),
             _ => return None,
         };
@@ -353,8 +420,8 @@ impl Placed<'_> {
         }
         if self.c.convex && other.c.convex {
             for _ in 0..REFINE_STEPS {
-                let p2 = a.project_point(&self.pose, q, true).point;
-                let q2 = b.project_point(&other.pose, p2, true).point;
+                let p2 = a.project_point(self.pose(), q, true).point;
+                let q2 = b.project_point(other.pose(), p2, true).point;
                 let d2 = (q2 - p2).length();
                 if !(d2 < d) {
                     break;
@@ -386,7 +453,7 @@ impl Placed<'_> {
             });
         }
         let (a, b) = (&*self.c.shape, &*other.c.shape);
-        let c = query::contact(&self.pose, a, &other.pose, b, 0.0).ok()??;
+        let c = query::contact(self.pose(), a, other.pose(), b, 0.0).ok()??;
         Some(Witness {
             distance: c.dist.min(0.0),
             on_a: vec3(c.point1),
