@@ -90,6 +90,34 @@ def check_agreement(arm, scene, pw: PinWorld, qs: np.ndarray) -> None:
             assert abs(d_n - d_p) <= 1e-6, (q, d_n, d_p)
 
 
+def bench_scene(arm, name: str, rng, number: int, repeat: int, batch: int):
+    """The rows of one scene, and nutarm's batch rate (configurations per second)."""
+    scene = nutarm.Scene.load(ROOT / "scenes" / f"{name}.toml")
+    pw = PinWorld(arm, scene)
+    check_agreement(arm, scene, pw, rng.uniform(*arm.limits.T, size=(300, 4)))
+    q = rng.uniform(*arm.limits.T, size=4)
+    t = {
+        "nutarm collides": median_time(lambda: arm.collides(q, scene), number, repeat),
+        "pin computeCollisions": median_time(lambda: pw.collides(q), number, repeat),
+        "nutarm distance": median_time(lambda: arm.distance(q, scene), number, repeat),
+        "pin computeDistances": median_time(lambda: pw.distance(q), number // 4, repeat),
+    }
+    Q = rng.uniform(*arm.limits.T, size=(batch, 4))
+    arm.collides(Q[:1000], scene)
+    t_batch = statistics.median(timeit.repeat(lambda: arm.collides(Q, scene), number=1, repeat=3))
+    few = Q[:2000]
+    t_pin = statistics.median(
+        timeit.repeat(lambda: [pw.collides(x) for x in few], number=1, repeat=3)
+    )
+    print(f"{name}: {pw.pairs} pairs in Pinocchio's GeometryModel; verdicts and distances agree")
+    rows = [
+        (name, "one collides", t["nutarm collides"], t["pin computeCollisions"]),
+        (name, "one distance", t["nutarm distance"], t["pin computeDistances"]),
+        (name, f"collides × {batch:,} (per config)", t_batch / batch, t_pin / len(few)),
+    ]
+    return rows, batch / t_batch
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -102,34 +130,8 @@ def main() -> None:
     rows = []
     rates = {}
     for name in ("bench20", "bench500"):
-        scene = nutarm.Scene.load(ROOT / "scenes" / f"{name}.toml")
-        pw = PinWorld(arm, scene)
-        check_agreement(arm, scene, pw, rng.uniform(*arm.limits.T, size=(300, 4)))
-        q = rng.uniform(*arm.limits.T, size=4)
-        t = {
-            "nutarm collides": median_time(lambda: arm.collides(q, scene), number, repeat),
-            "pin computeCollisions": median_time(lambda: pw.collides(q), number, repeat),
-            "nutarm distance": median_time(lambda: arm.distance(q, scene), number, repeat),
-            "pin computeDistances": median_time(lambda: pw.distance(q), number // 4, repeat),
-        }
-        Q = rng.uniform(*arm.limits.T, size=(batch, 4))
-        arm.collides(Q[:1000], scene)
-        t_batch = statistics.median(
-            timeit.repeat(lambda: arm.collides(Q, scene), number=1, repeat=3)
-        )
-        few = Q[:2000]
-        t_pin = statistics.median(
-            timeit.repeat(lambda: [pw.collides(x) for x in few], number=1, repeat=3)
-        )
-        rates[name] = batch / t_batch
-        rows += [
-            (name, "one collides", t["nutarm collides"], t["pin computeCollisions"]),
-            (name, "one distance", t["nutarm distance"], t["pin computeDistances"]),
-            (name, f"collides × {batch:,} (per config)", t_batch / batch, t_pin / len(few)),
-        ]
-        print(
-            f"{name}: {pw.pairs} pairs in Pinocchio's GeometryModel; verdicts and distances agree"
-        )
+        scene_rows, rates[name] = bench_scene(arm, name, rng, number, repeat, batch)
+        rows += scene_rows
     print(f"{'scene':9} {'row':32} {'nutarm':>10} {'Pinocchio':>10} {'ratio':>7}")
     for scene, row, a, b in rows:
         print(f"{scene:9} {row:32} {a * 1e6:8.3f}µs {b * 1e6:8.3f}µs {a / b:7.3f}")
