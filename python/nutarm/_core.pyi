@@ -227,7 +227,11 @@ class Robot:
     ) -> Robot: ...
     @staticmethod
     def from_urdf(
-        path_or_text: str | os.PathLike[str], base: str | None = None, tip: str | None = None
+        path_or_text: str | os.PathLike[str],
+        base: str | None = None,
+        tip: str | None = None,
+        package_dirs: dict[str, str | os.PathLike[str]] | None = None,
+        srdf: str | os.PathLike[str] | None = None,
     ) -> Robot: ...
     def to_urdf(self, name: str = "robot") -> str: ...
     def ik(

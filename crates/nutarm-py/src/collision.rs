@@ -3,6 +3,7 @@
 //! links; and the robot's collision geometry for drawing and cross-checks.
 
 use std::collections::HashMap;
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use numpy::PyArrayDyn;
@@ -11,7 +12,9 @@ use pyo3::types::PyDict;
 
 use nutarm_core::algo::batch::Rows;
 use nutarm_core::algo::collision::{self, CollisionOptions, Other};
-use nutarm_core::build::NutArmParams;
+use nutarm_core::build::urdf::urdf_geometry;
+use nutarm_core::build::{NutArmParams, UrdfChain};
+use nutarm_core::geometry::mesh::MeshSource;
 use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, PairVerdict, RobotGeometry};
 use nutarm_core::{Error, Model};
 
@@ -45,6 +48,46 @@ pub fn with_nut_arm_geometry(
     let geometry = nut_arm_geometry(&model, params, &r).or_py()?;
     let mut robot = Robot::wrap(model);
     robot.geometry = Some(Arc::new(geometry));
+    Ok(robot)
+}
+
+/// URDF mesh names resolved: `package://pkg/rest` through `package_dirs`, `file://`
+/// paths as they are, others relative to the URDF file's folder.
+pub struct UrdfMeshes {
+    pub folder: PathBuf,
+    pub package_dirs: HashMap<String, PathBuf>,
+}
+
+impl MeshSource for UrdfMeshes {
+    fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
+        let path = if let Some(rest) = file.strip_prefix("package://") {
+            let (package, inner) = rest.split_once('/').unwrap_or((rest, ""));
+            let dir = self.package_dirs.get(package).ok_or_else(|| {
+                format!(
+                    "'{file}': the package '{package}' is not in package_dirs (give from_urdf(..., package_dirs={{'{package}': '/its/folder'}}))"
+                )
+            })?;
+            dir.join(inner)
+        } else if let Some(abs) = file.strip_prefix("file://") {
+            PathBuf::from(abs)
+        } else {
+            self.folder.join(file)
+        };
+        crate::scene::read_bytes(&path)
+    }
+}
+
+/// The robot with the collision geometry of its URDF, where the links have some.
+pub fn with_urdf_geometry(
+    model: Model,
+    text: &str,
+    chain: &UrdfChain,
+    meshes: &UrdfMeshes,
+    srdf: Option<&str>,
+) -> Result<Robot, Error> {
+    let geometry = urdf_geometry(text, chain, &model, meshes, srdf)?;
+    let mut robot = Robot::wrap(model);
+    robot.geometry = geometry.map(Arc::new);
     Ok(robot)
 }
 

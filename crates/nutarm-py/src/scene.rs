@@ -73,7 +73,7 @@ pub struct Scene {
 }
 
 /// Reads a file whole, refusing files over the bound.
-fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
     use std::io::Read;
     let file = std::fs::File::open(path)
         .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;

@@ -68,13 +68,22 @@ impl Robot {
     /// mass at its centre of mass becomes a point mass (fixed links included); links off
     /// the chain ride along with their joints at 0. DTDs are refused. A bad file raises
     /// `ParseError` naming the file, line and element.
+    ///
+    /// `<collision>` elements become the robot's collision geometry (box, cylinder,
+    /// sphere; STL/OBJ meshes as their convex hulls): `package://pkg/...` names are
+    /// found through `package_dirs` {pkg: folder}, other names relative to the file.
+    /// `srdf`, a path, adds its `<disable_collisions>` pairs. Given either, a mesh that
+    /// cannot be read is an error naming it; given neither, such a robot loads for
+    /// kinematics without collision geometry.
     #[staticmethod]
-    #[pyo3(signature = (path_or_text, base = None, tip = None))]
+    #[pyo3(signature = (path_or_text, base = None, tip = None, package_dirs = None, srdf = None))]
     fn from_urdf(
         py: Python<'_>,
         path_or_text: &Bound<'_, PyAny>,
         base: Option<String>,
         tip: Option<String>,
+        package_dirs: Option<std::collections::HashMap<String, PathBuf>>,
+        srdf: Option<PathBuf>,
     ) -> PyResult<Robot> {
         let inline = match path_or_text.cast::<PyString>() {
             Ok(s) => {
@@ -92,9 +101,30 @@ impl Robot {
             }
         };
         let chain = UrdfChain { base, tip };
-        let model = py.detach(|| from_urdf(&text, &chain));
-        match model {
-            Ok(m) => Ok(Robot::wrap(m)),
+        let meshes = crate::collision::UrdfMeshes {
+            folder: PathBuf::from(&source)
+                .parent()
+                .map(PathBuf::from)
+                .unwrap_or_default(),
+            package_dirs: package_dirs.unwrap_or_default(),
+        };
+        let strict = !meshes.package_dirs.is_empty() || srdf.is_some();
+        let srdf = srdf.map(|p| read_file(py, &p)).transpose()?;
+        let robot = py.detach(|| {
+            let model = from_urdf(&text, &chain)?;
+            match crate::collision::with_urdf_geometry(
+                model.clone(),
+                &text,
+                &chain,
+                &meshes,
+                srdf.as_deref(),
+            ) {
+                Err(_) if !strict => Ok(Robot::wrap(model)),
+                result => result,
+            }
+        });
+        match robot {
+            Ok(r) => Ok(r),
             Err(Error::Parse {
                 line,
                 element,

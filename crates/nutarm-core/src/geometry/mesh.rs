@@ -5,6 +5,21 @@
 use super::shape::Shape;
 use crate::lie::Vec3;
 
+/// Where mesh files come from: the bindings resolve a name (relative to a scene file,
+/// `package://` in URDF) and read it; a failure is a message naming the file.
+pub trait MeshSource {
+    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String>;
+}
+
+/// Text given without a folder has no files to read.
+impl MeshSource for () {
+    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String> {
+        Err(format!(
+            "'{file}' cannot be read: this text was given without a folder"
+        ))
+    }
+}
+
 /// The mesh formats read, chosen by the file name's extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MeshFormat {

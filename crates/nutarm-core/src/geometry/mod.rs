@@ -8,6 +8,7 @@ pub mod mesh;
 pub mod nut_arm;
 pub mod robot;
 mod sampling;
+pub use sampling::SAMPLES;
 pub mod shape;
 
 pub use nut_arm::{nut_arm_geometry, NutArmRadii};

@@ -5,8 +5,9 @@
 mod nut;
 pub mod reader;
 
+pub use crate::geometry::mesh::MeshSource;
 pub use nut::Nut;
-pub use reader::{parse_scene, MeshSource};
+pub use reader::parse_scene;
 
 use crate::error::{Error, Result};
 use crate::geometry::adapter::{Anchored, Broadphase, Collider, Placed};

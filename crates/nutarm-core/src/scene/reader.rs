@@ -27,24 +27,9 @@ use toml::Spanned;
 
 use super::{Nut, Obstacle, Scene};
 use crate::error::{Error, Result};
-use crate::geometry::mesh::{parse_mesh, MeshFormat};
+use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
 use crate::geometry::Shape;
 use crate::lie::{Se3, Vec3};
-
-/// Where mesh files come from: the bindings resolve the name against the scene
-/// file's folder and read it; a failure is a message naming the file.
-pub trait MeshSource {
-    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String>;
-}
-
-/// A scene without meshes needs no files.
-impl MeshSource for () {
-    fn bytes(&self, file: &str) -> std::result::Result<Vec<u8>, String> {
-        Err(format!(
-            "'{file}' cannot be read: this scene was given as text, without a folder"
-        ))
-    }
-}
 
 type Value<'i> = Spanned<DeValue<'i>>;
 

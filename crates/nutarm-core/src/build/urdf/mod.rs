@@ -4,7 +4,8 @@
 //! with R = Rz(yaw) Ry(pitch) Rx(roll); axes normalised (zero rejected on moving joints);
 //! `<limit>` required on revolute and prismatic joints; each link's `<inertial>` mass at
 //! its centre of mass becomes a point mass (rotational inertia does not enter statics).
-//! Visuals, collisions, meshes, materials, transmissions and gazebo tags are skipped.
+//! Visuals, materials, transmissions and gazebo tags are skipped; `<collision>`
+//! elements are read by `urdf_geometry` (see `collision`).
 //! The chain runs from a base link (default: the root) to a tip link (default: the
 //! one leaf); its tool frame is the tip link's frame.
 //!
@@ -13,10 +14,12 @@
 //! ill-counted numbers, trees that are not trees (two parents, cycles, several roots),
 //! duplicate names, and mimic joints in the chain.
 
+mod collision;
 mod parse;
 mod tree;
 mod write;
 
+pub use collision::{srdf_disabled, urdf_geometry};
 pub use write::to_urdf;
 
 use crate::error::Result;

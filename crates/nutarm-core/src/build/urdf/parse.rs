@@ -125,16 +125,16 @@ fn xml_error(text: &str, e: roxmltree::Error) -> Error {
 }
 
 /// Turns a node and a message into a `Parse` error with the node's line.
-struct Context<'a, 'input> {
-    doc: &'a Document<'input>,
+pub(super) struct Context<'a, 'input> {
+    pub(super) doc: &'a Document<'input>,
 }
 
 impl Context<'_, '_> {
-    fn line(&self, node: Node) -> usize {
+    pub(super) fn line(&self, node: Node) -> usize {
         self.doc.text_pos_at(node.range().start).row as usize
     }
 
-    fn fail(&self, node: Node, message: impl Into<String>) -> Error {
+    pub(super) fn fail(&self, node: Node, message: impl Into<String>) -> Error {
         Error::Parse {
             line: self.line(node),
             element: describe(node),
@@ -237,7 +237,7 @@ impl Context<'_, '_> {
 
     /// The `<origin xyz rpy>` child of `node`; identity when absent, zeros for a
     /// missing attribute (the URDF defaults).
-    fn origin(&self, node: Node) -> Result<Se3> {
+    pub(super) fn origin(&self, node: Node) -> Result<Se3> {
         let Some(origin) = child(node, "origin") else {
             return Ok(Se3::IDENTITY);
         };
@@ -286,13 +286,17 @@ impl Context<'_, '_> {
         Ok([lower, upper])
     }
 
-    fn numbers<const N: usize>(&self, node: Node, attr: &str) -> Result<[f64; N]> {
+    pub(super) fn numbers<const N: usize>(&self, node: Node, attr: &str) -> Result<[f64; N]> {
         self.optional::<N>(node, attr)?
             .ok_or_else(|| self.fail(node, format!("the attribute {attr} is required")))
     }
 
     /// Reads attribute `attr` as exactly N finite numbers separated by spaces.
-    fn optional<const N: usize>(&self, node: Node, attr: &str) -> Result<Option<[f64; N]>> {
+    pub(super) fn optional<const N: usize>(
+        &self,
+        node: Node,
+        attr: &str,
+    ) -> Result<Option<[f64; N]>> {
         let Some(text) = node.attribute(attr) else {
             return Ok(None);
         };
@@ -327,7 +331,7 @@ impl Context<'_, '_> {
     }
 }
 
-fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
+pub(super) fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
     node.children()
         .find(|c| c.is_element() && c.tag_name().name() == tag)
 }

@@ -1,0 +1,216 @@
+//! URDF `<collision>` elements → the robot's collision geometry: box, cylinder (along
+//! z, as in URDF), sphere, and meshes (STL, OBJ), whose files the caller's `MeshSource`
+//! reads (the bindings resolve `package://` and relative names). A link's mesh becomes
+//! its convex hull: link meshes are convex enough for clearance checks, and convex
+//! pairs get exact signed distances (a triangle soup has no inside).
+//!
+//! Each URDF link rides on the moving link of the nearest chain joint above it (joints
+//! off the chain frozen at 0, as the chain reader does), so its shapes are placed in
+//! that link's frame. Self-collision pairs are then disabled by sampling, and by the
+//! `<disable_collisions>` pairs of an SRDF text when one is given.
+
+use roxmltree::{Document, Node, ParsingOptions};
+
+use super::parse::{child, Context};
+use super::{UrdfChain, MAX_NODES};
+use crate::error::{Error, Result};
+use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
+use crate::geometry::{LinkShape, RobotGeometry, Shape};
+use crate::lie::Se3;
+use crate::model::Model;
+
+/// One URDF link's frame at q = 0 relative to its parent, and its parent's name.
+struct LinkUp<'a> {
+    parent: &'a str,
+    joint: &'a str,
+    origin: Se3,
+}
+
+/// The collision geometry of `model` (read from `text` with `chain`); `None` when the
+/// links carry no `<collision>` elements.
+pub fn urdf_geometry(
+    text: &str,
+    chain: &UrdfChain,
+    model: &Model,
+    meshes: &dyn MeshSource,
+    srdf: Option<&str>,
+) -> Result<Option<RobotGeometry>> {
+    let options = ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: MAX_NODES,
+        ..ParsingOptions::default()
+    };
+    let doc = Document::parse_with_options(text, options)
+        .map_err(|e| Error::Model(format!("malformed XML: {e}")))?;
+    let at = Context { doc: &doc };
+    let robot = doc.root_element();
+    let mut up: std::collections::HashMap<&str, LinkUp> = std::collections::HashMap::new();
+    for j in elements(robot, "joint") {
+        let (Some(p), Some(c)) = (child(j, "parent"), child(j, "child")) else {
+            continue;
+        };
+        let (Some(parent), Some(link)) = (p.attribute("link"), c.attribute("link")) else {
+            continue;
+        };
+        let origin = at.origin(j)?;
+        up.insert(
+            link,
+            LinkUp {
+                parent,
+                joint: j.attribute("name").unwrap_or(""),
+                origin,
+            },
+        );
+    }
+    let joint_names: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+    let base = match &chain.base {
+        Some(b) => b.clone(),
+        None => {
+            // The root: the link that is no joint's child.
+            elements(robot, "link")
+                .filter_map(|l| l.attribute("name"))
+                .find(|n| !up.contains_key(n))
+                .unwrap_or_default()
+                .to_string()
+        }
+    };
+    // (model link, frame of the URDF link in that link's frame), walking up to the
+    // nearest chain joint; None for links not below the base.
+    let carrier = |start: &str| -> Option<(usize, Se3)> {
+        let mut frame = Se3::IDENTITY;
+        let mut link = start.to_string();
+        loop {
+            if link == base {
+                return Some((0, frame));
+            }
+            let step = up.get(link.as_str())?;
+            if let Some(k) = joint_names.iter().position(|n| *n == step.joint) {
+                return Some((k + 1, frame));
+            }
+            frame = step.origin.compose(&frame);
+            link = step.parent.to_string();
+        }
+    };
+    let mut names = vec![base.clone()];
+    for j in model.joints() {
+        let child_link = up
+            .iter()
+            .find(|(_, s)| s.joint == j.name)
+            .map_or(j.name.clone(), |(l, _)| l.to_string());
+        names.push(child_link);
+    }
+    let mut shapes = Vec::new();
+    for link in elements(robot, "link") {
+        let name = link.attribute("name").unwrap_or("");
+        let Some((index, frame)) = carrier(name) else {
+            continue;
+        };
+        for (k, c) in elements(link, "collision").enumerate() {
+            let Some(shape) = read_geometry(&at, c, meshes)? else {
+                continue;
+            };
+            let label = c
+                .attribute("name")
+                .map_or(format!("{name}/{k}"), str::to_string);
+            shapes.push(LinkShape {
+                name: label,
+                link: index,
+                placement: frame.compose(&at.origin(c)?),
+                shape,
+            });
+        }
+    }
+    if shapes.is_empty() {
+        return Ok(None);
+    }
+    let mut geometry = RobotGeometry::new(model, names, shapes)?;
+    if let Some(srdf) = srdf {
+        let pairs = srdf_disabled(srdf)?;
+        let mapped: Vec<(String, String)> = pairs
+            .iter()
+            .filter_map(|(a, b)| {
+                let (a, b) = (carrier(a)?.0, carrier(b)?.0);
+                let n = geometry.link_names();
+                Some((n[a].clone(), n[b].clone()))
+            })
+            .collect();
+        geometry = geometry.with_disabled(&mapped)?;
+    }
+    Ok(Some(geometry.disable_by_sampling(
+        model,
+        crate::geometry::SAMPLES,
+        11,
+    )))
+}
+
+/// The children of `node` with this tag.
+fn elements<'a, 'i>(node: Node<'a, 'i>, tag: &'static str) -> impl Iterator<Item = Node<'a, 'i>> {
+    node.children()
+        .filter(move |n| n.is_element() && n.tag_name().name() == tag)
+}
+
+/// The `<geometry>` of a `<collision>`, `None` for kinds not read (none are skipped
+/// silently: an unknown kind is an error naming the line).
+fn read_geometry(at: &Context<'_, '_>, c: Node, meshes: &dyn MeshSource) -> Result<Option<Shape>> {
+    let Some(g) = child(c, "geometry") else {
+        return Err(at.fail(c, "a <collision> needs a <geometry>"));
+    };
+    let Some(kind) = g.children().find(Node::is_element) else {
+        return Err(at.fail(g, "a <geometry> needs a box, cylinder, sphere or mesh"));
+    };
+    let shape = match kind.tag_name().name() {
+        "box" => Shape::Box {
+            size: at.numbers::<3>(kind, "size")?,
+        },
+        "sphere" => Shape::Sphere {
+            radius: at.numbers::<1>(kind, "radius")?[0],
+        },
+        "cylinder" => Shape::Cylinder {
+            radius: at.numbers::<1>(kind, "radius")?[0],
+            length: at.numbers::<1>(kind, "length")?[0],
+        },
+        "mesh" => {
+            let file = kind
+                .attribute("filename")
+                .ok_or_else(|| at.fail(kind, "a <mesh> needs a filename"))?;
+            let format = MeshFormat::of(file).ok_or_else(|| {
+                at.fail(
+                    kind,
+                    format!("filename = \"{file}\": nutarm reads .stl and .obj meshes"),
+                )
+            })?;
+            let scale = at.optional::<3>(kind, "scale")?.unwrap_or([1.0; 3]);
+            let bytes = meshes.bytes(file).map_err(|m| at.fail(kind, m))?;
+            let mesh = parse_mesh(&bytes, format, scale)
+                .map_err(|m| at.fail(kind, format!("filename = \"{file}\": {m}")))?;
+            let Shape::Mesh { vertices, .. } = mesh else {
+                return Ok(None);
+            };
+            Shape::ConvexHull { points: vertices }
+        }
+        other => return Err(at.fail(kind, format!("<{other}> is not a geometry nutarm reads"))),
+    };
+    shape
+        .validated()
+        .map(Some)
+        .map_err(|p| at.fail(kind, p.message))
+}
+
+/// The `<disable_collisions link1 link2>` pairs of an SRDF text.
+pub fn srdf_disabled(text: &str) -> Result<Vec<(String, String)>> {
+    let doc = Document::parse(text).map_err(|e| Error::Parse {
+        line: e.pos().row as usize,
+        element: "the SRDF".into(),
+        message: format!("malformed XML: {e}"),
+    })?;
+    Ok(doc
+        .descendants()
+        .filter(|n| n.is_element() && n.tag_name().name() == "disable_collisions")
+        .filter_map(|n| {
+            Some((
+                n.attribute("link1")?.to_string(),
+                n.attribute("link2")?.to_string(),
+            ))
+        })
+        .collect())
+}
