@@ -76,43 +76,43 @@ pub fn parse_scene(text: &str, meshes: &dyn MeshSource) -> Result<Scene> {
         },
         Some(v) => r.units(v)?,
     };
-    let mut obstacles = Vec::new();
-    let mut obstacle_lines = Vec::new();
-    for (table, line) in r.tables(root, "obstacle")? {
-        let o = r.obstacle(table, &units, meshes)?;
-        if let Some(k) = obstacles.iter().position(|p: &Obstacle| p.name == o.name) {
-            let message = format!(
-                "name = \"{}\" is taken by the obstacle on line {}: names must be unique",
-                o.name, obstacle_lines[k]
-            );
-            return Err(r.fail(
-                r.key_line(table, "name"),
-                &r.element("name", "obstacle", &o.name),
-                message,
-            ));
-        }
-        obstacles.push(o);
-        obstacle_lines.push(line);
-    }
-    let mut nuts = Vec::new();
-    let mut nut_lines: Vec<usize> = Vec::new();
-    for (table, line) in r.tables(root, "nut")? {
-        let n = r.nut(table, &units)?;
-        if let Some(k) = nuts.iter().position(|p: &Nut| p.name == n.name) {
-            let message = format!(
-                "name = \"{}\" is taken by the nut on line {}: names must be unique",
-                n.name, nut_lines[k]
-            );
-            return Err(r.fail(
-                r.key_line(table, "name"),
-                &r.element("name", "nut", &n.name),
-                message,
-            ));
-        }
-        nuts.push(n);
-        nut_lines.push(line);
-    }
+    let obstacles = read_named(
+        &r,
+        root,
+        "obstacle",
+        |t| r.obstacle(t, &units, meshes),
+        |o| &o.name,
+    )?;
+    let nuts = read_named(&r, root, "nut", |t| r.nut(t, &units), |n| &n.name)?;
     Scene::new(obstacles, nuts)
+}
+
+/// The tables of `[[key]]`, each read by `read`; a name used twice is an error on the
+/// second one's line, naming the first's.
+fn read_named<T>(
+    r: &Reader<'_>,
+    root: &DeTable<'_>,
+    key: &'static str,
+    read: impl Fn(&DeTable<'_>) -> Result<T>,
+    name: impl Fn(&T) -> &str,
+) -> Result<Vec<T>> {
+    let mut out: Vec<(T, usize)> = Vec::new();
+    for (table, line) in r.tables(root, key)? {
+        let item = read(table)?;
+        if let Some((_, first)) = out.iter().find(|(o, _)| name(o) == name(&item)) {
+            let n = name(&item);
+            let message = format!(
+                "name = \"{n}\" is taken by the {key} on line {first}: names must be unique"
+            );
+            return Err(r.fail(
+                r.key_line(table, "name"),
+                &r.element("name", key, n),
+                message,
+            ));
+        }
+        out.push((item, line));
+    }
+    Ok(out.into_iter().map(|(item, _)| item).collect())
 }
 
 struct Units {
