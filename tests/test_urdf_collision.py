@@ -16,15 +16,18 @@ import nutarm
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 
 URDF = """<robot name="probe">
-  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
+  <link name="base"><collision><origin xyz="0 0 0.05"/>
+    <geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
   <joint name="yaw" type="revolute"><parent link="base"/><child link="arm"/>
     <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3"/></joint>
   <link name="arm"><collision name="beam"><origin xyz="0.5 0 0" rpy="0 1.5707963267948966 0"/>
     <geometry><cylinder radius="0.05" length="1.0"/></geometry></collision></link>
-  <joint name="mount" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="1.0 0 0"/></joint>
+  <joint name="mount" type="fixed"><parent link="arm"/><child link="tip"/>
+    <origin xyz="1.0 0 0"/></joint>
   <link name="tip">
     <collision name="ball"><geometry><sphere radius="0.08"/></geometry></collision>
-    <collision name="bracket"><origin xyz="0 0 0.2"/><geometry><mesh filename="MESH"/></geometry></collision>
+    <collision name="bracket"><origin xyz="0 0 0.2"/>
+      <geometry><mesh filename="MESH"/></geometry></collision>
   </link>
 </robot>
 """
@@ -72,7 +75,7 @@ def test_missing_mesh_names_the_file(tmp_path):
     path = write(tmp_path, "package://probe_description/meshes/nope.stl")
     with pytest.raises(nutarm.ParseError, match="nope.stl") as err:
         nutarm.Robot.from_urdf(path, package_dirs={"probe_description": tmp_path})
-    assert err.value.line == 10
+    assert err.value.line == 13
 
 
 def test_srdf_pairs_are_disabled(tmp_path):
