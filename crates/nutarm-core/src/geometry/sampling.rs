@@ -4,38 +4,11 @@
 //! A pair that meets only rarely can be missed, so the count is generous and seeded.
 
 use super::robot::{DisabledPair, PairVerdict, RobotGeometry};
-use crate::model::{JointKind, Model};
+use crate::algo::rng::SplitMix64;
+use crate::model::Model;
 
 /// The default number of sampled configurations.
 pub const SAMPLES: usize = 2000;
-
-/// SplitMix64: a small, good, seedable generator (no dependency for 20 lines).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next_unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// The sampling range of a joint: its limits, or one turn / ±1 m where unlimited.
-fn range(model: &Model, i: usize) -> [f64; 2] {
-    let j = &model.joints()[i];
-    let [lo, hi] = j.limits;
-    let default = match j.kind {
-        JointKind::Prismatic => 1.0,
-        _ => std::f64::consts::PI,
-    };
-    [
-        if lo.is_finite() { lo } else { -default },
-        if hi.is_finite() { hi } else { default },
-    ]
-}
 
 impl RobotGeometry {
     /// The geometry with every link pair that never or always touches over `samples`
@@ -45,15 +18,15 @@ impl RobotGeometry {
         if pairs.is_empty() || samples == 0 {
             return self;
         }
-        let mut rng = SplitMix(seed);
+        let mut rng = SplitMix64::new(seed);
         let mut frames = Vec::new();
         let mut q = vec![0.0; model.dof()];
         // hits[k]: in how many samples shape pair k touched.
         let mut hits = vec![0usize; pairs.len()];
         for _ in 0..samples {
-            for (i, qi) in q.iter_mut().enumerate() {
-                let [lo, hi] = range(model, i);
-                *qi = lo + (hi - lo) * rng.next_unit();
+            for (qi, joint) in q.iter_mut().zip(model.joints()) {
+                let [lo, hi] = joint.sampling_range();
+                *qi = lo + (hi - lo) * rng.next_f64();
             }
             let placed = self.placed(model, &q, &mut frames);
             for (k, &[i, j]) in pairs.iter().enumerate() {

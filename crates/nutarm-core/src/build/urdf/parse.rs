@@ -85,9 +85,7 @@ pub(super) fn parse(text: &str) -> Result<Description> {
     };
     let doc = Document::parse_with_options(text, options).map_err(|e| xml_error(text, e))?;
     let robot = doc.root_element();
-    let at = Context {
-        newlines: text.match_indices('\n').map(|(i, _)| i).collect(),
-    };
+    let at = Context::of(text);
     if robot.tag_name().name() != "robot" {
         return Err(at.fail(robot, "the root element must be <robot>"));
     }
@@ -137,18 +135,24 @@ fn xml_error(text: &str, e: roxmltree::Error) -> Error {
 }
 
 /// Turns a node and a message into a `Parse` error with the node's line.
-struct Context {
+pub(super) struct Context {
     /// Byte offsets of the text's line breaks: a node's line by binary search, where
     /// `Document::text_pos_at` rescans the text from its start (quadratic over a file).
     newlines: Vec<usize>,
 }
 
 impl Context {
-    fn line(&self, node: Node) -> usize {
+    pub(super) fn of(text: &str) -> Context {
+        Context {
+            newlines: text.match_indices('\n').map(|(i, _)| i).collect(),
+        }
+    }
+
+    pub(super) fn line(&self, node: Node) -> usize {
         1 + self.newlines.partition_point(|&at| at < node.range().start)
     }
 
-    fn fail(&self, node: Node, message: impl Into<String>) -> Error {
+    pub(super) fn fail(&self, node: Node, message: impl Into<String>) -> Error {
         Error::Parse {
             line: self.line(node),
             element: describe(node),
@@ -262,7 +266,7 @@ impl Context {
 
     /// The `<origin xyz rpy>` child of `node`; identity when absent, zeros for a
     /// missing attribute (the URDF defaults).
-    fn origin(&self, node: Node) -> Result<Se3> {
+    pub(super) fn origin(&self, node: Node) -> Result<Se3> {
         let Some(origin) = child(node, "origin") else {
             return Ok(Se3::IDENTITY);
         };
@@ -311,13 +315,17 @@ impl Context {
         Ok([lower, upper])
     }
 
-    fn numbers<const N: usize>(&self, node: Node, attr: &str) -> Result<[f64; N]> {
+    pub(super) fn numbers<const N: usize>(&self, node: Node, attr: &str) -> Result<[f64; N]> {
         self.optional::<N>(node, attr)?
             .ok_or_else(|| self.fail(node, format!("the attribute {attr} is required")))
     }
 
     /// Reads attribute `attr` as exactly N finite numbers separated by spaces.
-    fn optional<const N: usize>(&self, node: Node, attr: &str) -> Result<Option<[f64; N]>> {
+    pub(super) fn optional<const N: usize>(
+        &self,
+        node: Node,
+        attr: &str,
+    ) -> Result<Option<[f64; N]>> {
         let Some(text) = node.attribute(attr) else {
             return Ok(None);
         };
@@ -352,7 +360,7 @@ impl Context {
     }
 }
 
-fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
+pub(super) fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
     node.children()
         .find(|c| c.is_element() && c.tag_name().name() == tag)
 }
