@@ -312,6 +312,8 @@ pub fn nut_arm(
     let source = format!("nut_arm(lengths={lengths:?}, masses={masses:?})");
     let model = build::nut_arm(&params).or_py()?;
     let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
-    Ok(crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())?
-        .named_source(source))
+    Ok(
+        crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())?
+            .named_source(source),
+    )
 }

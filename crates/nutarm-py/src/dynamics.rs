@@ -202,7 +202,9 @@ impl Robot {
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.configs(q, limits)?;
         let n = self.model.dof();
-        self.run_batch(q.py(), &c, &[n, n], |m, r, o| batch::mass_matrix_batch(m, r, o))
+        self.run_batch(q.py(), &c, &[n, n], |m, r, o| {
+            batch::mass_matrix_batch(m, r, o)
+        })
     }
 
     /// C(q, q̇) q̇ + g(q), shape (..., dof): inverse dynamics at q̈ = 0.

@@ -10,9 +10,9 @@ mod ik;
 mod kinematics;
 mod lie;
 mod robot;
-mod scene;
 mod robot_compare;
 mod robot_state;
+mod scene;
 mod urdf;
 
 use pyo3::prelude::*;

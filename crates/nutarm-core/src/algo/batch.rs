@@ -200,8 +200,12 @@ impl<'a> Rows<'a> {
 }
 
 /// Runs `f(row, q_row, out_row)` for every row, `out` holding `out_stride` values a row.
-pub(crate) fn for_each_row<F>(rows: &Rows<'_>, out: &mut [MaybeUninit<f64>], out_stride: usize, f: F)
-where
+pub(crate) fn for_each_row<F>(
+    rows: &Rows<'_>,
+    out: &mut [MaybeUninit<f64>],
+    out_stride: usize,
+    f: F,
+) where
     F: Fn(usize, &[f64], &mut [f64]) + Sync,
 {
     debug_assert_eq!(out.len(), rows.count * out_stride);

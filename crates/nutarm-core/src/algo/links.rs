@@ -5,9 +5,9 @@
 //! as for the tool.
 
 use super::batch::{for_each_row, prepare, Rows};
-use super::out::Out;
 use super::fk::walk;
 use super::jacobian::{to_frame, Frame};
+use super::out::Out;
 use crate::error::Result;
 use crate::lie::Se3;
 use crate::model::{LinkFrame, Model};
@@ -27,7 +27,12 @@ fn pose(model: &Model, q: &[f64], frame: &LinkFrame) -> Se3 {
 }
 
 /// The poses of the link frame `name`, 16 values (row-major 4×4) per row.
-pub fn link_pose_batch<'o>(model: &Model, rows: &Rows<'_>, name: &str, out: impl Into<Out<'o>>) -> Result<()> {
+pub fn link_pose_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    name: &str,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
     let frame = model.frame(name)?;
     let out = out.into();
     prepare(model, rows, &out, 16)?;

@@ -14,8 +14,8 @@
 use std::str::FromStr;
 
 use super::batch::{for_each_row, prepare, Rows as BatchRows};
-use super::out::Out;
 use super::jacobian::{space_columns, to_frame, Frame};
+use super::out::Out;
 use super::scratch::with_scratch;
 use crate::error::{Error, Result};
 use crate::lie::Twist;

@@ -107,7 +107,11 @@ pub fn inverse_dynamics_batch<'o>(
 }
 
 /// Mass matrices, dof² values (row-major) per row.
-pub fn mass_matrix_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
+pub fn mass_matrix_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
     let n = model.dof();
     let out = out.into();
     prepare(model, rows, &out, n * n)?;
