@@ -14,6 +14,7 @@ pub mod geometry;
 pub mod lie;
 pub mod model;
 pub mod scene;
+pub mod task;
 
 pub use error::{Error, Result};
 pub use model::{Body, Inertia, Joint, JointKind, Model, MotionLimits, PointMass};

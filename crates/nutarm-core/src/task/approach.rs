@@ -1,0 +1,186 @@
+//! Contact at the seat and along the approach.
+//!
+//! The approach is the straight line from `position + standoff·axis` to `position`,
+//! the tool axis kept as at the seat, followed by IK from the seat outward, so the
+//! whole line belongs to the seated posture's branch. Between two consecutive checked
+//! postures q_a, q_b the robot is taken to move joint-linearly, and no point of its
+//! geometry then moves more than
+//!
+//!   B = Σ_revolute |Δq_j| (r_j + ε) + Σ_prismatic |Δq_j|,
+//!
+//! where r_j is the farthest any shape outboard of joint j reaches from the joint's
+//! origin at q_a (shape centre distance + the shape's bounding radius) and ε the
+//! resolution: a point at distance r from the axis moves r |Δq_j| along its arc, and
+//! r grows by at most the motion of the joints after j, which the step keeps below ε.
+//! Steps are halved until B ≤ ε (default 1 mm), so every robot point moves at most ε
+//! between checks.
+//!
+//! Seat allowance: a contact with an obstacle is allowed when its point on the robot
+//! lies within `seat` (+1 µm) of the tool point along the tool axis and it is no deeper
+//! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
+//! metres of the socket over it.
+
+use crate::algo::collision::{collides, contacts, distance, CollisionOptions, Other};
+use crate::error::Result;
+use crate::geometry::{RobotGeometry, Shape};
+use crate::lie::{dot, norm, Se3, Vec3};
+use crate::model::JointKind;
+use crate::scene::Nut;
+
+use super::postures::{Follow, Posture};
+use super::reasons::{ApproachBlock, Failure};
+use super::Context;
+
+/// Slack on the seat allowance, m.
+const SEAT_SLACK: f64 = 1e-6;
+
+/// The radius of a sphere about the shape's frame origin that holds the shape.
+pub(super) fn bounding_radius(shape: &Shape) -> f64 {
+    let farthest = |points: &[Vec3]| points.iter().map(|p| norm(*p)).fold(0.0, f64::max);
+    match shape {
+        Shape::Box { size } => 0.5 * norm(*size),
+        Shape::Sphere { radius } => *radius,
+        Shape::Cylinder { radius, length } => radius.hypot(0.5 * length),
+        Shape::Capsule { a, b, radius } => norm(*a).max(norm(*b)) + radius,
+        Shape::ConvexHull { points } => farthest(points),
+        Shape::Mesh { vertices, .. } => farthest(vertices),
+        Shape::HalfSpace { .. } => f64::INFINITY,
+    }
+}
+
+/// A part hit at a posture: (robot shape name, what it hit, depth ≥ 0).
+pub(super) type Hit = (String, String, f64);
+
+impl Context<'_> {
+    /// The deepest contact at `q` that the seat allowance does not excuse.
+    pub(super) fn hit(&self, q: &[f64], nut: &Nut) -> Result<Option<Hit>> {
+        let opts = self.options.collision;
+        if !collides(self.model, self.geometry, self.scene, q, opts)? {
+            return Ok(None);
+        }
+        let tool = crate::algo::fk::fk_unchecked(self.model, q);
+        let axis = tool.act_vector(self.tool_axis);
+        let reach = nut.seat + SEAT_SLACK;
+        let shapes = self.geometry.shapes();
+        let found = contacts(self.model, self.geometry, self.scene, q, opts, 0.0)?;
+        let bad = found.into_iter().find(|c| {
+            let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
+            let seated = matches!(c.other, Other::Obstacle(_))
+                && behind_tip <= reach
+                && -c.distance <= reach;
+            !seated
+        });
+        Ok(bad.map(|c| {
+            let other = match c.other {
+                Other::Obstacle(k) => format!("'{}'", self.scene.obstacles()[k].name),
+                Other::Shape(k) => format!("its own {}", shapes[k].name),
+            };
+            (shapes[c.shape].name.clone(), other, (-c.distance).max(0.0))
+        }))
+    }
+
+    /// The distance from the scene to the robot less the shapes at its tip.
+    pub(super) fn clearance(&self, q: &[f64]) -> Result<f64> {
+        let opts = CollisionOptions {
+            self_collision: false,
+            ..self.options.collision
+        };
+        distance(self.model, &self.clear_geometry, self.scene, q, opts)
+    }
+
+    /// The bound B on any robot point's motion from `qa` to `qb` (see the module).
+    fn motion_bound(&self, qa: &[f64], qb: &[f64], frames: &mut Vec<Se3>) -> f64 {
+        RobotGeometry::link_frames(self.model, qa, frames);
+        let eps = self.options.resolution;
+        let shapes = self.geometry.shapes();
+        let mut bound = 0.0;
+        for (j, joint) in self.model.joints().iter().enumerate() {
+            let dq = (qb[j] - qa[j]).abs();
+            if dq == 0.0 {
+                continue;
+            }
+            let origin = frames[j + 1].trans;
+            let lever = || {
+                shapes
+                    .iter()
+                    .zip(&self.radii)
+                    .filter(|(s, _)| s.link > j)
+                    .map(|(s, r)| {
+                        let c = frames[s.link].act_point(s.placement.trans);
+                        norm(crate::lie::vec_sub(c, origin)) + r
+                    })
+                    .fold(0.0, f64::max)
+            };
+            bound += match joint.kind {
+                JointKind::Prismatic => dq,
+                JointKind::Revolute => dq * (lever() + eps),
+                JointKind::Helical { pitch } => dq * (lever() + eps + pitch.abs()),
+            };
+        }
+        bound
+    }
+
+    /// Follows the approach out from the seated `q`; the first failure (nearest the
+    /// seat) and the smallest clearance met, and how many postures were checked.
+    pub(super) fn approach(
+        &self,
+        nut: &Nut,
+        seat: &Posture,
+    ) -> Result<(Option<Failure>, f64, usize)> {
+        let eps = self.options.resolution;
+        let mut frames = Vec::with_capacity(self.model.dof() + 1);
+        let (mut s, mut q) = (0.0, seat.q.clone());
+        let mut clearance = f64::INFINITY;
+        let mut checks = 0;
+        let mut ds = eps;
+        while s < nut.standoff {
+            let step = ds.min(nut.standoff - s);
+            let at = s + step;
+            let point = std::array::from_fn(|i| nut.position[i] + at * nut.axis[i]);
+            let follow = self
+                .solver
+                .follow(self.model, seat, point, &q, self.tool_axis)?;
+            let fail = |block| Failure::Approach {
+                before_seat: at,
+                block,
+            };
+            let next = match follow {
+                Follow::At(next) => next,
+                Follow::Blocked { joint } if step <= eps * 1e-3 => {
+                    let name = self.model.joints()[joint].name.clone();
+                    return Ok((
+                        Some(fail(ApproachBlock::Limits { joint: name })),
+                        clearance,
+                        checks,
+                    ));
+                }
+                Follow::Lost if step <= eps * 1e-3 => {
+                    return Ok((Some(fail(ApproachBlock::Lost)), clearance, checks))
+                }
+                Follow::Blocked { .. } | Follow::Lost => {
+                    ds = step / 2.0;
+                    continue;
+                }
+            };
+            let bound = self.motion_bound(&q, &next, &mut frames);
+            if bound > eps && step > eps * 1e-6 {
+                // B grows about linearly with the step: aim just under ε.
+                ds = step * (0.9 * eps / bound).min(0.5);
+                continue;
+            }
+            checks += 1;
+            if let Some((part, other, _)) = self.hit(&next, nut)? {
+                return Ok((
+                    Some(fail(ApproachBlock::Hit { part, other })),
+                    clearance,
+                    checks,
+                ));
+            }
+            clearance = clearance.min(self.clearance(&next)?);
+            s = at;
+            q = next;
+            ds = 1.2 * step;
+        }
+        Ok((None, clearance, checks))
+    }
+}

@@ -1,0 +1,296 @@
+//! The nut task: can this arm tighten this nut, here, and how?
+//!
+//! For a nut (a point on a bolt axis, the axis pointing out of the surface toward the
+//! tool, a torque, a push, a tolerance, an approach length) and a scene, every posture
+//! that seats the socket is a candidate (`postures`), checked for: reach, alignment of
+//! the tool axis with −axis within the tolerance, joint limits, collision at the seat,
+//! a collision-free approach along the bolt (`approach`), and the joint efforts that
+//! hold the tightening wrench and gravity (`wrench`). Candidates are ranked
+//! (`ranking`); the best one answers, with its failures as reasons (`reasons`).
+
+mod approach;
+mod postures;
+mod ranking;
+mod reasons;
+mod refine;
+mod wrench;
+
+pub use reasons::{ApproachBlock, AxisCause, Failure};
+pub use wrench::nut_wrench;
+
+use rayon::prelude::*;
+
+use crate::algo::collision::CollisionOptions;
+use crate::error::{check_finite, Error, Result};
+use crate::geometry::adapter::Collider;
+use crate::geometry::{RobotGeometry, Shape};
+use crate::lie::{norm, Se3, Vec3};
+use crate::model::Model;
+use crate::scene::{Nut, Scene};
+
+use postures::{Seat, Solver};
+
+/// Settings of the task check.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskOptions {
+    /// The direction, in the tool frame, along which the socket points into the work.
+    /// The nut arm's is +x of its tool frame (the default); URDF arms usually +z.
+    pub tool_axis: Vec3,
+    /// Gravity, m/s².
+    pub gravity: Vec3,
+    /// The most any robot point moves between two checked postures of the approach, m.
+    pub resolution: f64,
+    pub collision: CollisionOptions,
+    /// Random restarts of numeric IK per nut (chains without a closed form).
+    pub seeds: usize,
+    pub seed: u64,
+    /// Use the nut arm family's closed form where the model has that shape.
+    pub closed_form: bool,
+}
+
+impl Default for TaskOptions {
+    fn default() -> Self {
+        TaskOptions {
+            tool_axis: [1.0, 0.0, 0.0],
+            gravity: [0.0, 0.0, -9.81],
+            resolution: 1e-3,
+            collision: CollisionOptions::default(),
+            seeds: 8,
+            seed: 0,
+            closed_form: true,
+        }
+    }
+}
+
+/// One posture considered, and what the checks found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// "front" / "back" (closed form) or "ik k" (numeric).
+    pub label: String,
+    pub q: Vec<f64>,
+    pub feasible: bool,
+    /// The failed checks, in the order reach, axis, limits, collision, approach, effort.
+    pub failures: Vec<Failure>,
+    /// Angle between the tool axis and −axis at the seat, rad.
+    pub misalignment: f64,
+    /// Smallest distance from the scene to the robot less its tip shapes (those that
+    /// hold the tool point, which seat on the nut), over the seat and the approach, m.
+    pub clearance: f64,
+    /// τ = J_worldᵀ F + gravity_torques(q) per joint (N·m, N).
+    pub efforts: Vec<f64>,
+    /// Effort limit − |τ| per joint.
+    pub margins: Vec<f64>,
+    /// min_j margin_j / limit_j (1 when no joint has an effort limit).
+    pub margin_ratio: f64,
+    /// The part of the wrench F outside the range of J_world, (m, f).
+    pub unheld_wrench: [f64; 6],
+    /// Approach postures checked for collision.
+    pub approach_checks: usize,
+}
+
+/// The answer for one nut: its candidates in rank order (see `ranking`), or why there
+/// are none.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskResult {
+    pub nut: String,
+    pub candidates: Vec<Candidate>,
+    /// Set when no posture reaches the nut (then `candidates` is empty).
+    pub unreachable: Option<Failure>,
+}
+
+impl TaskResult {
+    /// The chosen posture: the first candidate.
+    pub fn best(&self) -> Option<&Candidate> {
+        self.candidates.first()
+    }
+
+    pub fn feasible(&self) -> bool {
+        self.best().is_some_and(|c| c.feasible)
+    }
+
+    /// The failures of the best candidate (or the reach failure).
+    pub fn failures(&self) -> Vec<Failure> {
+        match (&self.unreachable, self.best()) {
+            (Some(f), _) => vec![f.clone()],
+            (None, Some(c)) => c.failures.clone(),
+            (None, None) => Vec::new(),
+        }
+    }
+}
+
+/// What one model, geometry, scene and options share over many nuts.
+pub(crate) struct Context<'a> {
+    model: &'a Model,
+    geometry: &'a RobotGeometry,
+    scene: &'a Scene,
+    options: &'a TaskOptions,
+    tool_axis: Vec3,
+    solver: Solver,
+    /// The geometry without its tip shapes, for the clearance.
+    clear_geometry: RobotGeometry,
+    /// Each shape's bounding radius about its frame's origin.
+    radii: Vec<f64>,
+}
+
+/// Shapes within this distance of the tool point (at q = 0) are the tip.
+const TIP: f64 = 1e-9;
+
+impl<'a> Context<'a> {
+    fn new(
+        model: &'a Model,
+        geometry: &'a RobotGeometry,
+        scene: &'a Scene,
+        options: &'a TaskOptions,
+    ) -> Result<Context<'a>> {
+        geometry.check_model(model)?;
+        check_finite("tool_axis", &options.tool_axis)?;
+        check_finite("gravity", &options.gravity)?;
+        let n = norm(options.tool_axis);
+        if n < 1e-12 {
+            return Err(Error::InvalidArgument(format!(
+                "tool_axis = {:?} has zero length; give the socket's direction in the tool frame",
+                options.tool_axis
+            )));
+        }
+        if !(options.resolution.is_finite() && options.resolution > 0.0) {
+            return Err(Error::InvalidArgument(format!(
+                "resolution = {}: give a positive length in metres",
+                options.resolution
+            )));
+        }
+        let tool_axis = options.tool_axis.map(|c| c / n);
+        let solver = if options.closed_form {
+            Solver::for_model(model, tool_axis, options.seeds, options.seed)
+        } else {
+            Solver::Numeric {
+                seeds: options.seeds,
+                seed: options.seed,
+            }
+        };
+        Ok(Context {
+            clear_geometry: without_tip(model, geometry)?,
+            radii: geometry
+                .shapes()
+                .iter()
+                .map(|s| approach::bounding_radius(&s.shape))
+                .collect(),
+            model,
+            geometry,
+            scene,
+            options,
+            tool_axis,
+            solver,
+        })
+    }
+
+    fn check(&self, nut: &Nut) -> Result<TaskResult> {
+        let nut = nut.clone().checked()?;
+        let dir = nut.axis.map(|c| -c);
+        let seat = self
+            .solver
+            .seat(self.model, nut.position, dir, self.tool_axis)?;
+        let postures = match seat {
+            Seat::Unreachable(f) => {
+                return Ok(TaskResult {
+                    nut: nut.name,
+                    candidates: Vec::new(),
+                    unreachable: Some(f),
+                })
+            }
+            Seat::Postures(p) => p,
+        };
+        let mut candidates = postures
+            .iter()
+            .map(|p| self.evaluate(&nut, p))
+            .collect::<Result<Vec<_>>>()?;
+        ranking::rank(&mut candidates);
+        Ok(TaskResult {
+            nut: nut.name,
+            candidates,
+            unreachable: None,
+        })
+    }
+
+    fn evaluate(&self, nut: &Nut, p: &postures::Posture) -> Result<Candidate> {
+        let mut failures = Vec::new();
+        if p.misalignment > nut.tolerance + 1e-9 {
+            failures.push(Failure::Axis {
+                misalignment: p.misalignment,
+                tolerance: nut.tolerance,
+                cause: p.axis_cause,
+            });
+        }
+        failures.extend(p.limits.clone());
+        if let Some((part, other, depth)) = self.hit(&p.q, nut)? {
+            failures.push(Failure::Collision { part, other, depth });
+        }
+        let mut clearance = self.clearance(&p.q)?;
+        let mut approach_checks = 0;
+        if p.limits.is_none() {
+            let (fail, c, checks) = self.approach(nut, p)?;
+            failures.extend(fail);
+            clearance = clearance.min(c);
+            approach_checks = checks;
+        }
+        let e = wrench::efforts(self.model, &p.q, nut, self.options.gravity);
+        failures.extend(wrench::effort_failure(self.model, &e.efforts));
+        Ok(Candidate {
+            label: p.label.clone(),
+            q: p.q.clone(),
+            feasible: failures.is_empty(),
+            failures,
+            misalignment: p.misalignment,
+            clearance,
+            margin_ratio: wrench::margin_ratio(self.model, &e.margins),
+            efforts: e.efforts,
+            margins: e.margins,
+            unheld_wrench: e.unheld_wrench,
+            approach_checks,
+        })
+    }
+}
+
+/// The geometry less the shapes on the last link that touch the tool point at q = 0.
+fn without_tip(model: &Model, geometry: &RobotGeometry) -> Result<RobotGeometry> {
+    let q = vec![0.0; model.dof()];
+    let mut frames = Vec::new();
+    RobotGeometry::link_frames(model, &q, &mut frames);
+    let tip = crate::algo::fk::fk_unchecked(model, &q).trans;
+    let collider = |shape: &Shape| {
+        Collider::new(shape).map_err(|p| Error::Model(format!("{}: {}", p.key, p.message)))
+    };
+    let probe = collider(&Shape::Sphere { radius: TIP })?;
+    let probe = probe.at(&Se3::from_translation(tip));
+    let mut kept = Vec::new();
+    for s in geometry.shapes() {
+        let pose = frames[s.link].compose(&s.placement);
+        let at_tip = s.link == model.dof() && collider(&s.shape)?.at(&pose).distance(&probe) <= TIP;
+        if !at_tip {
+            kept.push(s.clone());
+        }
+    }
+    RobotGeometry::new(model, geometry.link_names().to_vec(), kept)
+}
+
+/// Checks one nut: every seated posture, ranked.
+pub fn check_task(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nut: &Nut,
+    options: &TaskOptions,
+) -> Result<TaskResult> {
+    Context::new(model, geometry, scene, options)?.check(nut)
+}
+
+/// Checks many nuts, spread over cores.
+pub fn check_tasks(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nuts: &[Nut],
+    options: &TaskOptions,
+) -> Result<Vec<TaskResult>> {
+    let ctx = Context::new(model, geometry, scene, options)?;
+    nuts.par_iter().map(|n| ctx.check(n)).collect()
+}

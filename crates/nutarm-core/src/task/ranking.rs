@@ -1,0 +1,24 @@
+//! The order of candidates: feasible first; then postures within the joint limits (one
+//! the arm cannot take says least about the place); then fewer failed checks (so that
+//! the reasons reported are those of the posture nearest to working); then the largest
+//! worst-joint effort margin ratio min_j (limit_j − |τ_j|) / limit_j (the motor with
+//! the least headroom decides); then the largest clearance. The spec's rule is the
+//! same without the limits and the failure count, which only order infeasible candidates.
+
+use std::cmp::Ordering;
+
+use super::Candidate;
+
+pub(super) fn rank(candidates: &mut [Candidate]) {
+    candidates.sort_by(compare);
+}
+
+fn compare(a: &Candidate, b: &Candidate) -> Ordering {
+    let within = |c: &Candidate| !c.failures.iter().any(|f| f.code() == "limits");
+    b.feasible
+        .cmp(&a.feasible)
+        .then(within(b).cmp(&within(a)))
+        .then(a.failures.len().cmp(&b.failures.len()))
+        .then(b.margin_ratio.total_cmp(&a.margin_ratio))
+        .then(b.clearance.total_cmp(&a.clearance))
+}
