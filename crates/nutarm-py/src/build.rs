@@ -12,7 +12,7 @@ use crate::errors::{to_py, ModelError, OrPy, ShapeError};
 use crate::robot::Robot;
 
 /// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
-fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
+pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     let v = read(obj, what)?;
     if v.shape() != [4, 4] {
         return Err(ShapeError::new_err(format!(
@@ -289,15 +289,17 @@ fn apply_offsets(
 
 /// The seed's 4-DOF RRPR nut-tightening arm: base yaw, shoulder pitch, boom
 /// extension, elbow pitch. `lengths` = (L0, L1, L3) in m, `masses` = point masses
-/// (kg) at the shoulder, the elbow and the tool point. `efforts` (N·m, N for the
-/// slider), `velocities` and `accelerations` give one limit per joint (`None`, or a
-/// `None` entry: unlimited).
+/// (kg) at the shoulder, the elbow and the tool point. `radii` (m) overrides any of the
+/// collision geometry's column, sleeve, slider, forearm, socket and socket_length.
+/// `efforts` (N·m, N for the slider), `velocities` and `accelerations` give one limit
+/// per joint (`None`, or a `None` entry: unlimited).
 #[pyfunction]
-#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), *,
+#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None, *,
                     efforts = None, velocities = None, accelerations = None))]
 pub fn nut_arm(
     lengths: (f64, f64, f64),
     masses: (f64, f64, f64),
+    radii: Option<std::collections::HashMap<String, f64>>,
     efforts: Option<Vec<Option<f64>>>,
     velocities: Option<Vec<Option<f64>>>,
     accelerations: Option<Vec<Option<f64>>>,
@@ -308,5 +310,5 @@ pub fn nut_arm(
     };
     let model = build::nut_arm(&params).or_py()?;
     let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
-    Ok(Robot::wrap(model))
+    crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())
 }

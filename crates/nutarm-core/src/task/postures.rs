@@ -304,7 +304,13 @@ fn numeric_seat(
         .for_each(|q| keep(q, &mut found));
     let mut closest = aligned.position_error;
     if found.is_empty() {
-        let placed = ik::solve(model, &Target::Position(p), None, &opts)?;
+        // The position family may fall into arcs the limits keep apart, and the
+        // refinement stays in the arc it starts in: start from more places.
+        let wide = IkOptions {
+            restarts: 4 * seeds,
+            ..opts.clone()
+        };
+        let placed = ik::solve(model, &Target::Position(p), None, &wide)?;
         closest = closest.min(placed.position_error);
         let place = |q: &[f64]| place(model, p, q).ok().flatten();
         for q in placed.solutions {
