@@ -22,6 +22,8 @@ from nutarm._core import (
     Robot,
     Scene,
     ShapeError,
+    TaskCandidate,
+    TaskResult,
     nut_arm,
 )
 
@@ -42,6 +44,8 @@ __all__ = [
     "Robot",
     "Scene",
     "ShapeError",
+    "TaskCandidate",
+    "TaskResult",
     "nut_arm",
 ]
 

@@ -165,6 +165,41 @@ class Robot:
         check_base: bool = False,
     ) -> list[dict[str, object]]:
         """Every pair within `margin`: shape, link, other, other_link, distance, points."""
+    def check_task(
+        self,
+        scene: Scene,
+        nut: Nut | str,
+        *,
+        tool_axis: Sequence[float] | None = None,
+        gravity: Sequence[float] | None = None,
+        resolution: float = 1e-3,
+        self_collision: bool = True,
+        check_base: bool = False,
+        seeds: int = 8,
+        method: Literal["auto", "numeric"] = "auto",
+    ) -> TaskResult:
+        """Can the arm tighten this nut here, and in which posture (see TaskResult)."""
+    def check_tasks(
+        self,
+        scene: Scene,
+        nuts: Sequence[Nut | str] | None = None,
+        *,
+        positions: ArrayLike | None = None,
+        axes: ArrayLike | None = None,
+        torque: float = 0.0,
+        push: float = 0.0,
+        tolerance: float = 0.0,
+        standoff: float = 0.05,
+        seat: float = 0.0,
+        tool_axis: Sequence[float] | None = None,
+        gravity: Sequence[float] | None = None,
+        resolution: float = 1e-3,
+        self_collision: bool = True,
+        check_base: bool = False,
+        seeds: int = 8,
+        method: Literal["auto", "numeric"] = "auto",
+    ) -> list[TaskResult]:
+        """check_task for the scene's nuts, a list, or (N, 3) positions and axes, on all cores."""
     @property
     def collision_shapes(self) -> list[dict[str, object]]: ...
     @property
@@ -401,3 +436,57 @@ class Scene:
     def nuts(self) -> list[Nut]: ...
     def nut(self, name: str) -> Nut: ...
     def __len__(self) -> int: ...
+
+class TaskCandidate:
+    """One posture considered for a nut, with every check's outcome."""
+
+    @property
+    def label(self) -> str: ...
+    @property
+    def q(self) -> FloatArray: ...
+    @property
+    def feasible(self) -> bool: ...
+    @property
+    def failures(self) -> list[str]: ...
+    @property
+    def reasons(self) -> list[str]: ...
+    @property
+    def misalignment(self) -> float: ...
+    @property
+    def clearance(self) -> float: ...
+    @property
+    def efforts(self) -> FloatArray: ...
+    @property
+    def margins(self) -> FloatArray: ...
+    @property
+    def margin_ratio(self) -> float: ...
+    @property
+    def unheld_wrench(self) -> FloatArray: ...
+    @property
+    def approach_checks(self) -> int: ...
+
+class TaskResult:
+    """The best candidate's answer for one nut, and every candidate in rank order."""
+
+    @property
+    def nut(self) -> str: ...
+    @property
+    def feasible(self) -> bool: ...
+    @property
+    def failures(self) -> list[str]: ...
+    @property
+    def reasons(self) -> list[str]: ...
+    @property
+    def candidates(self) -> list[TaskCandidate]: ...
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def misalignment(self) -> float | None: ...
+    @property
+    def clearance(self) -> float | None: ...
+    @property
+    def efforts(self) -> FloatArray | None: ...
+    @property
+    def margins(self) -> FloatArray | None: ...
+    @property
+    def unheld_wrench(self) -> FloatArray | None: ...

@@ -9,6 +9,7 @@ mod errors;
 mod ik;
 mod robot;
 mod scene;
+mod task;
 mod urdf;
 
 use pyo3::prelude::*;
@@ -20,6 +21,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     ik::register(m)?;
     m.add_class::<scene::Scene>()?;
     m.add_class::<scene::Nut>()?;
+    m.add_class::<task::TaskResult>()?;
+    m.add_class::<task::TaskCandidate>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

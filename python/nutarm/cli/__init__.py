@@ -9,9 +9,9 @@ import argparse
 import sys
 
 from nutarm import NutarmError
-from nutarm.cli import check, collide, fk, ik, jacobian, report, scene, statics
+from nutarm.cli import check, collide, fk, ik, jacobian, report, scene, statics, task
 
-COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene]
+COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene, task]
 
 
 def build_parser() -> argparse.ArgumentParser:

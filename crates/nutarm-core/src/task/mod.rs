@@ -62,6 +62,23 @@ impl Default for TaskOptions {
     }
 }
 
+impl TaskOptions {
+    /// The defaults with `model`'s usual tool axis: +x of the tool frame for the nut
+    /// arm's family (its socket points along the forearm), +z for any other chain (the
+    /// URDF habit of a tool frame whose z points into the work).
+    pub fn for_model(model: &Model) -> TaskOptions {
+        let nut_arm = crate::algo::ik::RrprGeometry::from_model(model).is_ok();
+        TaskOptions {
+            tool_axis: if nut_arm {
+                [1.0, 0.0, 0.0]
+            } else {
+                [0.0, 0.0, 1.0]
+            },
+            ..TaskOptions::default()
+        }
+    }
+}
+
 /// One posture considered, and what the checks found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Candidate {
@@ -221,12 +238,16 @@ impl<'a> Context<'a> {
             });
         }
         failures.extend(p.limits.clone());
-        if let Some((part, other, depth)) = self.hit(&p.q, nut)? {
+        let hit = self.hit(&p.q, nut)?;
+        let seated = hit.is_none();
+        if let Some((part, other, depth)) = hit {
             failures.push(Failure::Collision { part, other, depth });
         }
         let mut clearance = self.clearance(&p.q)?;
         let mut approach_checks = 0;
-        if p.limits.is_none() {
+        // A posture outside the limits or hitting something at the seat has no
+        // approach worth following (it would fail at its first step, saying nothing new).
+        if p.limits.is_none() && seated {
             let (fail, c, checks) = self.approach(nut, p)?;
             failures.extend(fail);
             clearance = clearance.min(c);

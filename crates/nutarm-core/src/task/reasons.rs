@@ -155,8 +155,11 @@ impl fmt::Display for Failure {
                 deg(*lower),
                 deg(*upper)
             ),
-            Failure::Collision { part, other, depth } if *depth > 0.0 => {
+            Failure::Collision { part, other, depth } if *depth >= 1e-3 => {
                 write!(f, "{part} hits {other} ({depth:.3} m deep)")
+            }
+            Failure::Collision { part, other, depth } if *depth > 0.0 => {
+                write!(f, "{part} hits {other} ({:.3} mm deep)", depth * 1e3)
             }
             Failure::Collision { part, other, .. } => write!(f, "{part} touches {other}"),
             Failure::Approach { before_seat, block } => match block {

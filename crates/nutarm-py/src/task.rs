@@ -1,0 +1,333 @@
+//! The nut task on `Robot`: `check_task` (one nut, given or named) and `check_tasks`
+//! (the scene's nuts, a list, or arrays of positions and axes), the GIL released and
+//! the nuts spread over cores; results as `TaskResult` and `TaskCandidate`.
+
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::PyString;
+
+use nutarm_core::scene::Nut as CoreNut;
+use nutarm_core::task::{self, Candidate, TaskOptions};
+use nutarm_core::Error;
+
+use crate::errors::{to_py, OrPy};
+use crate::robot::Robot;
+use crate::scene::Scene;
+
+/// One posture considered for a nut, with every check's outcome.
+#[pyclass(frozen, module = "nutarm", name = "TaskCandidate")]
+pub struct TaskCandidate {
+    /// "front" / "back" (closed form) or "ik k" (numeric search).
+    #[pyo3(get)]
+    label: String,
+    q: Vec<f64>,
+    #[pyo3(get)]
+    feasible: bool,
+    /// The failed checks' codes: reach, axis, limits, collision, approach, effort.
+    #[pyo3(get)]
+    failures: Vec<&'static str>,
+    /// One sentence per failure, with its numbers.
+    #[pyo3(get)]
+    reasons: Vec<String>,
+    /// Angle between the tool axis and −axis at the seat, rad.
+    #[pyo3(get)]
+    misalignment: f64,
+    /// Smallest distance (m) from the scene to the robot less its seating tip.
+    #[pyo3(get)]
+    clearance: f64,
+    efforts: Vec<f64>,
+    margins: Vec<f64>,
+    /// min over joints of margin / effort limit (1 when nothing is limited).
+    #[pyo3(get)]
+    margin_ratio: f64,
+    unheld: [f64; 6],
+    /// Approach postures checked for collision.
+    #[pyo3(get)]
+    approach_checks: usize,
+}
+
+impl From<&Candidate> for TaskCandidate {
+    fn from(c: &Candidate) -> Self {
+        TaskCandidate {
+            label: c.label.clone(),
+            q: c.q.clone(),
+            feasible: c.feasible,
+            failures: c.failures.iter().map(|f| f.code()).collect(),
+            reasons: c.failures.iter().map(|f| f.to_string()).collect(),
+            misalignment: c.misalignment,
+            clearance: c.clearance,
+            efforts: c.efforts.clone(),
+            margins: c.margins.clone(),
+            margin_ratio: c.margin_ratio,
+            unheld: c.unheld_wrench,
+            approach_checks: c.approach_checks,
+        }
+    }
+}
+
+#[pymethods]
+impl TaskCandidate {
+    /// The posture (rad, m for the slider).
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.q)
+    }
+    /// τ = J_worldᵀ F + gravity_torques(q) per joint (N·m, N).
+    #[getter]
+    fn efforts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.efforts)
+    }
+    /// Effort limit − |τ| per joint (inf where unlimited).
+    #[getter]
+    fn margins<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.margins)
+    }
+    /// The part (m, f) of the tightening wrench outside the range of J_world.
+    #[getter]
+    fn unheld_wrench<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.unheld)
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "TaskCandidate('{}', feasible={}, failures={:?})",
+            self.label, self.feasible, self.failures
+        )
+    }
+}
+
+/// Can the arm tighten this nut, and how: the best candidate's answer, and every
+/// candidate in rank order (feasible first, then within limits, fewer failures, larger
+/// worst effort margin ratio, larger clearance).
+#[pyclass(frozen, module = "nutarm", name = "TaskResult")]
+pub struct TaskResult {
+    #[pyo3(get)]
+    nut: String,
+    #[pyo3(get)]
+    feasible: bool,
+    #[pyo3(get)]
+    failures: Vec<&'static str>,
+    #[pyo3(get)]
+    reasons: Vec<String>,
+    candidates: Vec<Py<TaskCandidate>>,
+}
+
+impl TaskResult {
+    fn build(py: Python<'_>, r: &task::TaskResult) -> PyResult<TaskResult> {
+        let failures = r.failures();
+        Ok(TaskResult {
+            nut: r.nut.clone(),
+            feasible: r.feasible(),
+            failures: failures.iter().map(|f| f.code()).collect(),
+            reasons: failures.iter().map(|f| f.to_string()).collect(),
+            candidates: r
+                .candidates
+                .iter()
+                .map(|c| Py::new(py, TaskCandidate::from(c)))
+                .collect::<PyResult<_>>()?,
+        })
+    }
+
+    fn best<'py>(&self, py: Python<'py>) -> Option<&Bound<'py, TaskCandidate>> {
+        self.candidates.first().map(|c| c.bind(py))
+    }
+}
+
+#[pymethods]
+impl TaskResult {
+    #[getter]
+    fn candidates<'py>(&self, py: Python<'py>) -> Vec<Bound<'py, TaskCandidate>> {
+        self.candidates.iter().map(|c| c.bind(py).clone()).collect()
+    }
+    /// The chosen posture, or None when no posture reaches the nut.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.best(py).map(|c| c.get().q(py))
+    }
+    #[getter]
+    fn misalignment(&self, py: Python<'_>) -> Option<f64> {
+        self.best(py).map(|c| c.get().misalignment)
+    }
+    #[getter]
+    fn clearance(&self, py: Python<'_>) -> Option<f64> {
+        self.best(py).map(|c| c.get().clearance)
+    }
+    #[getter]
+    fn efforts<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.best(py).map(|c| c.get().efforts(py))
+    }
+    #[getter]
+    fn margins<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.best(py).map(|c| c.get().margins(py))
+    }
+    #[getter]
+    fn unheld_wrench<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.best(py).map(|c| c.get().unheld_wrench(py))
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "TaskResult('{}', feasible={}, failures={:?})",
+            self.nut, self.feasible, self.failures
+        )
+    }
+}
+
+/// A nut given by name (looked up in the scene) or as a `Nut`.
+fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
+    if let Ok(name) = nut.cast::<PyString>() {
+        let name = name.to_str()?;
+        return scene
+            .scene
+            .nuts()
+            .iter()
+            .find(|n| n.name == name)
+            .cloned()
+            .ok_or_else(|| {
+                let names: Vec<&str> = scene.scene.nuts().iter().map(|n| n.name.as_str()).collect();
+                to_py(Error::InvalidArgument(format!(
+                    "the scene has no nut named '{name}'; its nuts are [{}]",
+                    names.join(", ")
+                )))
+            });
+    }
+    let f = |key: &str| -> PyResult<f64> { nut.getattr(key)?.extract() };
+    let v = |key: &str| -> PyResult<[f64; 3]> { nut.getattr(key)?.extract() };
+    Ok(CoreNut {
+        name: nut.getattr("name")?.extract()?,
+        position: v("position")?,
+        axis: v("axis")?,
+        torque: f("torque")?,
+        push: f("push")?,
+        tolerance: f("tolerance")?,
+        standoff: f("standoff")?,
+        seat: f("seat")?,
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn task_options(
+    robot: &Robot,
+    tool_axis: Option<[f64; 3]>,
+    gravity: Option<&Bound<'_, PyAny>>,
+    resolution: f64,
+    self_collision: bool,
+    check_base: bool,
+    seeds: usize,
+    method: &str,
+) -> PyResult<TaskOptions> {
+    let defaults = TaskOptions::for_model(&robot.model);
+    let closed_form = match method {
+        "auto" => true,
+        "numeric" => false,
+        other => {
+            return Err(to_py(Error::InvalidArgument(format!(
+                "method = '{other}': give \"auto\" (the closed form where the arm has one) or \"numeric\""
+            ))))
+        }
+    };
+    Ok(TaskOptions {
+        tool_axis: tool_axis.unwrap_or(defaults.tool_axis),
+        gravity: crate::robot::gravity_vector(gravity)?,
+        resolution,
+        collision: nutarm_core::algo::collision::CollisionOptions {
+            self_collision,
+            check_base,
+        },
+        seeds,
+        closed_form,
+        ..defaults
+    })
+}
+
+#[pymethods]
+impl Robot {
+    /// Can the arm tighten `nut` (a `Nut` or the name of one of the scene's) here?
+    #[pyo3(signature = (scene, nut, *, tool_axis = None, gravity = None, resolution = 1e-3,
+                        self_collision = true, check_base = false, seeds = 8, method = "auto"))]
+    #[allow(clippy::too_many_arguments)]
+    fn check_task(
+        &self,
+        py: Python<'_>,
+        scene: &Scene,
+        nut: &Bound<'_, PyAny>,
+        tool_axis: Option<[f64; 3]>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        resolution: f64,
+        self_collision: bool,
+        check_base: bool,
+        seeds: usize,
+        method: &str,
+    ) -> PyResult<TaskResult> {
+        let opts = task_options(self, tool_axis, gravity, resolution, self_collision, check_base, seeds, method)?;
+        let (nut, g) = (nut_arg(scene, nut)?, self.collision_geometry()?);
+        let r = py.detach(|| task::check_task(&self.model, g, &scene.scene, &nut, &opts)).or_py()?;
+        TaskResult::build(py, &r)
+    }
+
+    /// `check_task` for many nuts on all cores: the scene's (`nuts=None`), a list of
+    /// `Nut`s or names, or (N, 3) `positions` and `axes` sharing the other fields.
+    #[pyo3(signature = (scene, nuts = None, *, positions = None, axes = None, torque = 0.0,
+                        push = 0.0, tolerance = 0.0, standoff = 0.05, seat = 0.0,
+                        tool_axis = None, gravity = None, resolution = 1e-3,
+                        self_collision = true, check_base = false, seeds = 8, method = "auto"))]
+    #[allow(clippy::too_many_arguments)]
+    fn check_tasks(
+        &self,
+        py: Python<'_>,
+        scene: &Scene,
+        nuts: Option<Vec<Bound<'_, PyAny>>>,
+        positions: Option<Vec<[f64; 3]>>,
+        axes: Option<Vec<[f64; 3]>>,
+        torque: f64,
+        push: f64,
+        tolerance: f64,
+        standoff: f64,
+        seat: f64,
+        tool_axis: Option<[f64; 3]>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        resolution: f64,
+        self_collision: bool,
+        check_base: bool,
+        seeds: usize,
+        method: &str,
+    ) -> PyResult<Vec<TaskResult>> {
+        let opts = task_options(self, tool_axis, gravity, resolution, self_collision, check_base, seeds, method)?;
+        let list = match (nuts, positions, axes) {
+            (Some(n), None, None) => n.iter().map(|n| nut_arg(scene, n)).collect::<PyResult<_>>()?,
+            (None, Some(p), Some(a)) => arrays(&p, &a, [torque, push, tolerance, standoff, seat])?,
+            (None, None, None) => scene.scene.nuts().to_vec(),
+            _ => {
+                return Err(to_py(Error::InvalidArgument(
+                    "give nuts, or positions and axes together, or neither (the scene's nuts)".into(),
+                )))
+            }
+        };
+        let g = self.collision_geometry()?;
+        let rs = py.detach(|| task::check_tasks(&self.model, g, &scene.scene, &list, &opts)).or_py()?;
+        rs.iter().map(|r| TaskResult::build(py, r)).collect()
+    }
+}
+
+/// Nuts "0", "1", … at `positions` along `axes`, the other fields shared.
+fn arrays(positions: &[[f64; 3]], axes: &[[f64; 3]], shared: [f64; 5]) -> PyResult<Vec<CoreNut>> {
+    if positions.len() != axes.len() {
+        return Err(to_py(Error::Shape {
+            what: "axes".into(),
+            got: axes.len(),
+            expected_what: format!("one per position ({})", positions.len()),
+        }));
+    }
+    let [torque, push, tolerance, standoff, seat] = shared;
+    Ok(positions
+        .iter()
+        .zip(axes)
+        .enumerate()
+        .map(|(k, (p, a))| CoreNut {
+            torque,
+            push,
+            tolerance,
+            standoff,
+            seat,
+            ..CoreNut::new(&k.to_string(), *p, *a)
+        })
+        .collect())
+}
