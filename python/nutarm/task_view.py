@@ -39,7 +39,10 @@ def posture_figure(scene: nutarm.Scene, robot: nutarm.Robot, nut: nutarm.Nut, re
             if s["name"] in hits
         ]
     for ax, (_, i, j, _, _) in zip(fig.axes, scene_view.VIEWS, strict=True):
-        ax.plot([start[i], p[i]], [start[j], p[j]], color="#1f77b4", lw=2.5, label="approach")
+        ax.plot(
+            [start[i], p[i]], [start[j], p[j]], color="#1f77b4", lw=2.5, zorder=5, label="approach"
+        )
+        ax.plot(start[i], start[j], "o", color="#1f77b4", ms=4, zorder=5)
         if q is not None and hits:
             scene_view._draw_shapes(ax, red, i, j, RED, "#7f0000", 0.9)
         ax.legend(loc="upper right", fontsize=8)

@@ -12,8 +12,11 @@
 //! origin at q_a (shape centre distance + the shape's bounding radius) and ε the
 //! resolution: a point at distance r from the axis moves r |Δq_j| along its arc, and
 //! r grows by at most the motion of the joints after j, which the step keeps below ε.
-//! Steps are halved until B ≤ ε (default 1 mm), so every robot point moves at most ε
-//! between checks.
+//! Steps are cut until B ≤ max(ε, d_a), d_a the distance from the scene to the robot
+//! at q_a (conservative advancement, Schwarzer, Saha & Latombe 2005): where B ≤ d_a no
+//! robot point can reach an obstacle between the two postures, elsewhere (near the
+//! nut, where d_a → 0) every robot point moves at most ε (default 1 mm) between checks.
+//! Self-collision is tested at every checked posture.
 //!
 //! Seat allowance: a contact with an obstacle is allowed when its point on the robot
 //! lies within `seat` (+1 µm) of the tool point along the tool axis and it is no deeper
@@ -52,31 +55,59 @@ pub(super) fn bounding_radius(shape: &Shape) -> f64 {
 pub(super) type Hit = (String, String, f64);
 
 impl Context<'_> {
-    /// The deepest contact at `q` that the seat allowance does not excuse.
+    /// The deepest contact at `q` that the seat allowance does not excuse. Asked in
+    /// three cheap yes/no queries first (the body against the scene, the tip against the
+    /// scene, the robot against itself); contacts are listed only for a part that
+    /// touches, to name it or to excuse it.
     pub(super) fn hit(&self, q: &[f64], nut: &Nut) -> Result<Option<Hit>> {
-        let opts = self.options.collision;
-        if !collides(self.model, self.geometry, self.scene, q, opts)? {
-            return Ok(None);
-        }
-        let tool = crate::algo::fk::fk_unchecked(self.model, q);
-        let axis = tool.act_vector(self.tool_axis);
-        let reach = nut.seat + SEAT_SLACK;
-        let shapes = self.geometry.shapes();
-        let found = contacts(self.model, self.geometry, self.scene, q, opts, 0.0)?;
-        let bad = found.into_iter().find(|c| {
-            let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
-            let seated = matches!(c.other, Other::Obstacle(_))
-                && behind_tip <= reach
-                && -c.distance <= reach;
-            !seated
-        });
-        Ok(bad.map(|c| {
+        let scene_only = CollisionOptions {
+            self_collision: false,
+            ..self.options.collision
+        };
+        let (model, scene) = (self.model, self.scene);
+        let name = |g: &RobotGeometry, c: &crate::algo::collision::Contact| {
             let other = match c.other {
-                Other::Obstacle(k) => format!("'{}'", self.scene.obstacles()[k].name),
-                Other::Shape(k) => format!("its own {}", shapes[k].name),
+                Other::Obstacle(k) => format!("'{}'", scene.obstacles()[k].name),
+                Other::Shape(k) => format!("its own {}", g.shapes()[k].name),
             };
-            (shapes[c.shape].name.clone(), other, (-c.distance).max(0.0))
-        }))
+            (
+                g.shapes()[c.shape].name.clone(),
+                other,
+                (-c.distance).max(0.0),
+            )
+        };
+        if collides(model, &self.clear_geometry, scene, q, scene_only)? {
+            let found = contacts(model, &self.clear_geometry, scene, q, scene_only, 0.0)?;
+            if let Some(c) = found.first() {
+                return Ok(Some(name(&self.clear_geometry, c)));
+            }
+        }
+        if collides(model, &self.tip_geometry, scene, q, scene_only)? {
+            let tool = crate::algo::fk::fk_unchecked(model, q);
+            let axis = tool.act_vector(self.tool_axis);
+            let reach = nut.seat + SEAT_SLACK;
+            let found = contacts(model, &self.tip_geometry, scene, q, scene_only, 0.0)?;
+            let bad = found.iter().find(|c| {
+                let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
+                behind_tip > reach || -c.distance > reach
+            });
+            if let Some(c) = bad {
+                return Ok(Some(name(&self.tip_geometry, c)));
+            }
+        }
+        if self.options.collision.self_collision {
+            let opts = CollisionOptions {
+                self_collision: true,
+                check_base: false,
+            };
+            if collides(model, self.geometry, &self.nothing, q, opts)? {
+                let found = contacts(model, self.geometry, &self.nothing, q, opts, 0.0)?;
+                if let Some(c) = found.first() {
+                    return Ok(Some(name(self.geometry, c)));
+                }
+            }
+        }
+        Ok(None)
     }
 
     /// The distance from the scene to the robot less the shapes at its tip.
@@ -133,6 +164,12 @@ impl Context<'_> {
         let mut clearance = f64::INFINITY;
         let mut checks = 0;
         let mut ds = eps;
+        // At the seat the tip touches the nut: the first steps are ε.
+        let mut room = eps;
+        let scene_only = CollisionOptions {
+            self_collision: false,
+            ..self.options.collision
+        };
         while s < nut.standoff {
             let step = ds.min(nut.standoff - s);
             let at = s + step;
@@ -163,9 +200,9 @@ impl Context<'_> {
                 }
             };
             let bound = self.motion_bound(&q, &next, &mut frames);
-            if bound > eps && step > eps * 1e-6 {
-                // B grows about linearly with the step: aim just under ε.
-                ds = step * (0.9 * eps / bound).min(0.5);
+            if bound > room && step > eps * 1e-6 {
+                // B grows about linearly with the step: aim just under the room.
+                ds = step * (0.9 * room / bound).min(0.5);
                 continue;
             }
             checks += 1;
@@ -176,10 +213,19 @@ impl Context<'_> {
                     checks,
                 ));
             }
-            clearance = clearance.min(self.clearance(&next)?);
+            let body = self.clearance(&next)?;
+            clearance = clearance.min(body);
+            let tip = distance(
+                self.model,
+                &self.tip_geometry,
+                self.scene,
+                &next,
+                scene_only,
+            )?;
+            room = eps.max(body.min(tip));
+            ds = step * (0.9 * room / bound.max(f64::MIN_POSITIVE)).min(4.0);
             s = at;
             q = next;
-            ds = 1.2 * step;
         }
         Ok((None, clearance, checks))
     }

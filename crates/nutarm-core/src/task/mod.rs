@@ -145,8 +145,12 @@ pub(crate) struct Context<'a> {
     solver: Solver,
     /// The geometry without its tip shapes, for the clearance.
     clear_geometry: RobotGeometry,
+    /// The tip shapes alone (those that hold the tool point and seat on the nut).
+    tip_geometry: RobotGeometry,
     /// Each shape's bounding radius about its frame's origin.
     radii: Vec<f64>,
+    /// An empty scene, for self-collision alone.
+    nothing: Scene,
 }
 
 /// Shapes within this distance of the tool point (at q = 0) are the tip.
@@ -184,13 +188,16 @@ impl<'a> Context<'a> {
                 seed: options.seed,
             }
         };
+        let (clear_geometry, tip_geometry) = split_tip(model, geometry)?;
         Ok(Context {
-            clear_geometry: without_tip(model, geometry)?,
+            clear_geometry,
+            tip_geometry,
             radii: geometry
                 .shapes()
                 .iter()
                 .map(|s| approach::bounding_radius(&s.shape))
                 .collect(),
+            nothing: Scene::default(),
             model,
             geometry,
             scene,
@@ -238,16 +245,15 @@ impl<'a> Context<'a> {
             });
         }
         failures.extend(p.limits.clone());
-        let hit = self.hit(&p.q, nut)?;
-        let seated = hit.is_none();
-        if let Some((part, other, depth)) = hit {
+        if let Some((part, other, depth)) = self.hit(&p.q, nut)? {
             failures.push(Failure::Collision { part, other, depth });
         }
         let mut clearance = self.clearance(&p.q)?;
         let mut approach_checks = 0;
-        // A posture outside the limits or hitting something at the seat has no
-        // approach worth following (it would fail at its first step, saying nothing new).
-        if p.limits.is_none() && seated {
+        // The approach is followed only from a seat that passes every seat check: one
+        // outside the limits, off the axis or hitting something is out already, and
+        // this keeps sweeps over many nuts fast.
+        if failures.is_empty() {
             let (fail, c, checks) = self.approach(nut, p)?;
             failures.extend(fail);
             clearance = clearance.min(c);
@@ -271,8 +277,9 @@ impl<'a> Context<'a> {
     }
 }
 
-/// The geometry less the shapes on the last link that touch the tool point at q = 0.
-fn without_tip(model: &Model, geometry: &RobotGeometry) -> Result<RobotGeometry> {
+/// The geometry split into the shapes on the last link that touch the tool point at
+/// q = 0 (the tip) and the others.
+fn split_tip(model: &Model, geometry: &RobotGeometry) -> Result<(RobotGeometry, RobotGeometry)> {
     let q = vec![0.0; model.dof()];
     let mut frames = Vec::new();
     RobotGeometry::link_frames(model, &q, &mut frames);
@@ -282,15 +289,17 @@ fn without_tip(model: &Model, geometry: &RobotGeometry) -> Result<RobotGeometry>
     };
     let probe = collider(&Shape::Sphere { radius: TIP })?;
     let probe = probe.at(&Se3::from_translation(tip));
-    let mut kept = Vec::new();
+    let (mut body, mut tip) = (Vec::new(), Vec::new());
     for s in geometry.shapes() {
         let pose = frames[s.link].compose(&s.placement);
         let at_tip = s.link == model.dof() && collider(&s.shape)?.at(&pose).distance(&probe) <= TIP;
-        if !at_tip {
-            kept.push(s.clone());
-        }
+        if at_tip { &mut tip } else { &mut body }.push(s.clone());
     }
-    RobotGeometry::new(model, geometry.link_names().to_vec(), kept)
+    let names = geometry.link_names().to_vec();
+    Ok((
+        RobotGeometry::new(model, names.clone(), body)?,
+        RobotGeometry::new(model, names, tip)?,
+    ))
 }
 
 /// Checks one nut: every seated posture, ranked.
