@@ -5,7 +5,8 @@
 //! `<limit>` required on revolute and prismatic joints, its effort and velocity read
 //! where given (∞ otherwise); each link's `<inertial>` (mass, centre of mass, rotational
 //! inertia in the axes of its `<origin rpy>`) becomes a body of the link it rides on.
-//! Visuals, collisions, meshes, materials, transmissions and gazebo tags are skipped.
+//! Visuals, materials, transmissions and gazebo tags are skipped; `<collision>`
+//! elements are read by `urdf_geometry` (see `collision`).
 //! The chain runs from a base link (default: the root) to a tip link (default: the
 //! one leaf); its tool frame is the tip link's frame.
 //!
@@ -14,10 +15,12 @@
 //! ill-counted numbers, trees that are not trees (two parents, cycles, several roots),
 //! duplicate names, and mimic joints in the chain.
 
+mod collision;
 mod parse;
 mod tree;
 mod write;
 
+pub use collision::{srdf_disabled, urdf_geometry};
 pub use write::to_urdf;
 
 use crate::error::Result;
