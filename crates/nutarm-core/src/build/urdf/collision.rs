@@ -11,6 +11,8 @@
 
 use roxmltree::{Document, Node, ParsingOptions};
 
+use std::collections::HashMap;
+
 use super::parse::{child, Context};
 use super::{UrdfChain, MAX_NODES};
 use crate::error::{Error, Result};
@@ -44,7 +46,7 @@ pub fn urdf_geometry(
         .map_err(|e| Error::Model(format!("malformed XML: {e}")))?;
     let at = Context::of(text);
     let robot = doc.root_element();
-    let mut up: std::collections::HashMap<&str, LinkUp> = std::collections::HashMap::new();
+    let mut up: HashMap<&str, LinkUp> = HashMap::new();
     for j in elements(robot, "joint") {
         let (Some(p), Some(c)) = (child(j, "parent"), child(j, "child")) else {
             continue;
@@ -62,7 +64,14 @@ pub fn urdf_geometry(
             },
         );
     }
-    let joint_names: Vec<&str> = model.joints().iter().map(|j| j.name.as_str()).collect();
+    // Lookups by name, so that reading stays linear in the file's length.
+    let chain_index: HashMap<&str, usize> = model
+        .joints()
+        .iter()
+        .enumerate()
+        .map(|(k, j)| (j.name.as_str(), k))
+        .collect();
+    let child_of: HashMap<&str, &str> = up.iter().map(|(l, s)| (s.joint, *l)).collect();
     let base = match &chain.base {
         Some(b) => b.clone(),
         None => {
@@ -84,7 +93,7 @@ pub fn urdf_geometry(
                 return Some((0, frame));
             }
             let step = up.get(link.as_str())?;
-            if let Some(k) = joint_names.iter().position(|n| *n == step.joint) {
+            if let Some(&k) = chain_index.get(step.joint) {
                 return Some((k + 1, frame));
             }
             frame = step.origin.compose(&frame);
@@ -93,10 +102,9 @@ pub fn urdf_geometry(
     };
     let mut names = vec![base.clone()];
     for j in model.joints() {
-        let child_link = up
-            .iter()
-            .find(|(_, s)| s.joint == j.name)
-            .map_or(j.name.clone(), |(l, _)| l.to_string());
+        let child_link = child_of
+            .get(j.name.as_str())
+            .map_or(j.name.clone(), |l| l.to_string());
         names.push(child_link);
     }
     let mut shapes = Vec::new();
