@@ -91,6 +91,28 @@ fn with_masses(model: Model, masses: Option<Vec<(usize, f64, [f64; 3])>>) -> PyR
     model.with_point_masses(points).or_py()
 }
 
+/// The same chain with other position limits, one [lower, upper] per joint; the joints
+/// are validated again (lower ≤ upper) by `Model::new`.
+fn with_position_limits(model: Model, rows: Vec<[f64; 2]>) -> PyResult<Model> {
+    if rows.len() != model.dof() {
+        return Err(ShapeError::new_err(format!(
+            "limits has {} rows, the arm has {} joints",
+            rows.len(),
+            model.dof()
+        )));
+    }
+    let joints = model
+        .joints()
+        .iter()
+        .zip(rows)
+        .map(|(j, l)| nutarm_core::Joint {
+            limits: l,
+            ..j.clone()
+        })
+        .collect();
+    Model::new(joints, *model.tool(), model.masses().to_vec()).or_py()
+}
+
 /// Reads DH rows: a (k, 4) array of (a, alpha, d, theta) or a list of dicts with those keys.
 fn read_dh_rows(rows: &Bound<'_, PyAny>) -> PyResult<Vec<DhRow>> {
     let dicts: Option<Vec<Bound<'_, PyDict>>> = rows.extract().ok();
@@ -292,10 +314,11 @@ fn apply_offsets(
 /// (kg) at the shoulder, the elbow and the tool point. `radii` (m) overrides any of the
 /// collision geometry's column, sleeve, slider, forearm, socket and socket_length.
 /// `efforts` (N·m, N for the slider), `velocities` and `accelerations` give one limit per
-/// joint (`None`, or a `None` entry: unlimited).
+/// joint (`None`, or a `None` entry: unlimited). `limits` (4, 2) replaces the position
+/// limits (rad, m for the slider), e.g. a design's slider travel.
 #[pyfunction]
 #[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None, *,
-                    efforts = None, velocities = None, accelerations = None))]
+                    efforts = None, velocities = None, accelerations = None, limits = None))]
 pub fn nut_arm(
     lengths: (f64, f64, f64),
     masses: (f64, f64, f64),
@@ -303,12 +326,16 @@ pub fn nut_arm(
     efforts: Option<Vec<Option<f64>>>,
     velocities: Option<Vec<Option<f64>>>,
     accelerations: Option<Vec<Option<f64>>>,
+    limits: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Robot> {
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
-    let model = build::nut_arm(&params).or_py()?;
+    let mut model = build::nut_arm(&params).or_py()?;
+    if let Some(rows) = joint_options(None, limits)?.limits {
+        model = with_position_limits(model, rows)?;
+    }
     let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
     crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())
 }

@@ -1,0 +1,108 @@
+"""Which arm should we build? Design sweeps over the nut arm's family.
+
+`sweep("designs/flange_sweep.toml", out="design-out")` samples the sweep file's designs,
+checks every nut of every scene for each (here, or on a Dask cluster with
+``dask="tcp://HOST:8786"`` or ``dask="local:2"``), and writes `designs.csv`, `pareto.csv`,
+`pareto.png` and `summary.html` (see `nutarm.design.report`)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import nutarm
+from nutarm.design import execute, pareto, sampling, spec
+from nutarm.design.evaluate import Job, build_robot, evaluate_rows
+from nutarm.design.spec import SEED_DESIGN, SweepError
+
+__all__ = ["ResumeError", "SweepError", "SweepResult", "sweep"]
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """The table (one row per design), its columns, the Pareto rows and the seed's row."""
+
+    columns: list[str]
+    rows: np.ndarray
+    pareto: np.ndarray
+    """Indices into `rows` of the non-dominated designs."""
+    seed: np.ndarray
+    """The seed's own arm (lengths 0.5, 1.1, 0.5 m, travel 1 m), in the same columns."""
+    out: Path | None
+
+    def column(self, name: str) -> np.ndarray:
+        return self.rows[:, self.columns.index(name)]
+
+
+class ResumeError(nutarm.NutarmError):
+    """The output folder holds chunks of another sweep."""
+
+
+def sweep(
+    path: str | Path | spec.Sweep,
+    out: str | Path | None = None,
+    dask: str | None = None,
+    chunk: int | None = None,
+    progress: Callable[[execute.Progress], None] | None = None,
+) -> SweepResult:
+    """Runs a sweep file; with `out`, writes the tables, the plot and the summary there
+    (and the finished chunks in `out/chunks`, so a re-run resumes)."""
+    from nutarm.design import report
+
+    s = path if isinstance(path, spec.Sweep) else spec.load(path)
+    scenes = tuple(nutarm.Scene.load(p) for p in s.scenes)
+    designs = sampling.sample(s)
+    base = {k: v for k, v in s.design(designs[0]).items() if k not in s.names}
+    job = Job(s.names, designs, base, s.fixed, scenes)
+    joints = build_robot(s.design(designs[0]), s.fixed).joint_names
+    columns = [*s.names, "coverage", *(f"effort_{j}" for j in joints), "length"]
+    size = chunk or execute.chunk_size(sum(len(sc.nuts) for sc in scenes))
+
+    folder = Path(out) if out is not None else None
+    if folder is None:
+        with tempfile.TemporaryDirectory() as tmp:
+            rows = execute.run(job, Path(tmp), size, dask, progress)
+    else:
+        chunks = folder / "chunks"
+        _claim(chunks, _fingerprint(s, designs, size))
+        rows = execute.run(job, chunks, size, dask, progress)
+
+    # The seed's own arm, whatever the sweep holds fixed of its geometry.
+    seed_job = Job(
+        s.names, np.array([[SEED_DESIGN[n] for n in s.names]]), dict(SEED_DESIGN), s.fixed, scenes
+    )
+    v = len(s.names)
+    front = pareto.front(pareto.objectives(rows[:, v], rows[:, -1], rows[:, v + 1 : -1]))
+    result = SweepResult(columns, rows, front, evaluate_rows(seed_job, 0, 1)[0], folder)
+    if folder is not None:
+        report.write(result, s, folder)
+    return result
+
+
+def _fingerprint(s: spec.Sweep, designs: np.ndarray, size: int) -> str:
+    """What the chunks' rows depend on: the designs, the fixed values, the scenes' text
+    and the chunking."""
+    h = hashlib.sha256()
+    h.update(np.ascontiguousarray(designs).tobytes())
+    h.update(json.dumps([s.names, s.fixed, size], sort_keys=True, default=str).encode())
+    for p in s.scenes:
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def _claim(chunks: Path, fingerprint: str) -> None:
+    """Marks the chunk folder as this sweep's, refusing one that holds another's."""
+    chunks.mkdir(parents=True, exist_ok=True)
+    mark = chunks / "sweep.sha256"
+    if mark.exists() and mark.read_text().strip() != fingerprint:
+        raise ResumeError(
+            f"{chunks} holds the chunks of another sweep (other designs, scenes or chunk "
+            "size): give another --out, or remove that folder to start afresh"
+        )
+    mark.write_text(fingerprint + "\n")

@@ -1,0 +1,102 @@
+"""One design's answer over the sweep's nuts: the only place the sweep asks the task check.
+
+A design row is: the design variables, then `coverage` (the fraction of the nuts that the
+arm can tighten), the effort each joint needs at its worst feasible nut (max |τ|, N·m or
+N; NaN where no nut is feasible), then `length` = L0 + L1 + travel + L3 (m), the arm's
+reach with the slider out, which the boom's and slider's lengths cost.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+import nutarm
+
+ROBOT_KEYWORDS = ("masses", "radii", "efforts", "velocities", "accelerations")
+"""What `[fixed]` passes straight to nut_arm(...)."""
+
+SLIDER = 2
+"""The nut arm's slider: joint 2, whose upper limit is the design's travel."""
+
+
+def build_robot(design: dict[str, float], fixed: dict[str, object]) -> nutarm.Robot:
+    """The nut arm of one design: lengths (L0, L1, L3), slider limits [0, travel]."""
+    limits = nutarm.nut_arm().limits
+    limits[SLIDER] = (0.0, design["travel"])
+    kwargs = {k: fixed[k] for k in ROBOT_KEYWORDS if k in fixed}
+    if "masses" in kwargs:
+        kwargs["masses"] = tuple(kwargs["masses"])
+    return nutarm.nut_arm((design["L0"], design["L1"], design["L3"]), limits=limits, **kwargs)
+
+
+def length(design: dict[str, float]) -> float:
+    return design["L0"] + design["L1"] + design["travel"] + design["L3"]
+
+
+@dataclass(frozen=True)
+class Job:
+    """What every chunk of a sweep shares; pickled once to each Dask worker."""
+
+    names: tuple[str, ...]
+    designs: np.ndarray
+    base: dict[str, float]
+    """The values of the variables not sampled (fixed, else the seed's)."""
+    fixed: dict[str, object]
+    scenes: tuple[nutarm.Scene, ...]
+
+    def design(self, i: int) -> dict[str, float]:
+        return {**self.base, **dict(zip(self.names, map(float, self.designs[i]), strict=True))}
+
+
+def nut_results(robot: nutarm.Robot, scene: nutarm.Scene) -> tuple[np.ndarray, np.ndarray]:
+    """(feasible (nuts,), efforts (nuts, dof)) for every nut of the scene.
+
+    Stand-in for the core's task check until it is bound: the closed-form posture with
+    the tool pitch that brings the tool axis closest to −axis, feasible when inside the
+    limits, aligned within the nut's tolerance and free of the scene at the seat; efforts
+    τ = J_worldᵀ F + gravity_torques(q)."""
+    nuts = scene.nuts
+    positions = np.array([n.position for n in nuts], dtype=float).reshape(-1, 3)
+    bolt = -np.array([n.axis for n in nuts], dtype=float).reshape(-1, 3)
+    radial = positions[:, :2] / np.maximum(np.linalg.norm(positions[:, :2], axis=1), 1e-12)[:, None]
+    along = np.einsum("ij,ij->i", bolt[:, :2], radial)
+    pitch = np.arctan2(bolt[:, 2], along)
+    in_plane = np.column_stack([np.cos(pitch)[:, None] * radial, np.sin(pitch)])
+    misalignment = np.arccos(np.clip(np.einsum("ij,ij->i", bolt, in_plane), -1.0, 1.0))
+    feasible = np.zeros(len(nuts), dtype=bool)
+    efforts = np.full((len(nuts), robot.dof), np.nan)
+    for i, nut in enumerate(nuts):
+        solution = robot.ik_closed_form(positions[i], pitch=float(pitch[i]))
+        if solution.q is None or misalignment[i] > nut.tolerance + 1e-12:
+            continue
+        q = solution.q
+        if robot.collides(q, scene, limits="ignore"):
+            continue
+        wrench = np.concatenate([nut.torque * bolt[i], nut.push * bolt[i]])
+        efforts[i] = robot.joint_torques(q, wrench, limits="ignore") + robot.gravity_torques(
+            q, limits="ignore"
+        )
+        feasible[i] = True
+    return feasible, efforts
+
+
+def evaluate(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray]:
+    """(coverage, max |effort| per joint over the feasible nuts, NaN where none)."""
+    feasible, efforts = zip(*(nut_results(robot, s) for s in scenes), strict=True)
+    feasible, efforts = np.concatenate(feasible), np.concatenate(efforts)
+    worst = np.full(robot.dof, np.nan)
+    if feasible.any():
+        worst = np.abs(efforts[feasible]).max(axis=0)
+    return float(feasible.mean()) if len(feasible) else 0.0, worst
+
+
+def evaluate_rows(job: Job, start: int, stop: int) -> np.ndarray:
+    """Rows start..stop of the sweep's table (see the module's note)."""
+    rows = []
+    for i in range(start, stop):
+        design = job.design(i)
+        coverage, worst = evaluate(build_robot(design, job.fixed), job.scenes)
+        rows.append([*job.designs[i], coverage, *worst, length(design)])
+    return np.array(rows, dtype=float)

@@ -1,0 +1,124 @@
+"""Running the designs in chunks: here (one chunk after another, each on all cores in the
+Rust batch) or on a Dask cluster (`--dask ADDRESS`, or `--dask local:N` for a
+LocalCluster of N workers on 127.0.0.1).
+
+Each chunk's rows are written to `DIR/chunks/NNNNNN.npy` by this process as the chunk
+finishes (written to a temporary name, then renamed), so a re-run skips finished chunks;
+Dask reruns the chunks of a worker that dies, and the client keeps the first answer of
+each, so no row is lost and none is written twice. Rows depend only on the design and the
+scenes, so they are the same whoever computes them.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from nutarm.design.evaluate import Job, evaluate_rows
+
+CHECKS_PER_CHUNK = 5000
+"""Task checks in one chunk: about 0.25 s at the core's 20,000 checks/s on 2 cores, inside
+the 0.1–1 s that keeps a scheduler's per-chunk overhead small and a lost chunk cheap."""
+
+LOCAL = re.compile(r"^local:(\d+)$")
+
+
+@dataclass(frozen=True)
+class Progress:
+    chunks_done: int
+    chunks: int
+    designs_done: int
+    designs: int
+    elapsed: float
+
+
+def chunk_bounds(count: int, size: int) -> list[tuple[int, int]]:
+    return [(a, min(a + size, count)) for a in range(0, count, size)]
+
+
+def chunk_size(nuts: int) -> int:
+    return max(1, round(CHECKS_PER_CHUNK / max(nuts, 1)))
+
+
+def run(
+    job: Job,
+    folder: Path,
+    size: int,
+    dask: str | None = None,
+    progress: Callable[[Progress], None] | None = None,
+) -> np.ndarray:
+    """Every design's row, in design order, from finished chunk files and new ones."""
+    folder.mkdir(parents=True, exist_ok=True)
+    bounds = chunk_bounds(len(job.designs), size)
+    todo = [k for k in range(len(bounds)) if not _path(folder, k).exists()]
+    start = time.perf_counter()
+    done = len(bounds) - len(todo)
+    done_designs = sum(b - a for k, (a, b) in enumerate(bounds) if k not in set(todo))
+
+    def finished(k: int, rows: np.ndarray) -> None:
+        nonlocal done, done_designs
+        _write(folder, k, rows)
+        done += 1
+        done_designs += bounds[k][1] - bounds[k][0]
+        if progress:
+            progress(
+                Progress(
+                    done, len(bounds), done_designs, len(job.designs), time.perf_counter() - start
+                )
+            )
+
+    if dask is None:
+        for k in todo:
+            finished(k, evaluate_rows(job, *bounds[k]))
+    else:
+        _run_dask(job, bounds, todo, dask, finished)
+    return np.concatenate([np.load(_path(folder, k)) for k in range(len(bounds))])
+
+
+def _run_dask(job: Job, bounds, todo: list[int], address: str, finished) -> None:
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if m := LOCAL.match(address):
+        workers = int(m.group(1))
+        if workers < 1:
+            raise ValueError(f"--dask {address}: give at least one worker (local:1)")
+        # One thread per worker: each chunk already spreads over the cores in the core.
+        cluster = LocalCluster(
+            n_workers=workers, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
+        )
+        address = cluster.scheduler_address
+    try:
+        with Client(address) as client:
+            shared = client.scatter(job, broadcast=True)
+            futures = {
+                client.submit(
+                    evaluate_rows, shared, *bounds[k], key=f"nutarm-chunk-{k}-{id(job)}"
+                ): k
+                for k in todo
+            }
+            seen: set[int] = set()
+            for future in as_completed(futures):
+                k = futures[future]
+                if k not in seen:
+                    seen.add(k)
+                    finished(k, future.result())
+    finally:
+        if cluster is not None:
+            cluster.close()
+
+
+def _path(folder: Path, k: int) -> Path:
+    return folder / f"{k:06d}.npy"
+
+
+def _write(folder: Path, k: int, rows: np.ndarray) -> None:
+    tmp = folder / f".{k:06d}.{os.getpid()}.tmp.npy"
+    np.save(tmp, rows)
+    os.replace(tmp, _path(folder, k))

@@ -1,0 +1,173 @@
+"""What a sweep leaves behind: designs.csv, pareto.csv, pareto.png and summary.html, which
+puts the seed's own arm beside the best designs found."""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+
+from nutarm.design.spec import Sweep
+
+BEST = 10
+"""Pareto designs shown in the summary's table."""
+
+
+def cell(x: float) -> str:
+    """A CSV cell: the shortest text that reads back as the same double; empty for NaN."""
+    return "" if math.isnan(x) else repr(float(x))
+
+
+def write_csv(path: Path, columns: list[str], rows: np.ndarray, index: np.ndarray) -> None:
+    with path.open("w", encoding="utf-8", newline="\n") as f:
+        f.write(",".join(["design", *columns]) + "\n")
+        for i, row in zip(index, rows, strict=True):
+            f.write(",".join([str(int(i)), *map(cell, row)]) + "\n")
+
+
+def write(result, sweep: Sweep, folder: Path) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    index = np.arange(len(result.rows))
+    write_csv(folder / "designs.csv", result.columns, result.rows, index)
+    write_csv(folder / "pareto.csv", result.columns, result.rows[result.pareto], result.pareto)
+    png = plot(result)
+    (folder / "pareto.png").write_bytes(png)
+    (folder / "summary.html").write_text(summary(result, sweep, png), encoding="utf-8")
+
+
+def _effort_columns(result) -> list[str]:
+    return [c for c in result.columns if c.startswith("effort_")]
+
+
+def plot(result) -> bytes:
+    """Coverage against length and against the shoulder's effort: every design in grey,
+    the Pareto designs coloured by shoulder effort, the seed's arm as a star."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    shoulder = next(
+        (c for c in _effort_columns(result) if "shoulder" in c), _effort_columns(result)[0]
+    )
+    cov, length, eff = (result.column(c) for c in ("coverage", "length", shoulder))
+    front = result.pareto
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+    for ax, x, label in (
+        (axes[0], length, "total length L0 + L1 + travel + L3 (m)"),
+        (axes[1], eff, f"{shoulder} (N·m, worst feasible nut)"),
+    ):
+        ax.scatter(x, 100 * cov, s=9, c="0.75", label="designs")
+        sc = ax.scatter(
+            x[front],
+            100 * cov[front],
+            s=26,
+            c=eff[front],
+            cmap="viridis",
+            edgecolors="k",
+            linewidths=0.4,
+            label="Pareto designs",
+        )
+        seed_x = result.seed[result.columns.index("length" if x is length else shoulder)]
+        ax.scatter(
+            [seed_x],
+            [100 * result.seed[result.columns.index("coverage")]],
+            marker="*",
+            s=220,
+            c="crimson",
+            edgecolors="k",
+            label="the seed's arm",
+        )
+        ax.set_xlabel(label)
+        ax.set_ylabel("coverage (% of nuts feasible)")
+        ax.grid(alpha=0.3)
+    fig.colorbar(sc, ax=axes[1], label=f"{shoulder} (N·m)")
+    axes[0].legend(loc="lower right", fontsize=8)
+    fig.suptitle(
+        f"{len(result.rows)} designs, {len(front)} on the Pareto front (coverage ↑, length ↓, efforts ↓)"
+    )
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def best(result) -> np.ndarray:
+    """The Pareto designs by coverage (highest first), then length (shortest first)."""
+    front = result.pareto
+    cov, length = result.column("coverage")[front], result.column("length")[front]
+    return front[np.lexsort((length, -cov))]
+
+
+def comparison(result) -> str:
+    """One sentence: the seed's coverage, and the best design's beside it."""
+    c = result.columns.index("coverage")
+    seed_cov = result.seed[c]
+    text = f"The seed's arm tightens {100 * seed_cov:.0f} % of these nuts"
+    if not len(result.pareto):
+        return text + "."
+    top = result.rows[best(result)[0]]
+    changes = []
+    for col in _effort_columns(result):
+        j = result.columns.index(col)
+        # An effort the seed's arm barely needs (a yaw joint facing a vertical bolt's
+        # plane, 1e-16 N·m) makes no ratio worth reading.
+        if not (math.isnan(top[j]) or math.isnan(result.seed[j]) or abs(result.seed[j]) < 1e-6):
+            r = top[j] / result.seed[j] - 1
+            changes.append(
+                f"{abs(100 * r):.0f} % {'less' if r < 0 else 'more'} {col[7:].replace('_', ' ')} effort"
+            )
+    length = result.columns.index("length")
+    r = top[length] / result.seed[length] - 1
+    changes.append(f"{abs(100 * r):.0f} % {'shorter' if r < 0 else 'longer'}")
+    return text + f"; the best design here {100 * top[c]:.0f} %, with " + ", ".join(changes) + "."
+
+
+def _row_html(result, row: np.ndarray, name: str, css: str = "") -> str:
+    cells = "".join(f"<td>{_fmt(col, x)}</td>" for col, x in zip(result.columns, row, strict=True))
+    return f'<tr class="{css}"><th>{html.escape(name)}</th>{cells}</tr>'
+
+
+def _fmt(col: str, x: float) -> str:
+    if math.isnan(x):
+        return "—"
+    if col == "coverage":
+        return f"{100 * x:.1f} %"
+    return f"{x:.3f}" if not col.startswith("effort_") else f"{x:.2f}"
+
+
+def summary(result, sweep: Sweep, png: bytes) -> str:
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in result.columns)
+    rows = [_row_html(result, result.seed, "the seed's arm", "seed")]
+    rows += [_row_html(result, result.rows[i], f"design {i}") for i in best(result)[:BEST]]
+    ranges = ", ".join(f"{n} ∈ [{lo:g}, {hi:g}] m" for n, (lo, hi) in sweep.variables.items())
+    scenes = ", ".join(html.escape(p.name) for p in sweep.scenes)
+    image = base64.b64encode(png).decode()
+    return f"""<!doctype html>
+<html><head><meta charset="utf-8"><title>nutarm design sweep: {html.escape(sweep.path.name)}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 1150px; margin: 2em auto; color: #222; }}
+table {{ border-collapse: collapse; font-size: 0.9em; }}
+td, th {{ border: 1px solid #ccc; padding: 3px 7px; text-align: right; }}
+tr.seed {{ background: #fde2e4; font-weight: bold; }}
+p.lead {{ font-size: 1.15em; }}
+</style></head><body>
+<h1>Which arm should we build?</h1>
+<p class="lead">{html.escape(comparison(result))}</p>
+<p>{len(result.rows)} designs ({sweep.method}, seed {sweep.seed}): {ranges}; every nut of {scenes}.
+Coverage is the fraction of nuts the arm can tighten; each effort is the largest |τ| a joint
+needs over the feasible nuts (N·m, N for the slider; — where no nut is feasible); length is
+L0 + L1 + travel + L3. {len(result.pareto)} designs are on the Pareto front (coverage ↑, length ↓,
+each effort ↓), listed by coverage then length in pareto.csv.</p>
+<h2>The seed's arm beside the best designs</h2>
+<table><tr><th></th>{head}</tr>
+{chr(10).join(rows)}
+</table>
+<h2>Pareto plot</h2>
+<img alt="coverage against length and shoulder effort" src="data:image/png;base64,{image}">
+</body></html>
+"""
