@@ -88,7 +88,8 @@ def plot(result) -> bytes:
     fig.colorbar(sc, ax=axes[1], label=f"{shoulder} (N·m)")
     axes[0].legend(loc="lower right", fontsize=8)
     fig.suptitle(
-        f"{len(result.rows)} designs, {len(front)} on the Pareto front (coverage ↑, length ↓, efforts ↓)"
+        f"{len(result.rows)} designs, {len(front)} on the Pareto front "
+        "(coverage ↑, length ↓, efforts ↓)"
     )
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100)
@@ -118,9 +119,8 @@ def comparison(result) -> str:
         # plane, 1e-16 N·m) makes no ratio worth reading.
         if not (math.isnan(top[j]) or math.isnan(result.seed[j]) or abs(result.seed[j]) < 1e-6):
             r = top[j] / result.seed[j] - 1
-            changes.append(
-                f"{abs(100 * r):.0f} % {'less' if r < 0 else 'more'} {col[7:].replace('_', ' ')} effort"
-            )
+            joint = col.removeprefix("effort_").replace("_", " ")
+            changes.append(f"{abs(100 * r):.0f} % {'less' if r < 0 else 'more'} {joint} effort")
     length = result.columns.index("length")
     r = top[length] / result.seed[length] - 1
     changes.append(f"{abs(100 * r):.0f} % {'shorter' if r < 0 else 'longer'}")
