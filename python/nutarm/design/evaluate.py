@@ -51,34 +51,14 @@ class Job:
 
 
 def nut_results(robot: nutarm.Robot, scene: nutarm.Scene) -> tuple[np.ndarray, np.ndarray]:
-    """(feasible (nuts,), efforts (nuts, dof)) for every nut of the scene.
-
-    Stand-in for the core's task check until it is bound: the closed-form posture with
-    the tool pitch that brings the tool axis closest to −axis, feasible when inside the
-    limits, aligned within the nut's tolerance and free of the scene at the seat; efforts
-    τ = J_worldᵀ F + gravity_torques(q)."""
-    nuts = scene.nuts
-    positions = np.array([n.position for n in nuts], dtype=float).reshape(-1, 3)
-    bolt = -np.array([n.axis for n in nuts], dtype=float).reshape(-1, 3)
-    radial = positions[:, :2] / np.maximum(np.linalg.norm(positions[:, :2], axis=1), 1e-12)[:, None]
-    along = np.einsum("ij,ij->i", bolt[:, :2], radial)
-    pitch = np.arctan2(bolt[:, 2], along)
-    in_plane = np.column_stack([np.cos(pitch)[:, None] * radial, np.sin(pitch)])
-    misalignment = np.arccos(np.clip(np.einsum("ij,ij->i", bolt, in_plane), -1.0, 1.0))
-    feasible = np.zeros(len(nuts), dtype=bool)
-    efforts = np.full((len(nuts), robot.dof), np.nan)
-    for i, nut in enumerate(nuts):
-        solution = robot.ik_closed_form(positions[i], pitch=float(pitch[i]))
-        if solution.q is None or misalignment[i] > nut.tolerance + 1e-12:
-            continue
-        q = solution.q
-        if robot.collides(q, scene, limits="ignore"):
-            continue
-        wrench = np.concatenate([nut.torque * bolt[i], nut.push * bolt[i]])
-        efforts[i] = robot.joint_torques(q, wrench, limits="ignore") + robot.gravity_torques(
-            q, limits="ignore"
-        )
-        feasible[i] = True
+    """(feasible (nuts,), efforts (nuts, dof); NaN rows where infeasible) for every nut of
+    the scene, from the core's task check (all nuts in one batch)."""
+    results = robot.check_tasks(scene)
+    feasible = np.array([r.feasible for r in results], dtype=bool)
+    efforts = np.full((len(results), robot.dof), np.nan)
+    for i, r in enumerate(results):
+        if r.feasible:
+            efforts[i] = r.efforts
     return feasible, efforts
 
 

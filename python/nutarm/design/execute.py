@@ -22,9 +22,11 @@ import numpy as np
 
 from nutarm.design.evaluate import Job, evaluate_rows
 
-CHECKS_PER_CHUNK = 5000
-"""Task checks in one chunk: about 0.25 s at the core's 20,000 checks/s on 2 cores, inside
-the 0.1–1 s that keeps a scheduler's per-chunk overhead small and a lost chunk cheap."""
+CHECKS_PER_CHUNK = 250
+"""Task checks in one chunk: about 0.6 s at the ~430 checks/s measured on 2 cores for the
+shipped scenes (approach and collision included), inside the 0.1–1 s that keeps a
+scheduler's per-chunk overhead small and a lost chunk cheap. A constant, not a timing, so
+that a re-run cuts the same chunks and can resume."""
 
 LOCAL = re.compile(r"^local:(\d+)$")
 
