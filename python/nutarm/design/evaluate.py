@@ -37,7 +37,7 @@ def length(design: dict[str, float]) -> float:
 
 @dataclass(frozen=True)
 class Job:
-    """What every chunk of a sweep shares; pickled once to each Dask worker."""
+    """What every chunk of a sweep shares; pickled with each chunk sent to a Dask worker."""
 
     names: tuple[str, ...]
     designs: np.ndarray

@@ -98,11 +98,11 @@ def _run_dask(job: Job, bounds, todo: list[int], address: str, finished) -> None
         address = cluster.scheduler_address
     try:
         with Client(address) as client:
-            shared = client.scatter(job, broadcast=True)
+            # The job goes with each chunk (a few kB: designs and pickled scenes), not
+            # scattered once: scattered data dies with the worker that holds it, and
+            # the chunks that need it could not be rerun.
             futures = {
-                client.submit(
-                    evaluate_rows, shared, *bounds[k], key=f"nutarm-chunk-{k}-{id(job)}"
-                ): k
+                client.submit(evaluate_rows, job, *bounds[k], key=f"nutarm-chunk-{k}-{id(job)}"): k
                 for k in todo
             }
             seen: set[int] = set()

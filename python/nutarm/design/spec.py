@@ -163,7 +163,7 @@ def load(path: str | Path) -> Sweep:
 
     try:
         build_robot(sweep.design([lo for lo, _ in variables.values()]), fixed)
-    except (nutarm.NutarmError, TypeError) as e:
+    except (ValueError, TypeError) as e:  # NutarmError is a ValueError
         raise fail("fixed", f"nut_arm(...) refuses these values: {e}") from None
     return sweep
 
