@@ -6,6 +6,7 @@ radians for angles, metres for prismatic joints. Jacobian frames are always name
 """
 
 from nutarm._core import (
+    CapabilityMap,
     ClosedFormBatch,
     ClosedFormIk,
     ConventionError,
@@ -28,6 +29,7 @@ from nutarm._core import (
 )
 
 __all__ = [
+    "CapabilityMap",
     "ClosedFormBatch",
     "ClosedFormIk",
     "ConventionError",

@@ -184,6 +184,10 @@ class Robot:
         method: Literal["auto", "numeric"] = "auto",
     ) -> TaskResult:
         """Can the arm tighten this nut here, and in which posture (see TaskResult)."""
+    def capability_map(
+        self, resolution: float = 0.02, directions: int = 500, tolerance: float = 0.0
+    ) -> CapabilityMap:
+        """The reachability index over (r, z), reduced by the base yaw's symmetry."""
     def check_tasks(
         self,
         scene: Scene,
@@ -505,6 +509,26 @@ class TaskCandidate:
     def unheld_wrench(self) -> FloatArray: ...
     @property
     def approach_checks(self) -> int: ...
+
+class CapabilityMap:
+    """Which bolt directions the socket can take at each (r, z) cell (yaw 0)."""
+
+    @property
+    def r(self) -> FloatArray: ...
+    @property
+    def z(self) -> FloatArray: ...
+    @property
+    def index(self) -> FloatArray: ...
+    @property
+    def directions(self) -> FloatArray: ...
+    @property
+    def capable(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def resolution(self) -> float: ...
+    @property
+    def tolerance(self) -> float: ...
+    def lookup(self, position: ArrayLike, axis: ArrayLike) -> bool | npt.NDArray[np.bool_]:
+        """By the map: the cell of each position and the sampled direction nearest axis."""
 
 class TaskResult:
     """The best candidate's answer for one nut, and every candidate in rank order."""

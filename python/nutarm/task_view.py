@@ -102,7 +102,9 @@ def page(scene_file: str, scene: nutarm.Scene, robot: nutarm.Robot, nuts, result
                 f"<p>posture {html.escape(best.label)}, misalignment "
                 f"{np.degrees(best.misalignment):.2f}°, clearance {best.clearance:.3f} m</p>"
             )
-        parts.append(f"<img src='data:image/png;base64,{_png(posture_figure(scene, robot, nut, r))}'>")
+        parts.append(
+            f"<img src='data:image/png;base64,{_png(posture_figure(scene, robot, nut, r))}'>"
+        )
         parts.append(f"<img src='data:image/png;base64,{_png(effort_figure(robot, r))}'>")
     parts.append("</body></html>")
     return "\n".join(parts)

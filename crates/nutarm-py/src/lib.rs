@@ -2,6 +2,7 @@
 //! releases the GIL for batches and turns core errors into typed exceptions.
 
 mod build;
+mod capability;
 mod collision;
 mod convert;
 mod dynamics;
@@ -26,6 +27,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     lie::register(m)?;
     m.add_class::<task::TaskResult>()?;
     m.add_class::<task::TaskCandidate>()?;
+    m.add_class::<capability::CapabilityMap>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }

@@ -37,7 +37,7 @@ def _worst_margin(robot: nutarm.Robot, r) -> str:
 
 def _as_dict(robot: nutarm.Robot, r) -> dict:
     best = r.candidates[0] if r.candidates else None
-    finite = (lambda x: x if x is None or math.isfinite(x) else None)  # noqa: E731
+    finite = lambda x: x if x is None or math.isfinite(x) else None  # noqa: E731
     return {
         "nut": r.nut,
         "feasible": r.feasible,
@@ -74,12 +74,21 @@ def run(args: argparse.Namespace) -> int:
                     ", ".join(r.failures) or "-",
                     best.label if best else "-",
                     "-" if best is None else f"{math.degrees(best.misalignment):.2f}",
-                    "-" if best is None or not math.isfinite(best.clearance)
+                    "-"
+                    if best is None or not math.isfinite(best.clearance)
                     else f"{best.clearance:.3f}",
                     _worst_margin(robot, r),
                 ]
             )
-        headers = ["nut", "feasible", "failures", "posture", "misalign °", "clear m", "worst margin"]
+        headers = [
+            "nut",
+            "feasible",
+            "failures",
+            "posture",
+            "misalign °",
+            "clear m",
+            "worst margin",
+        ]
         print(f"{args.scene}: {len(nuts)} nuts, {sum(r.feasible for r in results)} feasible")
         print(table(headers, rows))
         for r in results:

@@ -1,6 +1,7 @@
 //! The algorithms, as free functions over `&Model`.
 
 pub mod batch;
+pub mod capability;
 pub mod collision;
 pub mod dynamics;
 pub mod fk;

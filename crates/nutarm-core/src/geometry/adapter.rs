@@ -356,7 +356,8 @@ impl Placed<'_> {
                 let p2 = a.project_point(&self.pose, q, true).point;
                 let q2 = b.project_point(&other.pose, p2, true).point;
                 let d2 = (q2 - p2).length();
-                if !(d2 < d) {
+                // Stop unless strictly closer (a NaN stops too).
+                if d2.partial_cmp(&d) != Some(std::cmp::Ordering::Less) {
                     break;
                 }
                 let gain = d - d2;
