@@ -1,5 +1,6 @@
 """Design sweeps: designs × nuts task checks per second here (the Rust batch, one chunk
-after another) and on a `local:2` Dask cluster, and the scheduler's overhead per chunk.
+after another) and on a `local:2` Dask cluster, the scheduler's overhead per chunk, and
+the time of the nut arm's capability map at 2 cm and 500 directions (target ≤ 30 s).
 
 The scene is an open floor with `--nuts` random nuts (seeded) in front of the arm, bolts
 pointing back toward the base (so a fair share is feasible); the sweep is Sobol over the
@@ -22,6 +23,7 @@ from nutarm.design import execute, sweep
 
 TARGET_CHECKS_PER_S = 1e6 / 60
 TARGET_DASK_RATIO = 1.3
+TARGET_MAP_SECONDS = 30.0
 
 
 def scene_text(nuts: int, seed: int = 20261215) -> str:
@@ -98,5 +100,24 @@ def main() -> None:
     )
 
 
+def capability_row() -> None:
+    import statistics
+
+    import nutarm
+
+    arm = nutarm.nut_arm()
+    runs = []
+    for _ in range(3):
+        start = time.perf_counter()
+        arm.capability_map(resolution=0.02, directions=500, tolerance=np.radians(10))
+        runs.append(time.perf_counter() - start)
+    t = statistics.median(runs)
+    print(
+        f"capability map, 2 cm, 500 directions: {t:.2f} s (median of 3; target ≤ "
+        f"{TARGET_MAP_SECONDS:g} s: {'met' if t <= TARGET_MAP_SECONDS else 'NOT met'})"
+    )
+
+
 if __name__ == "__main__":
+    capability_row()
     main()
