@@ -66,6 +66,10 @@ pub enum Error {
     #[error("the arm has no link '{name}'; its links are: {known}")]
     UnknownLink { name: String, known: String },
 
+    /// A motion plan that cannot be made, and why (see `motion::PlanFailure`).
+    #[error("no motion plan: {0}")]
+    Plan(crate::motion::PlanFailure),
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),

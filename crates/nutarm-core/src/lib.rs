@@ -13,6 +13,7 @@ pub mod error;
 pub mod geometry;
 pub mod lie;
 pub mod model;
+pub mod motion;
 pub mod scene;
 
 pub use error::{Error, Result};

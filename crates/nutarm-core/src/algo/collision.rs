@@ -88,7 +88,8 @@ pub fn collides(
     Ok(collides_unchecked(model, geometry, scene, q, options))
 }
 
-fn collides_unchecked(
+/// `collides` without the input checks, for callers that checked q once (the planner).
+pub(crate) fn collides_unchecked(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,

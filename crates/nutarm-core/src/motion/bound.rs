@@ -1,0 +1,118 @@
+//! How far any point of the robot can move when the joints move from a to b along the
+//! straight line in joint space: the bound that sets the edge checker's step count.
+//!
+//! A point p of the robot moves at ṗ = Σᵢ (ωᵢ × (p − oᵢ) + vᵢ) q̇ᵢ, where oᵢ is a point of
+//! joint i's axis. So |Δp| ≤ Σᵢ wᵢ |Δqᵢ| along the segment, with
+//! - revolute i: wᵢ = the largest |p − oᵢ| over every point p of the geometry moved by
+//!   joint i and every q within the limits (bounded below by the chain: the hops from
+//!   joint to joint, at the prismatic joints' furthest extension, plus each shape's
+//!   radius about its link origin: the triangle inequality);
+//! - prismatic i: wᵢ = 1 (every point beyond it moves by Δd);
+//! - helical i: the revolute weight plus |pitch|.
+//!
+//! The bound is conservative (a point never moves further than it says) and cheap.
+
+use crate::error::{Error, Result};
+use crate::geometry::{RobotGeometry, Shape};
+use crate::lie::{norm, Se3};
+use crate::model::{JointKind, Model};
+
+/// Per-joint weights wᵢ (m per rad or m per m) of the motion bound.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionBound {
+    weights: Vec<f64>,
+}
+
+/// The largest distance from the shape's link origin to any point of the shape.
+fn shape_radius(shape: &Shape, placement: &Se3) -> f64 {
+    let centre = norm(placement.trans);
+    let far = |points: &mut dyn Iterator<Item = &[f64; 3]>| {
+        points
+            .map(|p| norm(placement.act_point(*p)))
+            .fold(0.0, f64::max)
+    };
+    match shape {
+        Shape::Box { size } => centre + norm(*size) / 2.0,
+        Shape::Sphere { radius } => centre + radius,
+        Shape::Cylinder { radius, length } => centre + radius.hypot(length / 2.0),
+        Shape::Capsule { a, b, radius } => far(&mut [a, b].into_iter()) + radius,
+        Shape::ConvexHull { points } => far(&mut points.iter()),
+        Shape::Mesh { vertices, .. } => far(&mut vertices.iter()),
+        // Robot geometry refuses half-spaces (they are unbounded).
+        Shape::HalfSpace { .. } => f64::INFINITY,
+    }
+}
+
+impl MotionBound {
+    /// The bound for `model` carrying `geometry`; fails where a weight is infinite (a
+    /// prismatic joint without limits before some shape).
+    pub fn new(model: &Model, geometry: &RobotGeometry) -> Result<MotionBound> {
+        geometry.check_model(model)?;
+        let joints = model.joints();
+        let n = joints.len();
+        // hop[j]: the largest distance from joint j's axis origin (link j + 1's origin,
+        // for revolute j) to joint j + 1's: its placement, plus the travel of joint
+        // j + 1 when that joint slides its own frame.
+        let travel = |j: usize| {
+            let [lo, hi] = joints[j].limits;
+            let reach = lo.abs().max(hi.abs());
+            match joints[j].kind {
+                JointKind::Revolute => 0.0,
+                JointKind::Prismatic => reach,
+                JointKind::Helical { pitch } => pitch.abs() * reach,
+            }
+        };
+        let hop: Vec<f64> = (0..n)
+            .map(|j| {
+                if j + 1 < n {
+                    norm(joints[j + 1].placement.trans) + travel(j + 1)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        // radius[k]: the largest shape radius on geometry link k (link k is moved by
+        // joint k − 1).
+        let mut radius = vec![f64::NEG_INFINITY; n + 1];
+        for s in geometry.shapes() {
+            radius[s.link] = radius[s.link].max(shape_radius(&s.shape, &s.placement));
+        }
+        let mut weights = Vec::with_capacity(n);
+        for (i, joint) in joints.iter().enumerate() {
+            // Links i + 1 ..= n move with joint i; the hop sum from link i + 1 to link k.
+            let mut far: f64 = 0.0;
+            let mut hops = 0.0;
+            for k in i + 1..=n {
+                far = far.max(hops + radius[k]);
+                hops += hop[k - 1];
+            }
+            let w = match joint.kind {
+                JointKind::Revolute => far,
+                JointKind::Prismatic => 1.0,
+                JointKind::Helical { pitch } => far + pitch.abs(),
+            };
+            if !w.is_finite() {
+                return Err(Error::Model(format!(
+                    "joint {i} ('{}'): the motion bound of the geometry it moves is {w}: a prismatic joint before it needs finite limits",
+                    joint.name
+                )));
+            }
+            weights.push(w);
+        }
+        Ok(MotionBound { weights })
+    }
+
+    /// wᵢ per joint: metres of point motion per radian (or metre) of joint motion.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The bound Σᵢ wᵢ |bᵢ − aᵢ| on how far any robot point moves from a to b.
+    pub fn sweep(&self, a: &[f64], b: &[f64]) -> f64 {
+        self.weights
+            .iter()
+            .zip(a.iter().zip(b))
+            .map(|(w, (x, y))| w * (y - x).abs())
+            .sum()
+    }
+}

@@ -1,0 +1,220 @@
+//! Collision-free motion in joint space: RRT-Connect on the scene's collision queries,
+//! then shortcutting. Deterministic for a seed (one generator, fixed iteration order)
+//! unless the time budget cuts a search short.
+//!
+//! Every edge of a returned path is checked at configurations between which no robot
+//! point moves more than `resolution` (see `bound` and `edge`), and stays within the
+//! joint limits. A revolute joint whose range spans more than a turn takes the short
+//! way to the goal where the limits allow: the goal is moved by whole turns to the
+//! equivalent value nearest the start (the same posture), so the last waypoint may
+//! differ from `goal` by multiples of 2π on such joints.
+
+mod bound;
+mod edge;
+mod rng;
+mod rrt_connect;
+mod shortcut;
+
+pub use bound::MotionBound;
+pub use edge::EdgeChecker;
+
+use crate::algo::collision::CollisionOptions;
+use crate::error::{Error, Result};
+use crate::geometry::RobotGeometry;
+use crate::model::{JointKind, Model};
+use crate::scene::Scene;
+use std::f64::consts::TAU;
+use std::time::Instant;
+
+/// How to plan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanOptions {
+    pub seed: u64,
+    /// The largest motion (m) of any robot point between two collision checks.
+    pub resolution: f64,
+    /// The longest tree edge, in metres of the motion bound.
+    pub step: f64,
+    pub max_iterations: usize,
+    /// Seconds; the search gives up after this even with iterations left.
+    pub max_time: f64,
+    /// Shortcut attempts on the found path.
+    pub shortcut_rounds: usize,
+    pub collision: CollisionOptions,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            seed: 0,
+            resolution: 0.002,
+            step: 0.25,
+            max_iterations: 20_000,
+            max_time: 10.0,
+            shortcut_rounds: 100,
+            collision: CollisionOptions::default(),
+        }
+    }
+}
+
+/// Why no plan was made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlanFailure {
+    #[error("the start is in collision")]
+    StartInCollision,
+    #[error("the goal is in collision")]
+    GoalInCollision,
+    #[error("the {which}'s q[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'")]
+    OutsideLimits {
+        which: &'static str,
+        index: usize,
+        joint: String,
+        value: f64,
+        lower: f64,
+        upper: f64,
+    },
+    #[error("no path found in {iterations} iterations ({nodes} tree nodes, {seconds:.3} s): the goal may be enclosed by obstacles")]
+    Exhausted {
+        iterations: usize,
+        nodes: usize,
+        seconds: f64,
+    },
+}
+
+impl PlanFailure {
+    /// A short code for the failure: start_collision, goal_collision, limits, exhausted.
+    pub fn code(&self) -> &'static str {
+        match self {
+            PlanFailure::StartInCollision => "start_collision",
+            PlanFailure::GoalInCollision => "goal_collision",
+            PlanFailure::OutsideLimits { .. } => "limits",
+            PlanFailure::Exhausted { .. } => "exhausted",
+        }
+    }
+}
+
+/// A found path and what finding it took.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Planned {
+    /// Waypoints, start first; straight joint-space edges between them.
+    pub path: Vec<Vec<f64>>,
+    pub iterations: usize,
+    pub nodes: usize,
+    /// The motion bound's weights (m per rad or m per m), as used for the edges.
+    pub bound: Vec<f64>,
+}
+
+fn outside(model: &Model, which: &'static str, q: &[f64]) -> Option<PlanFailure> {
+    match model.limit_violation(q)? {
+        Error::OutOfLimits {
+            index,
+            joint,
+            value,
+            lower,
+            upper,
+        } => Some(PlanFailure::OutsideLimits {
+            which,
+            index,
+            joint,
+            value,
+            lower,
+            upper,
+        }),
+        _ => None,
+    }
+}
+
+/// The goal moved by whole turns toward the start on revolute joints wider than a turn.
+fn short_way(model: &Model, start: &[f64], goal: &[f64]) -> Vec<f64> {
+    let mut out = goal.to_vec();
+    for (i, j) in model.joints().iter().enumerate() {
+        let [lo, hi] = j.limits;
+        if j.kind != JointKind::Revolute || hi - lo <= TAU {
+            continue;
+        }
+        let turns = ((start[i] - goal[i]) / TAU).round();
+        // The nearest equivalent inside the limits: try the rounded turn, then its neighbours.
+        let best = [turns, turns - 1.0, turns + 1.0]
+            .into_iter()
+            .map(|k| goal[i] + k * TAU)
+            .filter(|&g| g >= lo && g <= hi)
+            .min_by(|a, b| (a - start[i]).abs().total_cmp(&(b - start[i]).abs()));
+        if let Some(g) = best {
+            out[i] = g;
+        }
+    }
+    out
+}
+
+/// A collision-free path from `start` to `goal`; `Err(Error::Plan)` says why not.
+pub fn plan(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    start: &[f64],
+    goal: &[f64],
+    options: &PlanOptions,
+) -> Result<Planned> {
+    model.check_q(start)?;
+    model.check_len("goal", goal.len())?;
+    crate::error::check_finite("goal", goal)?;
+    crate::error::check_finite("max_time", &[options.max_time])?;
+    if options.step.is_nan() || options.step <= 0.0 {
+        return Err(Error::InvalidArgument(format!(
+            "step = {}: give a positive length in metres",
+            options.step
+        )));
+    }
+    let check = EdgeChecker::new(
+        model,
+        geometry,
+        scene,
+        options.collision,
+        options.resolution,
+    )?;
+    let fail = |f: PlanFailure| Err(Error::Plan(f));
+    if let Some(f) = outside(model, "start", start) {
+        return fail(f);
+    }
+    if let Some(f) = outside(model, "goal", goal) {
+        return fail(f);
+    }
+    if check.collides(start) {
+        return fail(PlanFailure::StartInCollision);
+    }
+    if check.collides(goal) {
+        return fail(PlanFailure::GoalInCollision);
+    }
+    let goal = short_way(model, start, goal);
+    let mut rng = rng::SplitMix64::new(options.seed);
+    let clock = Instant::now();
+    let (path, iterations, nodes) = if check.edge_free(start, &goal) {
+        (vec![start.to_vec(), goal], 0, 2)
+    } else {
+        let search = rrt_connect::rrt_connect(
+            &check,
+            start,
+            &goal,
+            options.step,
+            options.max_iterations,
+            &mut rng,
+            || clock.elapsed().as_secs_f64() > options.max_time,
+        );
+        match search.path {
+            Some(p) => (p, search.iterations, search.nodes),
+            None => {
+                return fail(PlanFailure::Exhausted {
+                    iterations: search.iterations,
+                    nodes: search.nodes,
+                    seconds: clock.elapsed().as_secs_f64(),
+                })
+            }
+        }
+    };
+    let path = shortcut::shortcut(&check, path, options.shortcut_rounds, &mut rng);
+    Ok(Planned {
+        path,
+        iterations,
+        nodes,
+        bound: check.bound.weights().to_vec(),
+    })
+}

@@ -1,0 +1,155 @@
+//! RRT-Connect (Kuffner & LaValle 2000): two trees, rooted at the start and the goal,
+//! grow toward random samples in turn; each new node pulls the other tree toward it
+//! greedily, and the plan is found when they meet. Distances are the motion bound's
+//! (metres of the furthest-moving point), so a step means the same Cartesian motion
+//! whichever joint makes it.
+
+use super::edge::EdgeChecker;
+use super::rng::SplitMix64;
+
+pub(crate) struct Tree {
+    nodes: Vec<Vec<f64>>,
+    parent: Vec<usize>,
+}
+
+enum Growth {
+    Trapped,
+    Advanced(usize),
+    Reached(usize),
+}
+
+impl Tree {
+    fn new(root: Vec<f64>) -> Self {
+        Tree {
+            nodes: vec![root],
+            parent: vec![0],
+        }
+    }
+
+    fn nearest(&self, check: &EdgeChecker<'_>, q: &[f64]) -> usize {
+        let mut best = (0, f64::INFINITY);
+        for (i, n) in self.nodes.iter().enumerate() {
+            let d = check.bound.sweep(n, q);
+            if d < best.1 {
+                best = (i, d);
+            }
+        }
+        best.0
+    }
+
+    /// One step of at most `step` from the nearest node toward `target`.
+    fn extend(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
+        let near = self.nearest(check, target);
+        let from = &self.nodes[near];
+        let d = check.bound.sweep(from, target);
+        let (new, reached) = if d <= step {
+            (target.to_vec(), true)
+        } else {
+            let s = step / d;
+            let q = from
+                .iter()
+                .zip(target)
+                .map(|(a, b)| a + s * (b - a))
+                .collect();
+            (q, false)
+        };
+        if !check.edge_free(from, &new) {
+            return Growth::Trapped;
+        }
+        self.nodes.push(new);
+        self.parent.push(near);
+        let i = self.nodes.len() - 1;
+        if reached {
+            Growth::Reached(i)
+        } else {
+            Growth::Advanced(i)
+        }
+    }
+
+    fn connect(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
+        loop {
+            match self.extend(check, target, step) {
+                Growth::Advanced(_) => continue,
+                other => return other,
+            }
+        }
+    }
+
+    /// The nodes from `i` back to the root.
+    fn branch(&self, mut i: usize) -> Vec<Vec<f64>> {
+        let mut out = vec![self.nodes[i].clone()];
+        while i != 0 {
+            i = self.parent[i];
+            out.push(self.nodes[i].clone());
+        }
+        out
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.nodes.len()
+    }
+}
+
+/// What a search ended with: a path (start first) or nothing, with its effort.
+pub(crate) struct Search {
+    pub path: Option<Vec<Vec<f64>>>,
+    pub iterations: usize,
+    pub nodes: usize,
+}
+
+/// Grows the two trees for at most `max_iterations` samples or until `out_of_time`.
+pub(crate) fn rrt_connect(
+    check: &EdgeChecker<'_>,
+    start: &[f64],
+    goal: &[f64],
+    step: f64,
+    max_iterations: usize,
+    rng: &mut SplitMix64,
+    out_of_time: impl Fn() -> bool,
+) -> Search {
+    let limits: Vec<[f64; 2]> = check.model.joints().iter().map(|j| j.limits).collect();
+    let mut trees = [Tree::new(start.to_vec()), Tree::new(goal.to_vec())];
+    let mut sample = vec![0.0; start.len()];
+    for it in 0..max_iterations {
+        if out_of_time() {
+            return Search {
+                path: None,
+                iterations: it,
+                nodes: trees[0].len() + trees[1].len(),
+            };
+        }
+        for (x, [lo, hi]) in sample.iter_mut().zip(&limits) {
+            // Unlimited joints sample one turn, which covers every posture.
+            let (lo, hi) = if lo.is_finite() && hi.is_finite() {
+                (*lo, *hi)
+            } else {
+                (-std::f64::consts::PI, std::f64::consts::PI)
+            };
+            *x = rng.uniform(lo, hi);
+        }
+        // Tree 0 grows toward the sample on even iterations, tree 1 on odd ones.
+        let (a, b) = if it % 2 == 0 { (0, 1) } else { (1, 0) };
+        let new = match trees[a].extend(check, &sample, step) {
+            Growth::Trapped => continue,
+            Growth::Advanced(i) | Growth::Reached(i) => i,
+        };
+        let target = trees[a].nodes[new].clone();
+        if let Growth::Reached(j) = trees[b].connect(check, &target, step) {
+            let (from_start, from_goal) = if a == 0 { (new, j) } else { (j, new) };
+            let mut path = trees[0].branch(from_start);
+            path.reverse();
+            // The meeting node is the last of the start branch and the first of the goal's.
+            path.extend(trees[1].branch(from_goal).into_iter().skip(1));
+            return Search {
+                path: Some(path),
+                iterations: it + 1,
+                nodes: trees[0].len() + trees[1].len(),
+            };
+        }
+    }
+    Search {
+        path: None,
+        iterations: max_iterations,
+        nodes: trees[0].len() + trees[1].len(),
+    }
+}
