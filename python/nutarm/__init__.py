@@ -19,6 +19,7 @@ from nutarm._core import (
     Nut,
     NutarmError,
     ParseError,
+    PlanningError,
     Robot,
     Scene,
     ShapeError,
@@ -39,10 +40,13 @@ __all__ = [
     "Nut",
     "NutarmError",
     "ParseError",
+    "PlanningError",
     "Robot",
     "Scene",
     "ShapeError",
     "nut_arm",
 ]
 
-from nutarm import lie, models  # noqa: E402, F401  (submodules; they need the names above)
+from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they need the names above)
+
+Robot.plan = motion.plan  # type: ignore[attr-defined]

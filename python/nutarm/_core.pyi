@@ -7,6 +7,8 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from nutarm.motion import Plan
+
 ArrayLike = npt.ArrayLike
 FloatArray = npt.NDArray[np.float64]
 Frame = Literal["space", "body", "world"]
@@ -25,6 +27,9 @@ class ParseError(ModelError):
     line: int
     element: str
     key: str  # scene files: the key at fault
+
+class PlanningError(NutarmError):
+    reason: Literal["start_collision", "goal_collision", "limits", "exhausted"]
 
 class JointLimitWarning(UserWarning): ...
 
@@ -143,6 +148,22 @@ class Robot:
         """(..., 4, 4) tool (or `link`) poses for q of shape (..., dof)."""
     def fk_frames(self, q: ArrayLike, *, limits: LimitPolicy = "warn") -> FloatArray:
         """(..., dof + 1, 4, 4): every link frame, then the tool."""
+    def plan(
+        self,
+        scene: Scene,
+        start: ArrayLike,
+        goal: ArrayLike,
+        *,
+        seed: int = 0,
+        resolution: float = 0.002,
+        rate: float = 100.0,
+        step: float = 0.25,
+        max_iterations: int = 20000,
+        max_time: float = 10.0,
+        self_collision: bool = True,
+    ) -> Plan:
+        """A collision-free path timed within the limits (nutarm.motion; set on Robot by
+        the package)."""
     def collides(
         self,
         q: ArrayLike,

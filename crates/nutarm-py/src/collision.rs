@@ -49,7 +49,7 @@ pub fn with_nut_arm_geometry(
 }
 
 impl Robot {
-    fn collision_geometry(&self) -> PyResult<&RobotGeometry> {
+    pub(crate) fn collision_geometry(&self) -> PyResult<&RobotGeometry> {
         self.geometry.as_deref().ok_or_else(|| {
             to_py(Error::InvalidArgument(
                 "this robot has no collision geometry (nut_arm() has one, and URDF files with <collision> elements)".into(),

@@ -50,6 +50,12 @@ create_exception!(
 );
 create_exception!(
     nutarm,
+    PlanningError,
+    NutarmError,
+    "No motion plan: `reason` is start_collision, goal_collision, limits or exhausted."
+);
+create_exception!(
+    nutarm,
     JointLimitWarning,
     PyUserWarning,
     "A joint value outside its limits (limits='warn')."
@@ -65,6 +71,12 @@ pub fn to_py(e: Error) -> PyErr {
         Error::Model(_) | Error::MotionLimit { .. } => ModelError::new_err(msg),
         Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
+        Error::Plan(f) => Python::attach(|py| {
+            let e = PlanningError::new_err(msg);
+            // The code lets callers branch without parsing the message.
+            let _ = e.value(py).setattr("reason", f.code());
+            e
+        }),
         _ => NutarmError::new_err(msg),
     }
 }
@@ -89,6 +101,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ModelError", py.get_type::<ModelError>())?;
     m.add("ParseError", py.get_type::<ParseError>())?;
     m.add("ConventionError", py.get_type::<ConventionError>())?;
+    m.add("PlanningError", py.get_type::<PlanningError>())?;
     m.add("JointLimitWarning", py.get_type::<JointLimitWarning>())?;
     Ok(())
 }

@@ -9,6 +9,7 @@ mod errors;
 mod ik;
 mod kinematics;
 mod lie;
+mod motion;
 mod robot;
 mod scene;
 mod urdf;

@@ -1,0 +1,13 @@
+"""Motion: collision-free paths (the core's RRT-Connect) timed within the motors' limits.
+
+``robot.plan(scene, start=q, goal=q_goal)`` returns a :class:`Plan`: its ``path`` (K, dof)
+of waypoints joined by straight joint-space edges, ``segments`` naming index ranges of
+it, and ``trajectory``, the time-optimal motion along the path under the joints'
+velocity, acceleration and effort limits (TOPP-RA, the ``toppra`` package; efforts by
+nutarm's inverse dynamics).
+"""
+
+from nutarm.motion.plan import Plan, Segment, plan
+from nutarm.motion.timing import Trajectory, time_path
+
+__all__ = ["Plan", "Segment", "Trajectory", "plan", "time_path"]

@@ -1,0 +1,172 @@
+"""Motion plans through the Python face: paths re-checked at 1 mm with robot.collides,
+the TOPP-RA trajectory within every limit and on the path, efforts against Pinocchio's
+rnea, honest failures, determinism."""
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import nutarm
+
+SCENES = Path(__file__).resolve().parents[1] / "scenes"
+MODELS = Path(__file__).resolve().parents[1] / "models"
+PLANS = int(os.environ.get("NUTARM_PLANS", "4"))
+REL = 1e-6
+
+
+def limited_arm(efforts=(20.0, 20.0, 50.0, 5.0)):
+    return nutarm.nut_arm(
+        efforts=list(efforts), velocities=[1.0, 1.0, 0.5, 2.0], accelerations=[2.0, 2.0, 1.0, 4.0]
+    )
+
+
+def free_q(arm, scene, rng):
+    while True:
+        q = rng.uniform(*arm.limits.T)
+        if not arm.collides(q, scene):
+            return q
+
+
+def resampled(path, weights, spacing):
+    """Every edge cut so that the motion bound of each piece is at most `spacing` m."""
+    out = [path[:1]]
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        n = max(1, int(np.ceil(np.sum(weights * np.abs(b - a)) / spacing)))
+        s = np.arange(1, n + 1)[:, None] / n
+        out.append(a + s * (b - a))
+    return np.concatenate(out)
+
+
+@pytest.mark.parametrize("name", ["flange", "engine_bay", "bench20"])
+def test_paths_in_shipped_scenes_are_free_at_1_mm(name):
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(SCENES / f"{name}.toml")
+    rng = np.random.default_rng(len(name))
+    for seed in range(PLANS):
+        start, goal = free_q(arm, scene, rng), free_q(arm, scene, rng)
+        plan = arm.plan(scene, start=start, goal=goal, seed=seed)
+        np.testing.assert_array_equal(plan.path[0], start)
+        np.testing.assert_array_equal(plan.path[-1], goal)
+        dense = resampled(plan.path, plan.bound, 0.001)
+        assert not arm.collides(dense, scene, limits="raise").any()
+
+
+def on_path(path, q, tol=1e-9):
+    """Whether q lies on one of the path's straight edges."""
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        d = b - a
+        s = np.clip(np.dot(q - a, d) / max(np.dot(d, d), 1e-300), 0.0, 1.0)
+        if np.abs(a + s * d - q).max() <= tol:
+            return True
+    return False
+
+
+@pytest.fixture(scope="module")
+def timed():
+    arm = limited_arm(efforts=(20.0, 3.0, 50.0, 1.0))
+    scene = nutarm.Scene.load(SCENES / "bench20.toml")
+    rng = np.random.default_rng(3)
+    plan = arm.plan(scene, start=free_q(arm, scene, rng), goal=free_q(arm, scene, rng), seed=1)
+    return arm, plan, plan.timed(rate=200.0)
+
+
+def test_trajectory_within_limits_at_rest_at_both_ends_and_on_the_path(timed):
+    arm, plan, tr = timed
+    v, a, e = arm.velocity_limits, arm.acceleration_limits, arm.effort_limits
+    # Velocity and acceleration hold at every sample (exact between grid points).
+    assert np.all(np.abs(tr.qd) <= v * (1 + REL))
+    assert np.all(np.abs(tr.qdd) <= a * (1 + REL))
+    # Efforts hold at TOPP-RA's grid points, where its constraints are imposed.
+    assert np.all(np.abs(tr.grid["efforts"]) <= e * (1 + REL))
+    # Some limit is active: the motion is time-optimal, not merely slow.
+    ratio = np.max(np.abs(tr.grid["qd"]) / v)
+    assert ratio > 0.99 or np.max(np.abs(tr.grid["efforts"]) / e) > 0.99
+    np.testing.assert_array_equal(tr.qd[0], 0.0)
+    np.testing.assert_array_equal(tr.qd[-1], 0.0)
+    np.testing.assert_allclose(tr.q[0], plan.path[0], atol=1e-12)
+    np.testing.assert_allclose(tr.q[-1], plan.path[-1], atol=1e-12)
+    assert all(on_path(plan.path, q) for q in tr.q)
+    assert tr.t[-1] == pytest.approx(tr.duration) and np.all(np.diff(tr.t) > 0)
+    np.testing.assert_allclose(np.diff(tr.t)[:-1], 1 / 200.0, rtol=1e-9)
+
+
+def test_the_positions_integrate_the_velocities(timed):
+    # An independent check of the timing: q̇ is the derivative of q (central differences).
+    _, _, tr = timed
+    dt = np.diff(tr.t)
+    mid = (tr.q[2:] - tr.q[:-2]) / (dt[1:] + dt[:-1])[:, None]
+    inner = slice(1, -2)  # the last step is shorter, and corners switch accelerations
+    err = np.abs(mid - tr.qd[1:-1])[inner]
+    assert np.median(err) < 1e-6
+
+
+def test_efforts_equal_pinocchio_rnea_at_the_samples(timed):
+    arm, _, tr = timed
+    model = pin.buildModelFromUrdf(str(MODELS / "nut_arm.urdf"))
+    data = model.createData()
+    worst = 0.0
+    for q, qd, qdd, tau in zip(tr.q, tr.qd, tr.qdd, tr.efforts, strict=True):
+        ref = pin.rnea(model, data, q, qd, qdd)
+        worst = max(worst, np.abs(tau - ref).max() / max(1.0, np.abs(ref).max()))
+    assert worst < 1e-9
+
+
+def test_a_lower_effort_limit_slows_the_motion():
+    scene = nutarm.Scene()
+    start, goal = np.array([0.0, -0.3, 0.2, 0.0]), np.array([0.0, 1.2, 0.8, 0.0])
+    fast = limited_arm().plan(scene, start=start, goal=goal).trajectory
+    # A shoulder limit 15 % above the largest holding effort along the edge.
+    s = np.linspace(0, 1, 201)[:, None]
+    hold = np.abs(limited_arm().gravity_torques(start + s * (goal - start))[:, 1]).max()
+    limit = 1.15 * hold
+    slow_arm = limited_arm(efforts=(20.0, limit, 50.0, 5.0))
+    slow = slow_arm.plan(scene, start=start, goal=goal).trajectory
+    assert slow.duration > fast.duration * 1.01
+    assert np.abs(slow.grid["efforts"][:, 1]).max() <= limit * (1 + REL)
+    assert np.abs(slow.grid["efforts"][:, 1]).max() > limit * 0.99  # the limit binds
+
+
+def test_failures_are_typed_with_their_reason():
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(SCENES / "under_shelf.toml")
+    buried = [0.0, -1.4, 1.0, 0.0]
+    cases = [
+        (buried, [0.0, 0.0, 0.0, 0.0], "start_collision"),
+        ([0.0, 0.0, 0.0, 0.0], buried, "goal_collision"),
+        ([0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 2.0, 0.0], "limits"),
+    ]
+    for start, goal, reason in cases:
+        with pytest.raises(nutarm.PlanningError) as info:
+            arm.plan(scene, start=start, goal=goal)
+        assert info.value.reason == reason, str(info.value)
+
+
+def test_a_seed_gives_one_plan():
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(SCENES / "bench20.toml")
+    rng = np.random.default_rng(9)
+    start, goal = free_q(arm, scene, rng), free_q(arm, scene, rng)
+    a = arm.plan(scene, start=start, goal=goal, seed=5).path
+    b = arm.plan(scene, start=start, goal=goal, seed=5).path
+    np.testing.assert_array_equal(a, b)
+
+
+def test_timing_needs_finite_limits():
+    plan = nutarm.nut_arm().plan(nutarm.Scene(), start=np.zeros(4), goal=[0.5, 0, 0, 0])
+    with pytest.raises(nutarm.NutarmError, match="velocity limit"):
+        _ = plan.trajectory
+
+
+def test_jerk_limited_timing_stays_on_the_path_within_its_limits(timed):
+    arm, plan, _ = timed
+    tr = plan.timed(rate=200.0, jerk=10.0)
+    dt = np.diff(tr.t)
+    jerk = np.abs(np.diff(tr.qdd, axis=0)) / dt[:, None]
+    assert np.all(np.abs(tr.qd) <= arm.velocity_limits * (1 + REL))
+    assert np.all(np.abs(tr.qdd) <= arm.acceleration_limits * (1 + REL))
+    assert np.all(jerk[:-1] <= 10.0 * (1 + 1e-3))  # finite differences of a piecewise-linear q̈
+    assert all(on_path(plan.path, q, tol=1e-7) for q in tr.q)
+    assert tr.duration > plan.trajectory.duration
