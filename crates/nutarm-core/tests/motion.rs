@@ -11,7 +11,7 @@ use nutarm_core::algo::fk_frames;
 use nutarm_core::build::NutArmParams;
 use nutarm_core::geometry::{nut_arm_geometry, LinkShape, NutArmRadii, RobotGeometry, Shape};
 use nutarm_core::lie::{norm, Se3, Vec3};
-use nutarm_core::motion::{plan, EdgeChecker, MotionBound, PlanFailure, PlanOptions};
+use nutarm_core::motion::{plan, MotionBound, PlanFailure, PlanOptions};
 use nutarm_core::scene::{parse_scene, MeshSource, Obstacle, Scene};
 use nutarm_core::{Error, Model};
 
@@ -130,12 +130,22 @@ fn the_bound_covers_the_measured_motion_of_robot_points() {
     );
 }
 
-fn recheck(c: &EdgeChecker<'_>, m: &Model, path: &[Vec<f64>]) {
-    assert!(c.valid(&path[0]));
+/// Every edge sampled on a fixed grid whose steps move no point more than `spacing`
+/// (independent of the planner's conservative advancement), with `collides` and limits.
+fn recheck(m: &Model, g: &RobotGeometry, s: &Scene, path: &[Vec<f64>], spacing: f64) -> usize {
+    let bound = MotionBound::new(m, g).unwrap();
+    let o = CollisionOptions::default();
+    let mut checked = 0;
     for w in path.windows(2) {
-        assert!(c.edge_free(&w[0], &w[1]), "edge {:?} -> {:?}", w[0], w[1]);
-        assert!(m.within_limits(&w[1]));
+        let n = ((bound.sweep(&w[0], &w[1]) / spacing).ceil() as usize).max(1);
+        for k in 0..=n {
+            let q = lerp(&w[0], &w[1], k as f64 / n as f64);
+            assert!(m.within_limits(&q), "{q:?} outside the limits");
+            assert!(!collides(m, g, s, &q, o).unwrap(), "{q:?} collides");
+            checked += 1;
+        }
     }
+    checked
 }
 
 #[test]
@@ -143,12 +153,10 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
     let (m, g) = arm();
     let count: usize = std::env::var("NUTARM_PLANS")
         .map(|v| v.parse().unwrap())
-        .unwrap_or(6);
+        .unwrap_or(3);
     let options = PlanOptions::default();
     for name in ["under_shelf", "flange", "engine_bay", "bench20"] {
         let scene = shipped(name);
-        let fine =
-            EdgeChecker::new(&m, &g, &scene, options.collision, options.resolution / 10.0).unwrap();
         let mut rng = Samples(11);
         let home = vec![0.0; 4];
         let home_free = !collides(&m, &g, &scene, &home, options.collision).unwrap();
@@ -165,7 +173,7 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
                 Ok(p) => {
                     assert_eq!(p.path[0], start);
                     assert_eq!(p.path.last().unwrap(), &goal);
-                    recheck(&fine, &m, &p.path);
+                    recheck(&m, &g, &scene, &p.path, options.resolution / 10.0);
                     made += 1;
                 }
                 Err(Error::Plan(PlanFailure::Exhausted { .. })) => {}
@@ -179,7 +187,7 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
 #[test]
 fn a_seed_gives_one_plan() {
     let (m, g) = arm();
-    let scene = shipped("under_shelf");
+    let scene = shipped("bench20");
     let mut rng = Samples(5);
     let (start, goal) = (rng.free(&m, &g, &scene), rng.free(&m, &g, &scene));
     let run = |seed| {

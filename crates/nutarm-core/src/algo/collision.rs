@@ -134,7 +134,8 @@ pub fn distance(
     Ok(distance_unchecked(model, geometry, scene, q, options))
 }
 
-fn distance_unchecked(
+/// `distance` without the input checks (the planner's conservative advancement).
+pub(crate) fn distance_unchecked(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,

@@ -1,14 +1,17 @@
 //! Validity of configurations and of straight joint-space edges between them.
 //!
-//! An edge a → b is checked at n + 1 configurations a + (k/n)(b − a), with n chosen so
-//! that the motion bound (`MotionBound::sweep`) of one step is at most `resolution`:
-//! between two checked configurations no point of the robot moves further than that.
-//! The checks run coarse to fine (the end, then the midpoint, the quarters, …) so that
-//! an edge through an obstacle fails after a few queries. Joint limits hold along every
-//! edge because the joint box is convex and both ends are checked inside it.
+//! An edge a → b is walked from a by conservative advancement: at each checked
+//! configuration the signed distance d to the scene and between the links is measured;
+//! no robot point can move more than the motion bound (`MotionBound::sweep`) of the
+//! next step, and two points approach each other by at most twice that, so a step whose
+//! bound is d / 2 cannot reach contact. Steps are never shorter than `resolution`: in
+//! the worst case (d below it) the checks are `resolution` apart in point motion, the
+//! fixed-grid guarantee, and wherever the robot is clear of everything they are far
+//! fewer. Joint limits hold along every edge because the joint box is convex and both
+//! ends are checked inside it.
 
 use super::bound::MotionBound;
-use crate::algo::collision::{collides_unchecked, CollisionOptions};
+use crate::algo::collision::{collides_unchecked, distance_unchecked, CollisionOptions};
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::Scene;
@@ -59,35 +62,28 @@ impl<'a> EdgeChecker<'a> {
         self.model.within_limits(q) && !self.collides(q)
     }
 
-    /// The number of steps that keeps every point's motion per step within resolution.
-    pub fn steps(&self, a: &[f64], b: &[f64]) -> usize {
-        let n = (self.bound.sweep(a, b) / self.resolution).ceil();
-        (n as usize).max(1)
-    }
-
     /// Whether every configuration checked on a → b is free; `a` is assumed checked.
     pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
         if !self.valid(b) {
             return false;
         }
-        let n = self.steps(a, b);
+        let total = self.bound.sweep(a, b);
         let mut q = vec![0.0; a.len()];
-        let mut stride = n.next_power_of_two() / 2;
-        while stride >= 1 {
-            // The odd multiples of stride below n: each k in 1..n once over all strides.
-            let mut k = stride;
-            while k < n {
-                let s = k as f64 / n as f64;
-                for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
-                    *qi = x + s * (y - x);
-                }
-                if self.collides(&q) {
-                    return false;
-                }
-                k += 2 * stride;
+        // s: the fraction of the edge walked; the bound is linear in it.
+        let mut s = 0.0;
+        loop {
+            for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
+                *qi = x + s * (y - x);
             }
-            stride /= 2;
+            let d = distance_unchecked(self.model, self.geometry, self.scene, &q, self.options);
+            if d <= 0.0 {
+                return false;
+            }
+            let advance = (d / 2.0).max(self.resolution);
+            if total <= 0.0 || s + advance / total >= 1.0 {
+                return true; // b itself was checked above
+            }
+            s += advance / total;
         }
-        true
     }
 }

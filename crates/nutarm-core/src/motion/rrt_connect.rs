@@ -40,6 +40,17 @@ impl Tree {
     /// One step of at most `step` from the nearest node toward `target`.
     fn extend(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
         let near = self.nearest(check, target);
+        self.extend_from(check, near, target, step)
+    }
+
+    /// One step of at most `step` from node `near` toward `target`.
+    fn extend_from(
+        &mut self,
+        check: &EdgeChecker<'_>,
+        near: usize,
+        target: &[f64],
+        step: f64,
+    ) -> Growth {
         let from = &self.nodes[near];
         let d = check.bound.sweep(from, target);
         let (new, reached) = if d <= step {
@@ -66,13 +77,15 @@ impl Tree {
         }
     }
 
+    /// Steps toward `target` until it is reached or blocked. After the first step the
+    /// newest node is the nearest to the target (each step heads straight for it), so
+    /// the tree is searched once.
     fn connect(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
-        loop {
-            match self.extend(check, target, step) {
-                Growth::Advanced(_) => continue,
-                other => return other,
-            }
+        let mut growth = self.extend(check, target, step);
+        while let Growth::Advanced(i) = growth {
+            growth = self.extend_from(check, i, target, step);
         }
+        growth
     }
 
     /// The nodes from `i` back to the root.
