@@ -170,3 +170,51 @@ def test_jerk_limited_timing_stays_on_the_path_within_its_limits(timed):
     assert np.all(jerk[:-1] <= 10.0 * (1 + 1e-3))  # finite differences of a piecewise-linear q̈
     assert all(on_path(plan.path, q, tol=1e-7) for q in tr.q)
     assert tr.duration > plan.trajectory.duration
+
+
+def test_sizing_against_direct_sums_and_the_catalogue_pick(timed, tmp_path):
+    from nutarm.motion.sizing import duty, load_catalogue, pick
+
+    arm, plan, tr = timed
+    d = duty(arm, [tr])
+    # Independent: RMS by the rectangle rule on the fine samples (within 1 % of trapezoid).
+    rms = np.sqrt((tr.efforts[:-1] ** 2 * np.diff(tr.t)[:, None]).sum(0) / tr.duration)
+    np.testing.assert_allclose([j.rms_effort for j in d], rms, rtol=0.02)
+    np.testing.assert_allclose([j.peak_speed for j in d], np.abs(tr.qd).max(0))
+    np.testing.assert_allclose([j.peak_power for j in d], np.abs(tr.efforts * tr.qd).max(0))
+    hold = arm.gravity_torques(plan.path[-1])
+    np.testing.assert_allclose([j.holding_effort for j in d], np.abs(hold))
+    drives = load_catalogue(Path(__file__).resolve().parents[1] / "catalogues/example_drives.toml")
+    for joint, chosen in zip(d, pick(arm, d, drives, safety=1.5), strict=True):
+        covering = [
+            x
+            for x in drives
+            if x.rated_out >= 1.5 * max(joint.rms_effort, joint.holding_effort)
+            and x.peak_out >= 1.5 * joint.peak_effort
+            and x.speed_out >= 1.5 * joint.peak_speed
+        ]
+        assert chosen is None or chosen in covering
+        same_kind = [x for x in covering if chosen is not None and x.kind == chosen.kind]
+        assert chosen is None or all(chosen.rated_out <= x.rated_out for x in same_kind)
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[[drive]]\nname = "x"\nrated_torque = -1\n')
+    with pytest.raises(nutarm.NutarmError, match="rated_torque"):
+        load_catalogue(bad)
+
+
+def test_cli_plan_and_size(tmp_path, capsys):
+    from nutarm.cli import main
+
+    limits = ["--velocities", "1", "1", "0.5", "2", "--accelerations", "2", "2", "1", "4"]
+    limits += ["--efforts", "20", "20", "50", "5"]
+    scene = str(SCENES / "bench20.toml")
+    args = ["plan", scene, "--to", "60", "20", "0.5", "-30", *limits, "--out", str(tmp_path)]
+    assert main(args) == 0
+    assert (tmp_path / "plan.html").read_text().count("data:image/png") == 2
+    rows = np.loadtxt(tmp_path / "trajectory.csv", delimiter=",", skiprows=1)
+    assert rows.shape[1] == 1 + 4 * 4 and rows[-1, 0] > 0
+    cat = str(Path(__file__).resolve().parents[1] / "catalogues/example_drives.toml")
+    code = main(["size", scene, "--to", "60", "20", "0.5", "-30", *limits, "--catalogue", cat])
+    out = capsys.readouterr().out
+    assert "EXAMPLE-" in out and code in (0, 1)
+    assert main(["plan", scene, "--to", "10", "0", "0", "0"]) != 0  # no velocity limits

@@ -1,0 +1,56 @@
+"""What ``nutarm plan`` and ``nutarm size`` share: the scene, the start and goal, the
+motion limits of the built-in arm, and planning with progress on stderr."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+import numpy as np
+
+import nutarm
+from nutarm.cli.common import UsageError, add_model_option, load_robot, q_in_si
+from nutarm.motion import Plan
+
+
+def add_motion_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scene", metavar="SCENE", help="a TOML scene file")
+    p.add_argument("--to", nargs="+", type=float, required=True, metavar="Q", help="the goal q")
+    p.add_argument(
+        "--from", dest="start", nargs="+", type=float, metavar="Q", help="the start q (default 0)"
+    )
+    p.add_argument("--rad", action="store_true", help="revolute joints in radians (default: deg)")
+    p.add_argument("--seed", type=int, default=0, help="the planner's seed (default 0)")
+    p.add_argument("--rate", type=float, default=100.0, help="samples per second (default 100)")
+    for name, unit in (("efforts", "N·m or N"), ("velocities", "rad/s or m/s")):
+        p.add_argument(f"--{name}", nargs="+", type=float, metavar="X", help=f"limits, {unit}")
+    p.add_argument("--accelerations", nargs="+", type=float, metavar="X", help="limits, SI")
+    p.add_argument("--json", action="store_true", help="JSON output")
+    add_model_option(p)
+
+
+def robot_with_limits(args: argparse.Namespace) -> nutarm.Robot:
+    given = {k: getattr(args, k) for k in ("efforts", "velocities", "accelerations")}
+    if all(v is None for v in given.values()):
+        return load_robot(args)
+    if args.model is not None:
+        raise UsageError("--efforts/--velocities/--accelerations set the built-in arm's limits")
+    return nutarm.nut_arm(**{k: v for k, v in given.items() if v is not None})
+
+
+def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
+    robot = robot_with_limits(args)
+    scene = nutarm.Scene.load(args.scene)
+    goal = q_in_si(robot, args.to, args.rad)
+    start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
+    print(f"planning in {args.scene} ({len(scene)} obstacles)...", file=sys.stderr, flush=True)
+    t = time.perf_counter()
+    plan = robot.plan(scene, start=start, goal=goal, seed=args.seed, rate=args.rate)
+    print(
+        f"  path: {len(plan.path)} waypoints, {plan.iterations} iterations, "
+        f"{time.perf_counter() - t:.3f} s; timing...",
+        file=sys.stderr,
+        flush=True,
+    )
+    return robot, plan

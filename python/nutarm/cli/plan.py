@@ -1,0 +1,79 @@
+"""``nutarm plan SCENE --to Q... [--from Q...] [--json] [--out DIR]``: a collision-free
+path timed within the limits; ``--out`` writes trajectory.csv, plan.json and plan.html
+(plots of positions, speeds and efforts against their limits, the path in side and top
+views)."""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import json
+from pathlib import Path
+
+import numpy as np
+
+from nutarm.cli.common import add_command, fmt, print_json
+from nutarm.cli.motion_common import add_motion_options, make_plan
+from nutarm.motion.figures import timeline, views
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = add_command(sub, "plan", help="a collision-free motion, timed within the limits")
+    add_motion_options(p)
+    p.add_argument("--out", metavar="DIR", help="write CSV, JSON and an HTML page here")
+    p.set_defaults(run=run)
+
+
+def summary(plan) -> dict:
+    tr = plan.trajectory
+    return {
+        "units": {"q": "rad or m", "t": "s", "efforts": "N·m or N"},
+        "path": plan.path,
+        "segments": [vars(s) for s in plan.segments],
+        "iterations": plan.iterations,
+        "duration_s": tr.duration,
+        "rate_hz": tr.rate,
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    robot, plan = make_plan(args)
+    tr = plan.trajectory
+    if args.out:
+        write(Path(args.out), robot, args.scene, plan)
+    if args.json:
+        print_json(summary(plan))
+        return 0
+    found = f"{len(plan.path)} waypoints, {plan.iterations} iterations"
+    print(f"{found}; duration {fmt(tr.duration, 4)} s")
+    peak = np.abs(tr.efforts).max(axis=0)
+    for name, e, v in zip(robot.joint_names, peak, np.abs(tr.qd).max(axis=0), strict=True):
+        print(f"  {name}: peak effort {fmt(e, 4)}, peak speed {fmt(v, 4)}")
+    if args.out:
+        print(f"wrote {args.out}/plan.html, plan.json, trajectory.csv")
+    return 0
+
+
+def write(out: Path, robot, scene_path: str, plan) -> None:
+    import nutarm
+
+    out.mkdir(parents=True, exist_ok=True)
+    tr = plan.trajectory
+    names = robot.joint_names
+    header = ["t"] + [f"{k}_{n}" for k in ("q", "qd", "qdd", "effort") for n in names]
+    data = np.column_stack([tr.t, tr.q, tr.qd, tr.qdd, tr.efforts])
+    np.savetxt(out / "trajectory.csv", data, delimiter=",", header=",".join(header), comments="")
+    text = json.dumps(
+        summary(plan) | {"trajectory": {"t": tr.t, "q": tr.q}}, default=np.ndarray.tolist
+    )
+    (out / "plan.json").write_text(text)
+    scene = nutarm.Scene.load(scene_path)
+    figures = [timeline(robot, plan), views(robot, scene, plan)]
+    imgs = "".join(
+        f'<p><img src="data:image/png;base64,{base64.b64encode(f).decode()}"></p>' for f in figures
+    )
+    (out / "plan.html").write_text(
+        f"<!doctype html><meta charset=utf-8><title>nutarm plan</title>"
+        f"<h1>Plan in {scene_path}</h1><p>{len(plan.path)} waypoints, duration "
+        f"{tr.duration:.3f} s, sampled at {tr.rate:g} Hz.</p>{imgs}"
+    )

@@ -1,0 +1,77 @@
+"""Figures of a timed plan: joint positions, speeds and efforts against their limits over
+time, and the tool's path in the scene's side (x–z) and top (x–y) views. PNG bytes."""
+
+from __future__ import annotations
+
+import io
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from nutarm import Robot, Scene
+    from nutarm.motion import Plan
+
+
+def _png(fig) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
+    return buf.getvalue()
+
+
+def timeline(robot: Robot, plan: Plan) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tr = plan.trajectory
+    rows = [
+        ("position", tr.q, robot.limits, "rad / m"),
+        (
+            "speed",
+            tr.qd,
+            np.stack([-robot.velocity_limits, robot.velocity_limits], 1),
+            "rad/s / m/s",
+        ),
+        ("effort", tr.efforts, np.stack([-robot.effort_limits, robot.effort_limits], 1), "N·m / N"),
+    ]
+    fig, axes = plt.subplots(3, robot.dof, figsize=(3.2 * robot.dof, 7), sharex=True)
+    for r, (what, y, lim, unit) in enumerate(rows):
+        for j in range(robot.dof):
+            ax = axes[r, j]
+            ax.plot(tr.t, y[:, j], lw=1.2)
+            for bound in lim[j]:
+                if np.isfinite(bound):
+                    ax.axhline(bound, color="r", ls="--", lw=0.8)
+            if r == 0:
+                ax.set_title(robot.joint_names[j], fontsize=9)
+            if j == 0:
+                ax.set_ylabel(f"{what} ({unit})", fontsize=8)
+            if r == 2:
+                ax.set_xlabel("t (s)", fontsize=8)
+            ax.tick_params(labelsize=7)
+    fig.suptitle("joint positions, speeds and efforts; limits dashed red", fontsize=10)
+    out = _png(fig)
+    plt.close(fig)
+    return out
+
+
+def views(robot: Robot, scene: Scene, plan: Plan) -> bytes:
+    """The scene's side and top views with the arm at the goal, the tool point's path
+    over it and the waypoints' tool points."""
+    import matplotlib.pyplot as plt
+
+    from nutarm.scene_view import VIEWS, draw
+
+    fig = draw(scene, robot, plan.path[-1], title="the tool's path (arm drawn at the goal)")
+    tool = robot.fk(plan.trajectory.q, limits="ignore")[:, :3, 3]
+    ways = robot.fk(plan.path, limits="ignore")[:, :3, 3]
+    for ax, (_, i, j, _, _) in zip(fig.axes, VIEWS, strict=True):
+        ax.plot(tool[:, i], tool[:, j], color="#1f5fbf", lw=1.5, label="tool point")
+        ax.plot(ways[:, i], ways[:, j], "o", color="#1f5fbf", ms=4, label="waypoints")
+        ax.plot(tool[0, i], tool[0, j], "g*", ms=10, label="start")
+        ax.legend(fontsize=7)
+    out = _png(fig)
+    plt.close(fig)
+    return out
