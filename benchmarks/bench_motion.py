@@ -95,9 +95,8 @@ def main() -> None:
     except ImportError:
         have_ompl = False
         print("ompl is not installed: nutarm's rows alone")
-    print(
-        "| scene | nutarm success ≤ 1 s | nutarm median | OMPL success ≤ 1 s | OMPL median | ratio |"
-    )
+    head = ["scene", "nutarm success ≤ 1 s", "nutarm median", "OMPL success ≤ 1 s", "OMPL median"]
+    print("| " + " | ".join([*head, "ratio"]) + " |")
     print("|---|---|---|---|---|---|")
     for name in NAMES:
         scene = nutarm.Scene.load(SCENES / f"{name}.toml")
