@@ -11,6 +11,8 @@ import pytest
 
 import nutarm
 
+coal_scene = pytest.importorskip("coal_scene", reason="needs coal (requirements/collision.txt)")
+
 SCENES = Path(__file__).resolve().parents[1] / "scenes"
 MODELS = Path(__file__).resolve().parents[1] / "models"
 PLANS = int(os.environ.get("NUTARM_PLANS", "4"))
@@ -52,6 +54,15 @@ def test_paths_in_shipped_scenes_are_free_at_1_mm(name):
         np.testing.assert_array_equal(plan.path[-1], goal)
         dense = resampled(plan.path, plan.bound, 0.001)
         assert not arm.collides(dense, scene, limits="raise").any()
+        if seed == 0:
+            # coal (Pinocchio's collision library) as the independent oracle, at 1 cm.
+            world = coal_scene.CoalWorld(arm, scene)
+            qs = resampled(plan.path, plan.bound, 0.01)
+            d = np.array([min(world.pair_distances(q).values()) for q in qs])
+            # coal's distance answers -DBL_MAX (no answer) on a few cylinder pairs; the
+            # rest must all be clear.
+            answered = d > -1e300
+            assert answered.mean() > 0.95 and np.all(d[answered] > 0), qs[d <= 0]
 
 
 def on_path(path, q, tol=1e-9):
