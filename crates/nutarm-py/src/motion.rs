@@ -11,6 +11,9 @@ use crate::errors::OrPy;
 use crate::robot::Robot;
 use crate::scene::Scene;
 
+/// (path (K, dof), iterations, tree nodes, motion-bound weights).
+type RawPlan<'py> = (Bound<'py, PyArray2<f64>>, usize, usize, Vec<f64>);
+
 #[pymethods]
 impl Robot {
     /// The raw planner: (path (K, dof), iterations, tree nodes, motion-bound weights).
@@ -33,7 +36,7 @@ impl Robot {
         shortcut_rounds: usize,
         self_collision: bool,
         check_base: bool,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, usize, usize, Vec<f64>)> {
+    ) -> PyResult<RawPlan<'py>> {
         let options = PlanOptions {
             seed,
             resolution,
