@@ -20,6 +20,7 @@ from nutarm._core import (
     Nut,
     NutarmError,
     ParseError,
+    PlanningError,
     Robot,
     Scene,
     ShapeError,
@@ -43,6 +44,7 @@ __all__ = [
     "Nut",
     "NutarmError",
     "ParseError",
+    "PlanningError",
     "Robot",
     "Scene",
     "ShapeError",
@@ -51,4 +53,6 @@ __all__ = [
     "nut_arm",
 ]
 
-from nutarm import lie, models  # noqa: E402, F401  (submodules; they need the names above)
+from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they need the names above)
+
+Robot.plan = motion.plan  # type: ignore[attr-defined]

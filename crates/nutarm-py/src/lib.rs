@@ -10,6 +10,7 @@ mod errors;
 mod ik;
 mod kinematics;
 mod lie;
+mod motion;
 mod robot;
 mod robot_compare;
 mod robot_state;

@@ -89,7 +89,8 @@ pub fn collides(
     Ok(collides_unchecked(model, geometry, scene, q, options))
 }
 
-fn collides_unchecked(
+/// `collides` without the input checks, for callers that checked q once (the planner).
+pub(crate) fn collides_unchecked(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,
@@ -134,7 +135,8 @@ pub fn distance(
     Ok(distance_unchecked(model, geometry, scene, q, options))
 }
 
-fn distance_unchecked(
+/// `distance` without the input checks (the planner's conservative advancement).
+pub(crate) fn distance_unchecked(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,

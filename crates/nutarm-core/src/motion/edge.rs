@@ -1,0 +1,89 @@
+//! Validity of configurations and of straight joint-space edges between them.
+//!
+//! An edge a → b is walked from a by conservative advancement: at each checked
+//! configuration the signed distance d to the scene and between the links is measured;
+//! no robot point can move more than the motion bound (`MotionBound::sweep`) of the
+//! next step, and two points approach each other by at most twice that, so a step whose
+//! bound is d / 2 cannot reach contact. Steps are never shorter than `resolution`: in
+//! the worst case (d below it) the checks are `resolution` apart in point motion, the
+//! fixed-grid guarantee, and wherever the robot is clear of everything they are far
+//! fewer. Joint limits hold along every edge because the joint box is convex and both
+//! ends are checked inside it.
+
+use super::bound::MotionBound;
+use crate::algo::collision::{collides_unchecked, distance_unchecked, CollisionOptions};
+use crate::geometry::RobotGeometry;
+use crate::model::Model;
+use crate::scene::Scene;
+
+/// The planner's view of the world: which configurations and edges are free.
+#[derive(Debug)]
+pub struct EdgeChecker<'a> {
+    pub(crate) model: &'a Model,
+    geometry: &'a RobotGeometry,
+    scene: &'a Scene,
+    options: CollisionOptions,
+    pub(crate) bound: MotionBound,
+    resolution: f64,
+}
+
+impl<'a> EdgeChecker<'a> {
+    /// `resolution`: the largest motion (m) of any robot point between two checks.
+    pub fn new(
+        model: &'a Model,
+        geometry: &'a RobotGeometry,
+        scene: &'a Scene,
+        options: CollisionOptions,
+        resolution: f64,
+    ) -> crate::Result<Self> {
+        crate::error::check_finite("resolution", &[resolution])?;
+        if resolution <= 0.0 {
+            return Err(crate::Error::InvalidArgument(format!(
+                "resolution = {resolution}: give a positive length in metres"
+            )));
+        }
+        Ok(EdgeChecker {
+            bound: MotionBound::new(model, geometry)?,
+            model,
+            geometry,
+            scene,
+            options,
+            resolution,
+        })
+    }
+
+    /// Whether `q` collides with the scene or the robot itself (limits not checked).
+    pub fn collides(&self, q: &[f64]) -> bool {
+        collides_unchecked(self.model, self.geometry, self.scene, q, self.options)
+    }
+
+    /// Within the limits and free of collision.
+    pub fn valid(&self, q: &[f64]) -> bool {
+        self.model.within_limits(q) && !self.collides(q)
+    }
+
+    /// Whether every configuration checked on a → b is free; `a` is assumed checked.
+    pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
+        if !self.valid(b) {
+            return false;
+        }
+        let total = self.bound.sweep(a, b);
+        let mut q = vec![0.0; a.len()];
+        // s: the fraction of the edge walked; the bound is linear in it.
+        let mut s = 0.0;
+        loop {
+            for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
+                *qi = x + s * (y - x);
+            }
+            let d = distance_unchecked(self.model, self.geometry, self.scene, &q, self.options);
+            if d <= 0.0 {
+                return false;
+            }
+            let advance = (d / 2.0).max(self.resolution);
+            if total <= 0.0 || s + advance / total >= 1.0 {
+                return true; // b itself was checked above
+            }
+            s += advance / total;
+        }
+    }
+}
