@@ -4,6 +4,7 @@ equality, pickling, a repr naming the model's source; and typed errors for bad o
 import math
 import multiprocessing
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -69,6 +70,28 @@ def test_helical_and_urdf_robots_pickle_too(tmp_path):
     path.write_text(nutarm.nut_arm().to_urdf("arm"))
     urdf = nutarm.Robot.from_urdf(str(path))
     assert pickle.loads(pickle.dumps(urdf)) == urdf
+
+
+def test_a_pickled_robot_keeps_inertias_limits_frames_and_collision_geometry(random_q):
+    arm = nutarm.nut_arm(efforts=[20, 30, 50, 5], velocities=[1, 1, 0.5, None])
+    tool = arm.with_tool(np.diag([1.0, 1.0, 1.0, 1.0]) + np.eye(4, k=3) * 0.1)
+    scene = nutarm.Scene.load(Path(__file__).parents[1] / "scenes" / "engine_bay.toml")
+    for robot in (arm, tool):
+        back = pickle.loads(pickle.dumps(robot))
+        q = random_q[:50]
+        qd = np.ones_like(q)
+        np.testing.assert_array_equal(back.effort_limits, robot.effort_limits)
+        np.testing.assert_array_equal(back.velocity_limits, robot.velocity_limits)
+        assert back.link_names == robot.link_names
+        np.testing.assert_array_equal(
+            back.inverse_dynamics(q, qd, qd), robot.inverse_dynamics(q, qd, qd)
+        )
+        np.testing.assert_array_equal(back.fk(q), robot.fk(q))
+        np.testing.assert_array_equal(back.distance(q, scene), robot.distance(q, scene))
+        np.testing.assert_array_equal(back.collides(q, scene), robot.collides(q, scene))
+        assert sorted(p[:2] for p in back.disabled_collision_pairs) == sorted(
+            p[:2] for p in robot.disabled_collision_pairs
+        )
 
 
 def test_robots_go_to_worker_processes(random_q):

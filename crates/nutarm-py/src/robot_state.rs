@@ -1,19 +1,29 @@
-//! Pickling: a robot goes to `multiprocessing` and Dask workers as its chain's parts
-//! (joints, tool, point masses, source), read back by `Model::new` exactly.
+//! Pickling: a robot goes to `multiprocessing` and Dask workers as its parts (joints,
+//! tool, bodies with their inertia, motion limits, named frames, collision geometry,
+//! source), read back exactly.
 
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use std::sync::Arc;
 
-use nutarm_core::lie::Se3;
-use nutarm_core::{Joint, JointKind, Model, PointMass};
+use pyo3::types::{PyDict, PyTuple};
+
+use nutarm_core::geometry::{LinkShape, RobotGeometry};
+use nutarm_core::lie::{Mat3, Se3, Vec3};
+use nutarm_core::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimits};
 
 use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
+use crate::scene::{shape_dict, shape_from_state};
 
 /// One joint as plain values: (name, kind, helical pitch, placement as 16 row-major
 /// values, axis, limits).
 type JointParts = (String, String, f64, Vec<f64>, [f64; 3], [f64; 2]);
-type MassParts = (usize, f64, [f64; 3]);
+/// (link, mass, centre of mass, rotational inertia about it).
+type BodyParts = (usize, f64, Vec3, Mat3);
+/// (name, link, offset as 16 row-major values).
+type FrameParts = (String, usize, Vec<f64>);
+/// (link names, shapes as `collision_shapes` gives them, disabled link pairs).
+type GeometryParts<'py> = (Vec<String>, Vec<Bound<'py, PyDict>>, Vec<(String, String)>);
 
 fn matrix(t: &Se3) -> Vec<f64> {
     let mut m = vec![0.0; 16];
@@ -63,15 +73,102 @@ fn joint_of((name, kind, pitch, placement, axis, limits): JointParts) -> PyResul
     })
 }
 
+fn pose_of(what: &str, values: &[f64]) -> PyResult<Se3> {
+    if values.len() != 16 {
+        return Err(crate::errors::ShapeError::new_err(format!(
+            "{what} has {} values, a 4×4 pose has 16",
+            values.len()
+        )));
+    }
+    Ok(Se3::from_matrix_slice(values))
+}
+
+fn geometry_parts<'py>(py: Python<'py>, g: &RobotGeometry) -> PyResult<GeometryParts<'py>> {
+    let names = g.link_names().to_vec();
+    let shapes = g
+        .shapes()
+        .iter()
+        .map(|s| {
+            let d = shape_dict(py, &s.name, &s.shape, &s.placement)?;
+            d.set_item("link", s.link)?;
+            Ok(d)
+        })
+        .collect::<PyResult<_>>()?;
+    let disabled = g
+        .disabled_pairs()
+        .iter()
+        .map(|d| (names[d.links[0]].clone(), names[d.links[1]].clone()))
+        .collect();
+    Ok((names, shapes, disabled))
+}
+
+fn geometry_of(
+    model: &Model,
+    (names, shapes, disabled): GeometryParts<'_>,
+) -> PyResult<RobotGeometry> {
+    let shapes = shapes
+        .iter()
+        .map(|d| {
+            let get = |k: &str| {
+                d.get_item(k)?.ok_or_else(|| {
+                    to_py(nutarm_core::Error::InvalidArgument(format!(
+                        "a link shape needs '{k}'"
+                    )))
+                })
+            };
+            let pose: [[f64; 4]; 4] = get("pose")?.extract()?;
+            let flat: Vec<f64> = pose.iter().flatten().copied().collect();
+            Ok(LinkShape {
+                name: get("name")?.extract()?,
+                link: get("link")?.extract()?,
+                placement: pose_of("a link shape's pose", &flat)?,
+                shape: shape_from_state(d)?,
+            })
+        })
+        .collect::<PyResult<_>>()?;
+    // The pairs found by sampling come back as pairs given by hand: the same pairs
+    // are tested, without sampling again.
+    RobotGeometry::new(model, names, shapes)
+        .and_then(|g| g.with_disabled(&disabled))
+        .or_py()
+}
+
 #[pymethods]
 impl Robot {
-    /// `pickle` support: the chain's parts, rebuilt by `Robot._from_parts`.
+    /// `pickle` support: the robot's parts, rebuilt by `Robot._from_parts`.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let m = &self.model;
         let joints: Vec<JointParts> = m.joints().iter().map(joint_parts).collect();
-        let masses: Vec<MassParts> = m.masses().iter().map(|p| (p.link, p.mass, p.com)).collect();
+        let bodies: Vec<BodyParts> = m
+            .bodies()
+            .iter()
+            .map(|b| (b.link, b.inertia.mass, b.inertia.com, b.inertia.rotational))
+            .collect();
+        let limits: Vec<[f64; 3]> = m
+            .motion_limits()
+            .iter()
+            .map(|l| [l.effort, l.velocity, l.acceleration])
+            .collect();
+        let frames: Vec<FrameParts> = m
+            .frames()
+            .iter()
+            .map(|f| (f.name.clone(), f.link, matrix(&f.offset)))
+            .collect();
+        let geometry = self
+            .geometry
+            .as_deref()
+            .map(|g| geometry_parts(py, g))
+            .transpose()?;
         let rebuild = py.get_type::<Robot>().getattr("_from_parts")?;
-        let args = (joints, matrix(m.tool()), masses, self.source.clone());
+        let args = (
+            joints,
+            matrix(m.tool()),
+            bodies,
+            limits,
+            frames,
+            geometry,
+            self.source.clone(),
+        );
         PyTuple::new(py, [rebuild.into_any(), args.into_pyobject(py)?.into_any()])
     }
 
@@ -80,21 +177,51 @@ impl Robot {
     fn _from_parts(
         joints: Vec<JointParts>,
         tool: Vec<f64>,
-        masses: Vec<MassParts>,
+        bodies: Vec<BodyParts>,
+        limits: Vec<[f64; 3]>,
+        frames: Vec<FrameParts>,
+        geometry: Option<GeometryParts<'_>>,
         source: String,
     ) -> PyResult<Robot> {
         let joints = joints.into_iter().map(joint_of).collect::<PyResult<_>>()?;
-        let masses = masses
+        let tool = pose_of("tool", &tool)?;
+        let bodies = bodies
             .into_iter()
-            .map(|(link, mass, com)| PointMass { link, mass, com })
+            .map(|(link, mass, com, rotational)| Body {
+                link,
+                inertia: Inertia {
+                    mass,
+                    com,
+                    rotational,
+                },
+            })
             .collect();
-        if tool.len() != 16 {
-            return Err(crate::errors::ShapeError::new_err(format!(
-                "tool has {} values, a 4×4 pose has 16",
-                tool.len()
-            )));
-        }
-        let tool = Se3::from_matrix_slice(&tool);
-        Ok(Robot::wrap(Model::new(joints, tool, masses).or_py()?).named_source(source))
+        let limits = limits
+            .into_iter()
+            .map(|[effort, velocity, acceleration]| MotionLimits {
+                effort,
+                velocity,
+                acceleration,
+            })
+            .collect();
+        let frames = frames
+            .into_iter()
+            .map(|(name, link, offset)| {
+                Ok(LinkFrame {
+                    offset: pose_of("a frame's offset", &offset)?,
+                    name,
+                    link,
+                })
+            })
+            .collect::<PyResult<_>>()?;
+        let model = Model::new(joints, tool, Vec::new())
+            .and_then(|m| m.with_bodies(bodies))
+            .and_then(|m| m.with_motion_limits(limits))
+            .and_then(|m| m.with_frames(frames))
+            .or_py()?;
+        let geometry = geometry.map(|g| geometry_of(&model, g)).transpose()?;
+        let mut robot = Robot::wrap(model).named_source(source);
+        robot.geometry = geometry.map(Arc::new);
+        Ok(robot)
     }
 }

@@ -160,7 +160,7 @@ fn shape_state<'py>(py: Python<'py>, shape: &Shape) -> PyResult<Bound<'py, PyDic
     Ok(d)
 }
 
-fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
+pub(crate) fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
     let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {
         d.get_item(k)?
             .ok_or_else(|| to_py(Error::InvalidArgument(format!("a shape needs '{k}'"))))
