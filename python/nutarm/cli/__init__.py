@@ -14,10 +14,10 @@ import sys
 import warnings
 
 from nutarm import NutarmError
-from nutarm.cli import check, collide, fk, ik, jacobian, report, scene, statics
+from nutarm.cli import check, collide, fk, ik, jacobian, report, scene, statics, view
 from nutarm.cli.common import Parser, UsageError
 
-COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene]
+COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene, view]
 
 SIGPIPE_STATUS = 128 + 13
 """What a shell reports for a tool stopped by SIGPIPE (`... | head`)."""

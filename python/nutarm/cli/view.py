@@ -1,0 +1,49 @@
+"""``nutarm view``: the browser viewer (viser), on the loopback unless ``--host`` says."""
+
+from __future__ import annotations
+
+import argparse
+import threading
+
+from nutarm.cli.common import UsageError, add_command, add_model_option, load_robot
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = add_command(
+        sub,
+        "view",
+        help="an interactive viewer in the browser: drag the tool, watch clearance and efforts",
+    )
+    p.add_argument("--scene", metavar="FILE", help="a TOML scene file to show the arm in")
+    p.add_argument(
+        "--port", type=int, metavar="P", help="the port to serve on (default: a free one)"
+    )
+    p.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="the address to bind (default 127.0.0.1, this machine only; 0.0.0.0 = every "
+        "interface, visible on the network)",
+    )
+    p.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    add_model_option(p)
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
+    """Serves until Ctrl-C (or until `stop` is set, for tests)."""
+    import nutarm
+    from nutarm.viewer import view
+
+    if args.port is not None and not 0 <= args.port <= 65535:
+        raise UsageError(f"--port {args.port}: a port is between 0 and 65535")
+    robot = load_robot(args)
+    scene = nutarm.Scene.load(args.scene) if args.scene else None
+    viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host)
+    print(f"nutarm view: serving {viewer.url} (Ctrl-C stops)", flush=True)
+    try:
+        (stop or threading.Event()).wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        viewer.close()
+    return 0

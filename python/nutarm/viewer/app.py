@@ -1,0 +1,214 @@
+"""The viewer: a viser server on the loopback showing one robot in one scene. Every number
+it shows comes from the core (`readout.evaluate`); this module wires the controls to it."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+import nutarm
+from nutarm.viewer.controls import JointControls, StatusPanel
+from nutarm.viewer.follow import Follower
+from nutarm.viewer.plan import plan_samples, posture_at
+from nutarm.viewer.poses import place, pose_of
+from nutarm.viewer.readout import evaluate, nut_wrench
+from nutarm.viewer.robot_nodes import RobotNodes
+from nutarm.viewer.scene_nodes import SceneNodes
+
+LOOPBACK = "127.0.0.1"
+
+
+class Viewer:
+    """A running viewer. `q` gets and sets the posture (SI units); `url` is where a
+    browser finds it; `close()` stops the server."""
+
+    def __init__(
+        self,
+        robot: nutarm.Robot,
+        scene: nutarm.Scene | None = None,
+        port: int | None = None,
+        host: str = LOOPBACK,
+        save_dir: str | Path = ".",
+    ) -> None:
+        import viser
+
+        self.robot = robot
+        self.scene = scene if scene is not None else nutarm.Scene()
+        self.save_dir = Path(save_dir)
+        self.geometry = bool(robot.collision_shapes)
+        self.follower = Follower(robot)
+        self._lock = threading.RLock()
+        self._nut: nutarm.Nut | None = None
+        self.server = viser.ViserServer(host=host, port=0 if port is None else port, verbose=False)
+        self.server.scene.set_up_direction("+z")
+        self.server.gui.configure_theme(control_width="large", show_share_button=False)
+        self.robot_nodes = RobotNodes(self.server.scene, robot)
+        self.scene_nodes = SceneNodes(self.server.scene, self.scene)
+        if not any(o["type"] == "plane" for o in self.scene.obstacles):
+            self.server.scene.add_grid("/grid", width=4, height=4, cell_size=0.1)
+        self.joints = JointControls(self.server.gui, robot, self._set_from_controls)
+        self.status = StatusPanel(self.server.gui, robot)
+        self._add_nut_picker()
+        self._add_save_button()
+        self.gizmo = self.server.scene.add_transform_controls("/target", scale=0.3)
+        self.gizmo.on_update(self._dragged)
+        self._frame_camera()
+        self.last_follow_seconds = 0.0
+        self.readout = None
+        self.q = np.clip(np.zeros(robot.dof), *robot.limits.T)
+
+    @property
+    def url(self) -> str:
+        host = self.server.get_host()
+        return (
+            f"http://{'localhost' if host in ('0.0.0.0', '::') else host}:{self.server.get_port()}/"
+        )
+
+    @property
+    def q(self) -> np.ndarray:
+        return self.readout.q.copy()
+
+    @q.setter
+    def q(self, value) -> None:
+        q = np.asarray(value, float)
+        if q.shape != (self.robot.dof,):
+            raise nutarm.ShapeError(f"q has shape {q.shape}, the arm has {self.robot.dof} joints")
+        if not np.all(np.isfinite(q)):
+            raise nutarm.NonFiniteError(f"q = {q.tolist()} is not finite")
+        with self._lock:
+            self._show(q)
+            place(self.gizmo, self.readout.frames[-1])
+
+    def _show(self, q: np.ndarray) -> None:
+        wrench = nut_wrench(self._nut) if self._nut is not None else None
+        self.readout = evaluate(self.robot, self.scene, q, wrench, self.geometry)
+        self.robot_nodes.update(self.readout)
+        self.scene_nodes.show_witness(self.readout.witness if len(self.scene) else None)
+        self.joints.show(q)
+        self.status.show(self.readout)
+
+    def _set_from_controls(self, q: np.ndarray) -> None:
+        with self._lock:
+            self._show(q)
+            place(self.gizmo, self.readout.frames[-1])
+
+    def drag_to(self, target: np.ndarray) -> bool:
+        """What a gizmo drag does: solve IK for `target` (4×4) from the current posture;
+        reached or not, say so. Returns whether the target was reached."""
+        with self._lock:
+            start = time.perf_counter()
+            result = self.follower.solve(target, self.readout.q)
+            self.last_follow_seconds = time.perf_counter() - start
+            self.status.show_follow(result.reached, result.reason)
+            self._show(result.q)
+            return result.reached
+
+    def _dragged(self, event) -> None:
+        if event.phase == "end":
+            # The gizmo returns to the tool: the target the arm actually reached.
+            with self._lock:
+                place(self.gizmo, self.readout.frames[-1])
+            return
+        self.drag_to(pose_of(self.gizmo))
+
+    def _frame_camera(self) -> None:
+        """Every new browser starts looking at the arm's workspace from the front left."""
+        reach = float(np.linalg.norm(self.robot.home[:3, 3])) + 0.3
+        camera = self.server.initial_camera
+        camera.look_at = (0.55 * reach, 0.1 * reach, 0.25 * reach)
+        camera.position = (-0.2 * reach, -1.7 * reach, 1.0 * reach)
+
+    def _add_nut_picker(self) -> None:
+        names = [n.name for n in self.scene.nuts]
+        if not names:
+            return
+        with self.server.gui.add_folder("Nut"):
+            pick = self.server.gui.add_dropdown(
+                "nut (task wrench)", ["none", *names], initial_value="none"
+            )
+
+        @pick.on_update
+        def _(_event) -> None:
+            with self._lock:
+                self._nut = None if pick.value == "none" else self.scene.nut(pick.value)
+                self.scene_nodes.select(None if self._nut is None else self._nut.name)
+                self._show(self.readout.q)
+
+    def _add_save_button(self) -> None:
+        button = self.server.gui.add_button("Save posture and screenshot")
+
+        @button.on_click
+        def _(event) -> None:
+            paths = self.save(client=event.client)
+            self.status.follow.content = "Saved " + ", ".join(str(p) for p in paths)
+
+    def save(self, client=None) -> list[Path]:
+        """Writes the posture (JSON, SI units) and, with a browser client, its render."""
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        self.save_dir.mkdir(parents=True, exist_ok=True)
+        posture = self.save_dir / f"nutarm-posture-{stamp}.json"
+        posture.write_text(
+            json.dumps(
+                {
+                    "joint_names": self.robot.joint_names,
+                    "q": self.q.tolist(),
+                    "units": ["m" if k == "prismatic" else "rad" for k in self.robot.joint_types],
+                    "tool": self.readout.frames[-1].tolist(),
+                },
+                indent=2,
+            )
+        )
+        paths = [posture]
+        if client is not None:
+            import matplotlib.image
+
+            image = client.get_render(height=720, width=1080, transport_format="png")
+            shot = self.save_dir / f"nutarm-view-{stamp}.png"
+            matplotlib.image.imsave(shot, image)
+            paths.append(shot)
+        return paths
+
+    def show_plan(self, plan) -> None:
+        """A time slider over a plan's postures (and a play button)."""
+        t, q = plan_samples(plan)
+        if q.shape[1] != self.robot.dof:
+            raise nutarm.ShapeError(f"the plan has {q.shape[1]} joints, the arm {self.robot.dof}")
+        gui = self.server.gui
+        with gui.add_folder("Plan"):
+            slider = gui.add_slider("t (s)", float(t[0]), float(t[-1]), 0.001, float(t[0]))
+            play = gui.add_button("Play")
+        slider.on_update(lambda _e: setattr(self, "q", posture_at(t, q, slider.value)))
+
+        @play.on_click
+        def _(_event) -> None:
+            start = time.perf_counter()
+            while (now := t[0] + time.perf_counter() - start) < t[-1]:
+                slider.value = float(now)
+                time.sleep(1 / 30)
+            slider.value = float(t[-1])
+
+        self.q = q[0]
+
+    def close(self) -> None:
+        self.server.stop()
+
+
+def view(
+    robot: nutarm.Robot,
+    scene: nutarm.Scene | None = None,
+    port: int | None = None,
+    open_browser: bool = True,
+    host: str = LOOPBACK,
+) -> Viewer:
+    """Starts a viewer of `robot` in `scene` on `host` (the loopback unless told),
+    at `port` (a free one when None), and opens it in the default browser."""
+    v = Viewer(robot, scene, port=port, host=host)
+    if open_browser:
+        import webbrowser
+
+        webbrowser.open(v.url)
+    return v

@@ -1,0 +1,84 @@
+"""What the viewer shows about one posture, all of it computed by the core: every link
+frame, collision and clearance with the witness points, and the joint efforts (gravity,
+plus the selected nut's task wrench) against the effort limits."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+import nutarm
+
+
+@dataclass(frozen=True)
+class Readout:
+    q: np.ndarray
+    frames: np.ndarray
+    """(dof + 2, 4, 4): the base (identity), each link frame, then the tool."""
+    collides: bool | None
+    """robot.collides with the scene and itself; None for a robot without geometry."""
+    distance: float | None
+    """Signed minimum distance (m), None without geometry."""
+    witness: tuple[np.ndarray, np.ndarray] | None
+    """The closest pair's points (base frame), None without geometry or obstacles."""
+    touching: frozenset[str]
+    """Names of the geometry's links in a pair at distance ≤ 0."""
+    gravity: np.ndarray
+    """Efforts that hold the arm against gravity, N·m or N."""
+    task: np.ndarray
+    """Efforts for the selected nut's wrench (Jᵀ F), zero when none is selected."""
+    seconds: float
+    """nutarm's time for all of the above."""
+
+    @property
+    def effort(self) -> np.ndarray:
+        return self.gravity + self.task
+
+
+def nut_wrench(nut: nutarm.Nut) -> np.ndarray:
+    """The wrench the socket applies to a nut in the world frame at the tool point: a
+    moment `torque` and a force `push`, both along −axis (into the joint)."""
+    a = np.asarray(nut.axis, float)
+    return np.concatenate([-nut.torque * a, -nut.push * a])
+
+
+def evaluate(
+    robot: nutarm.Robot,
+    scene: nutarm.Scene,
+    q: np.ndarray,
+    wrench: np.ndarray | None = None,
+    geometry: bool = True,
+) -> Readout:
+    start = time.perf_counter()
+    q = np.asarray(q, float)
+    frames = robot.fk_frames(q, limits="ignore")
+    collides = distance = witness = None
+    touching: frozenset[str] = frozenset()
+    if geometry:
+        collides = bool(robot.collides(q, scene, limits="ignore"))
+        distance = float(robot.distance(q, scene, limits="ignore"))
+        # Every pair up to the minimum distance: the first is the closest, with its
+        # witness points; those at distance ≤ 0 are the ones in contact.
+        pairs = robot.contacts(list(q), scene, margin=max(distance, 0.0) + 1e-9)
+        if pairs:
+            witness = (np.asarray(pairs[0]["point"]), np.asarray(pairs[0]["other_point"]))
+        touching = frozenset(
+            name
+            for p in pairs
+            if p["distance"] <= 0
+            for name in (p["link"], p["other_link"])
+            if name is not None
+        )
+    gravity = robot.gravity_torques(q, limits="ignore")
+    task = (
+        np.zeros(robot.dof)
+        if wrench is None
+        else robot.joint_torques(q, wrench, frame="world", limits="ignore")
+    )
+    seconds = time.perf_counter() - start
+    return Readout(
+        q, np.concatenate([np.eye(4)[None], frames]), collides, distance, witness, touching,
+        gravity, task, seconds,
+    )  # fmt: skip
