@@ -1,0 +1,305 @@
+"""The browser viewer, server side (no browser): the nodes viser would draw are where the
+core's forward kinematics puts them, a drag follows by IK or keeps the posture and says
+why, links in contact are coloured as robot.collides says, and the server stays on the
+loopback without reaching the network."""
+
+from __future__ import annotations
+
+import math
+import socket
+import urllib.request
+from pathlib import Path
+
+import numpy as np
+import pytest
+from viewer_helpers import UR5, urdf_arm, viewing
+
+import nutarm
+from nutarm import lie
+from nutarm.viewer.follow import joint_gap
+from nutarm.viewer.poses import pose_of
+from nutarm.viewer.readout import nut_wrench
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+TOL = 1e-6  # m and rotation-matrix entries: viser keeps poses as float64 arrays
+
+
+def world_pose(node_chain) -> np.ndarray:
+    """A node's pose in the world, composed from its parents' (viser's scene tree)."""
+    t = np.eye(4)
+    for node in node_chain:
+        t = t @ pose_of(node)
+    return t
+
+
+def random_q(robot, n, seed=0):
+    lo, hi = robot.limits.T
+    lo, hi = np.maximum(lo, -math.pi), np.minimum(hi, math.pi)
+    return np.random.default_rng(seed).uniform(lo, hi, size=(n, robot.dof))
+
+
+@pytest.fixture(scope="module")
+def flange():
+    return nutarm.Scene.load(SCENES / "flange.toml")
+
+
+def test_setting_q_moves_every_link_node_to_fk(flange):
+    arm = nutarm.nut_arm()
+    with viewing(arm, flange) as v:
+        for q in random_q(arm, 8):
+            v.q = q
+            np.testing.assert_array_equal(v.q, q)
+            # link k's node against fk(q, link=link k) (the core's other entry point).
+            for k, node in enumerate(v.robot_nodes.links):
+                want = arm.fk(q, link=arm.link_names[k], limits="ignore")
+                np.testing.assert_allclose(pose_of(node), want, atol=TOL)
+            np.testing.assert_allclose(pose_of(v.robot_nodes.tool), arm.fk(q), atol=TOL)
+            # A shape's mesh in the world: its link's pose times its placement.
+            for s, mesh in zip(v.robot_nodes.shapes, v.robot_nodes.meshes, strict=True):
+                want = arm.fk(q, link=arm.link_names[s["link"]]) @ np.asarray(s["pose"])
+                np.testing.assert_allclose(
+                    world_pose([v.robot_nodes.links[s["link"]], mesh]), want, atol=TOL
+                )
+            # The sliders show q in degrees and metres.
+            for i, kind in enumerate(arm.joint_types):
+                shown = v.joints.sliders[i].value
+                assert shown == pytest.approx(q[i] if kind == "prismatic" else math.degrees(q[i]))
+
+
+def test_urdf_arm_without_geometry_is_a_stick_figure_through_the_joints():
+    ur5 = urdf_arm(UR5)
+    with viewing(ur5) as v:
+        q = random_q(ur5, 1, seed=3)[0]
+        v.q = q
+        frames = ur5.fk_frames(q)
+        np.testing.assert_allclose(pose_of(v.robot_nodes.tool), ur5.fk(q), atol=TOL)
+        ends = np.asarray(v.robot_nodes.stick.points)[:, 1]
+        np.testing.assert_allclose(ends, frames[:, :3, 3], atol=1e-5)  # float32 points
+        assert v.readout.distance is None
+
+
+def test_a_slider_moved_by_the_user_moves_the_arm():
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.joints.fields[2].value = 0.7  # what a browser's edit of the field does
+        assert v.q[2] == pytest.approx(0.7)
+        np.testing.assert_allclose(pose_of(v.robot_nodes.tool), arm.fk(v.q), atol=TOL)
+        assert v.joints.sliders[2].value == pytest.approx(0.7)
+
+
+def test_a_reachable_drag_lands_on_the_target_without_jumping():
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.q = [0.3, 0.4, 0.5, -0.5]
+        path = [np.array([0.3, 0.4, 0.5, -0.5]) + s * np.array([0.4, -0.3, 0.3, 0.6])
+                for s in np.linspace(0, 1, 25)]  # fmt: skip
+        previous = v.q
+        for q_path in path:
+            target = arm.fk(q_path)
+            assert v.drag_to(target)
+            tool = arm.fk(v.q)
+            assert np.linalg.norm(tool[:3, 3] - target[:3, 3]) < 1e-9
+            # The 4-DOF arm keeps the target's tool axis (its x axis).
+            assert np.linalg.norm(tool[:3, 0] - target[:3, 0]) < 1e-9
+            assert joint_gap(arm, v.q, previous) < 0.2  # a step, not a branch jump
+            previous = v.q
+            assert np.all(v.q >= arm.limits[:, 0] - 1e-9) and np.all(v.q <= arm.limits[:, 1] + 1e-9)
+
+
+def test_a_drag_by_numeric_ik_lands_on_the_target():
+    ur5 = urdf_arm(UR5)
+    with viewing(ur5) as v:
+        q0 = np.array([0.2, -1.0, 1.2, -0.5, 0.8, 0.3])
+        v.q = q0
+        target = ur5.fk(q0 + 0.05)
+        assert v.drag_to(target)
+        np.testing.assert_allclose(ur5.fk(v.q), target, atol=1e-8)
+        assert joint_gap(ur5, v.q, q0 + 0.05) < 1e-6  # the branch it started on
+
+
+def test_an_unreachable_drag_keeps_the_posture_and_says_why():
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.q = [0.3, 0.4, 0.5, -0.5]
+        before = v.q
+        far = arm.fk(before)
+        far[:3, 3] *= 3
+        assert not v.drag_to(far)
+        np.testing.assert_array_equal(v.q, before)
+        assert "beyond the outer reach" in v.status.follow.content
+        np.testing.assert_allclose(pose_of(v.robot_nodes.tool), arm.fk(before), atol=TOL)
+        # The next reachable drag follows again and clears the message.
+        assert v.drag_to(arm.fk(before))
+        assert "not reached" not in v.status.follow.content
+
+
+def test_an_unreachable_numeric_drag_keeps_the_posture():
+    ur5 = urdf_arm(UR5)
+    with viewing(ur5) as v:
+        v.q = np.array([0.2, -1.0, 1.2, -0.5, 0.8, 0.3])
+        before = v.q
+        far = ur5.fk(before)
+        far[:3, 3] = [3.0, 0.0, 0.5]  # the UR5 reaches under a metre
+        assert not v.drag_to(far)
+        np.testing.assert_array_equal(v.q, before)
+        assert "not reached" in v.status.follow.content
+
+
+def test_contact_colouring_follows_robot_collides(flange):
+    arm = nutarm.nut_arm()
+    seen = set()
+    with viewing(arm, flange) as v:
+        for q in random_q(arm, 60, seed=7):
+            v.q = q
+            collides = bool(arm.collides(q, flange))
+            seen.add(collides)
+            red = v.robot_nodes.red_links()
+            assert bool(red) == collides, q
+            assert v.readout.collides == collides
+            assert v.readout.distance == pytest.approx(float(arm.distance(q, flange)))
+    assert seen == {True, False}  # both cases were visited
+
+
+def test_the_witness_points_are_the_minimum_distance_apart(flange):
+    arm = nutarm.nut_arm()
+    with viewing(arm, flange) as v:
+        for q in random_q(arm, 30, seed=11):
+            v.q = q
+            if v.readout.distance > 0:
+                a, b = v.readout.witness
+                assert np.linalg.norm(a - b) == pytest.approx(v.readout.distance, abs=1e-7)
+                np.testing.assert_allclose(np.asarray(v.scene_nodes.witness.points)[0], [a, b],
+                                           atol=1e-5)  # fmt: skip
+
+
+def test_task_efforts_are_the_transposed_jacobian_times_the_nut_wrench(flange):
+    arm = nutarm.nut_arm()
+    nut = flange.nuts[0]
+    f = nut_wrench(nut)
+    a = np.asarray(nut.axis)
+    # The socket's moment and push both point into the joint (along −axis).
+    assert np.dot(f[:3], a) == pytest.approx(-nut.torque)
+    assert np.dot(f[3:], a) == pytest.approx(-nut.push)
+    with viewing(arm, flange) as v:
+        v.q = [0.1, 0.3, 0.5, -0.3]
+        assert not np.any(v.readout.task)
+        v._nut = nut
+        v.q = [0.1, 0.3, 0.5, -0.3]
+        jac = arm.jacobian(v.q, "world")
+        np.testing.assert_allclose(v.readout.task, jac.T @ f, atol=1e-12)
+        np.testing.assert_allclose(v.readout.gravity, arm.gravity_torques(v.q), atol=1e-12)
+
+
+def test_effort_bars_read_the_share_of_the_limit():
+    arm = nutarm.nut_arm(efforts=[20, 2, 50, 5])
+    with viewing(arm) as v:
+        v.q = [0.0, 0.2, 0.9, 0.1]
+        for i, bar in enumerate(v.status.bars):
+            share = abs(arm.gravity_torques(v.q)[i]) / arm.effort_limits[i]
+            assert bar.value == pytest.approx(100 * min(share, 1.0))
+
+
+def test_show_plan_takes_a_trajectory_or_a_pair():
+    arm = nutarm.nut_arm()
+    t = np.array([0.0, 1.0, 2.0])
+    q = np.array([[0, 0, 0.1, 0], [0.5, 0.2, 0.3, 0.1], [1.0, 0.4, 0.5, 0.2]])
+
+    class Trajectory:
+        pass
+
+    class Plan:
+        trajectory = Trajectory()
+
+    Plan.trajectory.t, Plan.trajectory.q = t, q
+    with viewing(arm) as v:
+        for plan in ((t, q), Plan()):
+            v.show_plan(plan)
+            np.testing.assert_allclose(v.q, q[0])
+        with pytest.raises(nutarm.ShapeError):
+            v.show_plan((t, q[:, :3]))
+        with pytest.raises(nutarm.NonFiniteError):
+            v.show_plan((t[::-1], q))
+
+
+def test_bad_q_is_refused():
+    with viewing(nutarm.nut_arm()) as v:
+        with pytest.raises(nutarm.ShapeError):
+            v.q = [0, 0, 0]
+        with pytest.raises(nutarm.NonFiniteError):
+            v.q = [0, float("nan"), 0, 0]
+
+
+def listening_addresses(port: int) -> set[str]:
+    """The local addresses of TCP sockets listening on `port` (Linux /proc/net/tcp*)."""
+    found = set()
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        try:
+            lines = Path(table).read_text().splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            local, state = line.split()[1], line.split()[3]
+            addr, hexport = local.split(":")
+            if state == "0A" and int(hexport, 16) == port:
+                raw = bytes.fromhex(addr)
+                if len(raw) == 4:
+                    found.add(socket.inet_ntop(socket.AF_INET, raw[::-1]))
+                else:
+                    words = b"".join(raw[i : i + 4][::-1] for i in range(0, 16, 4))
+                    found.add(socket.inet_ntop(socket.AF_INET6, words))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/net/tcp").exists(), reason="needs Linux's /proc/net/tcp")
+def test_binds_only_to_the_loopback_by_default():
+    with viewing(nutarm.nut_arm()) as v:
+        port = int(v.url.rsplit(":", 1)[1].strip("/"))
+        assert v.url.startswith("http://127.0.0.1:")
+        assert listening_addresses(port) == {"127.0.0.1"}
+
+
+def test_serves_its_bundled_client_without_the_network(monkeypatch):
+    """Only loopback connections are allowed; viser must neither build its client (no
+    subprocess) nor reach a share server, and the page it serves is its wheel's."""
+    import subprocess
+
+    import viser
+
+    real_connect = socket.socket.connect
+    outbound = []
+
+    def connect(self, address):
+        host = address[0] if isinstance(address, tuple) else address
+        if isinstance(host, str) and host not in ("127.0.0.1", "::1", "localhost"):
+            outbound.append(address)
+            raise OSError(f"test: no network ({address})")
+        return real_connect(self, address)
+
+    def no_subprocess(*args, **kwargs):
+        raise AssertionError(f"viser tried to run {args}")
+
+    monkeypatch.setattr(socket.socket, "connect", connect)
+    monkeypatch.setattr(subprocess, "Popen", no_subprocess)
+    monkeypatch.setattr(subprocess, "run", no_subprocess)
+    with viewing(nutarm.nut_arm(), nutarm.Scene.load(SCENES / "flange.toml")) as v:
+        with urllib.request.urlopen(v.url, timeout=10) as page:
+            html = page.read().decode()
+    bundled = Path(viser.__file__).parent / "client" / "build" / "index.html"
+    assert "<title>" in html and html.strip() == bundled.read_text().strip()
+    assert outbound == []
+
+
+def test_the_rotation_helpers_round_trip():
+    r = lie.rpy_to_rotation([0.3, -0.7, 1.9])
+    t = np.eye(4)
+    t[:3, :3] = r
+
+    class Node:
+        pass
+
+    from nutarm.viewer.poses import place
+
+    n = Node()
+    place(n, t)
+    np.testing.assert_allclose(pose_of(n), t, atol=1e-12)
+    assert abs(n.wxyz[0]) == pytest.approx(math.cos(math.acos((np.trace(r) - 1) / 2) / 2))
