@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from viewer_helpers import UR5, urdf_arm, viewing
+from viewer_helpers import PANDA, UR5, urdf_arm, viewing
 
 import nutarm
 from nutarm import lie
@@ -66,9 +66,12 @@ def test_setting_q_moves_every_link_node_to_fk(flange):
                 assert shown == pytest.approx(q[i] if kind == "prismatic" else math.degrees(q[i]))
 
 
-def test_urdf_arm_without_geometry_is_a_stick_figure_through_the_joints():
-    ur5 = urdf_arm(UR5)
+@pytest.mark.parametrize("which", [UR5, PANDA], ids=["ur5", "panda"])
+def test_urdf_arm_without_geometry_is_a_stick_figure_through_the_joints(which):
+    ur5 = urdf_arm(which)
     with viewing(ur5) as v:
+        lo, hi = ur5.limits.T
+        assert np.all(v.q >= lo) and np.all(v.q <= hi)  # starts within the limits
         q = random_q(ur5, 1, seed=3)[0]
         v.q = q
         frames = ur5.fk_frames(q)
@@ -183,8 +186,7 @@ def test_task_efforts_are_the_transposed_jacobian_times_the_nut_wrench(flange):
     with viewing(arm, flange) as v:
         v.q = [0.1, 0.3, 0.5, -0.3]
         assert not np.any(v.readout.task)
-        v._nut = nut
-        v.q = [0.1, 0.3, 0.5, -0.3]
+        v.select_nut(nut.name)
         jac = arm.jacobian(v.q, "world")
         np.testing.assert_allclose(v.readout.task, jac.T @ f, atol=1e-12)
         np.testing.assert_allclose(v.readout.gravity, arm.gravity_torques(v.q), atol=1e-12)

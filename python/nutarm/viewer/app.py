@@ -46,6 +46,7 @@ class Viewer:
         self.server = viser.ViserServer(host=host, port=0 if port is None else port, verbose=False)
         self.server.scene.set_up_direction("+z")
         self.server.gui.configure_theme(control_width="large", show_share_button=False)
+        self.server.gui.main_panel.dock_right()  # the 3-D view then keeps the rest
         self.robot_nodes = RobotNodes(self.server.scene, robot)
         self.scene_nodes = SceneNodes(self.server.scene, self.scene)
         if not any(o["type"] == "plane" for o in self.scene.obstacles):
@@ -131,12 +132,17 @@ class Viewer:
                 "nut (task wrench)", ["none", *names], initial_value="none"
             )
 
-        @pick.on_update
-        def _(_event) -> None:
-            with self._lock:
-                self._nut = None if pick.value == "none" else self.scene.nut(pick.value)
-                self.scene_nodes.select(None if self._nut is None else self._nut.name)
-                self._show(self.readout.q)
+        pick.on_update(lambda _e: self.select_nut(None if pick.value == "none" else pick.value))
+        self._pick = pick
+
+    def select_nut(self, name: str | None) -> None:
+        """Adds the named nut's task wrench to the efforts (None: gravity alone)."""
+        with self._lock:
+            self._nut = None if name is None else self.scene.nut(name)
+            self.scene_nodes.select(name)
+            if getattr(self, "_pick", None) is not None and self._pick.value != (name or "none"):
+                self._pick.value = name or "none"
+            self._show(self.readout.q)
 
     def _add_save_button(self) -> None:
         button = self.server.gui.add_button("Save posture and screenshot")

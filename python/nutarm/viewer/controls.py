@@ -46,8 +46,9 @@ class JointControls:
                 lo, hi = slider_range(robot, i)
                 unit = "m" if kind == "prismatic" else "deg"
                 step = 0.001 if kind == "prismatic" else 0.1
-                slider = gui.add_slider(f"{name} ({unit})", lo, hi, step, 0.0)
-                field = gui.add_number(f"{name} = ", 0.0, min=lo, max=hi, step=step)
+                start = min(max(0.0, lo), hi)  # the viewer starts at q = 0 within the limits
+                slider = gui.add_slider(f"{name} ({unit})", lo, hi, step, start)
+                field = gui.add_number(f"{name} = ", start, min=lo, max=hi, step=step)
                 slider.on_update(self._moved(i, slider))
                 field.on_update(self._moved(i, field))
                 self.sliders.append(slider)

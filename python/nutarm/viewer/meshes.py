@@ -91,11 +91,12 @@ def z_to(d: np.ndarray) -> np.ndarray:
 
 
 def plane(normal) -> tuple[np.ndarray, np.ndarray]:
-    """The boundary of a half-space as a square, both sides drawn."""
+    """The boundary of a half-space as a square facing out of it (drawn double-sided: a
+    second, reversed copy of the faces would cancel the vertex normals and light it black)."""
     r = z_to(np.asarray(normal, float))
     s = PLANE_HALF_SIZE
     v = np.array([[-s, -s, 0], [s, -s, 0], [s, s, 0], [-s, s, 0]], float) @ r.T
-    return v, np.array([[0, 1, 2], [0, 2, 3], [0, 2, 1], [0, 3, 2]])
+    return v, np.array([[0, 1, 2], [0, 2, 3]])
 
 
 def convex_hull(points) -> tuple[np.ndarray, np.ndarray]:

@@ -10,6 +10,7 @@ from nutarm.viewer import meshes
 from nutarm.viewer.poses import place
 
 OBSTACLE_COLOR = (150, 160, 175)
+PLANE_COLOR = (215, 220, 226)
 NUT_COLOR = (200, 170, 40)
 SELECTED_NUT_COLOR = (40, 170, 90)
 AXIS_COLOR = (192, 57, 43)
@@ -37,8 +38,8 @@ class SceneNodes:
             v, f = meshes.shape_mesh(o)
             plane = o["type"] == "plane"
             m = scene_api.add_mesh_simple(
-                f"/scene/{o['name']}", v, f, color=OBSTACLE_COLOR,
-                opacity=0.35 if plane else 0.8, side="double" if plane else "front",
+                f"/scene/{o['name']}", v, f, color=PLANE_COLOR if plane else OBSTACLE_COLOR,
+                opacity=0.6 if plane else 0.85, side="double" if plane else "front",
             )  # fmt: skip
             place(m, np.asarray(o["pose"]))
             self.obstacles.append(m)
@@ -52,16 +53,19 @@ class SceneNodes:
             )
             axis = np.array([[[0, 0, -BOLT_OUT / 2], [0, 0, BOLT_OUT]]], np.float32)
             scene_api.add_line_segments(f"/nuts/{n.name}/axis", axis, AXIS_COLOR, thickness=0.004)
-            scene_api.add_label(f"/nuts/{n.name}/label", n.name, position=(0, 0, BOLT_OUT))
-            self.nuts[n.name] = hexagon
+            label = scene_api.add_label(
+                f"/nuts/{n.name}/label", n.name, position=(0, 0, BOLT_OUT), visible=False
+            )
+            self.nuts[n.name] = (hexagon, label)
         self.witness = scene_api.add_line_segments(
-            "/witness", np.zeros((1, 2, 3), np.float32), WITNESS_COLOR, thickness=0.006,
+            "/witness", np.zeros((1, 2, 3), np.float32), WITNESS_COLOR, thickness=0.012,
             visible=False,
         )  # fmt: skip
 
     def select(self, name: str | None) -> None:
-        for n, hexagon in self.nuts.items():
+        for n, (hexagon, label) in self.nuts.items():
             hexagon.color = SELECTED_NUT_COLOR if n == name else NUT_COLOR
+            label.visible = n == name
 
     def show_witness(self, pair: tuple[np.ndarray, np.ndarray] | None) -> None:
         if pair is None:

@@ -1,0 +1,72 @@
+"""`nutarm view` starts and serves its page for the nut arm in every shipped scene and for
+URDF arms (UR5, Panda); bad flags are usage errors."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import threading
+import urllib.request
+from pathlib import Path
+
+import pytest
+from viewer_helpers import PANDA, UR5, robots
+
+from nutarm.cli import build_parser, main
+
+SCENES = sorted((Path(__file__).resolve().parent.parent / "scenes").glob("*.toml"))
+
+
+def serve_once(argv: list[str]) -> str:
+    """Runs `nutarm view ARGV --no-browser`, fetches its page, stops it; the page's text."""
+    from nutarm.cli import view
+
+    args = build_parser().parse_args(["view", "--no-browser", *argv])
+    stop = threading.Event()
+    out = io.StringIO()
+    result: dict = {}
+
+    def serve() -> None:
+        with contextlib.redirect_stdout(out):
+            result["code"] = view.run(args, stop)
+
+    t = threading.Thread(target=serve)
+    t.start()
+    try:
+        for _ in range(200):
+            if "serving http" in out.getvalue():
+                break
+            t.join(0.05)
+        line = next(x for x in out.getvalue().splitlines() if x.startswith("nutarm view:"))
+        url = line.split("serving ")[1].split()[0]
+        assert url.startswith("http://127.0.0.1:")
+        with urllib.request.urlopen(url, timeout=10) as page:
+            return page.read().decode()
+    finally:
+        stop.set()
+        t.join(10)
+        assert result.get("code") == 0
+
+
+@pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
+def test_view_serves_the_nut_arm_in_each_scene(scene):
+    assert "<html" in serve_once(["--scene", str(scene)]).lower()
+
+
+@pytest.mark.parametrize("which", [UR5, PANDA], ids=["ur5", "panda"])
+def test_view_serves_a_urdf_arm(which):
+    path, tip = which
+    assert "<html" in serve_once(["--model", str(robots() / path), "--tip", tip]).lower()
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--port", "70000"], "between 0 and 65535"),
+        (["--tip", "tool0"], "--base and --tip"),
+    ],
+)
+def test_bad_flags_are_usage_errors(argv, message, capsys):
+    assert main(["view", "--no-browser", *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "usage: nutarm view" in err
