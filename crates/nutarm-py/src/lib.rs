@@ -11,6 +11,7 @@ mod kinematics;
 mod lie;
 mod robot;
 mod scene;
+mod task;
 mod urdf;
 
 use pyo3::prelude::*;
@@ -23,6 +24,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scene::Scene>()?;
     m.add_class::<scene::Nut>()?;
     lie::register(m)?;
+    m.add_class::<task::TaskResult>()?;
+    m.add_class::<task::TaskCandidate>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     Ok(())
 }
