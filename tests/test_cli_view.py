@@ -14,7 +14,8 @@ from viewer_helpers import PANDA, UR5, robots
 
 from nutarm.cli import build_parser, main
 
-SCENES = sorted((Path(__file__).resolve().parent.parent / "scenes").glob("*.toml"))
+ROOT = Path(__file__).resolve().parent.parent / "scenes"
+SCENES = sorted(p for p in ROOT.rglob("*.toml") if "bad" not in p.relative_to(ROOT).parts)
 
 
 def serve_once(argv: list[str]) -> str:
@@ -48,7 +49,7 @@ def serve_once(argv: list[str]) -> str:
         assert result.get("code") == 0
 
 
-@pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
+@pytest.mark.parametrize("scene", SCENES, ids=[str(s.relative_to(ROOT)) for s in SCENES])
 def test_view_serves_the_nut_arm_in_each_scene(scene):
     assert "<html" in serve_once(["--scene", str(scene)]).lower()
 

@@ -305,3 +305,29 @@ def test_the_rotation_helpers_round_trip():
     place(n, t)
     np.testing.assert_allclose(pose_of(n), t, atol=1e-12)
     assert abs(n.wxyz[0]) == pytest.approx(math.cos(math.acos((np.trace(r) - 1) / 2) / 2))
+
+
+def test_picking_a_nut_checks_the_task_poses_the_arm_and_lists_candidates(flange):
+    arm = nutarm.nut_arm(efforts=[20, 20, 50, 5])
+    nut = flange.nuts[0]
+    with viewing(arm, flange) as v:
+        v.task.pick.value = nut.name  # what the browser's dropdown does
+        assert v._nut is not None and v._nut.name == nut.name
+        result = v.task.check_task()
+        want = arm.check_task(flange, nut.name)
+        np.testing.assert_array_equal(v.q, want.q)
+        for i, c in enumerate(want.candidates):
+            assert f"| {i} | {c.label} |" in v.task.table.content
+        for reason in want.reasons:
+            assert reason in v.task.table.content
+        # The viewer's efforts at the chosen posture are the task check's (gravity + JᵀF).
+        np.testing.assert_allclose(v.readout.effort, result.efforts, rtol=1e-12, atol=1e-12)
+        # Another candidate, picked in its dropdown, poses the arm there.
+        v.task.candidate.value = v.task.candidate.options[-1]
+        np.testing.assert_array_equal(v.q, want.candidates[-1].q)
+
+
+def test_checking_without_a_nut_asks_for_one(flange):
+    with viewing(nutarm.nut_arm(), flange) as v:
+        assert v.task.check_task() is None
+        assert "Pick a nut" in v.task.table.content

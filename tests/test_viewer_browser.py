@@ -59,6 +59,8 @@ def test_the_page_draws_the_arm_and_its_slider_moves_the_robot(tmp_path):
     scene = nutarm.Scene.load(SCENES / "flange.toml")
     with viewing(arm, scene) as v, sync_playwright() as p:
         v.q = [0.05, 0.35, 0.6, -0.35]
+        v.task.pick.value = scene.nuts[0].name  # the picture shows a task check's posture
+        assert v.task.check_task() is not None
         browser = p.chromium.launch(executable_path=executable, args=FLAGS)
         try:
             page = browser.new_page(viewport=VIEWPORT)

@@ -18,6 +18,7 @@ from nutarm.viewer.poses import place, pose_of
 from nutarm.viewer.readout import evaluate, nut_wrench
 from nutarm.viewer.robot_nodes import RobotNodes
 from nutarm.viewer.scene_nodes import SceneNodes
+from nutarm.viewer.task_panel import NONE, TaskPanel
 
 LOOPBACK = "127.0.0.1"
 
@@ -124,24 +125,22 @@ class Viewer:
         camera.position = (-0.2 * reach, -1.7 * reach, 1.0 * reach)
 
     def _add_nut_picker(self) -> None:
-        names = [n.name for n in self.scene.nuts]
-        if not names:
-            return
-        with self.server.gui.add_folder("Nut"):
-            pick = self.server.gui.add_dropdown(
-                "nut (task wrench)", ["none", *names], initial_value="none"
+        self.task = None
+        if self.scene.nuts:
+            self.task = TaskPanel(
+                self.server.gui, self.robot, self.scene, self.select_nut, self._pose_at
             )
 
-        pick.on_update(lambda _e: self.select_nut(None if pick.value == "none" else pick.value))
-        self._pick = pick
+    def _pose_at(self, q: np.ndarray) -> None:
+        self.q = q
 
     def select_nut(self, name: str | None) -> None:
         """Adds the named nut's task wrench to the efforts (None: gravity alone)."""
         with self._lock:
             self._nut = None if name is None else self.scene.nut(name)
             self.scene_nodes.select(name)
-            if getattr(self, "_pick", None) is not None and self._pick.value != (name or "none"):
-                self._pick.value = name or "none"
+            if self.task is not None and self.task.pick.value != (name or NONE):
+                self.task.pick.value = name or NONE
             self._show(self.readout.q)
 
     def _add_save_button(self) -> None:
