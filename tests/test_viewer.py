@@ -331,3 +331,50 @@ def test_checking_without_a_nut_asks_for_one(flange):
     with viewing(nutarm.nut_arm(), flange) as v:
         assert v.task.check_task() is None
         assert "Pick a nut" in v.task.table.content
+
+
+def test_the_reach_envelope_is_within_the_arms_outer_reach():
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        assert v.envelope.cloud is None  # computed on demand only
+        v.envelope.toggle.value = True
+        points = np.asarray(v.envelope.cloud.points, float)
+    # Shoulder at (0, 0, L0); the farthest tool point is L1 + the slide's 1 m + L3 away.
+    reach = np.linalg.norm(points - [0, 0, 0.5], axis=1)
+    assert reach.max() <= 1.1 + 1.0 + 0.5 + 1e-6
+    assert reach.max() > 2.4  # 20,000 samples come near it
+    assert len(points) == 20_000
+
+
+def test_a_gizmo_drag_follows_and_the_release_snaps_the_gizmo_to_the_tool():
+    from types import SimpleNamespace
+
+    from nutarm.viewer.poses import place
+
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.q = [0.3, 0.4, 0.5, -0.5]
+        target = arm.fk([0.35, 0.45, 0.55, -0.45])
+        place(v.gizmo, target)  # the browser moved it
+        v._dragged(SimpleNamespace(phase="update"))
+        np.testing.assert_allclose(arm.fk(v.q)[:3, 3], target[:3, 3], atol=1e-9)
+        far = target.copy()
+        far[:3, 3] = [4.0, 0, 0]
+        place(v.gizmo, far)
+        v._dragged(SimpleNamespace(phase="update"))
+        v._dragged(SimpleNamespace(phase="end"))
+        np.testing.assert_allclose(pose_of(v.gizmo), arm.fk(v.q), atol=TOL)
+
+
+def test_save_writes_the_posture(tmp_path):
+    import json
+
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.save_dir = tmp_path
+        v.q = [0.1, 0.2, 0.3, 0.4]
+        (path,) = v.save()  # no browser client: the posture alone
+        saved = json.loads(path.read_text())
+    assert saved["q"] == pytest.approx([0.1, 0.2, 0.3, 0.4])
+    assert saved["units"] == ["rad", "rad", "m", "rad"]
+    np.testing.assert_allclose(saved["tool"], arm.fk([0.1, 0.2, 0.3, 0.4]), atol=1e-12)

@@ -94,6 +94,14 @@ def test_the_page_draws_the_arm_and_its_slider_moves_the_robot(tmp_path):
             moved = pose_of(v.robot_nodes.links[1])
             assert not np.allclose(moved, before_pose)
             np.testing.assert_allclose(moved, arm.fk(v.q, link="link1"), atol=1e-9)
+
+            # The save button's work: the posture and the browser's render of it.
+            v.save_dir = tmp_path / "saved"
+            (client,) = v.server.get_clients().values()
+            posture, render = v.save(client=client)
+            assert posture.exists()
+            pixels = matplotlib.image.imread(render)[..., :3]
+            assert pixels.shape[:2] == (720, 1080) and (pixels * 255).mean(axis=2).var() > 1
         finally:
             browser.close()
     keep = os.environ.get("NUTARM_VIEWER_SCREENSHOT")

@@ -12,6 +12,7 @@ import numpy as np
 
 import nutarm
 from nutarm.viewer.controls import JointControls, StatusPanel
+from nutarm.viewer.envelope import Envelope
 from nutarm.viewer.follow import Follower
 from nutarm.viewer.plan import plan_samples, posture_at
 from nutarm.viewer.poses import place, pose_of
@@ -55,6 +56,7 @@ class Viewer:
         self.joints = JointControls(self.server.gui, robot, self._set_from_controls)
         self.status = StatusPanel(self.server.gui, robot)
         self._add_nut_picker()
+        self.envelope = Envelope(self.server.gui, self.server.scene, robot)
         self._add_save_button()
         self.gizmo = self.server.scene.add_transform_controls("/target", scale=0.3)
         self.gizmo.on_update(self._dragged)
