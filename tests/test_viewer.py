@@ -283,6 +283,7 @@ def test_serves_its_bundled_client_without_the_network(monkeypatch):
     monkeypatch.setattr(socket.socket, "connect", connect)
     monkeypatch.setattr(subprocess, "Popen", no_subprocess)
     monkeypatch.setattr(subprocess, "run", no_subprocess)
+    monkeypatch.setattr(viser.ViserServer, "request_share_url", no_subprocess)
     with viewing(nutarm.nut_arm(), nutarm.Scene.load(SCENES / "flange.toml")) as v:
         with urllib.request.urlopen(v.url, timeout=10) as page:
             html = page.read().decode()

@@ -26,9 +26,7 @@ def urdf_arm(which: tuple[str, str]) -> nutarm.Robot:
 
 @contextlib.contextmanager
 def viewing(robot, scene=None, **kwargs):
-    from nutarm.viewer import view
-
-    v = view(robot, scene, open_browser=False, **kwargs)
+    v = nutarm.view(robot, scene, open_browser=False, **kwargs)
     try:
         yield v
     finally:

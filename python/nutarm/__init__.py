@@ -44,9 +44,12 @@ __all__ = [
     "Robot",
     "Scene",
     "ShapeError",
+    "Viewer",
     "TaskCandidate",
     "TaskResult",
     "nut_arm",
+    "view",
 ]
 
 from nutarm import lie, models  # noqa: E402, F401  (submodules; they need the names above)
+from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)
