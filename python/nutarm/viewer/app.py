@@ -90,10 +90,11 @@ class Viewer:
     def _show(self, q: np.ndarray) -> None:
         wrench = nut_wrench(self._nut) if self._nut is not None else None
         self.readout = evaluate(self.robot, self.scene, q, wrench, self.geometry)
-        self.robot_nodes.update(self.readout)
-        self.scene_nodes.show_witness(self.readout.witness if len(self.scene) else None)
-        self.joints.show(q)
-        self.status.show(self.readout)
+        with self.server.atomic():  # the browser draws the whole arm moved, never half
+            self.robot_nodes.update(self.readout)
+            self.scene_nodes.show_witness(self.readout.witness if len(self.scene) else None)
+            self.joints.show(q)
+            self.status.show(self.readout)
 
     def _set_from_controls(self, q: np.ndarray) -> None:
         with self._lock:
