@@ -257,9 +257,20 @@ impl Robot {
         seeds: usize,
         method: &str,
     ) -> PyResult<TaskResult> {
-        let opts = task_options(self, tool_axis, gravity, resolution, self_collision, check_base, seeds, method)?;
+        let opts = task_options(
+            self,
+            tool_axis,
+            gravity,
+            resolution,
+            self_collision,
+            check_base,
+            seeds,
+            method,
+        )?;
         let (nut, g) = (nut_arg(scene, nut)?, self.collision_geometry()?);
-        let r = py.detach(|| task::check_task(&self.model, g, &scene.scene, &nut, &opts)).or_py()?;
+        let r = py
+            .detach(|| task::check_task(&self.model, g, &scene.scene, &nut, &opts))
+            .or_py()?;
         TaskResult::build(py, &r)
     }
 
@@ -290,19 +301,34 @@ impl Robot {
         seeds: usize,
         method: &str,
     ) -> PyResult<Vec<TaskResult>> {
-        let opts = task_options(self, tool_axis, gravity, resolution, self_collision, check_base, seeds, method)?;
+        let opts = task_options(
+            self,
+            tool_axis,
+            gravity,
+            resolution,
+            self_collision,
+            check_base,
+            seeds,
+            method,
+        )?;
         let list = match (nuts, positions, axes) {
-            (Some(n), None, None) => n.iter().map(|n| nut_arg(scene, n)).collect::<PyResult<_>>()?,
+            (Some(n), None, None) => n
+                .iter()
+                .map(|n| nut_arg(scene, n))
+                .collect::<PyResult<_>>()?,
             (None, Some(p), Some(a)) => arrays(&p, &a, [torque, push, tolerance, standoff, seat])?,
             (None, None, None) => scene.scene.nuts().to_vec(),
             _ => {
                 return Err(to_py(Error::InvalidArgument(
-                    "give nuts, or positions and axes together, or neither (the scene's nuts)".into(),
+                    "give nuts, or positions and axes together, or neither (the scene's nuts)"
+                        .into(),
                 )))
             }
         };
         let g = self.collision_geometry()?;
-        let rs = py.detach(|| task::check_tasks(&self.model, g, &scene.scene, &list, &opts)).or_py()?;
+        let rs = py
+            .detach(|| task::check_tasks(&self.model, g, &scene.scene, &list, &opts))
+            .or_py()?;
         rs.iter().map(|r| TaskResult::build(py, r)).collect()
     }
 }
