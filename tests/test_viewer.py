@@ -343,8 +343,8 @@ def test_the_reach_envelope_is_within_the_arms_outer_reach():
     # Shoulder at (0, 0, L0); the farthest tool point is L1 + the slide's 1 m + L3 away.
     reach = np.linalg.norm(points - [0, 0, 0.5], axis=1)
     assert reach.max() <= 1.1 + 1.0 + 0.5 + 1e-6
-    assert reach.max() > 2.4  # 20,000 samples come near it
-    assert len(points) == 20_000
+    assert reach.max() > 2.4  # 10,000 samples come near it
+    assert len(points) == 10_000
 
 
 def test_a_gizmo_drag_follows_and_the_release_snaps_the_gizmo_to_the_tool():

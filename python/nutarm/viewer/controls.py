@@ -80,7 +80,7 @@ class JointControls:
                 lo, hi = slider_range(self.robot, i)
                 v = float(np.clip(q[i] * joint_scale(kind), lo, hi))
                 self.sliders[i].value = v
-                self.fields[i].value = round(v, 6)
+                self.fields[i].value = round(v, 3)
         finally:
             self._syncing = False
 

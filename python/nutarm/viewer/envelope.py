@@ -8,7 +8,7 @@ import numpy as np
 import nutarm
 from nutarm.viewer.controls import joint_scale, slider_range
 
-SAMPLES = 20_000
+SAMPLES = 10_000
 ENVELOPE_COLOR = (90, 140, 220)
 
 
@@ -33,7 +33,12 @@ class Envelope:
         if visible and self.cloud is None:
             points = reach_points(self._robot).astype(np.float32)
             self.cloud = self._scene.add_point_cloud(
-                "/envelope", points, ENVELOPE_COLOR, point_size=0.01, precision="float32"
+                "/envelope",
+                points,
+                ENVELOPE_COLOR,
+                point_size=0.006,
+                point_shape="circle",
+                precision="float32",
             )
         if self.cloud is not None:
             self.cloud.visible = visible
