@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent / "scenes"
 SCENES = sorted(p for p in ROOT.rglob("*.toml") if "bad" not in p.relative_to(ROOT).parts)
 
 
-def serve_once(argv: list[str]) -> str:
+def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:") -> str:
     """Runs `nutarm view ARGV --no-browser`, fetches its page, stops it; the page's text."""
     from nutarm.cli import view
 
@@ -40,7 +40,7 @@ def serve_once(argv: list[str]) -> str:
             t.join(0.05)
         line = next(x for x in out.getvalue().splitlines() if x.startswith("nutarm view:"))
         url = line.split("serving ")[1].split()[0]
-        assert url.startswith("http://127.0.0.1:")
+        assert url.startswith(url_prefix)
         with urllib.request.urlopen(url, timeout=10) as page:
             return page.read().decode()
     finally:
@@ -71,3 +71,10 @@ def test_bad_flags_are_usage_errors(argv, message, capsys):
     assert main(["view", "--no-browser", *argv]) == 2
     err = capsys.readouterr().err
     assert message in err and "usage: nutarm view" in err
+
+
+def test_another_host_is_bound_when_asked_and_warned_about(capsys):
+    # 127.0.0.2 is still this machine (all of 127/8 is), so the test exposes nothing.
+    page = serve_once(["--host", "127.0.0.2"], url_prefix="http://127.0.0.2:")
+    assert "<html" in page.lower()
+    assert "not only this machine" in capsys.readouterr().err

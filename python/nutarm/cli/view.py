@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import threading
 
 from nutarm.cli.common import UsageError, add_command, add_model_option, load_robot
@@ -40,6 +41,8 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
     scene = nutarm.Scene.load(args.scene) if args.scene else None
     viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host)
     print(f"nutarm view: serving {viewer.url} (Ctrl-C stops)", flush=True)
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"nutarm view: warning: bound to {args.host}, not only this machine", file=sys.stderr)
     try:
         (stop or threading.Event()).wait()
     except KeyboardInterrupt:
