@@ -356,7 +356,7 @@ impl Placed<'_> {
                 let p2 = a.project_point(&self.pose, q, true).point;
                 let q2 = b.project_point(&other.pose, p2, true).point;
                 let d2 = (q2 - p2).length();
-                if !(d2 < d) {
+                if d2.is_nan() || d2 >= d {
                     break;
                 }
                 let gain = d - d2;
