@@ -78,3 +78,14 @@ def test_another_host_is_bound_when_asked_and_warned_about(capsys):
     page = serve_once(["--host", "127.0.0.2"], url_prefix="http://127.0.0.2:")
     assert "<html" in page.lower()
     assert "not only this machine" in capsys.readouterr().err
+
+
+def test_every_command_reports_usage_errors_with_its_own_usage():
+    """Each subcommand is made by `add_command`, which keeps its parser for `UsageError`s
+    (a command made otherwise would print a traceback instead)."""
+    import argparse
+
+    parser = build_parser()
+    (sub,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    for name, p in sub.choices.items():
+        assert p.get_default("parser") is p, name

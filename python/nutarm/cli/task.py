@@ -12,11 +12,18 @@ from pathlib import Path
 import numpy as np
 
 import nutarm
-from nutarm.cli.common import add_model_option, add_output_options, load_robot, print_json, table
+from nutarm.cli.common import (
+    add_command,
+    add_model_option,
+    add_output_options,
+    load_robot,
+    print_json,
+    table,
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("task", help="can the arm tighten the scene's nuts, and how")
+    p = add_command(sub, "task", help="can the arm tighten the scene's nuts, and how")
     p.add_argument("scene", metavar="SCENE", help="a TOML scene file with [[nut]] entries")
     p.add_argument("--nut", metavar="NAME", help="only this nut")
     p.add_argument("--out", metavar="DIR", help="write DIR/task.html with the pictures")
