@@ -73,10 +73,12 @@ class CoalWorld:
         ]
         self.scene_shapes = [i for i, s in enumerate(self.shapes) if check_base or s["link"] != 0]
         # coal's GJK stops at 1e-6 by default, the size of the tolerance checked:
-        # tighter, so that its own error does not decide the comparison.
+        # tighter, so that its own error does not decide the comparison. Not 1e-12:
+        # there coal 3.0.3 sometimes returns points off the shapes (a column–slider
+        # pair at 0.037 m where both it at 1e-9 and nutarm find 0.387 m).
         self.request = coal.DistanceRequest()
-        self.request.gjk_tolerance = 1e-12
-        self.request.epa_tolerance = 1e-12
+        self.request.gjk_tolerance = 1e-9
+        self.request.epa_tolerance = 1e-9
 
     def placed_robot(self, q: np.ndarray) -> list[tuple[object, coal.Transform3s]]:
         frames = self.robot.fk_frames(q, limits="ignore")

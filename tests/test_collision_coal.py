@@ -11,6 +11,7 @@ another count.
 from __future__ import annotations
 
 import os
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -71,7 +72,7 @@ def arm():
 )
 def test_minimum_distance_and_verdict_match_coal(arm, name, scene, count):
     world = coal_scene.CoalWorld(arm, scene)
-    rng = np.random.default_rng(abs(hash(name)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(name.encode()))
     q = rng.uniform(*arm.limits.T, size=(count, 4))
     d = arm.distance(q, scene)
     hit = arm.collides(q, scene)

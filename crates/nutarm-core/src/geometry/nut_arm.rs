@@ -101,13 +101,10 @@ pub fn nut_arm_geometry(
     let [lo, hi] = model.joints()[2].limits;
     let travel = if (hi - lo).is_finite() { hi - lo } else { l1 };
     let gap = radii.forearm + 0.01;
-    let forearm_end = l1 + l3 - radii.socket_length;
-    if forearm_end <= l1 {
-        return Err(Error::Model(format!(
-            "radii['socket_length'] = {} leaves no forearm: L3 = {l3} must exceed it",
-            radii.socket_length
-        )));
-    }
+    // Arms shorter than the default parts (other lengths, other units) keep what fits:
+    // the socket takes at most L3, the forearm the rest.
+    let socket_length = radii.socket_length.min(l3);
+    let forearm_end = l1 + l3 - socket_length;
     // (name, link, pose at home in the base frame, shape)
     let mut parts = Vec::new();
     if l0 > 0.0 {
@@ -126,10 +123,14 @@ pub fn nut_arm_geometry(
         let (pose, slider) = along_boom(l1 - travel, l1, l0, radii.slider);
         parts.push(("slider", 3, pose, slider));
     }
-    let (pose, forearm) = along_boom(l1, forearm_end, l0, radii.forearm);
-    parts.push(("forearm", 4, pose, forearm));
-    let (pose, socket) = along_boom(forearm_end, l1 + l3, l0, radii.socket);
-    parts.push(("socket", 4, pose, socket));
+    if forearm_end > l1 {
+        let (pose, forearm) = along_boom(l1, forearm_end, l0, radii.forearm);
+        parts.push(("forearm", 4, pose, forearm));
+    }
+    if socket_length > 0.0 {
+        let (pose, socket) = along_boom(forearm_end, l1 + l3, l0, radii.socket);
+        parts.push(("socket", 4, pose, socket));
+    }
 
     let mut frames = Vec::new();
     RobotGeometry::link_frames(model, &[0.0; 4], &mut frames);
