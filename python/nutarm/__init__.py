@@ -48,11 +48,14 @@ __all__ = [
     "Robot",
     "Scene",
     "ShapeError",
+    "Viewer",
     "TaskCandidate",
     "TaskResult",
     "nut_arm",
+    "view",
 ]
 
 from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they need the names above)
 
 Robot.plan = motion.plan  # type: ignore[attr-defined]
+from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)

@@ -27,10 +27,25 @@ from nutarm.cli import (
     size,
     statics,
     task,
+    view,
 )
 from nutarm.cli.common import Parser, UsageError
 
-COMMANDS = [fk, jacobian, statics, ik, report, check, collide, scene, task, plan, size, design]
+COMMANDS = [
+    fk,
+    jacobian,
+    statics,
+    ik,
+    report,
+    check,
+    collide,
+    scene,
+    task,
+    plan,
+    size,
+    design,
+    view,
+]
 
 SIGPIPE_STATUS = 128 + 13
 """What a shell reports for a tool stopped by SIGPIPE (`... | head`)."""
