@@ -1,5 +1,5 @@
 //! The one door to parry3d-f64: every other module speaks `Shape` and `Se3`, so a new
-//! parry minor (its API moves) touches this file only.
+//! parry minor (its API moves) touches this module only.
 //!
 //! Conventions kept here: parry's cylinder runs along y, ours along z (a fixed quarter
 //! turn about x); a half-space has no bounds, so the broad phase keeps half-spaces
@@ -12,6 +12,10 @@ use parry3d_f64::math::{Mat3, Pose, Rot3, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, TraversalAction};
 use parry3d_f64::query::{self, ClosestPoints};
 use parry3d_f64::shape::SharedShape;
+
+mod capsules;
+
+use capsules::{hulls, Capsule};
 
 use super::shape::{Shape, ShapeProblem};
 use crate::lie::{Se3, Vec3};
@@ -127,116 +131,6 @@ impl Collider {
             p *= *local;
         }
         p
-    }
-}
-
-/// The points within `r` of the segment a–b.
-#[derive(Clone, Copy, Debug)]
-struct Capsule {
-    a: Vector,
-    b: Vector,
-    r: f64,
-}
-
-impl Capsule {
-    fn ball(c: Vector, r: f64) -> Capsule {
-        Capsule { a: c, b: c, r }
-    }
-
-    fn moved(&self, at: &Se3) -> Capsule {
-        let m = |p: Vector| vector(at.act_point(vec3(p)));
-        Capsule {
-            a: m(self.a),
-            b: m(self.b),
-            r: self.r,
-        }
-    }
-
-    /// The distance between the capsules (negative when they overlap).
-    fn gap(&self, other: &Capsule) -> f64 {
-        segment_distance(self.a, self.b, other.a, other.b) - self.r - other.r
-    }
-}
-
-/// The distance between segments p1–q1 and p2–q2 (Ericson, *Real-Time Collision
-/// Detection*, 5.1.9), degenerate segments included.
-fn segment_distance(p1: Vector, q1: Vector, p2: Vector, q2: Vector) -> f64 {
-    let (d1, d2, r) = (q1 - p1, q2 - p2, p1 - p2);
-    let (a, e, f) = (d1.dot(d1), d2.dot(d2), d2.dot(r));
-    const EPS: f64 = 1e-18;
-    let (s, t) = if a <= EPS && e <= EPS {
-        (0.0, 0.0)
-    } else if a <= EPS {
-        (0.0, (f / e).clamp(0.0, 1.0))
-    } else {
-        let c = d1.dot(r);
-        if e <= EPS {
-            ((-c / a).clamp(0.0, 1.0), 0.0)
-        } else {
-            let b = d1.dot(d2);
-            let denom = a * e - b * b;
-            let mut s = if denom > EPS {
-                ((b * f - c * e) / denom).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let mut t = (b * s + f) / e;
-            if t < 0.0 {
-                t = 0.0;
-                s = (-c / a).clamp(0.0, 1.0);
-            } else if t > 1.0 {
-                t = 1.0;
-                s = ((b - c) / a).clamp(0.0, 1.0);
-            }
-            (s, t)
-        }
-    };
-    ((p1 + d1 * s) - (p2 + d2 * t)).length()
-}
-
-/// A capsule around the shape and, where one is simple, a capsule inside it, in the
-/// owner's frame (a cylinder along z).
-fn hulls(shape: &Shape, compiled: &SharedShape) -> (Capsule, Option<Capsule>) {
-    let o = Vector::ZERO;
-    match shape {
-        Shape::Sphere { radius } => (Capsule::ball(o, *radius), Some(Capsule::ball(o, *radius))),
-        Shape::Capsule { a, b, radius } => {
-            let c = Capsule {
-                a: vector(*a),
-                b: vector(*b),
-                r: *radius,
-            };
-            (c, Some(c))
-        }
-        Shape::Cylinder { radius, length } => {
-            // Outside: the axis with the radius; inside: the axis shortened by the
-            // radius at each end (its caps stay within).
-            let h = length / 2.0;
-            let y = Vector::new(0.0, 0.0, h);
-            let outer = Capsule {
-                a: -y,
-                b: y,
-                r: *radius,
-            };
-            let hi = (h - radius).max(0.0);
-            let yi = Vector::new(0.0, 0.0, hi);
-            let r = radius.min(h);
-            (outer, Some(Capsule { a: -yi, b: yi, r }))
-        }
-        Shape::Box { size } => {
-            let half = vector(*size) / 2.0;
-            (
-                Capsule::ball(o, half.length()),
-                Some(Capsule::ball(o, half.min_element())),
-            )
-        }
-        _ => {
-            let aabb = compiled.compute_local_aabb();
-            (
-                Capsule::ball(aabb.center(), aabb.half_extents().length()),
-                None,
-            )
-        }
     }
 }
 
