@@ -3,39 +3,23 @@
 //! (rayon). `cargo bench -p nutarm-core --bench dynamics` prints medians of several
 //! repeats. Peers are compared from Python in `benchmarks/bench_dynamics.py`.
 
+mod common;
+
+use common::{median_seconds, REPEATS};
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use nutarm_core::algo::dynamics::batch::{inverse_dynamics_batch, PerRow};
 use nutarm_core::algo::{self, batch::Rows};
 use nutarm_core::build::{nut_arm, NutArmParams};
 
-const REPEATS: usize = 9;
 const MIN_REPEAT: Duration = Duration::from_millis(100);
 const G: [f64; 3] = [0.0, 0.0, -9.81];
 
 /// Median time of one call of `f` (ns), printed.
-fn time(name: &str, mut f: impl FnMut()) {
-    let mut calls = 1u32;
-    while {
-        let start = Instant::now();
-        (0..calls).for_each(|_| f());
-        start.elapsed() < MIN_REPEAT
-    } {
-        calls *= 2;
-    }
-    let mut ns: Vec<f64> = (0..REPEATS)
-        .map(|_| {
-            let start = Instant::now();
-            (0..calls).for_each(|_| f());
-            start.elapsed().as_secs_f64() * 1e9 / f64::from(calls)
-        })
-        .collect();
-    ns.sort_by(f64::total_cmp);
-    println!(
-        "{name:32} {:>14.1} ns  (median of {REPEATS})",
-        ns[REPEATS / 2]
-    );
+fn time(name: &str, f: impl FnMut()) {
+    let median = median_seconds(MIN_REPEAT, f) * 1e9;
+    println!("{name:32} {median:>14.1} ns  (median of {REPEATS})");
 }
 
 fn main() {

@@ -5,8 +5,11 @@
 //! median of several repeats; `cargo test` does not build it. Peers are compared from
 //! Python in `benchmarks/`.
 
+mod common;
+
+use common::{median_seconds, REPEATS};
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use nutarm_core::algo::ik::rrpr::{batch::RowSolution, RrprGeometry};
 use nutarm_core::algo::ik::{self, IkOptions, Target};
@@ -14,7 +17,6 @@ use nutarm_core::algo::{self, batch, Frame};
 use nutarm_core::build::{nut_arm, NutArmParams};
 use nutarm_core::Model;
 
-const REPEATS: usize = 9;
 /// Each repeat runs the call this long at least, so that the clock's resolution is
 /// negligible.
 const MIN_REPEAT: Duration = Duration::from_millis(100);
@@ -39,24 +41,8 @@ fn configs(model: &Model, rows: usize) -> Vec<f64> {
 }
 
 /// Median time of one call of `f` (ns), printed.
-fn time(name: &str, mut f: impl FnMut()) -> f64 {
-    let mut calls = 1u32;
-    while {
-        let start = Instant::now();
-        (0..calls).for_each(|_| f());
-        start.elapsed() < MIN_REPEAT
-    } {
-        calls *= 2;
-    }
-    let mut ns_per_call: Vec<f64> = (0..REPEATS)
-        .map(|_| {
-            let start = Instant::now();
-            (0..calls).for_each(|_| f());
-            start.elapsed().as_secs_f64() * 1e9 / f64::from(calls)
-        })
-        .collect();
-    ns_per_call.sort_by(f64::total_cmp);
-    let median = ns_per_call[REPEATS / 2];
+fn time(name: &str, f: impl FnMut()) -> f64 {
+    let median = median_seconds(MIN_REPEAT, f) * 1e9;
     println!("{name:32} {median:>14.1} ns  (median of {REPEATS})");
     median
 }

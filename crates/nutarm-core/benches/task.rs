@@ -6,6 +6,9 @@
 //! chain to panda_hand_tcp; the row is skipped without it.
 //! `cargo bench -p nutarm-core --bench task` prints medians of several repeats.
 
+mod common;
+
+use common::{median_seconds, REPEATS};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -18,32 +21,13 @@ use nutarm_core::scene::{parse_scene, Nut, Scene};
 use nutarm_core::task::{check_task, check_tasks, TaskOptions};
 use nutarm_core::Model;
 
-const REPEATS: usize = 9;
 const MIN_REPEAT: Duration = Duration::from_millis(200);
 
-/// Median time of one call of `f` (s), printed.
-fn time(name: &str, mut f: impl FnMut()) -> f64 {
-    let mut calls = 1u32;
-    while {
-        let start = Instant::now();
-        (0..calls).for_each(|_| f());
-        start.elapsed() < MIN_REPEAT
-    } {
-        calls *= 2;
-    }
-    let mut s: Vec<f64> = (0..REPEATS)
-        .map(|_| {
-            let start = Instant::now();
-            (0..calls).for_each(|_| f());
-            start.elapsed().as_secs_f64() / f64::from(calls)
-        })
-        .collect();
-    s.sort_by(f64::total_cmp);
-    println!(
-        "{name:52} {:>12.1} µs  (median of {REPEATS})",
-        s[REPEATS / 2] * 1e6
-    );
-    s[REPEATS / 2]
+/// Median time of one call of `f` (s), printed in µs.
+fn time(name: &str, f: impl FnMut()) -> f64 {
+    let median = median_seconds(MIN_REPEAT, f);
+    println!("{name:52} {:>12.1} µs  (median of {REPEATS})", median * 1e6);
+    median
 }
 
 /// A seeded generator of uniform numbers in [0, 1) (SplitMix64).
