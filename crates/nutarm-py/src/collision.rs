@@ -21,7 +21,8 @@ use nutarm_core::{Error, Model};
 
 use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
-use crate::scene::{shape_dict, Scene};
+use crate::scene::Scene;
+use crate::shapes::shape_dict;
 
 /// The nut arm with its collision geometry, `radii` overriding the defaults by name.
 pub fn with_nut_arm_geometry(

@@ -15,6 +15,7 @@ mod robot;
 mod robot_compare;
 mod robot_state;
 mod scene;
+mod shapes;
 mod task;
 mod urdf;
 

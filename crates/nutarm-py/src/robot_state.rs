@@ -13,7 +13,7 @@ use nutarm_core::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimit
 
 use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
-use crate::scene::{shape_dict, shape_from_state};
+use crate::shapes::{shape_dict, shape_from_state};
 
 /// One joint as plain values: (name, kind, helical pitch, placement as 16 row-major
 /// values, axis, limits).

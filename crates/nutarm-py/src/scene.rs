@@ -16,6 +16,7 @@ use nutarm_core::Error;
 
 use crate::build::read_pose;
 use crate::errors::{to_py, OrPy, ParseError};
+use crate::shapes::{shape_dict, shape_from_state};
 
 /// The largest scene or mesh file read: 64 MiB.
 const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
@@ -130,87 +131,6 @@ fn pose_arg(pose: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Se3> {
             Err(_) => read_pose(p, what),
         },
     }
-}
-
-fn shape_state<'py>(py: Python<'py>, shape: &Shape) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("type", shape.kind())?;
-    match shape {
-        Shape::Box { size } => d.set_item("size", size)?,
-        Shape::Sphere { radius } => d.set_item("radius", radius)?,
-        Shape::Cylinder { radius, length } => {
-            d.set_item("radius", radius)?;
-            d.set_item("length", length)?;
-        }
-        Shape::Capsule { a, b, radius } => {
-            d.set_item("a", a)?;
-            d.set_item("b", b)?;
-            d.set_item("radius", radius)?;
-        }
-        Shape::HalfSpace { normal } => d.set_item("normal", normal)?,
-        Shape::ConvexHull { points } => d.set_item("points", points)?,
-        Shape::Mesh {
-            vertices,
-            triangles,
-        } => {
-            d.set_item("vertices", vertices)?;
-            d.set_item("triangles", triangles)?;
-        }
-    }
-    Ok(d)
-}
-
-pub(crate) fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
-    let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {
-        d.get_item(k)?
-            .ok_or_else(|| to_py(Error::InvalidArgument(format!("a shape needs '{k}'"))))
-    };
-    let kind: String = get("type")?.extract()?;
-    Ok(match kind.as_str() {
-        "box" => Shape::Box {
-            size: get("size")?.extract()?,
-        },
-        "sphere" => Shape::Sphere {
-            radius: get("radius")?.extract()?,
-        },
-        "cylinder" => Shape::Cylinder {
-            radius: get("radius")?.extract()?,
-            length: get("length")?.extract()?,
-        },
-        "capsule" => Shape::Capsule {
-            a: get("a")?.extract()?,
-            b: get("b")?.extract()?,
-            radius: get("radius")?.extract()?,
-        },
-        "plane" => Shape::HalfSpace {
-            normal: get("normal")?.extract()?,
-        },
-        "convex" => Shape::ConvexHull {
-            points: get("points")?.extract()?,
-        },
-        "mesh" => Shape::Mesh {
-            vertices: get("vertices")?.extract()?,
-            triangles: get("triangles")?.extract()?,
-        },
-        other => {
-            return Err(to_py(Error::InvalidArgument(format!(
-                "unknown shape type '{other}'"
-            ))))
-        }
-    })
-}
-
-/// A shape's description for Python: its parameters and its pose as a 4×4 list.
-pub fn shape_dict<'py>(
-    py: Python<'py>,
-    name: &str,
-    shape: &Shape,
-    pose: &Se3,
-) -> PyResult<Bound<'py, PyDict>> {
-    let d = shape_state(py, shape)?;
-    d.set_item("name", name)?;
-    d.set_item("pose", pose.to_matrix())?;
-    Ok(d)
 }
 
 impl Scene {
