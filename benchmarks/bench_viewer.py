@@ -1,6 +1,7 @@
 """The viewer's drag update: how long nutarm's calls take per gizmo move (closed-form IK
 from the current posture, then FK of every link, collision, distance with witness points,
-gravity and task efforts), for the nut arm in the shipped scenes. The issue's target is
+gravity and task efforts; with the scene's first nut selected, the task check's
+collision verdict at its seat), for the nut arm in the shipped scenes. The issue's target is
 under 1 ms. Medians and 95th percentiles over a smooth drag path; `--n` moves per scene.
 With viser installed, also the whole server-side update (nutarm + viser's messages)."""
 
@@ -14,7 +15,7 @@ import numpy as np
 
 import nutarm
 from nutarm.viewer.follow import Follower
-from nutarm.viewer.readout import evaluate, nut_wrench
+from nutarm.viewer.readout import evaluate
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 
@@ -29,14 +30,14 @@ def drag_path(arm: nutarm.Robot, n: int) -> np.ndarray:
 
 def bench_scene(arm, scene, targets, viewer_too: bool) -> dict[str, np.ndarray]:
     follower = Follower(arm)
-    wrench = nut_wrench(scene.nuts[0]) if scene.nuts else None
+    nut = scene.nuts[0] if scene.nuts else None  # selected: its seat rule and wrench
     q = np.array([0.0, 0.3, 0.8, 0.0])
     times = {"follow (IK)": [], "readout": [], "total": []}
     for t in targets:
         a = time.perf_counter()
         f = follower.solve(t, q)
         b = time.perf_counter()
-        evaluate(arm, scene, f.q, wrench)
+        evaluate(arm, scene, f.q, nut)
         c = time.perf_counter()
         q = f.q
         times["follow (IK)"].append(b - a)

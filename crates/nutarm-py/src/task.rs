@@ -172,7 +172,7 @@ impl TaskResult {
 }
 
 /// A nut given by name (looked up in the scene) or as a `Nut`.
-fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
+pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
     if let Ok(name) = nut.cast::<PyString>() {
         let name = name.to_str()?;
         return scene

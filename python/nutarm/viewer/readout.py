@@ -1,6 +1,9 @@
 """What the viewer shows about one posture, all of it computed by the core: every link
 frame, collision and clearance with the witness points, and the joint efforts (gravity,
-plus the selected nut's task wrench) against the effort limits."""
+plus the selected nut's task wrench) against the effort limits.
+
+With a nut selected, collision is what the task check calls one (`seat_collision`): the
+socket resting on that nut within its `seat` is contact, not collision."""
 
 from __future__ import annotations
 
@@ -18,13 +21,17 @@ class Readout:
     frames: np.ndarray
     """(dof + 2, 4, 4): the base (identity), each link frame, then the tool."""
     collides: bool | None
-    """robot.collides with the scene and itself; None for a robot without geometry."""
+    """robot.collides with the scene and itself (with a nut selected, the task check's
+    verdict at its seat); None for a robot without geometry."""
+    collision: str | None
+    """The task check's sentence for its collision (a nut selected), else None."""
     distance: float | None
     """Signed minimum distance (m), None without geometry."""
     witness: tuple[np.ndarray, np.ndarray] | None
     """The closest pair's points (base frame), None without geometry or obstacles."""
     touching: frozenset[str]
-    """Names of the geometry's links in a pair at distance ≤ 0."""
+    """Names of the geometry's links in collision: in a pair at distance ≤ 0, or (a nut
+    selected) the link of the part the task check names."""
     gravity: np.ndarray
     """Efforts that hold the arm against gravity, N·m or N."""
     task: np.ndarray
@@ -48,37 +55,45 @@ def evaluate(
     robot: nutarm.Robot,
     scene: nutarm.Scene,
     q: np.ndarray,
-    wrench: np.ndarray | None = None,
+    nut: nutarm.Nut | None = None,
     geometry: bool = True,
 ) -> Readout:
     start = time.perf_counter()
     q = np.asarray(q, float)
     frames = robot.fk_frames(q, limits="ignore")
-    collides = distance = witness = None
+    collides = distance = witness = collision = None
     touching: frozenset[str] = frozenset()
     if geometry:
-        collides = bool(robot.collides(q, scene, limits="ignore"))
         distance = float(robot.distance(q, scene, limits="ignore"))
         # Every pair up to the minimum distance: the first is the closest, with its
         # witness points; those at distance ≤ 0 are the ones in contact.
-        pairs = robot.contacts(list(q), scene, margin=max(distance, 0.0) + 1e-9)
+        # (None when nothing is measured: no obstacles and no link pair left to check.)
+        finite = np.isfinite(distance)
+        pairs = robot.contacts(list(q), scene, margin=max(distance, 0.0) + 1e-9) if finite else []
         if pairs:
             witness = (np.asarray(pairs[0]["point"]), np.asarray(pairs[0]["other_point"]))
-        touching = frozenset(
-            name
-            for p in pairs
-            if p["distance"] <= 0
-            for name in (p["link"], p["other_link"])
-            if name is not None
-        )
+        if nut is None:
+            collides = bool(robot.collides(q, scene, limits="ignore"))
+            touching = frozenset(
+                name
+                for p in pairs
+                if p["distance"] <= 0
+                for name in (p["link"], p["other_link"])
+                if name is not None
+            )
+        else:
+            hit = robot.seat_collision(list(q), scene, nut)
+            collides = hit is not None
+            collision = hit["reason"] if hit else None
+            touching = frozenset([hit["link"]] if hit else [])
     gravity = robot.gravity_torques(q, limits="ignore")
     task = (
         np.zeros(robot.dof)
-        if wrench is None
-        else robot.joint_torques(q, wrench, frame="world", limits="ignore")
+        if nut is None
+        else robot.joint_torques(q, nut_wrench(nut), frame="world", limits="ignore")
     )
     seconds = time.perf_counter() - start
     return Readout(
-        q, np.concatenate([np.eye(4)[None], frames]), collides, distance, witness, touching,
-        gravity, task, seconds,
+        q, np.concatenate([np.eye(4)[None], frames]), collides, collision, distance, witness,
+        touching, gravity, task, seconds,
     )  # fmt: skip

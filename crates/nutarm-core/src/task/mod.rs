@@ -324,3 +324,21 @@ pub fn check_tasks(
     let ctx = Context::new(model, geometry, scene, options)?;
     nuts.par_iter().map(|n| ctx.check(n)).collect()
 }
+
+/// What the task check calls a collision at `q` with the socket on `nut`: the first
+/// contact (the body against the scene, then the tip, then the links against each
+/// other) that the seat allowance does not excuse, as a `Failure::Collision`; `None`
+/// when the robot touches nothing or only where the socket seats. A viewer colours by
+/// it, so that a seated socket is not drawn as a collision the check would not report.
+pub fn seat_collision(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nut: &Nut,
+    q: &[f64],
+    options: &TaskOptions,
+) -> Result<Option<Failure>> {
+    let ctx = Context::new(model, geometry, scene, options)?;
+    let hit = ctx.hit(q, &nut.clone().checked()?)?;
+    Ok(hit.map(|(part, other, depth)| Failure::Collision { part, other, depth }))
+}
