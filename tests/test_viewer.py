@@ -55,7 +55,9 @@ def test_setting_q_moves_every_link_node_to_fk(flange):
                 np.testing.assert_allclose(pose_of(node), want, atol=TOL)
             np.testing.assert_allclose(pose_of(v.robot_nodes.tool), arm.fk(q), atol=TOL)
             # A shape's mesh in the world: its link's pose times its placement.
-            for s, mesh in zip(v.robot_nodes.shapes, v.robot_nodes.meshes, strict=True):
+            shapes = arm.collision_shapes
+            assert len(shapes) == len(v.robot_nodes.meshes)
+            for s, mesh in zip(shapes, v.robot_nodes.meshes, strict=True):
                 want = arm.fk(q, link=arm.link_names[s["link"]]) @ np.asarray(s["pose"])
                 np.testing.assert_allclose(
                     world_pose([v.robot_nodes.links[s["link"]], mesh]), want, atol=TOL

@@ -232,6 +232,15 @@ class Robot:
         method: Literal["auto", "numeric"] = "auto",
     ) -> list[TaskResult]:
         """check_task for the scene's nuts, a list, or (N, 3) positions and axes, on all cores."""
+    def seat_collision(
+        self,
+        q: Sequence[float],
+        scene: Scene,
+        nut: Nut | str,
+        *,
+        tool_axis: Sequence[float] | None = None,
+    ) -> dict[str, object] | None:
+        """check_task's collision at q with the socket on nut: part, link, other, depth, reason."""
     @property
     def collision_shapes(self) -> list[dict[str, object]]: ...
     @property
@@ -389,6 +398,10 @@ class Robot:
         package_dirs: dict[str, str | os.PathLike[str]] | None = None,
         srdf: str | os.PathLike[str] | None = None,
     ) -> Robot: ...
+    @staticmethod
+    def urdf_visuals(
+        path: str | os.PathLike[str], base: str | None = None, tip: str | None = None
+    ) -> list[dict[str, object]]: ...
     def to_urdf(self, name: str = "robot") -> str: ...
     def ik(
         self,

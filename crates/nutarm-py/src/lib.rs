@@ -15,9 +15,11 @@ mod robot;
 mod robot_compare;
 mod robot_state;
 mod scene;
+mod seat;
 mod shapes;
 mod task;
 mod urdf;
+mod visuals;
 
 use pyo3::prelude::*;
 

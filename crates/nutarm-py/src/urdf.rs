@@ -17,7 +17,13 @@ use crate::robot::Robot;
 
 /// A `ParseError` with the message "{source}: line N, element: message" and the
 /// attributes `source`, `line` and `element` for programs to read.
-fn parse_error(py: Python<'_>, source: &str, line: usize, element: &str, message: &str) -> PyErr {
+pub(crate) fn parse_error(
+    py: Python<'_>,
+    source: &str,
+    line: usize,
+    element: &str,
+    message: &str,
+) -> PyErr {
     let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
     let value = err.value(py);
     // Setting attributes on a fresh exception instance cannot fail in practice; if it
@@ -47,7 +53,7 @@ fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
 }
 
 /// The text of a URDF file, refusing files over the bound before reading them whole.
-fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
+pub(crate) fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
     let source = path.display().to_string();
     let file = std::fs::File::open(path).map_err(|e| os_error(path, &e))?;
     let mut bytes = Vec::new();

@@ -39,7 +39,10 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
         raise UsageError(f"--port {args.port}: a port is between 0 and 65535")
     robot = load_robot(args)
     scene = nutarm.Scene.load(args.scene) if args.scene else None
-    viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host)
+    # A URDF arm is drawn with its <visual> meshes (a TOML model has none).
+    urdf = args.model if args.model and not args.model.lower().endswith(".toml") else None
+    viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host,
+                  urdf=urdf, base=args.base, tip=args.tip)  # fmt: skip
     print(f"nutarm view: serving {viewer.url} (Ctrl-C stops)", flush=True)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"nutarm view: warning: bound to {args.host}, not only this machine", file=sys.stderr)

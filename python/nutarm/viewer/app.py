@@ -16,17 +16,22 @@ from nutarm.viewer.envelope import Envelope
 from nutarm.viewer.follow import Follower
 from nutarm.viewer.plan import plan_samples, posture_at
 from nutarm.viewer.poses import place, pose_of
-from nutarm.viewer.readout import evaluate, nut_wrench
-from nutarm.viewer.robot_nodes import RobotNodes
+from nutarm.viewer.readout import evaluate
+from nutarm.viewer.robot_nodes import RobotNodes, collision_parts
 from nutarm.viewer.scene_nodes import SceneNodes
 from nutarm.viewer.task_panel import NONE, TaskPanel
+from nutarm.viewer.visuals import VisualError, load_visuals
 
 LOOPBACK = "127.0.0.1"
 
 
 class Viewer:
     """A running viewer. `q` gets and sets the posture (SI units); `url` is where a
-    browser finds it; `close()` stops the server."""
+    browser finds it; `close()` stops the server.
+
+    Given the `urdf` file the robot was read from (with its `base`, `tip` and
+    `package_dirs`), the arm is drawn with its `<visual>` meshes; where they cannot be
+    drawn, with its collision geometry (`drawn` says which, `drawing_note` why)."""
 
     def __init__(
         self,
@@ -35,6 +40,10 @@ class Viewer:
         port: int | None = None,
         host: str = LOOPBACK,
         save_dir: str | Path = ".",
+        urdf: str | Path | None = None,
+        base: str | None = None,
+        tip: str | None = None,
+        package_dirs: dict[str, str | Path] | None = None,
     ) -> None:
         import viser
 
@@ -49,12 +58,13 @@ class Viewer:
         self.server.scene.set_up_direction("+z")
         self.server.gui.configure_theme(control_width="large", show_share_button=False)
         self.server.gui.main_panel.dock_right()  # the 3-D view then keeps the rest
-        self.robot_nodes = RobotNodes(self.server.scene, robot)
+        parts = self._parts(urdf, base, tip, package_dirs)
+        self.robot_nodes = RobotNodes(self.server.scene, robot, parts)
         self.scene_nodes = SceneNodes(self.server.scene, self.scene)
         if not any(o["type"] == "plane" for o in self.scene.obstacles):
             self.server.scene.add_grid("/grid", width=4, height=4, cell_size=0.1)
         self.joints = JointControls(self.server.gui, robot, self._set_from_controls)
-        self.status = StatusPanel(self.server.gui, robot)
+        self.status = StatusPanel(self.server.gui, robot, self.drawing_note)
         self._add_nut_picker()
         self.envelope = Envelope(self.server.gui, self.server.scene, robot)
         self._add_save_button()
@@ -64,6 +74,20 @@ class Viewer:
         self.last_follow_seconds = 0.0
         self.readout = None
         self.q = np.clip(np.zeros(robot.dof), *robot.limits.T)
+
+    def _parts(self, urdf, base, tip, package_dirs) -> list:
+        """The visual meshes when they all resolve, else the collision shapes."""
+        self.drawing_note = None
+        if urdf is not None:
+            try:
+                if nutarm.Robot.from_urdf(urdf, base=base, tip=tip) != self.robot:
+                    raise VisualError(f"{urdf}: its chain is not this robot's")
+                self.drawn = "visual"
+                return load_visuals(urdf, base, tip, package_dirs)
+            except (nutarm.NutarmError, OSError) as e:
+                self.drawing_note = f"URDF visuals not drawn: {e}"
+        self.drawn = "collision" if self.geometry else "stick"
+        return collision_parts(self.robot)
 
     @property
     def url(self) -> str:
@@ -88,8 +112,7 @@ class Viewer:
             place(self.gizmo, self.readout.frames[-1])
 
     def _show(self, q: np.ndarray) -> None:
-        wrench = nut_wrench(self._nut) if self._nut is not None else None
-        self.readout = evaluate(self.robot, self.scene, q, wrench, self.geometry)
+        self.readout = evaluate(self.robot, self.scene, q, self._nut, self.geometry)
         with self.server.atomic():  # the browser draws the whole arm moved, never half
             self.robot_nodes.update(self.readout)
             self.scene_nodes.show_witness(self.readout.witness if len(self.scene) else None)
@@ -181,15 +204,30 @@ class Viewer:
         return paths
 
     def show_plan(self, plan) -> None:
-        """A time slider over a plan's postures (and a play button)."""
-        t, q = plan_samples(plan)
+        """A time slider over a plan's postures (and a play button), naming the segment
+        (free, approach, dwell, retract, ...) the slider is in."""
+        p = plan_samples(plan)
+        t, q = p.t, p.q
         if q.shape[1] != self.robot.dof:
             raise nutarm.ShapeError(f"the plan has {q.shape[1]} joints, the arm {self.robot.dof}")
         gui = self.server.gui
         with gui.add_folder("Plan"):
             slider = gui.add_slider("t (s)", float(t[0]), float(t[-1]), 0.001, float(t[0]))
             play = gui.add_button("Play")
-        slider.on_update(lambda _e: setattr(self, "q", posture_at(t, q, slider.value)))
+            where = gui.add_markdown("")
+            rows = [f"| {n} | {a:.2f} | {b:.2f} |" for n, a, b in p.segments]
+            if rows:
+                gui.add_markdown(
+                    "\n".join(["| segment | from (s) | to (s) |", "|---|---|---|", *rows])
+                )
+
+        def moved(_event) -> None:
+            self.q = posture_at(t, q, slider.value)
+            name = p.segment_at(slider.value)
+            where.content = f"t = {slider.value:.2f} s" + (f", **{name}**" if name else "")
+
+        slider.on_update(moved)
+        self.plan_slider, self.plan_where = slider, where
 
         @play.on_click
         def _(_event) -> None:
@@ -200,6 +238,7 @@ class Viewer:
             slider.value = float(t[-1])
 
         self.q = q[0]
+        moved(None)
 
     def close(self) -> None:
         self.server.stop()
@@ -211,10 +250,16 @@ def view(
     port: int | None = None,
     open_browser: bool = True,
     host: str = LOOPBACK,
+    urdf: str | Path | None = None,
+    base: str | None = None,
+    tip: str | None = None,
+    package_dirs: dict[str, str | Path] | None = None,
 ) -> Viewer:
     """Starts a viewer of `robot` in `scene` on `host` (the loopback unless told),
-    at `port` (a free one when None), and opens it in the default browser."""
-    v = Viewer(robot, scene, port=port, host=host)
+    at `port` (a free one when None), and opens it in the default browser; with the
+    robot's `urdf` file (and its `base`, `tip`, `package_dirs`) it draws its visuals."""
+    v = Viewer(robot, scene, port=port, host=host, urdf=urdf, base=base, tip=tip,
+               package_dirs=package_dirs)  # fmt: skip
     if open_browser:
         import webbrowser
 

@@ -88,11 +88,13 @@ class JointControls:
 class StatusPanel:
     """Text about the posture, and the effort bars."""
 
-    def __init__(self, gui, robot: nutarm.Robot) -> None:
+    def __init__(self, gui, robot: nutarm.Robot, drawing_note: str | None = None) -> None:
         self.robot = robot
         with gui.add_folder("Status"):
             self.follow = gui.add_markdown("Drag the gizmo at the tool, or move a slider.")
             self.clearance = gui.add_markdown("")
+            if drawing_note:
+                gui.add_markdown(drawing_note)
         with gui.add_folder("Efforts (gravity + task) / limit"):
             self.efforts = gui.add_markdown("")
             self.bars = [gui.add_progress_bar(0.0, color="teal") for _ in range(robot.dof)]
@@ -105,8 +107,12 @@ class StatusPanel:
     def show(self, r: Readout) -> None:
         if r.distance is None:
             self.clearance.content = "No collision geometry: clearance not computed."
+        elif math.isinf(r.distance):
+            self.clearance.content = "Clear: no obstacle and no link pair to measure."
         else:
             state = "**in collision**" if r.collides else "clear"
+            if r.collision:
+                state += f" ({r.collision})"
             self.clearance.content = (
                 f"{state}; minimum distance {r.distance * 1000:.1f} mm"
                 f"{' (links ' + ', '.join(sorted(r.touching)) + ')' if r.touching else ''}. "

@@ -4,29 +4,19 @@
 //! its convex hull: link meshes are convex enough for clearance checks, and convex
 //! pairs get exact signed distances (a triangle soup has no inside).
 //!
-//! Each URDF link rides on the moving link of the nearest chain joint above it (joints
-//! off the chain frozen at 0, as the chain reader does), so its shapes are placed in
-//! that link's frame. Self-collision pairs are then disabled by sampling, and by the
+//! Each URDF link's shapes are placed in the frame of the model link that carries it
+//! (see `carriers`). Self-collision pairs are then disabled by sampling, and by the
 //! `<disable_collisions>` pairs of an SRDF text when one is given.
 
-use roxmltree::{Document, Node, ParsingOptions};
+use roxmltree::{Document, Node};
 
-use std::collections::HashMap;
-
+use super::carriers::{document, elements, Carriers};
 use super::parse::{child, Context};
-use super::{UrdfChain, MAX_NODES};
+use super::UrdfChain;
 use crate::error::{Error, Result};
 use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
 use crate::geometry::{LinkShape, RobotGeometry, Shape};
-use crate::lie::Se3;
 use crate::model::Model;
-
-/// One URDF link's frame at q = 0 relative to its parent, and its parent's name.
-struct LinkUp<'a> {
-    parent: &'a str,
-    joint: &'a str,
-    origin: Se3,
-}
 
 /// The collision geometry of `model` (read from `text` with `chain`); `None` when the
 /// links carry no `<collision>` elements.
@@ -37,76 +27,12 @@ pub fn urdf_geometry(
     meshes: &dyn MeshSource,
     srdf: Option<&str>,
 ) -> Result<Option<RobotGeometry>> {
-    let options = ParsingOptions {
-        allow_dtd: false,
-        nodes_limit: MAX_NODES,
-        ..ParsingOptions::default()
-    };
-    let doc = Document::parse_with_options(text, options)
-        .map_err(|e| Error::Model(format!("malformed XML: {e}")))?;
+    let doc = document(text)?;
     let at = Context::of(text);
     let robot = doc.root_element();
-    let mut up: HashMap<&str, LinkUp> = HashMap::new();
-    for j in elements(robot, "joint") {
-        let (Some(p), Some(c)) = (child(j, "parent"), child(j, "child")) else {
-            continue;
-        };
-        let (Some(parent), Some(link)) = (p.attribute("link"), c.attribute("link")) else {
-            continue;
-        };
-        let origin = at.origin(j)?;
-        up.insert(
-            link,
-            LinkUp {
-                parent,
-                joint: j.attribute("name").unwrap_or(""),
-                origin,
-            },
-        );
-    }
-    // Lookups by name, so that reading stays linear in the file's length.
-    let chain_index: HashMap<&str, usize> = model
-        .joints()
-        .iter()
-        .enumerate()
-        .map(|(k, j)| (j.name.as_str(), k))
-        .collect();
-    let child_of: HashMap<&str, &str> = up.iter().map(|(l, s)| (s.joint, *l)).collect();
-    let base = match &chain.base {
-        Some(b) => b.clone(),
-        None => {
-            // The root: the link that is no joint's child.
-            elements(robot, "link")
-                .filter_map(|l| l.attribute("name"))
-                .find(|n| !up.contains_key(n))
-                .unwrap_or_default()
-                .to_string()
-        }
-    };
-    // (model link, frame of the URDF link in that link's frame), walking up to the
-    // nearest chain joint; None for links not below the base.
-    let carrier = |start: &str| -> Option<(usize, Se3)> {
-        let mut frame = Se3::IDENTITY;
-        let mut link = start.to_string();
-        loop {
-            if link == base {
-                return Some((0, frame));
-            }
-            let step = up.get(link.as_str())?;
-            if let Some(&k) = chain_index.get(step.joint) {
-                return Some((k + 1, frame));
-            }
-            frame = step.origin.compose(&frame);
-            link = step.parent.to_string();
-        }
-    };
-    let mut names = vec![base.clone()];
-    for j in model.joints() {
-        let child_link = child_of
-            .get(j.name.as_str())
-            .map_or(j.name.clone(), |l| l.to_string());
-        names.push(child_link);
-    }
+    let carriers = Carriers::new(robot, &at, chain, model)?;
+    let carrier = |link: &str| carriers.of(link);
+    let names = carriers.link_names(model);
     let mut shapes = Vec::new();
     for link in elements(robot, "link") {
         let name = link.attribute("name").unwrap_or("");
@@ -151,12 +77,6 @@ pub fn urdf_geometry(
     )))
 }
 
-/// The children of `node` with this tag.
-fn elements<'a, 'i>(node: Node<'a, 'i>, tag: &'static str) -> impl Iterator<Item = Node<'a, 'i>> {
-    node.children()
-        .filter(move |n| n.is_element() && n.tag_name().name() == tag)
-}
-
 /// The `<geometry>` of a `<collision>`, `None` for kinds not read (none are skipped
 /// silently: an unknown kind is an error naming the line).
 fn read_geometry(at: &Context, c: Node, meshes: &dyn MeshSource) -> Result<Option<Shape>> {
@@ -167,16 +87,6 @@ fn read_geometry(at: &Context, c: Node, meshes: &dyn MeshSource) -> Result<Optio
         return Err(at.fail(g, "a <geometry> needs a box, cylinder, sphere or mesh"));
     };
     let shape = match kind.tag_name().name() {
-        "box" => Shape::Box {
-            size: at.numbers::<3>(kind, "size")?,
-        },
-        "sphere" => Shape::Sphere {
-            radius: at.numbers::<1>(kind, "radius")?[0],
-        },
-        "cylinder" => Shape::Cylinder {
-            radius: at.numbers::<1>(kind, "radius")?[0],
-            length: at.numbers::<1>(kind, "length")?[0],
-        },
         "mesh" => {
             let file = kind
                 .attribute("filename")
@@ -196,12 +106,31 @@ fn read_geometry(at: &Context, c: Node, meshes: &dyn MeshSource) -> Result<Optio
             };
             Shape::ConvexHull { points: vertices }
         }
-        other => return Err(at.fail(kind, format!("<{other}> is not a geometry nutarm reads"))),
+        _ => return primitive(at, kind).map(Some),
     };
     shape
         .validated()
         .map(Some)
         .map_err(|p| at.fail(kind, p.message))
+}
+
+/// A `<box>`, `<sphere>` or `<cylinder>` (along z, as in URDF), checked; any other
+/// element is an error naming its line.
+pub(super) fn primitive(at: &Context, kind: Node) -> Result<Shape> {
+    let shape = match kind.tag_name().name() {
+        "box" => Shape::Box {
+            size: at.numbers::<3>(kind, "size")?,
+        },
+        "sphere" => Shape::Sphere {
+            radius: at.numbers::<1>(kind, "radius")?[0],
+        },
+        "cylinder" => Shape::Cylinder {
+            radius: at.numbers::<1>(kind, "radius")?[0],
+            length: at.numbers::<1>(kind, "length")?[0],
+        },
+        other => return Err(at.fail(kind, format!("<{other}> is not a geometry nutarm reads"))),
+    };
+    shape.validated().map_err(|p| at.fail(kind, p.message))
 }
 
 /// The `<disable_collisions link1 link2>` pairs of an SRDF text.

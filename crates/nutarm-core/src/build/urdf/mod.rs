@@ -6,8 +6,9 @@
 //! `<limit>` required on revolute and prismatic joints, its effort and velocity read
 //! where given (∞ otherwise); each link's `<inertial>` (mass, centre of mass, rotational
 //! inertia in the axes of its `<origin rpy>`) becomes a body of the link it rides on.
-//! Visuals, materials, transmissions and gazebo tags are skipped; `<collision>`
-//! elements are read by `urdf_geometry` (see `collision`).
+//! Transmissions and gazebo tags are skipped; `<collision>` elements are read by
+//! `urdf_geometry` (see `collision`), `<visual>` elements and their materials by
+//! `urdf_visuals` (see `visual`).
 //! The chain runs from a base link (default: the root) to a tip link (default: the
 //! one leaf); its tool frame is the tip link's frame.
 //!
@@ -17,12 +18,15 @@
 //! duplicate names; and on the chain only, mimic, floating and planar joints (a
 //! `<mimic>` on a fixed joint is ignored). Parsing is linear in the text's length.
 
+mod carriers;
 mod collision;
 mod parse;
 mod tree;
+mod visual;
 mod write;
 
 pub use collision::{srdf_disabled, urdf_geometry};
+pub use visual::{urdf_visuals, Visual, VisualGeometry};
 pub use write::to_urdf;
 
 use crate::error::Result;
