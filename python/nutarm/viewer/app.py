@@ -23,6 +23,8 @@ from nutarm.viewer.task_panel import NONE, TaskPanel
 from nutarm.viewer.visuals import VisualError, load_visuals
 
 LOOPBACK = "127.0.0.1"
+GIZMO_SCALE = 0.3
+"""The tool gizmo's size (m): its arrows are this long."""
 
 
 class Viewer:
@@ -68,7 +70,7 @@ class Viewer:
         self._add_nut_picker()
         self.envelope = Envelope(self.server.gui, self.server.scene, robot)
         self._add_save_button()
-        self.gizmo = self.server.scene.add_transform_controls("/target", scale=0.3)
+        self.gizmo = self.server.scene.add_transform_controls("/target", scale=GIZMO_SCALE)
         self.gizmo.on_update(self._dragged)
         self._frame_camera()
         self.last_follow_seconds = 0.0

@@ -113,6 +113,8 @@ class StatusPanel:
             state = "**in collision**" if r.collides else "clear"
             if r.collision:
                 state += f" ({r.collision})"
+            elif r.distance <= 0:  # a nut is picked: the task check excuses its seat
+                state += " (touching only where the socket seats)"
             self.clearance.content = (
                 f"{state}; minimum distance {r.distance * 1000:.1f} mm"
                 f"{' (links ' + ', '.join(sorted(r.touching)) + ')' if r.touching else ''}. "
@@ -122,9 +124,11 @@ class StatusPanel:
         rows = ["| joint | gravity | task | total | limit |", "|---|---|---|---|---|"]
         for i, name in enumerate(self.robot.joint_names):
             limit = self.robot.effort_limits[i]
-            total = r.effort[i]
             lim = f"{limit:g} {units[i]}" if math.isfinite(limit) else "none"
-            g, t = r.gravity[i], r.task[i]
+            # Round-off (1e-16 N·m where a joint bears nothing) reads as zero.
+            g, t, total = (
+                0.0 if abs(x) < 1e-12 else x for x in (r.gravity[i], r.task[i], r.effort[i])
+            )
             rows.append(f"| {name} | {g:.3g} | {t:.3g} | {total:.3g} {units[i]} | {lim} |")
             share = abs(total) / limit if math.isfinite(limit) and limit > 0 else 0.0
             self.bars[i].value = float(min(100.0, 100.0 * share))
