@@ -18,8 +18,9 @@ ROOT = Path(__file__).resolve().parent.parent / "scenes"
 SCENES = sorted(p for p in ROOT.rglob("*.toml") if "bad" not in p.relative_to(ROOT).parts)
 
 
-def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:") -> str:
-    """Runs `nutarm view ARGV --no-browser`, fetches its page, stops it; the page's text."""
+def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:", printed=None) -> str:
+    """Runs `nutarm view ARGV --no-browser`, fetches its page, stops it; the page's text
+    (and what the command printed, appended to the list `printed`)."""
     from nutarm.cli import view
 
     args = build_parser().parse_args(["view", "--no-browser", *argv])
@@ -38,9 +39,11 @@ def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:") -> str:
             if "serving http" in out.getvalue():
                 break
             t.join(0.05)
-        line = next(x for x in out.getvalue().splitlines() if x.startswith("nutarm view:"))
+        line = next(x for x in out.getvalue().splitlines() if x.startswith("nutarm view: serving"))
         url = line.split("serving ")[1].split()[0]
         assert url.startswith(url_prefix)
+        if printed is not None:
+            printed.append(out.getvalue())
         with urllib.request.urlopen(url, timeout=10) as page:
             return page.read().decode()
     finally:
@@ -51,13 +54,18 @@ def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:") -> str:
 
 @pytest.mark.parametrize("scene", SCENES, ids=[str(s.relative_to(ROOT)) for s in SCENES])
 def test_view_serves_the_nut_arm_in_each_scene(scene):
-    assert "<html" in serve_once(["--scene", str(scene)]).lower()
+    printed = []
+    assert "<html" in serve_once(["--scene", str(scene)], printed=printed).lower()
+    assert "drawing the arm with its collision geometry" in printed[0]
 
 
 @pytest.mark.parametrize("which", [UR5, PANDA], ids=["ur5", "panda"])
 def test_view_serves_a_urdf_arm(which):
     path, tip = which
-    assert "<html" in serve_once(["--model", str(robots() / path), "--tip", tip]).lower()
+    printed = []
+    page = serve_once(["--model", str(robots() / path), "--tip", tip], printed=printed)
+    assert "<html" in page.lower()
+    assert "drawing the arm with its URDF visual meshes" in printed[0]
 
 
 @pytest.mark.parametrize(

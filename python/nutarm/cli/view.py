@@ -8,6 +8,12 @@ import threading
 
 from nutarm.cli.common import UsageError, add_command, add_model_option, load_robot
 
+DRAWN = {
+    "visual": "its URDF visual meshes",
+    "collision": "its collision geometry",
+    "stick": "a stick figure through its joints (no visual or collision geometry)",
+}
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(
@@ -43,6 +49,9 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
     urdf = args.model if args.model and not args.model.lower().endswith(".toml") else None
     viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host,
                   urdf=urdf, base=args.base, tip=args.tip)  # fmt: skip
+    print(f"nutarm view: drawing the arm with {DRAWN[viewer.drawn]}")
+    if viewer.drawing_note:
+        print(f"nutarm view: {viewer.drawing_note}", file=sys.stderr)
     print(f"nutarm view: serving {viewer.url} (Ctrl-C stops)", flush=True)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"nutarm view: warning: bound to {args.host}, not only this machine", file=sys.stderr)
