@@ -133,3 +133,29 @@ def test_a_bad_visual_names_the_file_and_line(tmp_path):
         nutarm.ParseError, match=r"bad.urdf: line 3, .*a <visual> needs a <geometry>"
     ):
         nutarm.Robot.urdf_visuals(urdf)
+
+
+def test_visuals_of_a_link_in_contact_turn_red(tmp_path):
+    from nutarm.viewer.robot_nodes import CONTACT_COLOR
+
+    urdf = tmp_path / "stick.urdf"
+    urdf.write_text("""<robot name="r">
+  <link name="a"/>
+  <link name="b">
+    <visual><origin xyz="0.5 0 0"/><geometry><box size="1 0.1 0.1"/></geometry></visual>
+    <collision><origin xyz="0.5 0 0"/><geometry><box size="1 0.1 0.1"/></geometry></collision>
+  </link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+</robot>""")
+    robot = nutarm.Robot.from_urdf(urdf, package_dirs={})
+    scene = nutarm.Scene()
+    scene.add_sphere("ball", 0.1, (0.8, 0.0, 0.0))  # on the bar at q = 0, clear at q = 1.5
+    with viewing(robot, scene, urdf=urdf) as v:
+        assert v.drawn == "visual"
+        for q, red in ((0.0, True), (1.5, False)):
+            v.q = [q]
+            assert bool(robot.collides([q], scene)) == red
+            assert v.robot_nodes.red_links() == ({1} if red else set())
+            color = tuple(v.robot_nodes.meshes[0].color)
+            assert (color == CONTACT_COLOR) == red
