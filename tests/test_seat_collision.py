@@ -82,7 +82,7 @@ def test_the_viewer_colours_only_what_the_task_check_calls_a_collision(arm, wobb
         assert r.feasible
         assert v.robot_nodes.red_links() == set()
         assert v.readout.collides is False and v.readout.distance < 0  # contact only
-        assert "clear" in v.status.clearance.content
+        assert "clear (touching only where the socket seats)" in v.status.clearance.content
         # Slid 5 mm further along the boom the socket digs into the nut past its seat.
         v.q = r.q + np.array([0, 0, 0.005, 0])
         assert v.readout.collides and "socket hits 'nut1'" in v.status.clearance.content
@@ -91,3 +91,4 @@ def test_the_viewer_colours_only_what_the_task_check_calls_a_collision(arm, wobb
         v.select_nut(None)
         v.q = r.q
         assert v.readout.collides and v.robot_nodes.red_links() == {arm.dof}
+        assert "seats" not in v.status.clearance.content

@@ -113,7 +113,7 @@ class StatusPanel:
             state = "**in collision**" if r.collides else "clear"
             if r.collision:
                 state += f" ({r.collision})"
-            elif r.distance <= 0:  # a nut is picked: the task check excuses its seat
+            elif not r.collides and r.distance <= 0:  # a nut picked, its seat excused
                 state += " (touching only where the socket seats)"
             self.clearance.content = (
                 f"{state}; minimum distance {r.distance * 1000:.1f} mm"
