@@ -28,8 +28,8 @@ class Segment:  # the fields a plan's segments have (nutarm.motion.plan.Segment'
 
 def task_like_plan() -> SimpleNamespace:
     """Free to a, approach to b, dwell 1 s at b, retract to c; linear, 10 samples/s."""
-    a, b, c = np.array([0, 0.3, 0.2, 0]), np.array([0.1, 0.3, 0.3, -0.1]), np.array([0.1, 0.3, 0.2, -0.1])  # fmt: skip
-    home = np.zeros(4)
+    home, a = np.zeros(4), np.array([0, 0.3, 0.2, 0])
+    b, c = np.array([0.1, 0.3, 0.3, -0.1]), np.array([0.1, 0.3, 0.2, -0.1])
     path = np.array([home, a, b, b, c])
     t = np.round(np.arange(0, 4.0001, 0.1), 10)
     legs = [(0, 1, home, a), (1, 2, a, b), (2, 3, b, b), (3, 4, b, c)]
