@@ -117,8 +117,9 @@ def test_a_slider_moved_in_the_page_moves_the_robot(page_on):
     slider.focus()
     for _ in range(20):
         page.keyboard.press("ArrowRight")
-    assert wait_until(lambda: not np.allclose(v.q, before_q)), "the server saw no move"
-    assert v.q[0] > before_q[0]
+    # Twenty steps of the slider's 0.1°, each an update the server applies in turn.
+    want = before_q[0] + math.radians(20 * 0.1)
+    assert wait_until(lambda: abs(v.q[0] - want) < 1e-9), f"the server has {v.q}"
     np.testing.assert_array_equal(v.q[1:], before_q[1:])
     moved = pose_of(v.robot_nodes.links[1])
     assert not np.allclose(moved, before_pose)
@@ -152,6 +153,7 @@ def test_dragging_the_gizmo_moves_the_arm_by_ik(page_on):
         canvas = max((c.bounding_box() for c in page.locator("canvas").all()),
                      key=lambda b: b["width"] * b["height"])  # fmt: skip
         tool = v.robot.fk(v.q)
+        np.testing.assert_allclose(pose_of(v.gizmo), tool, atol=1e-6)  # on the tool
         up = np.array([0.0, 0, 1])
         # Grab the gizmo's z arrow (as long as its scale) at 60 % and pull it 0.15 m up.
         grab = tool[:3, 3] + 0.6 * GIZMO_SCALE * up
