@@ -88,11 +88,13 @@ class JointControls:
 class StatusPanel:
     """Text about the posture, and the effort bars."""
 
-    def __init__(self, gui, robot: nutarm.Robot) -> None:
+    def __init__(self, gui, robot: nutarm.Robot, drawing_note: str | None = None) -> None:
         self.robot = robot
         with gui.add_folder("Status"):
             self.follow = gui.add_markdown("Drag the gizmo at the tool, or move a slider.")
             self.clearance = gui.add_markdown("")
+            if drawing_note:
+                gui.add_markdown(drawing_note)
         with gui.add_folder("Efforts (gravity + task) / limit"):
             self.efforts = gui.add_markdown("")
             self.bars = [gui.add_progress_bar(0.0, color="teal") for _ in range(robot.dof)]
@@ -105,8 +107,14 @@ class StatusPanel:
     def show(self, r: Readout) -> None:
         if r.distance is None:
             self.clearance.content = "No collision geometry: clearance not computed."
+        elif math.isinf(r.distance):
+            self.clearance.content = "Clear: no obstacle and no link pair to measure."
         else:
             state = "**in collision**" if r.collides else "clear"
+            if r.collision:
+                state += f" ({r.collision})"
+            elif not r.collides and r.distance <= 0:  # a nut picked, its seat excused
+                state += " (touching only where the socket seats)"
             self.clearance.content = (
                 f"{state}; minimum distance {r.distance * 1000:.1f} mm"
                 f"{' (links ' + ', '.join(sorted(r.touching)) + ')' if r.touching else ''}. "
@@ -116,9 +124,11 @@ class StatusPanel:
         rows = ["| joint | gravity | task | total | limit |", "|---|---|---|---|---|"]
         for i, name in enumerate(self.robot.joint_names):
             limit = self.robot.effort_limits[i]
-            total = r.effort[i]
             lim = f"{limit:g} {units[i]}" if math.isfinite(limit) else "none"
-            g, t = r.gravity[i], r.task[i]
+            # Round-off (1e-16 N·m where a joint bears nothing) reads as zero.
+            g, t, total = (
+                0.0 if abs(x) < 1e-12 else x for x in (r.gravity[i], r.task[i], r.effort[i])
+            )
             rows.append(f"| {name} | {g:.3g} | {t:.3g} | {total:.3g} {units[i]} | {lim} |")
             share = abs(total) / limit if math.isfinite(limit) and limit > 0 else 0.0
             self.bars[i].value = float(min(100.0, 100.0 * share))
