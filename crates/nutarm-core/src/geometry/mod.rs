@@ -11,6 +11,6 @@ mod sampling;
 pub use sampling::SAMPLES;
 pub mod shape;
 
-pub use nut_arm::{nut_arm_geometry, NutArmRadii};
+pub use nut_arm::{nut_arm_geometry, nut_arm_parts, NutArmRadii};
 pub use robot::{DisabledPair, LinkShape, PairVerdict, RobotGeometry};
 pub use shape::{Shape, ShapeProblem};

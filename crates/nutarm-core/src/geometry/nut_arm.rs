@@ -9,7 +9,7 @@
 //! - the socket, ending exactly at the tool point: a socket seated on a nut touches the
 //!   nut, not the surface the nut stands on.
 
-use super::robot::{LinkShape, RobotGeometry};
+use super::robot::{DisabledPair, LinkShape, PairVerdict, RobotGeometry};
 use super::shape::Shape;
 use crate::build::NutArmParams;
 use crate::error::{Error, Result};
@@ -84,8 +84,29 @@ fn along_boom(x0: f64, x1: f64, z: f64, radius: f64) -> (Se3, Shape) {
     (pose, shape)
 }
 
-/// The geometry of `nut_arm(params)` (which `model` must be), pairs disabled by sampling.
+/// The geometry of `nut_arm(params)` (which `model` must be), self-collision pairs
+/// disabled as sampling finds them: the pairs `structural_verdicts` settles from the
+/// arm's build, the others by sampling (`SAMPLES` configurations, seed 11). The
+/// verdicts are those of sampling every pair (tests/self_pairs.rs checks it).
 pub fn nut_arm_geometry(
+    model: &Model,
+    params: &NutArmParams,
+    radii: &NutArmRadii,
+) -> Result<RobotGeometry> {
+    let parts = nut_arm_parts(model, params, radii)?;
+    let mut verdicts = structural_verdicts(&parts, model, params, radii);
+    let known: Vec<[usize; 2]> = verdicts.iter().map(|v| v.links).collect();
+    verdicts.extend(parts.sampled_verdicts(model, super::sampling::SAMPLES, SEED, &known));
+    verdicts.sort_by_key(|v| v.links);
+    Ok(parts.with_verdicts(verdicts))
+}
+
+/// The seed of the sampled verdicts.
+const SEED: u64 = 11;
+
+/// The nut arm's parts (see the module) with only adjacent links left out of
+/// self-collision.
+pub fn nut_arm_parts(
     model: &Model,
     params: &NutArmParams,
     radii: &NutArmRadii,
@@ -144,6 +165,65 @@ pub fn nut_arm_geometry(
         })
         .collect();
     let names = LINK_NAMES.iter().map(|s| s.to_string()).collect();
-    let geometry = RobotGeometry::new(model, names, shapes)?;
-    Ok(geometry.disable_by_sampling(model, super::sampling::SAMPLES, 11))
+    RobotGeometry::new(model, names, shapes)
 }
+
+/// The link pairs whose verdict follows from how the parts are built, with no
+/// sampling (each is what sampling finds, since it holds in every posture):
+///
+/// - the column (base) and the sleeve (boom) always touch: the shoulder point, the
+///   centre of the column's top and of the sleeve's first end, lies on both;
+/// - the column never meets the slider or the forearm's parts when all their points
+///   stay farther from the shoulder than the column's farthest point, hypot(L0,
+///   r_column): a point of the slider is at least its near end's distance along the
+///   boom, L1 − travel + q2 ≥ L1 − travel + lower, from the shoulder; a part on the
+///   forearm lies within ρ of the elbow (ρ: its farthest point from the elbow), which
+///   is L1 + q2 ≥ L1 + lower from the shoulder.
+fn structural_verdicts(
+    parts: &RobotGeometry,
+    model: &Model,
+    params: &NutArmParams,
+    radii: &NutArmRadii,
+) -> Vec<DisabledPair> {
+    let [l0, l1, l3] = params.lengths;
+    let lower = model.joints()[2].limits[0];
+    let on = |link: usize| parts.shapes().iter().any(|s| s.link == link);
+    let mut verdicts = Vec::new();
+    if !on(0) {
+        return verdicts;
+    }
+    if on(2) {
+        verdicts.push(DisabledPair {
+            links: [0, 2],
+            verdict: PairVerdict::Always,
+        });
+    }
+    let column = l0.hypot(radii.column) + CLEAR;
+    let slider_near = parts
+        .shapes()
+        .iter()
+        .find(|s| s.link == 3)
+        .map(|s| match s.shape {
+            Shape::Cylinder { length, .. } => l1 - length + lower,
+            _ => f64::NEG_INFINITY,
+        });
+    if slider_near.is_some_and(|d| d > column) {
+        verdicts.push(DisabledPair {
+            links: [0, 3],
+            verdict: PairVerdict::Never,
+        });
+    }
+    // Both forearm parts end within L3 of the elbow along the forearm, neither wider
+    // than the wider radius: ρ is at most this.
+    let rho = l3.hypot(radii.socket.max(radii.forearm));
+    if on(4) && l1 + lower - rho > column {
+        verdicts.push(DisabledPair {
+            links: [0, 4],
+            verdict: PairVerdict::Never,
+        });
+    }
+    verdicts
+}
+
+/// Slack on the distance bounds above, m.
+const CLEAR: f64 = 1e-9;
