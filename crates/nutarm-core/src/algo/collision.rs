@@ -225,6 +225,86 @@ pub fn contacts(
     Ok(found)
 }
 
+/// Capsule bounds above this settle a pair as apart (slack for GJK's rounding), m.
+const APART: f64 = 1e-9;
+
+/// Depths within this of the deepest found are still computed (EPA's tolerance), m.
+const DEPTH_SLACK: f64 = 1e-6;
+
+/// The first contact of `contacts(.., margin = 0)` that `accept` takes: the deepest,
+/// the first listed among equals. The same answer for less work: a pair's penetration
+/// depth (EPA, the costly query) is at most that of the capsules around its shapes, so
+/// pairs are visited deepest bound first and the visit stops at the first bound below
+/// the deepest contact found (less `DEPTH_SLACK`); pairs whose capsules are apart are
+/// not touching and are skipped.
+pub(crate) fn deepest_contact(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+    accept: impl Fn(&Contact) -> bool,
+) -> Option<Contact> {
+    let posed = pose(model, geometry, q);
+    let other_of = |other: &Other| match *other {
+        Other::Obstacle(k) => scene.placed(k),
+        Other::Shape(j) => posed.placed[j].clone(),
+    };
+    // (the most depth, order in `contacts`, shape, other) of each pair that may touch.
+    let mut pairs: Vec<(f64, usize, usize, Other)> = Vec::new();
+    let mut add = |shape: usize, other: Other| {
+        let bound = posed.placed[shape].lower_bound(&other_of(&other));
+        if bound <= APART {
+            pairs.push((-bound, pairs.len(), shape, other));
+        }
+    };
+    for i in scene_shapes(geometry, options) {
+        for &k in scene.unbounded() {
+            add(i, Other::Obstacle(k));
+        }
+        scene.broadphase().overlapping(&posed.bounds[i], |k| {
+            add(i, Other::Obstacle(k));
+            true
+        });
+    }
+    if options.self_collision {
+        for &[i, j] in geometry.self_pairs() {
+            if posed.bounds[i].gap(&posed.bounds[j]) <= 0.0 {
+                add(i, Other::Shape(j));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut best: Option<(usize, Contact)> = None;
+    for (most, order, shape, other) in pairs {
+        if best
+            .as_ref()
+            .is_some_and(|(_, b)| most < -b.distance - DEPTH_SLACK)
+        {
+            break;
+        }
+        let w = posed.placed[shape].witness(&other_of(&other));
+        if w.distance > 0.0 {
+            continue;
+        }
+        let c = Contact {
+            shape,
+            other,
+            distance: w.distance,
+            on_shape: w.on_a,
+            on_other: w.on_b,
+        };
+        let better = match &best {
+            None => true,
+            Some((k, b)) => c.distance < b.distance || (c.distance == b.distance && order < *k),
+        };
+        if better && accept(&c) {
+            best = Some((order, c));
+        }
+    }
+    best.map(|(_, c)| c)
+}
+
 /// `collides` per row: 1.0 where a pair touches, 0.0 where none does.
 pub fn collides_batch<'o>(
     model: &Model,

@@ -23,7 +23,7 @@
 //! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
 //! metres of the socket over it.
 
-use crate::algo::collision::{collides, contacts, distance, CollisionOptions, Other};
+use crate::algo::collision::{collides, deepest_contact, distance, CollisionOptions, Other};
 use crate::error::Result;
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::{dot, norm, Se3, Vec3};
@@ -57,8 +57,8 @@ pub(super) type Hit = (String, String, f64);
 impl Context<'_> {
     /// The deepest contact at `q` that the seat allowance does not excuse. Asked in
     /// three cheap yes/no queries first (the body against the scene, the tip against the
-    /// scene, the robot against itself); contacts are listed only for a part that
-    /// touches, to name it or to excuse it.
+    /// scene, the robot against itself); the deepest contact is sought only for a part
+    /// that touches, to name it or to excuse it.
     pub(super) fn hit(&self, q: &[f64], nut: &Nut) -> Result<Option<Hit>> {
         let scene_only = CollisionOptions {
             self_collision: false,
@@ -77,22 +77,22 @@ impl Context<'_> {
             )
         };
         if collides(model, &self.clear_geometry, scene, q, scene_only)? {
-            let found = contacts(model, &self.clear_geometry, scene, q, scene_only, 0.0)?;
-            if let Some(c) = found.first() {
-                return Ok(Some(name(&self.clear_geometry, c)));
+            let found =
+                deepest_contact(model, &self.clear_geometry, scene, q, scene_only, |_| true);
+            if let Some(c) = found {
+                return Ok(Some(name(&self.clear_geometry, &c)));
             }
         }
         if collides(model, &self.tip_geometry, scene, q, scene_only)? {
             let tool = crate::algo::fk::fk_unchecked(model, q);
             let axis = tool.act_vector(self.tool_axis);
             let reach = nut.seat + SEAT_SLACK;
-            let found = contacts(model, &self.tip_geometry, scene, q, scene_only, 0.0)?;
-            let bad = found.iter().find(|c| {
+            let bad = deepest_contact(model, &self.tip_geometry, scene, q, scene_only, |c| {
                 let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
                 behind_tip > reach || -c.distance > reach
             });
             if let Some(c) = bad {
-                return Ok(Some(name(&self.tip_geometry, c)));
+                return Ok(Some(name(&self.tip_geometry, &c)));
             }
         }
         if self.options.collision.self_collision {
@@ -101,9 +101,9 @@ impl Context<'_> {
                 check_base: false,
             };
             if collides(model, self.geometry, &self.nothing, q, opts)? {
-                let found = contacts(model, self.geometry, &self.nothing, q, opts, 0.0)?;
-                if let Some(c) = found.first() {
-                    return Ok(Some(name(self.geometry, c)));
+                let found = deepest_contact(model, self.geometry, &self.nothing, q, opts, |_| true);
+                if let Some(c) = found {
+                    return Ok(Some(name(self.geometry, &c)));
                 }
             }
         }
