@@ -1,8 +1,9 @@
 """The nut task from Python: one `check_task` for the nut arm in the 20-obstacle scene,
 approach included, and `check_tasks` throughput on 100,000 random nuts there (no peer
 library answers this question, so the rows are absolute times against the issue's
-targets). The Panda's per-nut row is in the core bench (`cargo bench --bench task`):
-the bindings read no URDF collision geometry yet, and the task needs some.
+targets), and one `check_task` for the Panda (example-robot-data's URDF, its STL
+collision meshes, chain to panda_hand_tcp, tool axis +z) by numeric IK, approach and
+self-collision included, on a nut in front of it (target ≤ 20 ms).
 
 The single nut is the first of a seeded random draw that is feasible, so that the whole
 approach is followed and checked. Medians of `timeit` repeats; `--quick` shortens them.
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from pathlib import Path
 
@@ -25,6 +27,7 @@ N_BATCH = 100_000
 SEED = 20261215
 TARGET_SINGLE = 50e-6
 TARGET_RATE = 20_000
+TARGET_PANDA = 20e-3
 
 
 def random_nuts(n: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
@@ -68,6 +71,32 @@ def main() -> None:
     print(
         f"check_tasks, {n_batch:,} random nuts: {fmt_time(best)}, {n_batch / best:,.0f} nuts/s"
         f" ({feasible:,} feasible; target ≥ {TARGET_RATE:,} nuts/s)"
+    )
+    panda_row(repeat, min_time)
+
+
+def panda_row(repeat: int, min_time: float) -> None:
+    """One nut 0.5 m in front of the Panda's base, 0.3 m up, bolt vertical."""
+    # example-robot-data installs its files beside Pinocchio's, under cmeel.prefix.
+    site = (Path(p) for p in sys.path)
+    share = next(
+        (d for p in site if (d := p / "cmeel.prefix" / "share" / "example-robot-data").is_dir()),
+        None,
+    )
+    if share is None:
+        print("Panda: example-robot-data is not installed (benchmarks/requirements.txt)")
+        return
+    urdf = share / "robots" / "panda_description" / "urdf" / "panda.urdf"
+    panda = nutarm.Robot.from_urdf(
+        urdf, tip="panda_hand_tcp", package_dirs={"example-robot-data": share}
+    )
+    scene = nutarm.Scene()
+    scene.add_nut("front", [0.5, 0.1, 0.3], [0.0, 0.0, 1.0], tolerance=np.radians(5))
+    r = panda.check_task(scene, "front")
+    per_nut = median_seconds("panda.check_task(scene, 'front')", locals(), repeat, min_time)
+    print(
+        f"check_task, Panda (numeric IK, {len(r.candidates)} postures, feasible {r.feasible}):"
+        f" {fmt_time(per_nut)}  (target ≤ {fmt_time(TARGET_PANDA)})"
     )
 
 

@@ -8,6 +8,7 @@ reach with the slider out, which the boom's and slider's lengths cost.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,9 +22,15 @@ SLIDER = 2
 """The nut arm's slider: joint 2, whose upper limit is the design's travel."""
 
 
+@functools.cache
+def _seed_limits() -> np.ndarray:
+    """The built-in arm's joint limits (built once: a nut arm costs its geometry)."""
+    return nutarm.nut_arm().limits
+
+
 def build_robot(design: dict[str, float], fixed: dict[str, object]) -> nutarm.Robot:
     """The nut arm of one design: lengths (L0, L1, L3), slider limits [0, travel]."""
-    limits = nutarm.nut_arm().limits
+    limits = _seed_limits().copy()
     limits[SLIDER] = (0.0, design["travel"])
     kwargs = {k: fixed[k] for k in ROBOT_KEYWORDS if k in fixed}
     if "masses" in kwargs:
