@@ -4,8 +4,9 @@ the time of the nut arm's capability map at 2 cm and 500 directions (target ≤ 
 
 The scene is an open floor with `--nuts` random nuts (seeded) in front of the arm, bolts
 pointing back toward the base (so a fair share is feasible); the sweep is Sobol over the
-four variables. The issue's rows: 10,000 designs × 100 nuts (10⁶ checks) at most 60 s on 2
-cores; local:2 at most 1.3× the local time. `--quick` runs 40 designs × 20 nuts.
+four variables. The issue's rows, the defaults (10⁶ checks: a few minutes, so CI never runs
+this file): 10,000 designs × 100 nuts at most 60 s on 2 cores; local:2 at most 1.3× the
+local time. `--quick` runs 40 designs × 20 nuts.
 
     .venv/bin/python benchmarks/bench_design.py [--quick] [--designs N] [--nuts N]
 """
@@ -13,6 +14,7 @@ cores; local:2 at most 1.3× the local time. `--quick` runs 40 designs × 20 nut
 from __future__ import annotations
 
 import argparse
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -75,9 +77,13 @@ def main() -> None:
         chunks = -(-designs // execute.chunk_size(nuts))
         times = {}
         for name, dask in (("local", None), ("local:2", "local:2")):
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             result = sweep(tmp / "sweep.toml", out=tmp / name, dask=dask)
             times[name] = time.perf_counter() - start
+            if dask is None:
+                # This process's CPU time over its threads: the work itself, whatever else
+                # the machine runs (wall time on a shared machine says more of the others).
+                local_cpu = time.process_time() - cpu
         same = (tmp / "local" / "designs.csv").read_bytes() == (
             tmp / "local:2" / "designs.csv"
         ).read_bytes()
@@ -86,6 +92,10 @@ def main() -> None:
     print(f"mean coverage {result.column('coverage').mean():.3f}; tables identical: {same}")
     for name, t in times.items():
         print(f"{name:8s} {t:8.2f} s  {checks / t:9.0f} checks/s")
+    print(
+        f"local CPU  {local_cpu:8.2f} s  {1e6 * local_cpu / checks:9.1f} µs of CPU per check "
+        f"(on {os.cpu_count()} cores)"
+    )
     local = checks / times["local"]
     print(
         f"target: ≥ {TARGET_CHECKS_PER_S:.0f} checks/s here: "
