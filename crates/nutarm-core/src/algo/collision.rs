@@ -344,3 +344,6 @@ pub fn distance_batch<'o>(
     });
     Ok(())
 }
+
+#[cfg(test)]
+mod tests;
