@@ -11,6 +11,7 @@ scenes, so they are the same whoever computes them.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 import time
@@ -99,11 +100,17 @@ def _run_dask(job: Job, bounds, todo: list[int], address: str, finished) -> None
         address = cluster.scheduler_address
     try:
         with Client(address) as client:
-            # The job goes with each chunk (a few kB: designs and pickled scenes), not
-            # scattered once: scattered data dies with the worker that holds it, and
-            # the chunks that need it could not be rerun.
+            # The job goes with each chunk, cut to the chunk's designs (a few kB with the
+            # pickled scenes), not scattered once: scattered data dies with the worker
+            # that holds it, and the chunks that need it could not be rerun.
             futures = {
-                client.submit(evaluate_rows, job, *bounds[k], key=f"nutarm-chunk-{k}-{id(job)}"): k
+                client.submit(
+                    evaluate_rows,
+                    _part(job, *bounds[k]),
+                    0,
+                    bounds[k][1] - bounds[k][0],
+                    key=f"nutarm-chunk-{k}-{id(job)}",
+                ): k
                 for k in todo
             }
             seen: set[int] = set()
@@ -115,6 +122,12 @@ def _run_dask(job: Job, bounds, todo: list[int], address: str, finished) -> None
     finally:
         if cluster is not None:
             cluster.close()
+
+
+def _part(job: Job, start: int, stop: int) -> Job:
+    """The job with designs start..stop alone: a row depends on its design and the
+    scenes only, so the part's rows 0.. are the whole job's start.."""
+    return dataclasses.replace(job, designs=job.designs[start:stop])
 
 
 def _path(folder: Path, k: int) -> Path:
