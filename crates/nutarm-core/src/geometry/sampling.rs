@@ -112,7 +112,7 @@ impl RobotGeometry {
             .filter_map(|t| {
                 let verdict = if t.hits.iter().all(|&h| h == 0) {
                     PairVerdict::Never
-                } else if t.hits.iter().any(|&h| h == samples) {
+                } else if t.hits.contains(&samples) {
                     PairVerdict::Always
                 } else {
                     return None;
