@@ -388,8 +388,21 @@ class Robot:
         tip: str | None = None,
         package_dirs: dict[str, str | os.PathLike[str]] | None = None,
         srdf: str | os.PathLike[str] | None = None,
+        tool_axis: Sequence[float] | None = None,
     ) -> Robot: ...
     def to_urdf(self, name: str = "robot") -> str: ...
+    @staticmethod
+    def from_toml(text: str, source: str = "<string>") -> Robot:
+        """The robot of TOML model text; a bad text raises ParseError naming line and key."""
+    @staticmethod
+    def load_toml(path: str | os.PathLike[str]) -> Robot:
+        """The robot of a TOML model file (at most 10 MiB of UTF-8 text)."""
+    def to_toml(self, name: str = "robot") -> str:
+        """The robot as a TOML model file (PoE form, m/rad/kg) that reads back to it."""
+    @property
+    def tool_axis(self) -> FloatArray:
+        """(3,) unit vector in the tool frame along which the tool points into the work."""
+    def with_tool_axis(self, axis: Sequence[float]) -> Robot: ...
     def ik(
         self,
         target: ArrayLike,

@@ -70,9 +70,50 @@ pub enum Error {
     #[error("no motion plan: {0}")]
     Plan(crate::motion::PlanFailure),
 
+    /// A tool axis of zero length: it must give the tool's direction in the tool frame.
+    #[error("tool_axis = {axis:?} has zero length: give the direction, in the tool frame, along which the tool points into the work")]
+    ZeroToolAxis { axis: [f64; 3] },
+
+    /// A PoE screw axis that is not normalised (see `ScrewFault`).
+    #[error("screws[{index}] {fault}")]
+    Screw { index: usize, fault: ScrewFault },
+
+    /// A joint whose lower position limit exceeds its upper one (or is NaN).
+    #[error("joint {index} ('{joint}') limits [{lower}, {upper}]: the lower limit must not exceed the upper")]
+    LimitOrder {
+        index: usize,
+        joint: String,
+        lower: f64,
+        upper: f64,
+    },
+
+    /// Two joints with one name.
+    #[error("joints {first} and {second} are both named '{name}': joint names must be unique")]
+    DuplicateJointName {
+        first: usize,
+        second: usize,
+        name: String,
+    },
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),
+}
+
+/// How a screw axis (ω, v) fails to be normalised.
+#[derive(Debug, Error, Clone, Copy, PartialEq)]
+pub enum ScrewFault {
+    /// ω = 0 and v = 0.
+    #[error("has zero length (ω = 0 and v = 0)")]
+    Zero,
+    /// ω = 0 (a slider) with ‖v‖ ≠ 1.
+    #[error("is prismatic (ω = 0) with ‖v‖ = {0}: a screw axis needs ‖v‖ = 1 when ω = 0")]
+    SliderNorm(f64),
+    /// ‖ω‖ neither 0 nor 1.
+    #[error(
+        "has ‖ω‖ = {0}: a screw axis needs ‖ω‖ = 1 (revolute or helical) or ω = 0 (prismatic)"
+    )]
+    RotationNorm(f64),
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

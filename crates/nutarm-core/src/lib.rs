@@ -16,6 +16,8 @@ pub mod model;
 pub mod motion;
 pub mod scene;
 pub mod task;
+pub mod text;
+mod toml_text;
 
 pub use error::{Error, Result};
 pub use model::{Body, Inertia, Joint, JointKind, LinkFrame, Model, MotionLimits, PointMass};

@@ -68,7 +68,12 @@ pub fn to_py(e: Error) -> PyErr {
         Error::Shape { .. } => ShapeError::new_err(msg),
         Error::NonFinite { .. } => NonFiniteError::new_err(msg),
         Error::OutOfLimits { .. } => JointLimitError::new_err(msg),
-        Error::Model(_) | Error::MotionLimit { .. } => ModelError::new_err(msg),
+        Error::Model(_)
+        | Error::MotionLimit { .. }
+        | Error::Screw { .. }
+        | Error::LimitOrder { .. }
+        | Error::DuplicateJointName { .. }
+        | Error::ZeroToolAxis { .. } => ModelError::new_err(msg),
         Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
         Error::Plan(f) => Python::attach(|py| {

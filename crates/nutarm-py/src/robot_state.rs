@@ -1,6 +1,6 @@
 //! Pickling: a robot goes to `multiprocessing` and Dask workers as its parts (joints,
 //! tool, bodies with their inertia, motion limits, named frames, collision geometry,
-//! source), read back exactly.
+//! source, tool axis), read back exactly.
 
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -168,12 +168,14 @@ impl Robot {
             frames,
             geometry,
             self.source.clone(),
+            m.tool_axis(),
         );
         PyTuple::new(py, [rebuild.into_any(), args.into_pyobject(py)?.into_any()])
     }
 
     /// The inverse of `__reduce__`.
     #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
     fn _from_parts(
         joints: Vec<JointParts>,
         tool: Vec<f64>,
@@ -182,6 +184,7 @@ impl Robot {
         frames: Vec<FrameParts>,
         geometry: Option<GeometryParts<'_>>,
         source: String,
+        tool_axis: [f64; 3],
     ) -> PyResult<Robot> {
         let joints = joints.into_iter().map(joint_of).collect::<PyResult<_>>()?;
         let tool = pose_of("tool", &tool)?;
@@ -218,6 +221,7 @@ impl Robot {
             .and_then(|m| m.with_bodies(bodies))
             .and_then(|m| m.with_motion_limits(limits))
             .and_then(|m| m.with_frames(frames))
+            .and_then(|m| m.with_tool_axis(tool_axis))
             .or_py()?;
         let geometry = geometry.map(|g| geometry_of(&model, g)).transpose()?;
         let mut robot = Robot::wrap(model).named_source(source);

@@ -15,7 +15,8 @@ use nutarm_core::scene::{self as core, MeshSource, Obstacle};
 use nutarm_core::Error;
 
 use crate::build::read_pose;
-use crate::errors::{to_py, OrPy, ParseError};
+use crate::errors::{to_py, OrPy};
+use crate::files::parse_error;
 use crate::shapes::{shape_dict, shape_from_state};
 
 /// The largest scene or mesh file read: 64 MiB.
@@ -98,28 +99,6 @@ impl MeshSource for Folder {
     fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
         read_bytes(&self.0.join(file))
     }
-}
-
-/// A `ParseError` "{source}: line N, element: message" with those as attributes.
-fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
-    let Error::Parse {
-        line,
-        element,
-        message,
-    } = e
-    else {
-        return to_py(e);
-    };
-    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
-    let value = err.value(py);
-    let _ = value.setattr("source", source);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("element", element.as_str());
-    // The key comes first in the element ("radius in [[obstacle]] \"pipe\""); a TOML
-    // syntax error has none.
-    let key = element.split_once(" in ").map_or("", |(k, _)| k);
-    let _ = value.setattr("key", key);
-    err
 }
 
 /// A pose from None (identity), a 3-vector (a position) or a 4×4 transform.

@@ -1,82 +1,18 @@
 //! `Robot.from_urdf` and `Robot.to_urdf`: the file reading (bounded) happens here,
 //! the parsing in the core. Parse errors name the file, the line and the element.
 
-use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
-use nutarm_core::build::urdf::MAX_TEXT_BYTES;
 use nutarm_core::build::{from_urdf, to_urdf, UrdfChain};
-use nutarm_core::Error;
 
-use crate::errors::{OrPy, ParseError};
+use crate::errors::OrPy;
+use crate::files::{parse_error, read_text};
 use crate::robot::Robot;
 
-/// A `ParseError` with the message "{source}: line N, element: message" and the
-/// attributes `source`, `line` and `element` for programs to read.
-fn parse_error(py: Python<'_>, source: &str, line: usize, element: &str, message: &str) -> PyErr {
-    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
-    let value = err.value(py);
-    // Setting attributes on a fresh exception instance cannot fail in practice; if it
-    // did, the message still carries everything.
-    let _ = value.setattr("source", source);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("element", element);
-    err
-}
-
-/// An `OSError` naming the file: `OSError(errno, strerror, filename)`, which Python
-/// turns into the matching subclass (`FileNotFoundError`, `IsADirectoryError`, ...).
-fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
-    let filename = path.display().to_string();
-    match e.raw_os_error() {
-        Some(errno) => {
-            // The C library's text without Rust's " (os error N)" suffix.
-            let text = e.to_string();
-            let strerror = text
-                .strip_suffix(&format!(" (os error {errno})"))
-                .unwrap_or(&text)
-                .to_string();
-            PyOSError::new_err((errno, strerror, filename))
-        }
-        None => PyOSError::new_err(format!("{filename}: {e}")),
-    }
-}
-
-/// The text of a URDF file, refusing files over the bound before reading them whole.
-fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
-    let source = path.display().to_string();
-    let file = std::fs::File::open(path).map_err(|e| os_error(path, &e))?;
-    let mut bytes = Vec::new();
-    file.take(MAX_TEXT_BYTES as u64 + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| os_error(path, &e))?;
-    if bytes.len() > MAX_TEXT_BYTES {
-        let message =
-            format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
-        return Err(parse_error(py, &source, 1, "the document", &message));
-    }
-    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
-    match std::str::from_utf8(bytes) {
-        Ok(text) => Ok(text.to_string()),
-        Err(e) => {
-            let line = 1 + bytes[..e.valid_up_to()]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count();
-            Err(parse_error(
-                py,
-                &source,
-                line,
-                "the document",
-                "the file is not UTF-8 text",
-            ))
-        }
-    }
-}
+const KIND: &str = "a URDF file";
 
 #[pymethods]
 impl Robot {
@@ -98,7 +34,11 @@ impl Robot {
     /// cannot be read is an error naming it; given neither, such a robot loads for
     /// kinematics without collision geometry.
     #[staticmethod]
-    #[pyo3(signature = (path_or_text, base = None, tip = None, package_dirs = None, srdf = None))]
+    ///
+    /// `tool_axis` is the direction, in the tool frame, along which the tool points into
+    /// the work (default +z, or +x for a chain of the nut arm's shape).
+    #[pyo3(signature = (path_or_text, base = None, tip = None, package_dirs = None, srdf = None,
+                        tool_axis = None))]
     fn from_urdf(
         py: Python<'_>,
         path_or_text: &Bound<'_, PyAny>,
@@ -106,6 +46,7 @@ impl Robot {
         tip: Option<String>,
         package_dirs: Option<std::collections::HashMap<String, PathBuf>>,
         srdf: Option<PathBuf>,
+        tool_axis: Option<[f64; 3]>,
     ) -> PyResult<Robot> {
         let inline = match path_or_text.cast::<PyString>() {
             Ok(s) => {
@@ -120,7 +61,7 @@ impl Robot {
             Some(text) => ("<string>".to_string(), text),
             None => {
                 let path: PathBuf = path_or_text.extract()?;
-                (path.display().to_string(), read_file(py, &path)?)
+                (path.display().to_string(), read_text(py, &path, KIND)?)
             }
         };
         let named = |k: &str, v: &Option<String>| v.as_ref().map(|v| format!(", {k}='{v}'"));
@@ -138,9 +79,15 @@ impl Robot {
             package_dirs: package_dirs.unwrap_or_default(),
         };
         let strict = !meshes.package_dirs.is_empty() || srdf.is_some();
-        let srdf = srdf.map(|p| read_file(py, &p)).transpose()?;
+        let srdf = srdf
+            .map(|p| read_text(py, &p, "an SRDF file"))
+            .transpose()?;
         let robot = py.detach(|| {
             let model = from_urdf(&text, &chain)?;
+            let model = match tool_axis {
+                Some(axis) => model.with_tool_axis(axis)?,
+                None => model,
+            };
             match crate::collision::with_urdf_geometry(
                 model.clone(),
                 &text,
@@ -152,15 +99,9 @@ impl Robot {
                 result => result,
             }
         });
-        match robot {
-            Ok(r) => Ok(r.named_source(origin)),
-            Err(Error::Parse {
-                line,
-                element,
-                message,
-            }) => Err(parse_error(py, &source, line, &element, &message)),
-            Err(e) => Err(e).or_py(),
-        }
+        robot
+            .map(|r| r.named_source(origin))
+            .map_err(|e| parse_error(py, &source, e))
     }
 
     /// The robot as URDF text: links `link0` (base) … `linkN` and a `tool` link on a

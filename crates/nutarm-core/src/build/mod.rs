@@ -2,11 +2,13 @@
 //! the built-in nut arm; and one door out, back to URDF text.
 
 pub mod dh;
+pub mod model_file;
 pub mod nut_arm;
 pub mod poe;
 pub mod urdf;
 
 pub use dh::{from_dh, DhConvention, DhJoint, DhRow};
+pub use model_file::{from_toml, to_toml, ModelFile};
 pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
 pub use poe::{from_poe, screws, ScrewFrame};
 pub use urdf::{from_urdf, to_urdf, UrdfChain};

@@ -13,7 +13,7 @@
 use super::{from_poe, JointOptions};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{Se3, Vec3};
-use crate::model::{Model, PointMass};
+use crate::model::{Inertia, Model, PointMass};
 
 /// Lengths (m) and point masses (kg) of the arm.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -104,18 +104,7 @@ pub fn point_mass_at_home(
     p_home: Vec3,
 ) -> Result<PointMass> {
     check_finite("the mass position", &p_home)?;
-    let com = if link == 0 {
-        p_home
-    } else {
-        let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
-        crate::algo::fk_frames(model, &vec![0.0; model.dof()], &mut frames)?;
-        let frame = frames.get(link - 1).ok_or_else(|| {
-            Error::Model(format!(
-                "link {link} does not exist: the arm has links 0..={}",
-                model.dof()
-            ))
-        })?;
-        frame.inverse().act_point(p_home)
-    };
+    let body = super::model_file::body_at_home(model, link, &Inertia::point(mass, p_home))?;
+    let com = body.inertia.com;
     Ok(PointMass { link, mass, com })
 }

@@ -11,7 +11,7 @@ use std::str::FromStr;
 
 use super::JointOptions;
 use crate::algo::{jacobian, Frame};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, Result, ScrewFault};
 use crate::lie::{cross, dot, norm, vec_sub as sub, Se3, Vec3};
 use crate::model::{check_pose, Joint, JointKind, Model};
 
@@ -47,27 +47,27 @@ pub fn from_poe(screws: &[[f64; 6]], home: &Se3, options: &JointOptions) -> Resu
     Model::new(joints, tool, Vec::new())
 }
 
+/// Whether a screw's ω is zero: a slider, whose v is a direction (not a length).
+pub(crate) fn is_slider(w: Vec3) -> bool {
+    norm(w) < UNIT_TOLERANCE
+}
+
 /// The joint kind, unit axis and a point on the axis for screw `i`.
 fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointKind, Vec3, Vec3)> {
     let nw = norm(w);
-    if nw < UNIT_TOLERANCE {
+    let fault = |fault| Err(Error::Screw { index: i, fault });
+    if is_slider(w) {
         let nv = norm(v);
         if nv < UNIT_TOLERANCE {
-            return Err(Error::Model(format!(
-                "screws[{i}] has zero length (ω = 0 and v = 0)"
-            )));
+            return fault(ScrewFault::Zero);
         }
         if (nv - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(Error::Model(format!(
-                "screws[{i}] is prismatic (ω = 0) with ‖v‖ = {nv}: a screw axis needs ‖v‖ = 1 when ω = 0"
-            )));
+            return fault(ScrewFault::SliderNorm(nv));
         }
         return Ok((JointKind::Prismatic, v, previous_origin));
     }
     if (nw - 1.0).abs() > UNIT_TOLERANCE {
-        return Err(Error::Model(format!(
-            "screws[{i}] has ‖ω‖ = {nw}: a screw axis needs ‖ω‖ = 1 (revolute or helical) or ω = 0 (prismatic)"
-        )));
+        return fault(ScrewFault::RotationNorm(nw));
     }
     let pitch = dot(w, v);
     // v = −ω × r + h ω, so ω × v = r − (ω·r) ω: the point of the axis nearest the origin.

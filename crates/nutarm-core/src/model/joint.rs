@@ -118,9 +118,12 @@ impl Joint {
         }
         let [lo, hi] = self.limits;
         if lo.is_nan() || hi.is_nan() || lo > hi {
-            return Err(Error::Model(format!(
-                "{who} limits [{lo}, {hi}]: the lower limit must not exceed the upper"
-            )));
+            return Err(Error::LimitOrder {
+                index,
+                joint: self.name.clone(),
+                lower: lo,
+                upper: hi,
+            });
         }
         Ok(())
     }

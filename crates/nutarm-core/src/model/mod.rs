@@ -49,6 +49,9 @@ pub struct Model {
     /// `joints` and `tool` sorted for the FK loop (see `step`).
     steps: Vec<Step>,
     tool_offset: Offset,
+    /// The unit direction, in the tool frame, along which the tool points into the
+    /// work (a socket's axis): what task checks and axis IK align.
+    tool_axis: Vec3,
 }
 
 /// Joint values within this much (rad or m) of a limit count as inside, so that a
@@ -78,6 +81,25 @@ pub fn check_pose(what: &str, t: &Se3) -> Result<()> {
     Ok(())
 }
 
+/// +x of the tool frame for the nut arm's family, +z for any other chain.
+fn default_tool_axis(model: &Model) -> Vec3 {
+    if crate::algo::ik::rrpr::RrprGeometry::from_model(model).is_ok() {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 0.0, 1.0]
+    }
+}
+
+/// `axis` normalised, or an error naming it.
+fn unit_tool_axis(axis: Vec3) -> Result<Vec3> {
+    check_finite("tool_axis", &axis)?;
+    let n = crate::lie::norm(axis);
+    if n < 1e-12 {
+        return Err(Error::ZeroToolAxis { axis });
+    }
+    Ok(axis.map(|c| c / n))
+}
+
 impl Model {
     /// Validates and builds a chain. Axes are normalised; a zero axis is an error.
     pub fn new(mut joints: Vec<Joint>, tool: Se3, masses: Vec<PointMass>) -> Result<Model> {
@@ -88,10 +110,11 @@ impl Model {
         let mut seen = std::collections::HashMap::with_capacity(joints.len());
         for (i, a) in joints.iter().enumerate() {
             if let Some(k) = seen.insert(a.name.as_str(), i) {
-                return Err(Error::Model(format!(
-                    "joints {k} and {i} are both named '{}': joint names must be unique",
-                    a.name
-                )));
+                return Err(Error::DuplicateJointName {
+                    first: k,
+                    second: i,
+                    name: a.name.clone(),
+                });
             }
         }
         check_pose("the tool transform", &tool)?;
@@ -105,8 +128,10 @@ impl Model {
             tool,
             bodies: Vec::new(),
             masses: Vec::new(),
+            tool_axis: [0.0, 0.0, 1.0],
         };
-        model.with_point_masses(masses)
+        let tool_axis = default_tool_axis(&model);
+        Model { tool_axis, ..model }.with_point_masses(masses)
     }
 
     /// The same chain with these point masses (replacing any bodies it had).
@@ -180,6 +205,20 @@ impl Model {
             None => self.frames.push(tool),
         }
         Ok(self)
+    }
+
+    /// The same chain with another tool axis (normalised; zero or non-finite is an error).
+    pub fn with_tool_axis(mut self, axis: Vec3) -> Result<Model> {
+        self.tool_axis = unit_tool_axis(axis)?;
+        Ok(self)
+    }
+
+    /// The unit direction, in the tool frame, along which the tool points into the
+    /// work. Chains get +x of the tool frame when they have the nut arm's shape (its
+    /// socket points along the forearm) and +z otherwise (the URDF habit of a tool
+    /// frame whose z points into the work), unless built with another.
+    pub fn tool_axis(&self) -> Vec3 {
+        self.tool_axis
     }
 
     /// The same chain with these named link frames (replacing the defaults).

@@ -63,17 +63,10 @@ impl Default for TaskOptions {
 }
 
 impl TaskOptions {
-    /// The defaults with `model`'s usual tool axis: +x of the tool frame for the nut
-    /// arm's family (its socket points along the forearm), +z for any other chain (the
-    /// URDF habit of a tool frame whose z points into the work).
+    /// The defaults with `model`'s tool axis (see `Model::tool_axis`).
     pub fn for_model(model: &Model) -> TaskOptions {
-        let nut_arm = crate::algo::ik::rrpr::RrprGeometry::from_model(model).is_ok();
         TaskOptions {
-            tool_axis: if nut_arm {
-                [1.0, 0.0, 0.0]
-            } else {
-                [0.0, 0.0, 1.0]
-            },
+            tool_axis: model.tool_axis(),
             ..TaskOptions::default()
         }
     }

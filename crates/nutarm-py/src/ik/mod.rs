@@ -92,7 +92,7 @@ impl Robot {
         let q0 = self.q_near(q0, "q0")?;
         let tolerances = (position_tolerance, orientation_tolerance);
         let counts = (max_iterations, restarts, seed);
-        let opts = lm_options(tolerances, counts, tool_axis, all_solutions)?;
+        let opts = lm_options(tolerances, counts, tool_axis, all_solutions, self)?;
         let t = target_of(task, rows.values(), vec3(axis, "axis")?, opts.tool_axis)?;
         let model = &*self.model;
         let r = py
@@ -131,7 +131,7 @@ impl Robot {
         let n = rows.values().len() / rows.per_row;
         let tolerances = (position_tolerance, orientation_tolerance);
         let counts = (max_iterations, restarts, seed);
-        let opts = lm_options(tolerances, counts, tool_axis, false)?;
+        let opts = lm_options(tolerances, counts, tool_axis, false, self)?;
         let axes: Option<Vec<f64>> = match axis {
             None => None,
             Some(a) => {
@@ -204,6 +204,7 @@ fn lm_options(
     (max_iterations, restarts, seed): (i64, i64, i64),
     tool_axis: Option<Vec<f64>>,
     all_solutions: bool,
+    robot: &Robot,
 ) -> PyResult<IkOptions> {
     Ok(IkOptions {
         position_tolerance,
@@ -211,7 +212,7 @@ fn lm_options(
         max_iterations: count("max_iterations", max_iterations)?,
         restarts: count("restarts", restarts)?,
         seed: count("seed", seed)? as u64,
-        tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or(IkOptions::default().tool_axis),
+        tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or(robot.model.tool_axis()),
         all_solutions,
     })
 }

@@ -29,7 +29,7 @@ use crate::error::Result;
 use crate::model::Model;
 
 /// The largest URDF text read: 10 MiB (real arm files are a few hundred kB).
-pub const MAX_TEXT_BYTES: usize = 10 * 1024 * 1024;
+pub use crate::text::MAX_TEXT_BYTES;
 /// The most XML nodes (elements, attributes' text, comments) a URDF text may have.
 pub const MAX_NODES: u32 = 1_000_000;
 

@@ -26,8 +26,9 @@ use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
 use super::Scene;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::geometry::mesh::MeshSource;
+use crate::toml_text::{Entry, TomlText};
 
 mod entry;
 mod tables;
@@ -62,12 +63,10 @@ fn obstacle_keys(kind: &str) -> &'static [&'static str] {
 
 /// Reads a scene file's text; `meshes` supplies the bytes of the mesh files it names.
 pub fn parse_scene(text: &str, meshes: &dyn MeshSource) -> Result<Scene> {
-    let r = Reader { text };
-    let root = DeTable::parse(text).map_err(|e| {
-        let line = e.span().map_or(1, |s| r.line(s.start));
-        let message = e.message().trim().to_string();
-        r.fail(line, "the TOML", message)
-    })?;
+    let r = Reader {
+        toml: TomlText::new(text),
+    };
+    let root = r.parse()?;
     let root = root.get_ref();
     r.known_keys(root, TOP_KEYS, "the file")?;
     let units = match root.get("units") {
@@ -124,38 +123,24 @@ struct Units {
 }
 
 struct Reader<'t> {
-    text: &'t str,
+    toml: TomlText<'t>,
 }
 
-/// The Levenshtein distance, for "did you mean" on unknown keys.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let here = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(here + 1);
-            prev = here;
-        }
+impl<'t> std::ops::Deref for Reader<'t> {
+    type Target = TomlText<'t>;
+    fn deref(&self) -> &TomlText<'t> {
+        &self.toml
     }
-    row[b.len()]
 }
 
-impl Reader<'_> {
-    fn line(&self, offset: usize) -> usize {
-        1 + self.text.as_bytes()[..offset.min(self.text.len())]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count()
-    }
-
-    fn fail(&self, line: usize, element: &str, message: impl Into<String>) -> Error {
-        Error::Parse {
-            line,
-            element: element.to_string(),
-            message: message.into(),
+impl<'t> Reader<'t> {
+    /// The table `[[table]] "name"` being read.
+    fn entry<'a, 'i>(&'a self, t: &'a DeTable<'i>, table: &str, name: &str) -> Entry<'a, 't, 'i> {
+        Entry {
+            toml: &self.toml,
+            t,
+            label: format!("[[{table}]] \"{name}\""),
+            line: self.table_line(t),
         }
     }
 
@@ -166,67 +151,6 @@ impl Reader<'_> {
         } else {
             format!("{key} in [[{table}]] \"{name}\"")
         }
-    }
-
-    fn key_line(&self, table: &DeTable<'_>, key: &str) -> usize {
-        table
-            .get_key_value(key)
-            .map_or(1, |(k, _)| self.line(k.span().start))
-    }
-
-    /// Fails on the first key of `table` not in `known`, suggesting the nearest.
-    fn known_keys(&self, table: &DeTable<'_>, known: &[&str], element: &str) -> Result<()> {
-        for key in table.keys() {
-            let k = key.get_ref().as_ref();
-            if known.contains(&k) {
-                continue;
-            }
-            let nearest = known.iter().min_by_key(|c| edit_distance(k, c));
-            let hint = match nearest {
-                Some(c) if edit_distance(k, c) <= 2 => format!(" (did you mean '{c}'?)"),
-                _ => String::new(),
-            };
-            let message = format!(
-                "unknown key '{k}'{hint}; the known keys here are {}",
-                known.join(", ")
-            );
-            return Err(self.fail(
-                self.line(key.span().start),
-                &format!("{k} in {element}"),
-                message,
-            ));
-        }
-        Ok(())
-    }
-
-    /// The tables of the array `[[key]]`, each with its line.
-    fn tables<'a, 'i>(
-        &self,
-        root: &'a DeTable<'i>,
-        key: &str,
-    ) -> Result<Vec<(&'a DeTable<'i>, usize)>> {
-        let Some(v) = root.get(key) else {
-            return Ok(Vec::new());
-        };
-        let Some(items) = v.get_ref().as_array() else {
-            let line = self.line(v.span().start);
-            return Err(self.fail(
-                line,
-                key,
-                format!("{key} must be an array of tables: write [[{key}]]"),
-            ));
-        };
-        items
-            .iter()
-            .map(|item| match item.get_ref().as_table() {
-                Some(t) => Ok((t, self.line(item.span().start))),
-                None => Err(self.fail(
-                    self.line(item.span().start),
-                    key,
-                    format!("each {key} must be a table"),
-                )),
-            })
-            .collect()
     }
 
     fn units(&self, v: &Value<'_>) -> Result<Units> {
@@ -293,13 +217,5 @@ impl Reader<'_> {
                 )),
             },
         }
-    }
-
-    /// The line of a table: that of its first key.
-    fn table_line(&self, t: &DeTable<'_>) -> usize {
-        t.keys()
-            .map(|k| self.line(k.span().start))
-            .min()
-            .unwrap_or(1)
     }
 }

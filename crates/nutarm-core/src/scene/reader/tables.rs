@@ -3,13 +3,13 @@
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
-use super::entry::Entry;
 use super::{obstacle_keys, Reader, Units, NUT_KEYS, TYPES};
 use crate::error::Result;
 use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
 use crate::geometry::Shape;
 use crate::lie::Se3;
 use crate::scene::{Nut, Obstacle};
+use crate::toml_text::Entry;
 
 impl Reader<'_> {
     pub(super) fn obstacle(
@@ -19,12 +19,7 @@ impl Reader<'_> {
         meshes: &dyn MeshSource,
     ) -> Result<Obstacle> {
         let name = self.name(t, "obstacle")?;
-        let e = Entry {
-            r: self,
-            t,
-            table: "obstacle",
-            name: name.clone(),
-        };
+        let e = self.entry(t, "obstacle", &name);
         let kind = match t.get("type") {
             None => return Err(e.missing("type")),
             Some(v) => v.get_ref().as_str().unwrap_or("").to_string(),
@@ -91,12 +86,7 @@ impl Reader<'_> {
         Ok(Obstacle { name, shape, pose })
     }
 
-    fn mesh(
-        &self,
-        e: &Entry<'_, '_, '_, '_>,
-        units: &Units,
-        meshes: &dyn MeshSource,
-    ) -> Result<Shape> {
+    fn mesh(&self, e: &Entry<'_, '_, '_>, units: &Units, meshes: &dyn MeshSource) -> Result<Shape> {
         let file = match e.t.get("file") {
             None => return Err(e.missing("file")),
             Some(v) => v
@@ -127,12 +117,7 @@ impl Reader<'_> {
     pub(super) fn nut(&self, t: &DeTable<'_>, units: &Units) -> Result<Nut> {
         let name = self.name(t, "nut")?;
         self.known_keys(t, NUT_KEYS, &format!("[[nut]] \"{name}\""))?;
-        let e = Entry {
-            r: self,
-            t,
-            table: "nut",
-            name: name.clone(),
-        };
+        let e = self.entry(t, "nut", &name);
         let position = e.required_triple("position")?.map(|c| c * units.length);
         let axis = e.required_triple("axis")?;
         let mut nut = Nut::new(&name, position, axis);

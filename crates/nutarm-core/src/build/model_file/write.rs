@@ -1,0 +1,153 @@
+//! A chain back out as a model file: the PoE form (which every chain has) in metres,
+//! radians and kilograms, every number written so that it reads back to the same f64,
+//! with the bodies, the motion limits, the tool axis and the nut arm's radii.
+
+use std::fmt::Write;
+
+use super::bodies::{bodies_at_home, RADII_KEYS};
+use crate::algo::fk;
+use crate::build::{screws, ScrewFrame};
+use crate::error::Result;
+use crate::geometry::nut_arm::{NutArmRadii, LINK_NAMES};
+use crate::geometry::{RobotGeometry, Shape};
+use crate::lie::rpy_of;
+use crate::model::{JointKind, Model};
+
+/// A number as TOML writes it: the shortest text that reads back to the same f64
+/// (`inf` and `-inf` included).
+fn num(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn list(xs: &[f64]) -> String {
+    let items: Vec<String> = xs.iter().map(|x| num(*x)).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// A TOML basic string.
+fn string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// The model file of `model`, named `name`; `radii` adds the nut arm's `[radii]`.
+///
+/// ```
+/// use nutarm_core::build::{from_toml, nut_arm, to_toml, NutArmParams};
+/// let arm = nut_arm(&NutArmParams::default())?;
+/// let text = to_toml(&arm, None, "nut_arm")?;
+/// let back = from_toml(&text)?.model;
+/// assert_eq!(back.tool_axis(), [1.0, 0.0, 0.0]);
+/// assert_eq!(back.dof(), 4);
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
+pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result<String> {
+    let home = fk(model, &vec![0.0; model.dof()])?;
+    let mut s = String::new();
+    // Writing into a String cannot fail.
+    let mut line = |text: String| {
+        s.push_str(&text);
+        s.push('\n');
+    };
+    line("# Written by nutarm: the PoE form (Lynch & Park) in SI units.".into());
+    line("[model]".into());
+    line(format!("name = {}", string(name)));
+    line("kind = \"poe\"".into());
+    line(format!("tool_axis = {}", list(&model.tool_axis())));
+    line(String::new());
+    line("[units]\nlength = \"m\"\nangle = \"rad\"\nmass = \"kg\"\n".into());
+    line("[home]".into());
+    line(format!("xyz = {}", list(&home.trans)));
+    line(format!("rpy = {}", list(&rpy_of(&home.rot))));
+    let screws = screws(model, ScrewFrame::Space)?;
+    for ((j, s), limits) in model
+        .joints()
+        .iter()
+        .zip(&screws)
+        .zip(model.motion_limits())
+    {
+        line(String::new());
+        line("[[joint]]".into());
+        line(format!("name = {}", string(&j.name)));
+        line(format!("type = {}", string(j.kind.name())));
+        line(format!("screw = {}", list(s)));
+        if j.limits.iter().any(|l| l.is_finite()) {
+            line(format!("limits = {}", list(&j.limits)));
+        }
+        for (key, value) in [
+            ("effort", limits.effort),
+            ("velocity", limits.velocity),
+            ("acceleration", limits.acceleration),
+        ] {
+            if value.is_finite() {
+                line(format!("{key} = {}", num(value)));
+            }
+        }
+        debug_assert!(j.kind != JointKind::Prismatic || s[..3] == [0.0; 3]);
+    }
+    for (link, b) in bodies_at_home(model)? {
+        line(String::new());
+        line("[[mass]]".into());
+        line(format!("link = {link}"));
+        line(format!("mass = {}", num(b.mass)));
+        line(format!("at = {}", list(&b.com)));
+        let i = &b.rotational;
+        if i.iter().flatten().any(|c| *c != 0.0) {
+            let upper = [i[0][0], i[0][1], i[0][2], i[1][1], i[1][2], i[2][2]];
+            line(format!("inertia = {}", list(&upper)));
+        }
+    }
+    if let Some(r) = radii {
+        line(String::new());
+        line("[radii]".into());
+        let values = [
+            r.column,
+            r.sleeve,
+            r.slider,
+            r.forearm,
+            r.socket,
+            r.socket_length,
+        ];
+        for (key, value) in RADII_KEYS.iter().zip(values) {
+            line(format!("{key} = {}", num(value)));
+        }
+    }
+    Ok(s)
+}
+
+/// The radii of the nut arm's collision geometry, if `geometry` is the nut arm's
+/// (its links and parts by name); parts an arm's lengths leave out keep the defaults.
+pub fn nut_arm_radii(geometry: &RobotGeometry) -> Option<NutArmRadii> {
+    if geometry.link_names() != LINK_NAMES {
+        return None;
+    }
+    let mut r = NutArmRadii::default();
+    for part in geometry.shapes() {
+        let Shape::Cylinder { radius, length } = part.shape else {
+            return None;
+        };
+        match part.name.as_str() {
+            "column" => r.column = radius,
+            "sleeve" => r.sleeve = radius,
+            "slider" => r.slider = radius,
+            "forearm" => r.forearm = radius,
+            "socket" => {
+                r.socket = radius;
+                r.socket_length = length;
+            }
+            _ => return None,
+        }
+    }
+    Some(r)
+}

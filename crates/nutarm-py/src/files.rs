@@ -1,0 +1,69 @@
+//! Model and scene files from Python: read with the core's size bound and UTF-8 rules,
+//! and their parse errors as `ParseError` with `source`, `line`, `element` and `key`.
+
+use std::io::Read;
+use std::path::Path;
+
+use pyo3::exceptions::PyOSError;
+use pyo3::prelude::*;
+
+use nutarm_core::text::{decode, MAX_TEXT_BYTES};
+use nutarm_core::Error;
+
+use crate::errors::{to_py, ParseError};
+
+/// A `ParseError` "{source}: line N, element: message" with those as attributes; any
+/// other error as its own exception.
+pub fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
+    let Error::Parse {
+        line,
+        element,
+        message,
+    } = e
+    else {
+        return to_py(e);
+    };
+    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
+    let value = err.value(py);
+    // Setting attributes on a fresh exception instance cannot fail in practice; if it
+    // did, the message still carries everything.
+    let _ = value.setattr("source", source);
+    let _ = value.setattr("line", line);
+    let _ = value.setattr("element", element.as_str());
+    // The key comes first in the element ("radius in [[obstacle]] \"pipe\""); a TOML
+    // syntax error has none.
+    let key = element.split_once(" in ").map_or("", |(k, _)| k);
+    let _ = value.setattr("key", key);
+    err
+}
+
+/// An `OSError` naming the file: `OSError(errno, strerror, filename)`, which Python
+/// turns into the matching subclass (`FileNotFoundError`, `IsADirectoryError`, ...).
+fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
+    let filename = path.display().to_string();
+    match e.raw_os_error() {
+        Some(errno) => {
+            // The C library's text without Rust's " (os error N)" suffix.
+            let text = e.to_string();
+            let strerror = text
+                .strip_suffix(&format!(" (os error {errno})"))
+                .unwrap_or(&text)
+                .to_string();
+            PyOSError::new_err((errno, strerror, filename))
+        }
+        None => PyOSError::new_err(format!("{filename}: {e}")),
+    }
+}
+
+/// The text of the file at `path` (`kind` names it in the size error: "a URDF file"),
+/// refusing files over the bound before reading them whole.
+pub fn read_text(py: Python<'_>, path: &Path, kind: &str) -> PyResult<String> {
+    let file = std::fs::File::open(path).map_err(|e| os_error(path, &e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_TEXT_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| os_error(path, &e))?;
+    decode(&bytes, kind)
+        .map(str::to_string)
+        .map_err(|e| parse_error(py, &path.display().to_string(), e))
+}
