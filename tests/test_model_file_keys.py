@@ -161,20 +161,10 @@ def test_open_limits_take_inf():
     assert "NaN" in str(parse_error(ARM.replace("limits = [0, 100]", "limits = [nan, 1]")))
 
 
-def test_rotational_inertia_matches_the_urdf_readers_inertial():
-    """A body with its inertia's axes turned by rpy, in a file in g and cm, and the same
-    body as URDF <inertial> (kg, m) on the same yaw-then-roll arm, whose link frames are
-    the base's at home: the mass matrices agree at random q."""
-    rpy = [30, -20, 50]
-    text = ARM.split("[[joint]]")[0].replace("[160, 0, 50]", "[100, 0, 0]")
-    text += "[[joint]]\nscrew = [0, 0, 1, 0, 0, 0]\n[[joint]]\nscrew = [1, 0, 0, 0, 0, 0]\n"
-    text += (
-        "[[mass]]\nlink = 2\nmass = 2000\nat = [60, 10, -5]\n"
-        f"inertia = [3000, 200, -100, 5000, 400, 6000]\nrpy = {rpy}\n"
-    )
-    robot = models.from_toml(text)
-    roll, pitch, yaw = np.array(rpy) * DEG
-    urdf = f"""<robot name="r">
+def yaw_roll_urdf(rpy_deg) -> str:
+    """Yaw about z, then roll about x, both at the origin; a body on the second link."""
+    roll, pitch, yaw = np.array(rpy_deg) * DEG
+    return f"""<robot name="r">
   <link name="base"/><link name="l1"/>
   <link name="l2">
     <inertial>
@@ -190,7 +180,37 @@ def test_rotational_inertia_matches_the_urdf_readers_inertial():
     <parent link="l1"/><child link="l2"/><axis xyz="1 0 0"/>
   </joint>
 </robot>"""
-    ref = nutarm.Robot.from_urdf(urdf)
+
+
+def test_from_poe_takes_rotational_inertia_in_base_axes_at_home():
+    ref = nutarm.Robot.from_urdf(yaw_roll_urdf([0, 0, 0]))
+    inertia = [[3e-4, 2e-5, -1e-5], [2e-5, 5e-4, 4e-5], [-1e-5, 4e-5, 6e-4]]
+    home = np.eye(4)
+    home[0, 3] = 1.0
+    robot = nutarm.Robot.from_poe(
+        [[0, 0, 1, 0, 0, 0], [1, 0, 0, 0, 0, 0]],
+        home,
+        masses=[(2, 2.0, (0.6, 0.1, -0.05), inertia)],
+    )
+    q = np.random.default_rng(4).uniform(-np.pi, np.pi, size=(20, 2))
+    np.testing.assert_allclose(robot.mass_matrix(q), ref.mass_matrix(q), rtol=1e-12, atol=1e-16)
+    moved = robot.with_masses([(2, 2.0, (0.6, 0.1, -0.05), inertia)], frame="link")
+    assert moved == robot
+
+
+def test_rotational_inertia_matches_the_urdf_readers_inertial():
+    """A body with its inertia's axes turned by rpy, in a file in g and cm, and the same
+    body as URDF <inertial> (kg, m) on the same yaw-then-roll arm, whose link frames are
+    the base's at home: the mass matrices agree at random q."""
+    rpy = [30, -20, 50]
+    text = ARM.split("[[joint]]")[0].replace("[160, 0, 50]", "[100, 0, 0]")
+    text += "[[joint]]\nscrew = [0, 0, 1, 0, 0, 0]\n[[joint]]\nscrew = [1, 0, 0, 0, 0, 0]\n"
+    text += (
+        "[[mass]]\nlink = 2\nmass = 2000\nat = [60, 10, -5]\n"
+        f"inertia = [3000, 200, -100, 5000, 400, 6000]\nrpy = {rpy}\n"
+    )
+    robot = models.from_toml(text)
+    ref = nutarm.Robot.from_urdf(yaw_roll_urdf(rpy))
     q = np.random.default_rng(3).uniform(-np.pi, np.pi, size=(20, 2))
     np.testing.assert_allclose(robot.mass_matrix(q), ref.mass_matrix(q), rtol=1e-12, atol=1e-16)
     np.testing.assert_allclose(robot.gravity_torques(q), ref.gravity_torques(q), atol=1e-14)

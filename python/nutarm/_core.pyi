@@ -13,7 +13,10 @@ ArrayLike = npt.ArrayLike
 FloatArray = npt.NDArray[np.float64]
 Frame = Literal["space", "body", "world"]
 LimitPolicy = Literal["raise", "warn", "ignore"]
-PointMassSpec = tuple[int, float, tuple[float, float, float]]
+PointMassSpec = (
+    tuple[int, float, tuple[float, float, float]]
+    | tuple[int, float, tuple[float, float, float], Sequence[Sequence[float]]]
+)
 
 class NutarmError(ValueError): ...
 class ShapeError(NutarmError): ...

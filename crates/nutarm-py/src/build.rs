@@ -1,11 +1,12 @@
-//! Doors in: `Robot.from_poe`, `Robot.from_dh`, `nut_arm()`, and point masses.
+//! Doors in: `Robot.from_poe`, `Robot.from_dh`, `nut_arm()`, and their bodies.
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
+use nutarm_core::build::model_file::body_at_home;
 use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
 use nutarm_core::lie::Se3;
-use nutarm_core::{Error, Model, PointMass};
+use nutarm_core::{Body, Error, Inertia, Model};
 
 use crate::convert::{check_finite, leading_shape, read, shape_str};
 use crate::errors::{to_py, ModelError, OrPy, ShapeError};
@@ -78,17 +79,43 @@ fn joint_options(
     Ok(JointOptions { names, limits })
 }
 
-/// Attaches masses given as (link, mass, position at home in the base frame).
-fn with_masses(model: Model, masses: Option<Vec<(usize, f64, [f64; 3])>>) -> PyResult<Model> {
+/// A body as Python gives it: (link, kg, centre of mass) or (link, kg, centre of mass,
+/// 3×3 rotational inertia about it in kg·m²), in the frame the caller names.
+#[derive(FromPyObject)]
+pub(crate) enum MassSpec {
+    Body(usize, f64, [f64; 3], [[f64; 3]; 3]),
+    Point(usize, f64, [f64; 3]),
+}
+
+impl MassSpec {
+    fn link_and_inertia(self) -> (usize, Inertia) {
+        match self {
+            MassSpec::Body(link, mass, com, rotational) => (
+                link,
+                Inertia {
+                    mass,
+                    com,
+                    rotational,
+                },
+            ),
+            MassSpec::Point(link, mass, com) => (link, Inertia::point(mass, com)),
+        }
+    }
+}
+
+/// Attaches bodies given in the base frame with the arm at home.
+fn with_masses(model: Model, masses: Option<Vec<MassSpec>>) -> PyResult<Model> {
     let Some(masses) = masses else {
         return Ok(model);
     };
-    let points: Vec<PointMass> = masses
+    let bodies: Vec<Body> = masses
         .into_iter()
-        .map(|(link, mass, p)| build::point_mass_at_home(&model, link, mass, p))
-        .collect::<Result<_, _>>()
-        .or_py()?;
-    model.with_point_masses(points).or_py()
+        .map(|m| {
+            let (link, home) = m.link_and_inertia();
+            body_at_home(&model, link, &home).or_py()
+        })
+        .collect::<PyResult<_>>()?;
+    model.with_bodies(bodies).or_py()
 }
 
 /// The same chain with other position limits, one [lower, upper] per joint; the joints
@@ -180,7 +207,9 @@ impl Robot {
     ///
     /// ω = 0 with ‖v‖ = 1 is a prismatic joint; ‖ω‖ = 1 with ω·v = 0 revolute; ‖ω‖ = 1
     /// with pitch h = ω·v ≠ 0 helical. `limits` is (dof, 2) in rad or m (default ±∞);
-    /// `masses` lists (link, kg, (x, y, z)) with the position in the base frame at home.
+    /// `masses` lists (link, kg, (x, y, z)) with the position in the base frame at home,
+    /// optionally with a fourth entry: the 3×3 rotational inertia (kg·m²) about that
+    /// centre of mass, in the base frame's axes at home.
     #[staticmethod]
     #[pyo3(signature = (screws, home, *, limits = None, names = None, masses = None))]
     fn from_poe(
@@ -188,7 +217,7 @@ impl Robot {
         home: &Bound<'_, PyAny>,
         limits: Option<&Bound<'_, PyAny>>,
         names: Option<Vec<String>>,
-        masses: Option<Vec<(usize, f64, [f64; 3])>>,
+        masses: Option<Vec<MassSpec>>,
     ) -> PyResult<Robot> {
         let rows = read_rows(screws, 6, "screws", "a screw has 6 values (ω, v)")?;
         let screws: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|k| r[k])).collect();
@@ -218,7 +247,7 @@ impl Robot {
         tool: Option<&Bound<'_, PyAny>>,
         limits: Option<&Bound<'_, PyAny>>,
         names: Option<Vec<String>>,
-        masses: Option<Vec<(usize, f64, [f64; 3])>>,
+        masses: Option<Vec<MassSpec>>,
     ) -> PyResult<Robot> {
         let source = format!("from_dh(convention='{convention}', ...)");
         let convention: DhConvention = convention.parse().or_py()?;
@@ -251,11 +280,11 @@ impl Robot {
         Ok(Robot::wrap(with_masses(model, masses)?).named_source(source))
     }
 
-    /// The same chain with these point masses instead of its own: a list of
-    /// (link, kg, (x, y, z)), the position given in the base frame with the arm at home
+    /// The same chain with these bodies instead of its own: a list of (link, kg,
+    /// (x, y, z)) or (link, kg, (x, y, z), 3×3 kg·m² about the centre), given in the base frame with the arm at home
     /// (`frame="home"`) or in the link's own frame (`frame="link"`, as `masses` reports).
     #[pyo3(signature = (masses, frame = "home"))]
-    fn with_masses(&self, masses: Vec<(usize, f64, [f64; 3])>, frame: &str) -> PyResult<Robot> {
+    fn with_masses(&self, masses: Vec<MassSpec>, frame: &str) -> PyResult<Robot> {
         let model = (*self.model)
             .clone()
             .with_point_masses(Vec::new())
@@ -263,8 +292,14 @@ impl Robot {
         let model = match frame {
             "home" => with_masses(model, Some(masses))?,
             "link" => {
-                let points = masses.into_iter().map(|(link, mass, com)| PointMass { link, mass, com }).collect();
-                model.with_point_masses(points).or_py()?
+                let bodies = masses
+                    .into_iter()
+                    .map(|m| {
+                        let (link, inertia) = m.link_and_inertia();
+                        Body { link, inertia }
+                    })
+                    .collect();
+                model.with_bodies(bodies).or_py()?
             }
             other => {
                 return Err(to_py(Error::InvalidArgument(format!(
