@@ -1,13 +1,14 @@
-"""A bounded mutation fuzzer for the TOML model-file reader (which is Python, so
-cargo-fuzz cannot reach it): random edits of the shipped model files must give a robot
-or a NutarmError, never another exception, and a ParseError must name the source and a
-line. Seeded (hypothesis derandomized), 400 mutants per run."""
+"""A bounded mutation fuzzer for the TOML model-file reader (in the core, through
+`models.from_toml`; fuzz/ has its cargo-fuzz target): random edits of the shipped model
+files must give a robot or a NutarmError, never another exception, and a ParseError must
+name the source and a line. Seeded (hypothesis derandomized), 400 mutants per run."""
 
 import re
 from pathlib import Path
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from toml_mutants import any_value, line_mutants, structured_mutants
 
 import nutarm
 from nutarm import models
@@ -60,41 +61,19 @@ KEYS = [
     "[tool]",
     "[units]",
     "[model]",
+    "tool_axis",
+    "effort",
+    "velocity",
+    "acceleration",
+    "inertia",
+    "column",
+    "socket_length",
+    "[radii]",
 ]
 
 
-@st.composite
-def mutants(draw):
-    lines = TEXTS[draw(st.integers(0, len(TEXTS) - 1))].splitlines()
-    for _ in range(draw(st.integers(1, 4))):
-        if not lines:
-            break
-        i = draw(st.integers(0, len(lines) - 1))
-        op = draw(st.sampled_from(["delete", "duplicate", "value", "key", "truncate", "bytes"]))
-        if op == "delete":
-            del lines[i]
-        elif op == "duplicate":
-            lines.insert(i, lines[i])
-        elif op == "value" and "=" in lines[i]:
-            key = lines[i].split("=", 1)[0]
-            lines[i] = f"{key}= {draw(st.sampled_from(VALUES))}"
-        elif op == "key":
-            lines.insert(
-                i,
-                f"{draw(st.sampled_from(KEYS))} = {draw(st.sampled_from(VALUES))}"
-                if draw(st.booleans())
-                else draw(st.sampled_from(KEYS)),
-            )
-        elif op == "truncate":
-            lines[i] = lines[i][: draw(st.integers(0, max(len(lines[i]) - 1, 0)))]
-            del lines[i + 1 :]
-        else:
-            lines[i] += draw(st.text(max_size=8))
-    return "\n".join(lines)
-
-
 @settings(max_examples=400)
-@given(mutants())
+@given(line_mutants(TEXTS, VALUES, KEYS))
 def test_mutated_model_files_fail_cleanly(text):
     try:
         robot = models.from_toml(text, "mutant.toml")
@@ -132,62 +111,10 @@ SCALARS = st.one_of(
     ),
     st.booleans(),
 )
-ANY = st.recursive(
-    SCALARS,
-    lambda inner: st.one_of(
-        st.lists(inner, max_size=7), st.dictionaries(st.sampled_from(KEYS[:18]), inner, max_size=3)
-    ),
-    max_leaves=8,
-)
-
-
-def toml_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return (
-            "nan"
-            if v != v
-            else ("inf" if v == float("inf") else "-inf" if v == -float("inf") else repr(v))
-        )
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(toml_value(x) for x in v) + "]"
-    return "{" + ", ".join(f"{k} = {toml_value(x)}" for k, x in v.items()) + "}"
-
-
-def to_toml(doc: dict) -> str:
-    """Every table inline, so any mix of types stays valid TOML."""
-    return "\n".join(f"{k} = {toml_value(v)}" for k, v in doc.items()) + "\n"
-
-
-@st.composite
-def structured_mutants(draw):
-    import tomllib
-
-    doc = tomllib.loads(TEXTS[draw(st.integers(0, 4))])
-    for _ in range(draw(st.integers(1, 3))):
-        node, path = doc, []
-        while isinstance(node, dict | list) and node and draw(st.booleans()):
-            key = draw(
-                st.sampled_from(sorted(node) if isinstance(node, dict) else range(len(node)))
-            )
-            path.append((node, key))
-            node = node[key]
-        if not path:
-            continue
-        parent, key = path[-1]
-        if isinstance(parent, dict) and draw(st.integers(0, 4)) == 0:
-            del parent[key]
-        else:
-            parent[key] = draw(ANY)
-    return to_toml(doc)
+ANY = any_value(SCALARS, KEYS[:18])
 
 
 @settings(max_examples=400)
-@given(structured_mutants())
+@given(structured_mutants(TEXTS[:5], ANY))
 def test_any_value_of_any_type_fails_cleanly(text):
     test_mutated_model_files_fail_cleanly.hypothesis.inner_test(text)
