@@ -95,6 +95,16 @@ pub enum Error {
         name: String,
     },
 
+    /// A DH joint's value at q = 0 given twice: in its row and in the offsets.
+    #[error("DH row {row} gives {column} = {value} and offsets[{index}] = {offset}: give a joint's offset once, in its row or in offsets")]
+    DhOffsetTwice {
+        row: usize,
+        column: &'static str,
+        value: f64,
+        index: usize,
+        offset: f64,
+    },
+
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),

@@ -184,20 +184,7 @@ fn read_joint_types(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DhJoint>> {
     } else {
         obj.extract()?
     };
-    letters
-        .iter()
-        .map(|t| match t.to_ascii_lowercase().as_str() {
-            "revolute" => Ok(DhJoint::Revolute),
-            "prismatic" => Ok(DhJoint::Prismatic),
-            "fixed" => Ok(DhJoint::Fixed),
-            s if s.chars().count() == 1 => {
-                DhJoint::from_letter(s.chars().next().unwrap_or(' ')).or_py()
-            }
-            other => Err(to_py(Error::InvalidArgument(format!(
-                "unknown DH joint type '{other}': give R, P or F (or revolute, prismatic, fixed)"
-            )))),
-        })
-        .collect()
+    letters.iter().map(|t| t.parse().or_py()).collect()
 }
 
 #[pymethods]
@@ -263,7 +250,7 @@ impl Robot {
             r.theta *= unit;
         }
         if let Some(offsets) = offsets {
-            apply_offsets(&mut rows, &types, &offsets, unit)?;
+            build::apply_offsets(&mut rows, &types, &offsets, unit).or_py()?;
         }
         let tool = match tool {
             Some(t) => read_pose(t, "tool")?,
@@ -309,40 +296,6 @@ impl Robot {
         };
         Ok(self.derived(model, "with_masses(...)"))
     }
-}
-
-/// Puts each moving joint's offset into its row's variable column.
-fn apply_offsets(
-    rows: &mut [DhRow],
-    types: &[DhJoint],
-    offsets: &[f64],
-    unit: f64,
-) -> PyResult<()> {
-    let moving: Vec<usize> = (0..types.len().min(rows.len()))
-        .filter(|&i| types[i] != DhJoint::Fixed)
-        .collect();
-    if offsets.len() != moving.len() {
-        return Err(ShapeError::new_err(format!(
-            "offsets has {} values, the table has {} moving joints",
-            offsets.len(),
-            moving.len()
-        )));
-    }
-    for (k, (&i, &off)) in moving.iter().zip(offsets).enumerate() {
-        let (slot, name, scale) = match types[i] {
-            DhJoint::Revolute => (&mut rows[i].theta, "theta", unit),
-            _ => (&mut rows[i].d, "d", 1.0),
-        };
-        if *slot != 0.0 {
-            return Err(ModelError::new_err(format!(
-                "DH row {i} gives {name} = {} and offsets[{k}] = {off}: give a joint's offset once, \
-                 in its row or in offsets",
-                *slot
-            )));
-        }
-        *slot = off * scale;
-    }
-    Ok(())
 }
 
 /// The seed's 4-DOF RRPR nut-tightening arm: base yaw, shoulder pitch, boom

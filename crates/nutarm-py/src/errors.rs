@@ -73,7 +73,8 @@ pub fn to_py(e: Error) -> PyErr {
         | Error::Screw { .. }
         | Error::LimitOrder { .. }
         | Error::DuplicateJointName { .. }
-        | Error::ZeroToolAxis { .. } => ModelError::new_err(msg),
+        | Error::ZeroToolAxis { .. }
+        | Error::DhOffsetTwice { .. } => ModelError::new_err(msg),
         Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
         Error::Plan(f) => Python::attach(|py| {

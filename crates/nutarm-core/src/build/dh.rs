@@ -55,6 +55,60 @@ impl DhJoint {
     }
 }
 
+impl FromStr for DhJoint {
+    type Err = Error;
+    /// "revolute", "prismatic", "fixed" or their letters R, P, F, in either case.
+    fn from_str(s: &str) -> Result<DhJoint> {
+        match s.to_ascii_lowercase().as_str() {
+            "revolute" => Ok(DhJoint::Revolute),
+            "prismatic" => Ok(DhJoint::Prismatic),
+            "fixed" => Ok(DhJoint::Fixed),
+            w if w.chars().count() == 1 => DhJoint::from_letter(w.chars().next().unwrap_or(' ')),
+            other => Err(Error::InvalidArgument(format!(
+                "unknown DH joint type '{other}': give R, P or F (or revolute, prismatic, fixed)"
+            ))),
+        }
+    }
+}
+
+/// Puts each moving joint's offset (its value at q = 0) into its row's variable: θ for
+/// a revolute joint (`angle_unit` radians per unit of the offset), d for a prismatic
+/// one. A row that already gives its variable a value takes no offset as well.
+pub fn apply_offsets(
+    rows: &mut [DhRow],
+    types: &[DhJoint],
+    offsets: &[f64],
+    angle_unit: f64,
+) -> Result<()> {
+    let moving: Vec<usize> = (0..types.len().min(rows.len()))
+        .filter(|&i| types[i] != DhJoint::Fixed)
+        .collect();
+    if offsets.len() != moving.len() {
+        return Err(Error::Shape {
+            what: "offsets".into(),
+            got: offsets.len(),
+            expected_what: format!("the table has {} moving joints", moving.len()),
+        });
+    }
+    for (k, (&i, &offset)) in moving.iter().zip(offsets).enumerate() {
+        let (slot, column, scale) = match types[i] {
+            DhJoint::Revolute => (&mut rows[i].theta, "theta", angle_unit),
+            _ => (&mut rows[i].d, "d", 1.0),
+        };
+        if *slot != 0.0 {
+            return Err(Error::DhOffsetTwice {
+                row: i,
+                column,
+                value: *slot,
+                index: k,
+                offset,
+            });
+        }
+        *slot = offset * scale;
+    }
+    Ok(())
+}
+
 /// One row of the table, lengths in metres and angles in radians. In the modified
 /// convention `a` and `alpha` are the row's a_{i−1} and α_{i−1}.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]

@@ -7,7 +7,7 @@ pub mod nut_arm;
 pub mod poe;
 pub mod urdf;
 
-pub use dh::{from_dh, DhConvention, DhJoint, DhRow};
+pub use dh::{apply_offsets, from_dh, DhConvention, DhJoint, DhRow};
 pub use model_file::{from_toml, to_toml, ModelFile};
 pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
 pub use poe::{from_poe, screws, ScrewFrame};

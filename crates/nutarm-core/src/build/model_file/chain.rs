@@ -38,7 +38,7 @@ const DH_COLUMNS: [&str; 4] = ["a", "alpha", "d", "theta"];
 pub(super) fn poe(
     r: &Reader<'_>,
     root: &DeTable<'_>,
-    model: &Entry<'_, '_, '_>,
+    header: &Entry<'_, '_, '_>,
     joints: &[Row<'_, '_>],
     units: &Units,
 ) -> Result<Chain> {
@@ -68,10 +68,10 @@ pub(super) fn poe(
         }
     };
     let moving: Vec<usize> = (0..joints.len()).collect();
-    let model_ =
-        from_poe(&screws, &home, &options).map_err(|e| r.build_error(e, model, joints, &moving))?;
+    let model = from_poe(&screws, &home, &options)
+        .map_err(|e| r.build_error(e, header, joints, &moving))?;
     // A stated type must agree with what the screw is.
-    for (i, j) in model_.joints().iter().enumerate() {
+    for (i, j) in model.joints().iter().enumerate() {
         let e = r.row("joint", i, joints[i]);
         if let Some(t) = e.text("type")? {
             if t != j.kind.name() {
@@ -87,16 +87,13 @@ pub(super) fn poe(
             }
         }
     }
-    Ok(Chain {
-        model: model_,
-        moving,
-    })
+    Ok(Chain { model, moving })
 }
 
 pub(super) fn dh(
     r: &Reader<'_>,
     root: &DeTable<'_>,
-    model: &Entry<'_, '_, '_>,
+    header: &Entry<'_, '_, '_>,
     joints: &[Row<'_, '_>],
     units: &Units,
     convention: &str,
@@ -126,10 +123,10 @@ pub(super) fn dh(
             d: d? * units.length,
             theta: theta? * units.angle,
         });
-        let (kind, unit) = match ty {
-            "revolute" => (DhJoint::Revolute, units.angle),
-            "prismatic" => (DhJoint::Prismatic, units.length),
-            _ => (DhJoint::Fixed, 1.0),
+        let kind: DhJoint = ty.parse()?;
+        let unit = match kind {
+            DhJoint::Prismatic => units.length,
+            _ => units.angle,
         };
         types.push(kind);
         if !fixed {
@@ -141,12 +138,9 @@ pub(super) fn dh(
         Some(t) => pose(r, &t, units)?,
         None => Se3::IDENTITY,
     };
-    let model_ = from_dh(&rows, convention, &types, &tool, &options)
-        .map_err(|e| r.build_error(e, model, joints, &moving))?;
-    Ok(Chain {
-        model: model_,
-        moving,
-    })
+    let model = from_dh(&rows, convention, &types, &tool, &options)
+        .map_err(|e| r.build_error(e, header, joints, &moving))?;
+    Ok(Chain { model, moving })
 }
 
 /// Appends moving joint `k`'s name (default `joint{k}`) and limits (default none;

@@ -8,6 +8,7 @@ use crate::error::{Error, Result, ScrewFault};
 use crate::toml_text::{Entry, TomlText};
 
 const TOP_POE: &[&str] = &["model", "units", "home", "joint", "mass", "radii"];
+const TOP_ALL: &[&str] = &["model", "units", "home", "tool", "joint", "mass", "radii"];
 const TOP_DH: &[&str] = &["model", "units", "tool", "joint", "mass", "radii"];
 const MODEL_POE: &[&str] = &["name", "kind", "tool_axis"];
 const MODEL_DH: &[&str] = &["name", "kind", "convention", "tool_axis"];
@@ -33,14 +34,16 @@ pub(super) fn read(text: &str) -> Result<ModelFile> {
     };
     let root = r.toml.parse()?;
     let root = root.get_ref();
-    let model = r
+    // Typos first ("[modle]"), then what each kind takes.
+    r.toml.known_keys(root, TOP_ALL, "the file")?;
+    let header = r
         .table(root, "model")?
         .ok_or_else(|| r.toml.fail(1, "[model]", "a [model] table is required"))?;
-    let poe = choice(&model, "kind", &["poe", "dh"], "model kind")? == "poe";
+    let poe = choice(&header, "kind", &["poe", "dh"], "model kind")? == "poe";
     r.toml
         .known_keys(root, if poe { TOP_POE } else { TOP_DH }, "the file")?;
     r.toml
-        .known_keys(model.t, if poe { MODEL_POE } else { MODEL_DH }, "[model]")?;
+        .known_keys(header.t, if poe { MODEL_POE } else { MODEL_DH }, "[model]")?;
     let units = r.units(root)?;
     let joints = r.toml.tables(root, "joint")?;
     if joints.is_empty() {
@@ -49,27 +52,26 @@ pub(super) fn read(text: &str) -> Result<ModelFile> {
             .fail(1, "[[joint]]", "the model has no [[joint]] tables"));
     }
     let chain = if poe {
-        chain::poe(&r, root, &model, &joints, &units)?
+        chain::poe(&r, root, &header, &joints, &units)?
     } else {
         let convention = choice(
-            &model,
+            &header,
             "convention",
             &["standard", "modified"],
             "DH convention",
         )?;
-        chain::dh(&r, root, &model, &joints, &units, convention)?
+        chain::dh(&r, root, &header, &joints, &units, convention)?
     };
-    let fail = |e| r.build_error(e, &model, &joints, &chain.moving);
-    let mut model_ = bodies::with_bodies(&r, root, chain.model, &units)?;
-    model_ =
-        bodies::with_motion_limits(&joints, &chain.moving, model_, &units, &r).map_err(fail)?;
-    if let Some(axis) = model.triple("tool_axis")? {
-        model_ = model_.with_tool_axis(axis).map_err(fail)?;
+    let fail = |e| r.build_error(e, &header, &joints, &chain.moving);
+    let mut model = bodies::with_bodies(&r, root, chain.model, &units)?;
+    model = bodies::with_motion_limits(&joints, &chain.moving, model, &units, &r).map_err(fail)?;
+    if let Some(axis) = header.triple("tool_axis")? {
+        model = model.with_tool_axis(axis).map_err(fail)?;
     }
-    let geometry = bodies::radii(&r, root, &model_, &units)?;
+    let geometry = bodies::radii(&r, root, &model, &units)?;
     Ok(ModelFile {
-        model: model_,
-        name: model.text("name")?.map(str::to_string),
+        model,
+        name: header.text("name")?.map(str::to_string),
         geometry,
     })
 }
