@@ -11,11 +11,12 @@ use crate::error::Result;
 use crate::geometry::nut_arm::{NutArmRadii, LINK_NAMES};
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::rpy_of;
-use crate::model::{JointKind, Model};
+use crate::model::Model;
 
 /// A number as TOML writes it: the shortest text that reads back to the same f64
-/// (`inf` and `-inf` included).
+/// (`inf` and `-inf` included; −0 as 0, which compares equal).
 fn num(x: f64) -> String {
+    let x = if x == 0.0 { 0.0 } else { x };
     format!("{x:?}")
 }
 
@@ -94,7 +95,6 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
                 line(format!("{key} = {}", num(value)));
             }
         }
-        debug_assert!(j.kind != JointKind::Prismatic || s[..3] == [0.0; 3]);
     }
     for (link, b) in bodies_at_home(model)? {
         line(String::new());
