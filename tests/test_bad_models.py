@@ -56,6 +56,7 @@ EXPECTED = {
     "no_convention.toml": ("[model]", "DH convention is required"),
     "nan_limit.toml": ("limits in [[joint]] 1", "must be finite"),
     "malformed.toml": ("the TOML", "malformed TOML"),
+    "unknown_key.toml": ("limit in [[joint]] 2", "did you mean 'limits'?"),
 }
 
 
