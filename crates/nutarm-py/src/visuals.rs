@@ -8,12 +8,10 @@ use pyo3::types::PyDict;
 
 use nutarm_core::build::urdf::{urdf_visuals, VisualGeometry};
 use nutarm_core::build::{from_urdf, UrdfChain};
-use nutarm_core::Error;
 
-use crate::errors::OrPy;
 use crate::robot::Robot;
 use crate::shapes::shape_dict;
-use crate::urdf::{parse_error, read_file};
+use crate::files::{parse_error, read_text};
 
 #[pymethods]
 impl Robot {
@@ -34,20 +32,13 @@ impl Robot {
         tip: Option<String>,
     ) -> PyResult<Vec<Bound<'py, PyDict>>> {
         let source = path.display().to_string();
-        let text = read_file(py, &path)?;
+        let text = read_text(py, &path, "a URDF file")?;
         let chain = UrdfChain { base, tip };
         let read = py.detach(|| {
             let model = from_urdf(&text, &chain)?;
             urdf_visuals(&text, &chain, &model)
         });
-        let visuals = match read {
-            Err(Error::Parse {
-                line,
-                element,
-                message,
-            }) => return Err(parse_error(py, &source, line, &element, &message)),
-            other => other.or_py()?,
-        };
+        let visuals = read.map_err(|e| parse_error(py, &source, e))?;
         visuals
             .iter()
             .map(|v| {
