@@ -188,7 +188,7 @@ def test_bad_dynamics_input_is_named():
     bad[3, 2] = np.nan
     with pytest.raises(nutarm.NonFiniteError, match=r"qdd\[3, 2\] = NaN"):
         ARM.inverse_dynamics(q, np.zeros(4), bad)
-    with pytest.raises(nutarm.NutarmError, match="unknown frame 'tool'"):
+    with pytest.raises(nutarm.NutarmError, match="frame='tool'"):
         ARM.inverse_dynamics(q, np.zeros(4), np.zeros(4), wrench=np.zeros(6), frame="tool")
     # At q = 0 with the boom level, joint 0 still moves the elbow and tool masses; a
     # massless arm leaves every acceleration undetermined.

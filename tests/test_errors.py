@@ -122,7 +122,7 @@ def test_bad_dh():
         nutarm.ShapeError, match="joint_types has 2 values, the DH table has 1 rows"
     ):
         nutarm.Robot.from_dh([(0, 0, 0, 0)], convention="standard", joint_types="RR")
-    with pytest.raises(nutarm.NutarmError, match="unknown DH joint type 'X'"):
+    with pytest.raises(nutarm.NutarmError, match="joint_types='X'"):
         nutarm.Robot.from_dh([(0, 0, 0, 0)], convention="standard", joint_types="X")
     with pytest.raises(nutarm.ModelError, match="give a joint's offset once"):
         nutarm.Robot.from_dh(
@@ -150,7 +150,7 @@ def test_offsets_are_the_same_as_row_values():
 def test_bad_nut_arm_and_frames(arm):
     with pytest.raises(nutarm.ModelError, match=r"lengths\[1\] = -1"):
         nutarm.nut_arm((0.5, -1.0, 0.5))
-    with pytest.raises(nutarm.NutarmError, match="unknown frame 'spatial'"):
+    with pytest.raises(nutarm.NutarmError, match="frame='spatial'"):
         arm.jacobian(np.zeros(4), "spatial")
-    with pytest.raises(nutarm.NutarmError, match="unknown screw frame"):
+    with pytest.raises(nutarm.NutarmError, match="frame='.*': give \"space\" or \"body\""):
         arm.screws("tool")

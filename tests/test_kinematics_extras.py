@@ -121,7 +121,7 @@ def test_lie_corner_cases_and_errors():
     np.testing.assert_array_equal(lie.exp(np.zeros(6)), np.eye(4))
     with pytest.raises(nutarm.ModelError, match="R is not a rigid transform"):
         lie.log3(np.ones((3, 3)))
-    with pytest.raises(nutarm.NutarmError, match="quaternion is zero"):
+    with pytest.raises(nutarm.NutarmError, match="quaternion's length = 0"):
         lie.quaternion_to_rotation([0, 0, 0, 0])
     with pytest.raises(nutarm.ShapeError, match=r"xi has shape \(5,\), it needs \(6,\)"):
         lie.exp(np.zeros(5))

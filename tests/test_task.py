@@ -165,7 +165,7 @@ def test_the_numeric_search_agrees_with_the_closed_form():
     ("call", "message"),
     [
         (lambda arm, s: arm.check_task(s, "nope"), "no nut named 'nope'"),
-        (lambda arm, s: arm.check_task(s, "n", method="guess"), "method = 'guess'"),
+        (lambda arm, s: arm.check_task(s, "n", method="guess"), "method='guess'"),
         (lambda arm, s: arm.check_task(s, "n", tool_axis=[0, 0, 0]), "tool_axis"),
         (lambda arm, s: arm.check_task(s, "n", resolution=0.0), "resolution"),
         (

@@ -102,16 +102,31 @@ def chain_text(n: int) -> str:
     return "\n".join(parts)
 
 
-def test_a_100000_joint_chain_loads_in_linear_time():
+def best_of_three(text: str) -> float:
+    """The fastest of three reads: a pause of the machine only ever slows one run down."""
+    times = []
+    for _ in range(3):
+        start = time.perf_counter()
+        nutarm.Robot.from_urdf(text)
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def test_reading_grows_linearly_with_the_chain():
+    # A ratio of two times, not a time: the machine's speed cancels. Eight times the
+    # joints take about 8 times as long when reading is linear (up to ~10 with cache
+    # misses, n log n gives ~10) and 64 times when it is quadratic (the bug this guards
+    # took 19 s for 20,000 joints). The bound, 24, sits a factor of ~3 from both, and the
+    # best of three runs keeps a busy machine from inflating either time.
+    small, large = best_of_three(chain_text(5_000)), best_of_three(chain_text(40_000))
+    assert large / small < 24, f"5,000 joints: {small:.4f} s, 40,000: {large:.4f} s"
+
+
+def test_a_100000_joint_chain_loads_with_line_numbers_at_the_far_end():
     text = chain_text(100_000)
-    start = time.perf_counter()
     robot = nutarm.Robot.from_urdf(text)
-    elapsed = time.perf_counter() - start
     assert robot.dof == 100_000
     np.testing.assert_allclose(robot.home[:3, 3], [0, 0, 100.0], rtol=1e-12)
-    # Quadratic reading took 19 s for 20,000 joints (about 8 minutes for these); linear
-    # reading takes a fraction of a second. The bound is generous for slow machines.
-    assert elapsed < 5.0, f"{elapsed:.2f} s"
     # Errors still carry the right line number at the far end of the file.
     bad = text.replace(
         '<origin xyz="0 0 1"/></joint>\n</robot>', '<origin xyz="0 0 x"/></joint>\n</robot>'

@@ -15,9 +15,20 @@ Frame = Literal["space", "body", "world"]
 LimitPolicy = Literal["raise", "warn", "ignore"]
 PointMassSpec = tuple[int, float, tuple[float, float, float]]
 
+# Every error also carries the fields of its problem as attributes (the core's
+# `Error::fields`): `name`/`value`/`expected` for a bad option, `index`/`joint`/`lower`/
+# `upper` for bad limits, `name`/`known` for an unknown name, and so on.
 class NutarmError(ValueError): ...
-class ShapeError(NutarmError): ...
-class NonFiniteError(NutarmError): ...
+
+class ShapeError(NutarmError):
+    what: str
+    got: int
+    expected: int
+
+class NonFiniteError(NutarmError):
+    what: str  # the entry, e.g. "q[2, 1]"
+    value: float
+
 class JointLimitError(NutarmError): ...
 class ModelError(NutarmError): ...
 class ConventionError(ModelError): ...

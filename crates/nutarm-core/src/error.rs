@@ -1,17 +1,27 @@
-//! The one error type of the core. Every message names the offending value and,
-//! where one exists, the joint, so that callers can show it as is.
+//! The one error type of the core. Every variant carries the offending values as
+//! fields (the input's name, the index, what was expected and what was found) and its
+//! message is built from them here, in one place, so that callers can show it as is
+//! or read the fields (`fields`, which the Python exceptions expose as attributes).
+
+mod fields;
+mod model;
+
+pub use fields::Field;
+pub use model::ModelError;
 
 use thiserror::Error;
 
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// An input has the wrong number of values, e.g. "q has 3 values, the arm has 4 joints".
-    #[error("{what} has {got} values, {expected_what}")]
+    /// An input has the wrong number of values, e.g. "q has 3 values, the arm has 4
+    /// joints": `expected` is the count it needs, `counted` says what that count is.
+    #[error("{what} has {got} values, {}", counted.needs(*expected))]
     Shape {
         what: String,
         got: usize,
-        expected_what: String,
+        expected: usize,
+        counted: Counted,
     },
 
     /// A NaN or infinity where a finite number is needed, e.g. "q[1] = nan".
@@ -29,12 +39,66 @@ pub enum Error {
     },
 
     /// A model that cannot be built: zero axis, non-rotation, bad limits, bad table, …
-    #[error("{0}")]
-    Model(String),
+    #[error(transparent)]
+    Model(ModelError),
 
-    /// An option outside its set of choices, e.g. an unknown Jacobian frame.
-    #[error("{0}")]
-    InvalidArgument(String),
+    /// A number outside what an option allows, e.g. "resolution = 0: give a positive
+    /// grid spacing in metres".
+    #[error("{name} = {value}: give {expected}")]
+    InvalidValue {
+        name: String,
+        value: f64,
+        expected: String,
+    },
+
+    /// A word outside an option's set of choices, e.g. "frame='spatial': give …".
+    #[error("{name}='{value}': give {choices}")]
+    UnknownChoice {
+        name: String,
+        value: String,
+        choices: &'static str,
+    },
+
+    /// A direction of no length, e.g. "tool_axis = [0.0, 0.0, 0.0] has zero length".
+    #[error("{name} = {value:?} has zero length: give {direction}")]
+    ZeroDirection {
+        name: String,
+        value: [f64; 3],
+        direction: &'static str,
+    },
+
+    /// A rotation block that is not a rotation (|RᵀR − I| = `defect`, det = `det`).
+    #[error("{what} is not a rotation: |RᵀR − I| = {defect:.3e}, det = {det:.6}")]
+    NotRotation { what: String, defect: f64, det: f64 },
+
+    /// A 4×4 matrix whose bottom row is not (0, 0, 0, 1).
+    #[error("{what} has bottom row {bottom:?}; a homogeneous transform has (0, 0, 0, 1)")]
+    NotHomogeneous { what: String, bottom: [f64; 4] },
+
+    /// A name that `owner` does not have, e.g. a nut that is not in the scene.
+    #[error("the {owner} has no {kind} named '{name}'; its {kind}s are [{}]", known.join(", "))]
+    UnknownName {
+        owner: &'static str,
+        kind: &'static str,
+        name: String,
+        known: Vec<String>,
+    },
+
+    /// A description (a dict, a table) without a key it needs, e.g. "a shape needs 'radius'".
+    #[error("{what} needs '{key}'")]
+    MissingKey { what: &'static str, key: String },
+
+    /// An argument that cannot be combined with the others given.
+    #[error("{given} cannot be given with {with}: {instead}")]
+    Conflict {
+        given: &'static str,
+        with: &'static str,
+        instead: &'static str,
+    },
+
+    /// A robot without the collision geometry a query needs.
+    #[error("this robot has no collision geometry (nut_arm() has one, and URDF files with <collision> elements)")]
+    NoCollisionGeometry,
 
     /// A model file (URDF text) that cannot be read, with the line and the element at fault,
     /// e.g. "line 12, <axis> in <joint name=\"elbow\">: the axis has zero length".
@@ -88,14 +152,76 @@ pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
     }
 }
 
-/// Fails with `Shape` unless an output buffer holds exactly `expected` values
-/// (`of` says what they are, for the message).
-pub(crate) fn check_output(got: usize, expected: usize, of: &str) -> Result<()> {
+/// Fails with `NotHomogeneous` unless the row-major 4×4 matrix `m` ends in (0, 0, 0, 1).
+pub fn check_bottom_row(what: &str, m: &[f64]) -> Result<()> {
+    let bottom = [m[12], m[13], m[14], m[15]];
+    if bottom != [0.0, 0.0, 0.0, 1.0] {
+        return Err(Error::NotHomogeneous {
+            what: what.into(),
+            bottom,
+        });
+    }
+    Ok(())
+}
+
+/// What the count of values an input needs is made of, for the message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Counted {
+    /// "{whole} has {expected} {parts}", e.g. "the arm has 4 joints".
+    Has {
+        whole: &'static str,
+        parts: &'static str,
+    },
+    /// `per_joint` values for each joint: "the arm has 4 joints, so it needs 24".
+    PerJoint { per_joint: usize },
+    /// `rows` rows of `per_row` values: "3 rows of 4 need 12".
+    Rows { rows: usize, per_row: usize },
+    /// One row of `width` shared by every configuration, or one per configuration
+    /// (`expected` counts the latter).
+    SharedOrPerRow { width: usize },
+    /// One for each of another input's entries: "one per position (4)".
+    OnePer(&'static str),
+}
+
+impl Counted {
+    /// One value per joint of the arm.
+    pub const JOINTS: Counted = Counted::Has {
+        whole: "the arm",
+        parts: "joints",
+    };
+
+    /// The end of a `Shape` message: what `expected` values are.
+    fn needs(&self, expected: usize) -> String {
+        match *self {
+            Counted::Has { whole, parts } => format!("{whole} has {expected} {parts}"),
+            Counted::PerJoint { per_joint } => format!(
+                "the arm has {} joints, so it needs {expected}",
+                expected.checked_div(per_joint).unwrap_or(0)
+            ),
+            Counted::Rows { rows, per_row } => format!("{rows} rows of {per_row} need {expected}"),
+            Counted::SharedOrPerRow { width } => format!(
+                "give {width} (one row for every configuration) or {width} per configuration ({expected})"
+            ),
+            Counted::OnePer(of) => format!("one per {of} ({expected})"),
+        }
+    }
+}
+
+impl From<ModelError> for Error {
+    fn from(e: ModelError) -> Error {
+        Error::Model(e)
+    }
+}
+
+/// Fails with `Shape` unless `what` holds exactly `expected` values.
+pub(crate) fn check_count(what: &str, got: usize, expected: usize, counted: Counted) -> Result<()> {
     if got != expected {
         return Err(Error::Shape {
-            what: "the output".into(),
+            what: what.into(),
             got,
-            expected_what: format!("{of} need {expected}"),
+            expected,
+            counted,
         });
     }
     Ok(())

@@ -118,7 +118,7 @@ fn bad_input_is_named() {
     let map = capability_map(&arm, &options(0.2, 50, 0.1)).unwrap();
     assert!(matches!(
         map.lookup([1.0, 0.0, 1.0], [0.0; 3]),
-        Err(Error::InvalidArgument(_))
+        Err(Error::ZeroDirection { name, .. }) if name == "axis"
     ));
     // A yaw that turns less than a full circle has no symmetry to reduce by.
     let mut limits = build::nut_arm::limits().to_vec();

@@ -32,7 +32,15 @@ fn wrong_length_and_non_finite_q() {
     // The output must fit the batch.
     let rows = Rows::new(&model, &[0.0; 8]).unwrap();
     let e = batch::fk_batch(&model, &rows, &mut [0.0; 31]).unwrap_err();
-    assert!(e.to_string().contains("2 rows need 32"), "{e}");
+    assert!(e.to_string().contains("2 rows of 16 need 32"), "{e}");
+    assert!(matches!(
+        e,
+        Error::Shape {
+            got: 31,
+            expected: 32,
+            ..
+        }
+    ));
 }
 
 /// One pass counts the configurations outside the limits and finds the first, in a
@@ -150,7 +158,7 @@ fn bad_options() {
         .parse::<Frame>()
         .unwrap_err()
         .to_string()
-        .contains("unknown frame 'spatial'"));
+        .contains("frame='spatial'"));
     let e = build::nut_arm(&NutArmParams {
         lengths: [0.5, -1.0, 0.5],
         ..Default::default()
@@ -163,4 +171,36 @@ fn bad_options() {
     })
     .unwrap_err();
     assert!(e.to_string().contains("masses[1]"), "{e}");
+}
+
+/// The fields say what the message says: each number the message shows is a field.
+#[test]
+fn fields_carry_the_values_the_message_names() {
+    use nutarm_core::error::Field;
+    let model = build::nut_arm(&NutArmParams::default()).unwrap();
+    let e = Rows::new(&model, &[0.0; 6]).unwrap_err();
+    assert_eq!(
+        e.fields(),
+        [
+            ("what", Field::Text("q")),
+            ("got", Field::Int(6)),
+            ("expected", Field::Int(4))
+        ]
+    );
+    assert_eq!(e.to_string(), "q has 6 values, 1 rows of 4 need 4");
+    let screws = [[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]; 2];
+    let options = JointOptions {
+        names: Some(vec!["yaw".into(), "roll".into()]),
+        limits: Some(vec![[-1.0, 1.0], [1.0, -1.0]]),
+    };
+    let e = build::from_poe(&screws, &Se3::IDENTITY, &options).unwrap_err();
+    let f = e.fields();
+    assert!(f.contains(&("index", Field::Int(1))), "{f:?}");
+    assert!(f.contains(&("joint", Field::Text("roll"))), "{f:?}");
+    assert!(f.contains(&("lower", Field::Float(1.0))), "{f:?}");
+    assert!(f.contains(&("upper", Field::Float(-1.0))), "{f:?}");
+    assert!(
+        e.to_string().contains("joint 1 ('roll') limits [1, -1]"),
+        "{e}"
+    );
 }

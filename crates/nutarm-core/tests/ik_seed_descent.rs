@@ -126,6 +126,6 @@ fn the_seeds_gradient_descent_records_every_iterate_on_request() {
     };
     assert!(matches!(
         seed_descent::gradient_descent(&g, target, &bad),
-        Err(nutarm_core::Error::InvalidArgument(m)) if m.contains("threshold")
+        Err(nutarm_core::Error::InvalidValue { name, value, .. }) if name == "threshold" && value == -1.0
     ));
 }

@@ -7,6 +7,7 @@ use nutarm_core::algo::{fk, gravity_torques, jacobian, Frame};
 use nutarm_core::build::{
     from_poe, from_urdf, nut_arm, to_urdf, JointOptions, NutArmParams, UrdfChain,
 };
+use nutarm_core::error::ModelError;
 use nutarm_core::lie::Se3;
 use nutarm_core::{Error, Model};
 use proptest::prelude::*;
@@ -194,7 +195,9 @@ fn writer_refuses_helical_joints_and_writes_continuous_and_unbounded_sliders() {
         [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
     ];
     let helical = from_poe(&screws, &Se3::IDENTITY, &JointOptions::default()).unwrap();
-    assert!(matches!(to_urdf(&helical, "h"), Err(Error::Model(m)) if m.contains("helical")));
+    assert!(
+        matches!(to_urdf(&helical, "h"), Err(Error::Model(ModelError::HelicalInUrdf { joint })) if joint == helical.joints()[0].name)
+    );
     let screws = [
         [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
         [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],

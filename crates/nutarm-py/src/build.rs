@@ -4,6 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
 use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
+use nutarm_core::error::check_bottom_row;
 use nutarm_core::lie::Se3;
 use nutarm_core::{Error, Model, PointMass};
 
@@ -22,12 +23,7 @@ pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     }
     let m = v.as_slice();
     check_finite(m, 4, &[4], what)?;
-    if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
-        return Err(ModelError::new_err(format!(
-            "{what} has bottom row {:?}; a homogeneous transform has (0, 0, 0, 1)",
-            &m[12..16]
-        )));
-    }
+    check_bottom_row(what, m).or_py()?;
     Ok(Se3::from_matrix_slice(m))
 }
 
@@ -166,9 +162,11 @@ fn read_joint_types(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DhJoint>> {
             s if s.chars().count() == 1 => {
                 DhJoint::from_letter(s.chars().next().unwrap_or(' ')).or_py()
             }
-            other => Err(to_py(Error::InvalidArgument(format!(
-                "unknown DH joint type '{other}': give R, P or F (or revolute, prismatic, fixed)"
-            )))),
+            other => Err(to_py(Error::UnknownChoice {
+                name: "joint_types".into(),
+                value: other.into(),
+                choices: "R, P or F (or revolute, prismatic, fixed)",
+            })),
         })
         .collect()
 }
@@ -263,13 +261,18 @@ impl Robot {
         let model = match frame {
             "home" => with_masses(model, Some(masses))?,
             "link" => {
-                let points = masses.into_iter().map(|(link, mass, com)| PointMass { link, mass, com }).collect();
+                let points = masses
+                    .into_iter()
+                    .map(|(link, mass, com)| PointMass { link, mass, com })
+                    .collect();
                 model.with_point_masses(points).or_py()?
             }
             other => {
-                return Err(to_py(Error::InvalidArgument(format!(
-                    "frame='{other}': give \"home\" (base frame, arm at home) or \"link\" (the link's frame)"
-                ))))
+                return Err(to_py(Error::UnknownChoice {
+                    name: "frame".into(),
+                    value: other.into(),
+                    choices: "\"home\" (base frame, arm at home) or \"link\" (the link's frame)",
+                }))
             }
         };
         Ok(self.derived(model, "with_masses(...)"))

@@ -40,9 +40,11 @@ pub fn with_nut_arm_geometry(
             "socket" => &mut r.socket,
             "socket_length" => &mut r.socket_length,
             other => {
-                return Err(to_py(Error::InvalidArgument(format!(
-                    "radii['{other}']: the nut arm's parts are column, sleeve, slider, forearm, socket (and socket_length)"
-                ))))
+                return Err(to_py(Error::UnknownChoice {
+                    name: "radii key".into(),
+                    value: other.into(),
+                    choices: "a part of the nut arm: column, sleeve, slider, forearm, socket (or socket_length)",
+                }))
             }
         };
         *slot = value;
@@ -95,11 +97,9 @@ pub fn with_urdf_geometry(
 
 impl Robot {
     pub(crate) fn collision_geometry(&self) -> PyResult<&RobotGeometry> {
-        self.geometry.as_deref().ok_or_else(|| {
-            to_py(Error::InvalidArgument(
-                "this robot has no collision geometry (nut_arm() has one, and URDF files with <collision> elements)".into(),
-            ))
-        })
+        self.geometry
+            .as_deref()
+            .ok_or_else(|| to_py(Error::NoCollisionGeometry))
     }
 
     /// A row-wise query over q's leading axes: a float for one q, an array otherwise.

@@ -10,8 +10,9 @@ use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use nutarm_core::error::entry_name;
+use nutarm_core::Error;
 
-use crate::errors::{NonFiniteError, ShapeError};
+use crate::errors::{to_py, ShapeError};
 
 /// Values read from Python, with their shape.
 #[derive(Debug)]
@@ -111,37 +112,42 @@ pub fn shape_str(shape: &[usize]) -> String {
 }
 
 /// Checks that the last axis has `n` entries and returns the leading shape; `expected`
-/// ends the message ("the arm has 4 joints", "a wrench has 6 values (m, f)").
+/// ends the message ("the arm has 4 joints", "a wrench has 6 values (m, f)"). The
+/// error carries `what`, `got` (the last axis; 1 for a single number) and `expected`
+/// (`n`) like the core's shape errors.
 pub fn leading_shape(
     shape: &[usize],
     n: usize,
     what: &str,
     expected: &str,
 ) -> PyResult<Vec<usize>> {
-    match shape {
-        [] => Err(ShapeError::new_err(format!(
-            "{what} is a single number; {expected}"
-        ))),
-        [got] if *got != n => Err(ShapeError::new_err(format!(
-            "{what} has {got} values, {expected}"
-        ))),
-        [.., got] if *got != n => Err(ShapeError::new_err(format!(
+    let message = match shape {
+        [] => format!("{what} is a single number; {expected}"),
+        [got] if *got != n => format!("{what} has {got} values, {expected}"),
+        [.., got] if *got != n => format!(
             "{what} has shape {}: its last axis has {got} values, {expected}",
             shape_str(shape)
-        ))),
-        [lead @ .., _] => Ok(lead.to_vec()),
-    }
+        ),
+        [lead @ .., _] => return Ok(lead.to_vec()),
+    };
+    let err = ShapeError::new_err(message);
+    Python::attach(|py| {
+        let value = err.value(py);
+        let _ = value.setattr("what", what);
+        let _ = value.setattr("got", shape.last().copied().unwrap_or(1));
+        let _ = value.setattr("expected", n);
+    });
+    Err(err)
 }
 
 /// Fails naming the first non-finite entry of a batch of rows of `n` values.
 pub fn check_finite(values: &[f64], n: usize, lead: &[usize], what: &str) -> PyResult<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
-        Some(k) => Err(NonFiniteError::new_err(format!(
-            "{} = {}: values must be finite",
-            entry_name(what, lead, k / n.max(1), k % n.max(1)),
-            values[k]
-        ))),
+        Some(k) => Err(to_py(Error::NonFinite {
+            what: entry_name(what, lead, k / n.max(1), k % n.max(1)),
+            value: values[k],
+        })),
     }
 }
 

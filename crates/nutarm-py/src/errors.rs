@@ -1,6 +1,7 @@
 //! Python exceptions: every core error becomes a subclass of `NutarmError`, which is
 //! itself a `ValueError`, so that `except ValueError` still catches them.
 
+use nutarm_core::error::Field;
 use nutarm_core::Error;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
@@ -61,24 +62,41 @@ create_exception!(
     "A joint value outside its limits (limits='warn')."
 );
 
-/// The Python exception for a core error, carrying the core's message.
+/// The Python exception for a core error, carrying the core's message and its fields
+/// as attributes (`err.index`, `err.joint`, `err.expected`, `err.got`, …).
 pub fn to_py(e: Error) -> PyErr {
     let msg = e.to_string();
-    match e {
+    let err = match &e {
         Error::Shape { .. } => ShapeError::new_err(msg),
         Error::NonFinite { .. } => NonFiniteError::new_err(msg),
         Error::OutOfLimits { .. } => JointLimitError::new_err(msg),
-        Error::Model(_) | Error::MotionLimit { .. } => ModelError::new_err(msg),
+        Error::Model(_) | Error::MotionLimit { .. } | Error::NotHomogeneous { .. } => {
+            ModelError::new_err(msg)
+        }
         Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
-        Error::Plan(f) => Python::attach(|py| {
-            let e = PlanningError::new_err(msg);
-            // The code lets callers branch without parsing the message.
-            let _ = e.value(py).setattr("reason", f.code());
-            e
-        }),
+        Error::Plan(_) => PlanningError::new_err(msg),
         _ => NutarmError::new_err(msg),
-    }
+    };
+    Python::attach(|py| {
+        let value = err.value(py);
+        // Setting attributes on a fresh exception cannot fail in practice; if it did,
+        // the message still carries everything.
+        for (name, field) in e.fields() {
+            let _ = match field {
+                Field::Int(i) => value.setattr(name, i),
+                Field::Float(x) => value.setattr(name, x),
+                Field::Text(t) => value.setattr(name, t),
+                Field::Floats(xs) => value.setattr(name, xs.to_vec()),
+                Field::Texts(ts) => value.setattr(name, ts.to_vec()),
+            };
+        }
+        if let Error::Plan(f) = &e {
+            // The code lets callers branch without parsing the message.
+            let _ = value.setattr("reason", f.code());
+        }
+    });
+    err
 }
 
 /// `?`-friendly conversion of core results.

@@ -149,9 +149,11 @@ pub fn quaternion_to_rotation<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let q: [f64; 4] = numbers(q, "quaternion", &[4])?;
     if q.iter().map(|c| c * c).sum::<f64>() < 1e-24 {
-        return Err(to_py(Error::InvalidArgument(
-            "the quaternion is zero (or nearly): it names no rotation".into(),
-        )));
+        return Err(to_py(Error::InvalidValue {
+            name: "the quaternion's length".into(),
+            value: q.iter().map(|c| c * c).sum::<f64>().sqrt(),
+            expected: "a quaternion that is not zero: a zero quaternion names no rotation".into(),
+        }));
     }
     array(py, &[3, 3], &flat3(&lie::rotation_of_quaternion(q)))
 }

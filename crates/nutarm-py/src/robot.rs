@@ -16,9 +16,7 @@ use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::{Error, JointKind, Model};
 
-use crate::convert::{
-    check_finite, leading_shape, new_array, new_batch_array, read, shape_str, Values,
-};
+use crate::convert::{leading_shape, new_array, new_batch_array, read, shape_str, Values};
 use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
@@ -54,9 +52,11 @@ impl LimitPolicy {
             "raise" => Ok(LimitPolicy::Raise),
             "warn" => Ok(LimitPolicy::Warn),
             "ignore" => Ok(LimitPolicy::Ignore),
-            other => Err(to_py(Error::InvalidArgument(format!(
-                "limits='{other}': give \"raise\", \"warn\" or \"ignore\""
-            )))),
+            other => Err(to_py(Error::UnknownChoice {
+                name: "limits".into(),
+                value: other.into(),
+                choices: "\"raise\", \"warn\" or \"ignore\"",
+            })),
         }
     }
 }
@@ -361,7 +361,6 @@ impl Robot {
                 shape_str(&c.out_shape(&[self.model.dof()]))
             )));
         }
-        check_finite(w.as_slice(), 6, &wlead, "wrench")?;
         let ws = w.as_slice();
         self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| {
             batch::joint_torques_batch(m, q, ws, frame, o)

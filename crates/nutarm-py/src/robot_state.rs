@@ -53,9 +53,12 @@ fn joint_of((name, kind, pitch, placement, axis, limits): JointParts) -> PyResul
         "prismatic" => JointKind::Prismatic,
         "helical" => JointKind::Helical { pitch },
         other => {
-            return Err(to_py(nutarm_core::Error::Model(format!(
-                "joint '{name}' has kind '{other}': give revolute, prismatic or helical"
-            ))))
+            return Err(to_py(nutarm_core::Error::Model(
+                nutarm_core::error::ModelError::UnknownJointKind {
+                    joint: name,
+                    kind: other.into(),
+                },
+            )))
         }
     };
     if placement.len() != 16 {
@@ -111,9 +114,10 @@ fn geometry_of(
         .map(|d| {
             let get = |k: &str| {
                 d.get_item(k)?.ok_or_else(|| {
-                    to_py(nutarm_core::Error::InvalidArgument(format!(
-                        "a link shape needs '{k}'"
-                    )))
+                    to_py(nutarm_core::Error::MissingKey {
+                        what: "a link shape",
+                        key: k.into(),
+                    })
                 })
             };
             let pose: [[f64; 4]; 4] = get("pose")?.extract()?;

@@ -216,13 +216,22 @@ impl Scene {
     ) -> PyResult<()> {
         let source = path.display().to_string();
         let format = MeshFormat::of(&source).ok_or_else(|| {
-            to_py(Error::InvalidArgument(format!(
-                "'{source}': give an .stl or .obj file"
-            )))
+            to_py(Error::UnknownChoice {
+                name: "the mesh file's type".into(),
+                value: source.clone(),
+                choices: "an .stl or .obj file",
+            })
         })?;
         let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
-        let shape = parse_mesh(&bytes, format, [scale; 3])
-            .map_err(|m| to_py(Error::Model(format!("'{source}': {m}"))))?;
+        let shape = parse_mesh(&bytes, format, [scale; 3]).map_err(|message| {
+            to_py(
+                nutarm_core::error::ModelError::BadMesh {
+                    source_file: source,
+                    message,
+                }
+                .into(),
+            )
+        })?;
         self.add(name, shape, pose_arg(pose, "pose")?)
     }
 
@@ -304,16 +313,7 @@ impl Scene {
     }
 
     fn nut(&self, name: &str) -> PyResult<Nut> {
-        self.scene
-            .nuts()
-            .iter()
-            .find(|n| n.name == name)
-            .map(Nut::from)
-            .ok_or_else(|| {
-                to_py(Error::InvalidArgument(format!(
-                    "the scene has no nut named '{name}'"
-                )))
-            })
+        self.scene.nut(name).map(Nut::from).or_py()
     }
 
     fn __len__(&self) -> usize {

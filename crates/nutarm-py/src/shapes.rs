@@ -40,8 +40,12 @@ fn shape_state<'py>(py: Python<'py>, shape: &Shape) -> PyResult<Bound<'py, PyDic
 
 pub fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
     let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {
-        d.get_item(k)?
-            .ok_or_else(|| to_py(Error::InvalidArgument(format!("a shape needs '{k}'"))))
+        d.get_item(k)?.ok_or_else(|| {
+            to_py(Error::MissingKey {
+                what: "a shape",
+                key: k.into(),
+            })
+        })
     };
     let kind: String = get("type")?.extract()?;
     Ok(match kind.as_str() {
@@ -71,9 +75,11 @@ pub fn shape_from_state(d: &Bound<'_, PyDict>) -> PyResult<Shape> {
             triangles: get("triangles")?.extract()?,
         },
         other => {
-            return Err(to_py(Error::InvalidArgument(format!(
-                "unknown shape type '{other}'"
-            ))))
+            return Err(to_py(Error::UnknownChoice {
+                name: "type".into(),
+                value: other.into(),
+                choices: "box, sphere, cylinder, capsule, plane, convex or mesh",
+            }))
         }
     })
 }

@@ -175,19 +175,7 @@ impl TaskResult {
 fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
     if let Ok(name) = nut.cast::<PyString>() {
         let name = name.to_str()?;
-        return scene
-            .scene
-            .nuts()
-            .iter()
-            .find(|n| n.name == name)
-            .cloned()
-            .ok_or_else(|| {
-                let names: Vec<&str> = scene.scene.nuts().iter().map(|n| n.name.as_str()).collect();
-                to_py(Error::InvalidArgument(format!(
-                    "the scene has no nut named '{name}'; its nuts are [{}]",
-                    names.join(", ")
-                )))
-            });
+        return scene.scene.nut(name).cloned().or_py();
     }
     let f = |key: &str| -> PyResult<f64> { nut.getattr(key)?.extract() };
     let v = |key: &str| -> PyResult<[f64; 3]> { nut.getattr(key)?.extract() };
@@ -219,9 +207,11 @@ fn task_options(
         "auto" => true,
         "numeric" => false,
         other => {
-            return Err(to_py(Error::InvalidArgument(format!(
-                "method = '{other}': give \"auto\" (the closed form where the arm has one) or \"numeric\""
-            ))))
+            return Err(to_py(Error::UnknownChoice {
+                name: "method".into(),
+                value: other.into(),
+                choices: "\"auto\" (the closed form where the arm has one) or \"numeric\"",
+            }))
         }
     };
     Ok(TaskOptions {
@@ -319,10 +309,12 @@ impl Robot {
             (None, Some(p), Some(a)) => arrays(&p, &a, [torque, push, tolerance, standoff, seat])?,
             (None, None, None) => scene.scene.nuts().to_vec(),
             _ => {
-                return Err(to_py(Error::InvalidArgument(
-                    "give nuts, or positions and axes together, or neither (the scene's nuts)"
-                        .into(),
-                )))
+                return Err(to_py(Error::Conflict {
+                    given: "nuts, positions and axes",
+                    with: "each other in this combination",
+                    instead:
+                        "give nuts, or positions and axes together, or neither (the scene's nuts)",
+                }))
             }
         };
         let g = self.collision_geometry()?;
@@ -339,7 +331,8 @@ fn arrays(positions: &[[f64; 3]], axes: &[[f64; 3]], shared: [f64; 5]) -> PyResu
         return Err(to_py(Error::Shape {
             what: "axes".into(),
             got: axes.len(),
-            expected_what: format!("one per position ({})", positions.len()),
+            expected: positions.len(),
+            counted: nutarm_core::error::Counted::OnePer("position"),
         }));
     }
     let [torque, push, tolerance, standoff, seat] = shared;

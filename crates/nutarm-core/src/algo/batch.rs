@@ -8,7 +8,7 @@ use super::fk::fk_unchecked;
 use super::jacobian::{jacobian_unchecked, Frame};
 use super::out::{try_for_each_row, Out};
 use super::statics::{gravity_torques_unchecked, joint_torques_unchecked};
-use crate::error::{check_finite, entry_name, Error, Result};
+use crate::error::{check_count, check_finite, entry_name, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -101,16 +101,11 @@ impl<'a> Rows<'a> {
         lead: Option<&'a [usize]>,
     ) -> Result<Rows<'a>> {
         let dof = model.dof();
-        if qs.len() != count * dof {
-            return Err(Error::Shape {
-                what: "q".into(),
-                got: qs.len(),
-                expected_what: format!(
-                    "{count} rows of {dof} (the arm's joints) need {}",
-                    count * dof
-                ),
-            });
-        }
+        let rows_of_joints = Counted::Rows {
+            rows: count,
+            per_row: dof,
+        };
+        check_count("q", qs.len(), count * dof, rows_of_joints)?;
         let scan_rows = |first_row: usize, chunk: &[f64]| {
             let mut scan = Scan::default();
             for (r, q) in chunk.chunks_exact(dof.max(1)).enumerate() {
@@ -149,6 +144,29 @@ impl<'a> Rows<'a> {
             outside_limits: scan.outside_limits,
             first_outside_limits: scan.first_outside_limits,
         })
+    }
+
+    /// Fails with `NonFinite` for the first non-finite entry of `values`, an input of
+    /// `width` values per row laid out like these rows, named by the same axes
+    /// (e.g. "wrench[1, 2, 4]").
+    pub(crate) fn check_finite_alongside(
+        &self,
+        what: &str,
+        values: &[f64],
+        width: usize,
+    ) -> Result<()> {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Error::NonFinite {
+                what: entry_name(
+                    what,
+                    self.lead.unwrap_or(&[self.count]),
+                    k / width,
+                    k % width,
+                ),
+                value: values[k],
+            }),
+        }
     }
 
     /// The number of configurations.
@@ -234,22 +252,14 @@ pub(crate) fn for_each_row<F>(
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values
 /// for each row.
 pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &Out<'_>, per_row: usize) -> Result<()> {
-    if rows.dof != model.dof() {
-        return Err(Error::Shape {
-            what: "q's rows".into(),
-            got: rows.dof,
-            expected_what: format!("the arm has {} joints", model.dof()),
-        });
-    }
+    check_count("q's rows", rows.dof, model.dof(), Counted::JOINTS)?;
     let n = rows.len();
-    if out.len() != n * per_row {
-        return Err(Error::Shape {
-            what: "the output".into(),
-            got: out.len(),
-            expected_what: format!("{n} rows need {}", n * per_row),
-        });
-    }
-    Ok(())
+    check_count(
+        "the output",
+        out.len(),
+        n * per_row,
+        Counted::Rows { rows: n, per_row },
+    )
 }
 
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
@@ -314,17 +324,15 @@ pub fn joint_torques_batch<'o>(
         6 => false,
         len if len == 6 * rows.len() => true,
         len => {
-            return Err(Error::Shape {
-                what: "wrench".into(),
-                got: len,
-                expected_what: format!(
-                    "give 6 (one wrench) or 6 per configuration ({})",
-                    6 * rows.len()
-                ),
-            })
+            let counted = Counted::SharedOrPerRow { width: 6 };
+            return check_count("wrench", len, 6 * rows.len(), counted);
         }
     };
-    check_finite("wrench", wrenches)?;
+    if per_row {
+        rows.check_finite_alongside("wrench", wrenches, 6)?;
+    } else {
+        check_finite("wrench", wrenches)?;
+    }
     for_each_row(rows, out, n, |row, q, o| {
         let w = if per_row {
             &wrenches[6 * row..6 * row + 6]

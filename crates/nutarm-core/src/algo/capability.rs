@@ -19,8 +19,8 @@ use std::f64::consts::{PI, TAU};
 use rayon::prelude::*;
 
 use crate::algo::ik::rrpr::RrprGeometry;
-use crate::error::{check_finite, Error, Result};
-use crate::lie::{norm, Vec3};
+use crate::error::{check_count, check_finite, Counted, Error, ModelError, Result};
+use crate::lie::Vec3;
 use crate::model::Model;
 
 /// Settings of a capability map.
@@ -84,22 +84,25 @@ fn check_options(o: &CapabilityOptions) -> Result<()> {
     check_finite("resolution", &[o.resolution])?;
     check_finite("tolerance", &[o.tolerance])?;
     if o.resolution <= 0.0 {
-        return Err(Error::InvalidArgument(format!(
-            "resolution = {} m: give a positive grid spacing",
-            o.resolution
-        )));
+        return Err(Error::InvalidValue {
+            name: "resolution".into(),
+            value: o.resolution,
+            expected: "a positive grid spacing in metres".into(),
+        });
     }
     if !(0.0..=PI).contains(&o.tolerance) {
-        return Err(Error::InvalidArgument(format!(
-            "tolerance = {} rad: give an angle in [0, π]",
-            o.tolerance
-        )));
+        return Err(Error::InvalidValue {
+            name: "tolerance".into(),
+            value: o.tolerance,
+            expected: "an angle in [0, π] rad".into(),
+        });
     }
     if !(DIRECTIONS[0]..=DIRECTIONS[1]).contains(&o.directions) {
-        return Err(Error::InvalidArgument(format!(
-            "directions = {}: give {} to {} directions",
-            o.directions, DIRECTIONS[0], DIRECTIONS[1]
-        )));
+        return Err(Error::InvalidValue {
+            name: "directions".into(),
+            value: o.directions as f64,
+            expected: format!("{} to {} directions", DIRECTIONS[0], DIRECTIONS[1]),
+        });
     }
     Ok(())
 }
@@ -131,21 +134,24 @@ pub fn capability_map(model: &Model, options: &CapabilityOptions) -> Result<Capa
     let g = RrprGeometry::from_model(model)?;
     let [lo, hi] = g.limits[0];
     if hi - lo < TAU - FULL_TURN_SLACK {
-        return Err(Error::Model(format!(
-            "the base yaw's limits [{lo}, {hi}] turn less than a full circle: the map is \
-             reduced by the yaw symmetry, which this arm does not have"
-        )));
+        return Err(Error::Model(ModelError::YawNotFullCircle {
+            lower: lo,
+            upper: hi,
+        }));
     }
     let reach = g.l1 + g.limits[2][1].max(0.0) + g.l3;
     let res = options.resolution;
     let cells = |span: f64| (span / res).ceil().max(1.0) as usize;
     let (nr, nz) = (cells(reach), cells(2.0 * reach));
     if nr.saturating_mul(nz).saturating_mul(options.directions) > 2_000_000_000 {
-        return Err(Error::InvalidArgument(format!(
-            "resolution = {res} m with {} directions makes {nr} × {nz} cells × {} flags: \
-             give a coarser grid or fewer directions",
-            options.directions, options.directions
-        )));
+        return Err(Error::InvalidValue {
+            name: "resolution".into(),
+            value: res,
+            expected: format!(
+                "a coarser grid or fewer directions than {}: this makes {nr} × {nz} cells × {} flags",
+                options.directions, options.directions
+            ),
+        });
     }
     let r: Vec<f64> = (0..nr).map(|i| (i as f64 + 0.5) * res).collect();
     let z: Vec<f64> = (0..nz)
@@ -220,14 +226,8 @@ impl CapabilityMap {
     /// outside the grid (beyond the reach).
     pub fn lookup(&self, p: Vec3, axis: Vec3) -> Result<bool> {
         check_finite("position", &p)?;
-        check_finite("axis", &axis)?;
-        let n = norm(axis);
-        if n < 1e-12 {
-            return Err(Error::InvalidArgument(
-                "axis has zero length: give the bolt's direction".to_string(),
-            ));
-        }
-        let Some((j, i, a)) = self.turn(p, [axis[0] / n, axis[1] / n, axis[2] / n]) else {
+        let axis = crate::algo::ik::common::unit_vector("axis", axis)?;
+        let Some((j, i, a)) = self.turn(p, axis) else {
             return Ok(false);
         };
         let k = self
@@ -246,13 +246,12 @@ impl CapabilityMap {
 
     /// `lookup` over rows of points and axes, on all cores.
     pub fn lookup_batch(&self, points: &[Vec3], axes: &[Vec3]) -> Result<Vec<bool>> {
-        if points.len() != axes.len() {
-            return Err(Error::InvalidArgument(format!(
-                "{} positions and {} axes: give one axis per position",
-                points.len(),
-                axes.len()
-            )));
-        }
+        check_count(
+            "axes",
+            axes.len(),
+            points.len(),
+            Counted::OnePer("position"),
+        )?;
         points
             .par_iter()
             .zip(axes)

@@ -3,7 +3,7 @@
 //! With X_i the joint placements this is the product of exponentials of Lynch & Park
 //! written in local frames; `build::poe` proves the two agree.
 
-use crate::error::{check_output, Result};
+use crate::error::{check_count, Counted, Result};
 use crate::lie::Se3;
 use crate::model::{Joint, Model};
 
@@ -53,7 +53,8 @@ pub(crate) fn fk_unchecked(model: &Model, q: &[f64]) -> Se3 {
 /// ```
 pub fn fk_frames(model: &Model, q: &[f64], out: &mut [Se3]) -> Result<()> {
     model.check_q(q)?;
-    check_output(out.len(), model.dof() + 1, "the arm's links and the tool")?;
+    let frames = Counted::OnePer("link of the arm and the tool");
+    check_count("the output", out.len(), model.dof() + 1, frames)?;
     out[model.dof()] = walk(model, q, |i, t, _| out[i] = *t);
     Ok(())
 }

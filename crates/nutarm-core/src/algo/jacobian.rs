@@ -8,7 +8,7 @@ use std::str::FromStr;
 
 use super::fk::walk;
 use super::scratch::with_scratch;
-use crate::error::{check_output, Error, Result};
+use crate::error::{check_count, Counted, Error, Result};
 use crate::lie::{cross, Se3, Twist};
 use crate::model::Model;
 
@@ -26,10 +26,12 @@ impl FromStr for Frame {
             "space" => Ok(Frame::Space),
             "body" => Ok(Frame::Body),
             "world" => Ok(Frame::World),
-            other => Err(Error::InvalidArgument(format!(
-                "unknown frame '{other}': give \"space\" (base frame), \"body\" (tool frame) \
-                 or \"world\" (tool origin, base axes)"
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "frame".into(),
+                value: other.into(),
+                choices: "\"space\" (base frame), \"body\" (tool frame) \
+                          or \"world\" (tool origin, base axes)",
+            }),
         }
     }
 }
@@ -72,7 +74,12 @@ pub(crate) fn to_frame(col: Twist, frame: Frame, tool: &Se3, tool_inv: &Se3) -> 
 /// ```
 pub fn jacobian(model: &Model, q: &[f64], frame: Frame, out: &mut [f64]) -> Result<()> {
     model.check_q(q)?;
-    check_output(out.len(), 6 * model.dof(), "6 rows × the arm's joints")?;
+    check_count(
+        "the output",
+        out.len(),
+        6 * model.dof(),
+        Counted::PerJoint { per_joint: 6 },
+    )?;
     jacobian_unchecked(model, q, frame, out);
     Ok(())
 }

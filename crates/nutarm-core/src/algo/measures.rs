@@ -39,9 +39,11 @@ impl FromStr for Rows6 {
             "all" => Ok(Rows6::All),
             "angular" => Ok(Rows6::Angular),
             "linear" => Ok(Rows6::Linear),
-            other => Err(Error::InvalidArgument(format!(
-                "rows='{other}': give \"all\" (ω and v), \"angular\" (ω) or \"linear\" (v)"
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "rows".into(),
+                value: other.into(),
+                choices: "\"all\" (ω and v), \"angular\" (ω) or \"linear\" (v)",
+            }),
         }
     }
 }
@@ -181,9 +183,11 @@ pub(crate) fn check_length(length: f64) -> Result<()> {
     if length.is_finite() && length > 0.0 {
         Ok(())
     } else {
-        Err(Error::InvalidArgument(format!(
-            "length = {length}: the characteristic length (m) must be finite and positive"
-        )))
+        Err(Error::InvalidValue {
+            name: "length".into(),
+            value: length,
+            expected: "a finite, positive characteristic length in metres".into(),
+        })
     }
 }
 

@@ -12,7 +12,7 @@
 use std::str::FromStr;
 
 use super::JointOptions;
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Counted, Error, Result};
 use crate::lie::Se3;
 use crate::model::{check_pose, Joint, JointKind, Model};
 
@@ -48,9 +48,11 @@ impl DhJoint {
             'R' => Ok(DhJoint::Revolute),
             'P' => Ok(DhJoint::Prismatic),
             'F' => Ok(DhJoint::Fixed),
-            other => Err(Error::InvalidArgument(format!(
-                "unknown DH joint type '{other}': give R (revolute), P (prismatic) or F (fixed)"
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "joint_types".into(),
+                value: other.to_string(),
+                choices: "R (revolute), P (prismatic) or F (fixed)",
+            }),
         }
     }
 }
@@ -89,13 +91,11 @@ pub fn from_dh(
     tool: &Se3,
     options: &JointOptions,
 ) -> Result<Model> {
-    if types.len() != rows.len() {
-        return Err(Error::Shape {
-            what: "joint_types".into(),
-            got: types.len(),
-            expected_what: format!("the DH table has {} rows", rows.len()),
-        });
-    }
+    let table = Counted::Has {
+        whole: "the DH table",
+        parts: "rows",
+    };
+    crate::error::check_count("joint_types", types.len(), rows.len(), table)?;
     check_pose("the tool transform", tool)?;
     let dof = types.iter().filter(|t| **t != DhJoint::Fixed).count();
     let (names, limits) = options.resolve(dof)?;

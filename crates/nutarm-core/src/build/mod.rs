@@ -11,7 +11,7 @@ pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
 pub use poe::{from_poe, screws, ScrewFrame};
 pub use urdf::{from_urdf, to_urdf, UrdfChain};
 
-use crate::error::{Error, Result};
+use crate::error::{Counted, Error, Result};
 
 /// Joint names and limits that every door takes; `None` means the defaults:
 /// names `joint0`, `joint1`, … and no limits (±∞).
@@ -42,6 +42,7 @@ fn shape_error(what: &str, got: usize, dof: usize) -> Error {
     Error::Shape {
         what: what.into(),
         got,
-        expected_what: format!("the arm has {dof} joints"),
+        expected: dof,
+        counted: Counted::JOINTS,
     }
 }

@@ -11,7 +11,7 @@
 //! The seed's table prints v3 = (L0, 0, L1): the sign of its last entry is wrong.
 
 use super::{from_poe, JointOptions};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{Se3, Vec3};
 use crate::model::{Model, PointMass};
 
@@ -56,10 +56,10 @@ pub fn limits() -> [[f64; 2]; 4] {
 pub(crate) fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
     check_finite("lengths", lengths)?;
     if let Some(i) = lengths.iter().position(|l| *l < 0.0) {
-        return Err(Error::Model(format!(
-            "lengths[{i}] = {}: the arm's lengths (L0, L1, L3) must not be negative",
-            lengths[i]
-        )));
+        return Err(Error::Model(ModelError::NegativeLength {
+            index: i,
+            value: lengths[i],
+        }));
     }
     Ok(())
 }
@@ -110,10 +110,11 @@ pub fn point_mass_at_home(
         let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
         crate::algo::fk_frames(model, &vec![0.0; model.dof()], &mut frames)?;
         let frame = frames.get(link - 1).ok_or_else(|| {
-            Error::Model(format!(
-                "link {link} does not exist: the arm has links 0..={}",
-                model.dof()
-            ))
+            Error::Model(ModelError::NoSuchLink {
+                who: "the point mass".into(),
+                link,
+                links: model.dof(),
+            })
         })?;
         frame.inverse().act_point(p_home)
     };

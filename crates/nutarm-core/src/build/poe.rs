@@ -11,7 +11,7 @@ use std::str::FromStr;
 
 use super::JointOptions;
 use crate::algo::{jacobian, Frame};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{cross, dot, norm, vec_sub as sub, Se3, Vec3};
 use crate::model::{check_pose, Joint, JointKind, Model};
 
@@ -53,21 +53,21 @@ fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointK
     if nw < UNIT_TOLERANCE {
         let nv = norm(v);
         if nv < UNIT_TOLERANCE {
-            return Err(Error::Model(format!(
-                "screws[{i}] has zero length (ω = 0 and v = 0)"
-            )));
+            return Err(Error::Model(ModelError::ZeroScrew { index: i }));
         }
         if (nv - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(Error::Model(format!(
-                "screws[{i}] is prismatic (ω = 0) with ‖v‖ = {nv}: a screw axis needs ‖v‖ = 1 when ω = 0"
-            )));
+            return Err(Error::Model(ModelError::PrismaticNotUnit {
+                index: i,
+                norm: nv,
+            }));
         }
         return Ok((JointKind::Prismatic, v, previous_origin));
     }
     if (nw - 1.0).abs() > UNIT_TOLERANCE {
-        return Err(Error::Model(format!(
-            "screws[{i}] has ‖ω‖ = {nw}: a screw axis needs ‖ω‖ = 1 (revolute or helical) or ω = 0 (prismatic)"
-        )));
+        return Err(Error::Model(ModelError::ScrewNotUnit {
+            index: i,
+            norm: nw,
+        }));
     }
     let pitch = dot(w, v);
     // v = −ω × r + h ω, so ω × v = r − (ω·r) ω: the point of the axis nearest the origin.
@@ -93,9 +93,11 @@ impl FromStr for ScrewFrame {
         match s {
             "space" => Ok(ScrewFrame::Space),
             "body" => Ok(ScrewFrame::Body),
-            other => Err(Error::InvalidArgument(format!(
-                "unknown screw frame '{other}': give \"space\" or \"body\""
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "frame".into(),
+                value: other.into(),
+                choices: "\"space\" or \"body\"",
+            }),
         }
     }
 }

@@ -12,7 +12,7 @@
 use super::robot::{LinkShape, RobotGeometry};
 use super::shape::Shape;
 use crate::build::NutArmParams;
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::lie::Se3;
 use crate::model::Model;
 
@@ -55,16 +55,17 @@ fn check(radii: &NutArmRadii) -> Result<()> {
     ];
     for (name, r) in named {
         if !(r.is_finite() && r > 0.0) {
-            return Err(Error::Model(format!(
-                "radii['{name}'] = {r}: it must be a positive finite length in metres"
-            )));
+            return Err(Error::Model(ModelError::BadRadius {
+                part: name,
+                radius: r,
+            }));
         }
     }
     if radii.slider >= radii.sleeve {
-        return Err(Error::Model(format!(
-            "radii['slider'] = {} is not below radii['sleeve'] = {}: the slider runs inside the sleeve",
-            radii.slider, radii.sleeve
-        )));
+        return Err(Error::Model(ModelError::SliderOutsideSleeve {
+            slider: radii.slider,
+            sleeve: radii.sleeve,
+        }));
     }
     Ok(())
 }
@@ -92,10 +93,12 @@ pub fn nut_arm_geometry(
 ) -> Result<RobotGeometry> {
     check(radii)?;
     if model.dof() != 4 {
-        return Err(Error::Model(format!(
-            "the nut arm's geometry needs the nut arm's 4 joints, this model has {}",
-            model.dof()
-        )));
+        return Err(Error::Model(ModelError::NotNutArm {
+            why: format!(
+                "it has {} joints, the nut arm's geometry needs 4",
+                model.dof()
+            ),
+        }));
     }
     let [l0, l1, l3] = params.lengths;
     let [lo, hi] = model.joints()[2].limits;

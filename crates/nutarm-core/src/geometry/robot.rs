@@ -3,7 +3,7 @@
 
 use super::adapter::{Collider, Placed};
 use super::shape::Shape;
-use crate::error::{Error, Result};
+use crate::error::{Counted, Error, ModelError, Result};
 use crate::lie::Se3;
 use crate::model::Model;
 
@@ -61,21 +61,18 @@ impl RobotGeometry {
         for (i, s) in shapes.iter().enumerate() {
             let who = format!("shape {i} ('{}')", s.name);
             if s.link > dof {
-                return Err(Error::Model(format!(
-                    "{who} is on link {}, but the arm has links 0..={dof} (0 is the base)",
-                    s.link
-                )));
+                return Err(Error::Model(ModelError::NoSuchLink {
+                    who,
+                    link: s.link,
+                    links: dof,
+                }));
             }
             crate::model::check_pose(&format!("{who} placement"), &s.placement)?;
             let shape = s.shape.clone().checked(&who)?;
             if matches!(shape, Shape::HalfSpace { .. }) {
-                return Err(Error::Model(format!(
-                    "{who} is a half-space: a robot's links must be bounded"
-                )));
+                return Err(Error::Model(ModelError::UnboundedLink { who }));
             }
-            colliders.push(
-                Collider::new(&shape).map_err(|p| Error::Model(format!("{who}: {}", p.message)))?,
-            );
+            colliders.push(Collider::new(&shape).map_err(|p| p.of(&who))?);
         }
         let mut geometry = RobotGeometry {
             shapes,
@@ -153,11 +150,11 @@ impl RobotGeometry {
         self.link_names
             .iter()
             .position(|n| n == name)
-            .ok_or_else(|| {
-                Error::InvalidArgument(format!(
-                    "no link is named '{name}'; the links are {}",
-                    self.link_names.join(", ")
-                ))
+            .ok_or_else(|| Error::UnknownName {
+                owner: "robot",
+                kind: "link",
+                name: name.into(),
+                known: self.link_names.clone(),
             })
     }
 
@@ -207,13 +204,7 @@ impl RobotGeometry {
 
     /// Fails unless this geometry was built for a model with `model`'s joints.
     pub fn check_model(&self, model: &Model) -> Result<()> {
-        if model.dof() != self.dof {
-            return Err(Error::Shape {
-                what: "the collision geometry's links (less the base)".into(),
-                got: self.dof,
-                expected_what: format!("the arm has {} joints", model.dof()),
-            });
-        }
-        Ok(())
+        let what = "the collision geometry's links (less the base)";
+        crate::error::check_count(what, self.dof, model.dof(), Counted::JOINTS)
     }
 }

@@ -2,7 +2,7 @@
 //! an obstacle's pose). Sizes are checked here once, so the adapter never sees a
 //! degenerate shape.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::lie::{norm, Vec3};
 
 /// A solid. Each shape is centred on its frame unless said otherwise.
@@ -48,6 +48,17 @@ pub enum Shape {
 pub struct ShapeProblem {
     pub key: &'static str,
     pub message: String,
+}
+
+impl ShapeProblem {
+    /// The problem as a `Model` error naming the shape's owner `who`.
+    pub fn of(self, who: &str) -> Error {
+        Error::Model(ModelError::BadShape {
+            who: who.into(),
+            key: self.key,
+            message: self.message,
+        })
+    }
 }
 
 fn positive(key: &'static str, value: f64) -> std::result::Result<(), ShapeProblem> {
@@ -151,7 +162,6 @@ impl Shape {
 
     /// As `validated`, with the problem as a `Model` error naming `who`.
     pub fn checked(self, who: &str) -> Result<Shape> {
-        self.validated()
-            .map_err(|p| Error::Model(format!("{who}: {}", p.message)))
+        self.validated().map_err(|p| p.of(who))
     }
 }

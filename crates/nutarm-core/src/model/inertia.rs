@@ -5,7 +5,7 @@
 //! the same body about that frame's origin, the form the dynamics algorithms add and
 //! move between frames without dividing by the mass.
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{cross, dot, Mat3, Se3, Twist, Vec3, Wrench};
 
 /// How far from symmetric a rotational inertia may be, relative to its largest entry.
@@ -55,10 +55,10 @@ impl Inertia {
         let flat: Vec<f64> = self.rotational.iter().flatten().copied().collect();
         check_finite(&format!("{what}.rotational"), &flat)?;
         if !(self.mass.is_finite() && self.mass >= 0.0) {
-            return Err(Error::Model(format!(
-                "{what} mass = {} kg: a mass must be finite and not negative",
-                self.mass
-            )));
+            return Err(Error::Model(ModelError::BadMass {
+                who: format!("{what} mass"),
+                mass: self.mass,
+            }));
         }
         let i = &self.rotational;
         let scale = flat.iter().fold(0.0f64, |a, v| a.max(v.abs()));
@@ -67,18 +67,19 @@ impl Inertia {
             .iter()
             .fold(0.0f64, |a, &(r, c)| a.max((i[r][c] - i[c][r]).abs()));
         if asym > slack {
-            return Err(Error::Model(format!(
-                "{what} rotational inertia is not symmetric (|I − Iᵀ| = {asym:.3e} kg·m²)"
-            )));
+            return Err(Error::Model(ModelError::AsymmetricInertia {
+                who: what.into(),
+                asymmetry: asym,
+            }));
         }
         let d = [i[0][0], i[1][1], i[2][2]];
         for k in 0..3 {
             let others = d[(k + 1) % 3] + d[(k + 2) % 3];
             if d[k] < -slack || d[k] > others + slack {
-                return Err(Error::Model(format!(
-                    "{what} rotational inertia has diagonal {d:?} kg·m²: a body's moments are \
-                     not negative and none exceeds the sum of the other two"
-                )));
+                return Err(Error::Model(ModelError::ImpossibleInertia {
+                    who: what.into(),
+                    diagonal: d,
+                }));
             }
         }
         Ok(())

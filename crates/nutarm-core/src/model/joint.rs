@@ -1,6 +1,6 @@
 //! One joint: what kind of motion, about which axis, where, and within which limits.
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{norm, Se3, Twist, Vec3};
 
 /// The motion a joint allows along its axis.
@@ -109,7 +109,10 @@ impl Joint {
         check_finite(&format!("{who} axis"), &self.axis)?;
         let n = norm(self.axis);
         if n < 1e-12 {
-            return Err(Error::Model(format!("{who} axis has zero length")));
+            return Err(Error::Model(ModelError::ZeroAxis {
+                index,
+                joint: self.name.clone(),
+            }));
         }
         self.axis = [self.axis[0] / n, self.axis[1] / n, self.axis[2] / n];
         super::check_pose(&format!("{who} placement"), &self.placement)?;
@@ -118,9 +121,12 @@ impl Joint {
         }
         let [lo, hi] = self.limits;
         if lo.is_nan() || hi.is_nan() || lo > hi {
-            return Err(Error::Model(format!(
-                "{who} limits [{lo}, {hi}]: the lower limit must not exceed the upper"
-            )));
+            return Err(Error::Model(ModelError::BadLimits {
+                index,
+                joint: self.name.clone(),
+                lower: lo,
+                upper: hi,
+            }));
         }
         Ok(())
     }

@@ -18,7 +18,7 @@ pub use joint::{Joint, JointKind};
 pub use limits::MotionLimits;
 pub(crate) use step::{Offset, Step};
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Counted, Error, ModelError, Result};
 use crate::lie::{Se3, Vec3};
 
 /// A point mass fixed to a link: `link` 0 is the base, `link` i + 1 is moved by joint i.
@@ -70,10 +70,12 @@ pub fn check_pose(what: &str, t: &Se3) -> Result<()> {
         .collect();
     check_finite(what, &flat)?;
     if let Some((err, det)) = crate::lie::rotation_defect(&t.rot, ROTATION_TOLERANCE) {
-        return Err(Error::Model(format!(
-            "{what} is not a rigid transform: its rotation block has |RᵀR − I| = {err:.3e} and det = {det:.6} \
-             (a rotation needs RᵀR = I within {ROTATION_TOLERANCE:e} and det = +1)"
-        )));
+        return Err(Error::Model(ModelError::NotRigid {
+            what: what.into(),
+            defect: err,
+            det,
+            tolerance: ROTATION_TOLERANCE,
+        }));
     }
     Ok(())
 }
@@ -88,10 +90,11 @@ impl Model {
         let mut seen = std::collections::HashMap::with_capacity(joints.len());
         for (i, a) in joints.iter().enumerate() {
             if let Some(k) = seen.insert(a.name.as_str(), i) {
-                return Err(Error::Model(format!(
-                    "joints {k} and {i} are both named '{}': joint names must be unique",
-                    a.name
-                )));
+                return Err(Error::Model(ModelError::DuplicateJoint {
+                    first: k,
+                    second: i,
+                    name: a.name.clone(),
+                }));
             }
         }
         check_pose("the tool transform", &tool)?;
@@ -114,10 +117,10 @@ impl Model {
         for (i, m) in masses.iter().enumerate() {
             check_finite(&format!("masses[{i}].com"), &m.com)?;
             if !(m.mass.is_finite() && m.mass >= 0.0) {
-                return Err(Error::Model(format!(
-                    "masses[{i}] = {} kg: a mass must be finite and not negative",
-                    m.mass
-                )));
+                return Err(Error::Model(ModelError::BadMass {
+                    who: format!("masses[{i}]"),
+                    mass: m.mass,
+                }));
             }
         }
         let bodies = masses
@@ -139,11 +142,11 @@ impl Model {
         for (i, b) in bodies.iter().enumerate() {
             b.inertia.validate(&format!("{what}[{i}]"))?;
             if b.link > self.dof() {
-                return Err(Error::Model(format!(
-                    "{what}[{i}] is on link {}, but the arm has links 0..={} (0 is the base)",
-                    b.link,
-                    self.dof()
-                )));
+                return Err(Error::Model(ModelError::NoSuchLink {
+                    who: format!("{what}[{i}]"),
+                    link: b.link,
+                    links: self.dof(),
+                }));
             }
         }
         self.link_inertias = vec![SpatialInertia::ZERO; self.dof()];
@@ -187,12 +190,11 @@ impl Model {
         for f in &frames {
             check_pose(&format!("the frame of link '{}'", f.name), &f.offset)?;
             if f.link > self.dof() {
-                return Err(Error::Model(format!(
-                    "link frame '{}' is on link {}, but the arm has links 0..={}",
-                    f.name,
-                    f.link,
-                    self.dof()
-                )));
+                return Err(Error::Model(ModelError::NoSuchLink {
+                    who: format!("link frame '{}'", f.name),
+                    link: f.link,
+                    links: self.dof(),
+                }));
             }
         }
         self.frames = frames;
@@ -276,14 +278,7 @@ impl Model {
 
     /// Checks that an input named `what` has `got` values, one per joint.
     pub fn check_len(&self, what: &str, got: usize) -> Result<()> {
-        if got != self.dof() {
-            return Err(Error::Shape {
-                what: what.to_string(),
-                got,
-                expected_what: format!("the arm has {} joints", self.dof()),
-            });
-        }
-        Ok(())
+        crate::error::check_count(what, got, self.dof(), Counted::JOINTS)
     }
 
     /// Whether every value of `q` is within its joint's limits (see `limit_violation`).

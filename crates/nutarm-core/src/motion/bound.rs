@@ -12,7 +12,7 @@
 //!
 //! The bound is conservative (a point never moves further than it says) and cheap.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::{norm, Se3};
 use crate::model::{JointKind, Model};
@@ -92,10 +92,11 @@ impl MotionBound {
                 JointKind::Helical { pitch } => far + pitch.abs(),
             };
             if !w.is_finite() {
-                return Err(Error::Model(format!(
-                    "joint {i} ('{}'): the motion bound of the geometry it moves is {w}: a prismatic joint before it needs finite limits",
-                    joint.name
-                )));
+                return Err(Error::Model(ModelError::UnboundedMotion {
+                    index: i,
+                    joint: joint.name.clone(),
+                    bound: w,
+                }));
             }
             weights.push(w);
         }

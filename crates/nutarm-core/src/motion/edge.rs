@@ -38,9 +38,11 @@ impl<'a> EdgeChecker<'a> {
     ) -> crate::Result<Self> {
         crate::error::check_finite("resolution", &[resolution])?;
         if resolution <= 0.0 {
-            return Err(crate::Error::InvalidArgument(format!(
-                "resolution = {resolution}: give a positive length in metres"
-            )));
+            return Err(crate::Error::InvalidValue {
+                name: "resolution".into(),
+                value: resolution,
+                expected: "a positive length in metres".into(),
+            });
         }
         Ok(EdgeChecker {
             bound: MotionBound::new(model, geometry)?,

@@ -159,10 +159,11 @@ pub fn plan(
     crate::error::check_finite("goal", goal)?;
     crate::error::check_finite("max_time", &[options.max_time])?;
     if options.step.is_nan() || options.step <= 0.0 {
-        return Err(Error::InvalidArgument(format!(
-            "step = {}: give a positive length in metres",
-            options.step
-        )));
+        return Err(Error::InvalidValue {
+            name: "step".into(),
+            value: options.step,
+            expected: "a positive length in metres".into(),
+        });
     }
     let check = EdgeChecker::new(
         model,

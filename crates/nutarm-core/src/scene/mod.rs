@@ -9,7 +9,7 @@ pub use crate::geometry::mesh::MeshSource;
 pub use nut::Nut;
 pub use reader::parse_scene;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::geometry::adapter::{Anchored, Broadphase, Collider, Placed};
 use crate::geometry::Shape;
 use crate::lie::Se3;
@@ -45,10 +45,11 @@ impl Default for Scene {
     }
 }
 
-fn duplicate(kind: &str, name: &str) -> Error {
-    Error::Model(format!(
-        "two {kind}s are named '{name}': names must be unique"
-    ))
+fn duplicate(kind: &'static str, name: &str) -> Error {
+    Error::Model(ModelError::DuplicateName {
+        kind,
+        name: name.into(),
+    })
 }
 
 impl Scene {
@@ -63,8 +64,7 @@ impl Scene {
             let who = format!("obstacle {i} ('{}')", o.name);
             crate::model::check_pose(&format!("{who} pose"), &o.pose)?;
             let shape = o.shape.checked(&who)?;
-            let collider =
-                Collider::new(&shape).map_err(|p| Error::Model(format!("{who}: {}", p.message)))?;
+            let collider = Collider::new(&shape).map_err(|p| p.of(&who))?;
             fixed.push(Anchored::new(collider, &o.pose));
             checked.push(Obstacle { shape, ..o });
         }
@@ -113,6 +113,19 @@ impl Scene {
 
     pub fn nuts(&self) -> &[Nut] {
         &self.nuts
+    }
+
+    /// The nut named `name`, or an error listing the scene's nuts.
+    pub fn nut(&self, name: &str) -> Result<&Nut> {
+        self.nuts
+            .iter()
+            .find(|n| n.name == name)
+            .ok_or_else(|| Error::UnknownName {
+                owner: "scene",
+                kind: "nut",
+                name: name.into(),
+                known: self.nuts.iter().map(|n| n.name.clone()).collect(),
+            })
     }
 
     pub(crate) fn placed(&self, i: usize) -> Placed<'_> {

@@ -1,6 +1,6 @@
 //! A nut to tighten, kept as data: the task module gives it meaning.
 
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{norm, Vec3};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -78,6 +78,6 @@ impl Nut {
     pub fn checked(self) -> Result<Nut> {
         let name = self.name.clone();
         self.validated()
-            .map_err(|(_, message)| Error::Model(format!("nut '{name}': {message}")))
+            .map_err(|(_, message)| Error::Model(ModelError::BadNut { name, message }))
     }
 }

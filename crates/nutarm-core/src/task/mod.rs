@@ -168,16 +168,18 @@ impl<'a> Context<'a> {
         check_finite("gravity", &options.gravity)?;
         let n = norm(options.tool_axis);
         if n < 1e-12 {
-            return Err(Error::InvalidArgument(format!(
-                "tool_axis = {:?} has zero length; give the socket's direction in the tool frame",
-                options.tool_axis
-            )));
+            return Err(Error::ZeroDirection {
+                name: "tool_axis".into(),
+                value: options.tool_axis,
+                direction: "the socket's direction in the tool frame",
+            });
         }
         if !(options.resolution.is_finite() && options.resolution > 0.0) {
-            return Err(Error::InvalidArgument(format!(
-                "resolution = {}: give a positive length in metres",
-                options.resolution
-            )));
+            return Err(Error::InvalidValue {
+                name: "resolution".into(),
+                value: options.resolution,
+                expected: "a positive length in metres".into(),
+            });
         }
         let tool_axis = options.tool_axis.map(|c| c / n);
         let solver = if options.closed_form {
@@ -284,9 +286,7 @@ fn split_tip(model: &Model, geometry: &RobotGeometry) -> Result<(RobotGeometry, 
     let mut frames = Vec::new();
     RobotGeometry::link_frames(model, &q, &mut frames);
     let tip = crate::algo::fk::fk_unchecked(model, &q).trans;
-    let collider = |shape: &Shape| {
-        Collider::new(shape).map_err(|p| Error::Model(format!("{}: {}", p.key, p.message)))
-    };
+    let collider = |shape: &Shape| Collider::new(shape).map_err(|p| p.clone().of(p.key));
     let probe = collider(&Shape::Sphere { radius: TIP })?;
     let probe = probe.at(&Se3::from_translation(tip));
     let (mut body, mut tip) = (Vec::new(), Vec::new());

@@ -68,9 +68,11 @@ impl Robot {
         debug_assert!(rows.single);
         if rows.per_row == 16 {
             if pitch.is_some() {
-                return Err(to_py(Error::InvalidArgument(
-                    "pitch is given by the pose's orientation; pass a 3-vector to set it".into(),
-                )));
+                return Err(to_py(Error::Conflict {
+                    given: "pitch",
+                    with: "a pose",
+                    instead: "the pose's orientation gives the pitch; pass a 3-vector to set it",
+                }));
             }
             let PoseSolution {
                 solution,
@@ -175,10 +177,12 @@ impl Robot {
         let pose = rows.per_row == 16;
         match (pose, pitch) {
             (true, Some(_)) => {
-                return Err(to_py(Error::InvalidArgument(
-                    "pitch is given by the poses' orientations; pass (N, 3) positions to set it"
-                        .into(),
-                )))
+                return Err(to_py(Error::Conflict {
+                    given: "pitch",
+                    with: "poses",
+                    instead:
+                        "the poses' orientations give the pitch; pass (N, 3) positions to set it",
+                }))
             }
             (true, None) => py
                 .detach(|| rrpr::batch::closed_form_poses(g, values, &mut out))

@@ -16,9 +16,11 @@ fn parse_stop(stop: &str) -> PyResult<GradientStop> {
     match stop {
         "step" => Ok(GradientStop::Step),
         "error" => Ok(GradientStop::Error),
-        other => Err(to_py(Error::InvalidArgument(format!(
-            "gradient_stop='{other}': give \"step\" (the seed's rule) or \"error\""
-        )))),
+        other => Err(to_py(Error::UnknownChoice {
+            name: "gradient_stop".into(),
+            value: other.into(),
+            choices: "\"step\" (the seed's rule) or \"error\"",
+        })),
     }
 }
 

@@ -187,13 +187,16 @@ impl Robot {
 fn check_method(method: &str) -> PyResult<()> {
     match method {
         "lm" => Ok(()),
-        "gradient" => Err(to_py(Error::InvalidArgument(
-            "method='gradient': the seed's gradient descent is Robot.ik_gradient(target, ...)"
-                .into(),
-        ))),
-        other => Err(to_py(Error::InvalidArgument(format!(
-            "method='{other}': give \"lm\" (Levenberg–Marquardt, the only method of ik)"
-        )))),
+        "gradient" => Err(to_py(Error::UnknownChoice {
+            name: "method".into(),
+            value: method.into(),
+            choices: "\"lm\": the seed's gradient descent is Robot.ik_gradient(target, ...)",
+        })),
+        other => Err(to_py(Error::UnknownChoice {
+            name: "method".into(),
+            value: other.into(),
+            choices: "\"lm\" (Levenberg–Marquardt, the only method of ik)",
+        })),
     }
 }
 
@@ -219,9 +222,11 @@ fn lm_options(
 /// A count option (`restarts`, `seed`, `max_iterations`) as usize, or an error naming it.
 pub(crate) fn count(what: &str, v: i64) -> PyResult<usize> {
     usize::try_from(v).map_err(|_| {
-        to_py(Error::InvalidArgument(format!(
-            "{what} = {v}: give a whole number ≥ 0"
-        )))
+        to_py(Error::InvalidValue {
+            name: what.into(),
+            value: v as f64,
+            expected: "a whole number ≥ 0".into(),
+        })
     })
 }
 

@@ -4,11 +4,12 @@
 use pyo3::prelude::*;
 
 use nutarm_core::algo::ik::Target;
+use nutarm_core::error::check_bottom_row;
 use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
 use crate::convert::{check_finite, read, shape_str, Values};
-use crate::errors::{to_py, ShapeError};
+use crate::errors::{to_py, OrPy, ShapeError};
 
 /// Target rows read from Python: (3,) points or (4, 4) poses, one or (N, ...). A
 /// float64 C-contiguous array is borrowed, not copied (a 200k-pose batch is 25.6 MB).
@@ -50,17 +51,12 @@ pub(super) fn read_targets<'py>(obj: &Bound<'py, PyAny>, batch: bool) -> PyResul
     check_finite(values, per_row, &lead, "target")?;
     if per_row == 16 {
         for (k, m) in values.chunks_exact(16).enumerate() {
-            if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
-                return Err(to_py(Error::InvalidArgument(format!(
-                    "target{} has bottom row {:?}; a pose has (0, 0, 0, 1)",
-                    if single {
-                        String::new()
-                    } else {
-                        format!("[{k}]")
-                    },
-                    &m[12..16]
-                ))));
-            }
+            let what = if single {
+                "target".into()
+            } else {
+                format!("target[{k}]")
+            };
+            check_bottom_row(&what, m).or_py()?;
         }
     }
     Ok(TargetRows {
@@ -93,15 +89,19 @@ pub(super) fn target_of(
                 None => (point(row), None),
             };
             let axis = axis.or(from_pose).ok_or_else(|| {
-                to_py(Error::InvalidArgument(
-                    "task='axis' needs the approach direction: pass axis=(ax, ay, az) or a 4×4 target pose".into(),
-                ))
+                to_py(Error::Conflict {
+                    given: "task='axis'",
+                    with: "a 3-vector target and no axis",
+                    instead: "it needs the approach direction: pass axis=(ax, ay, az) or a 4×4 target pose",
+                })
             })?;
             Ok(Target::Axis { point: pt, axis })
         }
-        (other, _) => Err(to_py(Error::InvalidArgument(format!(
-            "task='{other}': give \"pose\", \"position\" or \"axis\" (position + tool axis)"
-        )))),
+        (other, _) => Err(to_py(Error::UnknownChoice {
+            name: "task".into(),
+            value: other.into(),
+            choices: "\"pose\", \"position\" or \"axis\" (position + tool axis)",
+        })),
     }
 }
 

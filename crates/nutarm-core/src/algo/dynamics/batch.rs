@@ -8,7 +8,7 @@ use super::{
 };
 use crate::algo::batch::{for_each_row, prepare, Rows};
 use crate::algo::out::{try_for_each_row, Out};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -26,15 +26,13 @@ impl<'a> PerRow<'a> {
     /// errors name the input `what` and the entry, e.g. "qd[17, 2] = NaN".
     pub fn new(what: &str, values: &'a [f64], width: usize, count: usize) -> Result<PerRow<'a>> {
         let shared = values.len() == width;
-        if !shared && values.len() != width * count {
-            return Err(Error::Shape {
-                what: what.into(),
-                got: values.len(),
-                expected_what: format!(
-                    "give {width} (one row for every configuration) or {width} per configuration ({})",
-                    width * count
-                ),
-            });
+        if !shared {
+            check_count(
+                what,
+                values.len(),
+                width * count,
+                Counted::SharedOrPerRow { width },
+            )?;
         }
         if let Some(k) = values.iter().position(|v| !v.is_finite()) {
             let name = if shared {
@@ -88,13 +86,11 @@ pub fn inverse_dynamics_batch<'o>(
     check_width(model, "qdd", qdd)?;
     check_finite("g", &g)?;
     if let Some((w, _)) = wrench {
-        if w.width != 6 {
-            return Err(Error::Shape {
-                what: "each wrench".into(),
-                got: w.width,
-                expected_what: "a wrench has 6 values (m, f)".into(),
-            });
-        }
+        let wrench = Counted::Has {
+            whole: "a wrench",
+            parts: "values (m, f)",
+        };
+        check_count("each wrench", w.width, 6, wrench)?;
     }
     for_each_row(rows, out, n, |r, q, o| {
         let tool = wrench.map(|(w, frame)| ToolWrench {

@@ -28,7 +28,7 @@ pub(crate) use rnea::rnea_unchecked;
 
 use super::jacobian::Frame;
 use super::statics::joint_torques_unchecked;
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -57,14 +57,12 @@ fn check(
     }
     check_finite("g", &g)?;
     let n = model.dof();
-    if out != n * per_joint {
-        return Err(Error::Shape {
-            what: "the output".into(),
-            got: out,
-            expected_what: format!("the arm has {n} joints, so it needs {}", n * per_joint),
-        });
-    }
-    Ok(())
+    check_count(
+        "the output",
+        out,
+        n * per_joint,
+        Counted::PerJoint { per_joint },
+    )
 }
 
 /// τ = M q̈ + C q̇ + g(q) (+ Jᵀ F with a tool wrench) into `out` (dof values).

@@ -37,9 +37,11 @@ pub fn check_target_pose(t: &Se3) -> Result<()> {
     check_finite("target", &t.trans)?;
     check_finite("target rotation", &t.rot.concat())?;
     if let Some((err, det)) = crate::lie::rotation_defect(&t.rot, TARGET_ROTATION_TOLERANCE) {
-        return Err(Error::InvalidArgument(format!(
-            "the target pose's rotation block is not a rotation (|RᵀR − I| = {err:.3e}, det = {det:.6})"
-        )));
+        return Err(Error::NotRotation {
+            what: "the target pose's rotation block".into(),
+            defect: err,
+            det,
+        });
     }
     Ok(())
 }
@@ -49,9 +51,11 @@ pub fn unit_vector(what: &str, v: Vec3) -> Result<Vec3> {
     check_finite(what, &v)?;
     let n = norm(v);
     if n < 1e-12 {
-        return Err(Error::InvalidArgument(format!(
-            "{what} = {v:?} has zero length; give a direction"
-        )));
+        return Err(Error::ZeroDirection {
+            name: what.into(),
+            value: v,
+            direction: "a direction",
+        });
     }
     Ok([v[0] / n, v[1] / n, v[2] / n])
 }

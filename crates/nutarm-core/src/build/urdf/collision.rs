@@ -15,7 +15,7 @@ use std::collections::HashMap;
 
 use super::parse::{child, Context};
 use super::{UrdfChain, MAX_NODES};
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
 use crate::geometry::{LinkShape, RobotGeometry, Shape};
 use crate::lie::Se3;
@@ -42,8 +42,11 @@ pub fn urdf_geometry(
         nodes_limit: MAX_NODES,
         ..ParsingOptions::default()
     };
-    let doc = Document::parse_with_options(text, options)
-        .map_err(|e| Error::Model(format!("malformed XML: {e}")))?;
+    let doc = Document::parse_with_options(text, options).map_err(|e| {
+        Error::Model(ModelError::MalformedXml {
+            message: e.to_string(),
+        })
+    })?;
     let at = Context::of(text);
     let robot = doc.root_element();
     let mut up: HashMap<&str, LinkUp> = HashMap::new();

@@ -11,7 +11,7 @@
 
 mod dynamics;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::lie::{rpy_of, Se3};
 use crate::model::{JointKind, Model};
 
@@ -22,10 +22,9 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
         .iter()
         .find(|j| matches!(j.kind, JointKind::Helical { .. }))
     {
-        return Err(Error::Model(format!(
-            "joint '{}' is helical, and URDF has no helical joint type: such a robot cannot be written as URDF",
-            j.name
-        )));
+        return Err(Error::Model(ModelError::HelicalInUrdf {
+            joint: j.name.clone(),
+        }));
     }
     let mut out = String::new();
     let mut line = |s: String| {

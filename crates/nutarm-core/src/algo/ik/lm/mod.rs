@@ -273,9 +273,11 @@ pub fn solve(
         ("orientation_tolerance", opts.orientation_tolerance),
     ] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(Error::InvalidArgument(format!(
-                "{what} = {v}: give a positive number"
-            )));
+            return Err(Error::InvalidValue {
+                name: what.into(),
+                value: v,
+                expected: "a positive number".into(),
+            });
         }
     }
     let n = model.dof();
@@ -323,7 +325,11 @@ pub fn solve(
             break;
         }
     }
-    let best = best.ok_or_else(|| Error::InvalidArgument("no attempt was made".into()))?;
+    let best = best.ok_or_else(|| Error::InvalidValue {
+        name: "attempts".into(),
+        value: 0.0,
+        expected: "at least one attempt".into(),
+    })?;
     Ok(IkResult {
         converged: best.stop == Stop::Converged,
         q: best.q,

@@ -6,7 +6,7 @@ use std::fmt;
 use super::geometry::RrprGeometry;
 use super::solution::Unreachable;
 use crate::algo::out::{as_uninit, try_for_each_row};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_count, check_finite, Counted, Result};
 use crate::lie::Se3;
 
 /// The outcome of one row, as a small code for arrays; its text is that of
@@ -75,14 +75,7 @@ impl RowSolution {
 }
 
 fn check_len(what: &str, got: usize, rows: usize, per_row: usize) -> Result<()> {
-    if got != rows * per_row {
-        return Err(Error::Shape {
-            what: what.into(),
-            got,
-            expected_what: format!("{rows} rows need {}", rows * per_row),
-        });
-    }
-    Ok(())
+    check_count(what, got, rows * per_row, Counted::Rows { rows, per_row })
 }
 
 /// Position-only closed form per row of `points` (3 values each): the family's pick

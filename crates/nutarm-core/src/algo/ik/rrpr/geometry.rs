@@ -26,7 +26,7 @@ use std::f64::consts::{PI, TAU};
 
 use super::solution::{Branch, LimitHit, PitchSolutions, Solution, Unreachable};
 use crate::algo::ik::common::{robust_norm, wrap, LIMIT_SLACK};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{log_so3, rot_t_mul, Se3, Vec3};
 use crate::model::{JointKind, Model};
 
@@ -97,18 +97,20 @@ impl RrprGeometry {
         crate::build::nut_arm::check_lengths(&lengths)?;
         for (i, [lo, hi]) in limits.iter().enumerate() {
             if lo.is_nan() || hi.is_nan() || lo > hi {
-                return Err(Error::Model(format!(
-                    "limits of joint {i} are [{lo}, {hi}]: lower must not exceed upper"
-                )));
+                return Err(Error::Model(ModelError::BadLimits {
+                    index: i,
+                    joint: crate::build::nut_arm::JOINT_NAMES[i].into(),
+                    lower: *lo,
+                    upper: *hi,
+                }));
             }
         }
         let [l0, l1, l3] = lengths;
         if l1 + limits[2][0] < 0.0 {
-            return Err(Error::Model(format!(
-                "the slider's lower limit {} lets the boom length L1 + q2 go negative (L1 = {l1}); \
-                 the closed form needs L1 + q2 ≥ 0",
-                limits[2][0]
-            )));
+            return Err(Error::Model(ModelError::BoomTooShort {
+                lower: limits[2][0],
+                l1,
+            }));
         }
         Ok(RrprGeometry { l0, l1, l3, limits })
     }
@@ -126,13 +128,7 @@ impl RrprGeometry {
     /// # Ok::<(), nutarm_core::Error>(())
     /// ```
     pub fn from_model(model: &Model) -> Result<RrprGeometry> {
-        let not_rrpr = |why: String| {
-            Error::Model(format!(
-                "not a nut-arm-shaped chain, which the nut arm's closed form and the seed's gradient \
-                 descent need (base yaw about +z, then pitch, slide along the boom, pitch, in a \
-                 vertical plane; tool along the boom at home): {why}"
-            ))
-        };
+        let not_rrpr = |why: String| Error::Model(ModelError::NotNutArm { why });
         let kinds: Vec<JointKind> = model.joints().iter().map(|j| j.kind).collect();
         if kinds != KINDS {
             let words: Vec<&str> = kinds.iter().map(|k| k.name()).collect();

@@ -188,22 +188,25 @@ pub fn gradient_descent(
 ) -> Result<GradientResult> {
     check_finite("target", &target)?;
     if !(opts.rate.is_finite() && opts.rate > 0.0) {
-        return Err(Error::InvalidArgument(format!(
-            "rate = {}: give a positive number",
-            opts.rate
-        )));
+        return Err(Error::InvalidValue {
+            name: "rate".into(),
+            value: opts.rate,
+            expected: "a positive number".into(),
+        });
     }
     if !(opts.position_tolerance.is_finite() && opts.position_tolerance > 0.0) {
-        return Err(Error::InvalidArgument(format!(
-            "position_tolerance = {}: give a positive number",
-            opts.position_tolerance
-        )));
+        return Err(Error::InvalidValue {
+            name: "position_tolerance".into(),
+            value: opts.position_tolerance,
+            expected: "a positive number".into(),
+        });
     }
     if !(opts.threshold.is_finite() && opts.threshold >= 0.0) {
-        return Err(Error::InvalidArgument(format!(
-            "threshold = {}: give a number ≥ 0 (0 runs the whole budget)",
-            opts.threshold
-        )));
+        return Err(Error::InvalidValue {
+            name: "threshold".into(),
+            value: opts.threshold,
+            expected: "a number ≥ 0 (0 runs the whole budget)".into(),
+        });
     }
     let goal = [target[0].hypot(target[1]), target[2]];
     let err = |x: [f64; 2]| (x[0] - goal[0]).hypot(x[1] - goal[1]);
