@@ -77,7 +77,7 @@ impl MeshSource for UrdfMeshes {
         } else {
             self.folder.join(file)
         };
-        crate::scene::read_bytes(&path)
+        crate::scene_files::read_bytes(&path)
     }
 }
 

@@ -78,6 +78,25 @@ pub fn to_py(e: Error) -> PyErr {
         Error::Plan(_) => PlanningError::new_err(msg),
         _ => NutarmError::new_err(msg),
     };
+    with_fields(err, &e)
+}
+
+/// A core `Parse` error in the file `source`: a `ParseError` "{source}: line N,
+/// element: message" with `source`, `line` and `element` as attributes. Other errors
+/// are as `to_py` makes them.
+pub fn parse_error_in(source: &str, e: Error) -> PyErr {
+    if !matches!(e, Error::Parse { .. }) {
+        return to_py(e);
+    }
+    let err = with_fields(ParseError::new_err(format!("{source}: {e}")), &e);
+    Python::attach(|py| {
+        let _ = err.value(py).setattr("source", source);
+    });
+    err
+}
+
+/// `err` with the fields of `e` as attributes.
+fn with_fields(err: PyErr, e: &Error) -> PyErr {
     Python::attach(|py| {
         let value = err.value(py);
         // Setting attributes on a fresh exception cannot fail in practice; if it did,
@@ -91,7 +110,7 @@ pub fn to_py(e: Error) -> PyErr {
                 Field::Texts(ts) => value.setattr(name, ts.to_vec()),
             };
         }
-        if let Error::Plan(f) = &e {
+        if let Error::Plan(f) = e {
             // The code lets callers branch without parsing the message.
             let _ = value.setattr("reason", f.code());
         }

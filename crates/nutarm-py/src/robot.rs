@@ -12,11 +12,10 @@ use pyo3::prelude::*;
 use nutarm_core::algo::batch::{self, Rows};
 use nutarm_core::algo::ik::rrpr::RrprGeometry;
 use nutarm_core::algo::{self, Frame};
-use nutarm_core::build::{screws, ScrewFrame};
 use nutarm_core::geometry::RobotGeometry;
-use nutarm_core::{Error, JointKind, Model};
+use nutarm_core::{Error, Model};
 
-use crate::convert::{leading_shape, new_array, new_batch_array, read, shape_str, Values};
+use crate::convert::{leading_shape, new_batch_array, read, shape_str, Values};
 use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
@@ -201,81 +200,6 @@ pub(crate) fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]>
 
 #[pymethods]
 impl Robot {
-    /// Number of joints.
-    #[getter]
-    fn dof(&self) -> usize {
-        self.model.dof()
-    }
-
-    #[getter]
-    fn joint_names(&self) -> Vec<String> {
-        self.model.joints().iter().map(|j| j.name.clone()).collect()
-    }
-
-    /// "revolute", "prismatic" or "helical" per joint.
-    #[getter]
-    fn joint_types(&self) -> Vec<&'static str> {
-        self.model.joints().iter().map(|j| j.kind.name()).collect()
-    }
-
-    /// Joint limits as a (dof, 2) array of [lower, upper], rad or m.
-    #[getter]
-    fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        new_array(py, &[self.model.dof(), 2], |out| {
-            for (o, j) in out.chunks_exact_mut(2).zip(self.model.joints()) {
-                o.copy_from_slice(&j.limits);
-            }
-            Ok(())
-        })
-    }
-
-    /// Helical pitches (m/rad) per joint, 0 for revolute and prismatic joints.
-    #[getter]
-    fn pitches(&self) -> Vec<f64> {
-        let pitch = |k| {
-            if let JointKind::Helical { pitch } = k {
-                pitch
-            } else {
-                0.0
-            }
-        };
-        self.model.joints().iter().map(|j| pitch(j.kind)).collect()
-    }
-
-    /// The tool pose at q = 0 (M in Lynch & Park).
-    #[getter]
-    fn home<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let zero = vec![0.0; self.model.dof()];
-        let t = algo::fk(&self.model, &zero).or_py()?;
-        new_array(py, &[4, 4], |out| {
-            t.write_matrix(out);
-            Ok(())
-        })
-    }
-
-    /// Point masses as (link, mass in kg, position in the link's frame); link 0 is the base.
-    #[getter]
-    fn masses(&self) -> Vec<(usize, f64, (f64, f64, f64))> {
-        self.model
-            .masses()
-            .iter()
-            .map(|m| (m.link, m.mass, (m.com[0], m.com[1], m.com[2])))
-            .collect()
-    }
-
-    /// Screw axes at home as a (dof, 6) array of (ω, v): `space` S_i or `body` B_i.
-    #[pyo3(signature = (frame = "space"))]
-    fn screws<'py>(&self, py: Python<'py>, frame: &str) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let frame: ScrewFrame = frame.parse().or_py()?;
-        let s = screws(&self.model, frame).or_py()?;
-        new_array(py, &[s.len(), 6], |out| {
-            for (o, si) in out.chunks_exact_mut(6).zip(&s) {
-                o.copy_from_slice(si);
-            }
-            Ok(())
-        })
-    }
-
     /// Tool pose base_T_tool, shape (..., 4, 4), for q of shape (..., dof).
     ///
     /// `limits` says what q outside the joint limits does: "warn" (the default: the
@@ -396,20 +320,5 @@ impl Robot {
         self.run_batch(q.py(), &c, &[], move |m, rows, o| {
             batch::potential_energy_batch(m, rows, g, o)
         })
-    }
-
-    fn __repr__(&self) -> String {
-        let joints: Vec<String> = self
-            .model
-            .joints()
-            .iter()
-            .map(|j| format!("{} ({})", j.name, j.kind.name()))
-            .collect();
-        format!(
-            "Robot(dof={}, joints=[{}], source={})",
-            self.model.dof(),
-            joints.join(", "),
-            self.source
-        )
     }
 }

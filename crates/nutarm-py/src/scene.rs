@@ -2,24 +2,22 @@
 //! scene (immutable, with its broad phase); each `add_*` builds the next one. Files
 //! (the scene and its meshes) are read here, parsed in the core.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::PyDict;
 
 use nutarm_core::geometry::mesh::{parse_mesh, MeshFormat};
 use nutarm_core::geometry::Shape;
 use nutarm_core::lie::{Se3, Vec3};
-use nutarm_core::scene::{self as core, MeshSource, Obstacle};
+use nutarm_core::scene::{self as core, Obstacle};
 use nutarm_core::Error;
 
 use crate::build::read_pose;
-use crate::errors::{to_py, OrPy, ParseError};
-use crate::shapes::{shape_dict, shape_from_state};
-
-/// The largest scene or mesh file read: 64 MiB.
-const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+use crate::errors::{to_py, OrPy};
+use crate::scene_files::read_bytes;
+use crate::shapes::shape_dict;
 
 /// A nut to tighten (see `Scene.add_nut`): SI units, angles in radians.
 #[pyclass(frozen, module = "nutarm", name = "Nut")]
@@ -71,55 +69,6 @@ impl From<&core::Nut> for Nut {
 #[pyclass(module = "nutarm", name = "Scene")]
 pub struct Scene {
     pub scene: Arc<core::Scene>,
-}
-
-/// Reads a file whole, refusing files over the bound.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
-    use std::io::Read;
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
-    let mut bytes = Vec::new();
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(format!(
-            "'{}' is over {MAX_FILE_BYTES} bytes",
-            path.display()
-        ));
-    }
-    Ok(bytes)
-}
-
-/// Mesh files named relative to a folder (the scene file's).
-struct Folder(PathBuf);
-
-impl MeshSource for Folder {
-    fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
-        read_bytes(&self.0.join(file))
-    }
-}
-
-/// A `ParseError` "{source}: line N, element: message" with those as attributes.
-fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
-    let Error::Parse {
-        line,
-        element,
-        message,
-    } = e
-    else {
-        return to_py(e);
-    };
-    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
-    let value = err.value(py);
-    let _ = value.setattr("source", source);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("element", element.as_str());
-    // The key comes first in the element ("radius in [[obstacle]] \"pipe\""); a TOML
-    // syntax error has none.
-    let key = element.split_once(" in ").map_or("", |(k, _)| k);
-    let _ = value.setattr("key", key);
-    err
 }
 
 /// A pose from None (identity), a 3-vector (a position) or a 4×4 transform.
@@ -262,44 +211,9 @@ impl Scene {
         Ok(())
     }
 
-    /// A scene read from a TOML scene file; mesh files are found relative to it. A bad
-    /// file raises `ParseError` naming the file, line and key.
-    #[staticmethod]
-    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Scene> {
-        let source = path.display().to_string();
-        let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            parse_error(
-                py,
-                &source,
-                Error::Parse {
-                    line: 1,
-                    element: "the file".into(),
-                    message: "the file is not UTF-8 text".into(),
-                },
-            )
-        })?;
-        let folder = Folder(path.parent().map(Path::to_path_buf).unwrap_or_default());
-        let scene = py
-            .detach(|| core::parse_scene(&text, &folder))
-            .map_err(|e| parse_error(py, &source, e))?;
-        Ok(Scene {
-            scene: Arc::new(scene),
-        })
-    }
-
-    /// A scene from the text of a scene file (no meshes: they need a folder).
-    #[staticmethod]
-    fn from_toml(py: Python<'_>, text: &str) -> PyResult<Scene> {
-        let scene = core::parse_scene(text, &()).map_err(|e| parse_error(py, "<string>", e))?;
-        Ok(Scene {
-            scene: Arc::new(scene),
-        })
-    }
-
     /// Every obstacle as a dict: name, type, its parameters, pose (4×4).
     #[getter]
-    fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    pub(crate) fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
         self.scene
             .obstacles()
             .iter()
@@ -326,83 +240,5 @@ impl Scene {
             self.scene.obstacles().len(),
             self.scene.nuts().len()
         )
-    }
-
-    /// Pickling: the obstacles and nuts as plain data.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
-        let py = slf.py();
-        let me = slf.borrow();
-        let obstacles: Vec<Bound<'py, PyDict>> = me.obstacles(py)?;
-        let nuts: Vec<_> = me
-            .scene
-            .nuts()
-            .iter()
-            .map(|n| {
-                (
-                    n.name.clone(),
-                    n.position,
-                    n.axis,
-                    [n.torque, n.push, n.tolerance, n.standoff, n.seat],
-                )
-            })
-            .collect();
-        let rebuild = slf.get_type().getattr("_from_state")?;
-        PyTuple::new(
-            py,
-            [
-                rebuild,
-                PyTuple::new(
-                    py,
-                    [
-                        obstacles.into_pyobject(py)?.into_any(),
-                        nuts.into_pyobject(py)?.into_any(),
-                    ],
-                )?
-                .into_any(),
-            ],
-        )
-    }
-
-    #[staticmethod]
-    #[allow(clippy::type_complexity)]
-    fn _from_state(
-        obstacles: Vec<Bound<'_, PyDict>>,
-        nuts: Vec<(String, Vec3, Vec3, [f64; 5])>,
-    ) -> PyResult<Scene> {
-        let mut list = Vec::with_capacity(obstacles.len());
-        for d in &obstacles {
-            let name: String = d
-                .get_item("name")?
-                .map(|n| n.extract())
-                .transpose()?
-                .unwrap_or_default();
-            let pose: [[f64; 4]; 4] = d
-                .get_item("pose")?
-                .map(|p| p.extract())
-                .transpose()?
-                .unwrap_or_default();
-            let flat: Vec<f64> = pose.iter().flatten().copied().collect();
-            list.push(Obstacle {
-                name,
-                shape: shape_from_state(d)?,
-                pose: Se3::from_matrix_slice(&flat),
-            });
-        }
-        let nuts = nuts
-            .into_iter()
-            .map(
-                |(name, p, a, [torque, push, tolerance, standoff, seat])| core::Nut {
-                    torque,
-                    push,
-                    tolerance,
-                    standoff,
-                    seat,
-                    ..core::Nut::new(&name, p, a)
-                },
-            )
-            .collect();
-        Ok(Scene {
-            scene: Arc::new(core::Scene::new(list, nuts).or_py()?),
-        })
     }
 }

@@ -12,20 +12,18 @@ use nutarm_core::build::urdf::MAX_TEXT_BYTES;
 use nutarm_core::build::{from_urdf, to_urdf, UrdfChain};
 use nutarm_core::Error;
 
-use crate::errors::{OrPy, ParseError};
+use crate::errors::{parse_error_in, OrPy};
 use crate::robot::Robot;
 
 /// A `ParseError` with the message "{source}: line N, element: message" and the
 /// attributes `source`, `line` and `element` for programs to read.
-fn parse_error(py: Python<'_>, source: &str, line: usize, element: &str, message: &str) -> PyErr {
-    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
-    let value = err.value(py);
-    // Setting attributes on a fresh exception instance cannot fail in practice; if it
-    // did, the message still carries everything.
-    let _ = value.setattr("source", source);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("element", element);
-    err
+fn parse_error(source: &str, line: usize, element: &str, message: &str) -> PyErr {
+    let e = Error::Parse {
+        line,
+        element: element.into(),
+        message: message.into(),
+    };
+    parse_error_in(source, e)
 }
 
 /// An `OSError` naming the file: `OSError(errno, strerror, filename)`, which Python
@@ -47,7 +45,7 @@ fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
 }
 
 /// The text of a URDF file, refusing files over the bound before reading them whole.
-fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
+fn read_file(path: &PathBuf) -> PyResult<String> {
     let source = path.display().to_string();
     let file = std::fs::File::open(path).map_err(|e| os_error(path, &e))?;
     let mut bytes = Vec::new();
@@ -57,7 +55,7 @@ fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
     if bytes.len() > MAX_TEXT_BYTES {
         let message =
             format!("the file is over the bound of {MAX_TEXT_BYTES} bytes for a URDF file");
-        return Err(parse_error(py, &source, 1, "the document", &message));
+        return Err(parse_error(&source, 1, "the document", &message));
     }
     let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
     match std::str::from_utf8(bytes) {
@@ -68,7 +66,6 @@ fn read_file(py: Python<'_>, path: &PathBuf) -> PyResult<String> {
                 .filter(|&&b| b == b'\n')
                 .count();
             Err(parse_error(
-                py,
                 &source,
                 line,
                 "the document",
@@ -120,7 +117,7 @@ impl Robot {
             Some(text) => ("<string>".to_string(), text),
             None => {
                 let path: PathBuf = path_or_text.extract()?;
-                (path.display().to_string(), read_file(py, &path)?)
+                (path.display().to_string(), read_file(&path)?)
             }
         };
         let named = |k: &str, v: &Option<String>| v.as_ref().map(|v| format!(", {k}='{v}'"));
@@ -138,7 +135,7 @@ impl Robot {
             package_dirs: package_dirs.unwrap_or_default(),
         };
         let strict = !meshes.package_dirs.is_empty() || srdf.is_some();
-        let srdf = srdf.map(|p| read_file(py, &p)).transpose()?;
+        let srdf = srdf.map(|p| read_file(&p)).transpose()?;
         let robot = py.detach(|| {
             let model = from_urdf(&text, &chain)?;
             match crate::collision::with_urdf_geometry(
@@ -158,7 +155,7 @@ impl Robot {
                 line,
                 element,
                 message,
-            }) => Err(parse_error(py, &source, line, &element, &message)),
+            }) => Err(parse_error(&source, line, &element, &message)),
             Err(e) => Err(e).or_py(),
         }
     }
