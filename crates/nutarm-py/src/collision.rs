@@ -17,6 +17,7 @@ use nutarm_core::build::urdf::urdf_geometry;
 use nutarm_core::build::{NutArmParams, UrdfChain};
 use nutarm_core::geometry::mesh::MeshSource;
 use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, PairVerdict, RobotGeometry};
+use nutarm_core::scene::Scene as CoreScene;
 use nutarm_core::{Error, Model};
 
 use crate::errors::{to_py, OrPy};
@@ -102,19 +103,40 @@ impl Robot {
             .ok_or_else(|| to_py(Error::NoCollisionGeometry))
     }
 
-    /// A row-wise query over q's leading axes: a float for one q, an array otherwise.
-    fn query<'py>(
+    /// A row-wise query of the robot against `scene` over q's leading axes (`batch`
+    /// is `collides_batch` or `distance_batch`): whether q was one configuration, and
+    /// the values.
+    fn scene_query<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
+        scene: &Scene,
+        (self_collision, check_base): (bool, bool),
         limits: &str,
-        f: impl Fn(&Model, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error> + Send + Sync,
+        batch: impl Fn(SceneQuery<'_>, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error>
+            + Send
+            + Sync,
     ) -> PyResult<(bool, Bound<'py, PyArrayDyn<f64>>)> {
+        let on = (
+            self.collision_geometry()?,
+            &*scene.scene,
+            options(self_collision, check_base),
+        );
         let c = self.configs(q, limits)?;
-        let out = self.run_batch(py, &c, &[], f)?;
+        let out = self.run_batch(py, &c, &[], |m, rows, out| {
+            batch((m, on.0, on.1, on.2), rows, out)
+        })?;
         Ok((c.lead.is_empty(), out))
     }
 }
+
+/// What a scene query runs on: the chain, its geometry, the scene, the options.
+type SceneQuery<'a> = (
+    &'a Model,
+    &'a RobotGeometry,
+    &'a CoreScene,
+    CollisionOptions,
+);
 
 fn options(self_collision: bool, check_base: bool) -> CollisionOptions {
     CollisionOptions {
@@ -146,14 +168,11 @@ impl Robot {
         check_base: bool,
         limits: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (g, s, o) = (
-            self.collision_geometry()?,
-            &*scene.scene,
-            options(self_collision, check_base),
-        );
-        let (one, out) = self.query(py, q, limits, |m, rows, out| {
-            collision::collides_batch(m, g, s, rows, o, out)
-        })?;
+        let flags = (self_collision, check_base);
+        let (one, out) =
+            self.scene_query(py, q, scene, flags, limits, |(m, g, s, o), rows, out| {
+                collision::collides_batch(m, g, s, rows, o, out)
+            })?;
         if one {
             return out.call_method0("item")?.call_method0("__bool__");
         }
@@ -172,14 +191,11 @@ impl Robot {
         check_base: bool,
         limits: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let (g, s, o) = (
-            self.collision_geometry()?,
-            &*scene.scene,
-            options(self_collision, check_base),
-        );
-        let (one, out) = self.query(py, q, limits, |m, rows, out| {
-            collision::distance_batch(m, g, s, rows, o, out)
-        })?;
+        let flags = (self_collision, check_base);
+        let (one, out) =
+            self.scene_query(py, q, scene, flags, limits, |(m, g, s, o), rows, out| {
+                collision::distance_batch(m, g, s, rows, o, out)
+            })?;
         if one {
             return out.call_method0("item");
         }

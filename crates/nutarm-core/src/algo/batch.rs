@@ -262,32 +262,42 @@ pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &Out<'_>, per_row: us
     )
 }
 
+/// The body of every row-wise batch: checks that `rows` and `out` fit (`prepare`),
+/// then runs `f(row, q_row, out_row)` for every row, `per_row` values each.
+pub(crate) fn run_rows<'o, F>(
+    model: &Model,
+    rows: &Rows<'_>,
+    out: impl Into<Out<'o>>,
+    per_row: usize,
+    f: F,
+) -> Result<()>
+where
+    F: Fn(usize, &[f64], &mut [f64]) + Sync,
+{
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    for_each_row(rows, out.into_slots(), per_row, f);
+    Ok(())
+}
+
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
 pub fn fk_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 16)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 16, |_, q, o| {
+    run_rows(model, rows, out, 16, |_, q, o| {
         fk_unchecked(model, q).write_matrix(o)
-    });
-    Ok(())
+    })
 }
 
 /// Every link frame and the tool, 16·(dof + 1) values per row.
 pub fn fk_frames_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
     let per_row = 16 * (model.dof() + 1);
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         let mut k = 0;
         let tool = super::fk::walk(model, q, |_, t, _| {
             t.write_matrix(&mut o[k..k + 16]);
             k += 16;
         });
         tool.write_matrix(&mut o[k..k + 16]);
-    });
-    Ok(())
+    })
 }
 
 /// Jacobians in `frame`, 6·dof values (row-major 6 × dof) per row.
@@ -298,13 +308,9 @@ pub fn jacobian_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let per_row = 6 * model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         jacobian_unchecked(model, q, frame, o)
-    });
-    Ok(())
+    })
 }
 
 /// τ = Jᵀ F per row; `wrenches` holds one wrench (6 values) per row, or a single
@@ -317,9 +323,6 @@ pub fn joint_torques_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     let per_row = match wrenches.len() {
         6 => false,
         len if len == 6 * rows.len() => true,
@@ -333,7 +336,7 @@ pub fn joint_torques_batch<'o>(
     } else {
         check_finite("wrench", wrenches)?;
     }
-    for_each_row(rows, out, n, |row, q, o| {
+    run_rows(model, rows, out, n, |row, q, o| {
         let w = if per_row {
             &wrenches[6 * row..6 * row + 6]
         } else {
@@ -341,8 +344,7 @@ pub fn joint_torques_batch<'o>(
         };
         let w: [f64; 6] = std::array::from_fn(|k| w[k]);
         joint_torques_unchecked(model, q, w, frame, o);
-    });
-    Ok(())
+    })
 }
 
 /// Gravity-holding efforts, dof values per row.
@@ -352,14 +354,10 @@ pub fn gravity_torques_batch<'o>(
     g: Vec3,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, model.dof())?;
-    let out = out.into_slots();
     check_finite("g", &g)?;
-    for_each_row(rows, out, model.dof(), |_, q, o| {
+    run_rows(model, rows, out, model.dof(), |_, q, o| {
         gravity_torques_unchecked(model, q, g, o)
-    });
-    Ok(())
+    })
 }
 
 /// The potential energy of the point masses, one value per row.
@@ -369,14 +367,10 @@ pub fn potential_energy_batch<'o>(
     g: Vec3,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
     check_finite("g", &g)?;
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = super::statics::potential_energy_unchecked(model, q, g)
-    });
-    Ok(())
+    })
 }
 
 /// The base-frame positions of the point masses, 3 values per mass per row (in the
@@ -387,13 +381,9 @@ pub fn mass_positions_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let per_row = 3 * model.masses().len();
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         super::statics::for_each_mass_position(model, q, |k, p| {
             o[3 * k..3 * k + 3].copy_from_slice(&p)
         })
-    });
-    Ok(())
+    })
 }

@@ -5,7 +5,7 @@
 //! when they overlap; `distance` is the minimum over every tested pair. Shapes on the
 //! base link (where the arm is mounted) meet the scene only with `check_base`.
 
-use super::batch::{for_each_row, prepare, Rows};
+use super::batch::{run_rows, Rows};
 use super::out::Out;
 use crate::error::Result;
 use crate::geometry::adapter::{Bounds, Placed};
@@ -235,15 +235,11 @@ pub fn collides_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     geometry.check_model(model)?;
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = f64::from(u8::from(collides_unchecked(
             model, geometry, scene, q, options,
         )))
-    });
-    Ok(())
+    })
 }
 
 /// `distance` per row.
@@ -256,11 +252,7 @@ pub fn distance_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     geometry.check_model(model)?;
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = distance_unchecked(model, geometry, scene, q, options)
-    });
-    Ok(())
+    })
 }

@@ -4,7 +4,7 @@
 //! re-expressed in `space`, `body` (the link frame) or `world` (its origin, base axes)
 //! as for the tool.
 
-use super::batch::{for_each_row, prepare, Rows};
+use super::batch::{run_rows, Rows};
 use super::fk::walk;
 use super::jacobian::{to_frame, Frame};
 use super::out::Out;
@@ -34,13 +34,9 @@ pub fn link_pose_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let frame = model.frame(name)?;
-    let out = out.into();
-    prepare(model, rows, &out, 16)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 16, |_, q, o| {
+    run_rows(model, rows, out, 16, |_, q, o| {
         pose(model, q, frame).write_matrix(o)
-    });
-    Ok(())
+    })
 }
 
 /// The Jacobians of the link frame `name` in `jframe`, 6·dof values (6 × dof) per row.
@@ -53,10 +49,7 @@ pub fn link_jacobian_batch<'o>(
 ) -> Result<()> {
     let frame = model.frame(name)?;
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, 6 * n)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 6 * n, |_, q, o| {
+    run_rows(model, rows, out, 6 * n, |_, q, o| {
         let target = pose(model, q, frame);
         let target_inv = target.inverse();
         o.fill(0.0);
@@ -73,6 +66,5 @@ pub fn link_jacobian_batch<'o>(
                 }
             }
         });
-    });
-    Ok(())
+    })
 }

@@ -13,7 +13,7 @@
 
 use std::str::FromStr;
 
-use super::batch::{for_each_row, prepare, Rows as BatchRows};
+use super::batch::{run_rows, Rows as BatchRows};
 use super::jacobian::{space_columns, to_frame, Frame};
 use super::out::Out;
 use super::scratch::with_scratch;
@@ -211,13 +211,9 @@ pub fn manipulability_batch<'o>(
     selection: Rows6,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = manipulability_unchecked(model, q, frame, selection)
-    });
-    Ok(())
+    })
 }
 
 /// `inverse_condition_number` per row of a batch, one value per row.
@@ -228,12 +224,8 @@ pub fn inverse_condition_batch<'o>(
     length: f64,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
     check_length(length)?;
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = inverse_condition_unchecked(model, q, frame, length)
-    });
-    Ok(())
+    })
 }

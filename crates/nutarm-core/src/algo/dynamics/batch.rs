@@ -6,7 +6,7 @@ use super::{
     aba_unchecked, check_accelerations, coriolis_unchecked, crba_unchecked,
     inverse_dynamics_unchecked, nonlinear_effects_unchecked, ToolWrench,
 };
-use crate::algo::batch::{for_each_row, prepare, Rows};
+use crate::algo::batch::{prepare, run_rows, Rows};
 use crate::algo::out::{try_for_each_row, Out};
 use crate::error::{check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
@@ -79,9 +79,6 @@ pub fn inverse_dynamics_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_width(model, "qdd", qdd)?;
     check_finite("g", &g)?;
@@ -92,14 +89,13 @@ pub fn inverse_dynamics_batch<'o>(
         };
         check_count("each wrench", w.width, 6, wrench)?;
     }
-    for_each_row(rows, out, n, |r, q, o| {
+    run_rows(model, rows, out, n, |r, q, o| {
         let tool = wrench.map(|(w, frame)| ToolWrench {
             wrench: std::array::from_fn(|k| w.row(r)[k]),
             frame,
         });
         inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
-    });
-    Ok(())
+    })
 }
 
 /// Mass matrices, dof² values (row-major) per row.
@@ -109,11 +105,9 @@ pub fn mass_matrix_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n * n)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, n * n, |_, q, o| crba_unchecked(model, q, o));
-    Ok(())
+    run_rows(model, rows, out, n * n, |_, q, o| {
+        crba_unchecked(model, q, o)
+    })
 }
 
 /// C(q, q̇) q̇ + g(q), dof values per row.
@@ -125,15 +119,11 @@ pub fn nonlinear_effects_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_finite("g", &g)?;
-    for_each_row(rows, out, n, |r, q, o| {
+    run_rows(model, rows, out, n, |r, q, o| {
         nonlinear_effects_unchecked(model, q, qd.row(r), g, o)
-    });
-    Ok(())
+    })
 }
 
 /// Coriolis matrices C(q, q̇), dof² values (row-major) per row.
@@ -144,14 +134,10 @@ pub fn coriolis_matrix_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n * n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
-    for_each_row(rows, out, n * n, |r, q, o| {
+    run_rows(model, rows, out, n * n, |r, q, o| {
         coriolis_unchecked(model, q, qd.row(r), o)
-    });
-    Ok(())
+    })
 }
 
 /// Forward dynamics q̈, dof values per row; fails naming the first row where the
