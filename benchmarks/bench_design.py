@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nutarm.design import execute, sweep
+from nutarm.design import execute, spec, sweep
 
 TARGET_CHECKS_PER_S = 1e6 / 60
 TARGET_DASK_RATIO = 1.3
@@ -44,20 +44,8 @@ def scene_text(nuts: int, seed: int = 20261215) -> str:
 
 
 def sweep_text(designs: int, scene: Path) -> str:
-    return f"""[family]
-kind = "nut_arm"
-[variables]
-L0 = [0.3, 0.7]
-L1 = [0.8, 1.4]
-travel = [0.4, 1.2]
-L3 = [0.3, 0.6]
-[sampling]
-method = "sobol"
-count = {designs}
-seed = 0
-[tasks]
-scenes = ["{scene}"]
-"""
+    ranges = {"L0": (0.3, 0.7), "L1": (0.8, 1.4), "travel": (0.4, 1.2), "L3": (0.3, 0.6)}
+    return spec.text(ranges, [scene], method="sobol", count=designs, seed=0)
 
 
 def main() -> None:

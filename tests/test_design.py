@@ -145,22 +145,20 @@ def test_empty_effort_is_worse_than_any_number():
 
 
 def fixed_design_sweep(tmp_path, scenes: list[str]) -> Path:
-    text = f"""[family]
-kind = "nut_arm"
-[variables]
-L0 = [0.5, 0.5]
-L1 = [1.1, 1.1]
-travel = [1.0, 1.0]
-L3 = [0.5, 0.5]
-[sampling]
-method = "random"
-count = 1
-[tasks]
-scenes = {[str(SCENES / s) for s in scenes]!r}
-""".replace("'", '"')
+    seed_arm = {k: (v, v) for k, v in spec.SEED_DESIGN.items()}
     p = tmp_path / "seed.toml"
-    p.write_text(text)
+    p.write_text(spec.text(seed_arm, [SCENES / s for s in scenes], method="random", count=1))
     return p
+
+
+def test_a_written_sweep_reads_back(tmp_path):
+    ranges = {"L0": (0.3, 0.7), "travel": (0.4, 1.2)}
+    scene = SCENES / "flange.toml"
+    p = tmp_path / "written.toml"
+    p.write_text(spec.text(ranges, [scene], method="grid", count=9, seed=3))
+    s = spec.load(p)
+    assert (s.variables, s.method, s.count, s.seed) == (ranges, "grid", 9, 3)
+    assert s.scenes == (scene,)
 
 
 def test_the_seeds_design_alone_reproduces_check_tasks(tmp_path):

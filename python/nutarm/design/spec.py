@@ -23,6 +23,7 @@ written in the file, its line.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import tomllib
@@ -89,6 +90,23 @@ class Sweep:
         values = {**SEED_DESIGN, **{k: v for k, v in self.fixed.items() if k in VARIABLES}}
         values.update(zip(self.names, (float(x) for x in row), strict=True))
         return values
+
+
+def text(
+    variables: dict[str, tuple[float, float]],
+    scenes: list[str | Path],
+    method: str = "sobol",
+    count: int = 256,
+    seed: int | None = None,
+) -> str:
+    """The text of a sweep file of the nut arm's family (what `load` reads), for
+    programs that write sweeps: `variables` {name: (low, high)} in metres."""
+    lines = ["[family]", 'kind = "nut_arm"', "[variables]"]
+    lines += [f"{k} = [{lo}, {hi}]" for k, (lo, hi) in variables.items()]
+    lines += ["[sampling]", f'method = "{method}"', f"count = {count}"]
+    lines += [] if seed is None else [f"seed = {seed}"]
+    lines += ["[tasks]", f"scenes = {json.dumps([str(s) for s in scenes])}"]
+    return "\n".join(lines) + "\n"
 
 
 def load(path: str | Path) -> Sweep:
