@@ -164,6 +164,15 @@ def limit_violations(robot: Robot, q: np.ndarray, rad: bool) -> list[str]:
     return out
 
 
+def robot_at_q(args: argparse.Namespace) -> tuple[Robot, np.ndarray]:
+    """The robot of ``--model`` and q (rad, m) of the command line, ``--limits`` applied:
+    what every command that evaluates one configuration starts with."""
+    robot = load_robot(args)
+    q = q_in_si(robot, args.q, args.rad)
+    check_limits(robot, q, args)
+    return robot, q
+
+
 def check_limits(robot: Robot, q: np.ndarray, args: argparse.Namespace) -> None:
     """Applies ``--limits`` to q (rad, m): raise, one warning line per joint, or nothing.
     The core is then called with limits="ignore"."""

@@ -8,13 +8,11 @@ from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_q_options,
-    check_limits,
     joint_units,
-    load_robot,
     matrix,
     print_json,
-    q_in_si,
     q_in_user_units,
+    robot_at_q,
 )
 
 
@@ -26,9 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
-    q = q_in_si(robot, args.q, args.rad)
-    check_limits(robot, q, args)
+    robot, q = robot_at_q(args)
     pose = robot.fk(q, limits="ignore")
     if args.json:
         print_json(

@@ -10,13 +10,11 @@ from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_q_options,
-    check_limits,
     fmt,
     joint_units,
-    load_robot,
     print_json,
-    q_in_si,
     q_in_user_units,
+    robot_at_q,
     table,
 )
 
@@ -38,9 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
-    q = q_in_si(robot, args.q, args.rad)
-    check_limits(robot, q, args)
+    robot, q = robot_at_q(args)
     j = robot.jacobian(q, args.frame, limits="ignore")
     rank = int(np.linalg.matrix_rank(j, tol=1e-10))
     if args.json:

@@ -10,14 +10,12 @@ from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_q_options,
-    check_limits,
     effort_units,
     fmt,
     joint_units,
-    load_robot,
     print_json,
-    q_in_si,
     q_in_user_units,
+    robot_at_q,
     table,
 )
 
@@ -47,9 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
-    q = q_in_si(robot, args.q, args.rad)
-    check_limits(robot, q, args)
+    robot, q = robot_at_q(args)
     gravity = robot.gravity_torques(q, args.g, limits="ignore")
     wrench = np.zeros(6) if args.wrench is None else np.array(args.wrench)
     tool = robot.joint_torques(q, wrench, args.frame, limits="ignore")
