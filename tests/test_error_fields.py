@@ -71,6 +71,17 @@ def test_model_errors_carry_their_numbers():
     assert info.value.value == [0.0, 0.0, 1.0, 1.0]
 
 
+def test_a_joint_limit_error_names_the_joint_and_value(arm):
+    lo, hi = arm.limits[2]
+    q = np.zeros((3, 4))
+    q[1, 2] = hi + 0.5
+    with pytest.raises(nutarm.JointLimitError, match=r"^q\[1, 2\]") as info:
+        arm.fk(q, limits="raise")
+    e = info.value
+    assert (e.index, e.joint, e.lower, e.upper) == (2, arm.joint_names[2], lo, hi)
+    assert e.value == hi + 0.5
+
+
 def test_an_unknown_word_names_the_option_and_the_word(arm):
     with pytest.raises(nutarm.NutarmError, match="frame='spatial'") as info:
         arm.jacobian(np.zeros(4), "spatial")

@@ -152,5 +152,5 @@ def test_bad_nut_arm_and_frames(arm):
         nutarm.nut_arm((0.5, -1.0, 0.5))
     with pytest.raises(nutarm.NutarmError, match="frame='spatial'"):
         arm.jacobian(np.zeros(4), "spatial")
-    with pytest.raises(nutarm.NutarmError, match="frame='.*': give \"space\" or \"body\""):
+    with pytest.raises(nutarm.NutarmError, match="frame='tool': give"):
         arm.screws("tool")

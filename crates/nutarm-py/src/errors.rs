@@ -96,7 +96,7 @@ pub fn parse_error_in(source: &str, e: Error) -> PyErr {
 }
 
 /// `err` with the fields of `e` as attributes.
-fn with_fields(err: PyErr, e: &Error) -> PyErr {
+pub fn with_fields(err: PyErr, e: &Error) -> PyErr {
     Python::attach(|py| {
         let value = err.value(py);
         // Setting attributes on a fresh exception cannot fail in practice; if it did,

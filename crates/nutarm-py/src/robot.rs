@@ -16,7 +16,7 @@ use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::{Error, Model};
 
 use crate::convert::{leading_shape, new_batch_array, read, shape_str, Values};
-use crate::errors::{to_py, JointLimitError, JointLimitWarning, OrPy};
+use crate::errors::{to_py, with_fields, JointLimitError, JointLimitWarning, OrPy};
 
 /// Batches at least this long release the GIL; shorter ones are not worth the switch.
 const DETACH_ROWS: usize = 256;
@@ -151,11 +151,11 @@ impl Robot {
         if c.policy == LimitPolicy::Ignore {
             return Ok(());
         }
-        let Some(mut msg) = rows.limit_report(&self.model) else {
+        let Some((mut msg, violation)) = rows.limit_report(&self.model) else {
             return Ok(());
         };
         match c.policy {
-            LimitPolicy::Raise => Err(JointLimitError::new_err(msg)),
+            LimitPolicy::Raise => Err(with_fields(JointLimitError::new_err(msg), &violation)),
             _ => {
                 msg +=
                     "; pass limits='raise' to make this an error or limits='ignore' to silence it";

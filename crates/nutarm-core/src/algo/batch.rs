@@ -188,22 +188,24 @@ impl<'a> Rows<'a> {
     }
 
     /// The first value outside its joint's limits, named by the caller's axes, and how
-    /// many configurations are outside, in a sentence; `None` if all are inside. (What
-    /// to do about it, raise or warn, is the caller's policy.)
-    pub fn limit_report(&self, model: &Model) -> Option<String> {
+    /// many configurations are outside, in a sentence, with that value's `OutOfLimits`
+    /// (its fields); `None` if all are inside. (What to do about it, raise or warn, is
+    /// the caller's policy.)
+    pub fn limit_report(&self, model: &Model) -> Option<(String, Error)> {
         let row = self.first_outside_limits?;
         let q = &self.qs[row * self.dof..(row + 1) * self.dof];
-        let Some(Error::OutOfLimits {
+        let violation = model.limit_violation(q)?;
+        let Error::OutOfLimits {
             index,
             joint,
             value,
             lower,
             upper,
-        }) = model.limit_violation(q)
+        } = &violation
         else {
             return None;
         };
-        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, index);
+        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, *index);
         let mut text = format!(
             "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
         );
@@ -213,7 +215,7 @@ impl<'a> Rows<'a> {
                 self.outside_limits, self.count
             );
         }
-        Some(text)
+        Some((text, violation))
     }
 }
 
