@@ -153,7 +153,23 @@ pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
 }
 
 /// Fails with `NotHomogeneous` unless the row-major 4×4 matrix `m` ends in (0, 0, 0, 1).
+///
+/// ```
+/// use nutarm_core::error::check_bottom_row;
+/// let mut m = [0.0; 16];
+/// m[15] = 1.0;
+/// check_bottom_row("home", &m)?;
+/// m[14] = 2.0;
+/// let e = check_bottom_row("home", &m).unwrap_err();
+/// assert_eq!(e.to_string(), "home has bottom row [0.0, 0.0, 2.0, 1.0]; a homogeneous transform has (0, 0, 0, 1)");
+/// # Ok::<(), nutarm_core::Error>(())
+/// ```
 pub fn check_bottom_row(what: &str, m: &[f64]) -> Result<()> {
+    let matrix = Counted::Has {
+        whole: "a 4×4 matrix",
+        parts: "values",
+    };
+    check_count(what, m.len(), 16, matrix)?;
     let bottom = [m[12], m[13], m[14], m[15]];
     if bottom != [0.0, 0.0, 0.0, 1.0] {
         return Err(Error::NotHomogeneous {

@@ -116,6 +116,16 @@ impl Scene {
     }
 
     /// The nut named `name`, or an error listing the scene's nuts.
+    ///
+    /// ```
+    /// use nutarm_core::scene::{Nut, Scene};
+    /// use nutarm_core::Error;
+    /// let scene = Scene::new(vec![], vec![Nut::new("m8", [1.0, 0.0, 1.0], [0.0, 0.0, 1.0])])?;
+    /// assert_eq!(scene.nut("m8")?.position, [1.0, 0.0, 1.0]);
+    /// let e = scene.nut("m10").unwrap_err();
+    /// assert!(matches!(e, Error::UnknownName { known, .. } if known == ["m8"]));
+    /// # Ok::<(), nutarm_core::Error>(())
+    /// ```
     pub fn nut(&self, name: &str) -> Result<&Nut> {
         self.nuts
             .iter()
