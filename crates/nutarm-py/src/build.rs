@@ -5,6 +5,7 @@ use pyo3::types::{PyDict, PyString};
 
 use nutarm_core::build::model_file::body_at_home;
 use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
+use nutarm_core::error::check_bottom_row;
 use nutarm_core::lie::Se3;
 use nutarm_core::{Body, Error, Inertia, Model};
 
@@ -23,12 +24,7 @@ pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     }
     let m = v.as_slice();
     check_finite(m, 4, &[4], what)?;
-    if m[12..16] != [0.0, 0.0, 0.0, 1.0] {
-        return Err(ModelError::new_err(format!(
-            "{what} has bottom row {:?}; a homogeneous transform has (0, 0, 0, 1)",
-            &m[12..16]
-        )));
-    }
+    check_bottom_row(what, m).or_py()?;
     Ok(Se3::from_matrix_slice(m))
 }
 
@@ -289,9 +285,11 @@ impl Robot {
                 model.with_bodies(bodies).or_py()?
             }
             other => {
-                return Err(to_py(Error::InvalidArgument(format!(
-                    "frame='{other}': give \"home\" (base frame, arm at home) or \"link\" (the link's frame)"
-                ))))
+                return Err(to_py(Error::UnknownChoice {
+                    name: "frame".into(),
+                    value: other.into(),
+                    choices: "\"home\" (base frame, arm at home) or \"link\" (the link's frame)",
+                }))
             }
         };
         Ok(self.derived(model, "with_masses(...)"))

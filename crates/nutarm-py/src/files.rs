@@ -10,30 +10,24 @@ use pyo3::prelude::*;
 use nutarm_core::text::{decode, MAX_TEXT_BYTES};
 use nutarm_core::Error;
 
-use crate::errors::{to_py, ParseError};
+use crate::errors::parse_error_in;
 
-/// A `ParseError` "{source}: line N, element: message" with those as attributes; any
-/// other error as its own exception.
+/// A `ParseError` "{source}: line N, element: message" with those and the key as
+/// attributes; any other error as its own exception.
 pub fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
-    let Error::Parse {
-        line,
-        element,
-        message,
-    } = e
-    else {
-        return to_py(e);
-    };
-    let err = ParseError::new_err(format!("{source}: line {line}, {element}: {message}"));
-    let value = err.value(py);
-    // Setting attributes on a fresh exception instance cannot fail in practice; if it
-    // did, the message still carries everything.
-    let _ = value.setattr("source", source);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("element", element.as_str());
     // The key comes first in the element ("radius in [[obstacle]] \"pipe\""); a TOML
     // syntax error has none.
-    let key = element.split_once(" in ").map_or("", |(k, _)| k);
-    let _ = value.setattr("key", key);
+    let key = match &e {
+        Error::Parse { element, .. } => element
+            .split_once(" in ")
+            .map_or("", |(k, _)| k)
+            .to_string(),
+        _ => return parse_error_in(source, e),
+    };
+    let err = parse_error_in(source, e);
+    // Setting an attribute on a fresh exception cannot fail in practice; if it did,
+    // the message still carries everything.
+    let _ = err.value(py).setattr("key", key);
     err
 }
 

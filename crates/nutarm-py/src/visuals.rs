@@ -9,9 +9,9 @@ use pyo3::types::PyDict;
 use nutarm_core::build::urdf::{urdf_visuals, VisualGeometry};
 use nutarm_core::build::{from_urdf, UrdfChain};
 
+use crate::files::{parse_error, read_text};
 use crate::robot::Robot;
 use crate::shapes::shape_dict;
-use crate::files::{parse_error, read_text};
 
 #[pymethods]
 impl Robot {

@@ -8,7 +8,7 @@ use super::fk::fk_unchecked;
 use super::jacobian::{jacobian_unchecked, Frame};
 use super::out::{try_for_each_row, Out};
 use super::statics::{gravity_torques_unchecked, joint_torques_unchecked};
-use crate::error::{check_finite, entry_name, Error, Result};
+use crate::error::{check_count, check_finite, entry_name, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -101,16 +101,11 @@ impl<'a> Rows<'a> {
         lead: Option<&'a [usize]>,
     ) -> Result<Rows<'a>> {
         let dof = model.dof();
-        if qs.len() != count * dof {
-            return Err(Error::Shape {
-                what: "q".into(),
-                got: qs.len(),
-                expected_what: format!(
-                    "{count} rows of {dof} (the arm's joints) need {}",
-                    count * dof
-                ),
-            });
-        }
+        let rows_of_joints = Counted::Rows {
+            rows: count,
+            per_row: dof,
+        };
+        check_count("q", qs.len(), count * dof, rows_of_joints)?;
         let scan_rows = |first_row: usize, chunk: &[f64]| {
             let mut scan = Scan::default();
             for (r, q) in chunk.chunks_exact(dof.max(1)).enumerate() {
@@ -151,6 +146,29 @@ impl<'a> Rows<'a> {
         })
     }
 
+    /// Fails with `NonFinite` for the first non-finite entry of `values`, an input of
+    /// `width` values per row laid out like these rows, named by the same axes
+    /// (e.g. "wrench[1, 2, 4]").
+    pub(crate) fn check_finite_alongside(
+        &self,
+        what: &str,
+        values: &[f64],
+        width: usize,
+    ) -> Result<()> {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Error::NonFinite {
+                what: entry_name(
+                    what,
+                    self.lead.unwrap_or(&[self.count]),
+                    k / width,
+                    k % width,
+                ),
+                value: values[k],
+            }),
+        }
+    }
+
     /// The number of configurations.
     pub fn len(&self) -> usize {
         self.count
@@ -170,22 +188,24 @@ impl<'a> Rows<'a> {
     }
 
     /// The first value outside its joint's limits, named by the caller's axes, and how
-    /// many configurations are outside, in a sentence; `None` if all are inside. (What
-    /// to do about it, raise or warn, is the caller's policy.)
-    pub fn limit_report(&self, model: &Model) -> Option<String> {
+    /// many configurations are outside, in a sentence, with that value's `OutOfLimits`
+    /// (its fields); `None` if all are inside. (What to do about it, raise or warn, is
+    /// the caller's policy.)
+    pub fn limit_report(&self, model: &Model) -> Option<(String, Error)> {
         let row = self.first_outside_limits?;
         let q = &self.qs[row * self.dof..(row + 1) * self.dof];
-        let Some(Error::OutOfLimits {
+        let violation = model.limit_violation(q)?;
+        let Error::OutOfLimits {
             index,
             joint,
             value,
             lower,
             upper,
-        }) = model.limit_violation(q)
+        } = &violation
         else {
             return None;
         };
-        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, index);
+        let entry = entry_name("q", self.lead.unwrap_or(&[self.count]), row, *index);
         let mut text = format!(
             "{entry} = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'"
         );
@@ -195,7 +215,7 @@ impl<'a> Rows<'a> {
                 self.outside_limits, self.count
             );
         }
-        Some(text)
+        Some((text, violation))
     }
 }
 
@@ -234,50 +254,52 @@ pub(crate) fn for_each_row<F>(
 /// Checks that `rows` were made for this model and that `out` holds `per_row` values
 /// for each row.
 pub(crate) fn prepare(model: &Model, rows: &Rows<'_>, out: &Out<'_>, per_row: usize) -> Result<()> {
-    if rows.dof != model.dof() {
-        return Err(Error::Shape {
-            what: "q's rows".into(),
-            got: rows.dof,
-            expected_what: format!("the arm has {} joints", model.dof()),
-        });
-    }
+    check_count("q's rows", rows.dof, model.dof(), Counted::JOINTS)?;
     let n = rows.len();
-    if out.len() != n * per_row {
-        return Err(Error::Shape {
-            what: "the output".into(),
-            got: out.len(),
-            expected_what: format!("{n} rows need {}", n * per_row),
-        });
-    }
+    check_count(
+        "the output",
+        out.len(),
+        n * per_row,
+        Counted::Rows { rows: n, per_row },
+    )
+}
+
+/// The body of every row-wise batch: checks that `rows` and `out` fit (`prepare`),
+/// then runs `f(row, q_row, out_row)` for every row, `per_row` values each.
+pub(crate) fn run_rows<'o, F>(
+    model: &Model,
+    rows: &Rows<'_>,
+    out: impl Into<Out<'o>>,
+    per_row: usize,
+    f: F,
+) -> Result<()>
+where
+    F: Fn(usize, &[f64], &mut [f64]) + Sync,
+{
+    let out = out.into();
+    prepare(model, rows, &out, per_row)?;
+    for_each_row(rows, out.into_slots(), per_row, f);
     Ok(())
 }
 
 /// Tool poses, 16 values (row-major 4×4) per row of `qs`.
 pub fn fk_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 16)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 16, |_, q, o| {
+    run_rows(model, rows, out, 16, |_, q, o| {
         fk_unchecked(model, q).write_matrix(o)
-    });
-    Ok(())
+    })
 }
 
 /// Every link frame and the tool, 16·(dof + 1) values per row.
 pub fn fk_frames_batch<'o>(model: &Model, rows: &Rows<'_>, out: impl Into<Out<'o>>) -> Result<()> {
     let per_row = 16 * (model.dof() + 1);
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         let mut k = 0;
         let tool = super::fk::walk(model, q, |_, t, _| {
             t.write_matrix(&mut o[k..k + 16]);
             k += 16;
         });
         tool.write_matrix(&mut o[k..k + 16]);
-    });
-    Ok(())
+    })
 }
 
 /// Jacobians in `frame`, 6·dof values (row-major 6 × dof) per row.
@@ -288,13 +310,9 @@ pub fn jacobian_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let per_row = 6 * model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         jacobian_unchecked(model, q, frame, o)
-    });
-    Ok(())
+    })
 }
 
 /// τ = Jᵀ F per row; `wrenches` holds one wrench (6 values) per row, or a single
@@ -307,25 +325,20 @@ pub fn joint_torques_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     let per_row = match wrenches.len() {
         6 => false,
         len if len == 6 * rows.len() => true,
         len => {
-            return Err(Error::Shape {
-                what: "wrench".into(),
-                got: len,
-                expected_what: format!(
-                    "give 6 (one wrench) or 6 per configuration ({})",
-                    6 * rows.len()
-                ),
-            })
+            let counted = Counted::SharedOrPerRow { width: 6 };
+            return check_count("wrench", len, 6 * rows.len(), counted);
         }
     };
-    check_finite("wrench", wrenches)?;
-    for_each_row(rows, out, n, |row, q, o| {
+    if per_row {
+        rows.check_finite_alongside("wrench", wrenches, 6)?;
+    } else {
+        check_finite("wrench", wrenches)?;
+    }
+    run_rows(model, rows, out, n, |row, q, o| {
         let w = if per_row {
             &wrenches[6 * row..6 * row + 6]
         } else {
@@ -333,8 +346,7 @@ pub fn joint_torques_batch<'o>(
         };
         let w: [f64; 6] = std::array::from_fn(|k| w[k]);
         joint_torques_unchecked(model, q, w, frame, o);
-    });
-    Ok(())
+    })
 }
 
 /// Gravity-holding efforts, dof values per row.
@@ -344,14 +356,10 @@ pub fn gravity_torques_batch<'o>(
     g: Vec3,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, model.dof())?;
-    let out = out.into_slots();
     check_finite("g", &g)?;
-    for_each_row(rows, out, model.dof(), |_, q, o| {
+    run_rows(model, rows, out, model.dof(), |_, q, o| {
         gravity_torques_unchecked(model, q, g, o)
-    });
-    Ok(())
+    })
 }
 
 /// The potential energy of the point masses, one value per row.
@@ -361,14 +369,10 @@ pub fn potential_energy_batch<'o>(
     g: Vec3,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
     check_finite("g", &g)?;
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = super::statics::potential_energy_unchecked(model, q, g)
-    });
-    Ok(())
+    })
 }
 
 /// The base-frame positions of the point masses, 3 values per mass per row (in the
@@ -379,13 +383,9 @@ pub fn mass_positions_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let per_row = 3 * model.masses().len();
-    let out = out.into();
-    prepare(model, rows, &out, per_row)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, per_row, |_, q, o| {
+    run_rows(model, rows, out, per_row, |_, q, o| {
         super::statics::for_each_mass_position(model, q, |k, p| {
             o[3 * k..3 * k + 3].copy_from_slice(&p)
         })
-    });
-    Ok(())
+    })
 }

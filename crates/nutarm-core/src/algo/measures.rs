@@ -13,7 +13,7 @@
 
 use std::str::FromStr;
 
-use super::batch::{for_each_row, prepare, Rows as BatchRows};
+use super::batch::{run_rows, Rows as BatchRows};
 use super::jacobian::{space_columns, to_frame, Frame};
 use super::out::Out;
 use super::scratch::with_scratch;
@@ -39,9 +39,11 @@ impl FromStr for Rows6 {
             "all" => Ok(Rows6::All),
             "angular" => Ok(Rows6::Angular),
             "linear" => Ok(Rows6::Linear),
-            other => Err(Error::InvalidArgument(format!(
-                "rows='{other}': give \"all\" (ω and v), \"angular\" (ω) or \"linear\" (v)"
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "rows".into(),
+                value: other.into(),
+                choices: "\"all\" (ω and v), \"angular\" (ω) or \"linear\" (v)",
+            }),
         }
     }
 }
@@ -181,9 +183,11 @@ pub(crate) fn check_length(length: f64) -> Result<()> {
     if length.is_finite() && length > 0.0 {
         Ok(())
     } else {
-        Err(Error::InvalidArgument(format!(
-            "length = {length}: the characteristic length (m) must be finite and positive"
-        )))
+        Err(Error::InvalidValue {
+            name: "length".into(),
+            value: length,
+            expected: "a finite, positive characteristic length in metres".into(),
+        })
     }
 }
 
@@ -207,13 +211,9 @@ pub fn manipulability_batch<'o>(
     selection: Rows6,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = manipulability_unchecked(model, q, frame, selection)
-    });
-    Ok(())
+    })
 }
 
 /// `inverse_condition_number` per row of a batch, one value per row.
@@ -224,12 +224,8 @@ pub fn inverse_condition_batch<'o>(
     length: f64,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let out = out.into();
-    prepare(model, rows, &out, 1)?;
-    let out = out.into_slots();
     check_length(length)?;
-    for_each_row(rows, out, 1, |_, q, o| {
+    run_rows(model, rows, out, 1, |_, q, o| {
         o[0] = inverse_condition_unchecked(model, q, frame, length)
-    });
-    Ok(())
+    })
 }

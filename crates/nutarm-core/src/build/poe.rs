@@ -11,7 +11,7 @@ use std::str::FromStr;
 
 use super::JointOptions;
 use crate::algo::{jacobian, Frame};
-use crate::error::{check_finite, Error, Result, ScrewFault};
+use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{cross, dot, norm, vec_sub as sub, Se3, Vec3};
 use crate::model::{check_pose, Joint, JointKind, Model};
 
@@ -55,19 +55,24 @@ pub(crate) fn is_slider(w: Vec3) -> bool {
 /// The joint kind, unit axis and a point on the axis for screw `i`.
 fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointKind, Vec3, Vec3)> {
     let nw = norm(w);
-    let fault = |fault| Err(Error::Screw { index: i, fault });
     if is_slider(w) {
         let nv = norm(v);
         if nv < UNIT_TOLERANCE {
-            return fault(ScrewFault::Zero);
+            return Err(Error::Model(ModelError::ZeroScrew { index: i }));
         }
         if (nv - 1.0).abs() > UNIT_TOLERANCE {
-            return fault(ScrewFault::SliderNorm(nv));
+            return Err(Error::Model(ModelError::PrismaticNotUnit {
+                index: i,
+                norm: nv,
+            }));
         }
         return Ok((JointKind::Prismatic, v, previous_origin));
     }
     if (nw - 1.0).abs() > UNIT_TOLERANCE {
-        return fault(ScrewFault::RotationNorm(nw));
+        return Err(Error::Model(ModelError::ScrewNotUnit {
+            index: i,
+            norm: nw,
+        }));
     }
     let pitch = dot(w, v);
     // v = −ω × r + h ω, so ω × v = r − (ω·r) ω: the point of the axis nearest the origin.
@@ -93,9 +98,11 @@ impl FromStr for ScrewFrame {
         match s {
             "space" => Ok(ScrewFrame::Space),
             "body" => Ok(ScrewFrame::Body),
-            other => Err(Error::InvalidArgument(format!(
-                "unknown screw frame '{other}': give \"space\" or \"body\""
-            ))),
+            other => Err(Error::UnknownChoice {
+                name: "frame".into(),
+                value: other.into(),
+                choices: "\"space\" or \"body\"",
+            }),
         }
     }
 }

@@ -6,9 +6,9 @@ use super::{
     aba_unchecked, check_accelerations, coriolis_unchecked, crba_unchecked,
     inverse_dynamics_unchecked, nonlinear_effects_unchecked, ToolWrench,
 };
-use crate::algo::batch::{for_each_row, prepare, Rows};
+use crate::algo::batch::{prepare, run_rows, Rows};
 use crate::algo::out::{try_for_each_row, Out};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -26,15 +26,13 @@ impl<'a> PerRow<'a> {
     /// errors name the input `what` and the entry, e.g. "qd[17, 2] = NaN".
     pub fn new(what: &str, values: &'a [f64], width: usize, count: usize) -> Result<PerRow<'a>> {
         let shared = values.len() == width;
-        if !shared && values.len() != width * count {
-            return Err(Error::Shape {
-                what: what.into(),
-                got: values.len(),
-                expected_what: format!(
-                    "give {width} (one row for every configuration) or {width} per configuration ({})",
-                    width * count
-                ),
-            });
+        if !shared {
+            check_count(
+                what,
+                values.len(),
+                width * count,
+                Counted::SharedOrPerRow { width },
+            )?;
         }
         if let Some(k) = values.iter().position(|v| !v.is_finite()) {
             let name = if shared {
@@ -81,29 +79,23 @@ pub fn inverse_dynamics_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_width(model, "qdd", qdd)?;
     check_finite("g", &g)?;
     if let Some((w, _)) = wrench {
-        if w.width != 6 {
-            return Err(Error::Shape {
-                what: "each wrench".into(),
-                got: w.width,
-                expected_what: "a wrench has 6 values (m, f)".into(),
-            });
-        }
+        let wrench = Counted::Has {
+            whole: "a wrench",
+            parts: "values (m, f)",
+        };
+        check_count("each wrench", w.width, 6, wrench)?;
     }
-    for_each_row(rows, out, n, |r, q, o| {
+    run_rows(model, rows, out, n, |r, q, o| {
         let tool = wrench.map(|(w, frame)| ToolWrench {
             wrench: std::array::from_fn(|k| w.row(r)[k]),
             frame,
         });
         inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
-    });
-    Ok(())
+    })
 }
 
 /// Mass matrices, dof² values (row-major) per row.
@@ -113,11 +105,9 @@ pub fn mass_matrix_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n * n)?;
-    let out = out.into_slots();
-    for_each_row(rows, out, n * n, |_, q, o| crba_unchecked(model, q, o));
-    Ok(())
+    run_rows(model, rows, out, n * n, |_, q, o| {
+        crba_unchecked(model, q, o)
+    })
 }
 
 /// C(q, q̇) q̇ + g(q), dof values per row.
@@ -129,15 +119,11 @@ pub fn nonlinear_effects_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
     check_finite("g", &g)?;
-    for_each_row(rows, out, n, |r, q, o| {
+    run_rows(model, rows, out, n, |r, q, o| {
         nonlinear_effects_unchecked(model, q, qd.row(r), g, o)
-    });
-    Ok(())
+    })
 }
 
 /// Coriolis matrices C(q, q̇), dof² values (row-major) per row.
@@ -148,14 +134,10 @@ pub fn coriolis_matrix_batch<'o>(
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
-    let out = out.into();
-    prepare(model, rows, &out, n * n)?;
-    let out = out.into_slots();
     check_width(model, "qd", qd)?;
-    for_each_row(rows, out, n * n, |r, q, o| {
+    run_rows(model, rows, out, n * n, |r, q, o| {
         coriolis_unchecked(model, q, qd.row(r), o)
-    });
-    Ok(())
+    })
 }
 
 /// Forward dynamics q̈, dof values per row; fails naming the first row where the

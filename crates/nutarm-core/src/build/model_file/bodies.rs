@@ -7,7 +7,7 @@ use toml::de::DeTable;
 use super::reader::{Reader, Row, Units};
 use crate::algo::ik::rrpr::RrprGeometry;
 use crate::build::NutArmParams;
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::geometry::nut_arm::{nut_arm_geometry, NutArmRadii};
 use crate::geometry::RobotGeometry;
 use crate::lie::{Mat3, Se3};
@@ -37,10 +37,11 @@ fn links_at_home(model: &Model) -> Result<Vec<Se3>> {
 pub fn body_at_home(model: &Model, link: usize, home: &Inertia) -> Result<Body> {
     let frames = links_at_home(model)?;
     let frame = frames.get(link).ok_or_else(|| {
-        Error::Model(format!(
-            "link {link} does not exist: the arm has links 0..={}",
-            model.dof()
-        ))
+        Error::Model(ModelError::NoSuchLink {
+            who: "the body".into(),
+            link,
+            links: model.dof(),
+        })
     })?;
     Ok(Body {
         link,

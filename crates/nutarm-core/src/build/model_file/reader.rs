@@ -4,7 +4,7 @@
 use toml::de::{DeTable, DeValue};
 
 use super::{bodies, chain, ModelFile};
-use crate::error::{Error, Result, ScrewFault};
+use crate::error::{Error, ModelError, Result};
 use crate::toml_text::{Entry, TomlText};
 
 const TOP_POE: &[&str] = &["model", "units", "home", "joint", "mass", "radii"];
@@ -182,31 +182,35 @@ impl<'t> Reader<'t> {
         let row = |i: usize| self.row("joint", i, joints[i]);
         match e {
             Error::Parse { .. } => e,
-            Error::Screw { index, fault } => {
-                let (part, norm) = match fault {
-                    ScrewFault::Zero => ("v (ω = 0)", 0.0),
-                    ScrewFault::SliderNorm(n) => ("v (ω = 0)", n),
-                    ScrewFault::RotationNorm(n) => ("ω", n),
+            Error::Model(
+                ModelError::ZeroScrew { index }
+                | ModelError::PrismaticNotUnit { index, .. }
+                | ModelError::ScrewNotUnit { index, .. },
+            ) => {
+                let (part, norm) = match e {
+                    Error::Model(ModelError::ScrewNotUnit { norm, .. }) => ("ω", norm),
+                    Error::Model(ModelError::PrismaticNotUnit { norm, .. }) => ("v (ω = 0)", norm),
+                    _ => ("v (ω = 0)", 0.0),
                 };
                 row(index).fail(
                     "screw",
                     format!("‖{part}‖ = {norm}, not 1: a screw axis has ‖ω‖ = 1, or ω = 0 and ‖v‖ = 1 (a slider)"),
                 )
             }
-            Error::LimitOrder {
+            Error::Model(ModelError::BadLimits {
                 index,
                 lower,
                 upper,
                 ..
-            } => row(moving[index]).fail(
+            }) => row(moving[index]).fail(
                 "limits",
                 format!("lower exceeds upper ([{lower}, {upper}] in rad or m)"),
             ),
-            Error::DuplicateJointName {
+            Error::Model(ModelError::DuplicateJoint {
                 first,
                 second,
                 name,
-            } => row(moving[second]).fail(
+            }) => row(moving[second]).fail(
                 "name",
                 format!(
                     "the joint name '{name}' is used twice, first by [[joint]] {}",

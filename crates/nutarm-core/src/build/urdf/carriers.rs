@@ -9,7 +9,7 @@ use roxmltree::{Document, Node, ParsingOptions};
 
 use super::parse::{child, Context};
 use super::{UrdfChain, MAX_NODES};
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::lie::Se3;
 use crate::model::Model;
 
@@ -20,8 +20,11 @@ pub(super) fn document(text: &str) -> Result<Document<'_>> {
         nodes_limit: MAX_NODES,
         ..ParsingOptions::default()
     };
-    Document::parse_with_options(text, options)
-        .map_err(|e| Error::Model(format!("malformed XML: {e}")))
+    Document::parse_with_options(text, options).map_err(|e| {
+        Error::Model(ModelError::MalformedXml {
+            message: e.to_string(),
+        })
+    })
 }
 
 /// The children of `node` with this tag.
