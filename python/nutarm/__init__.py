@@ -58,4 +58,5 @@ __all__ = [
 from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they need the names above)
 
 Robot.plan = motion.plan  # type: ignore[attr-defined]
+Robot.plan_task = motion.plan_task  # type: ignore[attr-defined]
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)

@@ -29,7 +29,9 @@ class ParseError(ModelError):
     key: str  # scene files: the key at fault
 
 class PlanningError(NutarmError):
-    reason: Literal["start_collision", "goal_collision", "limits", "exhausted"]
+    reason: Literal["start_collision", "goal_collision", "limits", "task", "exhausted"]
+    failures: list[str]  # reason "task": the task check's failure codes
+    reasons: list[str]  # ... and its sentences
 
 class JointLimitWarning(UserWarning): ...
 
@@ -166,6 +168,24 @@ class Robot:
     ) -> Plan:
         """A collision-free path timed within the limits (nutarm.motion; set on Robot by
         the package)."""
+    def plan_task(
+        self,
+        scene: Scene,
+        nut: Nut | str,
+        start: ArrayLike,
+        *,
+        dwell: float = 1.0,
+        seed: int = 0,
+        resolution: float = 0.002,
+        rate: float = 100.0,
+        step: float = 0.25,
+        max_iterations: int = 20000,
+        max_time: float = 10.0,
+        self_collision: bool = True,
+        gravity: ArrayLike | None = None,
+    ) -> Plan:
+        """The motion that tightens `nut`: free to the standoff, approach, dwell, retract
+        (nutarm.motion; set on Robot by the package)."""
     def collides(
         self,
         q: ArrayLike,

@@ -73,7 +73,8 @@ def _world(d: dict, frame: np.ndarray) -> np.ndarray:
     return p @ frame[:3, :3].T + frame[:3, 3]
 
 
-def _draw_shapes(ax, items, i: int, j: int, face: str, edge: str, alpha: float) -> None:
+def polygons(items, i: int, j: int) -> list[np.ndarray]:
+    """The outlines of (shape, world pose) items projected on axes i, j."""
     polys = []
     for d, frame in items:
         if d["type"] == "mesh":
@@ -81,15 +82,25 @@ def _draw_shapes(ax, items, i: int, j: int, face: str, edge: str, alpha: float) 
             polys += [v[t] for t in np.asarray(d["triangles"])]
         else:
             polys.append(_hull(_world(d, frame)[:, [i, j]]))
+    return polys
+
+
+def _draw_shapes(ax, items, i: int, j: int, face: str, edge: str, alpha: float) -> None:
+    polys = polygons(items, i, j)
     ax.add_collection(PolyCollection(polys, facecolors=face, edgecolors=edge, alpha=alpha, lw=0.6))
+
+
+def arm_shapes(robot: nutarm.Robot, q: np.ndarray) -> list[tuple[dict, np.ndarray]]:
+    """The robot's collision shapes at q with their world poses."""
+    frames = robot.fk_frames(q, limits="ignore")
+    links = [np.eye(4), *frames[:-1]]
+    return [(s, links[s["link"]] @ np.asarray(s["pose"])) for s in robot.collision_shapes]
 
 
 def draw(scene: nutarm.Scene, robot: nutarm.Robot, q: np.ndarray | None = None, title: str = ""):
     """A figure with the side and top views of `scene` and `robot` at `q` (home)."""
     q = np.zeros(robot.dof) if q is None else np.asarray(q, float)
-    frames = robot.fk_frames(q, limits="ignore")
-    links = [np.eye(4), *frames[:-1]]
-    arm = [(s, links[s["link"]] @ np.asarray(s["pose"])) for s in robot.collision_shapes]
+    arm = arm_shapes(robot, q)
     obstacles = [o for o in scene.obstacles if o["type"] != "plane"]
     planes = [o for o in scene.obstacles if o["type"] == "plane"]
     fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))

@@ -52,7 +52,7 @@ create_exception!(
     nutarm,
     PlanningError,
     NutarmError,
-    "No motion plan: `reason` is start_collision, goal_collision, limits or exhausted."
+    "No motion plan: `reason` is start_collision, goal_collision, limits, task (then `failures` and `reasons` are the task check's) or exhausted."
 );
 create_exception!(
     nutarm,
@@ -75,6 +75,12 @@ pub fn to_py(e: Error) -> PyErr {
             let e = PlanningError::new_err(msg);
             // The code lets callers branch without parsing the message.
             let _ = e.value(py).setattr("reason", f.code());
+            if let nutarm_core::motion::PlanFailure::Task { failures, .. } = &f {
+                let codes: Vec<&str> = failures.iter().map(|x| x.code()).collect();
+                let reasons: Vec<String> = failures.iter().map(|x| x.to_string()).collect();
+                let _ = e.value(py).setattr("failures", codes);
+                let _ = e.value(py).setattr("reasons", reasons);
+            }
             e
         }),
         _ => NutarmError::new_err(msg),

@@ -11,6 +11,7 @@ mod ik;
 mod kinematics;
 mod lie;
 mod motion;
+mod motion_task;
 mod robot;
 mod robot_compare;
 mod robot_state;

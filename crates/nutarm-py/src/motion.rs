@@ -14,6 +14,33 @@ use crate::scene::Scene;
 /// (path (K, dof), iterations, tree nodes, motion-bound weights).
 type RawPlan<'py> = (Bound<'py, PyArray2<f64>>, usize, usize, Vec<f64>);
 
+/// The planner's options from the keyword arguments that `_plan_path` and
+/// `_plan_task` share.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn plan_options(
+    seed: u64,
+    resolution: f64,
+    step: f64,
+    max_iterations: usize,
+    max_time: f64,
+    shortcut_rounds: usize,
+    self_collision: bool,
+    check_base: bool,
+) -> PlanOptions {
+    PlanOptions {
+        seed,
+        resolution,
+        step,
+        max_iterations,
+        max_time,
+        shortcut_rounds,
+        collision: CollisionOptions {
+            self_collision,
+            check_base,
+        },
+    }
+}
+
 #[pymethods]
 impl Robot {
     /// The raw planner: (path (K, dof), iterations, tree nodes, motion-bound weights).
@@ -37,18 +64,16 @@ impl Robot {
         self_collision: bool,
         check_base: bool,
     ) -> PyResult<RawPlan<'py>> {
-        let options = PlanOptions {
+        let options = plan_options(
             seed,
             resolution,
             step,
             max_iterations,
             max_time,
             shortcut_rounds,
-            collision: CollisionOptions {
-                self_collision,
-                check_base,
-            },
-        };
+            self_collision,
+            check_base,
+        );
         let g = self.collision_geometry()?;
         let (m, s) = (&*self.model, &*scene.scene);
         let planned = py

@@ -112,7 +112,7 @@ pub struct TaskResult {
 }
 
 impl TaskResult {
-    fn build(py: Python<'_>, r: &task::TaskResult) -> PyResult<TaskResult> {
+    pub(crate) fn build(py: Python<'_>, r: &task::TaskResult) -> PyResult<TaskResult> {
         let failures = r.failures();
         Ok(TaskResult {
             nut: r.nut.clone(),
@@ -172,7 +172,7 @@ impl TaskResult {
 }
 
 /// A nut given by name (looked up in the scene) or as a `Nut`.
-fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
+pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
     if let Ok(name) = nut.cast::<PyString>() {
         let name = name.to_str()?;
         return scene
@@ -204,7 +204,7 @@ fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn task_options(
+pub(crate) fn task_options(
     robot: &Robot,
     tool_axis: Option<[f64; 3]>,
     gravity: Option<&Bound<'_, PyAny>>,

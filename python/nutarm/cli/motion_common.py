@@ -1,5 +1,5 @@
-"""What ``nutarm plan`` and ``nutarm size`` share: the scene, the start and goal, the
-motion limits of the built-in arm, and planning with progress on stderr."""
+"""What ``nutarm plan`` and ``nutarm size`` share: the scene, the start and the goal (a q
+or a nut), the motion limits of the built-in arm, and planning with progress on stderr."""
 
 from __future__ import annotations
 
@@ -16,7 +16,16 @@ from nutarm.motion import Plan
 
 def add_motion_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", metavar="SCENE", help="a TOML scene file")
-    p.add_argument("--to", nargs="+", type=float, required=True, metavar="Q", help="the goal q")
+    target = p.add_mutually_exclusive_group(required=True)
+    target.add_argument("--to", nargs="+", type=float, metavar="Q", help="the goal q")
+    target.add_argument(
+        "--nut",
+        metavar="NAME",
+        help="the scene's nut to tighten: free motion, approach, dwell, retract",
+    )
+    p.add_argument(
+        "--dwell", type=float, default=1.0, help="seconds held tightening (--nut; default 1)"
+    )
     p.add_argument(
         "--from", dest="start", nargs="+", type=float, metavar="Q", help="the start q (default 0)"
     )
@@ -42,11 +51,21 @@ def robot_with_limits(args: argparse.Namespace) -> nutarm.Robot:
 def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
-    goal = q_in_si(robot, args.to, args.rad)
     start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
-    print(f"planning in {args.scene} ({len(scene)} obstacles)...", file=sys.stderr, flush=True)
+    what = f"nut '{args.nut}'" if args.nut else "the goal"
+    print(
+        f"planning to {what} in {args.scene} ({len(scene)} obstacles)...",
+        file=sys.stderr,
+        flush=True,
+    )
     t = time.perf_counter()
-    plan = robot.plan(scene, start=start, goal=goal, seed=args.seed, rate=args.rate)
+    if args.nut:
+        plan = robot.plan_task(
+            scene, args.nut, start=start, dwell=args.dwell, seed=args.seed, rate=args.rate
+        )
+    else:
+        goal = q_in_si(robot, args.to, args.rad)
+        plan = robot.plan(scene, start=start, goal=goal, seed=args.seed, rate=args.rate)
     print(
         f"  path: {len(plan.path)} waypoints, {plan.iterations} iterations, "
         f"{time.perf_counter() - t:.3f} s; timing...",

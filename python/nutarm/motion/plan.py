@@ -8,10 +8,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from nutarm.motion.timing import Trajectory, time_path
+from nutarm import NutarmError
+from nutarm.motion.timing import Trajectory, assemble, edges, hold, time_piece, time_path
 
 if TYPE_CHECKING:
-    from nutarm import Robot, Scene
+    from nutarm import Robot, Scene, TaskResult
 
 
 @dataclass(frozen=True)
@@ -28,7 +29,7 @@ class Plan:
     """Waypoints (K, dof) joined by straight joint-space edges, and how they were found.
 
     ``bound`` holds the motion bound's weights (m of point motion per rad or m of each
-    joint) that set the edges' check resolution ``resolution`` (m).
+    joint) that the edge checks advance by; ``resolution`` (m) sets their clearance.
     """
 
     robot: Robot
@@ -39,17 +40,60 @@ class Plan:
     nodes: int
     bound: np.ndarray
     rate: float = 100.0
+    task: TaskResult | None = None
+    """The task check's answer (plans of ``robot.plan_task``)."""
+    dwell: float = 0.0
+    """Seconds held at the seat while tightening (plans of tasks)."""
+    wrench: np.ndarray | None = None
+    """What the socket applies during the dwell: (m, f), world frame at the tool point."""
     _timed: dict[tuple, Trajectory] = field(default_factory=dict, repr=False)
 
     def timed(self, rate: float | None = None, *, jerk: ArrayLike | None = None) -> Trajectory:
         """The time-optimal trajectory along the path sampled at ``rate`` Hz (default:
-        the plan's); with ``jerk`` limits (per joint, rad/s³ or m/s³), jerk-limited by ruckig."""
+        the plan's); with ``jerk`` limits (per joint, rad/s³ or m/s³), jerk-limited by
+        ruckig (free motions only: ruckig's edges are straight)."""
         rate = float(rate or self.rate)
         j = None if jerk is None else np.broadcast_to(np.asarray(jerk, float), self.path.shape[1:])
         key = (rate, None if j is None else tuple(j))
         if key not in self._timed:
-            self._timed[key] = time_path(self.robot, self.path, rate=rate, jerk=j)
+            if self.task is None:
+                self._timed[key] = time_path(self.robot, self.path, rate=rate, jerk=j)
+            elif j is not None:
+                raise NutarmError("jerk-limited timing is for free motions (robot.plan) only")
+            else:
+                self._timed[key] = assemble(self.robot, self._pieces(), rate, self.path[0])
         return self._timed[key]
+
+    def holding(self) -> np.ndarray | None:
+        """The efforts that hold the seated posture while tightening (gravity and the
+        nut's wrench, N·m or N per joint); None for a free motion."""
+        if self.task is None:
+            return None
+        q = self.path[self.segment("dwell").start]
+        z = np.zeros_like(q)
+        return self.robot.inverse_dynamics(q, z, z, wrench=self.wrench, frame="world")
+
+    def segment(self, name: str) -> Segment:
+        """The segment called ``name`` (free, approach, dwell, retract)."""
+        for s in self.segments:
+            if s.name == name:
+                return s
+        raise NutarmError(f"the plan has no segment '{name}'; it has {[s.name for s in self.segments]}")
+
+    def _pieces(self) -> list:
+        from nutarm.motion.curve import line_path
+
+        pieces = []
+        for seg in self.segments:
+            part = self.path[seg.start : seg.stop + 1]
+            if seg.name == "free":
+                pieces += edges(self.robot, part)
+            elif seg.name == "dwell":
+                pieces.append(hold(part[0], self.dwell, self.wrench))
+            else:
+                path = line_path(self.robot, part)
+                pieces.append(time_piece(self.robot, path, seg.name))
+        return pieces
 
     @property
     def trajectory(self) -> Trajectory:
@@ -73,8 +117,9 @@ def plan(
     """A collision-free path from ``start`` to ``goal`` in ``scene``.
 
     Raises ``nutarm.PlanningError`` (``reason``: ``start_collision``,
-    ``goal_collision``, ``limits`` or ``exhausted``) when there is none to give. Between
-    two collision checks no point of the robot moves more than ``resolution`` metres.
+    ``goal_collision``, ``limits`` or ``exhausted``) when there is none to give. Every
+    edge is free continuously (conservative advancement on the chain's motion bound),
+    keeping ``resolution`` / 4 metres from contact.
     """
     path, iterations, nodes, bound = robot._plan_path(
         scene,

@@ -1,14 +1,16 @@
 //! Validity of configurations and of straight joint-space edges between them.
 //!
-//! An edge a → b is walked from a by conservative advancement: at each checked
-//! configuration the signed distance d to the scene and between the links is measured;
-//! no robot point can move more than the motion bound (`MotionBound::sweep`) of the
-//! next step, and two points approach each other by at most twice that, so a step whose
-//! bound is d / 2 cannot reach contact. Steps are never shorter than `resolution`: in
-//! the worst case (d below it) the checks are `resolution` apart in point motion, the
-//! fixed-grid guarantee, and wherever the robot is clear of everything they are far
-//! fewer. Joint limits hold along every edge because the joint box is convex and both
-//! ends are checked inside it.
+//! An edge a → b is walked from a by conservative advancement (Schwarzer, Saha &
+//! Latombe 2005): at each checked configuration the signed distance d to the scene and
+//! between the links is measured; no robot point can move more than the motion bound
+//! (`MotionBound::sweep`) of the next step, and two points approach each other by at
+//! most twice that, so a step whose bound is d / 2 cannot reach contact. The edge is
+//! therefore free continuously, not only at its checks: a path that passes it passes
+//! a check at any finer resolution. Configurations closer than a quarter of
+//! `resolution` to contact count as blocked, which keeps the steps at least
+//! `resolution` / 8 long where the edge grazes an obstacle (a grid of checks would
+//! instead miss penetrations shallower than its spacing). Joint limits hold along
+//! every edge because the joint box is convex and both ends are checked inside it.
 
 use super::bound::MotionBound;
 use crate::algo::collision::{collides_unchecked, distance_unchecked, CollisionOptions};
@@ -28,7 +30,8 @@ pub struct EdgeChecker<'a> {
 }
 
 impl<'a> EdgeChecker<'a> {
-    /// `resolution`: the largest motion (m) of any robot point between two checks.
+    /// `resolution`: the checks' length scale (m): edges keep a clearance of
+    /// `resolution` / 4 from contact (see the module).
     pub fn new(
         model: &'a Model,
         geometry: &'a RobotGeometry,
@@ -76,10 +79,10 @@ impl<'a> EdgeChecker<'a> {
                 *qi = x + s * (y - x);
             }
             let d = distance_unchecked(self.model, self.geometry, self.scene, &q, self.options);
-            if d <= 0.0 {
+            if d <= self.resolution / 4.0 {
                 return false;
             }
-            let advance = (d / 2.0).max(self.resolution);
+            let advance = d / 2.0;
             if total <= 0.0 || s + advance / total >= 1.0 {
                 return true; // b itself was checked above
             }

@@ -2,9 +2,9 @@
 //! then shortcutting. Deterministic for a seed (one generator, fixed iteration order)
 //! unless the time budget cuts a search short.
 //!
-//! Every edge of a returned path is checked at configurations between which no robot
-//! point moves more than `resolution` (see `bound` and `edge`), and stays within the
-//! joint limits. A revolute joint whose range spans more than a turn takes the short
+//! Every edge of a returned path is free continuously, not only at its checks: it is
+//! walked by conservative advancement on the chain's motion bound, keeping a clearance
+//! of `resolution` / 4 (see `bound` and `edge`), and stays within the joint limits. A revolute joint whose range spans more than a turn takes the short
 //! way to the goal where the limits allow: the goal is moved by whole turns to the
 //! equivalent value nearest the start (the same posture), so the last waypoint may
 //! differ from `goal` by multiples of 2π on such joints.
@@ -13,9 +13,11 @@ mod bound;
 mod edge;
 mod rrt_connect;
 mod shortcut;
+mod task;
 
 pub use bound::MotionBound;
 pub use edge::EdgeChecker;
+pub use task::{plan_task, TaskPlan, TaskSegment};
 
 use crate::algo::collision::CollisionOptions;
 use crate::algo::rng::SplitMix64;
@@ -30,7 +32,7 @@ use std::time::Instant;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanOptions {
     pub seed: u64,
-    /// The largest motion (m) of any robot point between two collision checks.
+    /// The edge checks' length scale (m): edges keep `resolution` / 4 from contact.
     pub resolution: f64,
     /// The longest tree edge, in metres of the motion bound.
     pub step: f64,
@@ -72,6 +74,11 @@ pub enum PlanFailure {
         lower: f64,
         upper: f64,
     },
+    #[error("nut '{nut}' cannot be tightened here: {}", .failures.iter().map(|f| f.to_string()).collect::<Vec<_>>().join("; "))]
+    Task {
+        nut: String,
+        failures: Vec<crate::task::Failure>,
+    },
     #[error("no path found in {iterations} iterations ({nodes} tree nodes, {seconds:.3} s): the goal may be enclosed by obstacles")]
     Exhausted {
         iterations: usize,
@@ -81,12 +88,14 @@ pub enum PlanFailure {
 }
 
 impl PlanFailure {
-    /// A short code for the failure: start_collision, goal_collision, limits, exhausted.
+    /// A short code for the failure: start_collision, goal_collision, limits, task,
+    /// exhausted.
     pub fn code(&self) -> &'static str {
         match self {
             PlanFailure::StartInCollision => "start_collision",
             PlanFailure::GoalInCollision => "goal_collision",
             PlanFailure::OutsideLimits { .. } => "limits",
+            PlanFailure::Task { .. } => "task",
             PlanFailure::Exhausted { .. } => "exhausted",
         }
     }
@@ -154,6 +163,20 @@ pub fn plan(
     goal: &[f64],
     options: &PlanOptions,
 ) -> Result<Planned> {
+    plan_to(model, geometry, scene, start, goal, options, true)
+}
+
+/// `plan`, the goal moved by whole turns toward the start only when `short_turns`
+/// (a task's standoff must be reached as it is: its approach continues from there).
+pub(crate) fn plan_to(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    start: &[f64],
+    goal: &[f64],
+    options: &PlanOptions,
+    short_turns: bool,
+) -> Result<Planned> {
     model.check_q(start)?;
     model.check_len("goal", goal.len())?;
     crate::error::check_finite("goal", goal)?;
@@ -184,7 +207,11 @@ pub fn plan(
     if check.collides(goal) {
         return fail(PlanFailure::GoalInCollision);
     }
-    let goal = short_way(model, start, goal);
+    let goal = if short_turns {
+        short_way(model, start, goal)
+    } else {
+        goal.to_vec()
+    };
     let mut rng = SplitMix64::new(options.seed);
     let clock = Instant::now();
     let (path, iterations, nodes) = if check.edge_free(start, &goal) {

@@ -152,11 +152,14 @@ impl Context<'_> {
     }
 
     /// Follows the approach out from the seated `q`; the first failure (nearest the
-    /// seat) and the smallest clearance met, and how many postures were checked.
+    /// seat) and the smallest clearance met, and how many postures were checked. With
+    /// `trace`, every checked posture is pushed onto it, seat outward (the motion
+    /// planner's Cartesian segments).
     pub(super) fn approach(
         &self,
         nut: &Nut,
         seat: &Posture,
+        mut trace: Option<&mut Vec<Vec<f64>>>,
     ) -> Result<(Option<Failure>, f64, usize)> {
         let eps = self.options.resolution;
         let mut frames = Vec::with_capacity(self.model.dof() + 1);
@@ -223,6 +226,9 @@ impl Context<'_> {
                 scene_only,
             )?;
             room = eps.max(body.min(tip));
+            if let Some(t) = trace.as_deref_mut() {
+                t.push(next.clone());
+            }
             ds = step * (0.9 * room / bound.max(f64::MIN_POSITIVE)).min(4.0);
             s = at;
             q = next;

@@ -13,9 +13,11 @@ mod postures;
 mod ranking;
 mod reasons;
 mod refine;
+mod trace;
 mod wrench;
 
 pub use reasons::{ApproachBlock, AxisCause, Failure};
+pub use trace::{approach_postures, TaskApproach};
 pub use wrench::nut_wrench;
 
 use rayon::prelude::*;
@@ -254,7 +256,7 @@ impl<'a> Context<'a> {
         // outside the limits, off the axis or hitting something is out already, and
         // this keeps sweeps over many nuts fast.
         if failures.is_empty() {
-            let (fail, c, checks) = self.approach(nut, p)?;
+            let (fail, c, checks) = self.approach(nut, p, None)?;
             failures.extend(fail);
             clearance = clearance.min(c);
             approach_checks = checks;

@@ -1,0 +1,69 @@
+"""The arm moving along a timed plan, as an animated GIF: the scene's side and top views
+(``scene_view.draw``) with the arm redrawn at each frame, the tool point's trail, and the
+time and segment in the title. Frames are taken evenly in time (real speed at ``fps``,
+or faster when the motion is long: at most ``max_frames``)."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from nutarm import Robot, Scene
+    from nutarm.motion import Plan
+
+
+def frame_times(duration: float, fps: float, max_frames: int) -> np.ndarray:
+    n = int(np.clip(np.ceil(duration * fps), 2, max_frames))
+    return np.linspace(0.0, duration, n)
+
+
+def phase_at(phases, t: np.ndarray) -> list[str]:
+    """The segment name at each time (``Trajectory.phases``)."""
+    ends = np.array([p[2] for p in phases])
+    return [phases[min(np.searchsorted(ends, tk), len(phases) - 1)][0] for tk in t]
+
+
+def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: int = 90) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    from nutarm.scene_view import VIEWS, arm_shapes, draw, polygons
+
+    tr = plan.trajectory
+    times = frame_times(tr.duration, fps, max_frames)
+    idx = np.minimum(np.searchsorted(tr.t, times), len(tr.t) - 1)
+    qs = tr.q[idx]
+    tool = robot.fk(tr.q, limits="ignore")[:, :3, 3]
+    labels = phase_at(tr.phases, times) if tr.phases else ["at rest"] * len(times)
+    fig = draw(scene, robot, qs[0])
+    # The arm is the second collection of each view (after the obstacles).
+    arms = [ax.collections[1] for ax in fig.axes]
+    trails = []
+    for ax, (_, i, j, _, _) in zip(fig.axes, VIEWS, strict=True):
+        ax.plot(tool[:, i], tool[:, j], color="#1f5fbf", lw=0.8, alpha=0.35)
+        (trail,) = ax.plot([], [], color="#1f5fbf", lw=1.6)
+        trails.append(trail)
+
+    def show(k: int):
+        shapes = arm_shapes(robot, qs[k])
+        for arm, trail, (_, i, j, _, _) in zip(arms, trails, VIEWS, strict=True):
+            arm.set_verts(polygons(shapes, i, j))
+            trail.set_data(tool[: idx[k] + 1, i], tool[: idx[k] + 1, j])
+        fig.suptitle(f"t = {times[k]:.2f} s of {tr.duration:.2f} s: {labels[k]}")
+        return [*arms, *trails]
+
+    anim = FuncAnimation(fig, show, frames=len(qs), blit=False)
+    # Pillow's writer takes a file name; a temporary one keeps the GIF for the caller.
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "plan.gif"
+        anim.save(path, writer=PillowWriter(fps=fps), dpi=60)
+        data = path.read_bytes()
+    plt.close(fig)
+    return data
