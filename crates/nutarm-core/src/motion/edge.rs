@@ -65,26 +65,38 @@ impl<'a> EdgeChecker<'a> {
         self.model.within_limits(q) && !self.collides(q)
     }
 
-    /// Whether every configuration checked on a → b is free; `a` is assumed checked.
+    /// The checks' length scale, m.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    /// Whether the whole edge a → b is free and `b` within the limits; `a` is assumed
+    /// checked.
     pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
-        if !self.valid(b) {
-            return false;
-        }
+        self.model.within_limits(b) && self.free_until(a, b) >= 1.0
+    }
+
+    /// How far along a → b (the fraction of the edge) the motion is proven free: 1 when
+    /// all of it is, else the last checked fraction that kept its clearance (0 when `a`
+    /// itself has none). Limits are not checked.
+    pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
         let total = self.bound.sweep(a, b);
         let mut q = vec![0.0; a.len()];
         // s: the fraction of the edge walked; the bound is linear in it.
-        let mut s = 0.0;
+        let (mut s, mut last) = (0.0, 0.0);
         loop {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
             let d = distance_unchecked(self.model, self.geometry, self.scene, &q, self.options);
             if d <= self.resolution / 4.0 {
-                return false;
+                return last;
             }
+            last = s;
+            // Up to d / 2 of point motion from here no contact can occur.
             let advance = d / 2.0;
             if total <= 0.0 || s + advance / total >= 1.0 {
-                return true; // b itself was checked above
+                return 1.0;
             }
             s += advance / total;
         }

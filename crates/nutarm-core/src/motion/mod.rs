@@ -34,7 +34,9 @@ pub struct PlanOptions {
     pub seed: u64,
     /// The edge checks' length scale (m): edges keep `resolution` / 4 from contact.
     pub resolution: f64,
-    /// The longest tree edge, in metres of the motion bound.
+    /// The longest tree edge, in metres of the motion bound. Long steps pay because a
+    /// blocked step keeps its free part (under_shelf from home: 12 of 12 goals within
+    /// 1 s at 1 m, none at 0.25 m; the other shipped scenes unchanged).
     pub step: f64,
     pub max_iterations: usize,
     /// Seconds; the search gives up after this even with iterations left.
@@ -49,7 +51,7 @@ impl Default for PlanOptions {
         PlanOptions {
             seed: 0,
             resolution: 0.002,
-            step: 0.25,
+            step: 1.0,
             max_iterations: 20_000,
             max_time: 10.0,
             shortcut_rounds: 100,

@@ -64,9 +64,18 @@ impl Tree {
                 .collect();
             (q, false)
         };
-        if !check.edge_free(from, &new) {
+        // A blocked step keeps its free part (as OMPL's RRTConnect keeps the last valid
+        // state): in a narrow passage the trees creep along the walls instead of
+        // waiting for a sample that points down the passage.
+        let reach = check.free_until(from, &new);
+        let (new, reached) = if reach >= 1.0 {
+            (new, reached)
+        } else if reach * d.min(step) > check.resolution() {
+            let q = from.iter().zip(&new).map(|(a, b)| a + reach * (b - a)).collect();
+            (q, false)
+        } else {
             return Growth::Trapped;
-        }
+        };
         self.nodes.push(new);
         self.parent.push(near);
         let i = self.nodes.len() - 1;
