@@ -1,5 +1,6 @@
-"""``nutarm size SCENE --to Q...``: the motor duty of a planned, timed motion per joint,
-and with ``--catalogue`` the smallest drive that covers each joint."""
+"""``nutarm size SCENE (--to Q... | --nut NAME)``: the motor duty of a planned, timed
+motion per joint (for a nut, the holding effort is the one while tightening: gravity and
+the nut's wrench), and with ``--catalogue`` the smallest drive that covers each joint."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     robot, plan = make_plan(args)
-    duties = duty(robot, [plan.trajectory])
+    duties = duty(robot, [plan.trajectory], holding=plan.holding())
     picks = (
         pick(robot, duties, load_catalogue(args.catalogue), args.safety) if args.catalogue else None
     )

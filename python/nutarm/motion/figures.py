@@ -13,6 +13,10 @@ if TYPE_CHECKING:
     from nutarm.motion import Plan
 
 
+# The task segments' shading on the time plots (free motion unshaded).
+SHADES = {"approach": "green", "dwell": "orange", "retract": "purple"}
+
+
 def _png(fig) -> bytes:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
@@ -40,6 +44,9 @@ def timeline(robot: Robot, plan: Plan) -> bytes:
     for r, (what, y, lim, unit) in enumerate(rows):
         for j in range(robot.dof):
             ax = axes[r, j]
+            for name, t0, t1 in tr.phases:
+                if name in SHADES:
+                    ax.axvspan(t0, t1, color=SHADES[name], alpha=0.15, lw=0)
             ax.plot(tr.t, y[:, j], lw=1.2)
             for bound in lim[j]:
                 if np.isfinite(bound):
@@ -51,7 +58,9 @@ def timeline(robot: Robot, plan: Plan) -> bytes:
             if r == 2:
                 ax.set_xlabel("t (s)", fontsize=8)
             ax.tick_params(labelsize=7)
-    fig.suptitle("joint positions, speeds and efforts; limits dashed red", fontsize=10)
+    shaded = ", ".join(f"{n} {c}" for n, c in SHADES.items() if n in {p[0] for p in tr.phases})
+    more = f"; shaded: {shaded}" if shaded else ""
+    fig.suptitle(f"joint positions, speeds and efforts; limits dashed red{more}", fontsize=10)
     out = _png(fig)
     plt.close(fig)
     return out
@@ -64,7 +73,12 @@ def views(robot: Robot, scene: Scene, plan: Plan) -> bytes:
 
     from nutarm.scene_view import VIEWS, draw
 
-    fig = draw(scene, robot, plan.path[-1], title="the tool's path (arm drawn at the goal)")
+    if plan.task is None:
+        fig = draw(scene, robot, plan.path[-1], title="the tool's path (arm drawn at the goal)")
+    else:
+        seat = plan.path[plan.segment("dwell").start]
+        title = f"the tool's path to nut '{plan.task.nut}' (arm drawn seated)"
+        fig = draw(scene, robot, seat, title=title)
     tool = robot.fk(plan.trajectory.q, limits="ignore")[:, :3, 3]
     ways = robot.fk(plan.path, limits="ignore")[:, :3, 3]
     for ax, (_, i, j, _, _) in zip(fig.axes, VIEWS, strict=True):

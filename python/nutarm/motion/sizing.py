@@ -45,8 +45,8 @@ def duty(
     robot: Robot, trajectories: list[Trajectory], holding: np.ndarray | None = None
 ) -> list[JointDuty]:
     """Per joint over every trajectory; RMS is time-weighted (trapezoid) over all of them.
-    `holding`: the efforts while the arm holds still at work (tightening); default the
-    gravity efforts at the last trajectory's end."""
+    `holding`: the efforts while the arm holds still at work (tightening: a task plan's
+    ``plan.holding()``); default the gravity efforts at the last trajectory's end."""
     if not trajectories:
         raise NutarmError("sizing needs at least one trajectory")
     tau = np.concatenate([t.efforts for t in trajectories])
