@@ -43,8 +43,10 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
     tool = robot.fk(tr.q, limits="ignore")[:, :3, 3]
     labels = phase_at(tr.phases, times) if tr.phases else ["at rest"] * len(times)
     fig = draw(scene, robot, qs[0])
-    # The arm is the second collection of each view (after the obstacles).
+    # The arm is the second collection of each view (after the obstacles), the tool
+    # point's marker its first line.
     arms = [ax.collections[1] for ax in fig.axes]
+    marks = [ax.lines[0] for ax in fig.axes]
     trails = []
     for ax, (_, i, j, _, _) in zip(fig.axes, VIEWS, strict=True):
         ax.plot(tool[:, i], tool[:, j], color="#1f5fbf", lw=0.8, alpha=0.35)
@@ -53,11 +55,13 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
 
     def show(k: int):
         shapes = arm_shapes(robot, qs[k])
-        for arm, trail, (_, i, j, _, _) in zip(arms, trails, VIEWS, strict=True):
+        here = tool[idx[k]]
+        for arm, mark, trail, (_, i, j, _, _) in zip(arms, marks, trails, VIEWS, strict=True):
             arm.set_verts(polygons(shapes, i, j))
+            mark.set_data([here[i]], [here[j]])
             trail.set_data(tool[: idx[k] + 1, i], tool[: idx[k] + 1, j])
         fig.suptitle(f"t = {times[k]:.2f} s of {tr.duration:.2f} s: {labels[k]}")
-        return [*arms, *trails]
+        return [*arms, *marks, *trails]
 
     anim = FuncAnimation(fig, show, frames=len(qs), blit=False)
     # Pillow's writer takes a file name; a temporary one keeps the GIF for the caller.
