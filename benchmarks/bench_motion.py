@@ -1,7 +1,8 @@
 """Motion planning: nutarm's RRT-Connect against OMPL's RRTConnect (ompl 2.0.1 wheel)
 with a state validity checker calling nutarm's `collides`, on the shipped scenes, start
-at home (engine bay: home is in collision, so (0, 17°, 0.3 m, 0)). Success within 1 s
-and median planning time over the same seeded goals.
+at home (engine bay: home is in collision, so (0, 17°, 0.3 m, 0)), and the Panda in the
+engine bay from its ready posture. Success within the budget (1 s for the nut arm, 5 s
+for the Panda) and median planning time over the same seeded goals.
 
 OMPL checks edges on a joint-space grid: its resolution is set so that one step moves no
 robot point more than 2 mm by nutarm's motion bound (step ≤ 2 mm / |w|₂), nutarm's
@@ -35,14 +36,29 @@ def goals(arm, scene, n, seed):
     return out
 
 
-def run_nutarm(arm, scene, start, goal):
+def run_nutarm(arm, scene, start, goal, budget):
     t = time.perf_counter()
     try:
-        arm._plan_path(scene, list(start), list(goal), max_time=1.0)
+        arm._plan_path(scene, list(start), list(goal), max_time=budget)
         ok = True
     except nutarm.PlanningError:
         ok = False
     return ok, time.perf_counter() - t
+
+
+def panda():
+    """The Panda of example-robot-data with its collision meshes and SRDF."""
+    from importlib.metadata import distribution
+
+    robots = Path(str(distribution("example-robot-data").locate_file("cmeel.prefix")))
+    robots = robots / "share/example-robot-data/robots"
+    desc = robots / "panda_description"
+    return nutarm.Robot.from_urdf(
+        desc / "urdf/panda.urdf",
+        tip="panda_hand",
+        package_dirs={"example-robot-data": robots.parent},
+        srdf=desc / "srdf/panda.srdf",
+    )
 
 
 def ompl_setup(arm, scene, bound):
@@ -69,7 +85,7 @@ def ompl_setup(arm, scene, bound):
     return ss, space, og, si
 
 
-def run_ompl(setup, start, goal):
+def run_ompl(setup, start, goal, budget):
     ss, space, og, si = setup
     ss.clear()
     s, g = space.allocState(), space.allocState()
@@ -78,16 +94,30 @@ def run_ompl(setup, start, goal):
     ss.setStartAndGoalStates(s, g)
     ss.setPlanner(og.RRTConnect(si))
     t = time.perf_counter()
-    status = ss.solve(1.0)
+    status = ss.solve(budget)
     elapsed = time.perf_counter() - t
     return bool(status) and ss.haveExactSolutionPath(), elapsed
+
+
+def cases():
+    """(label, robot, scene, start, time budget s, goal seed): the nut arm from home on every
+    shipped scene (engine bay: home is in collision), the Panda in the engine bay from
+    its ready posture."""
+    arm = nutarm.nut_arm()
+    for name in NAMES:
+        scene = nutarm.Scene.load(SCENES / f"{name}.toml")
+        start = np.zeros(4)
+        if arm.collides(start, scene):
+            start = np.array([0.0, np.radians(17), 0.3, 0.0])
+        yield f"nut arm, {name}", arm, scene, start, 1.0, len(name)
+    ready = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+    yield "Panda, engine_bay", panda(), nutarm.Scene.load(SCENES / "engine_bay.toml"), ready, 5.0, 7
 
 
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--goals", type=int, default=20)
     args = p.parse_args()
-    arm = nutarm.nut_arm()
     try:
         import ompl  # noqa: F401
 
@@ -95,24 +125,21 @@ def main() -> None:
     except ImportError:
         have_ompl = False
         print("ompl is not installed: nutarm's rows alone")
-    head = ["scene", "nutarm success ≤ 1 s", "nutarm median", "OMPL success ≤ 1 s", "OMPL median"]
+    head = ["case", "nutarm success", "nutarm median", "OMPL success", "OMPL median"]
+    print("success: within the budget (nut arm 1 s, Panda 5 s)")
     print("| " + " | ".join([*head, "ratio"]) + " |")
     print("|---|---|---|---|---|---|")
-    for name in NAMES:
-        scene = nutarm.Scene.load(SCENES / f"{name}.toml")
-        start = np.zeros(4)
-        if arm.collides(start, scene):
-            start = np.array([0.0, np.radians(17), 0.3, 0.0])
-        gs = goals(arm, scene, args.goals, seed=len(name))
-        ours = [run_nutarm(arm, scene, start, g) for g in gs]
-        ok = [t for s, t in ours if s and t <= 1.0]
+    for label, arm, scene, start, budget, seed in cases():
+        gs = goals(arm, scene, args.goals, seed=seed)
+        ours = [run_nutarm(arm, scene, start, g, budget) for g in gs]
+        ok = [t for s, t in ours if s and t <= budget]
         med = statistics.median(t for _, t in ours)
-        row = f"| {name} | {100 * len(ok) / len(gs):.0f} % | {1e3 * med:.2f} ms"
+        row = f"| {label} | {100 * len(ok) / len(gs):.0f} % | {1e3 * med:.2f} ms"
         if have_ompl:
             bound = arm._plan_path(scene, list(start), list(start))[3]
             setup = ompl_setup(arm, scene, bound)
-            theirs = [run_ompl(setup, start, g) for g in gs]
-            tok = [t for s, t in theirs if s and t <= 1.0]
+            theirs = [run_ompl(setup, start, g, budget) for g in gs]
+            tok = [t for s, t in theirs if s and t <= budget]
             tmed = statistics.median(t for _, t in theirs)
             row += f" | {100 * len(tok) / len(gs):.0f} % | {1e3 * tmed:.2f} ms | {med / tmed:.3f} |"
         else:

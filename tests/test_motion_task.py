@@ -18,7 +18,11 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "scenes"
 REL = 1e-6
 # Nuts the built-in arm can tighten with the limits below (checked by check_task).
-TASKS = [("flange.toml", "bolt2"), ("tasks/plinth.toml", "tilted"), ("tasks/open_floor.toml", "top")]
+TASKS = [
+    ("flange.toml", "bolt2"),
+    ("tasks/plinth.toml", "tilted"),
+    ("tasks/open_floor.toml", "top"),
+]
 
 
 def arm():

@@ -53,8 +53,9 @@ def run(args: argparse.Namespace) -> int:
             raise
         # An infeasible nut is an answer, as `nutarm task` gives it: exit status 1.
         if args.json:
-            print_json({"nut": args.nut, "feasible": False, "failures": e.failures,
-                        "reasons": e.reasons})
+            print_json(
+                {"nut": args.nut, "feasible": False, "failures": e.failures, "reasons": e.reasons}
+            )
         else:
             print(f"nut '{args.nut}' is infeasible: no motion planned")
             for r in e.reasons:

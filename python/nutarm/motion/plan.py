@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nutarm import NutarmError
-from nutarm.motion.timing import Trajectory, assemble, edges, hold, time_piece, time_path
+from nutarm.motion.timing import Trajectory, assemble, edges, hold, time_path, time_piece
 
 if TYPE_CHECKING:
     from nutarm import Robot, Scene, TaskResult
@@ -78,7 +78,9 @@ class Plan:
         for s in self.segments:
             if s.name == name:
                 return s
-        raise NutarmError(f"the plan has no segment '{name}'; it has {[s.name for s in self.segments]}")
+        raise NutarmError(
+            f"the plan has no segment '{name}'; it has {[s.name for s in self.segments]}"
+        )
 
     def _pieces(self) -> list:
         from nutarm.motion.curve import line_path
