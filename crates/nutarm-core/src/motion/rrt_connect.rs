@@ -71,7 +71,11 @@ impl Tree {
         let (new, reached) = if reach >= 1.0 {
             (new, reached)
         } else if reach * d.min(step) > check.resolution() {
-            let q = from.iter().zip(&new).map(|(a, b)| a + reach * (b - a)).collect();
+            let q = from
+                .iter()
+                .zip(&new)
+                .map(|(a, b)| a + reach * (b - a))
+                .collect();
             (q, false)
         } else {
             return Growth::Trapped;

@@ -40,8 +40,7 @@ pub fn approach_postures(
     };
     let nut = nut.clone().checked()?;
     let dir = nut.axis.map(|c| -c);
-    let Seat::Postures(postures) = ctx.solver.seat(model, nut.position, dir, ctx.tool_axis)?
-    else {
+    let Seat::Postures(postures) = ctx.solver.seat(model, nut.position, dir, ctx.tool_axis)? else {
         unreachable!("a feasible nut has seated postures")
     };
     // The seat solve is deterministic: the chosen candidate's posture is the one with
