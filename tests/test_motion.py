@@ -42,8 +42,10 @@ def resampled(path, weights, spacing):
     return np.concatenate(out)
 
 
-@pytest.mark.parametrize("name", ["flange", "engine_bay", "bench20"])
+@pytest.mark.parametrize("name", ["under_shelf", "flange", "engine_bay", "bench20"])
 def test_paths_in_shipped_scenes_are_free_at_1_mm(name):
+    """NUTARM_PLANS plans per scene (CI: 4, coal on the first; NUTARM_PLANS=250 gives
+    the 1,000 plans of the issue, every one re-checked by coal too)."""
     arm = nutarm.nut_arm()
     scene = nutarm.Scene.load(SCENES / f"{name}.toml")
     rng = np.random.default_rng(len(name))
@@ -54,7 +56,7 @@ def test_paths_in_shipped_scenes_are_free_at_1_mm(name):
         np.testing.assert_array_equal(plan.path[-1], goal)
         dense = resampled(plan.path, plan.bound, 0.001)
         assert not arm.collides(dense, scene, limits="raise").any()
-        if seed == 0:
+        if seed == 0 or "NUTARM_PLANS" in os.environ:
             # coal (Pinocchio's collision library) as the independent oracle, at 1 cm.
             world = coal_scene.CoalWorld(arm, scene)
             qs = resampled(plan.path, plan.bound, 0.01)

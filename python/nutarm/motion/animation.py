@@ -5,8 +5,7 @@ or faster when the motion is long: at most ``max_frames``)."""
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
+import io
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -32,7 +31,7 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from PIL import Image
 
     from nutarm.scene_view import VIEWS, arm_shapes, draw, polygons
 
@@ -43,6 +42,7 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
     tool = robot.fk(tr.q, limits="ignore")[:, :3, 3]
     labels = phase_at(tr.phases, times) if tr.phases else ["at rest"] * len(times)
     fig = draw(scene, robot, qs[0])
+    fig.set_dpi(60)
     # The arm is the second collection of each view (after the obstacles), the tool
     # point's marker its first line.
     arms = [ax.collections[1] for ax in fig.axes]
@@ -52,22 +52,32 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
         ax.plot(tool[:, i], tool[:, j], color="#1f5fbf", lw=0.8, alpha=0.35)
         (trail,) = ax.plot([], [], color="#1f5fbf", lw=1.6)
         trails.append(trail)
-
-    def show(k: int):
+    title = fig.suptitle("")
+    moving = [*arms, *marks, *trails]
+    # The scene is drawn once; each frame redraws only what moves on top of it (blitting).
+    for a in [*moving, title]:
+        a.set_animated(True)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    frames = []
+    for k in range(len(qs)):
         shapes = arm_shapes(robot, qs[k])
         here = tool[idx[k]]
         for arm, mark, trail, (_, i, j, _, _) in zip(arms, marks, trails, VIEWS, strict=True):
             arm.set_verts(polygons(shapes, i, j))
             mark.set_data([here[i]], [here[j]])
             trail.set_data(tool[: idx[k] + 1, i], tool[: idx[k] + 1, j])
-        fig.suptitle(f"t = {times[k]:.2f} s of {tr.duration:.2f} s: {labels[k]}")
-        return [*arms, *marks, *trails]
-
-    anim = FuncAnimation(fig, show, frames=len(qs), blit=False)
-    # Pillow's writer takes a file name; a temporary one keeps the GIF for the caller.
-    with tempfile.TemporaryDirectory() as d:
-        path = Path(d) / "plan.gif"
-        anim.save(path, writer=PillowWriter(fps=fps), dpi=60)
-        data = path.read_bytes()
+        title.set_text(f"t = {times[k]:.2f} s of {tr.duration:.2f} s: {labels[k]}")
+        canvas.restore_region(background)
+        for a in moving:
+            a.axes.draw_artist(a)
+        fig.draw_artist(title)
+        rgba = np.asarray(canvas.buffer_rgba())
+        frames.append(Image.fromarray(rgba[..., :3].copy()))
     plt.close(fig)
-    return data
+    buf = io.BytesIO()
+    frames[0].save(
+        buf, format="GIF", save_all=True, append_images=frames[1:], duration=1000 / fps, loop=0
+    )
+    return buf.getvalue()
