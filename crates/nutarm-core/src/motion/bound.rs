@@ -21,6 +21,8 @@ use crate::model::{JointKind, Model};
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotionBound {
     weights: Vec<f64>,
+    /// Each robot shape's radius about its own frame's origin (for `step_from`).
+    radii: Vec<f64>,
 }
 
 /// The largest distance from the shape's link origin to any point of the shape.
@@ -99,7 +101,71 @@ impl MotionBound {
             }
             weights.push(w);
         }
-        Ok(MotionBound { weights })
+        let radii = geometry
+            .shapes()
+            .iter()
+            .map(|s| shape_radius(&s.shape, &Se3::IDENTITY))
+            .collect();
+        Ok(MotionBound { weights, radii })
+    }
+
+    /// The largest fraction of the edge a → b that can be walked from `q` (a point of
+    /// it) with no robot point moving more than `room`: the bound taken at `q` instead
+    /// of over the whole joint box, so steps are longer where the arm is folded or the
+    /// slider retracted.
+    ///
+    /// A revolute joint i moves a point p at |ωᵢ × (p − oᵢ)| ≤ Lᵢ + B per unit of Δqᵢ
+    /// along the step, where Lᵢ is the farthest any shape outboard of it reaches from
+    /// its axis origin at `q` (centre distance + radius) and B the step's whole bound
+    /// (only the joints after i change |p − oᵢ|). So B ≤ Σ_rev |Δqᵢ| (Lᵢ + B) +
+    /// Σ_pris |Δqᵢ|, i.e. B ≤ s A / (1 − s R) for the fraction s of δ = b − a, with
+    /// A = Σ_rev |δᵢ| Lᵢ + Σ_pris |δᵢ| and R = Σ_rev |δᵢ|; B = room at
+    /// s = room / (A + room R).
+    pub(crate) fn step_from(
+        &self,
+        model: &Model,
+        geometry: &RobotGeometry,
+        q: &[f64],
+        delta: impl Fn(usize) -> f64,
+        room: f64,
+        frames: &mut Vec<Se3>,
+    ) -> f64 {
+        RobotGeometry::link_frames(model, q, frames);
+        let shapes = geometry.shapes();
+        let (mut a, mut r) = (0.0, 0.0);
+        for (i, joint) in model.joints().iter().enumerate() {
+            let d = delta(i).abs();
+            if d == 0.0 {
+                continue;
+            }
+            let origin = frames[i + 1].trans;
+            let lever = || {
+                shapes
+                    .iter()
+                    .zip(&self.radii)
+                    .filter(|(s, _)| s.link > i)
+                    .map(|(s, rad)| {
+                        let c = frames[s.link].act_point(s.placement.trans);
+                        norm(crate::lie::vec_sub(c, origin)) + rad
+                    })
+                    .fold(0.0, f64::max)
+            };
+            match joint.kind {
+                JointKind::Prismatic => a += d,
+                JointKind::Revolute => {
+                    a += d * lever();
+                    r += d;
+                }
+                JointKind::Helical { pitch } => {
+                    a += d * (lever() + pitch.abs());
+                    r += d;
+                }
+            }
+        }
+        if a <= 0.0 {
+            return f64::INFINITY;
+        }
+        room / (a + room * r)
     }
 
     /// wᵢ per joint: metres of point motion per radian (or metre) of joint motion.

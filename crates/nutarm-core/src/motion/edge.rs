@@ -3,8 +3,9 @@
 //! An edge a → b is walked from a by conservative advancement (Schwarzer, Saha &
 //! Latombe 2005): at each checked configuration the signed distance d to the scene and
 //! between the links is measured; no robot point can move more than the motion bound
-//! (`MotionBound::sweep`) of the next step, and two points approach each other by at
-//! most twice that, so a step whose bound is d / 2 cannot reach contact. The edge is
+//! of the next step, taken at that configuration (`MotionBound::step_from`), and two
+//! points approach each other by at most twice that, so a step whose bound is d / 2
+//! cannot reach contact. The edge is
 //! therefore free continuously, not only at its checks: a path that passes it passes
 //! a check at any finer resolution. Configurations closer than a quarter of
 //! `resolution` to contact count as blocked, which keeps the steps at least
@@ -80,9 +81,9 @@ impl<'a> EdgeChecker<'a> {
     /// all of it is, else the last checked fraction that kept its clearance (0 when `a`
     /// itself has none). Limits are not checked.
     pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
-        let total = self.bound.sweep(a, b);
         let mut q = vec![0.0; a.len()];
-        // s: the fraction of the edge walked; the bound is linear in it.
+        let mut frames = Vec::with_capacity(a.len() + 1);
+        // s: the fraction of the edge walked.
         let (mut s, mut last) = (0.0, 0.0);
         loop {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
@@ -94,11 +95,14 @@ impl<'a> EdgeChecker<'a> {
             }
             last = s;
             // Up to d / 2 of point motion from here no contact can occur.
-            let advance = d / 2.0;
-            if total <= 0.0 || s + advance / total >= 1.0 {
+            let delta = |i: usize| b[i] - a[i];
+            let advance =
+                self.bound
+                    .step_from(self.model, self.geometry, &q, delta, d / 2.0, &mut frames);
+            if s + advance >= 1.0 {
                 return 1.0;
             }
-            s += advance / total;
+            s += advance;
         }
     }
 }
