@@ -10,7 +10,8 @@
 //! a check at any finer resolution. Configurations closer than a quarter of
 //! `resolution` to contact count as blocked, which keeps the steps at least
 //! `resolution` / 8 long where the edge grazes an obstacle (a grid of checks would
-//! instead miss penetrations shallower than its spacing). Joint limits hold along
+//! instead miss penetrations shallower than its spacing); on an edge whose free end is
+//! itself closer than that, the floor is half that end's clearance. Joint limits hold along
 //! every edge because the joint box is convex and both ends are checked inside it.
 
 use super::bound::MotionBound;
@@ -83,14 +84,31 @@ impl<'a> EdgeChecker<'a> {
     pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
         let mut q = vec![0.0; a.len()];
         let mut frames = Vec::with_capacity(a.len() + 1);
+        let distance =
+            |q: &[f64]| distance_unchecked(self.model, self.geometry, self.scene, q, self.options);
         // s: the fraction of the edge walked.
         let (mut s, mut last) = (0.0, 0.0);
+        let (mut floor, mut lowered, mut at_a) = (self.resolution / 4.0, false, f64::NAN);
         loop {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
-            let d = distance_unchecked(self.model, self.geometry, self.scene, &q, self.options);
-            if d <= self.resolution / 4.0 {
+            let d = distance(&q);
+            if s == 0.0 {
+                at_a = d;
+            }
+            if d <= floor && !lowered {
+                // A free end closer to contact than the floor (a start or goal placed
+                // near an obstacle) lowers it to half that end's clearance on this
+                // edge, so the edge can leave or reach it; asked only here, as it
+                // costs a query.
+                lowered = true;
+                let ends = at_a.min(distance(b));
+                if ends > 0.0 {
+                    floor = floor.min(ends / 2.0);
+                }
+            }
+            if d <= floor {
                 return last;
             }
             last = s;
