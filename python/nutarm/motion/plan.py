@@ -92,7 +92,7 @@ class Plan:
                 pieces += edges(self.robot, part)
             elif seg.name == "dwell":
                 pieces.append(hold(part[0], self.dwell, self.wrench))
-            else:
+            elif len(part) > 1:  # a nut without standoff has no approach to time
                 path = line_path(self.robot, part)
                 pieces.append(time_piece(self.robot, path, seg.name))
         return pieces
