@@ -62,11 +62,6 @@ impl<'a> EdgeChecker<'a> {
         collides_unchecked(self.model, self.geometry, self.scene, q, self.options)
     }
 
-    /// Within the limits and free of collision.
-    pub fn valid(&self, q: &[f64]) -> bool {
-        self.model.within_limits(q) && !self.collides(q)
-    }
-
     /// The checks' length scale, m.
     pub fn resolution(&self) -> f64 {
         self.resolution
