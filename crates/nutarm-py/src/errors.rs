@@ -53,7 +53,7 @@ create_exception!(
     nutarm,
     PlanningError,
     NutarmError,
-    "No motion plan: `reason` is start_collision, goal_collision, limits or exhausted."
+    "No motion plan: `reason` is start_collision, goal_collision, limits, task (then `failures` and `reasons` are the task check's) or exhausted."
 );
 create_exception!(
     nutarm,
@@ -115,6 +115,12 @@ pub fn with_fields(err: PyErr, e: &Error) -> PyErr {
         if let Error::Plan(f) = e {
             // The code lets callers branch without parsing the message.
             let _ = value.setattr("reason", f.code());
+            if let nutarm_core::motion::PlanFailure::Task { failures, .. } = f {
+                let codes: Vec<&str> = failures.iter().map(|x| x.code()).collect();
+                let reasons: Vec<String> = failures.iter().map(|x| x.to_string()).collect();
+                let _ = value.setattr("failures", codes);
+                let _ = value.setattr("reasons", reasons);
+            }
         }
     });
     err

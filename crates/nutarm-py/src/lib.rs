@@ -13,6 +13,7 @@ mod kinematics;
 mod lie;
 mod model_file;
 mod motion;
+mod motion_task;
 mod robot;
 mod robot_compare;
 mod robot_description;

@@ -112,7 +112,7 @@ pub struct TaskResult {
 }
 
 impl TaskResult {
-    fn build(py: Python<'_>, r: &task::TaskResult) -> PyResult<TaskResult> {
+    pub(crate) fn build(py: Python<'_>, r: &task::TaskResult) -> PyResult<TaskResult> {
         let failures = r.failures();
         Ok(TaskResult {
             nut: r.nut.clone(),
@@ -192,7 +192,7 @@ pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut
 }
 
 #[allow(clippy::too_many_arguments)]
-fn task_options(
+pub(crate) fn task_options(
     robot: &Robot,
     tool_axis: Option<[f64; 3]>,
     gravity: Option<&Bound<'_, PyAny>>,
