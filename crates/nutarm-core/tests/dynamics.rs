@@ -52,6 +52,58 @@ fn chain_with_bodies() -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>, Vec<
     })
 }
 
+/// A random chain as the PoE door and the nut arm build them: translation-only
+/// placements and joint axes ±x, ±y, ±z, of every joint kind, with random rigid
+/// bodies. Inverse dynamics takes a path of its own for such joints (the transform
+/// kept as shift-then-turn), which the general chains above never reach.
+fn axis_aligned_chain_with_bodies() -> impl Strategy<Value = (Model, Vec<f64>, Vec<f64>, Vec<f64>)>
+{
+    let joint = (
+        0..3usize,
+        0..6usize,
+        prop::array::uniform3(-0.6..0.6f64),
+        -0.2..0.2f64,
+        (-3.0..3.0f64, -2.0..2.0f64, -2.0..2.0f64),
+        (0.1..2.0f64, prop::array::uniform3(-0.5..0.5f64)),
+        prop::array::uniform9(-0.6..0.6f64),
+    );
+    prop::collection::vec(joint, 1..=7).prop_map(|spec| {
+        let (mut joints, mut bodies) = (Vec::new(), Vec::new());
+        let (mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, (kind, axis, xyz, pitch, (qi, qdi, qddi), (mass, com), a)) in
+            spec.into_iter().enumerate()
+        {
+            let mut unit = [0.0; 3];
+            unit[axis % 3] = if axis < 3 { 1.0 } else { -1.0 };
+            joints.push(Joint {
+                name: format!("j{i}"),
+                kind: match kind {
+                    0 => JointKind::Revolute,
+                    1 => JointKind::Prismatic,
+                    _ => JointKind::Helical { pitch },
+                },
+                placement: Se3::from_translation(xyz),
+                axis: unit,
+                limits: [f64::NEG_INFINITY, f64::INFINITY],
+            });
+            bodies.push(Body {
+                link: i + 1,
+                inertia: Inertia {
+                    mass,
+                    com,
+                    rotational: rotational_from(a),
+                },
+            });
+            q.push(qi);
+            qd.push(qdi);
+            qdd.push(qddi);
+        }
+        let tool = Se3::from_translation([0.1, 0.0, 0.2]);
+        let model = Model::new(joints, tool, Vec::new()).unwrap();
+        (model.with_bodies(bodies).unwrap(), q, qd, qdd)
+    })
+}
+
 fn rotational_from(a: [f64; 9]) -> [[f64; 3]; 3] {
     let row = |r: usize| [a[3 * r], a[3 * r + 1], a[3 * r + 2]];
     let s: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| dot(row(r), row(c))));
@@ -145,6 +197,23 @@ proptest! {
         let n_ = nle(&m, &q, &qd, G);
         let sum: Vec<f64> = mq.iter().zip(&n_).map(|(a, b)| a + b).collect();
         assert_close(&tau, &sum, 1e-10, "τ − (M q̈ + n)");
+    }
+
+    /// On axis-aligned chains RNEA equals M q̈ + C q̇ + g(q) from the mass matrix (CRBA),
+    /// the Coriolis matrix and the statics, none of which shares RNEA's joint
+    /// transforms; and ABA inverts it. 1e-10 relative (1e-8 for q̈).
+    #[test]
+    fn axis_aligned_inverse_dynamics_is_the_sum_of_its_parts((m, q, qd, qdd) in axis_aligned_chain_with_bodies()) {
+        let mut g = vec![0.0; m.dof()];
+        algo::gravity_torques(&m, &q, G, &mut g).unwrap();
+        let mq = mat_vec(&mass(&m, &q), &qdd);
+        let cqd = mat_vec(&coriolis(&m, &q, &qd), &qd);
+        let sum: Vec<f64> = (0..m.dof()).map(|i| mq[i] + cqd[i] + g[i]).collect();
+        let tau = rnea(&m, &q, &qd, &qdd, G);
+        assert_close(&tau, &sum, 1e-10, "τ − (M q̈ + C q̇ + g)");
+        let mut back = vec![0.0; m.dof()];
+        algo::forward_dynamics(&m, &q, &qd, &tau, G, &mut back).unwrap();
+        assert_close(&back, &qdd, 1e-8, "q̈");
     }
 
     /// ABA and RNEA invert each other; 1e-8 relative to q̈ (M's conditioning enters).

@@ -5,13 +5,19 @@
 const STACK_DOF: usize = 16;
 
 /// Runs `f` on a scratch slice of `n` copies of `init`.
+///
+/// The stack buffer comes in sizes 4, 8 and 16: every slot of it is written with
+/// `init` first, and for the dynamics' per-link records (~150 bytes each) filling 16
+/// of them costs more than a 4-joint mass matrix itself.
 #[inline]
 pub(crate) fn with_scratch<T: Copy, R>(n: usize, init: T, f: impl FnOnce(&mut [T]) -> R) -> R {
-    if n <= STACK_DOF {
-        let mut buf = [init; STACK_DOF];
-        f(&mut buf[..n])
+    if n <= 4 {
+        f(&mut [init; 4][..n])
+    } else if n <= 8 {
+        f(&mut [init; 8][..n])
+    } else if n <= STACK_DOF {
+        f(&mut [init; STACK_DOF][..n])
     } else {
-        let mut heap = vec![init; n];
-        f(&mut heap)
+        f(&mut vec![init; n])
     }
 }

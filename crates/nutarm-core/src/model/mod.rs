@@ -16,7 +16,7 @@ pub(crate) use inertia::SpatialInertia;
 pub use inertia::{Body, Inertia};
 pub use joint::{Joint, JointKind};
 pub use limits::MotionLimits;
-pub(crate) use step::{Offset, Step};
+pub(crate) use step::{JointTransform, Offset, Step};
 
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{Se3, Vec3};

@@ -103,3 +103,107 @@ impl Step {
         }
     }
 }
+
+/// parent_T_child of one joint at one q, for algorithms that carry twists and wrenches
+/// across joints (the dynamics) rather than compose poses. When the placement is a
+/// translation and the axis a coordinate axis (PoE chains, the nut arm) the transform
+/// stays factored as "shift by p, then turn about e_k", and crossing it costs a third
+/// of the products of a general rigid transform.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum JointTransform {
+    /// No rotation: the child's origin is at `p` in the parent's axes.
+    Shift(Vec3),
+    /// Rotation Rot(e_k, θ) about the parent's coordinate axis k (sign folded into
+    /// `sin`), the child's origin at `p`; `i`, `j` are the other two axes, (k, i, j) cyclic.
+    Turn {
+        p: Vec3,
+        i: usize,
+        j: usize,
+        sin: f64,
+        cos: f64,
+    },
+    General(Se3),
+}
+
+impl JointTransform {
+    /// The rotation applied to a vector: R v.
+    #[inline(always)]
+    pub(crate) fn rotate(&self, v: Vec3) -> Vec3 {
+        match *self {
+            JointTransform::Shift(_) => v,
+            JointTransform::Turn { i, j, sin, cos, .. } => {
+                let mut out = v;
+                out[i] = cos * v[i] - sin * v[j];
+                out[j] = sin * v[i] + cos * v[j];
+                out
+            }
+            JointTransform::General(t) => t.act_vector(v),
+        }
+    }
+
+    /// The inverse rotation applied to a vector: Rᵀ v.
+    #[inline(always)]
+    pub(crate) fn rotate_back(&self, v: Vec3) -> Vec3 {
+        match *self {
+            JointTransform::Shift(_) => v,
+            JointTransform::Turn { i, j, sin, cos, .. } => {
+                let mut out = v;
+                out[i] = cos * v[i] + sin * v[j];
+                out[j] = cos * v[j] - sin * v[i];
+                out
+            }
+            JointTransform::General(t) => {
+                let r = &t.rot;
+                [
+                    r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
+                    r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
+                    r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
+                ]
+            }
+        }
+    }
+
+    /// The child's origin in the parent's frame.
+    #[inline(always)]
+    pub(crate) fn origin(&self) -> Vec3 {
+        match self {
+            JointTransform::Shift(p) | JointTransform::Turn { p, .. } => *p,
+            JointTransform::General(t) => t.trans,
+        }
+    }
+}
+
+impl Step {
+    /// parent_T_child = placement · exp([S] q), as `move_link` from the identity.
+    #[inline(always)]
+    pub(crate) fn transform(&self, q: f64) -> JointTransform {
+        let Offset::Translation(p) = self.placement else {
+            return JointTransform::General(self.move_link(&Se3::IDENTITY, q));
+        };
+        let a = self.unit;
+        let (k, sign) = match (self.kind, self.axis) {
+            (JointKind::Prismatic, _) => {
+                return JointTransform::Shift([p[0] + q * a[0], p[1] + q * a[1], p[2] + q * a[2]])
+            }
+            (_, Axis::X(sign)) => (0, sign),
+            (_, Axis::Y(sign)) => (1, sign),
+            (_, Axis::Z(sign)) => (2, sign),
+            (_, Axis::General(_)) => {
+                return JointTransform::General(self.move_link(&Se3::IDENTITY, q))
+            }
+        };
+        // A helical joint slides along its own axis, which the turn leaves fixed.
+        let d = match self.kind {
+            JointKind::Helical { pitch } => pitch * q,
+            _ => 0.0,
+        };
+        let (s, c) = q.sin_cos();
+        JointTransform::Turn {
+            p: [p[0] + d * a[0], p[1] + d * a[1], p[2] + d * a[2]],
+            i: (k + 1) % 3,
+            j: (k + 2) % 3,
+            sin: sign * s,
+            cos: c,
+        }
+    }
+}

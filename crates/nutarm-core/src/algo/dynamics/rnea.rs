@@ -3,16 +3,18 @@
 //! Dynamics Algorithms*, §5.3; Lynch & Park §8.3). Gravity enters as an upward
 //! acceleration −g of the base, so that every link's wrench includes its weight.
 
-use super::spatial::{cross_force, cross_motion, to_child, twist_add, twist_scale, wrench_add};
+use super::spatial::{
+    cross_force, cross_motion, joint_to_child, joint_to_parent, twist_add, twist_scale, wrench_add,
+};
 use crate::algo::scratch::with_scratch;
-use crate::lie::{Se3, Twist, Vec3, Wrench};
-use crate::model::Model;
+use crate::lie::{Twist, Vec3, Wrench};
+use crate::model::{JointTransform, Model};
 
 /// What the outward pass leaves per link for the inward one.
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 struct Link {
     /// parent_T_child.
-    x: Se3,
+    x: JointTransform,
     /// The wrench the link's parent applies to it, in the link's frame.
     f: Wrench,
 }
@@ -29,7 +31,11 @@ pub(crate) fn rnea_unchecked(
     out: &mut [f64],
 ) {
     let n = model.dof();
-    with_scratch(n, Link::default(), |links| {
+    let blank = Link {
+        x: JointTransform::Shift([0.0; 3]),
+        f: Wrench::default(),
+    };
+    with_scratch(n, blank, |links| {
         let mut v = Twist::default();
         let mut a = Twist {
             w: [0.0; 3],
@@ -41,12 +47,12 @@ pub(crate) fn rnea_unchecked(
             .zip(model.steps())
             .zip(model.link_inertias());
         for (i, ((joint, step), inertia)) in parts.enumerate() {
-            let x = step.move_link(&Se3::IDENTITY, q[i]);
+            let x = step.transform(q[i]);
             let s = joint.unit_twist();
             let sqd = twist_scale(qd[i], &s);
-            v = twist_add(&to_child(&x, &v), &sqd);
+            v = twist_add(&joint_to_child(&x, &v), &sqd);
             a = twist_add(
-                &twist_add(&to_child(&x, &a), &twist_scale(qdd[i], &s)),
+                &twist_add(&joint_to_child(&x, &a), &twist_scale(qdd[i], &s)),
                 &cross_motion(&v, &sqd),
             );
             let f = wrench_add(
@@ -58,7 +64,7 @@ pub(crate) fn rnea_unchecked(
         for i in (0..n).rev() {
             out[i] = model.joints()[i].unit_twist().power(links[i].f);
             if i > 0 {
-                let up = links[i].x.act_wrench(links[i].f);
+                let up = joint_to_parent(&links[i].x, &links[i].f);
                 links[i - 1].f = wrench_add(&links[i - 1].f, &up);
             }
         }

@@ -4,6 +4,7 @@
 //! = parent_T_child = placement · exp([S_i] q_i).
 
 use crate::lie::{cross, Se3, Twist, Wrench};
+use crate::model::JointTransform;
 
 pub(super) type Vec6 = [f64; 6];
 pub(super) type Mat6 = [[f64; 6]; 6];
@@ -62,6 +63,27 @@ pub(super) fn to_child(x: &Se3, t: &Twist) -> Twist {
     Twist {
         w: rt(t.w),
         v: rt(sub3(t.v, cross(x.trans, t.w))),
+    }
+}
+
+/// `to_child` across a joint's factored transform: the same twist, with the products
+/// of the rotation that a coordinate-axis turn does not need left out.
+#[inline(always)]
+pub(super) fn joint_to_child(x: &JointTransform, t: &Twist) -> Twist {
+    Twist {
+        w: x.rotate_back(t.w),
+        v: x.rotate_back(sub3(t.v, cross(x.origin(), t.w))),
+    }
+}
+
+/// A wrench in the child's frame in the parent's: Ad*_{X⁻¹} f = (R m + p × R f, R f),
+/// as `Se3::act_wrench` across a joint's factored transform.
+#[inline(always)]
+pub(super) fn joint_to_parent(x: &JointTransform, f: &Wrench) -> Wrench {
+    let rf = x.rotate(f.f);
+    Wrench {
+        m: add3(x.rotate(f.m), cross(x.origin(), rf)),
+        f: rf,
     }
 }
 
