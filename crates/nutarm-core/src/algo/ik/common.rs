@@ -35,7 +35,7 @@ pub fn wrap(a: f64) -> f64 {
 /// `TARGET_ROTATION_TOLERANCE`).
 pub fn check_target_pose(t: &Se3) -> Result<()> {
     check_finite("target", &t.trans)?;
-    check_finite("target rotation", &t.rot.concat())?;
+    check_finite("target rotation", t.rot.as_flattened())?;
     if let Some((err, det)) = crate::lie::rotation_defect(&t.rot, TARGET_ROTATION_TOLERANCE) {
         return Err(Error::InvalidArgument(format!(
             "the target pose's rotation block is not a rotation (|RᵀR − I| = {err:.3e}, det = {det:.6})"
@@ -66,12 +66,30 @@ pub fn unit_vector(what: &str, v: Vec3) -> Result<Vec3> {
 /// assert!(nutarm_core::lie::norm([3e200, 4e200, 0.0]).is_infinite()); // x² overflows
 /// ```
 pub fn robust_norm(v: Vec3) -> f64 {
-    // The plain sum of squares where it neither overflows nor loses digits to
-    // underflow (most targets: hypot costs ~10 ns a call), hypot outside that range.
-    let squares = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    robust_sqrt_of_squares(v[0] * v[0] + v[1] * v[1] + v[2] * v[2], || {
+        v[0].hypot(v[1]).hypot(v[2])
+    })
+}
+
+/// √(x² + y²) as `robust_norm` computes it: `hypot` only where the squares would
+/// overflow or underflow, so that the closed form's inner loop does not pay for it.
+///
+/// ```
+/// use nutarm_core::algo::ik::common::robust_hypot;
+/// assert_eq!(robust_hypot(3.0, 4.0), 5.0);
+/// assert!((robust_hypot(3e-200, 4e-200) / 5e-200 - 1.0).abs() < 1e-15);
+/// ```
+pub fn robust_hypot(x: f64, y: f64) -> f64 {
+    robust_sqrt_of_squares(x * x + y * y, || x.hypot(y))
+}
+
+/// The square root of a sum of squares where it neither overflows nor loses digits
+/// to underflow (most targets: hypot costs ~10 ns a call), `fallback` outside.
+#[inline(always)]
+fn robust_sqrt_of_squares(squares: f64, fallback: impl FnOnce() -> f64) -> f64 {
     if (1e-290..1e290).contains(&squares) {
         squares.sqrt()
     } else {
-        v[0].hypot(v[1]).hypot(v[2])
+        fallback()
     }
 }

@@ -25,7 +25,7 @@
 use std::f64::consts::{PI, TAU};
 
 use super::solution::{Branch, LimitHit, PitchSolutions, Solution, Unreachable};
-use crate::algo::ik::common::{robust_norm, wrap, LIMIT_SLACK};
+use crate::algo::ik::common::{robust_hypot, robust_norm, wrap, LIMIT_SLACK};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{log_so3, rot_t_mul, Se3, Vec3};
 use crate::model::{JointKind, Model};
@@ -66,7 +66,7 @@ fn unit((sa, ca): (f64, f64), b: f64) -> Vec3 {
 
 /// (sin, cos) of the angle of the direction (x, y) ≠ 0, i.e. of atan2(y, x), without trig.
 pub(super) fn direction_sin_cos(y: f64, x: f64) -> (f64, f64) {
-    let n = x.hypot(y);
+    let n = robust_hypot(x, y);
     (y / n, x / n)
 }
 
@@ -202,7 +202,7 @@ impl RrprGeometry {
 
     /// The target's yaw, whether it is free (target on the base axis), and its radius.
     pub(super) fn yaw_of(&self, p: Vec3, yaw_hint: Option<f64>) -> (f64, bool, f64) {
-        let rho = p[0].hypot(p[1]);
+        let rho = robust_hypot(p[0], p[1]);
         let size = 1.0 + robust_norm(p) + self.l0.abs();
         if rho <= ON_AXIS * size {
             (yaw_hint.unwrap_or(0.0), true, 0.0)
@@ -245,7 +245,7 @@ impl RrprGeometry {
         // Step 2: the elbow in the arm's plane; step 3: the boom's angle and length.
         let (er, eh) = (r - self.l3 * cp, h - self.l3 * sp);
         let q1 = eh.atan2(er);
-        let q2 = er.hypot(eh) - self.l1;
+        let q2 = robust_hypot(er, eh) - self.l1;
         let q0 = angle_in_limits(q0, self.limits[0], near[0]);
         let q1 = angle_in_limits(q1, self.limits[1], near[1]);
         let q3 = angle_in_limits(psi - q1, self.limits[3], near[3]);

@@ -98,7 +98,7 @@ impl RrprGeometry {
     fn solve_reachable_pose(&self, target: &Se3, near: Option<&[f64; 4]>) -> Option<PoseSolution> {
         let (r, p) = (&target.rot, target.trans);
         let (ys, yc) = (-r[0][1], r[1][1]);
-        if ys.hypot(yc) < 0.5 {
+        if ys * ys + yc * yc < 0.25 {
             return None;
         }
         // The angles' sines and cosines come from the same directions as the angles,
