@@ -14,7 +14,7 @@ use crate::convert::new_array;
 /// `q` meets both tolerances; `reason` says in words why the solver stopped.
 #[pyclass(frozen, module = "nutarm", name = "IkResult")]
 pub struct IkResult {
-    pub(super) q: Vec<f64>,
+    pub(super) outcome: Outcome,
     #[pyo3(get)]
     pub(super) converged: bool,
     /// ‖p(q) − p*‖ in m.
@@ -32,18 +32,12 @@ pub struct IkResult {
     #[pyo3(get)]
     pub(super) stop: &'static str,
     #[pyo3(get)]
-    pub(super) reason: String,
-    #[pyo3(get)]
     pub(super) method: &'static str,
-    pub(super) solutions: Vec<Vec<f64>>,
     /// The gradient method's ‖x(θ_k) − X‖ per iteration (planar, m); None for LM.
     #[pyo3(get)]
     pub(super) history: Option<Vec<f64>>,
     /// The gradient method's q_k for k = 0..=iterations, with record_q_history=True.
     pub(super) q_history: Option<Vec<[f64; 4]>>,
-    /// What `solutions` are: distinct ones, or samples of a continuous family.
-    #[pyo3(get)]
-    pub(super) solutions_summary: String,
 }
 
 impl IkResult {
@@ -55,13 +49,10 @@ impl IkResult {
             iterations: r.iterations,
             restarts: r.restarts,
             stop: r.stop.name(),
-            reason: r.to_string(),
             method: "lm",
-            solutions_summary: r.solutions_summary(),
-            q: r.q,
-            solutions: r.solutions,
             history: None,
             q_history: None,
+            outcome: Outcome::Lm(r),
         }
     }
 
@@ -72,19 +63,47 @@ impl IkResult {
             vec![]
         };
         IkResult {
-            q: r.q.to_vec(),
+            outcome: Outcome::Gradient {
+                q: r.q.to_vec(),
+                solutions,
+                reason: r.describe(names),
+            },
             converged: r.converged,
             position_error: r.position_error,
             orientation_error: 0.0,
             iterations: r.iterations,
             restarts: 0,
             stop: r.end().name(),
-            reason: r.describe(names),
             method: "gradient",
-            solutions_summary: "the descent gives one answer".into(),
-            solutions,
             history: Some(r.history),
             q_history: r.options.record_q.then_some(r.q_history),
+        }
+    }
+}
+
+/// What a solve found, with its words. LM's are put into words only when asked:
+/// formatting its numbers costs a tenth of a 4-joint solve.
+pub(super) enum Outcome {
+    Lm(ik::IkResult),
+    Gradient {
+        q: Vec<f64>,
+        solutions: Vec<Vec<f64>>,
+        reason: String,
+    },
+}
+
+impl Outcome {
+    fn q(&self) -> &[f64] {
+        match self {
+            Outcome::Lm(r) => &r.q,
+            Outcome::Gradient { q, .. } => q,
+        }
+    }
+
+    fn solutions(&self) -> &[Vec<f64>] {
+        match self {
+            Outcome::Lm(r) => &r.solutions,
+            Outcome::Gradient { solutions, .. } => solutions,
         }
     }
 }
@@ -94,7 +113,25 @@ impl IkResult {
     /// The joint values (rad, m for prismatic joints), always within the limits for LM.
     #[getter]
     fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.q)
+        PyArray1::from_slice(py, self.outcome.q())
+    }
+
+    /// Why the solver stopped, in words, with the errors against the tolerances.
+    #[getter]
+    fn reason(&self) -> String {
+        match &self.outcome {
+            Outcome::Lm(r) => r.to_string(),
+            Outcome::Gradient { reason, .. } => reason.clone(),
+        }
+    }
+
+    /// What `solutions` are: distinct ones, or samples of a continuous family.
+    #[getter]
+    fn solutions_summary(&self) -> String {
+        match &self.outcome {
+            Outcome::Lm(r) => r.solutions_summary(),
+            Outcome::Gradient { .. } => "the descent gives one answer".into(),
+        }
     }
 
     /// (iterations + 1, 4) joint values q_k of the gradient method, q_0 = (yaw, 0, 0, 0)
@@ -114,7 +151,8 @@ impl IkResult {
     /// Every distinct converged solution found (with all_solutions=True, all restarts).
     #[getter]
     fn solutions<'py>(&self, py: Python<'py>) -> Vec<Bound<'py, PyArray1<f64>>> {
-        self.solutions
+        self.outcome
+            .solutions()
             .iter()
             .map(|s| PyArray1::from_slice(py, s))
             .collect()
@@ -130,7 +168,7 @@ impl IkResult {
             self.iterations,
             self.restarts,
             self.stop,
-            self.q
+            self.outcome.q()
         )
     }
 }
