@@ -109,7 +109,7 @@ def worker(robots: str | None) -> None:
             lo, hi = urdf.limits.T
             targets = urdf.fk(lo + (hi - lo) * rng.random((N_SINGLE // 3, urdf.dof)))
             row = f"LM, pose, {name}"
-            rows[row] = per_call(lambda t: urdf.ik(t, task="pose"), targets, cpu)
+            rows[row] = per_call(lambda t, arm=urdf: arm.ik(t, task="pose"), targets, cpu)
     print(json.dumps(rows))
 
 
