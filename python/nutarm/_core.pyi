@@ -266,6 +266,8 @@ class Robot:
         method: Literal["auto", "numeric"] = "auto",
     ) -> list[TaskResult]:
         """check_task for the scene's nuts, a list, or (N, 3) positions and axes, on all cores."""
+    def task_verdicts(self, scene: Scene) -> tuple[npt.NDArray[np.bool_], FloatArray]:
+        """(feasible (N,), efforts (N, dof)): check_tasks' verdicts, NaN rows where infeasible."""
     def seat_collision(
         self,
         q: Sequence[float],

@@ -24,6 +24,7 @@ mod scene_state;
 mod seat;
 mod shapes;
 mod task;
+mod task_verdict;
 mod tool_axis;
 mod urdf;
 mod visuals;

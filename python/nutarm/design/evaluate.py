@@ -59,14 +59,9 @@ class Job:
 
 def nut_results(robot: nutarm.Robot, scene: nutarm.Scene) -> tuple[np.ndarray, np.ndarray]:
     """(feasible (nuts,), efforts (nuts, dof); NaN rows where infeasible) for every nut of
-    the scene, from the core's task check (all nuts in one batch)."""
-    results = robot.check_tasks(scene)
-    feasible = np.array([r.feasible for r in results], dtype=bool)
-    efforts = np.full((len(results), robot.dof), np.nan)
-    for i, r in enumerate(results):
-        if r.feasible:
-            efforts[i] = r.efforts
-    return feasible, efforts
+    the scene, from the core's verdict-only task check (all nuts in one batch): the same
+    verdicts and efforts as `check_tasks`, without the reasons' penetration depths."""
+    return robot.task_verdicts(scene)
 
 
 def evaluate(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray]:

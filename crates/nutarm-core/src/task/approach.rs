@@ -23,7 +23,9 @@
 //! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
 //! metres of the socket over it.
 
-use crate::algo::collision::{collides, deepest_contact, distance, CollisionOptions, Other};
+use crate::algo::collision::{
+    collides, deepest_contact, distance, CollisionOptions, Contact, Other,
+};
 use crate::error::Result;
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::{dot, norm, Se3, Vec3};
@@ -65,7 +67,7 @@ impl Context<'_> {
             ..self.options.collision
         };
         let (model, scene) = (self.model, self.scene);
-        let name = |g: &RobotGeometry, c: &crate::algo::collision::Contact| {
+        let name = |g: &RobotGeometry, c: &Contact| {
             let other = match c.other {
                 Other::Obstacle(k) => format!("'{}'", scene.obstacles()[k].name),
                 Other::Shape(k) => format!("its own {}", g.shapes()[k].name),
@@ -83,17 +85,8 @@ impl Context<'_> {
                 return Ok(Some(name(&self.clear_geometry, &c)));
             }
         }
-        if collides(model, &self.tip_geometry, scene, q, scene_only)? {
-            let tool = crate::algo::fk::fk_unchecked(model, q);
-            let axis = tool.act_vector(self.tool_axis);
-            let reach = nut.seat + SEAT_SLACK;
-            let bad = deepest_contact(model, &self.tip_geometry, scene, q, scene_only, |c| {
-                let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
-                behind_tip > reach || -c.distance > reach
-            });
-            if let Some(c) = bad {
-                return Ok(Some(name(&self.tip_geometry, &c)));
-            }
+        if let Some(c) = self.tip_contact(q, nut)? {
+            return Ok(Some(name(&self.tip_geometry, &c)));
         }
         if self.options.collision.self_collision {
             let opts = CollisionOptions {
@@ -108,6 +101,27 @@ impl Context<'_> {
             }
         }
         Ok(None)
+    }
+
+    /// The deepest contact of the tip shapes with the scene at `q` that the seat
+    /// allowance does not excuse (its depth and point decide, so it is sought exactly).
+    pub(super) fn tip_contact(&self, q: &[f64], nut: &Nut) -> Result<Option<Contact>> {
+        let scene_only = CollisionOptions {
+            self_collision: false,
+            ..self.options.collision
+        };
+        let (model, scene) = (self.model, self.scene);
+        if !collides(model, &self.tip_geometry, scene, q, scene_only)? {
+            return Ok(None);
+        }
+        let tool = crate::algo::fk::fk_unchecked(model, q);
+        let axis = tool.act_vector(self.tool_axis);
+        let reach = nut.seat + SEAT_SLACK;
+        let bad = deepest_contact(model, &self.tip_geometry, scene, q, scene_only, |c| {
+            let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
+            behind_tip > reach || -c.distance > reach
+        });
+        Ok(bad)
     }
 
     /// The distance from the scene to the robot less the shapes at its tip.

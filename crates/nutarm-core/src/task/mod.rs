@@ -14,10 +14,12 @@ mod ranking;
 mod reasons;
 mod refine;
 mod trace;
+mod verdict;
 mod wrench;
 
 pub use reasons::{ApproachBlock, AxisCause, Failure};
 pub use trace::{approach_postures, TaskApproach};
+pub use verdict::feasibility_batch;
 pub use wrench::nut_wrench;
 
 use rayon::prelude::*;
