@@ -23,12 +23,12 @@ import numpy as np
 
 from nutarm.design.evaluate import Job, evaluate_rows
 
-CHECKS_PER_CHUNK = 10_000
-"""Task checks in one chunk: about 0.3 s at the ~35,000 checks/s of 2 free cores (50–60 µs
-of CPU per check on the benchmark's open floor, approach and collision included; 1 s at
-the ~10,000 checks/s of a loaded machine), inside the 0.1–1 s that keeps a scheduler's
-per-chunk overhead (tens of ms) small and a lost chunk cheap. A constant, not a timing,
-so that a re-run cuts the same chunks and can resume."""
+CHECKS_PER_CHUNK = 30_000
+"""Task checks in one chunk: about 0.3 s at the ~90,000 checks/s of 2 free cores (13 µs of
+CPU per check of the sweep's verdict-only task check on the benchmark's open floor,
+approach and collision included; about 1 s on a loaded machine), inside the 0.1–1 s that
+keeps a scheduler's per-chunk overhead (tens of ms) small and a lost chunk cheap. A
+constant, not a timing, so that a re-run cuts the same chunks and can resume."""
 
 LOCAL = re.compile(r"^local:(\d+)$")
 
