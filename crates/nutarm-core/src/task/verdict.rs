@@ -5,7 +5,9 @@
 //! dropped at its first failed check (the cheap ones first: alignment, limits, efforts),
 //! and contact with the scene or itself is asked as a yes/no intersection test, never
 //! as a penetration depth (EPA), which only the reasons and an infeasible candidate's
-//! clearance print. Among feasible candidates the ranking (`ranking`) reduces to the
+//! clearance print. (`check_task` reports a contact that the intersection test finds
+//! and GJK/EPA confirms with a signed distance ≤ 0; the two can differ only on a
+//! grazing contact, within their rounding.) Among feasible candidates the ranking (`ranking`) reduces to the
 //! largest margin ratio, then the largest clearance, then posture order; the seat's
 //! clearance is computed only to break a tie of margin ratios.
 
