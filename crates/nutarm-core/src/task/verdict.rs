@@ -7,9 +7,9 @@
 //! as a penetration depth (EPA), which only the reasons and an infeasible candidate's
 //! clearance print. (`check_task` reports a contact that the intersection test finds
 //! and GJK/EPA confirms with a signed distance ≤ 0; the two can differ only on a
-//! grazing contact, within their rounding.) Among feasible candidates the ranking (`ranking`) reduces to the
-//! largest margin ratio, then the largest clearance, then posture order; the seat's
-//! clearance is computed only to break a tie of margin ratios.
+//! grazing contact, within their rounding.) Among feasible candidates the ranking
+//! (`ranking`) reduces to the largest margin ratio, then the largest clearance, then
+//! posture order; the seat's clearance is computed only to break a tie of margin ratios.
 
 use rayon::prelude::*;
 
