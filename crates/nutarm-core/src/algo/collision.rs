@@ -143,17 +143,46 @@ pub(crate) fn distance_unchecked(
     q: &[f64],
     options: CollisionOptions,
 ) -> f64 {
+    least_over_pairs(model, geometry, scene, q, options, closer)
+}
+
+/// A lower bound on `distance` at `q` from closed forms and projections, a fraction
+/// of its cost (`Placed::clearance_bound`): the edge walk's step where it is not
+/// near contact.
+pub(crate) fn clearance_bound_unchecked(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> f64 {
+    least_over_pairs(model, geometry, scene, q, options, |a, b, best| {
+        best.min(a.clearance_bound(b))
+    })
+}
+
+/// The least of `pair(a, b, best)` over the tested pairs, where `pair` returns
+/// min(best, a bound on the pair's distance); pairs whose boxes are farther apart
+/// than the best so far are skipped (their distance is at least that).
+fn least_over_pairs(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+    pair: impl Fn(&Placed<'_>, &Placed<'_>, f64) -> f64,
+) -> f64 {
     let posed = pose(model, geometry, q);
     let mut best = f64::INFINITY;
     for i in scene_shapes(geometry, options) {
         let shape = &posed.placed[i];
         for &k in scene.unbounded() {
-            best = best.min(shape.distance(&scene.placed(k)));
+            best = pair(shape, &scene.placed(k), best);
         }
         scene
             .broadphase()
             .within(&posed.bounds[i], &mut best, |k, best| {
-                *best = closer(shape, &scene.placed(k), *best);
+                *best = pair(shape, &scene.placed(k), *best);
             });
     }
     if options.self_collision {
@@ -162,7 +191,7 @@ pub(crate) fn distance_unchecked(
             if gap > 0.0 && gap >= best {
                 continue;
             }
-            best = closer(&posed.placed[i], &posed.placed[j], best);
+            best = pair(&posed.placed[i], &posed.placed[j], best);
         }
     }
     best

@@ -15,7 +15,9 @@
 //! every edge because the joint box is convex and both ends are checked inside it.
 
 use super::bound::MotionBound;
-use crate::algo::collision::{collides_unchecked, distance_unchecked, CollisionOptions};
+use crate::algo::collision::{
+    clearance_bound_unchecked, collides_unchecked, distance_unchecked, CollisionOptions,
+};
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::Scene;
@@ -83,6 +85,18 @@ impl<'a> EdgeChecker<'a> {
         let mut frames = Vec::with_capacity(a.len() + 1);
         let distance =
             |q: &[f64]| distance_unchecked(self.model, self.geometry, self.scene, q, self.options);
+        // Most steps are decided by a cheap lower bound on the distance (a smaller d
+        // only shortens the step); the exact distance is asked only where the bound
+        // does not clear the floor. Returns (d, whether d is the exact distance).
+        let clearance = |q: &[f64], floor: f64| {
+            let bound =
+                clearance_bound_unchecked(self.model, self.geometry, self.scene, q, self.options);
+            if bound > floor {
+                (bound, false)
+            } else {
+                (distance(q), true)
+            }
+        };
         // s: the fraction of the edge walked.
         let (mut s, mut last) = (0.0, 0.0);
         let (mut floor, mut lowered, mut at_a) = (self.resolution / 4.0, false, f64::NAN);
@@ -90,16 +104,17 @@ impl<'a> EdgeChecker<'a> {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
-            let d = distance(&q);
+            let (d, exact) = clearance(&q, floor);
             if s == 0.0 {
-                at_a = d;
+                at_a = if exact { d } else { f64::NAN };
             }
             if d <= floor && !lowered {
                 // A free end closer to contact than the floor (a start or goal placed
                 // near an obstacle) lowers it to half that end's clearance on this
                 // edge, so the edge can leave or reach it; asked only here, as it
-                // costs a query.
+                // costs a query (two when a's distance was only bounded).
                 lowered = true;
+                let at_a = if at_a.is_nan() { distance(a) } else { at_a };
                 let ends = at_a.min(distance(b));
                 if ends > 0.0 {
                     floor = floor.min(ends / 2.0);

@@ -1,9 +1,13 @@
 //! `deepest_contact` against the full listing it shortens: at seeded random postures of
 //! the nut arm among the benchmark's 20 obstacles and the under-shelf scene, self-collision
 //! on, the contact it returns is the first of `contacts(.., margin = 0)` that the filter
-//! takes: the same shape, the same other, the same distance, bit for bit.
+//! takes: the same shape, the same other, the same distance, bit for bit. And the edge
+//! walk's cheap clearance bound against the exact distance (parry's GJK, refined).
 
-use super::{contacts, deepest_contact, CollisionOptions, Contact};
+use super::{
+    clearance_bound_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions,
+    Contact,
+};
 use crate::algo::rng::SplitMix64;
 use crate::build::{nut_arm, NutArmParams};
 use crate::geometry::{nut_arm_geometry, NutArmRadii};
@@ -53,4 +57,66 @@ fn deepest_contact_is_the_first_listed_contact() {
         touching > 300 && several > 100,
         "{touching} touching, {several} several"
     );
+}
+
+#[test]
+fn the_clearance_bound_never_exceeds_the_distance_and_is_mostly_tight() {
+    let params = NutArmParams::default();
+    let model = nut_arm(&params).unwrap();
+    let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
+    let options = CollisionOptions::default();
+    let mut rng = SplitMix64::new(11);
+    let (mut apart, mut tight, mut within_half) = (0, 0, 0);
+    for text in SCENES {
+        let scene = parse_scene(text, &()).unwrap();
+        for _ in 0..1500 {
+            let q: Vec<f64> = model
+                .joints()
+                .iter()
+                .map(|j| {
+                    let [lo, hi] = j.sampling_range();
+                    rng.uniform(lo, hi)
+                })
+                .collect();
+            let exact = distance_unchecked(&model, &geometry, &scene, &q, options);
+            let bound = clearance_bound_unchecked(&model, &geometry, &scene, &q, options);
+            // GJK's refined distance is good to ~1e-12 m here.
+            assert!(bound <= exact + 1e-9, "q = {q:?}: {bound} > {exact}");
+            if exact > 0.0 {
+                apart += 1;
+                tight += usize::from(bound >= exact - 1e-9);
+                within_half += usize::from(bound >= exact / 2.0);
+            }
+        }
+    }
+    // Seen on these seeds: 952 of 1535 exact, 1466 within half; it must stay useful.
+    assert!(apart > 500, "{apart} apart");
+    assert!(2 * tight > apart, "{tight} of {apart} exact");
+    assert!(
+        10 * within_half > 9 * apart,
+        "{within_half} of {apart} within half"
+    );
+}
+
+#[test]
+fn a_cylinder_over_a_box_face_gets_its_exact_gap() {
+    // The nut arm at home under the shelf: the forearm's lowest point is 0.5 − 0.03 m
+    // high, the plate's top 0.31 m; the nearest pair is the column to the slider
+    // (self, 0.02 m), which the capsules bound from below.
+    let params = NutArmParams::default();
+    let model = nut_arm(&params).unwrap();
+    let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
+    let scene = parse_scene(SCENES[1], &()).unwrap();
+    let scene_only = CollisionOptions {
+        self_collision: false,
+        check_base: false,
+    };
+    let q = [0.0; 4];
+    let bound = clearance_bound_unchecked(&model, &geometry, &scene, &q, scene_only);
+    // forearm (r 0.03, from x 1.1 to 1.54) over nut_body (top 0.33, x 1.585..1.615):
+    // the forearm's end face is the closest: √(0.045² + 0.14²) = 0.147 m (a corner
+    // pair, which projections bound by the vertical gap 0.14 m), the plate 0.16 m.
+    assert!((bound - 0.14).abs() < 1e-12, "{bound}");
+    let exact = distance_unchecked(&model, &geometry, &scene, &q, scene_only);
+    assert!((exact - 0.045f64.hypot(0.14)).abs() < 1e-9, "{exact}");
 }

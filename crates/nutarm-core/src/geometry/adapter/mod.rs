@@ -38,6 +38,8 @@ pub(crate) struct Collider {
     convex: bool,
     /// (half length, radius) of a cylinder, whose box has a closed form.
     cylinder: Option<(f64, f64)>,
+    /// A box's half extents, for its support function (`Placed::clearance_bound`).
+    cuboid: Option<Vec3>,
 }
 
 impl std::fmt::Debug for Collider {
@@ -111,6 +113,10 @@ impl Collider {
             convex: !matches!(shape, Shape::Mesh { .. }),
             cylinder: match shape {
                 Shape::Cylinder { radius, length } => Some((length / 2.0, *radius)),
+                _ => None,
+            },
+            cuboid: match shape {
+                Shape::Box { size } => Some(size.map(|x| x / 2.0)),
                 _ => None,
             },
         })
@@ -216,6 +222,61 @@ impl Placed<'_> {
             .outer
             .moved(&self.at)
             .gap(&other.c.outer.moved(&other.at))
+    }
+
+    /// The half width of the shape along the unit vector `n` about its centre (the
+    /// frame's origin), for boxes and cylinders (closed forms of their support
+    /// functions); `None` for other shapes.
+    fn extent(&self, n: Vec3) -> Option<f64> {
+        let rot = &self.at.rot;
+        let along = |k: usize| n[0] * rot[0][k] + n[1] * rot[1][k] + n[2] * rot[2][k];
+        if let Some(h) = self.c.cuboid {
+            return Some((0..3).map(|k| h[k] * along(k).abs()).sum());
+        }
+        let (h, r) = self.c.cylinder?;
+        let un = along(2);
+        Some(h * un.abs() + r * (1.0 - un * un).max(0.0).sqrt())
+    }
+
+    /// A cheap lower bound on the signed distance to `other`, at least the capsules'
+    /// (`lower_bound`) and usually close to the distance, for the planner's edge walk:
+    /// exact for a cylinder above a half-space, and for boxes and cylinders the
+    /// largest gap between the shapes' projections on the boxes' axes, the cylinders'
+    /// axes and the line between the centres (any axis's projection gap is at most
+    /// the distance, and is the distance where a box face holds the closest point).
+    /// Pairs with a half-space and no closed form get the exact distance.
+    pub(crate) fn clearance_bound(&self, other: &Placed<'_>) -> f64 {
+        if let Some(d) = self.cylinder_above(other) {
+            return d;
+        }
+        if self.c.half_space || other.c.half_space {
+            return self.distance(other);
+        }
+        let capsules = self.lower_bound(other);
+        if self.extent([0.0, 0.0, 1.0]).is_none() || other.extent([0.0, 0.0, 1.0]).is_none() {
+            return capsules;
+        }
+        let between = crate::lie::vec_sub(other.at.trans, self.at.trans);
+        let gap = |n: Vec3| {
+            let len = crate::lie::norm(n);
+            if len <= 1e-12 {
+                return f64::NEG_INFINITY;
+            }
+            let n = n.map(|x| x / len);
+            let (Some(ea), Some(eb)) = (self.extent(n), other.extent(n)) else {
+                return f64::NEG_INFINITY;
+            };
+            crate::lie::dot(n, between).abs() - ea - eb
+        };
+        let column = |p: &Placed<'_>, k: usize| [p.at.rot[0][k], p.at.rot[1][k], p.at.rot[2][k]];
+        let mut best = capsules.max(gap(between));
+        for p in [self, other] {
+            let axes = if p.c.cuboid.is_some() { 0..3 } else { 2..3 };
+            for k in axes {
+                best = best.max(gap(column(p, k)));
+            }
+        }
+        best
     }
 
     /// The exact signed distance of a cylinder (self) to a half-space, where that is
