@@ -144,18 +144,36 @@ pub(crate) fn rrt_connect(
                 nodes: trees[0].len() + trees[1].len(),
             };
         }
-        for (x, [lo, hi]) in sample.iter_mut().zip(&limits) {
-            // Unlimited joints sample one turn, which covers every posture.
-            let (lo, hi) = if lo.is_finite() && hi.is_finite() {
-                (*lo, *hi)
-            } else {
-                (-std::f64::consts::PI, std::f64::consts::PI)
-            };
-            *x = rng.uniform(lo, hi);
-        }
         // Tree 0 grows toward the sample on even iterations, tree 1 on odd ones.
         let (a, b) = if it % 2 == 0 { (0, 1) } else { (1, 0) };
-        let new = match trees[a].extend(check, &sample, step) {
+        let range = |j: usize| {
+            let [lo, hi] = limits[j];
+            // Unlimited joints sample one turn, which covers every posture.
+            if lo.is_finite() && hi.is_finite() {
+                (lo, hi)
+            } else {
+                (-std::f64::consts::PI, std::f64::consts::PI)
+            }
+        };
+        // Every other sample of a tree moves one joint of one of its nodes: a pocket
+        // (the nut arm at home under the shelf) is often left by a sequence of
+        // single-joint moves (yaw between the legs, pitch up, fold the elbow down)
+        // that full-space samples point along only by chance.
+        let growth = if (it / 2) % 2 == 1 {
+            let from = (rng.next_u64() % trees[a].len() as u64) as usize;
+            sample.copy_from_slice(&trees[a].nodes[from]);
+            let j = (rng.next_u64() % sample.len() as u64) as usize;
+            let (lo, hi) = range(j);
+            sample[j] = rng.uniform(lo, hi);
+            trees[a].extend_from(check, from, &sample, step)
+        } else {
+            for (j, x) in sample.iter_mut().enumerate() {
+                let (lo, hi) = range(j);
+                *x = rng.uniform(lo, hi);
+            }
+            trees[a].extend(check, &sample, step)
+        };
+        let new = match growth {
             Growth::Trapped => continue,
             Growth::Advanced(i) | Growth::Reached(i) => i,
         };
