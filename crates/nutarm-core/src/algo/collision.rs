@@ -143,46 +143,17 @@ pub(crate) fn distance_unchecked(
     q: &[f64],
     options: CollisionOptions,
 ) -> f64 {
-    least_over_pairs(model, geometry, scene, q, options, closer)
-}
-
-/// A lower bound on `distance` at `q` from closed forms and projections, a fraction
-/// of its cost (`Placed::clearance_bound`): the edge walk's step where it is not
-/// near contact.
-pub(crate) fn clearance_bound_unchecked(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    q: &[f64],
-    options: CollisionOptions,
-) -> f64 {
-    least_over_pairs(model, geometry, scene, q, options, |a, b, best| {
-        best.min(a.clearance_bound(b))
-    })
-}
-
-/// The least of `pair(a, b, best)` over the tested pairs, where `pair` returns
-/// min(best, a bound on the pair's distance); pairs whose boxes are farther apart
-/// than the best so far are skipped (their distance is at least that).
-fn least_over_pairs(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    q: &[f64],
-    options: CollisionOptions,
-    pair: impl Fn(&Placed<'_>, &Placed<'_>, f64) -> f64,
-) -> f64 {
     let posed = pose(model, geometry, q);
     let mut best = f64::INFINITY;
     for i in scene_shapes(geometry, options) {
         let shape = &posed.placed[i];
         for &k in scene.unbounded() {
-            best = pair(shape, &scene.placed(k), best);
+            best = best.min(shape.distance(&scene.placed(k)));
         }
         scene
             .broadphase()
             .within(&posed.bounds[i], &mut best, |k, best| {
-                *best = pair(shape, &scene.placed(k), *best);
+                *best = closer(shape, &scene.placed(k), *best);
             });
     }
     if options.self_collision {
@@ -191,10 +162,61 @@ fn least_over_pairs(
             if gap > 0.0 && gap >= best {
                 continue;
             }
-            best = pair(&posed.placed[i], &posed.placed[j], best);
+            best = closer(&posed.placed[i], &posed.placed[j], best);
         }
     }
     best
+}
+
+/// Lower bounds on the clearances at `q`, for the edge walk's per-pair advancement:
+/// `to_scene[i]`, robot shape i's to the scene (+∞ where it is not tested), and
+/// `to_self[p]`, self pair p's (`geometry.self_pairs()`, empty without self-collision).
+/// Each pair gets its cheap bound (`Placed::clearance_bound`), and its exact distance
+/// where that bound is at most `near`, so a value at most `near` is the distance.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn clearances_unchecked(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+    near: f64,
+    to_scene: &mut Vec<f64>,
+    to_self: &mut Vec<f64>,
+) {
+    let posed = pose(model, geometry, q);
+    let pair = |a: &Placed<'_>, b: &Placed<'_>| {
+        let bound = a.clearance_bound(b);
+        if bound > near {
+            bound
+        } else {
+            a.distance(b)
+        }
+    };
+    to_scene.clear();
+    to_scene.resize(posed.placed.len(), f64::INFINITY);
+    for i in scene_shapes(geometry, options) {
+        let shape = &posed.placed[i];
+        let mut best = f64::INFINITY;
+        for &k in scene.unbounded() {
+            best = best.min(pair(shape, &scene.placed(k)));
+        }
+        scene
+            .broadphase()
+            .within(&posed.bounds[i], &mut best, |k, best| {
+                *best = best.min(pair(shape, &scene.placed(k)));
+            });
+        to_scene[i] = best;
+    }
+    to_self.clear();
+    if options.self_collision {
+        to_self.extend(
+            geometry
+                .self_pairs()
+                .iter()
+                .map(|&[i, j]| pair(&posed.placed[i], &posed.placed[j])),
+        );
+    }
 }
 
 /// min(best, distance(a, b)), skipping the exact distance where the bounding

@@ -110,63 +110,54 @@ impl MotionBound {
         Ok(MotionBound { weights, radii })
     }
 
-    /// The largest fraction of the edge a → b that can be walked from `q` (a point of
-    /// it) with no robot point moving more than `room`: the bound taken at `q` instead
-    /// of over the whole joint box, so steps are longer where the arm is folded or the
-    /// slider retracted.
+    /// How fast each robot shape can move along the edge a → b from `q` (a point of
+    /// it): `rates[k] = (A, R)` such that no point of shape k moves more than
+    /// s A / (1 − s R) over the fraction s of δ = b − a from `q`; the bound taken at
+    /// `q`, per shape, instead of over the whole joint box, so steps are longer where
+    /// the arm is folded, the slider retracted, or the pair near contact sits low on
+    /// the chain.
     ///
-    /// A revolute joint i moves a point p at |ωᵢ × (p − oᵢ)| ≤ Lᵢ + B per unit of Δqᵢ
-    /// along the step, where Lᵢ is the farthest any shape outboard of it reaches from
-    /// its axis origin at `q` (centre distance + radius) and B the step's whole bound
-    /// (only the joints after i change |p − oᵢ|). So B ≤ Σ_rev |Δqᵢ| (Lᵢ + B) +
-    /// Σ_pris |Δqᵢ|, i.e. B ≤ s A / (1 − s R) for the fraction s of δ = b − a, with
-    /// A = Σ_rev |δᵢ| Lᵢ + Σ_pris |δᵢ| and R = Σ_rev |δᵢ|; B = room at
-    /// s = room / (A + room R).
-    pub(crate) fn step_from(
+    /// A revolute joint i moves a point p of shape k at |ωᵢ × (p − oᵢ)| ≤ Lᵢₖ + Bₖ per
+    /// unit of Δqᵢ along the step, where Lᵢₖ is the farthest shape k reaches from the
+    /// joint's axis origin at `q` (centre distance + radius) and Bₖ the step's bound
+    /// for shape k (only the joints after i, which move shape k by at most Bₖ, change
+    /// |p − oᵢ|). So Bₖ ≤ s Σ_rev |δᵢ| (Lᵢₖ + Bₖ) + s Σ_pris |δᵢ| over the joints
+    /// before shape k's link, i.e. Bₖ ≤ s A / (1 − s R) with A = Σ_rev |δᵢ| Lᵢₖ +
+    /// Σ_pris |δᵢ| and R = Σ_rev |δᵢ|.
+    pub(crate) fn rates(
         &self,
         model: &Model,
         geometry: &RobotGeometry,
         q: &[f64],
         delta: impl Fn(usize) -> f64,
-        room: f64,
         frames: &mut Vec<Se3>,
-    ) -> f64 {
+        rates: &mut Vec<(f64, f64)>,
+    ) {
         RobotGeometry::link_frames(model, q, frames);
-        let shapes = geometry.shapes();
-        let (mut a, mut r) = (0.0, 0.0);
-        for (i, joint) in model.joints().iter().enumerate() {
-            let d = delta(i).abs();
-            if d == 0.0 {
-                continue;
-            }
-            let origin = frames[i + 1].trans;
-            let lever = || {
-                shapes
-                    .iter()
-                    .zip(&self.radii)
-                    .filter(|(s, _)| s.link > i)
-                    .map(|(s, rad)| {
-                        let c = frames[s.link].act_point(s.placement.trans);
-                        norm(crate::lie::vec_sub(c, origin)) + rad
-                    })
-                    .fold(0.0, f64::max)
-            };
-            match joint.kind {
-                JointKind::Prismatic => a += d,
-                JointKind::Revolute => {
-                    a += d * lever();
-                    r += d;
+        rates.clear();
+        for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
+            let centre = frames[shape.link].act_point(shape.placement.trans);
+            let (mut a, mut r) = (0.0, 0.0);
+            for (i, joint) in model.joints().iter().enumerate().take(shape.link) {
+                let d = delta(i).abs();
+                if d == 0.0 {
+                    continue;
                 }
-                JointKind::Helical { pitch } => {
-                    a += d * (lever() + pitch.abs());
-                    r += d;
+                let lever = || norm(crate::lie::vec_sub(centre, frames[i + 1].trans)) + rad;
+                match joint.kind {
+                    JointKind::Prismatic => a += d,
+                    JointKind::Revolute => {
+                        a += d * lever();
+                        r += d;
+                    }
+                    JointKind::Helical { pitch } => {
+                        a += d * (lever() + pitch.abs());
+                        r += d;
+                    }
                 }
             }
+            rates.push((a, r));
         }
-        if a <= 0.0 {
-            return f64::INFINITY;
-        }
-        room / (a + room * r)
     }
 
     /// wᵢ per joint: metres of point motion per radian (or metre) of joint motion.

@@ -1,11 +1,12 @@
 //! Validity of configurations and of straight joint-space edges between them.
 //!
 //! An edge a → b is walked from a by conservative advancement (Schwarzer, Saha &
-//! Latombe 2005): at each checked configuration the signed distance d to the scene and
-//! between the links is measured; no robot point can move more than the motion bound
-//! of the next step, taken at that configuration (`MotionBound::step_from`), and two
-//! points approach each other by at most twice that, so a step whose bound is d / 2
-//! cannot reach contact. The edge is
+//! Latombe 2005), pair by pair: at each checked configuration a lower bound on each
+//! pair's distance is taken (closed forms and projections, the exact distance near
+//! contact); each robot shape's motion over the next step is bounded at that
+//! configuration (`MotionBound::rates`), and the step is the longest over which no
+//! shape moves more than its clearance to the scene, nor the two shapes of a self pair
+//! more than theirs together, so it cannot reach contact. The edge is
 //! therefore free continuously, not only at its checks: a path that passes it passes
 //! a check at any finer resolution. Configurations closer than a quarter of
 //! `resolution` to contact count as blocked, which keeps the steps at least
@@ -16,7 +17,7 @@
 
 use super::bound::MotionBound;
 use crate::algo::collision::{
-    clearance_bound_unchecked, collides_unchecked, distance_unchecked, CollisionOptions,
+    clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions,
 };
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
@@ -83,20 +84,10 @@ impl<'a> EdgeChecker<'a> {
     pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
         let mut q = vec![0.0; a.len()];
         let mut frames = Vec::with_capacity(a.len() + 1);
+        let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
+        let pairs = self.geometry.self_pairs();
         let distance =
             |q: &[f64]| distance_unchecked(self.model, self.geometry, self.scene, q, self.options);
-        // Most steps are decided by a cheap lower bound on the distance (a smaller d
-        // only shortens the step); the exact distance is asked only where the bound
-        // does not clear the floor. Returns (d, whether d is the exact distance).
-        let clearance = |q: &[f64], floor: f64| {
-            let bound =
-                clearance_bound_unchecked(self.model, self.geometry, self.scene, q, self.options);
-            if bound > floor {
-                (bound, false)
-            } else {
-                (distance(q), true)
-            }
-        };
         // s: the fraction of the edge walked.
         let (mut s, mut last) = (0.0, 0.0);
         let (mut floor, mut lowered, mut at_a) = (self.resolution / 4.0, false, f64::NAN);
@@ -104,9 +95,24 @@ impl<'a> EdgeChecker<'a> {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
-            let (d, exact) = clearance(&q, floor);
-            if s == 0.0 {
-                at_a = if exact { d } else { f64::NAN };
+            // Bounds above the floor stand for the distances (a smaller clearance only
+            // shortens the step); at most the floor, the least is the distance.
+            clearances_unchecked(
+                self.model,
+                self.geometry,
+                self.scene,
+                &q,
+                self.options,
+                floor,
+                &mut to_scene,
+                &mut to_self,
+            );
+            let d = to_scene
+                .iter()
+                .chain(&to_self)
+                .fold(f64::INFINITY, |m, &x| m.min(x));
+            if s == 0.0 && d <= floor {
+                at_a = d;
             }
             if d <= floor && !lowered {
                 // A free end closer to contact than the floor (a start or goal placed
@@ -124,11 +130,32 @@ impl<'a> EdgeChecker<'a> {
                 return last;
             }
             last = s;
-            // Up to d / 2 of point motion from here no contact can occur.
             let delta = |i: usize| b[i] - a[i];
-            let advance =
-                self.bound
-                    .step_from(self.model, self.geometry, &q, delta, d / 2.0, &mut frames);
+            self.bound.rates(
+                self.model,
+                self.geometry,
+                &q,
+                delta,
+                &mut frames,
+                &mut rates,
+            );
+            // The fraction s over which a shape with rate (A, R) moves at most m:
+            // s A / (1 − s R) ≤ m.
+            let within = |m: f64, a: f64, r: f64| {
+                if m.is_finite() {
+                    m / (a + m * r)
+                } else {
+                    f64::INFINITY
+                }
+            };
+            let mut advance = f64::INFINITY;
+            for (&m, &(ra, rr)) in to_scene.iter().zip(&rates) {
+                advance = advance.min(within(m, ra, rr));
+            }
+            for (&m, &[i, j]) in to_self.iter().zip(pairs) {
+                let ((ai, ri), (aj, rj)) = (rates[i], rates[j]);
+                advance = advance.min(within(m, ai + aj, ri.max(rj)));
+            }
             if s + advance >= 1.0 {
                 return 1.0;
             }

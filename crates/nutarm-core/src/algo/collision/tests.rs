@@ -5,8 +5,7 @@
 //! walk's cheap clearance bound against the exact distance (parry's GJK, refined).
 
 use super::{
-    clearance_bound_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions,
-    Contact,
+    clearances_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions, Contact,
 };
 use crate::algo::rng::SplitMix64;
 use crate::build::{nut_arm, NutArmParams};
@@ -59,6 +58,32 @@ fn deepest_contact_is_the_first_listed_contact() {
     );
 }
 
+/// The least of the edge walk's per-pair clearances (none asked exactly).
+fn least_clearance(
+    model: &crate::model::Model,
+    geometry: &crate::geometry::RobotGeometry,
+    scene: &crate::scene::Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> f64 {
+    let (mut to_scene, mut to_self) = (Vec::new(), Vec::new());
+    let near = f64::NEG_INFINITY;
+    clearances_unchecked(
+        model,
+        geometry,
+        scene,
+        q,
+        options,
+        near,
+        &mut to_scene,
+        &mut to_self,
+    );
+    to_scene
+        .iter()
+        .chain(&to_self)
+        .fold(f64::INFINITY, |m, &x| m.min(x))
+}
+
 #[test]
 fn the_clearance_bound_never_exceeds_the_distance_and_is_mostly_tight() {
     let params = NutArmParams::default();
@@ -79,7 +104,7 @@ fn the_clearance_bound_never_exceeds_the_distance_and_is_mostly_tight() {
                 })
                 .collect();
             let exact = distance_unchecked(&model, &geometry, &scene, &q, options);
-            let bound = clearance_bound_unchecked(&model, &geometry, &scene, &q, options);
+            let bound = least_clearance(&model, &geometry, &scene, &q, options);
             // GJK's refined distance is good to ~1e-12 m here.
             assert!(bound <= exact + 1e-9, "q = {q:?}: {bound} > {exact}");
             if exact > 0.0 {
@@ -112,7 +137,7 @@ fn a_cylinder_over_a_box_face_gets_its_exact_gap() {
         check_base: false,
     };
     let q = [0.0; 4];
-    let bound = clearance_bound_unchecked(&model, &geometry, &scene, &q, scene_only);
+    let bound = least_clearance(&model, &geometry, &scene, &q, scene_only);
     // forearm (r 0.03, from x 1.1 to 1.54) over nut_body (top 0.33, x 1.585..1.615):
     // the forearm's end face is the closest: √(0.045² + 0.14²) = 0.147 m (a corner
     // pair, which projections bound by the vertical gap 0.14 m), the plate 0.16 m.
