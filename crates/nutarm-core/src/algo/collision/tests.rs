@@ -124,10 +124,9 @@ fn the_clearance_bound_never_exceeds_the_distance_and_is_mostly_tight() {
 }
 
 #[test]
-fn a_cylinder_over_a_box_face_gets_its_exact_gap() {
-    // The nut arm at home under the shelf: the forearm's lowest point is 0.5 − 0.03 m
-    // high, the plate's top 0.31 m; the nearest pair is the column to the slider
-    // (self, 0.02 m), which the capsules bound from below.
+fn a_cylinder_over_a_box_gets_the_vertical_gap() {
+    // The nut arm at home under the shelf, the scene alone (self pairs off): the
+    // forearm's axis is 0.5 m high (radius 0.03 m), the nut body's top 0.33 m.
     let params = NutArmParams::default();
     let model = nut_arm(&params).unwrap();
     let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
