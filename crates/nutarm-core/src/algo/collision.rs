@@ -168,6 +168,57 @@ pub(crate) fn distance_unchecked(
     best
 }
 
+/// Lower bounds on the clearances at `q`, for the edge walk's per-pair advancement:
+/// `to_scene[i]`, robot shape i's to the scene (+∞ where it is not tested), and
+/// `to_self[p]`, self pair p's (`geometry.self_pairs()`, empty without self-collision).
+/// Each pair gets its cheap bound (`Placed::clearance_bound`), and its exact distance
+/// where that bound is at most `near`, so a value at most `near` is the distance.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn clearances_unchecked(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+    near: f64,
+    to_scene: &mut Vec<f64>,
+    to_self: &mut Vec<f64>,
+) {
+    let posed = pose(model, geometry, q);
+    let pair = |a: &Placed<'_>, b: &Placed<'_>| {
+        let bound = a.clearance_bound(b);
+        if bound > near {
+            bound
+        } else {
+            a.distance(b)
+        }
+    };
+    to_scene.clear();
+    to_scene.resize(posed.placed.len(), f64::INFINITY);
+    for i in scene_shapes(geometry, options) {
+        let shape = &posed.placed[i];
+        let mut best = f64::INFINITY;
+        for &k in scene.unbounded() {
+            best = best.min(pair(shape, &scene.placed(k)));
+        }
+        scene
+            .broadphase()
+            .within(&posed.bounds[i], &mut best, |k, best| {
+                *best = best.min(pair(shape, &scene.placed(k)));
+            });
+        to_scene[i] = best;
+    }
+    to_self.clear();
+    if options.self_collision {
+        to_self.extend(
+            geometry
+                .self_pairs()
+                .iter()
+                .map(|&[i, j]| pair(&posed.placed[i], &posed.placed[j])),
+        );
+    }
+}
+
 /// min(best, distance(a, b)), skipping the exact distance where the bounding
 /// capsules already show it cannot be lower.
 fn closer(a: &Placed<'_>, b: &Placed<'_>, best: f64) -> f64 {

@@ -110,63 +110,54 @@ impl MotionBound {
         Ok(MotionBound { weights, radii })
     }
 
-    /// The largest fraction of the edge a → b that can be walked from `q` (a point of
-    /// it) with no robot point moving more than `room`: the bound taken at `q` instead
-    /// of over the whole joint box, so steps are longer where the arm is folded or the
-    /// slider retracted.
+    /// How fast each robot shape can move along the edge a → b from `q` (a point of
+    /// it): `rates[k] = (A, R)` such that no point of shape k moves more than
+    /// s A / (1 − s R) over the fraction s of δ = b − a from `q`; the bound taken at
+    /// `q`, per shape, instead of over the whole joint box, so steps are longer where
+    /// the arm is folded, the slider retracted, or the pair near contact sits low on
+    /// the chain.
     ///
-    /// A revolute joint i moves a point p at |ωᵢ × (p − oᵢ)| ≤ Lᵢ + B per unit of Δqᵢ
-    /// along the step, where Lᵢ is the farthest any shape outboard of it reaches from
-    /// its axis origin at `q` (centre distance + radius) and B the step's whole bound
-    /// (only the joints after i change |p − oᵢ|). So B ≤ Σ_rev |Δqᵢ| (Lᵢ + B) +
-    /// Σ_pris |Δqᵢ|, i.e. B ≤ s A / (1 − s R) for the fraction s of δ = b − a, with
-    /// A = Σ_rev |δᵢ| Lᵢ + Σ_pris |δᵢ| and R = Σ_rev |δᵢ|; B = room at
-    /// s = room / (A + room R).
-    pub(crate) fn step_from(
+    /// A revolute joint i moves a point p of shape k at |ωᵢ × (p − oᵢ)| ≤ Lᵢₖ + Bₖ per
+    /// unit of Δqᵢ along the step, where Lᵢₖ is the farthest shape k reaches from the
+    /// joint's axis origin at `q` (centre distance + radius) and Bₖ the step's bound
+    /// for shape k (only the joints after i, which move shape k by at most Bₖ, change
+    /// |p − oᵢ|). So Bₖ ≤ s Σ_rev |δᵢ| (Lᵢₖ + Bₖ) + s Σ_pris |δᵢ| over the joints
+    /// before shape k's link, i.e. Bₖ ≤ s A / (1 − s R) with A = Σ_rev |δᵢ| Lᵢₖ +
+    /// Σ_pris |δᵢ| and R = Σ_rev |δᵢ|.
+    pub(crate) fn rates(
         &self,
         model: &Model,
         geometry: &RobotGeometry,
         q: &[f64],
         delta: impl Fn(usize) -> f64,
-        room: f64,
         frames: &mut Vec<Se3>,
-    ) -> f64 {
+        rates: &mut Vec<(f64, f64)>,
+    ) {
         RobotGeometry::link_frames(model, q, frames);
-        let shapes = geometry.shapes();
-        let (mut a, mut r) = (0.0, 0.0);
-        for (i, joint) in model.joints().iter().enumerate() {
-            let d = delta(i).abs();
-            if d == 0.0 {
-                continue;
-            }
-            let origin = frames[i + 1].trans;
-            let lever = || {
-                shapes
-                    .iter()
-                    .zip(&self.radii)
-                    .filter(|(s, _)| s.link > i)
-                    .map(|(s, rad)| {
-                        let c = frames[s.link].act_point(s.placement.trans);
-                        norm(crate::lie::vec_sub(c, origin)) + rad
-                    })
-                    .fold(0.0, f64::max)
-            };
-            match joint.kind {
-                JointKind::Prismatic => a += d,
-                JointKind::Revolute => {
-                    a += d * lever();
-                    r += d;
+        rates.clear();
+        for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
+            let centre = frames[shape.link].act_point(shape.placement.trans);
+            let (mut a, mut r) = (0.0, 0.0);
+            for (i, joint) in model.joints().iter().enumerate().take(shape.link) {
+                let d = delta(i).abs();
+                if d == 0.0 {
+                    continue;
                 }
-                JointKind::Helical { pitch } => {
-                    a += d * (lever() + pitch.abs());
-                    r += d;
+                let lever = || norm(crate::lie::vec_sub(centre, frames[i + 1].trans)) + rad;
+                match joint.kind {
+                    JointKind::Prismatic => a += d,
+                    JointKind::Revolute => {
+                        a += d * lever();
+                        r += d;
+                    }
+                    JointKind::Helical { pitch } => {
+                        a += d * (lever() + pitch.abs());
+                        r += d;
+                    }
                 }
             }
+            rates.push((a, r));
         }
-        if a <= 0.0 {
-            return f64::INFINITY;
-        }
-        room / (a + room * r)
     }
 
     /// wᵢ per joint: metres of point motion per radian (or metre) of joint motion.
@@ -181,5 +172,99 @@ impl MotionBound {
             .zip(a.iter().zip(b))
             .map(|(w, (x, y))| w * (y - x).abs())
             .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! `rates` against measured motion: points on each cylinder of the nut arm, moved
+    //! along seeded straight joint-space steps in 200 sub-steps, never travel more than
+    //! s A / (1 − s R) for their shape.
+    use super::MotionBound;
+    use crate::algo::rng::SplitMix64;
+    use crate::build::{nut_arm, NutArmParams};
+    use crate::geometry::{nut_arm_geometry, NutArmRadii, RobotGeometry, Shape};
+    use crate::lie::{norm, vec_sub, Se3, Vec3};
+
+    /// Rim points of each shape (a cylinder: 8 around each cap) in the base frame at q.
+    fn rims(model: &crate::Model, geometry: &RobotGeometry, q: &[f64]) -> Vec<Vec<Vec3>> {
+        let mut frames = Vec::new();
+        RobotGeometry::link_frames(model, q, &mut frames);
+        let shapes = geometry.shapes();
+        shapes
+            .iter()
+            .map(|s| {
+                let Shape::Cylinder { radius, length } = s.shape else {
+                    panic!("the nut arm is made of cylinders");
+                };
+                let at: Se3 = frames[s.link].compose(&s.placement);
+                (0..16)
+                    .map(|k| {
+                        let phi = k as f64 * std::f64::consts::TAU / 8.0;
+                        let z = if k < 8 { -length / 2.0 } else { length / 2.0 };
+                        at.act_point([radius * phi.cos(), radius * phi.sin(), z])
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn each_shape_moves_no_more_than_its_rate_allows() {
+        let params = NutArmParams::default();
+        let model = nut_arm(&params).unwrap();
+        let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
+        let bound = MotionBound::new(&model, &geometry).unwrap();
+        let mut rng = SplitMix64::new(5);
+        let sample = |rng: &mut SplitMix64| -> Vec<f64> {
+            model
+                .joints()
+                .iter()
+                .map(|j| {
+                    let [lo, hi] = j.sampling_range();
+                    rng.uniform(lo, hi)
+                })
+                .collect()
+        };
+        let (mut frames, mut rates) = (Vec::new(), Vec::new());
+        let mut tightest: f64 = 0.0;
+        for _ in 0..100 {
+            let (q, b) = (sample(&mut rng), sample(&mut rng));
+            let delta = |i: usize| b[i] - q[i];
+            bound.rates(&model, &geometry, &q, delta, &mut frames, &mut rates);
+            for s in [0.01, 0.05, 0.2] {
+                let n = 200;
+                let at = |t: f64| -> Vec<f64> { (0..4).map(|i| q[i] + t * s * delta(i)).collect() };
+                let mut prev = rims(&model, &geometry, &q);
+                let mut travelled = vec![0.0_f64; prev.len()];
+                for k in 1..=n {
+                    let now = rims(&model, &geometry, &at(k as f64 / n as f64));
+                    for (t, (p, c)) in travelled.iter_mut().zip(prev.iter().zip(&now)) {
+                        let step = p.iter().zip(c).map(|(x, y)| norm(vec_sub(*x, *y)));
+                        // The farthest-moving rim point per sub-step: at least each point's travel.
+                        *t += step.fold(0.0, f64::max);
+                    }
+                    prev = now;
+                }
+                for (k, (&(a, r), &moved)) in rates.iter().zip(&travelled).enumerate() {
+                    if s * r >= 1.0 {
+                        continue;
+                    }
+                    let allowed = s * a / (1.0 - s * r);
+                    assert!(
+                        moved <= allowed * (1.0 + 1e-9) + 1e-12,
+                        "shape {k}: {moved} > {allowed} at q = {q:?}, b = {b:?}, s = {s}"
+                    );
+                    if allowed > 0.0 {
+                        tightest = tightest.max(moved / allowed);
+                    }
+                }
+            }
+        }
+        // Not vacuous: some shape uses more than half of its allowance.
+        assert!(
+            tightest > 0.5,
+            "the rates are loose: at most {tightest} used"
+        );
     }
 }
