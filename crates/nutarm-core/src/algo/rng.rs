@@ -1,5 +1,8 @@
 //! The crate's one random number generator: SplitMix64, small, seeded and reproducible
-//! on every platform (IK restarts, benchmarks and tests draw from it).
+//! on every platform (IK restarts, benchmarks and tests draw from it), and the one way
+//! to draw a random configuration of a chain.
+
+use crate::model::Model;
 
 /// SplitMix64 (Steele, Lea and Flood 2014): 64 bits of state, one multiply-xorshift
 /// mix per draw.
@@ -36,5 +39,14 @@ impl SplitMix64 {
     /// A uniform number in [lo, hi).
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next_f64()
+    }
+}
+
+/// A configuration drawn into `out`: each joint uniform over its `sampling_range` (its
+/// limits, or one turn / a stated span where a limit is open), joints in order.
+pub fn random_configuration(model: &Model, rng: &mut SplitMix64, out: &mut [f64]) {
+    for (o, j) in out.iter_mut().zip(model.joints()) {
+        let [lo, hi] = j.sampling_range();
+        *o = rng.uniform(lo, hi);
     }
 }

@@ -8,7 +8,7 @@
 //! disabled are tested in every sample; the verdicts are those of the full count.
 
 use super::robot::{DisabledPair, PairVerdict, RobotGeometry};
-use crate::algo::rng::SplitMix64;
+use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::model::Model;
 
 /// The default number of sampled configurations.
@@ -79,10 +79,7 @@ impl RobotGeometry {
         let mut open = tallies.len();
         for _ in 0..samples {
             // Every sample draws every joint, whether or not pairs remain open.
-            for (qi, joint) in q.iter_mut().zip(model.joints()) {
-                let [lo, hi] = joint.sampling_range();
-                *qi = lo + (hi - lo) * rng.next_f64();
-            }
+            random_configuration(model, &mut rng, &mut q);
             if open == 0 {
                 continue;
             }

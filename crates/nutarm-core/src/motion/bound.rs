@@ -181,7 +181,7 @@ mod tests {
     //! along seeded straight joint-space steps in 200 sub-steps, never travel more than
     //! s A / (1 − s R) for their shape.
     use super::MotionBound;
-    use crate::algo::rng::SplitMix64;
+    use crate::algo::rng::{random_configuration, SplitMix64};
     use crate::build::{nut_arm, NutArmParams};
     use crate::geometry::{nut_arm_geometry, NutArmRadii, RobotGeometry, Shape};
     use crate::lie::{norm, vec_sub, Se3, Vec3};
@@ -217,14 +217,9 @@ mod tests {
         let bound = MotionBound::new(&model, &geometry).unwrap();
         let mut rng = SplitMix64::new(5);
         let sample = |rng: &mut SplitMix64| -> Vec<f64> {
-            model
-                .joints()
-                .iter()
-                .map(|j| {
-                    let [lo, hi] = j.sampling_range();
-                    rng.uniform(lo, hi)
-                })
-                .collect()
+            let mut q = vec![0.0; model.dof()];
+            random_configuration(&model, rng, &mut q);
+            q
         };
         let (mut frames, mut rates) = (Vec::new(), Vec::new());
         let mut tightest: f64 = 0.0;

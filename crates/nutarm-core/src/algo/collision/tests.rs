@@ -7,7 +7,7 @@
 use super::{
     clearances_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions, Contact,
 };
-use crate::algo::rng::SplitMix64;
+use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
 use crate::geometry::{nut_arm_geometry, NutArmRadii};
 use crate::scene::parse_scene;
@@ -33,14 +33,8 @@ fn deepest_contact_is_the_first_listed_contact() {
     for text in SCENES {
         let scene = parse_scene(text, &()).unwrap();
         for _ in 0..1500 {
-            let q: Vec<f64> = model
-                .joints()
-                .iter()
-                .map(|j| {
-                    let [lo, hi] = j.sampling_range();
-                    rng.uniform(lo, hi)
-                })
-                .collect();
+            let mut q = vec![0.0; model.dof()];
+            random_configuration(&model, &mut rng, &mut q);
             let listed = contacts(&model, &geometry, &scene, &q, options, 0.0).unwrap();
             touching += usize::from(!listed.is_empty());
             several += usize::from(listed.len() > 1);
@@ -95,14 +89,8 @@ fn the_clearance_bound_never_exceeds_the_distance_and_is_mostly_tight() {
     for text in SCENES {
         let scene = parse_scene(text, &()).unwrap();
         for _ in 0..1500 {
-            let q: Vec<f64> = model
-                .joints()
-                .iter()
-                .map(|j| {
-                    let [lo, hi] = j.sampling_range();
-                    rng.uniform(lo, hi)
-                })
-                .collect();
+            let mut q = vec![0.0; model.dof()];
+            random_configuration(&model, &mut rng, &mut q);
             let exact = distance_unchecked(&model, &geometry, &scene, &q, options);
             let bound = least_clearance(&model, &geometry, &scene, &q, options);
             // GJK's refined distance is good to ~1e-12 m here.

@@ -20,11 +20,11 @@ use std::fmt;
 use rayon::prelude::*;
 
 use super::common::{check_target_pose, unit_vector};
-use crate::algo::rng::SplitMix64;
+use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::error::{check_finite, Error, Result};
 use crate::lie::{Se3, Vec3};
 use crate::model::Model;
-use starts::{default_start, random_start};
+use starts::default_start;
 use step::{attempt, canonical, same_solution, Attempt, Workspace};
 
 /// What the tool must reach.
@@ -297,7 +297,7 @@ pub fn solve(
     let mut restarts = 0;
     for k in 0..=opts.restarts {
         if k > 0 {
-            random_start(model, &mut rng, &mut start);
+            random_configuration(model, &mut rng, &mut start);
             restarts = k;
         }
         let a = canonical(

@@ -1,7 +1,5 @@
-//! Where attempts start: a deterministic first start, then seeded random ones inside
-//! the limits.
+//! Where the first attempt starts (later ones start at `rng::random_configuration`).
 
-use crate::algo::rng::SplitMix64;
 use crate::model::Model;
 
 /// The first attempt's start without a q0: each joint at 0 where its limits allow,
@@ -18,13 +16,5 @@ pub(super) fn default_start(model: &Model, out: &mut [f64]) {
         } else {
             0.0_f64.clamp(lo, hi)
         };
-    }
-}
-
-/// A starting point inside the limits, uniform over each joint's `sampling_range`.
-pub(super) fn random_start(model: &Model, rng: &mut SplitMix64, out: &mut [f64]) {
-    for (o, j) in out.iter_mut().zip(model.joints()) {
-        let [a, b] = j.sampling_range();
-        *o = a + (b - a) * rng.next_f64();
     }
 }
