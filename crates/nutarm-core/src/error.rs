@@ -155,8 +155,18 @@ pub enum Error {
 
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// Whether every value is finite. Without the early exit of `all`, the loop runs in
+/// vector registers: batches of a million inputs are scanned before every call.
+#[inline]
+pub(crate) fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
 /// Fails with `NonFinite` naming `what[i]` for the first non-finite entry.
 pub(crate) fn check_finite(what: &str, values: &[f64]) -> Result<()> {
+    if all_finite(values) {
+        return Ok(());
+    }
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => Err(Error::NonFinite {

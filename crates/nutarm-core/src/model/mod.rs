@@ -10,6 +10,7 @@ mod inertia;
 mod joint;
 mod limits;
 mod step;
+mod unit_twist;
 
 pub use frames::LinkFrame;
 pub(crate) use inertia::SpatialInertia;

@@ -5,6 +5,7 @@
 //! most axes are ±x, ±y or ±z of the joint frame (PoE, DH and nearly every URDF
 //! joint); then parent · placement · exp([S] q) touches only what moves.
 
+use super::unit_twist::UnitTwist;
 use super::{Joint, JointKind};
 use crate::lie::{Se3, Vec3};
 
@@ -74,6 +75,7 @@ pub(crate) struct Step {
     axis: Axis,
     unit: Vec3,
     kind: JointKind,
+    twist: UnitTwist,
 }
 
 impl Step {
@@ -83,7 +85,14 @@ impl Step {
             axis: Axis::of(joint.axis),
             unit: joint.axis,
             kind: joint.kind,
+            twist: UnitTwist::of(joint.unit_twist()),
         }
+    }
+
+    /// The joint's unit twist S in the child's frame, sorted for the dynamics.
+    #[inline(always)]
+    pub(crate) fn unit_twist(&self) -> &UnitTwist {
+        &self.twist
     }
 
     /// `parent · placement · exp([S] q)`: the pose of the link the joint moves.
@@ -113,12 +122,11 @@ impl Step {
 pub(crate) enum JointTransform {
     /// No rotation: the child's origin is at `p` in the parent's axes.
     Shift(Vec3),
-    /// Rotation Rot(e_k, θ) about the parent's coordinate axis k (sign folded into
-    /// `sin`), the child's origin at `p`; `i`, `j` are the other two axes, (k, i, j) cyclic.
+    /// Rotation Rot(e_k, θ) about the parent's coordinate axis `k` (0, 1, 2 for x, y,
+    /// z; the axis's sign folded into `sin`), the child's origin at `p`.
     Turn {
         p: Vec3,
-        i: usize,
-        j: usize,
+        k: u8,
         sin: f64,
         cos: f64,
     },
@@ -131,12 +139,7 @@ impl JointTransform {
     pub(crate) fn rotate(&self, v: Vec3) -> Vec3 {
         match *self {
             JointTransform::Shift(_) => v,
-            JointTransform::Turn { i, j, sin, cos, .. } => {
-                let mut out = v;
-                out[i] = cos * v[i] - sin * v[j];
-                out[j] = sin * v[i] + cos * v[j];
-                out
-            }
+            JointTransform::Turn { k, sin, cos, .. } => turn(k, sin, cos, v),
             JointTransform::General(t) => t.act_vector(v),
         }
     }
@@ -146,12 +149,7 @@ impl JointTransform {
     pub(crate) fn rotate_back(&self, v: Vec3) -> Vec3 {
         match *self {
             JointTransform::Shift(_) => v,
-            JointTransform::Turn { i, j, sin, cos, .. } => {
-                let mut out = v;
-                out[i] = cos * v[i] + sin * v[j];
-                out[j] = cos * v[j] - sin * v[i];
-                out
-            }
+            JointTransform::Turn { k, sin, cos, .. } => turn(k, -sin, cos, v),
             JointTransform::General(t) => {
                 let r = &t.rot;
                 [
@@ -200,10 +198,21 @@ impl Step {
         let (s, c) = q.sin_cos();
         JointTransform::Turn {
             p: [p[0] + d * a[0], p[1] + d * a[1], p[2] + d * a[2]],
-            i: (k + 1) % 3,
-            j: (k + 2) % 3,
+            k,
             sin: sign * s,
             cos: c,
         }
+    }
+}
+
+/// Rot(e_k, θ) v from sin θ and cos θ. One arm per axis, each with its indices fixed,
+/// keeps the vector in registers: writing `out[i]` at run-time indices sent it through
+/// memory and stalled the loads that followed.
+#[inline(always)]
+fn turn(k: u8, sin: f64, cos: f64, v: Vec3) -> Vec3 {
+    match k {
+        0 => [v[0], cos * v[1] - sin * v[2], sin * v[1] + cos * v[2]],
+        1 => [cos * v[0] + sin * v[2], v[1], cos * v[2] - sin * v[0]],
+        _ => [cos * v[0] - sin * v[1], sin * v[0] + cos * v[1], v[2]],
     }
 }

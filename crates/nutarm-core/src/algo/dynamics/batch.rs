@@ -8,7 +8,7 @@ use super::{
 };
 use crate::algo::batch::{prepare, run_rows, Rows};
 use crate::algo::out::{try_for_each_row, Out};
-use crate::error::{check_count, check_finite, Counted, Error, Result};
+use crate::error::{all_finite, check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
 
@@ -34,7 +34,10 @@ impl<'a> PerRow<'a> {
                 Counted::SharedOrPerRow { width },
             )?;
         }
-        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+        let first_bad = (!all_finite(values))
+            .then(|| values.iter().position(|v| !v.is_finite()))
+            .flatten();
+        if let Some(k) = first_bad {
             let name = if shared {
                 format!("{what}[{k}]")
             } else {

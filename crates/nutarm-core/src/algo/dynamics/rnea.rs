@@ -3,9 +3,7 @@
 //! Dynamics Algorithms*, §5.3; Lynch & Park §8.3). Gravity enters as an upward
 //! acceleration −g of the base, so that every link's wrench includes its weight.
 
-use super::spatial::{
-    cross_force, cross_motion, joint_to_child, joint_to_parent, twist_add, twist_scale, wrench_add,
-};
+use super::spatial::{cross_force, joint_to_child, joint_to_parent, twist_add, wrench_add};
 use crate::algo::scratch::with_scratch;
 use crate::lie::{Twist, Vec3, Wrench};
 use crate::model::{JointTransform, Model};
@@ -15,9 +13,21 @@ use crate::model::{JointTransform, Model};
 struct Link {
     /// parent_T_child.
     x: JointTransform,
-    /// The wrench the link's parent applies to it, in the link's frame.
+    /// The link's own wrench, I a + v ×* I v, in its frame: what its parent must apply
+    /// to it, before its children's share.
     f: Wrench,
 }
+
+/// Fills the scratch before the outward pass writes it. A constant, so the fill is
+/// stores of zeros rather than copies of a value built on the stack, whose unaligned
+/// reloads stalled every call.
+const BLANK: Link = Link {
+    x: JointTransform::Shift([0.0; 3]),
+    f: Wrench {
+        m: [0.0; 3],
+        f: [0.0; 3],
+    },
+};
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) into `out` (dof values): the efforts (N·m, N for
 /// prismatic joints) that give the motion (q, q̇, q̈) under gravity `g` (m/s², e.g.
@@ -30,30 +40,20 @@ pub(crate) fn rnea_unchecked(
     g: Vec3,
     out: &mut [f64],
 ) {
-    let n = model.dof();
-    let blank = Link {
-        x: JointTransform::Shift([0.0; 3]),
-        f: Wrench::default(),
-    };
-    with_scratch(n, blank, |links| {
+    with_scratch(model.dof(), BLANK, |links| {
         let mut v = Twist::default();
         let mut a = Twist {
             w: [0.0; 3],
             v: [-g[0], -g[1], -g[2]],
         };
-        let parts = model
-            .joints()
-            .iter()
-            .zip(model.steps())
-            .zip(model.link_inertias());
-        for (i, ((joint, step), inertia)) in parts.enumerate() {
+        let parts = model.steps().iter().zip(model.link_inertias());
+        for (i, (step, inertia)) in parts.enumerate() {
             let x = step.transform(q[i]);
-            let s = joint.unit_twist();
-            let sqd = twist_scale(qd[i], &s);
-            v = twist_add(&joint_to_child(&x, &v), &sqd);
+            let s = step.unit_twist();
+            v = s.add_scaled(&joint_to_child(&x, &v), qd[i]);
             a = twist_add(
-                &twist_add(&joint_to_child(&x, &a), &twist_scale(qdd[i], &s)),
-                &cross_motion(&v, &sqd),
+                &s.add_scaled(&joint_to_child(&x, &a), qdd[i]),
+                &s.crossed_by(&v, qd[i]),
             );
             let f = wrench_add(
                 &inertia.momentum(&a),
@@ -61,11 +61,15 @@ pub(crate) fn rnea_unchecked(
             );
             links[i] = Link { x, f };
         }
-        for i in (0..n).rev() {
-            out[i] = model.joints()[i].unit_twist().power(links[i].f);
+        // The wrench the child passes up is carried in registers, not added into the
+        // parent's record: the record's halves, stored and reloaded straight after,
+        // stalled the loads.
+        let mut up = Wrench::default();
+        for i in (0..links.len()).rev() {
+            let f = wrench_add(&links[i].f, &up);
+            out[i] = model.steps()[i].unit_twist().power(&f);
             if i > 0 {
-                let up = joint_to_parent(&links[i].x, &links[i].f);
-                links[i - 1].f = wrench_add(&links[i - 1].f, &up);
+                up = joint_to_parent(&links[i].x, &f);
             }
         }
     });
