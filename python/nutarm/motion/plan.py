@@ -121,7 +121,8 @@ def plan(
     Raises ``nutarm.PlanningError`` (``reason``: ``start_collision``,
     ``goal_collision``, ``limits`` or ``exhausted``) when there is none to give. Every
     edge is free continuously (conservative advancement on the chain's motion bound),
-    keeping ``resolution`` / 4 metres from contact.
+    keeping ``resolution`` metres from contact (less only next to a start or goal that is
+    itself closer).
     """
     path, iterations, nodes, bound = robot._plan_path(
         scene,

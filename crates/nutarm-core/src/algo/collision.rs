@@ -185,8 +185,10 @@ pub(crate) fn clearances_unchecked(
     to_self: &mut Vec<f64>,
 ) {
     let posed = pose(model, geometry, q);
-    let pair = |a: &Placed<'_>, b: &Placed<'_>| {
-        let bound = a.clearance_bound(b);
+    // `beat`: a pair whose value cannot go below it is not refined (see
+    // `Placed::clearance_bound`); a shape's clearance is the least of its pairs.
+    let pair = |a: &Placed<'_>, b: &Placed<'_>, beat: f64| {
+        let bound = a.clearance_bound(b, beat.max(near));
         if bound > near {
             bound
         } else {
@@ -199,12 +201,12 @@ pub(crate) fn clearances_unchecked(
         let shape = &posed.placed[i];
         let mut best = f64::INFINITY;
         for &k in scene.unbounded() {
-            best = best.min(pair(shape, &scene.placed(k)));
+            best = best.min(pair(shape, &scene.placed(k), best));
         }
         scene
             .broadphase()
             .within(&posed.bounds[i], &mut best, |k, best| {
-                *best = best.min(pair(shape, &scene.placed(k)));
+                *best = best.min(pair(shape, &scene.placed(k), *best));
             });
         to_scene[i] = best;
     }
@@ -214,7 +216,7 @@ pub(crate) fn clearances_unchecked(
             geometry
                 .self_pairs()
                 .iter()
-                .map(|&[i, j]| pair(&posed.placed[i], &posed.placed[j])),
+                .map(|&[i, j]| pair(&posed.placed[i], &posed.placed[j], f64::INFINITY)),
         );
     }
 }

@@ -8,12 +8,18 @@
 //! shape moves more than its clearance to the scene, nor the two shapes of a self pair
 //! more than theirs together, so it cannot reach contact. The edge is
 //! therefore free continuously, not only at its checks: a path that passes it passes
-//! a check at any finer resolution. Configurations closer than a quarter of
-//! `resolution` to contact count as blocked, which keeps the steps at least
-//! `resolution` / 8 long where the edge grazes an obstacle (a grid of checks would
-//! instead miss penetrations shallower than its spacing); on an edge whose free end is
-//! itself closer than that, the floor is half that end's clearance. Joint limits hold along
-//! every edge because the joint box is convex and both ends are checked inside it.
+//! a check at any finer resolution.
+//!
+//! Configurations whose bounds come within `resolution` of contact count as blocked,
+//! so the paths keep that clearance, a blocked step leaves its tree node that far off
+//! the obstacle, and the walk never needs an exact distance: the cheap bounds decide.
+//! A floor at the contact itself would leave nodes on the walls, and every later edge
+//! from them crawled along the wall in sub-millimetre steps (most of the planner's
+//! time went there). An edge whose free end is itself within `resolution` of contact
+//! (a start or goal placed near an obstacle) must still leave or reach it: there the
+//! floor drops to a quarter of `resolution` or half that end's clearance, whichever is
+//! less, with exact distances below it. Joint limits hold along every edge because the
+//! joint box is convex and both ends are checked inside it.
 
 use super::bound::MotionBound;
 use crate::algo::collision::{
@@ -32,11 +38,14 @@ pub struct EdgeChecker<'a> {
     options: CollisionOptions,
     pub(crate) bound: MotionBound,
     resolution: f64,
+    /// The noted ends within `resolution` of contact, with their distances.
+    close_ends: Vec<(Vec<f64>, f64)>,
 }
 
 impl<'a> EdgeChecker<'a> {
     /// `resolution`: the checks' length scale (m): edges keep a clearance of
-    /// `resolution` / 4 from contact (see the module).
+    /// `resolution` from contact, less only near an end that is itself closer (see
+    /// the module).
     pub fn new(
         model: &'a Model,
         geometry: &'a RobotGeometry,
@@ -59,6 +68,7 @@ impl<'a> EdgeChecker<'a> {
             scene,
             options,
             resolution,
+            close_ends: Vec::new(),
         })
     }
 
@@ -86,50 +96,46 @@ impl<'a> EdgeChecker<'a> {
         let mut frames = Vec::with_capacity(a.len() + 1);
         let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
         let pairs = self.geometry.self_pairs();
-        let distance =
-            |q: &[f64]| distance_unchecked(self.model, self.geometry, self.scene, q, self.options);
-        // s: the fraction of the edge walked.
+        // s: the fraction of the edge walked; pairs at most `exact` apart get their
+        // exact distance (none until an end near contact lowers the floor).
         let (mut s, mut last) = (0.0, 0.0);
-        let (mut floor, mut lowered, mut at_a) = (self.resolution / 4.0, false, f64::NAN);
+        let (mut floor, mut exact, mut lowered) = (self.resolution, f64::NEG_INFINITY, false);
         loop {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
-            // Bounds above the floor stand for the distances (a smaller clearance only
-            // shortens the step); at most the floor, the least is the distance.
             clearances_unchecked(
                 self.model,
                 self.geometry,
                 self.scene,
                 &q,
                 self.options,
-                floor,
+                exact,
                 &mut to_scene,
                 &mut to_self,
             );
-            let d = to_scene
-                .iter()
-                .chain(&to_self)
-                .fold(f64::INFINITY, |m, &x| m.min(x));
-            if s == 0.0 && d <= floor {
-                at_a = d;
-            }
+            let d = least(&to_scene, &to_self);
             if d <= floor && !lowered {
-                // A free end closer to contact than the floor (a start or goal placed
-                // near an obstacle) lowers it to half that end's clearance on this
-                // edge, so the edge can leave or reach it; asked only here, as it
-                // costs a query (two when a's distance was only bounded).
                 lowered = true;
-                let at_a = if at_a.is_nan() { distance(a) } else { at_a };
-                let ends = at_a.min(distance(b));
-                if ends > 0.0 {
-                    floor = floor.min(ends / 2.0);
+                let ends = self
+                    .close_ends
+                    .iter()
+                    .filter(|(e, _)| e == a || e == b)
+                    .fold(f64::INFINITY, |m, &(_, d)| m.min(d));
+                if ends.is_finite() {
+                    floor = (self.resolution / 4.0).min(ends / 2.0);
+                    exact = floor;
+                    continue; // this configuration again, with exact distances
                 }
             }
             if d <= floor {
                 return last;
             }
             last = s;
+            // b itself is checked too, so that it keeps the clearance of the rest.
+            if s >= 1.0 {
+                return 1.0;
+            }
             let delta = |i: usize| b[i] - a[i];
             self.bound.rates(
                 self.model,
@@ -156,10 +162,40 @@ impl<'a> EdgeChecker<'a> {
                 let ((ai, ri), (aj, rj)) = (rates[i], rates[j]);
                 advance = advance.min(within(m, ai + aj, ri.max(rj)));
             }
-            if s + advance >= 1.0 {
-                return 1.0;
-            }
-            s += advance;
+            s = (s + advance).min(1.0);
         }
     }
+
+    /// Notes a start or goal: where the walk's bounds put it within `resolution` of
+    /// contact, edges from or to it may come closer (see the module). The planner's
+    /// own nodes are placed beyond `resolution`, so these are the only such ends,
+    /// measured once here.
+    pub(crate) fn note_end(&mut self, q: &[f64]) {
+        let (mut to_scene, mut to_self) = (Vec::new(), Vec::new());
+        let (m, g, s, o) = (self.model, self.geometry, self.scene, self.options);
+        clearances_unchecked(
+            m,
+            g,
+            s,
+            q,
+            o,
+            f64::NEG_INFINITY,
+            &mut to_scene,
+            &mut to_self,
+        );
+        if least(&to_scene, &to_self) > self.resolution {
+            return;
+        }
+        let d = distance_unchecked(m, g, s, q, o);
+        if d > 0.0 {
+            self.close_ends.push((q.to_vec(), d));
+        }
+    }
+}
+
+fn least(to_scene: &[f64], to_self: &[f64]) -> f64 {
+    to_scene
+        .iter()
+        .chain(to_self)
+        .fold(f64::INFINITY, |m, &x| m.min(x))
 }

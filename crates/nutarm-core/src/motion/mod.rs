@@ -190,7 +190,7 @@ pub(crate) fn plan_to(
             expected: "a positive length in metres".into(),
         });
     }
-    let check = EdgeChecker::new(
+    let mut check = EdgeChecker::new(
         model,
         geometry,
         scene,
@@ -215,6 +215,8 @@ pub(crate) fn plan_to(
     } else {
         goal.to_vec()
     };
+    check.note_end(start);
+    check.note_end(&goal);
     let mut rng = SplitMix64::new(options.seed);
     let clock = Instant::now();
     let (path, iterations, nodes) = if check.edge_free(start, &goal) {

@@ -37,8 +37,14 @@ pub(crate) fn shortcut(
     rounds: usize,
     rng: &mut SplitMix64,
 ) -> Vec<Vec<f64>> {
+    // The waypoints that see each other go first, then, as OMPL's `reduceVertices`,
+    // random shortcuts until as many attempts in a row as the path has waypoints have
+    // failed: further tries mostly re-walk the same corners.
+    path = drop_redundant(check, path);
+    let patience = path.len();
+    let mut failed = 0;
     for _ in 0..rounds {
-        if path.len() < 3 {
+        if path.len() < 3 || failed >= patience {
             break;
         }
         let cum = lengths(check, &path);
@@ -52,7 +58,10 @@ pub(crate) fn shortcut(
         if i == j {
             continue; // on one straight segment already
         }
-        if check.edge_free(&a, &b) {
+        if !check.edge_free(&a, &b) {
+            failed += 1;
+        } else {
+            failed = 0;
             // path[..=i], a, b, path[j + 1..]: a and b lie on segments i and j.
             let mut next = path[..=i].to_vec();
             next.push(a);

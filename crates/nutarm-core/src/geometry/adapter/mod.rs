@@ -245,7 +245,11 @@ impl Placed<'_> {
     /// axes and the line between the centres (any axis's projection gap is at most
     /// the distance, and is the distance where a box face holds the closest point).
     /// Pairs with a half-space and no closed form get the exact distance.
-    pub(crate) fn clearance_bound(&self, other: &Placed<'_>) -> f64 {
+    ///
+    /// Where the capsules' bound is already at least `beat`, it is returned without
+    /// the finer ones: the caller keeps the least of several pairs, and this one
+    /// cannot be it (the finer bounds were most of an edge-walk step's cost).
+    pub(crate) fn clearance_bound(&self, other: &Placed<'_>, beat: f64) -> f64 {
         if let Some(d) = self.cylinder_above(other) {
             return d;
         }
@@ -253,28 +257,34 @@ impl Placed<'_> {
             return self.distance(other);
         }
         let capsules = self.lower_bound(other);
-        if self.extent([0.0, 0.0, 1.0]).is_none() || other.extent([0.0, 0.0, 1.0]).is_none() {
+        let supported = |p: &Placed<'_>| p.c.cuboid.is_some() || p.c.cylinder.is_some();
+        if capsules >= beat || !supported(self) || !supported(other) {
             return capsules;
         }
         let between = crate::lie::vec_sub(other.at.trans, self.at.trans);
+        // The gap of the projections on the unit axis n (both shapes have closed forms).
         let gap = |n: Vec3| {
-            let len = crate::lie::norm(n);
-            if len <= 1e-12 {
-                return f64::NEG_INFINITY;
-            }
-            let n = n.map(|x| x / len);
-            let (Some(ea), Some(eb)) = (self.extent(n), other.extent(n)) else {
-                return f64::NEG_INFINITY;
-            };
-            crate::lie::dot(n, between).abs() - ea - eb
+            let (ea, eb) = (self.extent(n), other.extent(n));
+            crate::lie::dot(n, between).abs()
+                - ea.unwrap_or(f64::INFINITY)
+                - eb.unwrap_or(f64::INFINITY)
         };
         let column = |p: &Placed<'_>, k: usize| [p.at.rot[0][k], p.at.rot[1][k], p.at.rot[2][k]];
-        let mut best = capsules.max(gap(between));
-        for p in [self, other] {
+        // The boxes' axes first (a face usually holds the closest point), and no more
+        // once the bound reaches `beat`.
+        let mut best = capsules;
+        for p in [other, self] {
             let axes = if p.c.cuboid.is_some() { 0..3 } else { 2..3 };
             for k in axes {
                 best = best.max(gap(column(p, k)));
+                if best >= beat {
+                    return best;
+                }
             }
+        }
+        let len = crate::lie::norm(between);
+        if len > 1e-12 {
+            best = best.max(gap(between.map(|x| x / len)));
         }
         best
     }
