@@ -18,9 +18,9 @@ struct Link {
     f: Wrench,
 }
 
-/// Fills the scratch before the outward pass writes it. A constant, so the fill is
-/// stores of zeros rather than copies of a value built on the stack, whose unaligned
-/// reloads stalled every call.
+/// Fills the scratch before the passes write it. A constant, so the fill is stores of
+/// zeros rather than copies of a value built on the stack, whose unaligned reloads
+/// stalled every call.
 const BLANK: Link = Link {
     x: JointTransform::Shift([0.0; 3]),
     f: Wrench {
@@ -40,26 +40,33 @@ pub(crate) fn rnea_unchecked(
     g: Vec3,
     out: &mut [f64],
 ) {
+    let steps = model.steps();
     with_scratch(model.dof(), BLANK, |links| {
+        // Every joint's transform first: `sin_cos` is a call into libm, and a call
+        // clobbers every vector register, so inside the outward pass it spilled and
+        // reloaded the carried twists around each revolute joint.
+        for ((link, step), &qi) in links.iter_mut().zip(steps).zip(q) {
+            link.x = step.transform(qi);
+        }
         let mut v = Twist::default();
         let mut a = Twist {
             w: [0.0; 3],
             v: [-g[0], -g[1], -g[2]],
         };
-        let parts = model.steps().iter().zip(model.link_inertias());
+        let parts = steps.iter().zip(model.link_inertias());
         for (i, (step, inertia)) in parts.enumerate() {
-            let x = step.transform(q[i]);
+            let x = &links[i].x;
             let s = step.unit_twist();
-            v = s.add_scaled(&joint_to_child(&x, &v), qd[i]);
+            v = s.add_scaled(&joint_to_child(x, &v), qd[i]);
             a = twist_add(
-                &s.add_scaled(&joint_to_child(&x, &a), qdd[i]),
+                &s.add_scaled(&joint_to_child(x, &a), qdd[i]),
                 &s.crossed_by(&v, qd[i]),
             );
             let f = wrench_add(
                 &inertia.momentum(&a),
                 &cross_force(&v, &inertia.momentum(&v)),
             );
-            links[i] = Link { x, f };
+            links[i].f = f;
         }
         // The wrench the child passes up is carried in registers, not added into the
         // parent's record: the record's halves, stored and reloaded straight after,
@@ -67,7 +74,7 @@ pub(crate) fn rnea_unchecked(
         let mut up = Wrench::default();
         for i in (0..links.len()).rev() {
             let f = wrench_add(&links[i].f, &up);
-            out[i] = model.steps()[i].unit_twist().power(&f);
+            out[i] = steps[i].unit_twist().power(&f);
             if i > 0 {
                 up = joint_to_parent(&links[i].x, &f);
             }
