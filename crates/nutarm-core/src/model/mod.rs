@@ -17,7 +17,7 @@ pub(crate) use inertia::SpatialInertia;
 pub use inertia::{Body, Inertia};
 pub use joint::{Joint, JointKind};
 pub use limits::MotionLimits;
-pub(crate) use step::{JointTransform, Offset, Step};
+pub(crate) use step::{turn, JointTransform, Offset, Step};
 
 use crate::error::{check_finite, Counted, Error, ModelError, Result};
 use crate::lie::{Se3, Vec3};

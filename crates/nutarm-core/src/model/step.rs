@@ -133,44 +133,6 @@ pub(crate) enum JointTransform {
     General(Se3),
 }
 
-impl JointTransform {
-    /// The rotation applied to a vector: R v.
-    #[inline(always)]
-    pub(crate) fn rotate(&self, v: Vec3) -> Vec3 {
-        match *self {
-            JointTransform::Shift(_) => v,
-            JointTransform::Turn { k, sin, cos, .. } => turn(k, sin, cos, v),
-            JointTransform::General(t) => t.act_vector(v),
-        }
-    }
-
-    /// The inverse rotation applied to a vector: Rᵀ v.
-    #[inline(always)]
-    pub(crate) fn rotate_back(&self, v: Vec3) -> Vec3 {
-        match *self {
-            JointTransform::Shift(_) => v,
-            JointTransform::Turn { k, sin, cos, .. } => turn(k, -sin, cos, v),
-            JointTransform::General(t) => {
-                let r = &t.rot;
-                [
-                    r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
-                    r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
-                    r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
-                ]
-            }
-        }
-    }
-
-    /// The child's origin in the parent's frame.
-    #[inline(always)]
-    pub(crate) fn origin(&self) -> Vec3 {
-        match self {
-            JointTransform::Shift(p) | JointTransform::Turn { p, .. } => *p,
-            JointTransform::General(t) => t.trans,
-        }
-    }
-}
-
 impl Step {
     /// parent_T_child = placement · exp([S] q), as `move_link` from the identity.
     #[inline(always)]
@@ -209,7 +171,7 @@ impl Step {
 /// keeps the vector in registers: writing `out[i]` at run-time indices sent it through
 /// memory and stalled the loads that followed.
 #[inline(always)]
-fn turn(k: u8, sin: f64, cos: f64, v: Vec3) -> Vec3 {
+pub(crate) fn turn(k: u8, sin: f64, cos: f64, v: Vec3) -> Vec3 {
     match k {
         0 => [v[0], cos * v[1] - sin * v[2], sin * v[1] + cos * v[2]],
         1 => [cos * v[0] + sin * v[2], v[1], cos * v[2] - sin * v[0]],

@@ -4,7 +4,7 @@
 //! = parent_T_child = placement · exp([S_i] q_i).
 
 use crate::lie::{cross, Se3, Twist, Wrench};
-use crate::model::JointTransform;
+use crate::model::{turn, JointTransform};
 
 pub(super) type Vec6 = [f64; 6];
 pub(super) type Mat6 = [[f64; 6]; 6];
@@ -67,23 +67,41 @@ pub(super) fn to_child(x: &Se3, t: &Twist) -> Twist {
 }
 
 /// `to_child` across a joint's factored transform: the same twist, with the products
-/// of the rotation that a coordinate-axis turn does not need left out.
+/// of the rotation that a shift or a coordinate-axis turn does not need left out. One
+/// match on the transform for the whole twist: the transform is read from the link's
+/// record, and a match per product branched on its kind again each time.
 #[inline(always)]
 pub(super) fn joint_to_child(x: &JointTransform, t: &Twist) -> Twist {
-    Twist {
-        w: x.rotate_back(t.w),
-        v: x.rotate_back(sub3(t.v, cross(x.origin(), t.w))),
+    match *x {
+        JointTransform::Shift(p) => Twist {
+            w: t.w,
+            v: sub3(t.v, cross(p, t.w)),
+        },
+        JointTransform::Turn { p, k, sin, cos } => Twist {
+            w: turn(k, -sin, cos, t.w),
+            v: turn(k, -sin, cos, sub3(t.v, cross(p, t.w))),
+        },
+        JointTransform::General(x) => to_child(&x, t),
     }
 }
 
 /// A wrench in the child's frame in the parent's: Ad*_{X⁻¹} f = (R m + p × R f, R f),
-/// as `Se3::act_wrench` across a joint's factored transform.
+/// `Se3::act_wrench` across a joint's factored transform.
 #[inline(always)]
 pub(super) fn joint_to_parent(x: &JointTransform, f: &Wrench) -> Wrench {
-    let rf = x.rotate(f.f);
-    Wrench {
-        m: add3(x.rotate(f.m), cross(x.origin(), rf)),
-        f: rf,
+    match *x {
+        JointTransform::Shift(p) => Wrench {
+            m: add3(f.m, cross(p, f.f)),
+            f: f.f,
+        },
+        JointTransform::Turn { p, k, sin, cos } => {
+            let rf = turn(k, sin, cos, f.f);
+            Wrench {
+                m: add3(turn(k, sin, cos, f.m), cross(p, rf)),
+                f: rf,
+            }
+        }
+        JointTransform::General(x) => x.act_wrench(*f),
     }
 }
 
