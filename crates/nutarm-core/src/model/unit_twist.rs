@@ -33,48 +33,49 @@ impl UnitTwist {
         }
     }
 
-    /// t + c S.
+    /// The link's velocity and acceleration from its parent's `v` and `a` (already in
+    /// the link's frame) across the joint moving at `qd`, `qdd`: v' = v + S q̇ and
+    /// a' = a + S q̈ + v' ×ₘ S q̇ (the velocity-product term). One match for both, as
+    /// a match per product branched on the joint's kind again each time.
     #[inline(always)]
-    pub(crate) fn add_scaled(&self, t: &Twist, c: f64) -> Twist {
+    pub(crate) fn motion(&self, v: &Twist, a: &Twist, qd: f64, qdd: f64) -> (Twist, Twist) {
         match *self {
-            UnitTwist::Spin { k, sign } => Twist {
-                w: add_entry(t.w, k, sign * c),
-                v: t.v,
-            },
-            UnitTwist::Slide { k, sign } => Twist {
-                w: t.w,
-                v: add_entry(t.v, k, sign * c),
-            },
-            UnitTwist::General(s) => Twist {
-                w: std::array::from_fn(|r| t.w[r] + c * s.w[r]),
-                v: std::array::from_fn(|r| t.v[r] + c * s.v[r]),
-            },
-        }
-    }
-
-    /// t ×ₘ (c S), the velocity-product acceleration of a joint moving at rate c inside
-    /// a link moving at t.
-    #[inline(always)]
-    pub(crate) fn crossed_by(&self, t: &Twist, c: f64) -> Twist {
-        match *self {
-            UnitTwist::Spin { k, sign } => Twist {
-                w: cross_axis(sign * c, t.w, k),
-                v: cross_axis(sign * c, t.v, k),
-            },
-            UnitTwist::Slide { k, sign } => Twist {
-                w: [0.0; 3],
-                v: cross_axis(sign * c, t.w, k),
-            },
+            UnitTwist::Spin { k, sign } => {
+                let c = sign * qd;
+                let w = add_entry(v.w, k, c);
+                let a = Twist {
+                    w: add(add_entry(a.w, k, sign * qdd), cross_axis(c, w, k)),
+                    v: add(a.v, cross_axis(c, v.v, k)),
+                };
+                (Twist { w, v: v.v }, a)
+            }
+            UnitTwist::Slide { k, sign } => {
+                let c = sign * qd;
+                let a = Twist {
+                    w: a.w,
+                    v: add(add_entry(a.v, k, sign * qdd), cross_axis(c, v.w, k)),
+                };
+                (
+                    Twist {
+                        w: v.w,
+                        v: add_entry(v.v, k, c),
+                    },
+                    a,
+                )
+            }
             UnitTwist::General(s) => {
-                let (w, v) = (
-                    [c * s.w[0], c * s.w[1], c * s.w[2]],
-                    [c * s.v[0], c * s.v[1], c * s.v[2]],
-                );
-                let (a, b) = (cross(t.w, v), cross(t.v, w));
-                Twist {
-                    w: cross(t.w, w),
-                    v: [a[0] + b[0], a[1] + b[1], a[2] + b[2]],
-                }
+                let scaled = |t: &Twist, c: f64| Twist {
+                    w: std::array::from_fn(|r| t.w[r] + c * s.w[r]),
+                    v: std::array::from_fn(|r| t.v[r] + c * s.v[r]),
+                };
+                let v = scaled(v, qd);
+                let (sw, sv) = (s.w.map(|x| qd * x), s.v.map(|x| qd * x));
+                let a = scaled(a, qdd);
+                let a = Twist {
+                    w: add(a.w, cross(v.w, sw)),
+                    v: add(a.v, add(cross(v.w, sv), cross(v.v, sw))),
+                };
+                (v, a)
             }
         }
     }
@@ -93,6 +94,11 @@ impl UnitTwist {
 // The helpers below take k apart in one arm per axis, so that every index is fixed:
 // indexing by k at run time sent the vector through memory, and the reload that
 // followed the store stalled (as in `JointTransform::rotate`).
+
+#[inline(always)]
+fn add(a: Vec3, b: Vec3) -> Vec3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
 
 /// x + c e_k.
 #[inline(always)]
@@ -161,27 +167,34 @@ mod tests {
             };
             assert_eq!(is, kind, "S = {s:?}");
             for _ in 0..50 {
-                let t = Twist {
-                    w: draw(),
-                    v: draw(),
-                };
+                let (v, a) = (
+                    Twist {
+                        w: draw(),
+                        v: draw(),
+                    },
+                    Twist {
+                        w: draw(),
+                        v: draw(),
+                    },
+                );
                 let f = Wrench {
                     m: draw(),
                     f: draw(),
                 };
-                let c = draw()[0];
-                let cs = Twist {
-                    w: s.w.map(|x| c * x),
-                    v: s.v.map(|x| c * x),
-                };
-                let sum = sorted.add_scaled(&t, c);
-                let (a, b) = (cross(t.w, cs.v), cross(t.v, cs.w));
-                let crossed = sorted.crossed_by(&t, c);
+                let (qd, qdd) = (draw()[0], draw()[0]);
+                let scaled = |c: f64| (s.w.map(|x| c * x), s.v.map(|x| c * x));
+                let ((dw, dv), (ddw, ddv)) = (scaled(qd), scaled(qdd));
+                let vw: [f64; 3] = std::array::from_fn(|r| v.w[r] + dw[r]);
+                let vv: [f64; 3] = std::array::from_fn(|r| v.v[r] + dv[r]);
+                let (cw, cv1, cv2) = (cross(vw, dw), cross(vw, dv), cross(vv, dw));
+                let aw: [f64; 3] = std::array::from_fn(|r| a.w[r] + ddw[r] + cw[r]);
+                let av: [f64; 3] = std::array::from_fn(|r| a.v[r] + ddv[r] + cv1[r] + cv2[r]);
+                let (v1, a1) = sorted.motion(&v, &a, qd, qdd);
                 for r in 0..3 {
-                    assert!((sum.w[r] - (t.w[r] + cs.w[r])).abs() <= 1e-15);
-                    assert!((sum.v[r] - (t.v[r] + cs.v[r])).abs() <= 1e-15);
-                    assert!((crossed.w[r] - cross(t.w, cs.w)[r]).abs() <= 1e-14);
-                    assert!((crossed.v[r] - (a[r] + b[r])).abs() <= 1e-14);
+                    assert!((v1.w[r] - vw[r]).abs() <= 1e-15);
+                    assert!((v1.v[r] - vv[r]).abs() <= 1e-15);
+                    assert!((a1.w[r] - aw[r]).abs() <= 1e-13);
+                    assert!((a1.v[r] - av[r]).abs() <= 1e-13);
                 }
                 assert!((sorted.power(&f) - s.power(f)).abs() <= 1e-14);
             }

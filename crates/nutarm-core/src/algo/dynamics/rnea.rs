@@ -3,7 +3,7 @@
 //! Dynamics Algorithms*, §5.3; Lynch & Park §8.3). Gravity enters as an upward
 //! acceleration −g of the base, so that every link's wrench includes its weight.
 
-use super::spatial::{cross_force, joint_to_child, joint_to_parent, twist_add, wrench_add};
+use super::spatial::{cross_force, joint_to_child, joint_to_parent, wrench_add};
 use crate::algo::scratch::with_scratch;
 use crate::lie::{Twist, Vec3, Wrench};
 use crate::model::{JointTransform, Model};
@@ -56,11 +56,11 @@ pub(crate) fn rnea_unchecked(
         let parts = steps.iter().zip(model.link_inertias());
         for (i, (step, inertia)) in parts.enumerate() {
             let x = &links[i].x;
-            let s = step.unit_twist();
-            v = s.add_scaled(&joint_to_child(x, &v), qd[i]);
-            a = twist_add(
-                &s.add_scaled(&joint_to_child(x, &a), qdd[i]),
-                &s.crossed_by(&v, qd[i]),
+            (v, a) = step.unit_twist().motion(
+                &joint_to_child(x, &v),
+                &joint_to_child(x, &a),
+                qd[i],
+                qdd[i],
             );
             let f = wrench_add(
                 &inertia.momentum(&a),
