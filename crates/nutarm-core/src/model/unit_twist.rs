@@ -93,7 +93,7 @@ impl UnitTwist {
 
 // The helpers below take k apart in one arm per axis, so that every index is fixed:
 // indexing by k at run time sent the vector through memory, and the reload that
-// followed the store stalled (as in `JointTransform::rotate`).
+// followed the store stalled (as in `model::step::turn`).
 
 #[inline(always)]
 fn add(a: Vec3, b: Vec3) -> Vec3 {
