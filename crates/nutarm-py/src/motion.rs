@@ -45,7 +45,7 @@ pub(crate) fn plan_options(
 impl Robot {
     /// The raw planner: (path (K, dof), iterations, tree nodes, motion-bound weights).
     /// `Robot.plan` (in nutarm.motion) wraps it into a `Plan`.
-    #[pyo3(signature = (scene, start, goal, seed = 0, resolution = 0.002, step = 1.0,
+    #[pyo3(signature = (scene, start, goal, seed = 0, resolution = 0.002, step = 1.5,
         max_iterations = 20000, max_time = 10.0, shortcut_rounds = 100,
         self_collision = true, check_base = false))]
     #[allow(clippy::too_many_arguments)]

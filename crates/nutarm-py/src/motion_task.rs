@@ -27,7 +27,7 @@ type RawTaskPlan<'py> = (
 #[pymethods]
 impl Robot {
     /// The raw task planner; `Robot.plan_task` (in nutarm.motion) wraps it into a `Plan`.
-    #[pyo3(signature = (scene, nut, start, seed = 0, resolution = 0.002, step = 1.0,
+    #[pyo3(signature = (scene, nut, start, seed = 0, resolution = 0.002, step = 1.5,
         max_iterations = 20000, max_time = 10.0, shortcut_rounds = 100,
         self_collision = true, check_base = false, gravity = None, task_resolution = 1e-3))]
     #[allow(clippy::too_many_arguments)]

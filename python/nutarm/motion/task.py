@@ -24,7 +24,7 @@ def plan_task(
     seed: int = 0,
     resolution: float = 0.002,
     rate: float = 100.0,
-    step: float = 1.0,
+    step: float = 1.5,
     max_iterations: int = 20_000,
     max_time: float = 10.0,
     self_collision: bool = True,

@@ -32,16 +32,18 @@ use std::time::Instant;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanOptions {
     pub seed: u64,
-    /// The edge checks' length scale (m): edges keep `resolution` / 4 from contact.
+    /// The edge checks' length scale (m): edges keep `resolution` from contact, less
+    /// only next to a start or goal that is itself closer (see `EdgeChecker`).
     pub resolution: f64,
     /// The longest tree edge, in metres of the motion bound. Long steps pay because a
-    /// blocked step keeps its free part (under_shelf from home: 12 of 12 goals within
-    /// 1 s at 1 m, none at 0.25 m; the other shipped scenes unchanged).
+    /// blocked step keeps its free part (under_shelf from home, 20 goals: median
+    /// 20 ms at 0.5 m, 11 ms at 1 m, 9 ms at 1.5 m, 9.5 ms at 2 m; the other shipped
+    /// scenes within 10 % of each other).
     pub step: f64,
     pub max_iterations: usize,
     /// Seconds; the search gives up after this even with iterations left.
     pub max_time: f64,
-    /// Shortcut attempts on the found path.
+    /// The most shortcut attempts on the found path (fewer when they keep failing).
     pub shortcut_rounds: usize,
     pub collision: CollisionOptions,
 }
@@ -51,7 +53,7 @@ impl Default for PlanOptions {
         PlanOptions {
             seed: 0,
             resolution: 0.002,
-            step: 1.0,
+            step: 1.5,
             max_iterations: 20_000,
             max_time: 10.0,
             shortcut_rounds: 100,

@@ -128,6 +128,7 @@ impl Collider {
             c: self,
             at: *at,
             pose: OnceCell::new(),
+            outer: OnceCell::new(),
         }
     }
 
@@ -147,15 +148,18 @@ pub(crate) struct Anchored {
     collider: Collider,
     at: Se3,
     pose: Pose,
+    outer: Capsule,
 }
 
 impl Anchored {
     pub(crate) fn new(collider: Collider, at: &Se3) -> Anchored {
         let pose = collider.parry_pose(at);
+        let outer = collider.outer.moved(at);
         Anchored {
             collider,
             at: *at,
             pose,
+            outer,
         }
     }
 
@@ -164,6 +168,7 @@ impl Anchored {
             c: &self.collider,
             at: self.at,
             pose: OnceCell::from(self.pose),
+            outer: OnceCell::from(self.outer),
         }
     }
 
@@ -182,6 +187,9 @@ pub(crate) struct Placed<'a> {
     c: &'a Collider,
     at: Se3,
     pose: OnceCell<Pose>,
+    /// The outer capsule at `at`, made once: a robot shape meets every nearby
+    /// obstacle at the same pose.
+    outer: OnceCell<Capsule>,
 }
 
 /// The signed distance between two placed shapes and their witness points (base
@@ -218,10 +226,11 @@ impl Placed<'_> {
         if self.c.half_space || other.c.half_space {
             return f64::NEG_INFINITY;
         }
-        self.c
-            .outer
-            .moved(&self.at)
-            .gap(&other.c.outer.moved(&other.at))
+        self.outer().gap(other.outer())
+    }
+
+    fn outer(&self) -> &Capsule {
+        self.outer.get_or_init(|| self.c.outer.moved(&self.at))
     }
 
     /// The half width of the shape along the unit vector `n` about its centre (the
@@ -271,12 +280,20 @@ impl Placed<'_> {
         };
         let column = |p: &Placed<'_>, k: usize| [p.at.rot[0][k], p.at.rot[1][k], p.at.rot[2][k]];
         // The boxes' axes first (a face usually holds the closest point), and no more
-        // once the bound reaches `beat`.
+        // once the bound reaches `beat`. Along its own axis k a shape's half width is
+        // its half extent there (a box) or half length (a cylinder's axis).
         let mut best = capsules;
-        for p in [other, self] {
+        for (p, q) in [(other, self), (self, other)] {
             let axes = if p.c.cuboid.is_some() { 0..3 } else { 2..3 };
             for k in axes {
-                best = best.max(gap(column(p, k)));
+                let own = match (p.c.cuboid, p.c.cylinder) {
+                    (Some(h), _) => h[k],
+                    (None, Some((h, _))) => h,
+                    (None, None) => f64::INFINITY,
+                };
+                let n = column(p, k);
+                let other_half = q.extent(n).unwrap_or(f64::INFINITY);
+                best = best.max(crate::lie::dot(n, between).abs() - own - other_half);
                 if best >= beat {
                     return best;
                 }
