@@ -173,10 +173,59 @@ def test_start_failures_are_typed():
         robot.plan_task(scene, "bolt99", start=np.zeros(4))
 
 
-def test_jerk_limits_are_refused_for_task_plans(planned):
-    *_, plan, _ = planned
-    with pytest.raises(nutarm.NutarmError, match="free motions"):
-        plan.timed(jerk=10.0)
+def test_jerk_limited_task_motion_within_every_limit_and_on_the_bolt(planned):
+    """Velocities and accelerations at every sample, jerk by finite differences of q̈
+    (continuous and piecewise linear under ruckig, so a difference quotient is an
+    average jerk), the tool on the bolt's line during the approach and retract
+    (forward kinematics), the dwell held, and at rest at both ends."""
+    robot, _, nut, plan, topp = planned
+    jerk = np.array([20.0, 20.0, 10.0, 40.0])
+    tr = plan.timed(rate=1000.0, jerk=jerk)
+    assert np.all(np.abs(tr.qd) <= robot.velocity_limits * (1 + REL))
+    assert np.all(np.abs(tr.qdd) <= robot.acceleration_limits * (1 + REL))
+    quotient = np.abs(np.diff(tr.qdd, axis=0)) / np.diff(tr.t)[:, None]
+    assert np.all(quotient[:-1] <= jerk * (1 + 1e-3))
+    np.testing.assert_array_equal(tr.qd[0], 0.0)
+    np.testing.assert_array_equal(tr.qd[-1], 0.0)
+    np.testing.assert_allclose(tr.q[0], plan.path[0], atol=1e-12)
+    np.testing.assert_allclose(tr.q[-1], plan.path[-1], atol=1e-12)
+    phases = {n: (a, b) for n, a, b in tr.phases}
+    assert list(phases) == ["free", "approach", "dwell", "retract"]
+    assert phases["dwell"][1] - phases["dwell"][0] == pytest.approx(0.5)
+    for name in ("approach", "retract"):
+        a, b = phases[name]
+        inside = (tr.t >= a) & (tr.t <= b)
+        off, _ = line_offset(robot, nut, tr.q[inside])
+        assert inside.sum() > 10 and off.max() < 1e-7
+    dwell = (tr.t > phases["dwell"][0]) & (tr.t < phases["dwell"][1])
+    np.testing.assert_allclose(tr.q[dwell], plan.task.q[None].repeat(dwell.sum(), 0), atol=1e-12)
+    # The dwell's efforts hold the arm against the nut's wrench (as without jerk limits).
+    np.testing.assert_allclose(tr.efforts[dwell], plan.holding()[None].repeat(dwell.sum(), 0))
+    # Time-optimal without jerk limits is never slower.
+    assert tr.duration >= topp.duration
+
+
+def test_path_limits_keep_each_joint_within_its_own():
+    """The spline's derivative bounds against dense sampling, and the joint motion of
+    a bang-bang s(t) at the derived limits against the joint limits."""
+    from toppra.interpolator import SplineInterpolator
+
+    from nutarm.motion.jerk import _derivative_bounds, path_limits
+
+    rng = np.random.default_rng(4)
+    s = np.cumsum(rng.uniform(0.01, 0.05, 12))
+    spline = SplineInterpolator(s, rng.normal(size=(12, 4)))
+    dense = np.union1d(np.linspace(s[0], s[-1], 200_001), s)  # knots included
+    bounds = _derivative_bounds(spline.cspl)
+    for k, bound in enumerate(bounds, start=1):
+        seen = np.abs(spline.cspl(dense, k)).max(axis=0)
+        assert np.all(seen <= bound * (1 + 1e-12)) and np.all(seen >= bound * (1 - 1e-6))
+    v, acc, jerk = np.full(4, 1.0), np.full(4, 2.0), np.full(4, 10.0)
+    sd, sdd, sddd = path_limits(spline, v, acc, jerk)
+    d1, d2, d3 = (np.abs(spline.cspl(dense, k)) for k in (1, 2, 3))
+    assert np.all(d1 * sd <= v * (1 + 1e-12))
+    assert np.all(d1 * sdd + d2 * sd**2 <= acc * (1 + 1e-12))
+    assert np.all(d1 * sddd + 3 * d2 * sd * sdd + d3 * sd**3 <= jerk * (1 + 1e-12))
 
 
 def test_cli_plan_nut_writes_csv_json_html_and_gif(tmp_path, capsys):

@@ -51,7 +51,7 @@ class Plan:
     def timed(self, rate: float | None = None, *, jerk: ArrayLike | None = None) -> Trajectory:
         """The time-optimal trajectory along the path sampled at ``rate`` Hz (default:
         the plan's); with ``jerk`` limits (per joint, rad/s³ or m/s³), jerk-limited by
-        ruckig (free motions only: ruckig's edges are straight)."""
+        ruckig instead (see ``nutarm.motion.jerk``)."""
         rate = float(rate or self.rate)
         j = None if jerk is None else np.broadcast_to(np.asarray(jerk, float), self.path.shape[1:])
         key = (rate, None if j is None else tuple(j))
@@ -59,10 +59,28 @@ class Plan:
             if self.task is None:
                 self._timed[key] = time_path(self.robot, self.path, rate=rate, jerk=j)
             elif j is not None:
-                raise NutarmError("jerk-limited timing is for free motions (robot.plan) only")
+                self._timed[key] = self._jerk_limited(rate, j)
             else:
                 self._timed[key] = assemble(self.robot, self._pieces(), rate, self.path[0])
         return self._timed[key]
+
+    def _jerk_limited(self, rate: float, jerk: np.ndarray) -> Trajectory:
+        from nutarm.motion import jerk as ruckig_timing
+        from nutarm.motion.curve import line_path
+
+        if not np.isfinite(rate) or rate <= 0:
+            raise NutarmError(f"rate = {rate}: give a positive sampling rate in Hz")
+        lim = ruckig_timing.limits(self.robot, jerk)
+        profiles = []
+        for seg in self.segments:
+            part = self.path[seg.start : seg.stop + 1]
+            if seg.name == "free":
+                profiles += ruckig_timing.edges(part, lim)
+            elif seg.name == "dwell":
+                profiles.append(ruckig_timing.dwell(part[0], self.dwell, self.wrench))
+            elif len(part) > 1:  # a nut without standoff has no approach to time
+                profiles.append(ruckig_timing.along(line_path(self.robot, part), lim, seg.name))
+        return ruckig_timing.sample(self.robot, profiles, rate, self.path[-1])
 
     def holding(self) -> np.ndarray | None:
         """The efforts that hold the seated posture while tightening (gravity and the
