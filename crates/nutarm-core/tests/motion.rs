@@ -6,7 +6,7 @@
 mod common;
 
 use common::{nut_arm, DEG};
-use nutarm_core::algo::collision::{collides, CollisionOptions};
+use nutarm_core::algo::collision::{collides, distance, CollisionOptions};
 use nutarm_core::algo::fk_frames;
 use nutarm_core::build::NutArmParams;
 use nutarm_core::geometry::{nut_arm_geometry, LinkShape, NutArmRadii, RobotGeometry, Shape};
@@ -174,6 +174,15 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
                     assert_eq!(p.path[0], start);
                     assert_eq!(p.path.last().unwrap(), &goal);
                     recheck(&m, &g, &scene, &p.path, options.resolution / 10.0);
+                    // Every waypoint but the ends keeps the checks' clearance: the walk
+                    // counts a configuration within `resolution` as blocked.
+                    for q in &p.path[1..p.path.len() - 1] {
+                        let d = distance(&m, &g, &scene, q, options.collision).unwrap();
+                        assert!(
+                            d > options.resolution,
+                            "{name}: a waypoint {d} m from contact"
+                        );
+                    }
                     made += 1;
                 }
                 Err(Error::Plan(PlanFailure::Exhausted { .. })) => {}
