@@ -111,7 +111,7 @@ impl MotionBound {
     }
 
     /// How fast each robot shape can move along the edge a → b from `q` (a point of
-    /// it): `rates[k] = (A, R)` such that no point of shape k moves more than
+    /// it, its link frames `frames`): `rates[k] = (A, R)` such that no point of shape k moves more than
     /// s A / (1 − s R) over the fraction s of δ = b − a from `q`; the bound taken at
     /// `q`, per shape, instead of over the whole joint box, so steps are longer where
     /// the arm is folded, the slider retracted, or the pair near contact sits low on
@@ -128,12 +128,10 @@ impl MotionBound {
         &self,
         model: &Model,
         geometry: &RobotGeometry,
-        q: &[f64],
+        frames: &[Se3],
         delta: impl Fn(usize) -> f64,
-        frames: &mut Vec<Se3>,
         rates: &mut Vec<(f64, f64)>,
     ) {
-        RobotGeometry::link_frames(model, q, frames);
         rates.clear();
         for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
             let centre = frames[shape.link].act_point(shape.placement.trans);
@@ -226,7 +224,8 @@ mod tests {
         for _ in 0..100 {
             let (q, b) = (sample(&mut rng), sample(&mut rng));
             let delta = |i: usize| b[i] - q[i];
-            bound.rates(&model, &geometry, &q, delta, &mut frames, &mut rates);
+            RobotGeometry::link_frames(&model, &q, &mut frames);
+            bound.rates(&model, &geometry, &frames, delta, &mut rates);
             for s in [0.01, 0.05, 0.2] {
                 let n = 200;
                 let at = |t: f64| -> Vec<f64> { (0..4).map(|i| q[i] + t * s * delta(i)).collect() };

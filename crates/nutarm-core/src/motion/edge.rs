@@ -10,6 +10,11 @@
 //! therefore free continuously, not only at its checks: a path that passes it passes
 //! a check at any finer resolution.
 //!
+//! A bound taken at one step stays a bound at the next, less how far its shapes can
+//! have moved (the motion bound over the step), so the walk asks a pair again only
+//! once its bound has lost half its margin or nears the floor (`Stale`): along an
+//! edge past one obstacle, only the shapes near it are asked at every step.
+//!
 //! Configurations whose bounds come within `resolution` of contact count as blocked,
 //! so the paths keep that clearance, a blocked step leaves its tree node that far off
 //! the obstacle, and the walk never needs an exact distance: the cheap bounds decide.
@@ -23,7 +28,7 @@
 
 use super::bound::MotionBound;
 use crate::algo::collision::{
-    clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions,
+    clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
 };
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
@@ -96,6 +101,7 @@ impl<'a> EdgeChecker<'a> {
         let mut frames = Vec::with_capacity(a.len() + 1);
         let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
         let pairs = self.geometry.self_pairs();
+        let mut stale = Stale::new(self.geometry.shapes().len(), pairs.len());
         // s: the fraction of the edge walked; pairs at most `exact` apart get their
         // exact distance (none until an end near contact lowers the floor).
         let (mut s, mut last) = (0.0, 0.0);
@@ -104,6 +110,7 @@ impl<'a> EdgeChecker<'a> {
             for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
                 *qi = x + s * (y - x);
             }
+            let refresh = stale.due(floor, &mut to_scene, &mut to_self);
             clearances_unchecked(
                 self.model,
                 self.geometry,
@@ -111,9 +118,12 @@ impl<'a> EdgeChecker<'a> {
                 &q,
                 self.options,
                 exact,
+                refresh,
+                &mut frames,
                 &mut to_scene,
                 &mut to_self,
             );
+            stale.refreshed(&to_scene, &to_self);
             let d = least(&to_scene, &to_self);
             if d <= floor && !lowered {
                 lowered = true;
@@ -125,6 +135,7 @@ impl<'a> EdgeChecker<'a> {
                 if ends.is_finite() {
                     floor = (self.resolution / 4.0).min(ends / 2.0);
                     exact = floor;
+                    stale = Stale::new(to_scene.len(), to_self.len());
                     continue; // this configuration again, with exact distances
                 }
             }
@@ -137,14 +148,8 @@ impl<'a> EdgeChecker<'a> {
                 return 1.0;
             }
             let delta = |i: usize| b[i] - a[i];
-            self.bound.rates(
-                self.model,
-                self.geometry,
-                &q,
-                delta,
-                &mut frames,
-                &mut rates,
-            );
+            let (m, g) = (self.model, self.geometry);
+            self.bound.rates(m, g, &frames, delta, &mut rates);
             // The fraction s over which a shape with rate (A, R) moves at most m:
             // s A / (1 − s R) ≤ m.
             let within = |m: f64, a: f64, r: f64| {
@@ -162,6 +167,8 @@ impl<'a> EdgeChecker<'a> {
                 let ((ai, ri), (aj, rj)) = (rates[i], rates[j]);
                 advance = advance.min(within(m, ai + aj, ri.max(rj)));
             }
+            let advance = advance.min(1.0 - s);
+            stale.moved(advance, &rates, pairs);
             s = (s + advance).min(1.0);
         }
     }
@@ -180,6 +187,8 @@ impl<'a> EdgeChecker<'a> {
             q,
             o,
             f64::NEG_INFINITY,
+            Refresh::ALL,
+            &mut Vec::new(),
             &mut to_scene,
             &mut to_self,
         );
@@ -189,6 +198,93 @@ impl<'a> EdgeChecker<'a> {
         let d = distance_unchecked(m, g, s, q, o);
         if d > 0.0 {
             self.close_ends.push((q.to_vec(), d));
+        }
+    }
+}
+
+/// The clearances an edge walk can carry from one configuration to the next without
+/// asking again: a clearance bound taken earlier, less how far the shapes can have
+/// moved since (each step's motion bound, `MotionBound::rates`), is still a bound.
+/// A bound is taken again once it has lost half its margin or comes near the floor,
+/// so the shapes far from everything are asked only now and then; most steps of a
+/// walk past one obstacle ask only the shapes near it.
+struct Stale {
+    /// (bound when taken, motion since) per robot shape and per self pair.
+    scene: Vec<(f64, f64)>,
+    pairs: Vec<(f64, f64)>,
+    refresh_scene: Vec<bool>,
+    refresh_pairs: Vec<bool>,
+}
+
+impl Stale {
+    /// Nothing taken yet: everything is due.
+    fn new(shapes: usize, pairs: usize) -> Stale {
+        Stale {
+            scene: vec![(f64::NEG_INFINITY, 0.0); shapes],
+            pairs: vec![(f64::NEG_INFINITY, 0.0); pairs],
+            refresh_scene: Vec::new(),
+            refresh_pairs: Vec::new(),
+        }
+    }
+
+    /// Which bounds to take again; the others are written, lowered by their motion.
+    fn due(&mut self, floor: f64, to_scene: &mut [f64], to_self: &mut [f64]) -> Refresh<'_> {
+        let first = to_scene.is_empty();
+        let mark = |kept: &[(f64, f64)], out: &mut [f64], due: &mut Vec<bool>| {
+            due.clear();
+            for (k, &(taken, moved)) in kept.iter().enumerate() {
+                // An unbounded clearance (nothing there to meet) stays unbounded.
+                let now = if taken.is_infinite() {
+                    taken
+                } else {
+                    taken - moved
+                };
+                let again = first || now <= 2.0 * floor || now <= taken / 2.0;
+                if !again {
+                    out[k] = now;
+                }
+                due.push(again);
+            }
+        };
+        mark(&self.scene, to_scene, &mut self.refresh_scene);
+        mark(&self.pairs, to_self, &mut self.refresh_pairs);
+        if first {
+            return Refresh::ALL;
+        }
+        Refresh {
+            shapes: &self.refresh_scene,
+            pairs: &self.refresh_pairs,
+        }
+    }
+
+    /// Records the bounds just taken.
+    fn refreshed(&mut self, to_scene: &[f64], to_self: &[f64]) {
+        let keep = |kept: &mut Vec<(f64, f64)>, due: &[bool], now: &[f64]| {
+            kept.resize(now.len(), (f64::NEG_INFINITY, 0.0));
+            for (k, &x) in now.iter().enumerate() {
+                if due.get(k).copied().unwrap_or(true) {
+                    kept[k] = (x, 0.0);
+                }
+            }
+        };
+        keep(&mut self.scene, &self.refresh_scene, to_scene);
+        keep(&mut self.pairs, &self.refresh_pairs, to_self);
+    }
+
+    /// Adds a step of `advance` (a fraction of the edge) to each bound's motion.
+    fn moved(&mut self, advance: f64, rates: &[(f64, f64)], pairs: &[[usize; 2]]) {
+        let far = |&(a, r): &(f64, f64)| {
+            if advance * r < 1.0 {
+                advance * a / (1.0 - advance * r)
+            } else {
+                f64::INFINITY
+            }
+        };
+        for (kept, rate) in self.scene.iter_mut().zip(rates) {
+            kept.1 += far(rate);
+        }
+        for (kept, &[i, j]) in self.pairs.iter_mut().zip(pairs) {
+            kept.1 += far(&rates[i]) + far(&rates[j]);
         }
     }
 }

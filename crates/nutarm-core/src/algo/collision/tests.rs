@@ -6,6 +6,7 @@
 
 use super::{
     clearances_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions, Contact,
+    Refresh,
 };
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
@@ -69,6 +70,8 @@ fn least_clearance(
         q,
         options,
         near,
+        Refresh::ALL,
+        &mut Vec::new(),
         &mut to_scene,
         &mut to_self,
     );
