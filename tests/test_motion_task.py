@@ -71,6 +71,23 @@ def test_segments_cover_the_path_in_order(planned):
     assert np.all(np.diff(along) < 0)  # straight in along the bolt
 
 
+def check_phases(robot, nut, plan, tr) -> np.ndarray:
+    """The segments in time order, the dwell's length, the tool on the bolt's line during
+    the approach and retract (forward kinematics), the posture held during the dwell;
+    gives the dwell's samples (a mask)."""
+    phases = {n: (a, b) for n, a, b in tr.phases}
+    assert list(phases) == ["free", "approach", "dwell", "retract"]
+    assert phases["dwell"][1] - phases["dwell"][0] == pytest.approx(0.5)
+    for name in ("approach", "retract"):
+        a, b = phases[name]
+        inside = (tr.t >= a) & (tr.t <= b)
+        off, _ = line_offset(robot, nut, tr.q[inside])
+        assert inside.sum() > 10 and off.max() < 1e-7  # measured ≤ 1e-9 m
+    dwell = (tr.t > phases["dwell"][0]) & (tr.t < phases["dwell"][1])
+    np.testing.assert_allclose(tr.q[dwell], plan.task.q[None].repeat(dwell.sum(), 0), atol=1e-12)
+    return dwell
+
+
 def test_trajectory_within_limits_at_every_sample_at_rest_and_on_the_path(planned):
     robot, _, nut, plan, tr = planned
     assert np.all(np.abs(tr.qd) <= robot.velocity_limits * (1 + REL))
@@ -80,16 +97,7 @@ def test_trajectory_within_limits_at_every_sample_at_rest_and_on_the_path(planne
     np.testing.assert_array_equal(tr.qd[-1], 0.0)
     np.testing.assert_allclose(tr.q[0], plan.path[0], atol=1e-12)
     np.testing.assert_allclose(tr.q[-1], plan.path[-1], atol=1e-12)
-    phases = {n: (a, b) for n, a, b in tr.phases}
-    assert list(phases) == ["free", "approach", "dwell", "retract"]
-    assert phases["dwell"][1] - phases["dwell"][0] == pytest.approx(0.5)
-    for name in ("approach", "retract"):
-        a, b = phases[name]
-        inside = (tr.t >= a) & (tr.t <= b)
-        off, _ = line_offset(robot, nut, tr.q[inside])
-        assert inside.sum() > 10 and off.max() < 1e-7  # measured ≤ 1e-9 m
-    dwell = (tr.t >= phases["dwell"][0]) & (tr.t <= phases["dwell"][1])
-    np.testing.assert_allclose(tr.q[dwell], plan.task.q[None].repeat(dwell.sum(), 0), atol=1e-12)
+    check_phases(robot, nut, plan, tr)
 
 
 def test_the_velocities_are_the_derivative_of_the_positions(planned):
@@ -189,16 +197,7 @@ def test_jerk_limited_task_motion_within_every_limit_and_on_the_bolt(planned):
     np.testing.assert_array_equal(tr.qd[-1], 0.0)
     np.testing.assert_allclose(tr.q[0], plan.path[0], atol=1e-12)
     np.testing.assert_allclose(tr.q[-1], plan.path[-1], atol=1e-12)
-    phases = {n: (a, b) for n, a, b in tr.phases}
-    assert list(phases) == ["free", "approach", "dwell", "retract"]
-    assert phases["dwell"][1] - phases["dwell"][0] == pytest.approx(0.5)
-    for name in ("approach", "retract"):
-        a, b = phases[name]
-        inside = (tr.t >= a) & (tr.t <= b)
-        off, _ = line_offset(robot, nut, tr.q[inside])
-        assert inside.sum() > 10 and off.max() < 1e-7
-    dwell = (tr.t > phases["dwell"][0]) & (tr.t < phases["dwell"][1])
-    np.testing.assert_allclose(tr.q[dwell], plan.task.q[None].repeat(dwell.sum(), 0), atol=1e-12)
+    dwell = check_phases(robot, nut, plan, tr)
     # The dwell's efforts hold the arm against the nut's wrench (as without jerk limits).
     np.testing.assert_allclose(tr.efforts[dwell], plan.holding()[None].repeat(dwell.sum(), 0))
     # Time-optimal without jerk limits is never slower.

@@ -137,7 +137,7 @@ def dwell(q: np.ndarray, duration: float, wrench: np.ndarray | None) -> Profile:
 
 def sample(robot: Robot, profiles: list[Profile], rate: float, end: np.ndarray) -> Trajectory:
     """The profiles one after the other at ``rate`` Hz, ending at rest exactly at ``end``."""
-    from nutarm.motion.timing import Trajectory
+    from nutarm.motion.timing import Trajectory, phases
 
     profiles = [p for p in profiles if p.duration > 0]
     starts = np.cumsum([0.0] + [p.duration for p in profiles])
@@ -158,14 +158,10 @@ def sample(robot: Robot, profiles: list[Profile], rate: float, end: np.ndarray) 
     efforts[-1] = robot.inverse_dynamics(
         end, qd[-1], qdd[-1], wrench=last, frame="world", limits="ignore"
     )
-    phases: list[tuple[str, float, float]] = []
-    for p, t0, t1 in zip(profiles, starts[:-1], starts[1:], strict=True):
-        if phases and phases[-1][0] == p.name:
-            phases[-1] = (p.name, phases[-1][1], float(t1))
-        else:
-            phases.append((p.name, float(t0), float(t1)))
     samples = {"t": t, "q": q, "qd": qd, "qdd": qdd, "efforts": efforts}
-    return Trajectory(duration=duration, rate=rate, grid=samples, phases=tuple(phases), **samples)
+    return Trajectory(
+        duration=duration, rate=rate, grid=samples, phases=phases(profiles, starts), **samples
+    )
 
 
 def edges(path: np.ndarray, lim) -> list[Profile]:

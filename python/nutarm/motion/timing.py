@@ -227,13 +227,21 @@ def assemble(robot: Robot, pieces: list[_Piece], rate: float, start: np.ndarray)
         grid_t.append(starts[k] + p.times)
         grid_which.append(np.full(len(p.times), k))
     grid = _fields(robot, pieces, np.concatenate(grid_which), np.concatenate(grid_t), starts, True)
-    phases: list[tuple[str, float, float]] = []
+    return Trajectory(
+        duration=total, rate=rate, grid=grid, phases=phases(pieces, starts), **samples
+    )
+
+
+def phases(pieces: list, starts: np.ndarray) -> tuple[tuple[str, float, float], ...]:
+    """(segment name, start, end) of consecutive pieces of one segment merged, in order:
+    ``pieces`` have a ``name``, ``starts`` their start times and the end."""
+    out: list[tuple[str, float, float]] = []
     for p, t0, t1 in zip(pieces, starts[:-1], starts[1:], strict=True):
-        if phases and phases[-1][0] == p.name:
-            phases[-1] = (p.name, phases[-1][1], float(t1))
+        if out and out[-1][0] == p.name:
+            out[-1] = (p.name, out[-1][1], float(t1))
         else:
-            phases.append((p.name, float(t0), float(t1)))
-    return Trajectory(duration=total, rate=rate, grid=grid, phases=tuple(phases), **samples)
+            out.append((p.name, float(t0), float(t1)))
+    return tuple(out)
 
 
 def _fields(robot, pieces, which, t, starts, on_grid=False) -> dict[str, np.ndarray]:
