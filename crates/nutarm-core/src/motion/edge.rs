@@ -2,8 +2,8 @@
 //!
 //! An edge a → b is walked from a by conservative advancement (Schwarzer, Saha &
 //! Latombe 2005), pair by pair: at each checked configuration a lower bound on each
-//! pair's distance is taken (closed forms and projections, the exact distance near
-//! contact); each robot shape's motion over the next step is bounded at that
+//! pair's distance is taken (closed forms and projections; the exact distance only
+//! next to an end near contact, below); each robot shape's motion over the next step is bounded at that
 //! configuration (`MotionBound::rates`), and the step is the longest over which no
 //! shape moves more than its clearance to the scene, nor the two shapes of a self pair
 //! more than theirs together, so it cannot reach contact. The edge is
