@@ -204,6 +204,18 @@ def test_jerk_limited_task_motion_within_every_limit_and_on_the_bolt(planned):
     assert tr.duration >= topp.duration
 
 
+def test_bad_jerk_limits_and_rates_are_refused(planned):
+    *_, plan, _ = planned
+    for bad in (-1.0, [1.0, 2.0, np.nan, 4.0], [1.0, 2.0]):
+        with pytest.raises(nutarm.NutarmError, match="jerk"):
+            plan.timed(jerk=bad)
+    for rate in (0.0, -5.0, np.inf):
+        with pytest.raises(nutarm.NutarmError, match="sampling rate"):
+            plan.timed(rate=rate, jerk=10.0)
+        with pytest.raises(nutarm.NutarmError, match="sampling rate"):
+            plan.timed(rate=rate)
+
+
 def test_path_limits_keep_each_joint_within_its_own():
     """The spline's derivative bounds against dense sampling, and the joint motion of
     a bang-bang s(t) at the derived limits against the joint limits."""

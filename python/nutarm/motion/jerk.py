@@ -129,8 +129,9 @@ def along(spline, lim, name: str) -> Profile:
 
 def dwell(q: np.ndarray, duration: float, wrench: np.ndarray | None) -> Profile:
     """Standing still at ``q`` for ``duration`` s while the tool applies ``wrench``."""
-    if not np.isfinite(duration) or duration < 0:
-        raise NutarmError(f"dwell = {duration}: give a duration in seconds, ≥ 0")
+    from nutarm.motion.timing import check_dwell
+
+    check_dwell(duration)
     z = np.zeros_like(q)
     return Profile(duration, lambda t: (q, z, z), "dwell", wrench)
 

@@ -9,7 +9,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nutarm import NutarmError
-from nutarm.motion.timing import Trajectory, assemble, edges, hold, time_path, time_piece
+from nutarm.motion.timing import (
+    Trajectory,
+    assemble,
+    check_rate,
+    edges,
+    hold,
+    time_path,
+    time_piece,
+)
 
 if TYPE_CHECKING:
     from nutarm import Robot, Scene, TaskResult
@@ -52,8 +60,17 @@ class Plan:
         """The time-optimal trajectory along the path sampled at ``rate`` Hz (default:
         the plan's); with ``jerk`` limits (per joint, rad/s³ or m/s³), jerk-limited by
         ruckig instead (see ``nutarm.motion.jerk``)."""
-        rate = float(rate or self.rate)
-        j = None if jerk is None else np.broadcast_to(np.asarray(jerk, float), self.path.shape[1:])
+        rate = self.rate if rate is None else float(rate)
+        check_rate(rate)
+        j = None
+        if jerk is not None:
+            j = np.asarray(jerk, dtype=float)
+            if j.shape not in ((), self.path.shape[1:]):
+                raise NutarmError(
+                    f"jerk has shape {j.shape}: give one limit or one per joint "
+                    f"({self.path.shape[1]})"
+                )
+            j = np.broadcast_to(j, self.path.shape[1:])
         key = (rate, None if j is None else tuple(j))
         if key not in self._timed:
             if self.task is None:
@@ -68,8 +85,6 @@ class Plan:
         from nutarm.motion import jerk as ruckig_timing
         from nutarm.motion.curve import line_path
 
-        if not np.isfinite(rate) or rate <= 0:
-            raise NutarmError(f"rate = {rate}: give a positive sampling rate in Hz")
         lim = ruckig_timing.limits(self.robot, jerk)
         profiles = []
         for seg in self.segments:

@@ -131,6 +131,16 @@ class _Piece:
         return self.times, self.path(self.s), d1 * self.sd[:, None], qdd
 
 
+def check_rate(rate: float) -> None:
+    if not np.isfinite(rate) or rate <= 0:
+        raise NutarmError(f"rate = {rate}: give a positive sampling rate in Hz")
+
+
+def check_dwell(duration: float) -> None:
+    if not np.isfinite(duration) or duration < 0:
+        raise NutarmError(f"dwell = {duration}: give a duration in seconds, ≥ 0")
+
+
 def finite_limits(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     v, acc, tau = robot.velocity_limits, robot.acceleration_limits, robot.effort_limits
     for name, lim in (("velocity", v), ("acceleration", acc)):
@@ -190,8 +200,7 @@ def time_piece(robot: Robot, path, what: str = "free") -> _Piece:
 
 def hold(q: np.ndarray, duration: float, wrench: np.ndarray | None) -> _Piece:
     """Standing still at ``q`` for ``duration`` s while the tool applies ``wrench``."""
-    if not np.isfinite(duration) or duration < 0:
-        raise NutarmError(f"dwell = {duration}: give a duration in seconds, ≥ 0")
+    check_dwell(duration)
     line = _Line(q, q)
     z = np.zeros(2)
     times = np.array([0.0, duration])
@@ -209,8 +218,7 @@ def edges(robot: Robot, path: np.ndarray) -> list[_Piece]:
 
 def assemble(robot: Robot, pieces: list[_Piece], rate: float, start: np.ndarray) -> Trajectory:
     """The pieces one after the other, sampled at ``rate`` Hz (the last sample at the end)."""
-    if not np.isfinite(rate) or rate <= 0:
-        raise NutarmError(f"rate = {rate}: give a positive sampling rate in Hz")
+    check_rate(rate)
     pieces = [p for p in pieces if p.duration > 0]
     if not pieces:
         z = np.zeros((1, len(start)))
@@ -270,8 +278,7 @@ def time_path(
     """The time-optimal rest-to-rest motion through ``path``'s waypoints (straight edges),
     sampled at ``rate`` Hz. With ``jerk`` (limits per joint, or one for all),
     jerk-limited by ruckig instead (see ``jerk.py``)."""
-    if not np.isfinite(rate) or rate <= 0:
-        raise NutarmError(f"rate = {rate}: give a positive sampling rate in Hz")
+    check_rate(rate)
     path = np.asarray(path, dtype=float)
     if jerk is not None:
         from nutarm.motion.jerk import jerk_limited
