@@ -11,7 +11,7 @@ use nutarm_core::algo::fk_frames;
 use nutarm_core::build::NutArmParams;
 use nutarm_core::geometry::{nut_arm_geometry, LinkShape, NutArmRadii, RobotGeometry, Shape};
 use nutarm_core::lie::{norm, Se3, Vec3};
-use nutarm_core::motion::{plan, MotionBound, PlanFailure, PlanOptions};
+use nutarm_core::motion::{plan, EdgeChecker, MotionBound, PlanFailure, PlanOptions};
 use nutarm_core::scene::{parse_scene, MeshSource, Obstacle, Scene};
 use nutarm_core::{Error, Model};
 
@@ -190,6 +190,35 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
             }
         }
         assert!(made * 10 >= count * 8, "{name}: {made} of {count} planned");
+    }
+}
+
+/// `edge_free` probes a few points of an edge before walking it; the probes may only
+/// hurry the answer, never change it: over 400 seeded edges per shipped scene (free
+/// ends, so most edges cross an obstacle), it equals the walk's own verdict, and both
+/// kinds of answer occur.
+#[test]
+fn probing_an_edge_gives_the_walks_verdict() {
+    let (m, g) = arm();
+    for name in ["under_shelf", "flange", "engine_bay", "bench20"] {
+        let scene = shipped(name);
+        let check = EdgeChecker::new(&m, &g, &scene, CollisionOptions::default(), 0.002).unwrap();
+        let mut rng = Samples(23);
+        let (mut free, mut blocked) = (0, 0);
+        for _ in 0..400 {
+            let (a, b) = (rng.free(&m, &g, &scene), rng.free(&m, &g, &scene));
+            let walked = check.free_until(&a, &b) >= 1.0;
+            assert_eq!(check.edge_free(&a, &b), walked, "{name}: {a:?} -> {b:?}");
+            if walked {
+                free += 1;
+            } else {
+                blocked += 1;
+            }
+        }
+        assert!(
+            free > 0 && blocked > 0,
+            "{name}: {free} free, {blocked} blocked"
+        );
     }
 }
 

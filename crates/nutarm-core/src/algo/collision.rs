@@ -10,7 +10,7 @@ use super::out::Out;
 use crate::error::Result;
 use crate::geometry::adapter::{Bounds, Placed};
 use crate::geometry::RobotGeometry;
-use crate::lie::{Se3, Vec3};
+use crate::lie::Vec3;
 use crate::model::Model;
 use crate::scene::Scene;
 
@@ -60,17 +60,7 @@ struct Posed<'g> {
 }
 
 fn pose<'g>(model: &Model, geometry: &'g RobotGeometry, q: &[f64]) -> Posed<'g> {
-    pose_with(model, geometry, q, &mut Vec::with_capacity(model.dof() + 1))
-}
-
-/// `pose`, leaving the link frames at `q` in `frames`.
-fn pose_with<'g>(
-    model: &Model,
-    geometry: &'g RobotGeometry,
-    q: &[f64],
-    frames: &mut Vec<Se3>,
-) -> Posed<'g> {
-    let placed = geometry.placed(model, q, frames);
+    let placed = geometry.placed(model, q, &mut Vec::with_capacity(model.dof() + 1));
     let bounds = placed.iter().map(Placed::bounds).collect();
     Posed { placed, bounds }
 }

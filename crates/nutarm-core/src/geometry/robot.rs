@@ -195,11 +195,15 @@ impl RobotGeometry {
         frames: &mut Vec<Se3>,
     ) -> Vec<Placed<'_>> {
         Self::link_frames(model, q, frames);
-        self.shapes
-            .iter()
-            .zip(&self.colliders)
-            .map(|(s, c)| c.at(&frames[s.link].compose(&s.placement)))
+        (0..self.shapes.len())
+            .map(|i| self.place(i, frames))
             .collect()
+    }
+
+    /// Shape `i` placed on its link's frame from `frames` (`link_frames`).
+    pub(crate) fn place(&self, i: usize, frames: &[Se3]) -> Placed<'_> {
+        let s = &self.shapes[i];
+        self.colliders[i].at(&frames[s.link].compose(&s.placement))
     }
 
     /// Fails unless this geometry was built for a model with `model`'s joints.

@@ -25,6 +25,10 @@
 //! floor drops to a quarter of `resolution` or half that end's clearance, whichever is
 //! less, with exact distances below it. Joint limits hold along every edge because the
 //! joint box is convex and both ends are checked inside it.
+//!
+//! A yes-or-no question about an edge (`edge_free`, the shortcutter's) first probes a
+//! few of its points for collision, which refutes most of the edges that cross an
+//! obstacle in a few checks instead of a walk up to it.
 
 use super::bound::MotionBound;
 use crate::algo::collision::{
@@ -90,7 +94,33 @@ impl<'a> EdgeChecker<'a> {
     /// Whether the whole edge a → b is free and `b` within the limits; `a` is assumed
     /// checked.
     pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
-        self.model.within_limits(b) && self.free_until(a, b) >= 1.0
+        self.model.within_limits(b) && !self.probe_hits(a, b) && self.free_until(a, b) >= 1.0
+    }
+
+    /// Whether a few points of a → b, in bisection order (the midpoint first), collide:
+    /// most edges the shortcutter asks about pass through an obstacle, and a probe
+    /// finds it long before the walk from `a` gets there. A colliding point has no
+    /// clearance, so the walk would refuse the edge too: the answer is the same, only
+    /// sooner. Probes are spaced at most `PROBE_SPACING` of the motion bound apart,
+    /// and at most `2^PROBE_LEVELS − 1` of them.
+    fn probe_hits(&self, a: &[f64], b: &[f64]) -> bool {
+        const PROBE_SPACING: f64 = 0.05;
+        const PROBE_LEVELS: u32 = 5;
+        let levels = (self.bound.sweep(a, b) / PROBE_SPACING)
+            .log2()
+            .ceil()
+            .clamp(0.0, PROBE_LEVELS as f64) as u32;
+        let mut q = vec![0.0; a.len()];
+        (1..=levels).any(|level| {
+            let parts = 1u32 << level;
+            (1..parts).step_by(2).any(|k| {
+                let s = k as f64 / parts as f64;
+                for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
+                    *qi = x + s * (y - x);
+                }
+                self.collides(&q)
+            })
+        })
     }
 
     /// How far along a → b (the fraction of the edge) the motion is proven free: 1 when

@@ -36,9 +36,8 @@ pub struct PlanOptions {
     /// only next to a start or goal that is itself closer (see `EdgeChecker`).
     pub resolution: f64,
     /// The longest tree edge, in metres of the motion bound. Long steps pay because a
-    /// blocked step keeps its free part (under_shelf from home, 20 goals: median
-    /// 20 ms at 0.5 m, 11 ms at 1 m, 9 ms at 1.5 m, 9.5 ms at 2 m; the other shipped
-    /// scenes within 10 % of each other).
+    /// blocked step keeps its free part (under_shelf from home, 20 goals, one host:
+    /// median 3.6 ms at 1 m, 3.0 ms at 1.5 m, 3.4 ms at 2 m, 3.7 ms at 3 m).
     pub step: f64,
     pub max_iterations: usize,
     /// Seconds; the search gives up after this even with iterations left.

@@ -2,7 +2,7 @@
 //! the planner's edge walk (`motion::edge`), which advances pair by pair and carries
 //! bounds from one step to the next.
 
-use super::{pose_with, scene_shapes, CollisionOptions};
+use super::{scene_shapes, CollisionOptions};
 use crate::geometry::adapter::Placed;
 use crate::geometry::RobotGeometry;
 use crate::lie::Se3;
@@ -44,7 +44,8 @@ pub(crate) fn clearances_unchecked(
     to_scene: &mut Vec<f64>,
     to_self: &mut Vec<f64>,
 ) {
-    let posed = pose_with(model, geometry, q, frames);
+    // Only the shapes asked about are placed: most steps of a walk ask one or two.
+    RobotGeometry::link_frames(model, q, frames);
     // `beat`: a pair whose value cannot go below it is not refined (see
     // `Placed::clearance_bound`); a shape's clearance is the least of its pairs.
     let pair = |a: &Placed<'_>, b: &Placed<'_>, beat: f64| {
@@ -57,20 +58,20 @@ pub(crate) fn clearances_unchecked(
     };
     if refresh.shapes.is_empty() {
         to_scene.clear();
-        to_scene.resize(posed.placed.len(), f64::INFINITY);
+        to_scene.resize(geometry.shapes().len(), f64::INFINITY);
     }
     for i in scene_shapes(geometry, options) {
         if !refresh.shapes.get(i).copied().unwrap_or(true) {
             continue;
         }
-        let shape = &posed.placed[i];
+        let shape = &geometry.place(i, frames);
         let mut best = f64::INFINITY;
         for &k in scene.unbounded() {
             best = best.min(pair(shape, &scene.placed(k), best));
         }
         scene
             .broadphase()
-            .within(&posed.bounds[i], &mut best, |k, best| {
+            .within(&shape.bounds(), &mut best, |k, best| {
                 *best = best.min(pair(shape, &scene.placed(k), *best));
             });
         to_scene[i] = best;
@@ -86,7 +87,8 @@ pub(crate) fn clearances_unchecked(
     }
     for (p, &[i, j]) in pairs.iter().enumerate() {
         if refresh.pairs.get(p).copied().unwrap_or(true) {
-            to_self[p] = pair(&posed.placed[i], &posed.placed[j], f64::INFINITY);
+            let (a, b) = (geometry.place(i, frames), geometry.place(j, frames));
+            to_self[p] = pair(&a, &b, f64::INFINITY);
         }
     }
 }
