@@ -185,6 +185,20 @@ def test_jerk_limited_timing_stays_on_the_path_within_its_limits(timed):
     assert tr.duration > plan.trajectory.duration
 
 
+def test_a_plan_made_with_jerk_limits_is_timed_with_them(timed):
+    """``robot.plan(..., jerk=…)``: the plan's trajectory is the jerk-limited one (the
+    same samples as ``timed(jerk=…)``), and a jerk of the wrong shape is refused at once."""
+    arm, plan, _ = timed
+    scene = nutarm.Scene.load(SCENES / "bench20.toml")
+    limited = arm.plan(scene, start=plan.path[0], goal=plan.path[-1], seed=1, jerk=[10.0, 10, 5, 20])
+    np.testing.assert_array_equal(limited.path, plan.path)
+    expected = plan.timed(jerk=[10.0, 10, 5, 20])
+    np.testing.assert_array_equal(limited.trajectory.q, expected.q)
+    assert limited.trajectory.duration > plan.trajectory.duration
+    with pytest.raises(nutarm.NutarmError, match="jerk has shape"):
+        arm.plan(scene, start=plan.path[0], goal=plan.path[-1], jerk=[1.0, 2.0])
+
+
 def test_sizing_against_direct_sums_and_the_catalogue_pick(timed, tmp_path):
     from nutarm.motion.sizing import duty, load_catalogue, pick
 

@@ -256,6 +256,11 @@ def test_cli_plan_nut_writes_csv_json_html_and_gif(tmp_path, capsys):
     assert doc["nut"] == "bolt2" and len(doc["holding_efforts"]) == 4
     rows = np.loadtxt(tmp_path / "trajectory.csv", delimiter=",", skiprows=1)
     assert rows.shape[1] == 17
+    # --jerk: the same path, timed jerk-limited, never faster than time-optimal.
+    assert main(["plan", scene, "--nut", "bolt2", *limits, "--jerk", "20", "--json"]) == 0
+    jerked = json.loads(capsys.readouterr().out)
+    assert jerked["jerk_limits"] == [20.0] * 4 and doc["jerk_limits"] is None
+    assert jerked["path"] == doc["path"] and jerked["duration_s"] > doc["duration_s"]
     assert main(["plan", scene, "--nut", "bolt0", *limits, "--json"]) == 1
     assert json.loads(capsys.readouterr().out)["feasible"] is False
     cat = str(ROOT / "catalogues/example_drives.toml")

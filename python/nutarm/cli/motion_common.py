@@ -35,6 +35,14 @@ def add_motion_options(p: argparse.ArgumentParser) -> None:
     for name, unit in (("efforts", "N·m or N"), ("velocities", "rad/s or m/s")):
         p.add_argument(f"--{name}", nargs="+", type=float, metavar="X", help=f"limits, {unit}")
     p.add_argument("--accelerations", nargs="+", type=float, metavar="X", help="limits, SI")
+    p.add_argument(
+        "--jerk",
+        nargs="+",
+        type=float,
+        metavar="X",
+        help="jerk limits, rad/s³ or m/s³ (one, or one per joint): a jerk-limited motion "
+        "(ruckig) instead of the time-optimal one",
+    )
     p.add_argument("--json", action="store_true", help="JSON output")
     add_model_option(p)
 
@@ -59,13 +67,13 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
         flush=True,
     )
     t = time.perf_counter()
+    jerk = None if args.jerk is None else args.jerk[0] if len(args.jerk) == 1 else args.jerk
+    options = {"seed": args.seed, "rate": args.rate, "jerk": jerk}
     if args.nut:
-        plan = robot.plan_task(
-            scene, args.nut, start=start, dwell=args.dwell, seed=args.seed, rate=args.rate
-        )
+        plan = robot.plan_task(scene, args.nut, start=start, dwell=args.dwell, **options)
     else:
         goal = q_in_si(robot, args.to, args.rad)
-        plan = robot.plan(scene, start=start, goal=goal, seed=args.seed, rate=args.rate)
+        plan = robot.plan(scene, start=start, goal=goal, **options)
     print(
         f"  path: {len(plan.path)} waypoints, {plan.iterations} iterations, "
         f"{time.perf_counter() - t:.3f} s; timing...",

@@ -1,6 +1,7 @@
-"""``nutarm plan SCENE (--to Q... | --nut NAME) [--from Q...] [--json] [--out DIR]``: a
-collision-free motion timed within the limits; with ``--nut``, the motion that tightens
-that nut (free, approach, dwell, retract). ``--out`` writes trajectory.csv, plan.json,
+"""``nutarm plan SCENE (--to Q... | --nut NAME) [--from Q...] [--jerk X...] [--json]
+[--out DIR]``: a collision-free motion timed within the limits (time-optimal, or
+jerk-limited with ``--jerk``); with ``--nut``, the motion that tightens that nut (free,
+approach, dwell, retract). ``--out`` writes trajectory.csv, plan.json,
 plan.gif (the arm moving) and plan.html (plots of positions, speeds and efforts against
 their limits, the path in side and top views, the animation)."""
 
@@ -37,6 +38,7 @@ def summary(plan) -> dict:
         "iterations": plan.iterations,
         "duration_s": tr.duration,
         "rate_hz": tr.rate,
+        "jerk_limits": None if plan.jerk is None else plan.jerk.tolist(),
     }
     if plan.task is not None:
         out["nut"] = plan.task.nut
@@ -68,7 +70,8 @@ def run(args: argparse.Namespace) -> int:
         print_json(summary(plan))
         return 0
     found = f"{len(plan.path)} waypoints, {plan.iterations} iterations"
-    print(f"{found}; duration {fmt(tr.duration, 4)} s")
+    timing = "time-optimal" if plan.jerk is None else "jerk-limited"
+    print(f"{found}; duration {fmt(tr.duration, 4)} s ({timing})")
     for name, t0, t1 in tr.phases:
         print(f"  {name}: {fmt(t0, 3)} to {fmt(t1, 3)} s")
     peak = np.abs(tr.efforts).max(axis=0)
@@ -100,9 +103,10 @@ def write(out: Path, robot, scene_path: str, plan) -> None:
     anim = f'<p><img src="data:image/gif;base64,{base64.b64encode(movie).decode()}"></p>'
     what = f"nut '{plan.task.nut}'" if plan.task is not None else "the goal"
     phases = ", ".join(f"{n} {b - a:.3f} s" for n, a, b in tr.phases)
+    timing = "time-optimal (TOPP-RA)" if plan.jerk is None else "jerk-limited (ruckig)"
     (out / "plan.html").write_text(
         f"<!doctype html><meta charset=utf-8><title>nutarm plan</title>"
         f"<h1>Plan to {what} in {scene_path}</h1><p>{len(plan.path)} waypoints, duration "
-        f"{tr.duration:.3f} s ({phases}), sampled at {tr.rate:g} Hz.</p>{imgs}"
+        f"{tr.duration:.3f} s ({phases}), {timing}, sampled at {tr.rate:g} Hz.</p>{imgs}"
         f"<h2>The arm moving</h2>{anim}"
     )

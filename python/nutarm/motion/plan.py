@@ -54,7 +54,23 @@ class Plan:
     """Seconds held at the seat while tightening (plans of tasks)."""
     wrench: np.ndarray | None = None
     """What the socket applies during the dwell: (m, f), world frame at the tool point."""
+    jerk: np.ndarray | None = None
+    """Jerk limits per joint (rad/s³ or m/s³) of ``trajectory``, which ruckig then
+    times; None: time-optimal by TOPP-RA."""
     _timed: dict[tuple, Trajectory] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.jerk is not None:
+            self.jerk = self._jerk_limits(self.jerk)
+
+    def _jerk_limits(self, jerk: ArrayLike) -> np.ndarray:
+        j = np.asarray(jerk, dtype=float)
+        if j.shape not in ((), self.path.shape[1:]):
+            raise NutarmError(
+                f"jerk has shape {j.shape}: give one limit or one per joint "
+                f"({self.path.shape[1]})"
+            )
+        return np.broadcast_to(j, self.path.shape[1:])
 
     def timed(self, rate: float | None = None, *, jerk: ArrayLike | None = None) -> Trajectory:
         """The time-optimal trajectory along the path sampled at ``rate`` Hz (default:
@@ -62,15 +78,7 @@ class Plan:
         ruckig instead (see ``nutarm.motion.jerk``)."""
         rate = self.rate if rate is None else float(rate)
         check_rate(rate)
-        j = None
-        if jerk is not None:
-            j = np.asarray(jerk, dtype=float)
-            if j.shape not in ((), self.path.shape[1:]):
-                raise NutarmError(
-                    f"jerk has shape {j.shape}: give one limit or one per joint "
-                    f"({self.path.shape[1]})"
-                )
-            j = np.broadcast_to(j, self.path.shape[1:])
+        j = None if jerk is None else self._jerk_limits(jerk)
         key = (rate, None if j is None else tuple(j))
         if key not in self._timed:
             if self.task is None:
@@ -132,7 +140,8 @@ class Plan:
 
     @property
     def trajectory(self) -> Trajectory:
-        return self.timed()
+        """The plan's timing: at its ``rate``, within its ``jerk`` limits if it has them."""
+        return self.timed(jerk=self.jerk)
 
 
 def plan(
@@ -148,8 +157,10 @@ def plan(
     max_iterations: int = 20_000,
     max_time: float = 10.0,
     self_collision: bool = True,
+    jerk: ArrayLike | None = None,
 ) -> Plan:
-    """A collision-free path from ``start`` to ``goal`` in ``scene``.
+    """A collision-free path from ``start`` to ``goal`` in ``scene``; its
+    ``trajectory`` is jerk-limited (ruckig) when ``jerk`` limits are given.
 
     Raises ``nutarm.PlanningError`` (``reason``: ``start_collision``,
     ``goal_collision``, ``limits`` or ``exhausted``) when there is none to give. Every
@@ -177,4 +188,5 @@ def plan(
         nodes=nodes,
         bound=np.asarray(bound),
         rate=rate,
+        jerk=jerk,
     )

@@ -29,10 +29,12 @@ def plan_task(
     max_time: float = 10.0,
     self_collision: bool = True,
     gravity: ArrayLike | None = None,
+    jerk: ArrayLike | None = None,
 ) -> Plan:
     """Free motion from ``start`` to the standoff of the posture ``robot.check_task``
     chooses, the straight approach along the bolt into the seat, ``dwell`` seconds of
-    tightening (the efforts hold the nut's wrench and gravity), and the retract.
+    tightening (the efforts hold the nut's wrench and gravity), and the retract; the
+    ``trajectory`` is jerk-limited (ruckig) when ``jerk`` limits are given.
 
     Raises ``nutarm.PlanningError`` with ``reason == "task"`` (and the task's
     ``failures`` and ``reasons``) when the nut is infeasible, or the free motion's
@@ -63,4 +65,5 @@ def plan_task(
         task=result,
         dwell=float(dwell),
         wrench=np.asarray(wrench),
+        jerk=jerk,
     )
