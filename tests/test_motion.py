@@ -190,9 +190,10 @@ def test_a_plan_made_with_jerk_limits_is_timed_with_them(timed):
     same samples as ``timed(jerk=…)``), and a jerk of the wrong shape is refused at once."""
     arm, plan, _ = timed
     scene = nutarm.Scene.load(SCENES / "bench20.toml")
-    limited = arm.plan(scene, start=plan.path[0], goal=plan.path[-1], seed=1, jerk=[10.0, 10, 5, 20])
+    jerk = [10.0, 10, 5, 20]
+    limited = arm.plan(scene, start=plan.path[0], goal=plan.path[-1], seed=1, jerk=jerk)
     np.testing.assert_array_equal(limited.path, plan.path)
-    expected = plan.timed(jerk=[10.0, 10, 5, 20])
+    expected = plan.timed(jerk=jerk)
     np.testing.assert_array_equal(limited.trajectory.q, expected.q)
     assert limited.trajectory.duration > plan.trajectory.duration
     with pytest.raises(nutarm.NutarmError, match="jerk has shape"):
