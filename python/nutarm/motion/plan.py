@@ -67,8 +67,7 @@ class Plan:
         j = np.asarray(jerk, dtype=float)
         if j.shape not in ((), self.path.shape[1:]):
             raise NutarmError(
-                f"jerk has shape {j.shape}: give one limit or one per joint "
-                f"({self.path.shape[1]})"
+                f"jerk has shape {j.shape}: give one limit or one per joint ({self.path.shape[1]})"
             )
         return np.broadcast_to(j, self.path.shape[1:])
 
