@@ -13,7 +13,9 @@
 //! A bound taken at one step stays a bound at the next, less how far its shapes can
 //! have moved (the motion bound over the step), so the walk asks a pair again only
 //! once its bound has lost half its margin or nears the floor (`Stale`): along an
-//! edge past one obstacle, only the shapes near it are asked at every step.
+//! edge past one obstacle, only the shapes near it are asked at every step. The bounds
+//! where a walk stops are handed back (`walk`), and the tree keeps them with the node it
+//! places there, so the next walk from that node starts with them too.
 //!
 //! Configurations whose bounds come within `resolution` of contact count as blocked,
 //! so the paths keep that clearance, a blocked step leaves its tree node that far off
@@ -127,18 +129,44 @@ impl<'a> EdgeChecker<'a> {
     /// all of it is, else the last checked fraction that kept its clearance (0 when `a`
     /// itself has none). Limits are not checked.
     pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
+        self.walk(a, b, None).0
+    }
+
+    /// `free_until`, also giving the clearance bounds at the fraction it returns; with
+    /// `at_a`, the bounds a walk left at `a`, the walk starts from them instead of
+    /// asking every pair at `a` again (a tree grows each step from a node that a walk
+    /// ended at, and that first full query was a large part of a short walk).
+    pub(crate) fn walk(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        at_a: Option<&Clearances>,
+    ) -> (f64, Clearances) {
         let mut q = vec![0.0; a.len()];
         let mut frames = Vec::with_capacity(a.len() + 1);
         let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
         let pairs = self.geometry.self_pairs();
-        let mut stale = Stale::new(self.geometry.shapes().len(), pairs.len());
+        let mut stale = match at_a {
+            Some(c) => {
+                to_scene.clone_from(&c.to_scene);
+                to_self.clone_from(&c.to_self);
+                Stale::taken(&to_scene, &to_self)
+            }
+            None => Stale::new(self.geometry.shapes().len(), pairs.len()),
+        };
+        // The bounds at the last fraction that kept its clearance.
+        let mut kept = Clearances::default();
         // s: the fraction of the edge walked; pairs at most `exact` apart get their
         // exact distance (none until an end near contact lowers the floor).
         let (mut s, mut last) = (0.0, 0.0);
         let (mut floor, mut exact, mut lowered) = (self.resolution, f64::NEG_INFINITY, false);
         loop {
-            for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
-                *qi = x + s * (y - x);
+            if s >= 1.0 {
+                q.copy_from_slice(b); // b itself, not a + (b − a) rounded
+            } else {
+                for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
+                    *qi = x + s * (y - x);
+                }
             }
             let refresh = stale.due(floor, &mut to_scene, &mut to_self);
             clearances_unchecked(
@@ -170,12 +198,14 @@ impl<'a> EdgeChecker<'a> {
                 }
             }
             if d <= floor {
-                return last;
+                return (last, kept);
             }
             last = s;
+            kept.to_scene.clone_from(&to_scene);
+            kept.to_self.clone_from(&to_self);
             // b itself is checked too, so that it keeps the clearance of the rest.
             if s >= 1.0 {
-                return 1.0;
+                return (1.0, kept);
             }
             let delta = |i: usize| b[i] - a[i];
             let (m, g) = (self.model, self.geometry);
@@ -232,6 +262,14 @@ impl<'a> EdgeChecker<'a> {
     }
 }
 
+/// Lower bounds on one configuration's clearances, per robot shape to the scene and
+/// per self pair, as an edge walk leaves them where it stopped.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Clearances {
+    to_scene: Vec<f64>,
+    to_self: Vec<f64>,
+}
+
 /// The clearances an edge walk can carry from one configuration to the next without
 /// asking again: a clearance bound taken earlier, less how far the shapes can have
 /// moved since (each step's motion bound, `MotionBound::rates`), is still a bound.
@@ -252,6 +290,17 @@ impl Stale {
         Stale {
             scene: vec![(f64::NEG_INFINITY, 0.0); shapes],
             pairs: vec![(f64::NEG_INFINITY, 0.0); pairs],
+            refresh_scene: Vec::new(),
+            refresh_pairs: Vec::new(),
+        }
+    }
+
+    /// Bounds already taken at the walk's first configuration.
+    fn taken(to_scene: &[f64], to_self: &[f64]) -> Stale {
+        let kept = |now: &[f64]| now.iter().map(|&x| (x, 0.0)).collect();
+        Stale {
+            scene: kept(to_scene),
+            pairs: kept(to_self),
             refresh_scene: Vec::new(),
             refresh_pairs: Vec::new(),
         }
@@ -325,3 +374,6 @@ fn least(to_scene: &[f64], to_self: &[f64]) -> f64 {
         .chain(to_self)
         .fold(f64::INFINITY, |m, &x| m.min(x))
 }
+
+#[cfg(test)]
+mod tests;

@@ -37,7 +37,7 @@ pub struct PlanOptions {
     pub resolution: f64,
     /// The longest tree edge, in metres of the motion bound. Long steps pay because a
     /// blocked step keeps its free part (under_shelf from home, 20 goals, one host:
-    /// median 3.6 ms at 1 m, 3.0 ms at 1.5 m, 3.4 ms at 2 m, 3.7 ms at 3 m).
+    /// median 3.1 ms at 1 m, 2.5 ms at 1.5 m, 2.9 ms at 2 m).
     pub step: f64,
     pub max_iterations: usize,
     /// Seconds; the search gives up after this even with iterations left.

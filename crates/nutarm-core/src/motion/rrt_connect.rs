@@ -4,12 +4,15 @@
 //! (metres of the furthest-moving point), so a step means the same Cartesian motion
 //! whichever joint makes it.
 
-use super::edge::EdgeChecker;
+use super::edge::{Clearances, EdgeChecker};
 use crate::algo::rng::SplitMix64;
 
 pub(crate) struct Tree {
     nodes: Vec<Vec<f64>>,
     parent: Vec<usize>,
+    /// Each node's clearance bounds, as the walk that placed it left them (the roots:
+    /// unknown), so that walks from it start there.
+    clear: Vec<Option<Clearances>>,
 }
 
 enum Growth {
@@ -23,6 +26,7 @@ impl Tree {
         Tree {
             nodes: vec![root],
             parent: vec![0],
+            clear: vec![None],
         }
     }
 
@@ -67,7 +71,7 @@ impl Tree {
         // A blocked step keeps its free part (as OMPL's RRTConnect keeps the last valid
         // state): in a narrow passage the trees creep along the walls instead of
         // waiting for a sample that points down the passage.
-        let reach = check.free_until(from, &new);
+        let (reach, clear) = check.walk(from, &new, self.clear[near].as_ref());
         let (new, reached) = if reach >= 1.0 {
             (new, reached)
         } else if reach * d.min(step) > check.resolution() {
@@ -82,6 +86,7 @@ impl Tree {
         };
         self.nodes.push(new);
         self.parent.push(near);
+        self.clear.push(Some(clear));
         let i = self.nodes.len() - 1;
         if reached {
             Growth::Reached(i)
