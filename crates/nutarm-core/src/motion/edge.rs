@@ -33,6 +33,7 @@
 //! obstacle in a few checks instead of a walk up to it.
 
 use super::bound::MotionBound;
+use super::lerp_into;
 use crate::algo::collision::{
     clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
 };
@@ -116,10 +117,7 @@ impl<'a> EdgeChecker<'a> {
         (1..=levels).any(|level| {
             let parts = 1u32 << level;
             (1..parts).step_by(2).any(|k| {
-                let s = k as f64 / parts as f64;
-                for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
-                    *qi = x + s * (y - x);
-                }
+                lerp_into(a, b, k as f64 / parts as f64, &mut q);
                 self.collides(&q)
             })
         })
@@ -161,13 +159,7 @@ impl<'a> EdgeChecker<'a> {
         let (mut s, mut last) = (0.0, 0.0);
         let (mut floor, mut exact, mut lowered) = (self.resolution, f64::NEG_INFINITY, false);
         loop {
-            if s >= 1.0 {
-                q.copy_from_slice(b); // b itself, not a + (b − a) rounded
-            } else {
-                for (qi, (x, y)) in q.iter_mut().zip(a.iter().zip(b)) {
-                    *qi = x + s * (y - x);
-                }
-            }
+            lerp_into(a, b, s, &mut q);
             let refresh = stale.due(floor, &mut to_scene, &mut to_self);
             clearances_unchecked(
                 self.model,
@@ -312,13 +304,10 @@ impl Stale {
         let mark = |kept: &[(f64, f64)], out: &mut [f64], due: &mut Vec<bool>| {
             due.clear();
             for (k, &(taken, moved)) in kept.iter().enumerate() {
-                // An unbounded clearance (nothing there to meet) stays unbounded.
-                let now = if taken.is_infinite() {
-                    taken
-                } else {
-                    taken - moved
-                };
-                let again = first || now <= 2.0 * floor || now <= taken / 2.0;
+                // Not taken yet (−∞) or unbounded (+∞: nothing near, or a shape not
+                // tested, which costs nothing to ask): asked.
+                let now = taken - moved;
+                let again = first || !taken.is_finite() || now <= 2.0 * floor || now <= taken / 2.0;
                 if !again {
                     out[k] = now;
                 }

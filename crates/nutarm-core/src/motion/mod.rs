@@ -28,6 +28,26 @@ use crate::scene::Scene;
 use std::f64::consts::TAU;
 use std::time::Instant;
 
+/// The point a fraction `s` along the straight joint-space edge a → b, into `out`; at
+/// s ≥ 1, b itself (not a + (b − a) rounded). The edge walk checks these points and the
+/// tree places its nodes at them, so a node is exactly a configuration the walk checked.
+pub(crate) fn lerp_into(a: &[f64], b: &[f64], s: f64, out: &mut [f64]) {
+    if s >= 1.0 {
+        out.copy_from_slice(b);
+        return;
+    }
+    for (o, (x, y)) in out.iter_mut().zip(a.iter().zip(b)) {
+        *o = x + s * (y - x);
+    }
+}
+
+/// `lerp_into`, as a new configuration.
+pub(crate) fn lerp(a: &[f64], b: &[f64], s: f64) -> Vec<f64> {
+    let mut out = vec![0.0; a.len()];
+    lerp_into(a, b, s, &mut out);
+    out
+}
+
 /// How to plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanOptions {

@@ -5,6 +5,7 @@
 //! whichever joint makes it.
 
 use super::edge::{Clearances, EdgeChecker};
+use super::lerp;
 use crate::algo::rng::SplitMix64;
 
 pub(crate) struct Tree {
@@ -60,13 +61,7 @@ impl Tree {
         let (new, reached) = if d <= step {
             (target.to_vec(), true)
         } else {
-            let s = step / d;
-            let q = from
-                .iter()
-                .zip(target)
-                .map(|(a, b)| a + s * (b - a))
-                .collect();
-            (q, false)
+            (lerp(from, target, step / d), false)
         };
         // A blocked step keeps its free part (as OMPL's RRTConnect keeps the last valid
         // state): in a narrow passage the trees creep along the walls instead of
@@ -75,12 +70,7 @@ impl Tree {
         let (new, reached) = if reach >= 1.0 {
             (new, reached)
         } else if reach * d.min(step) > check.resolution() {
-            let q = from
-                .iter()
-                .zip(&new)
-                .map(|(a, b)| a + reach * (b - a))
-                .collect();
-            (q, false)
+            (lerp(from, &new, reach), false)
         } else {
             return Growth::Trapped;
         };

@@ -3,6 +3,7 @@
 //! length (in the motion bound's metric), so long detours are tried most.
 
 use super::edge::EdgeChecker;
+use super::lerp;
 use crate::algo::rng::SplitMix64;
 
 /// The point at arc length `s` of `path` (cumulative lengths `cum`) and its segment.
@@ -14,12 +15,7 @@ fn point_at(path: &[Vec<f64>], cum: &[f64], s: f64) -> (usize, Vec<f64>) {
     } else {
         0.0
     };
-    let q = path[i]
-        .iter()
-        .zip(&path[i + 1])
-        .map(|(a, b)| a + t * (b - a))
-        .collect();
-    (i, q)
+    (i, lerp(&path[i], &path[i + 1], t))
 }
 
 fn lengths(check: &EdgeChecker<'_>, path: &[Vec<f64>]) -> Vec<f64> {

@@ -8,19 +8,13 @@ use crate::algo::collision::{collides, contacts, CollisionOptions, Other};
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
 use crate::geometry::{nut_arm_geometry, NutArmRadii};
+use crate::motion::lerp;
 use crate::scene::parse_scene;
 
 const SCENES: [&str; 2] = [
     include_str!("../../../../../scenes/under_shelf.toml"),
     include_str!("../../../../../scenes/bench20.toml"),
 ];
-
-fn at(a: &[f64], b: &[f64], s: f64) -> Vec<f64> {
-    if s >= 1.0 {
-        return b.to_vec();
-    }
-    a.iter().zip(b).map(|(x, y)| x + s * (y - x)).collect()
-}
 
 #[test]
 fn carried_bounds_are_lower_bounds_and_walks_from_them_stay_free() {
@@ -46,14 +40,14 @@ fn carried_bounds_are_lower_bounds_and_walks_from_them_stay_free() {
         for _ in 0..150 {
             // Edges as the tree takes them: part of the way to a free sample.
             let far = free(&mut rng);
-            let to = at(&from, &far, 0.4);
+            let to = lerp(&from, &far, 0.4);
             let (s, bounds) = check.walk(&from, &to, known.as_ref());
             carried += usize::from(known.is_some());
             partial += usize::from(s < 1.0);
             // The walk's free part re-checked every 0.2 mm of the motion bound.
             let n = (check.bound.sweep(&from, &to) * s / 2e-4).ceil() as usize;
             for k in 0..=n {
-                let q = at(&from, &to, s * k as f64 / n.max(1) as f64);
+                let q = lerp(&from, &to, s * k as f64 / n.max(1) as f64);
                 assert!(!collides(&model, &geometry, &scene, &q, options).unwrap());
             }
             if s == 0.0 {
@@ -61,7 +55,7 @@ fn carried_bounds_are_lower_bounds_and_walks_from_them_stay_free() {
                 known = None;
                 continue;
             }
-            let stop = at(&from, &to, s);
+            let stop = lerp(&from, &to, s);
             let exact = contacts(&model, &geometry, &scene, &stop, options, 1e3).unwrap();
             let least = |keep: &dyn Fn(usize, &Other) -> bool| {
                 exact
