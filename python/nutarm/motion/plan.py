@@ -15,7 +15,6 @@ from nutarm.motion.timing import (
     check_rate,
     edges,
     hold,
-    time_path,
     time_piece,
 )
 
@@ -80,29 +79,47 @@ class Plan:
         j = None if jerk is None else self._jerk_limits(jerk)
         key = (rate, None if j is None else tuple(j))
         if key not in self._timed:
-            if self.task is None:
-                self._timed[key] = time_path(self.robot, self.path, rate=rate, jerk=j)
-            elif j is not None:
-                self._timed[key] = self._jerk_limited(rate, j)
-            else:
-                self._timed[key] = assemble(self.robot, self._pieces(), rate, self.path[0])
+            self._timed[key] = (
+                self._time_optimal(rate) if j is None else self._jerk_limited(rate, j)
+            )
         return self._timed[key]
+
+    def _time_optimal(self, rate: float) -> Trajectory:
+        def line(path, name):
+            return time_piece(self.robot, path, name)
+
+        pieces = self._by_segment(lambda part: edges(self.robot, part), hold, line)
+        return assemble(self.robot, pieces, rate, self.path[0])
 
     def _jerk_limited(self, rate: float, jerk: np.ndarray) -> Trajectory:
         from nutarm.motion import jerk as ruckig_timing
-        from nutarm.motion.curve import line_path
 
         lim = ruckig_timing.limits(self.robot, jerk)
-        profiles = []
+
+        def line(path, name):
+            return ruckig_timing.along(path, lim, name)
+
+        profiles = self._by_segment(
+            lambda part: ruckig_timing.edges(part, lim), ruckig_timing.dwell, line
+        )
+        return ruckig_timing.sample(self.robot, profiles, rate, self.path[-1])
+
+    def _by_segment(self, free, dwell, line) -> list:
+        """The timed pieces of the segments in order, by one timing's three makers:
+        ``free(waypoints)`` (a list), ``dwell(q, seconds, wrench)`` and ``line(spline
+        path by arc length, segment name)`` for the Cartesian approach and retract."""
+        from nutarm.motion.curve import line_path
+
+        pieces = []
         for seg in self.segments:
             part = self.path[seg.start : seg.stop + 1]
             if seg.name == "free":
-                profiles += ruckig_timing.edges(part, lim)
+                pieces += free(part)
             elif seg.name == "dwell":
-                profiles.append(ruckig_timing.dwell(part[0], self.dwell, self.wrench))
+                pieces.append(dwell(part[0], self.dwell, self.wrench))
             elif len(part) > 1:  # a nut without standoff has no approach to time
-                profiles.append(ruckig_timing.along(line_path(self.robot, part), lim, seg.name))
-        return ruckig_timing.sample(self.robot, profiles, rate, self.path[-1])
+                pieces.append(line(line_path(self.robot, part), seg.name))
+        return pieces
 
     def holding(self) -> np.ndarray | None:
         """The efforts that hold the seated posture while tightening (gravity and the
@@ -121,21 +138,6 @@ class Plan:
         raise NutarmError(
             f"the plan has no segment '{name}'; it has {[s.name for s in self.segments]}"
         )
-
-    def _pieces(self) -> list:
-        from nutarm.motion.curve import line_path
-
-        pieces = []
-        for seg in self.segments:
-            part = self.path[seg.start : seg.stop + 1]
-            if seg.name == "free":
-                pieces += edges(self.robot, part)
-            elif seg.name == "dwell":
-                pieces.append(hold(part[0], self.dwell, self.wrench))
-            elif len(part) > 1:  # a nut without standoff has no approach to time
-                path = line_path(self.robot, part)
-                pieces.append(time_piece(self.robot, path, seg.name))
-        return pieces
 
     @property
     def trajectory(self) -> Trajectory:
