@@ -59,6 +59,20 @@ def wait_until(condition, seconds: float = 15.0) -> bool:
     return condition()
 
 
+def wait_quiet(items: list, quiet: float = 1.0, seconds: float = 15.0) -> bool:
+    """Waits until ``items`` (appended to by the server) has not grown for ``quiet``
+    seconds: the server has applied every update the page sent, however late."""
+    end = time.monotonic() + seconds
+    n, since = len(items), time.monotonic()
+    while time.monotonic() < end:
+        time.sleep(0.1)
+        if len(items) != n:
+            n, since = len(items), time.monotonic()
+        elif time.monotonic() - since >= quiet:
+            return True
+    return False
+
+
 @pytest.fixture(scope="module")
 def page_on():
     """(viewer, page): the nut arm in the flange scene, its socket seated on the top bolt
@@ -164,6 +178,8 @@ def test_dragging_the_gizmo_moves_the_arm_by_ik(page_on):
         page.mouse.move(*end, steps=15)
         page.mouse.up()
         assert wait_until(lambda: len(targets) > 3), "the server saw no drag"
+        # The last update, not the fourth, is the end of the drag (a loaded host lags).
+        assert wait_quiet(targets), "the drag updates did not stop"
     finally:
         v.drag_to = follow
     for target, reached, q in targets:
