@@ -334,6 +334,36 @@ class Robot:
         self,
     ) -> list[tuple[int, float, tuple[float, float, float], list[list[float]]]]:
         """(link, kg, centre of mass, 3×3 kg·m² about it), in the link's frame."""
+    @property
+    def joint_placements(self) -> FloatArray:
+        """(dof, 4, 4): joint i's frame in link i's frame (link 0 the base) at q = 0."""
+    @property
+    def joint_axes(self) -> FloatArray:
+        """(dof, 3): each joint's unit axis in its own frame."""
+    @property
+    def tool_transform(self) -> FloatArray:
+        """(4, 4): the tool frame in the last link's frame."""
+    @property
+    def link_inertias(
+        self,
+    ) -> list[tuple[float, list[float], list[list[float]]] | None]:
+        """Per link 0 … dof: (kg, centre of mass, 3×3 kg·m² about it) of its bodies
+        merged, in the link's frame; None where it carries none."""
+    @property
+    def link_frames(self) -> list[tuple[str, int, list[list[float]]]]:
+        """Every named frame: (name, link index, 4×4 offset in that link's frame)."""
+    def to_mjcf(
+        self,
+        path: str | os.PathLike[str],
+        scene: Scene | None = None,
+        *,
+        name: str = "robot",
+        timestep: float = 0.001,
+        gravity: float | ArrayLike | None = None,
+        armature: Sequence[float] | None = None,
+    ) -> str:
+        """Write the robot (and the scene) as MuJoCo MJCF at path, meshes beside it
+        (nutarm.sim.mjcf; set on Robot by the package); returns the path."""
     def with_motion_limits(
         self,
         *,

@@ -3,6 +3,7 @@
 
 mod build;
 mod capability;
+mod chain;
 mod collision;
 mod convert;
 mod dynamics;

@@ -18,12 +18,14 @@ from nutarm.cli import (
     check,
     collide,
     design,
+    export,
     fk,
     ik,
     jacobian,
     plan,
     report,
     scene,
+    simulate,
     size,
     statics,
     task,
@@ -45,6 +47,8 @@ COMMANDS = [
     size,
     design,
     view,
+    export,
+    simulate,
 ]
 
 SIGPIPE_STATUS = 128 + 13

@@ -14,9 +14,15 @@ from nutarm.cli.common import UsageError, add_model_option, load_robot, q_in_si
 from nutarm.motion import Plan
 
 
-def add_motion_options(p: argparse.ArgumentParser) -> None:
+def add_motion_options(p: argparse.ArgumentParser, plan_file: bool = False) -> None:
+    """The options above; with ``plan_file``, ``--plan PLAN.json`` (a plan ``nutarm plan
+    --out`` wrote) may stand for the goal."""
     p.add_argument("scene", metavar="SCENE", help="a TOML scene file")
     target = p.add_mutually_exclusive_group(required=True)
+    if plan_file:
+        target.add_argument(
+            "--plan", metavar="PLAN.json", help="the plan that nutarm plan --out wrote"
+        )
     target.add_argument("--to", nargs="+", type=float, metavar="Q", help="the goal q")
     target.add_argument(
         "--nut",

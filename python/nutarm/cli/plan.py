@@ -44,6 +44,7 @@ def summary(plan) -> dict:
         out["nut"] = plan.task.nut
         out["holding_efforts"] = plan.holding()
         out["dwell_s"] = plan.dwell
+        out["wrench"] = plan.wrench
     return out
 
 

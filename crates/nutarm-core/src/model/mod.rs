@@ -293,6 +293,18 @@ impl Model {
         &self.bodies
     }
 
+    /// The bodies on `link` (0 is the base) as one: their merged mass at their common
+    /// centre of mass, the rotational inertia about it in the link's axes; `None` when
+    /// the link carries nothing. One body per link is what URDF and MJCF hold.
+    pub fn link_inertia(&self, link: usize) -> Option<Inertia> {
+        self.bodies
+            .iter()
+            .filter(|b| b.link == link)
+            .fold(None, |acc: Option<Inertia>, b| {
+                Some(acc.map_or(b.inertia, |a| a.combined(&b.inertia)))
+            })
+    }
+
     /// Effort, velocity and acceleration limits, one per joint.
     pub fn motion_limits(&self) -> &[MotionLimits] {
         &self.motion_limits

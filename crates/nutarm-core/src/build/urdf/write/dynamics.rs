@@ -11,14 +11,9 @@ use crate::model::{Inertia, Model};
 /// `<link>` with one `<inertial>` for all the bodies on `link`, if any: their merged
 /// mass at their common centre of mass, the rotational inertia in the link's axes.
 pub(super) fn link_element(model: &Model, link: usize, name: &str) -> String {
-    let merged = model
-        .bodies()
-        .iter()
-        .filter(|b| b.link == link)
-        .fold(None, |acc: Option<Inertia>, b| {
-            Some(acc.map_or(b.inertia, |a| a.combined(&b.inertia)))
-        });
-    let Some(body) = merged.filter(|b| b.mass > 0.0 || b.rotational != Inertia::ZERO.rotational)
+    let Some(body) = model
+        .link_inertia(link)
+        .filter(|b| b.mass > 0.0 || b.rotational != Inertia::ZERO.rotational)
     else {
         return format!("  <link name=\"{name}\"/>");
     };

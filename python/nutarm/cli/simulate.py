@@ -1,0 +1,121 @@
+"""``nutarm simulate SCENE (--nut NAME | --to Q... | --plan PLAN.json) [--sim-rate HZ]
+[--out DIR] [--json]``: the plan (made as ``nutarm plan`` makes it, or read from the
+plan.json it wrote) run in MuJoCo: tracking error, torques against the limits, time
+saturated, contacts other than the socket on its nut, whether the socket stayed seated.
+Exit status 1 when any of those fails. ``--out`` writes sim.html, sim.json and, where an
+offscreen OpenGL (EGL or OSMesa) works, frame.png."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import nutarm
+from nutarm.cli.common import UsageError, add_command, fmt, print_json
+from nutarm.cli.motion_common import add_motion_options, make_plan, robot_with_limits
+from nutarm.motion import Plan
+from nutarm.motion.plan import Segment
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = add_command(sub, "simulate", help="run a planned motion in MuJoCo, the nut pushing back")
+    add_motion_options(p, plan_file=True)
+    p.add_argument(
+        "--sim-rate", type=float, default=1000.0, help="simulation steps per second (default 1000)"
+    )
+    p.add_argument("--out", metavar="DIR", help="write sim.html, sim.json (and frame.png) here")
+    p.set_defaults(run=run)
+
+
+def read_plan(robot: nutarm.Robot, path: str) -> tuple[Plan, str | None]:
+    """The plan of a plan.json (its path, segments, dwell and wrench), and its nut."""
+    try:
+        d = json.loads(Path(path).read_text())
+        plan = Plan(
+            robot=robot,
+            path=np.asarray(d["path"], dtype=float),
+            segments=[Segment(**s) for s in d["segments"]],
+            resolution=0.0,
+            iterations=int(d.get("iterations", 0)),
+            nodes=0,
+            bound=np.zeros(robot.dof),
+            rate=float(d["rate_hz"]),
+            dwell=float(d.get("dwell_s", 0.0)),
+            wrench=None if d.get("wrench") is None else np.asarray(d["wrench"], dtype=float),
+            jerk=d.get("jerk_limits"),
+        )
+    except (ValueError, KeyError, TypeError) as e:
+        raise nutarm.NutarmError(f"{path}: not a plan written by nutarm plan --out ({e})") from e
+    if plan.path.ndim != 2 or plan.path.shape[1] != robot.dof:
+        raise nutarm.NutarmError(f"{path}: its path is not one of {robot.dof}-joint postures")
+    return plan, d.get("nut")
+
+
+def run(args: argparse.Namespace) -> int:
+    from nutarm.sim import run as simulate
+    from nutarm.sim.report import write
+
+    if args.plan is not None:
+        robot = robot_with_limits(args)
+        plan, nut = read_plan(robot, args.plan)
+    else:
+        robot, plan = make_plan(args)
+        nut = args.nut
+    scene = nutarm.Scene.load(args.scene)
+    if args.sim_rate <= 0 or not math.isfinite(args.sim_rate):
+        raise UsageError(f"--sim-rate {args.sim_rate}: give a positive rate")
+    print(f"simulating at {args.sim_rate:g} Hz...", file=sys.stderr, flush=True)
+    result = simulate(robot, scene, plan, rate=args.sim_rate, nut=nut)
+    frame = write(Path(args.out), result, scene) if args.out else None
+    s = result.summary()
+    ok = s["within_limits"] and not s["unexpected_contacts"]
+    ok = ok and (s["seat"] is None or s["seat"]["seated"])
+    if args.json:
+        print_json(s)
+        return 0 if ok else 1
+    for line in report_lines(result):
+        print(line)
+    if args.out:
+        print(f"wrote {args.out}/sim.html, sim.json" + (", frame.png" if frame else ""))
+    return 0 if ok else 1
+
+
+def report_lines(result) -> list[str]:
+    s = result.summary()
+    err, at = result.tool_error, result.t[int(np.argmax(result.tool_error))]
+    lines = [
+        f"simulated {fmt(s['duration_s'], 4)} s at {s['rate_hz']:g} Hz in MuJoCo "
+        f"({s['steps']} steps)",
+        f"  tool tracking error: peak {fmt(1e3 * err.max(), 3)} mm at {fmt(at, 3)} s, "
+        f"final {fmt(1e3 * err[-1], 3)} mm",
+    ]
+    for j in s["joints"]:
+        limit = "unlimited" if j["limit"] is None else f"limit {fmt(j['limit'], 4)}"
+        pct = "" if j["limit"] is None else f" ({fmt(100 * j['peak_fraction'], 3)}%)"
+        lines.append(
+            f"  {j['name']}: peak torque {fmt(j['peak_torque'], 4)}, {limit}{pct}, "
+            f"saturated {fmt(j['saturated_s'], 3)} s"
+        )
+    seat = s["seat"]
+    if seat is not None:
+        verdict = "stayed seated" if seat["seated"] else "did NOT stay seated"
+        lines.append(
+            f"  socket on {seat['nut']} {verdict} through the dwell: position error ≤ "
+            f"{fmt(1e3 * seat['peak_position_error_m'], 3)} mm (allowance "
+            f"{fmt(1e3 * seat['position_allowance_m'], 3)} mm), misalignment ≤ "
+            f"{fmt(math.degrees(seat['peak_misalignment_rad']), 3)}° (bound "
+            f"{fmt(math.degrees(seat['angle_bound_rad']), 3)}°)"
+        )
+    if not s["unexpected_contacts"]:
+        lines.append("  contacts other than the socket on its nut: none")
+    for c in s["unexpected_contacts"]:
+        lines.append(
+            f"  contact {c['robot']} – {c['other']}: {fmt(c['start_s'], 3)} to "
+            f"{fmt(c['stop_s'], 3)} s, deepest {fmt(1e3 * c['depth'], 3)} mm"
+        )
+    return lines

@@ -1,0 +1,292 @@
+"""A plan run in MuJoCo: ``nutarm.sim.run(robot, scene, plan)``.
+
+The arm of ``robot.to_mjcf`` tracks the plan's trajectory, re-timed at ``rate`` Hz (the
+simulation's step), under computed-torque feed-forward plus PD:
+
+    τ = ID(q_d, q̇_d, q̈_d, F) + Kp (q_d − q) + Kd (q̇_d − q̇),  clipped to ± the effort limits,
+
+where ID is nutarm's inverse dynamics with the socket's wrench F during the dwell, and
+the gains are Kp = ω² M_ii(q_d), Kd = 2ζω M_ii(q_d) (nutarm's mass matrix diagonal along
+the plan, so every joint has the bandwidth ω). During the dwell the nut pushes back on
+the socket: −F (its torque about +axis and its push along +axis) at the tool point, by
+``mj_applyFT``. The torques and the nut's reaction are set between ``mj_step1`` and
+``mj_step2``, so they act on the state whose contacts and tool pose are recorded.
+
+A contact is "the socket on its nut" when it is between the robot and an obstacle while
+the plan is at its nut (approach, dwell, retract), its point lies within the nut's
+``seat`` plus ``position_allowance`` behind the tool point along the tool axis and it is
+no deeper than that: the core's seat allowance, with the allowance for tracking error.
+Every other contact is reported. The socket stayed seated when, through the dwell, the
+tool point stayed within ``position_allowance`` of its planned seat and the tool axis
+within the nut's tolerance plus ``angle_allowance`` of −axis.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from nutarm import NutarmError
+from nutarm.sim.mjcf import SCENE_PREFIX, to_mjcf
+
+if TYPE_CHECKING:
+    from nutarm import Robot, Scene
+    from nutarm.motion import Plan
+    from nutarm.motion.timing import Trajectory
+
+TASK_SEGMENTS = ("approach", "dwell", "retract")
+
+
+@dataclass
+class Contact:
+    """Consecutive steps with the same pair in contact."""
+
+    robot: str
+    other: str
+    start_s: float
+    stop_s: float
+    depth: float
+    """The deepest penetration over the episode, m."""
+    position: list[float]
+    """Where it was deepest, world frame, m."""
+
+
+@dataclass
+class SimResult:
+    """What MuJoCo made of the plan; ``summary()`` is the JSON."""
+
+    robot: Robot
+    plan: Plan
+    trajectory: Trajectory
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    torques: np.ndarray
+    """(T, dof) the efforts applied (clipped), N·m or N."""
+    commanded: np.ndarray
+    """(T, dof) before clipping."""
+    limits: np.ndarray
+    tool_error: np.ndarray
+    """(T,) distance of the simulated tool point from the planned one, m."""
+    angle_error: np.ndarray
+    """(T,) rotation between the simulated and the planned tool frames, rad."""
+    contacts: list[Contact]
+    """Every contact that is not the socket on its nut."""
+    socket_contacts: list[Contact]
+    seat: dict | None
+    wall_s: float
+    mjcf: str = field(repr=False, default="")
+
+    @property
+    def saturated(self) -> np.ndarray:
+        """(T, dof): where the command exceeded the effort limit."""
+        return np.abs(self.commanded) > self.limits
+
+    def time_saturated(self) -> np.ndarray:
+        """(dof,) seconds each joint spent at its effort limit."""
+        return self.saturated.sum(axis=0) / self.trajectory.rate
+
+    def summary(self) -> dict:
+        peak = np.abs(self.torques).max(axis=0)
+        out = {
+            "units": {"t": "s", "error": "m, rad", "torques": "N·m or N"},
+            "rate_hz": self.trajectory.rate,
+            "duration_s": self.trajectory.duration,
+            "steps": len(self.t),
+            "wall_s": self.wall_s,
+            "peak_tool_error_m": float(self.tool_error.max()),
+            "peak_angle_error_rad": float(self.angle_error.max()),
+            "final_tool_error_m": float(self.tool_error[-1]),
+            "joints": [
+                {
+                    "name": n,
+                    "peak_torque": float(p),
+                    "limit": float(lim) if np.isfinite(lim) else None,
+                    "peak_fraction": float(p / lim) if np.isfinite(lim) else 0.0,
+                    "saturated_s": float(s),
+                }
+                for n, p, lim, s in zip(
+                    self.robot.joint_names, peak, self.limits, self.time_saturated(), strict=True
+                )
+            ],
+            "within_limits": bool(not self.saturated.any()),
+            "unexpected_contacts": [vars(c) for c in self.contacts],
+            "socket_contacts": [vars(c) for c in self.socket_contacts],
+            "seat": self.seat,
+        }
+        return out
+
+
+def _phase_mask(tr: Trajectory, names: tuple[str, ...]) -> np.ndarray:
+    mask = np.zeros(len(tr.t), dtype=bool)
+    for name, a, b in tr.phases:
+        if name in names:
+            mask |= (tr.t >= a - 0.5 / tr.rate) & (tr.t <= b + 0.5 / tr.rate)
+    return mask
+
+
+def _rotation_angle(r: np.ndarray) -> np.ndarray:
+    c = (np.trace(r, axis1=-2, axis2=-1) - 1.0) / 2.0
+    return np.arccos(np.clip(c, -1.0, 1.0))
+
+
+def run(
+    robot: Robot,
+    scene: Scene,
+    plan: Plan,
+    *,
+    rate: float = 1000.0,
+    bandwidth: float = 50.0,
+    damping_ratio: float = 1.0,
+    position_allowance: float = 1e-3,
+    angle_allowance: float = np.radians(0.5),
+    gravity=None,
+    armature=None,
+    nut: str | None = None,
+) -> SimResult:
+    """Run ``plan`` in MuJoCo at ``rate`` Hz (see the module): PD ``bandwidth`` ω (rad/s)
+    and ``damping_ratio`` ζ; the seat judged within ``position_allowance`` (m) and the
+    nut's tolerance plus ``angle_allowance`` (rad). ``nut`` names the plan's nut where
+    the plan does not carry its task (a plan read from JSON)."""
+    import time
+
+    import mujoco
+
+    for what, v in (("rate", rate), ("bandwidth", bandwidth), ("damping_ratio", damping_ratio)):
+        if not (np.isfinite(v) and v > 0):
+            raise NutarmError(f"{what} must be a positive number, got {v}")
+    tr = plan.timed(rate, jerk=plan.jerk)
+    nut = nut if nut is not None or plan.task is None else plan.task.nut
+    nut = None if nut is None else scene.nut(nut)
+    dwell = _phase_mask(tr, ("dwell",))
+    at_nut = _phase_mask(tr, TASK_SEGMENTS) if nut is not None else np.zeros_like(dwell)
+    wrench = np.zeros((len(tr.t), 6))
+    if plan.wrench is not None:
+        wrench[dwell] = plan.wrench
+    # The plan's own numbers, in one batch each: feed-forward and the gains' inertia.
+    ff = robot.inverse_dynamics(tr.q, tr.qd, tr.qdd, gravity, wrench=wrench, frame="world")
+    inertia = np.diagonal(robot.mass_matrix(tr.q), axis1=-2, axis2=-1)
+    kp = bandwidth**2 * inertia
+    kd = 2.0 * damping_ratio * bandwidth * inertia
+    limits = robot.effort_limits
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = to_mjcf(
+            robot,
+            Path(tmp) / "robot.xml",
+            scene,
+            timestep=1.0 / rate,
+            gravity=gravity,
+            armature=armature,
+        )
+        text = Path(path).read_text()
+        model = mujoco.MjModel.from_xml_path(path)
+    data = mujoco.MjData(model)
+    tool_site = model.site("frame:tool").id
+    last_body = model.body(f"link{robot.dof}").id
+    names = [model.geom(i).name for i in range(model.ngeom)]
+    robot_geom = np.array([not n.startswith(SCENE_PREFIX) for n in names])
+
+    n, dof = len(tr.t), robot.dof
+    q, qd = np.empty((n, dof)), np.empty((n, dof))
+    applied, commanded = np.empty((n, dof)), np.empty((n, dof))
+    data.qpos[:], data.qvel[:] = tr.q[0], tr.qd[0]
+    reach = (nut.seat if nut is not None else 0.0) + position_allowance
+    tool_axis = robot.tool_axis
+    seen: dict[tuple[str, str], list] = {}
+    socket: dict[tuple[str, str], list] = {}
+    lo, hi = -limits, limits
+    start = time.perf_counter()
+    for k in range(n):
+        mujoco.mj_step1(model, data)
+        q[k], qd[k] = data.qpos, data.qvel
+        tau = ff[k] + kp[k] * (tr.q[k] - q[k]) + kd[k] * (tr.qd[k] - qd[k])
+        commanded[k] = tau
+        applied[k] = data.ctrl[:] = np.clip(tau, lo, hi)
+        data.qfrc_applied[:] = 0.0
+        if dwell[k]:
+            # The nut's reaction on the socket: −(m, f) of what the socket applies.
+            point = data.site_xpos[tool_site]
+            mujoco.mj_applyFT(
+                model, data, -wrench[k, 3:], -wrench[k, :3], point, last_body, data.qfrc_applied
+            )
+        if data.ncon:
+            axis = data.site_xmat[tool_site].reshape(3, 3) @ tool_axis
+            _contacts(
+                data, names, robot_geom, tr.t[k], at_nut[k], axis, tool_site, reach, seen, socket
+            )
+        mujoco.mj_step2(model, data)
+    wall = time.perf_counter() - start
+
+    planned, simulated = robot.fk(tr.q, limits="ignore"), robot.fk(q, limits="ignore")
+    tool_error = np.linalg.norm(simulated[:, :3, 3] - planned[:, :3, 3], axis=1)
+    rel = np.swapaxes(planned[:, :3, :3], -1, -2) @ simulated[:, :3, :3]
+    angle_error = _rotation_angle(rel)
+    seat = None
+    if nut is not None and dwell.any():
+        seat = _seat(nut, planned, simulated, dwell, tool_axis, position_allowance, angle_allowance)
+    return SimResult(
+        robot=robot,
+        plan=plan,
+        trajectory=tr,
+        t=tr.t,
+        q=q,
+        qd=qd,
+        torques=applied,
+        commanded=commanded,
+        limits=limits,
+        tool_error=tool_error,
+        angle_error=angle_error,
+        contacts=_episodes(seen, rate),
+        socket_contacts=_episodes(socket, rate),
+        seat=seat,
+        wall_s=wall,
+        mjcf=text,
+    )
+
+
+def _contacts(data, names, robot_geom, t, at_nut, axis, tool_site, reach, seen, socket):
+    """Sorts this step's contacts into the socket's on its nut and the others."""
+    tool = data.site_xpos[tool_site]
+    for c in data.contact[: data.ncon]:
+        g1, g2 = int(c.geom1), int(c.geom2)
+        if not robot_geom[g1]:
+            g1, g2 = g2, g1
+        depth = max(0.0, -float(c.dist))
+        behind = float(np.dot(tool - c.pos, axis))
+        expected = at_nut and not robot_geom[g2] and behind <= reach and depth <= reach
+        book = socket if expected else seen
+        book.setdefault((names[g1], names[g2]), []).append((t, depth, c.pos.copy()))
+
+
+def _episodes(book: dict, rate: float) -> list[Contact]:
+    out = []
+    for (a, b), hits in book.items():
+        run_start = 0
+        for i in range(1, len(hits) + 1):
+            if i == len(hits) or hits[i][0] - hits[i - 1][0] > 1.5 / rate:
+                part = hits[run_start:i]
+                deepest = max(part, key=lambda h: h[1])
+                out.append(Contact(a, b, part[0][0], part[-1][0], deepest[1], deepest[2].tolist()))
+                run_start = i
+    return sorted(out, key=lambda c: c.start_s)
+
+
+def _seat(nut, planned, simulated, dwell, tool_axis, position_allowance, angle_allowance):
+    seat_point = planned[dwell][0, :3, 3]
+    err = np.linalg.norm(simulated[dwell, :3, 3] - seat_point, axis=1)
+    axes = simulated[dwell, :3, :3] @ tool_axis
+    mis = np.arccos(np.clip(axes @ -np.asarray(nut.axis), -1.0, 1.0))
+    bound = nut.tolerance + angle_allowance
+    return {
+        "nut": nut.name,
+        "seated": bool(err.max() <= position_allowance and mis.max() <= bound),
+        "peak_position_error_m": float(err.max()),
+        "peak_misalignment_rad": float(mis.max()),
+        "position_allowance_m": position_allowance,
+        "angle_bound_rad": bound,
+    }
