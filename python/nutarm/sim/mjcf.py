@@ -5,8 +5,10 @@ Every number comes from the core: the joints' placements and axes
 the named link frames, the collision shapes in their links' frames, the effort limits,
 the scene's obstacles and nuts. The writer only spells them in MJCF:
 
-- one ``<body name="linkK">`` per moving link K = 1 … dof, at joint K − 1's placement
-  in its parent, carrying the joint (``hinge`` or ``slide`` along the axis through the
+- a static ``<body name="link0">`` for the base (static geoms do not collide with the
+  world's, as nutarm does not check the base against the scene), then one
+  ``<body name="linkK">`` per moving link K = 1 … dof, at joint K − 1's placement in its
+  parent, carrying the joint (``hinge`` or ``slide`` along the axis through the
   body origin), so MuJoCo's body frames are nutarm's link frames;
 - ``<inertial>`` with the merged mass, centre of mass and full rotational inertia;
   the compiler's ``inertiafromgeom="false"`` keeps the geoms from adding mass, and
@@ -16,8 +18,7 @@ the scene's obstacles and nuts. The writer only spells them in MJCF:
   capsule ``fromto``, a half-space as a ``plane``), convex hulls and triangle meshes as
   OBJ files in ``<stem>_meshes/`` beside the file (MuJoCo collides a mesh as its
   convex hull);
-- base shapes and the scene's obstacles (``scene:<name>``) as static geoms of the world
-  body, nuts as
+- the scene's obstacles (``scene:<name>``) as geoms of the world body, nuts as
   sites ``nut:<name>`` whose z axis is the nut's axis, a site per named link frame;
 - nutarm's disabled self-collision pairs as ``<exclude>`` (MuJoCo's own parent filter
   is turned off, so the two check the same pairs);
@@ -53,6 +54,7 @@ SCENE_PREFIX = "scene:"
 """Obstacle geoms are named ``scene:<name>`` (robot shapes keep their names)."""
 ROBOT_RGBA = "0.85 0.55 0.2 1"
 SCENE_RGBA = "0.6 0.62 0.66 1"
+FLOOR_RGBA = "0.85 0.83 0.78 1"
 
 
 def num(x: float) -> str:
@@ -119,6 +121,7 @@ def _geom(parent: ET.Element, shape: dict, meshes: _Meshes, name: str, moving: b
             raise ModelError(f"shape '{shape['name']}': MuJoCo allows planes only on the world")
         normal = pose[:3, :3] @ np.asarray(shape["normal"], dtype=float)
         g.attrib.update(type="plane", size="0 0 1", pos=nums(pose[:3, 3]), zaxis=nums(normal))
+        g.set("rgba", FLOOR_RGBA)
         return
     place(g, pose)
     if kind == "box":
@@ -201,6 +204,9 @@ def mjcf_text(
         integrator="implicitfast",
     )
     ET.SubElement(option, "flag", filterparent="disable")
+    # The offscreen framebuffer a rendered frame needs (MuJoCo's default is 640×480).
+    visual = ET.SubElement(root, "visual")
+    ET.SubElement(visual, "global", offwidth="1280", offheight="960")
     asset = ET.SubElement(root, "asset")
     meshes = _Meshes(mesh_folder or Path("."), asset)
     world = ET.SubElement(root, "worldbody")
@@ -214,7 +220,9 @@ def mjcf_text(
         castshadow="false",
     )
     shapes = robot.collision_shapes
-    bodies = [world]
+    # The base is a static body of its own, not the world: nutarm's disabled pairs name
+    # it, and excluding them must not exclude the scene's obstacles on the world.
+    bodies = [ET.SubElement(world, "body", name="link0")]
     placements, axes = robot.joint_placements, robot.joint_axes
     inertias = robot.link_inertias
     limits, efforts = robot.limits, robot.effort_limits
@@ -275,11 +283,10 @@ def mjcf_text(
 def _excludes(root: ET.Element, robot: Robot, shapes: list[dict]) -> None:
     """nutarm's disabled link pairs, by the links' bodies."""
     index = {s["link_name"]: s["link"] for s in shapes}
-    body = {k: "world" if k == 0 else f"link{k}" for k in index.values()}
     contact = ET.SubElement(root, "contact")
     for a, b, _ in robot.disabled_collision_pairs:
         if a in index and b in index and index[a] != index[b]:
-            ET.SubElement(contact, "exclude", body1=body[index[a]], body2=body[index[b]])
+            ET.SubElement(contact, "exclude", body1=f"link{index[a]}", body2=f"link{index[b]}")
 
 
 def to_mjcf(
