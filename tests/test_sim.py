@@ -113,3 +113,20 @@ def test_cli_simulate_and_export(tmp_path, capsys):
     assert model.nu == 4 and model.site("nut:bolt2").id >= 0
     assert main(["export", "--format", "mjcf", "--out", str(out), "--efforts", "1", "2"]) == 2
     assert "4 joints" in capsys.readouterr().err
+
+
+def test_a_tilted_socket_is_pushed_back_within_its_seat():
+    """nutarm seats bolt1 of the wobble flange with the socket 5.3° off the bolt, its rim
+    up to 3 mm (the nut's seat) over the nut, which the seat allowance excuses. MuJoCo's
+    socket and nut are solid: the nut pushes the socket back along the bolt, by less than
+    the seat, and that contact is the socket's on its nut, not an unexpected one."""
+    robot = nutarm.nut_arm(**LIMITS)
+    scene = nutarm.Scene.load(SCENES / "tasks" / "flange_wobble.toml")
+    plan = robot.plan_task(scene, "bolt1", start=np.zeros(4))
+    assert np.degrees(plan.task.misalignment) > 5
+    result = run(robot, scene, plan)
+    seat = result.summary()["seat"]
+    assert result.socket_contacts and result.contacts == []
+    assert {c.other for c in result.socket_contacts} == {"scene:nut1"}
+    assert 0.5e-3 < seat["peak_error_along_axis_m"] < scene.nut("bolt1").seat
+    assert seat["peak_error_across_axis_m"] < 1e-3 and seat["seated"]

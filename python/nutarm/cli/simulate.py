@@ -105,9 +105,11 @@ def report_lines(result) -> list[str]:
     if seat is not None:
         verdict = "stayed seated" if seat["seated"] else "did NOT stay seated"
         lines.append(
-            f"  socket on {seat['nut']} {verdict} through the dwell: position error ≤ "
-            f"{fmt(1e3 * seat['peak_position_error_m'], 3)} mm (allowance "
-            f"{fmt(1e3 * seat['position_allowance_m'], 3)} mm), misalignment ≤ "
+            f"  socket on {seat['nut']} {verdict} through the dwell: off its seat ≤ "
+            f"{fmt(1e3 * seat['peak_error_along_axis_m'], 3)} mm along the bolt (allowed "
+            f"{fmt(1e3 * (seat['seat_m'] + seat['position_allowance_m']), 3)}), ≤ "
+            f"{fmt(1e3 * seat['peak_error_across_axis_m'], 3)} mm across (allowed "
+            f"{fmt(1e3 * seat['position_allowance_m'], 3)}), misalignment ≤ "
             f"{fmt(math.degrees(seat['peak_misalignment_rad']), 3)}° (bound "
             f"{fmt(math.degrees(seat['angle_bound_rad']), 3)}°)"
         )

@@ -208,6 +208,16 @@ def mjcf_text(
     visual = ET.SubElement(root, "visual")
     ET.SubElement(visual, "global", offwidth="1280", offheight="960")
     asset = ET.SubElement(root, "asset")
+    ET.SubElement(
+        asset,
+        "texture",
+        type="skybox",
+        builtin="gradient",
+        rgb1="0.55 0.65 0.8",
+        rgb2="0.95 0.95 0.97",
+        width="64",
+        height="64",
+    )
     meshes = _Meshes(mesh_folder or Path("."), asset)
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(

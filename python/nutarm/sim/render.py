@@ -49,7 +49,7 @@ def main(argv: list[str]) -> None:
     mujoco.mj_forward(model, data)
     camera = mujoco.MjvCamera()
     camera.lookat[:] = lookat
-    camera.distance, camera.azimuth, camera.elevation = 3.6, 135.0, -15.0
+    camera.distance, camera.azimuth, camera.elevation = 2.6, 120.0, -12.0
     with mujoco.Renderer(model, HEIGHT, WIDTH) as renderer:
         renderer.update_scene(data, camera=camera)
         pixels = renderer.render()

@@ -57,13 +57,18 @@ def figures(result: SimResult) -> bytes:
         unit = "N" if result.robot.joint_types[j] == "prismatic" else "N·m"
         ax.plot(t, result.trajectory.efforts[:, j], color="0.6", lw=1, label="planned")
         ax.plot(t, result.torques[:, j], color="C2", lw=1.2, label="applied")
-        if math.isfinite(limit):
+        label = f"{name}\n({unit})"
+        peak = np.abs(result.torques[:, j]).max()
+        if math.isfinite(limit) and peak >= 0.5 * limit:
             ax.axhline(limit, color="red", ls="--", lw=1, label="limit")
             ax.axhline(-limit, color="red", ls="--", lw=1)
             sat = result.saturated[:, j]
             if sat.any():
                 ax.fill_between(t, -limit, limit, where=sat, color="red", alpha=0.15)
-        ax.set_ylabel(f"{name}\n({unit})", fontsize=8)
+        elif math.isfinite(limit):
+            # Far inside the limit: the torque keeps its own scale, the limit is named.
+            label += f"\nlimit ±{limit:g}"
+        ax.set_ylabel(label, fontsize=8)
         _shade(ax, result)
     axes[2].legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("time (s)")

@@ -17,8 +17,10 @@ the plan is at its nut (approach, dwell, retract), its point lies within the nut
 ``seat`` plus ``position_allowance`` behind the tool point along the tool axis and it is
 no deeper than that: the core's seat allowance, with the allowance for tracking error.
 Every other contact is reported. The socket stayed seated when, through the dwell, the
-tool point stayed within ``position_allowance`` of its planned seat and the tool axis
-within the nut's tolerance plus ``angle_allowance`` of −axis.
+tool point stayed within ``position_allowance`` of its planned seat across the bolt and
+within the nut's ``seat`` plus that along it (MuJoCo's socket is solid, so where the
+plan lets it overlap the nut by up to ``seat`` the nut pushes it back), and the tool
+axis within the nut's tolerance plus ``angle_allowance`` of −axis.
 """
 
 from __future__ import annotations
@@ -277,16 +279,24 @@ def _episodes(book: dict, rate: float) -> list[Contact]:
 
 
 def _seat(nut, planned, simulated, dwell, tool_axis, position_allowance, angle_allowance):
-    seat_point = planned[dwell][0, :3, 3]
-    err = np.linalg.norm(simulated[dwell, :3, 3] - seat_point, axis=1)
+    axis = np.asarray(nut.axis)
+    offset = simulated[dwell, :3, 3] - planned[dwell][0, :3, 3]
+    along = np.abs(offset @ axis)
+    across = np.linalg.norm(offset - np.outer(offset @ axis, axis), axis=1)
     axes = simulated[dwell, :3, :3] @ tool_axis
-    mis = np.arccos(np.clip(axes @ -np.asarray(nut.axis), -1.0, 1.0))
+    mis = np.arccos(np.clip(axes @ -axis, -1.0, 1.0))
     bound = nut.tolerance + angle_allowance
+    # Along the bolt the socket may sit anywhere within the nut's seat, as the core's
+    # seat allowance lets it; across it, within the position allowance.
+    seated = across.max() <= position_allowance and along.max() <= nut.seat + position_allowance
     return {
         "nut": nut.name,
-        "seated": bool(err.max() <= position_allowance and mis.max() <= bound),
-        "peak_position_error_m": float(err.max()),
+        "seated": bool(seated and mis.max() <= bound),
+        "peak_position_error_m": float(np.linalg.norm(offset, axis=1).max()),
+        "peak_error_along_axis_m": float(along.max()),
+        "peak_error_across_axis_m": float(across.max()),
         "peak_misalignment_rad": float(mis.max()),
         "position_allowance_m": position_allowance,
+        "seat_m": nut.seat,
         "angle_bound_rad": bound,
     }
