@@ -184,3 +184,19 @@ def test_ur5_mesh_hull_contacts_match_mujoco(tmp_path):
     )
     scene.add_sphere("lamp", 0.15, [-0.3, 0.3, 0.6])
     compare_contacts(robot, scene, tmp_path, seed=5)
+
+
+def test_link_inertias_merge_the_bodies_of_a_link():
+    """Two point masses on one link: one body at their centre of mass whose rotational
+    inertia is the parallel-axis sum, m_i (|d_i|² I − d_i d_iᵀ) about that centre."""
+    arm = nutarm.nut_arm().with_masses([(3, 2.0, (1.0, 0, 0)), (3, 1.0, (0, 0.3, 0))], "link")
+    merged = arm.link_inertias
+    assert merged[0] is None and merged[1] is None and merged[2] is None
+    mass, com, rot = merged[3]
+    assert mass == 3.0
+    np.testing.assert_allclose(com, [2 / 3, 0.1, 0], rtol=0, atol=1e-15)
+    expected = np.zeros((3, 3))
+    for m, p in ((2.0, np.array([1.0, 0, 0])), (1.0, np.array([0, 0.3, 0]))):
+        d = p - np.array(com)
+        expected += m * (d @ d * np.eye(3) - np.outer(d, d))
+    np.testing.assert_allclose(rot, expected, rtol=0, atol=1e-15)

@@ -26,7 +26,7 @@ axis within the nut's tolerance plus ``angle_allowance`` of −axis.
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -81,7 +81,7 @@ class SimResult:
     socket_contacts: list[Contact]
     seat: dict | None
     wall_s: float
-    mjcf: str = field(repr=False, default="")
+    """Seconds of wall time the stepping loop took."""
 
     @property
     def saturated(self) -> np.ndarray:
@@ -156,7 +156,12 @@ def run(
     the plan does not carry its task (a plan read from JSON)."""
     import time
 
-    import mujoco
+    try:
+        import mujoco
+    except ImportError as e:
+        raise NutarmError(
+            "simulation needs MuJoCo: pip install 'nutarm[sim]' (requirements/sim.txt)"
+        ) from e
 
     for what, v in (("rate", rate), ("bandwidth", bandwidth), ("damping_ratio", damping_ratio)):
         if not (np.isfinite(v) and v > 0):
@@ -185,7 +190,6 @@ def run(
             gravity=gravity,
             armature=armature,
         )
-        text = Path(path).read_text()
         model = mujoco.MjModel.from_xml_path(path)
     data = mujoco.MjData(model)
     tool_site = model.site("frame:tool").id
@@ -247,7 +251,6 @@ def run(
         socket_contacts=_episodes(socket, rate),
         seat=seat,
         wall_s=wall,
-        mjcf=text,
     )
 
 
