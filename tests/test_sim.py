@@ -113,6 +113,11 @@ def test_cli_simulate_and_export(tmp_path, capsys):
     assert model.nu == 4 and model.site("nut:bolt2").id >= 0
     assert main(["export", "--format", "mjcf", "--out", str(out), "--efforts", "1", "2"]) == 2
     assert "4 joints" in capsys.readouterr().err
+    assert main(["simulate", scene, *README, "--sim-rate", "0"]) == 2
+    assert "--sim-rate 0.0: give a positive rate" in capsys.readouterr().err
+    (tmp_path / "bad.json").write_text('{"path": [[0, 0]]}')
+    assert main(["simulate", scene, "--plan", str(tmp_path / "bad.json"), *limits]) == 2
+    assert "not a plan written by nutarm plan" in capsys.readouterr().err
 
 
 def test_a_tilted_socket_is_pushed_back_within_its_seat():

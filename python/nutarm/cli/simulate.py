@@ -60,6 +60,8 @@ def run(args: argparse.Namespace) -> int:
     from nutarm.sim import run as simulate
     from nutarm.sim.report import write
 
+    if args.sim_rate <= 0 or not math.isfinite(args.sim_rate):
+        raise UsageError(f"--sim-rate {args.sim_rate}: give a positive rate")
     if args.plan is not None:
         robot = robot_with_limits(args)
         plan, nut = read_plan(robot, args.plan)
@@ -67,8 +69,6 @@ def run(args: argparse.Namespace) -> int:
         robot, plan = make_plan(args)
         nut = args.nut
     scene = nutarm.Scene.load(args.scene)
-    if args.sim_rate <= 0 or not math.isfinite(args.sim_rate):
-        raise UsageError(f"--sim-rate {args.sim_rate}: give a positive rate")
     print(f"simulating at {args.sim_rate:g} Hz...", file=sys.stderr, flush=True)
     result = simulate(robot, scene, plan, rate=args.sim_rate, nut=nut)
     frame = write(Path(args.out), result, scene) if args.out else None
