@@ -200,3 +200,46 @@ def test_link_inertias_merge_the_bodies_of_a_link():
         d = p - np.array(com)
         expected += m * (d @ d * np.eye(3) - np.outer(d, d))
     np.testing.assert_allclose(rot, expected, rtol=0, atol=1e-15)
+
+
+def pose(rot: np.ndarray, p) -> np.ndarray:
+    t = np.eye(4)
+    t[:3, :3], t[:3, 3] = rot, p
+    return t
+
+
+def test_every_obstacle_type_has_nutarms_distances_in_mujoco(tmp_path):
+    """MuJoCo's mj_geomDistance between each robot shape and each obstacle against the
+    distances of robot.contacts, at seeded configurations where they are apart: the
+    primitives (box, sphere, cylinder, capsule, plane, turned and moved) to 1e-9 m; a
+    mesh obstacle is a triangle surface in nutarm and its convex hull in MuJoCo, which
+    holds it, so MuJoCo's distance is never larger (to its convex tolerance), and
+    smaller where the mesh is concave."""
+    rx = nutarm.lie.exp3([0.3, 0, 0])
+    rz = nutarm.lie.exp3([0, 0, 0.4])
+    scene = nutarm.Scene()
+    scene.add_box("box", [0.3, 0.2, 0.4], pose(rz @ rx, [1.2, 0.6, 0.3]))
+    scene.add_sphere("ball", 0.15, [0.9, -0.7, 1.2])
+    scene.add_cylinder("can", 0.1, 0.5, pose(nutarm.lie.exp3([0.7, 0, 0]), [-0.8, 0.5, 0.6]))
+    scene.add_capsule("rod", [-0.5, -0.8, 0.2], [-0.2, -0.9, 1.4], 0.07)
+    scene.add_plane("ceiling", [0, 0, 2.2], [0.1, 0, -1])
+    scene.add_mesh("bracket", SCENES / "meshes" / "bracket.obj", pose(rz, [0.3, 1.1, 0.9]))
+    robot = nutarm.nut_arm()
+    model, data = compiled(robot, tmp_path, scene)
+    worst = {}
+    fromto = np.zeros(6)
+    for q in samples(robot, seed=1, n=100)[0]:
+        data.qpos[:] = q
+        mujoco.mj_forward(model, data)
+        for c in robot.contacts(list(q), scene, margin=10.0, self_collision=False):
+            if c["distance"] <= 0:
+                continue
+            a, b = model.geom(c["shape"]).id, model.geom(f"scene:{c['other']}").id
+            theirs = mujoco.mj_geomDistance(model, data, a, b, 20.0, fromto)
+            worst.setdefault(c["other"], []).append(theirs - c["distance"])
+    assert set(worst) == {"box", "ball", "can", "rod", "ceiling", "bracket"}
+    for name in ("box", "ball", "can", "rod", "ceiling"):
+        assert np.abs(worst[name]).max() < 1e-9, (name, np.abs(worst[name]).max())
+    # The hull's distance is GJK's, to MuJoCo's convex tolerance (ccd_tolerance, 1e-6).
+    hull = np.array(worst["bracket"])
+    assert hull.max() < model.opt.ccd_tolerance and hull.min() < -1e-3
