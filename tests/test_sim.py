@@ -50,6 +50,11 @@ def test_flange_plan_runs_as_planned(flange):
 def test_halved_effort_limit_saturates_and_loses_the_seat(flange):
     robot, scene, plan = flange
     peak = np.abs(plan.timed(1000.0).efforts).max(axis=0)
+    # The README's limits are 8x what the plan needs or more: halving them all is safe.
+    halved_readme = run(
+        robot.with_motion_limits(efforts=list(robot.effort_limits / 2)), scene, plan
+    )
+    assert not halved_readme.saturated.any() and halved_readme.summary()["seat"]["seated"]
     j = int(np.argmax(peak))  # the boom's extension, pushing 10 N on the nut
     limits = robot.effort_limits.copy()
     limits[j] = 1.5 * peak[j]
