@@ -68,6 +68,8 @@ def figures(result: SimResult) -> bytes:
         elif math.isfinite(limit):
             # Far inside the limit: the torque keeps its own scale, the limit is named.
             label += f"\nlimit ±{limit:g}"
+            if peak < 0.01 * limit:  # rounding noise about 0 would fill the plot
+                ax.set_ylim(-0.01 * limit, 0.01 * limit)
         ax.set_ylabel(label, fontsize=8)
         _shade(ax, result)
     axes[2].legend(loc="upper right", fontsize=8)
