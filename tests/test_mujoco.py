@@ -23,7 +23,9 @@ against ``robot.collides`` on seeded configurations. nutarm collides primitives 
 hull, by qhull); MuJoCo's convex-convex collider (MPR/GJK) stops at a tolerance and
 reports contacts at ``dist < margin``. The verdicts must agree wherever nutarm's signed
 distance is more than 1 mm from 0; inside that band a disagreement is counted and held
-below 1% of the samples.
+below 1% of the samples (none occur: 0 of 400 in the flange scene and on the UR5).
+Distances: ``mj_geomDistance`` from every robot shape to every obstacle type against
+``robot.contacts`` (the primitives to 1e-9 m; a mesh obstacle's hull, see the test).
 """
 
 from importlib.metadata import distribution
