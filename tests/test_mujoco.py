@@ -1,4 +1,6 @@
-"""The same arm in nutarm and in MuJoCo 4.2 (the exported MJCF, loaded without edits):
+"""The same arm in nutarm and in MuJoCo 4.2 (the exported MJCF, loaded without edits;
+MuJoCo is a test dependency, requirements/sim.txt, imported without a skip so that a
+broken install fails):
 on the nut arm and the UR5, Panda, Kinova and Z1 of example-robot-data, at seeded random
 (q, q̇, q̈) within the limits (q̇, q̈ standard normal), to 1e-9 relative
 (|nutarm − MuJoCo|∞ ≤ 1e-9 · max(1, |MuJoCo|∞)):
@@ -31,15 +33,13 @@ Distances: ``mj_geomDistance`` from every robot shape to every obstacle type aga
 from importlib.metadata import distribution
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
+from test_pinocchio import ARMS, erd_robots
 
-mujoco = pytest.importorskip("mujoco")
-
-from test_pinocchio import ARMS, erd_robots  # noqa: E402
-
-import nutarm  # noqa: E402
-from nutarm.sim.mjcf import MIN_INERTIA  # noqa: E402
+import nutarm
+from nutarm.sim.mjcf import MIN_INERTIA
 
 TOL = 1e-9
 N = 60

@@ -6,14 +6,13 @@ the socket pushed off its seat), a contact the plan did not know of, the CLI."""
 import json
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
-
-import nutarm  # noqa: E402
-from nutarm.cli import main  # noqa: E402
-from nutarm.sim import run  # noqa: E402
+import nutarm
+from nutarm.cli import main
+from nutarm.sim import run
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 LIMITS = {"velocities": [1, 1, 0.5, 2], "accelerations": [2, 2, 1, 4], "efforts": [60, 60, 80, 30]}
