@@ -11,6 +11,7 @@ pub mod algo;
 pub mod build;
 pub mod error;
 pub mod geometry;
+pub mod job;
 pub mod lie;
 pub mod model;
 pub mod motion;

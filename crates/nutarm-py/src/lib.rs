@@ -9,6 +9,7 @@ mod dynamics;
 mod errors;
 mod files;
 mod ik;
+mod job;
 mod kinematics;
 mod lie;
 mod model_file;
@@ -43,5 +44,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<task::TaskCandidate>()?;
     m.add_class::<capability::CapabilityMap>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
+    job::register(m)?;
     Ok(())
 }

@@ -111,15 +111,24 @@ class Plan:
         from nutarm.motion.curve import line_path
 
         pieces = []
+        # A segment that repeats another's waypoints (a job's passes) reuses its timing.
+        timed: dict[tuple[str, bytes], list] = {}
         for seg in self.segments:
             part = self.path[seg.start : seg.stop + 1]
-            if seg.name == "free":
-                pieces += free(part)
-            elif seg.name == "dwell":
-                pieces.append(dwell(part[0], self.dwell, self.wrench))
+            key = (seg.name, part.tobytes())
+            if seg.name == "dwell":
+                pieces.append(dwell(part[0], self.dwell, self.dwell_wrench(seg)))
+            elif key in timed:
+                pieces += timed[key]
+            elif seg.name == "free":
+                pieces += timed.setdefault(key, free(part))
             elif len(part) > 1:  # a nut without standoff has no approach to time
-                pieces.append(line(line_path(self.robot, part), seg.name))
+                pieces += timed.setdefault(key, [line(line_path(self.robot, part), seg.name)])
         return pieces
+
+    def dwell_wrench(self, seg: Segment) -> np.ndarray | None:
+        """What the socket applies during the dwell ``seg`` (a job's passes differ)."""
+        return self.wrench
 
     def holding(self) -> np.ndarray | None:
         """The efforts that hold the seated posture while tightening (gravity and the

@@ -17,7 +17,8 @@ mod task;
 
 pub use bound::MotionBound;
 pub use edge::EdgeChecker;
-pub use task::{plan_task, TaskPlan, TaskSegment};
+pub(crate) use task::tighten;
+pub use task::{plan_task, task_seat, TaskPlan, TaskSeat, TaskSegment};
 
 use crate::algo::collision::CollisionOptions;
 use crate::algo::rng::SplitMix64;

@@ -41,20 +41,34 @@ pub struct TaskPlan {
     pub task: TaskResult,
 }
 
-/// The motion that tightens `nut` from `start`. `Err(Error::Plan(PlanFailure::Task))`
-/// with the task's failures when the nut is infeasible; the free motion's failures
-/// otherwise (e.g. the standoff enclosed). The task check uses the planner's collision
-/// options, so both judge the same geometry.
-pub fn plan_task(
+/// A nut's seat as the task check leaves it: the approach line's postures (seat
+/// first, standoff last), the socket's wrench and the task's answer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskSeat {
+    pub line: Vec<Vec<f64>>,
+    /// What the socket applies during the dwell (`task::nut_wrench`).
+    pub wrench: [f64; 6],
+    pub task: TaskResult,
+}
+
+impl TaskSeat {
+    /// The posture the approach starts from.
+    pub fn standoff(&self) -> &[f64] {
+        self.line.last().expect("the line holds the seat")
+    }
+}
+
+/// The seat of `nut`: `Err(Error::Plan(PlanFailure::Task))` with the task's failures
+/// when the nut is infeasible. The task check uses the planner's collision options, so
+/// both judge the same geometry.
+pub fn task_seat(
     model: &Model,
     geometry: &RobotGeometry,
     scene: &Scene,
     nut: &Nut,
-    start: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<TaskPlan> {
-    model.check_q(start)?;
+) -> Result<TaskSeat> {
     let task = TaskOptions {
         collision: options.collision,
         ..task.clone()
@@ -66,45 +80,67 @@ pub fn plan_task(
             failures: found.result.failures(),
         }));
     };
-    // line: seat first, standoff last.
-    let standoff = line.last().expect("the line holds the seat");
-    let free = plan_to(model, geometry, scene, start, standoff, options, false)?;
-    let mut path = free.path;
+    Ok(TaskSeat {
+        line,
+        wrench: nut_wrench(&nut.clone().checked()?),
+        task: found.result,
+    })
+}
+
+/// Appends to `path`, which ends at the seat's standoff, the approach into the seat,
+/// the dwell (the seat again) and the retract back out; their segments.
+pub(crate) fn tighten(path: &mut Vec<Vec<f64>>, line: &[Vec<f64>]) -> [TaskSegment; 3] {
     let f = path.len() - 1;
     let k = line.len() - 1;
-    // Approach: standoff (already the free path's last) to seat.
+    // Approach: standoff (already the path's last) to seat.
     path.extend(line.iter().rev().skip(1).cloned());
     // Dwell: the seat again; retract: back out to the standoff.
     path.extend(line.iter().cloned());
-    let segments = vec![
-        TaskSegment {
-            name: "free",
-            start: 0,
-            stop: f,
-        },
-        TaskSegment {
-            name: "approach",
-            start: f,
-            stop: f + k,
-        },
-        TaskSegment {
-            name: "dwell",
-            start: f + k,
-            stop: f + k + 1,
-        },
-        TaskSegment {
-            name: "retract",
-            start: f + k + 1,
-            stop: f + 2 * k + 1,
-        },
-    ];
+    let segment = |name, start, stop| TaskSegment { name, start, stop };
+    [
+        segment("approach", f, f + k),
+        segment("dwell", f + k, f + k + 1),
+        segment("retract", f + k + 1, f + 2 * k + 1),
+    ]
+}
+
+/// The motion that tightens `nut` from `start`. `Err(Error::Plan(PlanFailure::Task))`
+/// with the task's failures when the nut is infeasible; the free motion's failures
+/// otherwise (e.g. the standoff enclosed).
+pub fn plan_task(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nut: &Nut,
+    start: &[f64],
+    options: &PlanOptions,
+    task: &TaskOptions,
+) -> Result<TaskPlan> {
+    model.check_q(start)?;
+    let seat = task_seat(model, geometry, scene, nut, options, task)?;
+    let free = plan_to(
+        model,
+        geometry,
+        scene,
+        start,
+        seat.standoff(),
+        options,
+        false,
+    )?;
+    let mut path = free.path;
+    let mut segments = vec![TaskSegment {
+        name: "free",
+        start: 0,
+        stop: path.len() - 1,
+    }];
+    segments.extend(tighten(&mut path, &seat.line));
     Ok(TaskPlan {
         path,
         segments,
         iterations: free.iterations,
         nodes: free.nodes,
         bound: free.bound,
-        wrench: nut_wrench(&nut.clone().checked()?),
-        task: found.result,
+        wrench: seat.wrench,
+        task: seat.task,
     })
 }

@@ -12,6 +12,7 @@ pub use reader::parse_scene;
 use crate::error::{Error, ModelError, Result};
 use crate::geometry::adapter::{Anchored, Broadphase, Collider, Placed};
 use crate::geometry::Shape;
+use crate::job::JobSpec;
 use crate::lie::Se3;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -26,6 +27,8 @@ pub struct Obstacle {
 pub struct Scene {
     obstacles: Vec<Obstacle>,
     nuts: Vec<Nut>,
+    /// The jobs written in the file (`[[job]]`), their nuts all in `nuts`.
+    jobs: Vec<JobSpec>,
     /// The obstacles compiled for queries, placed once (obstacles do not move).
     fixed: Vec<Anchored>,
     /// Indices of the unbounded obstacles (half-spaces), tested every time.
@@ -38,6 +41,7 @@ impl Default for Scene {
         Scene {
             obstacles: Vec::new(),
             nuts: Vec::new(),
+            jobs: Vec::new(),
             fixed: Vec::new(),
             unbounded: Vec::new(),
             broadphase: Broadphase::new(&[]),
@@ -87,6 +91,7 @@ impl Scene {
         Ok(Scene {
             obstacles: checked,
             nuts: kept,
+            jobs: Vec::new(),
             fixed,
             unbounded,
             broadphase: Broadphase::new(&leaves),
@@ -97,14 +102,30 @@ impl Scene {
     pub fn with_obstacle(&self, obstacle: Obstacle) -> Result<Scene> {
         let mut obstacles = self.obstacles.clone();
         obstacles.push(obstacle);
-        Scene::new(obstacles, self.nuts.clone())
+        Scene::new(obstacles, self.nuts.clone())?.with_jobs(self.jobs.clone())
     }
 
     /// This scene and one more nut.
     pub fn with_nut(&self, nut: Nut) -> Result<Scene> {
         let mut nuts = self.nuts.clone();
         nuts.push(nut);
-        Scene::new(self.obstacles.clone(), nuts)
+        Scene::new(self.obstacles.clone(), nuts)?.with_jobs(self.jobs.clone())
+    }
+
+    /// This scene with `jobs`; every nut they name must be in the scene (an
+    /// `UnknownName` error otherwise).
+    pub fn with_jobs(mut self, jobs: Vec<JobSpec>) -> Result<Scene> {
+        for job in &jobs {
+            for n in &job.nuts {
+                self.nut(n)?;
+            }
+        }
+        self.jobs = jobs;
+        Ok(self)
+    }
+
+    pub fn jobs(&self) -> &[JobSpec] {
+        &self.jobs
     }
 
     pub fn obstacles(&self) -> &[Obstacle] {

@@ -16,7 +16,8 @@
 //! plane: point, normal · box: size · sphere: radius · cylinder: radius, length (axis
 //! = the pose's z) · capsule: a, b, radius · mesh: file, scale (a number or three).
 //! Every type but the plane takes position and rpy (default zero). A nut takes torque
-//! (N·m), push (N), tolerance (an angle), standoff and seat (lengths).
+//! (N·m), push (N), tolerance (an angle), standoff and seat (lengths). A `[[job]]`
+//! names nuts of the file, a pattern and passes (see `job.rs`).
 //!
 //! Every error is a `Parse` error with the line and the key: unknown keys (with the
 //! nearest known one), duplicate names, sizes that are not positive, NaN, a zero normal
@@ -31,11 +32,12 @@ use crate::geometry::mesh::MeshSource;
 use crate::toml_text::{Entry, TomlText};
 
 mod entry;
+mod job;
 mod tables;
 
 type Value<'i> = Spanned<DeValue<'i>>;
 
-const TOP_KEYS: &[&str] = &["units", "obstacle", "nut"];
+const TOP_KEYS: &[&str] = &["units", "obstacle", "nut", "job"];
 const UNIT_KEYS: &[&str] = &["length", "angle"];
 const NUT_KEYS: &[&str] = &[
     "name",
@@ -84,7 +86,8 @@ pub fn parse_scene(text: &str, meshes: &dyn MeshSource) -> Result<Scene> {
         |o| &o.name,
     )?;
     let nuts = read_named(&r, root, "nut", |t| r.nut(t, &units), |n| &n.name)?;
-    Scene::new(obstacles, nuts)
+    let jobs = read_named(&r, root, "job", |t| r.job(t, &nuts), |j| &j.name)?;
+    Scene::new(obstacles, nuts)?.with_jobs(jobs)
 }
 
 /// The tables of `[[key]]`, each read by `read`; a name used twice is an error on the

@@ -1,0 +1,203 @@
+//! The job as one motion: from the start, for each tightening in turn, the free
+//! transfer to the nut's standoff and the nut task's approach, dwell and retract
+//! (`motion::task`'s pieces), then free to the park posture.
+//!
+//! Each nut's seat is found once however many passes tighten it, and each transfer
+//! (from where to which seat) is planned once: passes repeat them. `transfer` is the
+//! one free planner of a job, so the transfer matrix that orders a pass (`transfers`)
+//! holds exactly the paths the job then takes.
+
+use std::collections::HashMap;
+
+use crate::error::Result;
+use crate::geometry::RobotGeometry;
+use crate::model::Model;
+use crate::motion::{plan_to, task_seat, tighten, PlanOptions, Planned, TaskSeat};
+use crate::scene::{Nut, Scene};
+use crate::task::{TaskOptions, TaskResult};
+
+/// One tightening of a job: which nut (an index into the job's nuts), in which pass,
+/// at which fraction of the nut's torque and push.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tightening {
+    pub nut: usize,
+    pub pass: usize,
+    pub fraction: f64,
+}
+
+/// A named part of a job's path, waypoints `start..=stop`: "free", "approach", "dwell"
+/// or "retract" of tightening `step` (the free motion to its nut), or the last "free"
+/// motion to the park posture (`step` None).
+#[derive(Clone, Debug, PartialEq)]
+pub struct JobSegment {
+    pub name: &'static str,
+    pub start: usize,
+    pub stop: usize,
+    pub step: Option<usize>,
+}
+
+/// A job's path and segments, the dwell's wrench of each tightening, and each nut's
+/// task answer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JobPlan {
+    pub path: Vec<Vec<f64>>,
+    pub segments: Vec<JobSegment>,
+    /// Per tightening: its fraction of the nut's wrench (m, f), world frame at the
+    /// tool point: the socket's torque and push scaled together.
+    pub wrenches: Vec<[f64; 6]>,
+    pub tasks: Vec<TaskResult>,
+    pub iterations: usize,
+    pub nodes: usize,
+    pub bound: Vec<f64>,
+}
+
+/// The free motion of a job from `from` to `to` (a seat's standoff, reached as it is,
+/// or the park posture).
+pub fn transfer(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    from: &[f64],
+    to: &[f64],
+    options: &PlanOptions,
+) -> Result<Planned> {
+    plan_to(model, geometry, scene, from, to, options, false)
+}
+
+/// Every nut's seat; the first infeasible nut's task failure otherwise.
+fn seats(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nuts: &[Nut],
+    options: &PlanOptions,
+    task: &TaskOptions,
+) -> Result<Vec<TaskSeat>> {
+    nuts.iter()
+        .map(|n| task_seat(model, geometry, scene, n, options, task))
+        .collect()
+}
+
+/// The free paths of a job between its ends and its seats: `out[i][j]` from place i
+/// (0: `start`, 1 + k: nut k's standoff) to place j (k: nut k's standoff, n: `park`);
+/// None from a seat to itself.
+#[allow(clippy::too_many_arguments)]
+pub fn transfers(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nuts: &[Nut],
+    start: &[f64],
+    park: &[f64],
+    options: &PlanOptions,
+    task: &TaskOptions,
+) -> Result<Vec<Vec<Option<Vec<Vec<f64>>>>>> {
+    model.check_q(start)?;
+    model.check_q(park)?;
+    let seats = seats(model, geometry, scene, nuts, options, task)?;
+    let n = seats.len();
+    let from = |i: usize| {
+        if i == 0 {
+            start
+        } else {
+            seats[i - 1].standoff()
+        }
+    };
+    let to = |j: usize| if j == n { park } else { seats[j].standoff() };
+    (0..=n)
+        .map(|i| {
+            (0..=n)
+                .map(|j| {
+                    if i >= 1 && j == i - 1 {
+                        return Ok(None);
+                    }
+                    let p = transfer(model, geometry, scene, from(i), to(j), options)?;
+                    Ok(Some(p.path))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The job's motion: `steps` in order from `start`, then to `park`. Fails with the
+/// first infeasible nut's task failure, or a transfer's planning failure.
+#[allow(clippy::too_many_arguments)]
+pub fn plan_job(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    nuts: &[Nut],
+    steps: &[Tightening],
+    start: &[f64],
+    park: &[f64],
+    options: &PlanOptions,
+    task: &TaskOptions,
+) -> Result<JobPlan> {
+    model.check_q(start)?;
+    model.check_q(park)?;
+    for (i, s) in steps.iter().enumerate() {
+        crate::error::check_finite(&format!("step {i}'s fraction"), &[s.fraction])?;
+        if s.nut >= nuts.len() {
+            return Err(crate::error::Error::InvalidValue {
+                name: format!("step {i}'s nut"),
+                value: s.nut as f64,
+                expected: format!("an index below the job's {} nuts", nuts.len()),
+            });
+        }
+    }
+    let seats = seats(model, geometry, scene, nuts, options, task)?;
+    let mut planned: HashMap<(Option<usize>, Option<usize>), Vec<Vec<f64>>> = HashMap::new();
+    let (mut iterations, mut nodes, mut bound) = (0, 0, Vec::new());
+    let mut go = |a: Option<usize>, b: Option<usize>| -> Result<Vec<Vec<f64>>> {
+        if let Some(p) = planned.get(&(a, b)) {
+            return Ok(p.clone());
+        }
+        let from = a.map_or(start, |k| seats[k].standoff());
+        let to = b.map_or(park, |k| seats[k].standoff());
+        let p = transfer(model, geometry, scene, from, to, options)?;
+        iterations += p.iterations;
+        nodes += p.nodes;
+        bound = p.bound;
+        planned.insert((a, b), p.path.clone());
+        Ok(p.path)
+    };
+    let mut path = vec![start.to_vec()];
+    let mut segments = Vec::with_capacity(4 * steps.len() + 1);
+    let mut at = None;
+    let mut free = |path: &mut Vec<Vec<f64>>, to: Option<usize>, step| -> Result<JobSegment> {
+        let first = path.len() - 1;
+        path.extend(go(at, to)?.into_iter().skip(1));
+        at = to;
+        Ok(JobSegment {
+            name: "free",
+            start: first,
+            stop: path.len() - 1,
+            step,
+        })
+    };
+    for (i, s) in steps.iter().enumerate() {
+        segments.push(free(&mut path, Some(s.nut), Some(i))?);
+        for t in tighten(&mut path, &seats[s.nut].line) {
+            segments.push(JobSegment {
+                name: t.name,
+                start: t.start,
+                stop: t.stop,
+                step: Some(i),
+            });
+        }
+    }
+    segments.push(free(&mut path, None, None)?);
+    let wrenches = steps
+        .iter()
+        .map(|s| seats[s.nut].wrench.map(|w| s.fraction * w))
+        .collect();
+    Ok(JobPlan {
+        path,
+        segments,
+        wrenches,
+        tasks: seats.into_iter().map(|s| s.task).collect(),
+        iterations,
+        nodes,
+        bound,
+    })
+}

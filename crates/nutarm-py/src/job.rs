@@ -1,0 +1,233 @@
+//! The job's core pieces for `nutarm.job`: the star pattern round the fitted bolt
+//! circle, the fastest order of a pass, the transfer paths between seats and the
+//! chained plan, each with the GIL released where it plans. `Scene.jobs` reads the
+//! file's `[[job]]` tables.
+
+use numpy::PyArray2;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use nutarm_core::job::{self, Tightening};
+
+use crate::errors::OrPy;
+use crate::motion::plan_options;
+use crate::robot::Robot;
+use crate::scene::Scene;
+use crate::task::{nut_arg, task_options, TaskResult};
+
+/// (order (nut indices), centre, normal, radius, RMS residual, angles round the circle).
+type Star = (Vec<usize>, [f64; 3], [f64; 3], f64, f64, Vec<f64>);
+
+/// The nuts' star order and their fitted bolt circle.
+#[pyfunction]
+fn _star_order(positions: Vec<[f64; 3]>, axes: Vec<[f64; 3]>) -> PyResult<Star> {
+    let (order, c) = job::star_order(&positions, &axes).or_py()?;
+    Ok((order, c.center, c.normal, c.radius, c.rms, c.angles))
+}
+
+/// PCC-1's legacy cross pattern: bolt numbers (1-based) in the order tightened.
+#[pyfunction]
+fn _legacy_cross(count: usize) -> PyResult<Vec<usize>> {
+    job::legacy_cross(count).or_py()
+}
+
+/// The order of least time through a pass (exact search) and that time.
+#[pyfunction]
+fn _fastest_order(
+    entry: Vec<f64>,
+    transfer: Vec<Vec<f64>>,
+    exit: Vec<f64>,
+) -> PyResult<(Vec<usize>, f64)> {
+    job::fastest_order(&entry, &transfer, &exit).or_py()
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_star_order, m)?)?;
+    m.add_function(wrap_pyfunction!(_legacy_cross, m)?)?;
+    m.add_function(wrap_pyfunction!(_fastest_order, m)?)?;
+    Ok(())
+}
+
+/// (path (K, dof), segments (name, start, stop, step or None), per-step wrenches,
+/// per-nut task answers, iterations, tree nodes, motion-bound weights).
+type RawJob<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Vec<(&'static str, usize, usize, Option<usize>)>,
+    Vec<[f64; 6]>,
+    Vec<TaskResult>,
+    usize,
+    usize,
+    Vec<f64>,
+);
+
+/// Transfer paths: `[i][j]` from place i (start, then each seat) to place j (each
+/// seat, then park); None from a seat to itself.
+type RawTransfers<'py> = Vec<Vec<Option<Bound<'py, PyArray2<f64>>>>>;
+
+#[pymethods]
+impl Robot {
+    /// The raw job planner; `nutarm.job.plan_job` wraps it into a `JobPlan`.
+    #[pyo3(signature = (scene, nuts, steps, start, park, seed = 0, resolution = 0.002,
+        step = 1.5, max_iterations = 20000, max_time = 10.0, shortcut_rounds = 100,
+        self_collision = true, check_base = false, gravity = None, task_resolution = 1e-3))]
+    #[allow(clippy::too_many_arguments)]
+    fn _plan_job<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &Scene,
+        nuts: Vec<Bound<'_, PyAny>>,
+        steps: Vec<(usize, usize, f64)>,
+        start: Vec<f64>,
+        park: Vec<f64>,
+        seed: u64,
+        resolution: f64,
+        step: f64,
+        max_iterations: usize,
+        max_time: f64,
+        shortcut_rounds: usize,
+        self_collision: bool,
+        check_base: bool,
+        gravity: Option<&Bound<'_, PyAny>>,
+        task_resolution: f64,
+    ) -> PyResult<RawJob<'py>> {
+        let options = plan_options(
+            seed,
+            resolution,
+            step,
+            max_iterations,
+            max_time,
+            shortcut_rounds,
+            self_collision,
+            check_base,
+        );
+        let task = task_options(
+            self,
+            None,
+            gravity,
+            task_resolution,
+            self_collision,
+            check_base,
+            8,
+            "auto",
+        )?;
+        let nuts = nuts
+            .iter()
+            .map(|n| nut_arg(scene, n))
+            .collect::<PyResult<Vec<_>>>()?;
+        let steps: Vec<Tightening> = steps
+            .into_iter()
+            .map(|(nut, pass, fraction)| Tightening {
+                nut,
+                pass,
+                fraction,
+            })
+            .collect();
+        let (g, m, s) = (self.collision_geometry()?, &*self.model, &*scene.scene);
+        let plan = py
+            .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))
+            .or_py()?;
+        let segments = plan
+            .segments
+            .iter()
+            .map(|x| (x.name, x.start, x.stop, x.step))
+            .collect();
+        let tasks = plan
+            .tasks
+            .iter()
+            .map(|t| TaskResult::build(py, t))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok((
+            PyArray2::from_vec2(py, &plan.path)?,
+            segments,
+            plan.wrenches,
+            tasks,
+            plan.iterations,
+            plan.nodes,
+            plan.bound,
+        ))
+    }
+
+    /// The raw transfer paths of a job between its start, seats and park.
+    #[pyo3(signature = (scene, nuts, start, park, seed = 0, resolution = 0.002,
+        step = 1.5, max_iterations = 20000, max_time = 10.0, shortcut_rounds = 100,
+        self_collision = true, check_base = false, gravity = None, task_resolution = 1e-3))]
+    #[allow(clippy::too_many_arguments)]
+    fn _job_transfers<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &Scene,
+        nuts: Vec<Bound<'_, PyAny>>,
+        start: Vec<f64>,
+        park: Vec<f64>,
+        seed: u64,
+        resolution: f64,
+        step: f64,
+        max_iterations: usize,
+        max_time: f64,
+        shortcut_rounds: usize,
+        self_collision: bool,
+        check_base: bool,
+        gravity: Option<&Bound<'_, PyAny>>,
+        task_resolution: f64,
+    ) -> PyResult<RawTransfers<'py>> {
+        let options = plan_options(
+            seed,
+            resolution,
+            step,
+            max_iterations,
+            max_time,
+            shortcut_rounds,
+            self_collision,
+            check_base,
+        );
+        let task = task_options(
+            self,
+            None,
+            gravity,
+            task_resolution,
+            self_collision,
+            check_base,
+            8,
+            "auto",
+        )?;
+        let nuts = nuts
+            .iter()
+            .map(|n| nut_arg(scene, n))
+            .collect::<PyResult<Vec<_>>>()?;
+        let (g, m, s) = (self.collision_geometry()?, &*self.model, &*scene.scene);
+        let paths = py
+            .detach(|| job::transfers(m, g, s, &nuts, &start, &park, &options, &task))
+            .or_py()?;
+        paths
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|p| p.as_ref().map(|p| PyArray2::from_vec2(py, p)).transpose())
+                    .collect::<Result<Vec<_>, _>>()
+                    .map_err(PyErr::from)
+            })
+            .collect()
+    }
+}
+
+#[pymethods]
+impl Scene {
+    /// The jobs written in the scene file (`[[job]]`): dicts of name, nuts (empty: every
+    /// nut), pattern, passes (fractions of each nut's torque) and check_pass.
+    #[getter]
+    fn jobs<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.scene
+            .jobs()
+            .iter()
+            .map(|j| {
+                let d = PyDict::new(py);
+                d.set_item("name", &j.name)?;
+                d.set_item("nuts", &j.nuts)?;
+                d.set_item("pattern", j.pattern.name())?;
+                d.set_item("passes", &j.passes)?;
+                d.set_item("check_pass", j.check_pass)?;
+                Ok(d)
+            })
+            .collect()
+    }
+}
