@@ -81,6 +81,56 @@ def flange() -> str:
     return out
 
 
+def flange_job() -> str:
+    """A vertical pipe's top flange, face up, its 8 bolts on a 0.24 m circle round
+    (1.5, 0) at 0.6 m (nuts 3 cm proud, axis +z): the nut arm's tool reaches down onto
+    every one of them (its tool axis stays in the vertical plane through its base, which
+    any vertical bolt lies in). With the joint's job: star, 30/60/100 %, a check pass."""
+    out = "# A pipe's top flange, face up, with 8 bolts and its job.\n" + HEADER + floor()
+    cx, top = 1.5, 0.6
+    out += table(
+        "obstacle",
+        name="pipe",
+        type="cylinder",
+        radius=0.15,
+        length=top - 0.05,
+        position=[cx, 0, (top - 0.05) / 2],
+    )
+    out += table(
+        "obstacle",
+        name="flange",
+        type="cylinder",
+        radius=0.32,
+        length=0.05,
+        position=[cx, 0, top - 0.025],
+    )
+    for k in range(8):
+        a = 2 * math.pi * k / 8
+        x, y = cx + 0.24 * math.cos(a), 0.24 * math.sin(a)
+        out += table(
+            "obstacle",
+            name=f"nut{k}",
+            type="cylinder",
+            radius=0.015,
+            length=0.03,
+            position=[x, y, top + 0.015],
+        )
+        out += table(
+            "nut",
+            name=f"bolt{k}",
+            position=[x, y, top + 0.03],
+            axis=[0, 0, 1],
+            torque=25,
+            push=10,
+            standoff=0.05,
+        )
+    return (
+        out
+        + table("job", name="flange", pattern="star", passes=[30, 60, 100])
+        + ("check_pass = true\n")
+    )
+
+
 def under_shelf() -> str:
     """A nut on a plate under a shelf 0.75 m up: the arm must reach in below it."""
     out = "# A nut under a shelf.\n" + HEADER + floor()
@@ -233,6 +283,7 @@ def main() -> None:
     (HERE / "meshes" / "cover.stl").write_text(cover_stl())
     files = {
         "flange.toml": flange(),
+        "flange_job.toml": flange_job(),
         "under_shelf.toml": under_shelf(),
         "engine_bay.toml": engine_bay(),
         "bench20.toml": benchmark(20),

@@ -59,4 +59,7 @@ from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they ne
 
 Robot.plan = motion.plan  # type: ignore[attr-defined]
 Robot.plan_task = motion.plan_task  # type: ignore[attr-defined]
+from nutarm import job  # noqa: E402  (jobs: every nut of a joint, in passes)
+
+Robot.plan_job = job.plan_job  # type: ignore[attr-defined]
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -152,6 +153,30 @@ class Plan:
     def trajectory(self) -> Trajectory:
         """The plan's timing: at its ``rate``, within its ``jerk`` limits if it has them."""
         return self.timed(jerk=self.jerk)
+
+    def to_csv(self, path) -> Path:
+        """The trajectory's samples as CSV, the header naming joints and SI units."""
+        from nutarm.export import to_csv
+
+        return to_csv(self, path)
+
+    def to_json(self, path) -> Path:
+        """The trajectory (and a job's order and segments) as JSON."""
+        from nutarm.export import to_json
+
+        return to_json(self, path)
+
+    def to_ros_yaml(self, path) -> Path:
+        """A ROS 2 trajectory_msgs/msg/JointTrajectory as YAML (``ros2 topic pub``)."""
+        from nutarm.export import to_ros_yaml
+
+        return to_ros_yaml(self, path)
+
+    def to_rosbag(self, path) -> Path:
+        """A rosbag2 file holding the JointTrajectory (needs ``rosbags``)."""
+        from nutarm.export import to_rosbag
+
+        return to_rosbag(self, path)
 
 
 def plan(
