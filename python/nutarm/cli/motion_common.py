@@ -23,6 +23,19 @@ def add_motion_options(p: argparse.ArgumentParser) -> None:
         metavar="NAME",
         help="the scene's nut to tighten: free motion, approach, dwell, retract",
     )
+    target.add_argument(
+        "--job",
+        nargs="?",
+        const="",
+        metavar="NAME",
+        help="the scene file's [[job]] (its first without NAME): every nut in its pattern and "
+        "passes",
+    )
+    add_timing_options(p)
+
+
+def add_timing_options(p: argparse.ArgumentParser) -> None:
+    """The start, dwell, seed, rate, motion limits and output options of a motion."""
     p.add_argument(
         "--dwell", type=float, default=1.0, help="seconds held tightening (--nut; default 1)"
     )
@@ -60,7 +73,7 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
     start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
-    what = f"nut '{args.nut}'" if args.nut else "the goal"
+    what = f"nut '{args.nut}'" if args.nut else "the job" if args.job is not None else "the goal"
     print(
         f"planning to {what} in {args.scene} ({len(scene)} obstacles)...",
         file=sys.stderr,
@@ -69,7 +82,13 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     t = time.perf_counter()
     jerk = None if args.jerk is None else args.jerk[0] if len(args.jerk) == 1 else args.jerk
     options = {"seed": args.seed, "rate": args.rate, "jerk": jerk}
-    if args.nut:
+    if getattr(args, "job", None) is not None:
+        from nutarm.cli.job import file_job
+
+        plan = robot.plan_job(
+            scene, start=start, dwell=args.dwell, **file_job(scene, args.job), **options
+        )
+    elif args.nut:
         plan = robot.plan_task(scene, args.nut, start=start, dwell=args.dwell, **options)
     else:
         goal = q_in_si(robot, args.to, args.rad)
