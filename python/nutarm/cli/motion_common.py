@@ -73,7 +73,13 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
     start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
-    what = f"nut '{args.nut}'" if args.nut else "the job" if args.job is not None else "the goal"
+    what = (
+        f"nut '{args.nut}'"
+        if args.nut
+        else "the job's nuts"
+        if args.job is not None
+        else "the goal"
+    )
     print(
         f"planning to {what} in {args.scene} ({len(scene)} obstacles)...",
         file=sys.stderr,

@@ -58,7 +58,10 @@ def to_ros_yaml(plan: Plan, path: str | Path, frame_id: str = "") -> Path:
     import yaml
 
     path = Path(path)
-    text = yaml.safe_dump(ros_message(plan, frame_id), default_flow_style=None, sort_keys=False)
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's when there
+    text = yaml.dump(
+        ros_message(plan, frame_id), Dumper=dumper, default_flow_style=None, sort_keys=False
+    )
     path.write_text(text)
     return path
 
@@ -80,7 +83,7 @@ def _from_message(names, points) -> Samples:
 def read_ros_yaml(path: str | Path) -> Samples:
     import yaml
 
-    msg = yaml.safe_load(Path(path).read_text())
+    msg = yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     return _from_message(msg["joint_names"], msg["points"])
 
 
