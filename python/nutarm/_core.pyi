@@ -7,6 +7,7 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from nutarm.job import JobPlan
 from nutarm.motion import Plan
 
 ArrayLike = npt.ArrayLike
@@ -200,6 +201,30 @@ class Robot:
     ) -> Plan:
         """The motion that tightens `nut`: free to the standoff, approach, dwell, retract
         (nutarm.motion; set on Robot by the package)."""
+    def plan_job(
+        self,
+        scene: Scene,
+        nuts: Sequence[Nut | str] | None = None,
+        *,
+        start: ArrayLike,
+        park: ArrayLike | None = None,
+        pattern: Literal["star", "given", "optimize"] = "star",
+        passes: ArrayLike = (0.3, 0.6, 1.0),
+        check_pass: bool = False,
+        dwell: float = 1.0,
+        skip_infeasible: bool = False,
+        seed: int = 0,
+        resolution: float = 0.002,
+        rate: float = 100.0,
+        step: float = 1.5,
+        max_iterations: int = 20000,
+        max_time: float = 10.0,
+        self_collision: bool = True,
+        gravity: ArrayLike | None = None,
+        jerk: ArrayLike | None = None,
+    ) -> JobPlan:
+        """Every nut of a joint in a pattern and passes, start to park, as one timed plan
+        (nutarm.job; set on Robot by the package)."""
     def collides(
         self,
         q: ArrayLike,
@@ -579,6 +604,9 @@ class Scene:
     def from_toml(text: str) -> Scene: ...
     @property
     def obstacles(self) -> list[dict[str, object]]: ...
+    @property
+    def jobs(self) -> list[dict[str, object]]:
+        """The file's [[job]] tables: name, nuts, pattern, passes (fractions), check_pass."""
     @property
     def nuts(self) -> list[Nut]: ...
     def nut(self, name: str) -> Nut: ...

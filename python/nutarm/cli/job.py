@@ -31,7 +31,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--passes", nargs="+", type=float, metavar="PERCENT", help="torque per pass, % (30 60 100)"
     )
-    p.add_argument("--check-pass", action="store_true", help="a pass at 100 %% round the circle")
+    p.add_argument(
+        "--check-pass",
+        action=argparse.BooleanOptionalAction,
+        help="a pass at 100 %% round the circle after the others (default: the job's)",
+    )
     p.add_argument(
         "--skip-infeasible", action="store_true", help="plan the rest when some nuts cannot be"
     )
@@ -74,8 +78,8 @@ def arguments(args: argparse.Namespace, scene: nutarm.Scene) -> dict:
         kw["pattern"] = args.pattern
     if args.passes:
         kw["passes"] = [p / 100 for p in args.passes]
-    if args.check_pass:
-        kw["check_pass"] = True
+    if args.check_pass is not None:
+        kw["check_pass"] = args.check_pass
     return kw
 
 
