@@ -119,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     print_summary(plan, duration, matrix)
     if args.out:
-        print(f"wrote {', '.join(f'{args.out}/{w}' for w in written)}")
+        print(f"wrote {args.out}/{', '.join(written)}")
     return 0
 
 
