@@ -62,4 +62,7 @@ Robot.plan_task = motion.plan_task  # type: ignore[attr-defined]
 from nutarm import sim  # noqa: E402  (MJCF out, MuJoCo runs; mujoco loads on use)
 
 Robot.to_mjcf = sim.to_mjcf  # type: ignore[attr-defined]
+from nutarm import job  # noqa: E402  (jobs: every nut of a joint, in passes)
+
+Robot.plan_job = job.plan_job  # type: ignore[attr-defined]
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)

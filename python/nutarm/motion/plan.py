@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -111,15 +112,24 @@ class Plan:
         from nutarm.motion.curve import line_path
 
         pieces = []
+        # A segment that repeats another's waypoints (a job's passes) reuses its timing.
+        timed: dict[tuple[str, bytes], list] = {}
         for seg in self.segments:
             part = self.path[seg.start : seg.stop + 1]
-            if seg.name == "free":
-                pieces += free(part)
-            elif seg.name == "dwell":
-                pieces.append(dwell(part[0], self.dwell, self.wrench))
+            key = (seg.name, part.tobytes())
+            if seg.name == "dwell":
+                pieces.append(dwell(part[0], self.dwell, self.dwell_wrench(seg)))
+            elif key in timed:
+                pieces += timed[key]
+            elif seg.name == "free":
+                pieces += timed.setdefault(key, free(part))
             elif len(part) > 1:  # a nut without standoff has no approach to time
-                pieces.append(line(line_path(self.robot, part), seg.name))
+                pieces += timed.setdefault(key, [line(line_path(self.robot, part), seg.name)])
         return pieces
+
+    def dwell_wrench(self, seg: Segment) -> np.ndarray | None:
+        """What the socket applies during the dwell ``seg`` (a job's passes differ)."""
+        return self.wrench
 
     def holding(self) -> np.ndarray | None:
         """The efforts that hold the seated posture while tightening (gravity and the
@@ -143,6 +153,30 @@ class Plan:
     def trajectory(self) -> Trajectory:
         """The plan's timing: at its ``rate``, within its ``jerk`` limits if it has them."""
         return self.timed(jerk=self.jerk)
+
+    def to_csv(self, path) -> Path:
+        """The trajectory's samples as CSV, the header naming joints and SI units."""
+        from nutarm.export import to_csv
+
+        return to_csv(self, path)
+
+    def to_json(self, path) -> Path:
+        """The trajectory (and a job's order and segments) as JSON."""
+        from nutarm.export import to_json
+
+        return to_json(self, path)
+
+    def to_ros_yaml(self, path) -> Path:
+        """A ROS 2 trajectory_msgs/msg/JointTrajectory as YAML (``ros2 topic pub``)."""
+        from nutarm.export import to_ros_yaml
+
+        return to_ros_yaml(self, path)
+
+    def to_rosbag(self, path) -> Path:
+        """A rosbag2 file holding the JointTrajectory (needs ``rosbags``)."""
+        from nutarm.export import to_rosbag
+
+        return to_rosbag(self, path)
 
 
 def plan(
