@@ -59,4 +59,9 @@ from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they ne
 
 Robot.plan = motion.plan  # type: ignore[attr-defined]
 Robot.plan_task = motion.plan_task  # type: ignore[attr-defined]
+# Base placement (issue 22): nutarm.place and its result class.
+from nutarm._core import Placement  # noqa: E402
+from nutarm.placement import place  # noqa: E402
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)
+
+__all__ += ["Placement", "place"]

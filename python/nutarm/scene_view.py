@@ -93,7 +93,7 @@ def _draw_shapes(ax, items, i: int, j: int, face: str, edge: str, alpha: float) 
 def arm_shapes(robot: nutarm.Robot, q: np.ndarray) -> list[tuple[dict, np.ndarray]]:
     """The robot's collision shapes at q with their world poses."""
     frames = robot.fk_frames(q, limits="ignore")
-    links = [np.eye(4), *frames[:-1]]
+    links = [robot.base, *frames[:-1]]
     return [(s, links[s["link"]] @ np.asarray(s["pose"])) for s in robot.collision_shapes]
 
 

@@ -32,7 +32,7 @@ def posture_figure(scene: nutarm.Scene, robot: nutarm.Robot, nut: nutarm.Nut, re
     if q is not None:
         hits = {c["shape"] for c in robot.contacts(q, scene) if c["distance"] < -1e-9}
         frames = robot.fk_frames(q, limits="ignore")
-        links = [np.eye(4), *frames[:-1]]
+        links = [robot.base, *frames[:-1]]
         red = [
             (s, links[s["link"]] @ np.asarray(s["pose"]))
             for s in robot.collision_shapes

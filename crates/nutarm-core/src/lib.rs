@@ -14,6 +14,7 @@ pub mod geometry;
 pub mod lie;
 pub mod model;
 pub mod motion;
+pub mod place;
 pub mod scene;
 pub mod task;
 pub mod text;

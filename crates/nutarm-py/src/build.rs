@@ -302,10 +302,12 @@ impl Robot {
 /// collision geometry's column, sleeve, slider, forearm, socket and socket_length.
 /// `efforts` (N·m, N for the slider), `velocities` and `accelerations` give one limit per
 /// joint (`None`, or a `None` entry: unlimited). `limits` (4, 2) replaces the position
-/// limits (rad, m for the slider), e.g. a design's slider travel.
+/// limits (rad, m for the slider); `travel` (m) alone sets the slider's to [0, travel].
 #[pyfunction]
 #[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None, *,
-                    efforts = None, velocities = None, accelerations = None, limits = None))]
+                    efforts = None, velocities = None, accelerations = None, limits = None,
+                    travel = None))]
+#[allow(clippy::too_many_arguments)]
 pub fn nut_arm(
     lengths: (f64, f64, f64),
     masses: (f64, f64, f64),
@@ -314,6 +316,7 @@ pub fn nut_arm(
     velocities: Option<Vec<Option<f64>>>,
     accelerations: Option<Vec<Option<f64>>>,
     limits: Option<&Bound<'_, PyAny>>,
+    travel: Option<f64>,
 ) -> PyResult<Robot> {
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
@@ -322,6 +325,11 @@ pub fn nut_arm(
     let source = format!("nut_arm(lengths={lengths:?}, masses={masses:?})");
     let mut model = build::nut_arm(&params).or_py()?;
     if let Some(rows) = joint_options(None, limits)?.limits {
+        model = with_position_limits(model, rows)?;
+    }
+    if let Some(t) = travel {
+        let mut rows: Vec<[f64; 2]> = model.joints().iter().map(|j| j.limits).collect();
+        rows[2] = [0.0, crate::placement::travel(t)?];
         model = with_position_limits(model, rows)?;
     }
     let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;

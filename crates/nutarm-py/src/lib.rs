@@ -14,6 +14,7 @@ mod lie;
 mod model_file;
 mod motion;
 mod motion_task;
+mod placement;
 mod robot;
 mod robot_compare;
 mod robot_description;
@@ -43,5 +44,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<task::TaskCandidate>()?;
     m.add_class::<capability::CapabilityMap>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
+    m.add_class::<placement::Placement>()?;
     Ok(())
 }

@@ -31,6 +31,8 @@ pub struct Nut {
     #[pyo3(get)]
     torque: f64,
     #[pyo3(get)]
+    breakaway: f64,
+    #[pyo3(get)]
     push: f64,
     #[pyo3(get)]
     tolerance: f64,
@@ -57,6 +59,7 @@ impl From<&core::Nut> for Nut {
             position: n.position,
             axis: n.axis,
             torque: n.torque,
+            breakaway: n.breakaway,
             push: n.push,
             tolerance: n.tolerance,
             standoff: n.standoff,
@@ -185,8 +188,9 @@ impl Scene {
     }
 
     /// A nut (kept for the task): `axis` along the bolt out of the surface (normalised),
-    /// `torque` N·m, `push` N, `tolerance` rad, `standoff` and `seat` m.
-    #[pyo3(signature = (name, position, axis, torque = 0.0, push = 0.0, tolerance = 0.0, standoff = 0.05, seat = 0.0))]
+    /// `torque` N·m (about −axis; negative loosens), `push` N, `tolerance` rad,
+    /// `standoff` and `seat` m; `breakaway` (≥ 1) scales the torque a seized nut needs.
+    #[pyo3(signature = (name, position, axis, torque = 0.0, push = 0.0, tolerance = 0.0, standoff = 0.05, seat = 0.0, *, breakaway = 1.0))]
     #[allow(clippy::too_many_arguments)]
     fn add_nut(
         &mut self,
@@ -198,9 +202,11 @@ impl Scene {
         tolerance: f64,
         standoff: f64,
         seat: f64,
+        breakaway: f64,
     ) -> PyResult<()> {
         let nut = core::Nut {
             torque,
+            breakaway,
             push,
             tolerance,
             standoff,

@@ -40,6 +40,9 @@ pub struct TaskCandidate {
     /// min over joints of margin / effort limit (1 when nothing is limited).
     #[pyo3(get)]
     margin_ratio: f64,
+    /// The index of the joint with that smallest ratio (None when nothing is limited).
+    #[pyo3(get)]
+    worst_joint: Option<usize>,
     unheld: [f64; 6],
     /// Approach postures checked for collision.
     #[pyo3(get)]
@@ -59,6 +62,7 @@ impl From<&Candidate> for TaskCandidate {
             efforts: c.efforts.clone(),
             margins: c.margins.clone(),
             margin_ratio: c.margin_ratio,
+            worst_joint: c.worst_joint,
             unheld: c.unheld_wrench,
             approach_checks: c.approach_checks,
         }
@@ -163,6 +167,15 @@ impl TaskResult {
     fn unheld_wrench<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.best(py).map(|c| c.get().unheld_wrench(py))
     }
+    /// The chosen posture's smallest (limit − |τ|) / limit, and its joint's index.
+    #[getter]
+    fn margin_ratio(&self, py: Python<'_>) -> Option<f64> {
+        self.best(py).map(|c| c.get().margin_ratio)
+    }
+    #[getter]
+    fn worst_joint(&self, py: Python<'_>) -> Option<usize> {
+        self.best(py).and_then(|c| c.get().worst_joint)
+    }
     fn __repr__(&self) -> String {
         format!(
             "TaskResult('{}', feasible={}, failures={:?})",
@@ -179,11 +192,16 @@ pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut
     }
     let f = |key: &str| -> PyResult<f64> { nut.getattr(key)?.extract() };
     let v = |key: &str| -> PyResult<[f64; 3]> { nut.getattr(key)?.extract() };
+    let breakaway = match nut.getattr("breakaway") {
+        Ok(b) => b.extract()?,
+        Err(_) => 1.0, // a nut-like object of its own, without one
+    };
     Ok(CoreNut {
         name: nut.getattr("name")?.extract()?,
         position: v("position")?,
         axis: v("axis")?,
         torque: f("torque")?,
+        breakaway,
         push: f("push")?,
         tolerance: f("tolerance")?,
         standoff: f("standoff")?,

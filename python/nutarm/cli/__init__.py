@@ -21,6 +21,7 @@ from nutarm.cli import (
     fk,
     ik,
     jacobian,
+    place,
     plan,
     report,
     scene,
@@ -45,6 +46,7 @@ COMMANDS = [
     size,
     design,
     view,
+    place,
 ]
 
 SIGPIPE_STATUS = 128 + 13

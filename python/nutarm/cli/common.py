@@ -64,7 +64,14 @@ def add_model_option(p: argparse.ArgumentParser) -> None:
 
 
 def add_chain_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--base", metavar="LINK", help="URDF: the chain's base link (default: the root)")
+    p.add_argument(
+        "--base",
+        nargs="+",
+        metavar="LINK | X Y Z YAW",
+        help="URDF: the chain's base link (default: the root); or four numbers: where the "
+        "arm is mounted in the scene, x y z in m and yaw in degrees (default: the scene's "
+        "[base], else the origin)",
+    )
     p.add_argument(
         "--tip", metavar="LINK", help="URDF: the chain's tool link (default: the only leaf)"
     )
@@ -110,12 +117,36 @@ def load_model(path: str, base: str | None, tip: str | None) -> Robot:
         raise nutarm.ParseError(message) from None
 
 
+def base_link(args: argparse.Namespace) -> str | None:
+    """The URDF base link of ``--base LINK`` (None for ``--base X Y Z YAW``, a pose)."""
+    return args.base[0] if args.base is not None and len(args.base) == 1 else None
+
+
+def base_pose(args: argparse.Namespace) -> np.ndarray | None:
+    """world_T_base of ``--base X Y Z YAW`` (m, degrees), or None without four values."""
+    values = getattr(args, "base", None)
+    if values is None or len(values) == 1:
+        return None
+    if len(values) != 4:
+        raise UsageError(
+            f"--base takes a URDF link or four numbers X Y Z YAW, not {len(values)} values"
+        )
+    try:
+        x, y, z, yaw = (float(v) for v in values)
+    except ValueError:
+        raise UsageError(f"--base {' '.join(values)}: X Y Z YAW must be numbers") from None
+    if not all(math.isfinite(v) for v in (x, y, z, yaw)):
+        raise UsageError(f"--base {' '.join(values)}: X Y Z YAW must be finite")
+    c, s = math.cos(math.radians(yaw)), math.sin(math.radians(yaw))
+    return np.array([[c, -s, 0, x], [s, c, 0, y], [0, 0, 1, z], [0, 0, 0, 1.0]])
+
+
 def load_robot(args: argparse.Namespace) -> Robot:
     """The arm named by ``--model`` (and ``--base``, ``--tip``), else the built-in nut arm."""
     if args.model is not None:
-        return load_model(args.model, args.base, args.tip)
-    if args.base is not None or args.tip is not None:
-        raise UsageError("--base and --tip choose a chain of a URDF --model")
+        return load_model(args.model, base_link(args), args.tip)
+    if base_link(args) is not None or args.tip is not None:
+        raise UsageError("--base LINK and --tip choose a chain of a URDF --model")
     return nutarm.nut_arm()
 
 

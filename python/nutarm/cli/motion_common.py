@@ -10,7 +10,8 @@ import time
 import numpy as np
 
 import nutarm
-from nutarm.cli.common import UsageError, add_model_option, load_robot, q_in_si
+from nutarm.cli import arm
+from nutarm.cli.common import add_model_option, q_in_si
 from nutarm.motion import Plan
 
 
@@ -45,20 +46,12 @@ def add_motion_options(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--json", action="store_true", help="JSON output")
     add_model_option(p)
-
-
-def robot_with_limits(args: argparse.Namespace) -> nutarm.Robot:
-    given = {k: getattr(args, k) for k in ("efforts", "velocities", "accelerations")}
-    if all(v is None for v in given.values()):
-        return load_robot(args)
-    if args.model is not None:
-        raise UsageError("--efforts/--velocities/--accelerations set the built-in arm's limits")
-    return nutarm.nut_arm(**{k: v for k, v in given.items() if v is not None})
+    arm.add_arm_options(p, efforts=False)
 
 
 def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
-    robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
+    robot = arm.mounted(arm.robot(args), scene, args)
     start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
     what = f"nut '{args.nut}'" if args.nut else "the goal"
     print(

@@ -9,14 +9,12 @@ import argparse
 import math
 from pathlib import Path
 
-import numpy as np
-
 import nutarm
+from nutarm.cli import arm
 from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_output_options,
-    load_robot,
     print_json,
     table,
 )
@@ -29,17 +27,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", metavar="DIR", help="write DIR/task.html with the pictures")
     add_output_options(p)
     add_model_option(p)
+    arm.add_arm_options(p)
     p.set_defaults(run=run)
 
 
 def _worst_margin(robot: nutarm.Robot, r) -> str:
+    """The smallest (limit − |τ|) / limit and its joint: a ratio, comparable across N·m
+    and N."""
     if r.margins is None:
         return "-"
-    margins = np.asarray(r.margins)
-    if not np.isfinite(margins).any():
+    if r.worst_joint is None:
         return "no limits"
-    k = int(np.argmin(np.where(np.isfinite(margins), margins, np.inf)))
-    return f"{robot.joint_names[k]} {margins[k]:.2f}"
+    return f"{robot.joint_names[r.worst_joint]} {r.margin_ratio:.2f}"
 
 
 def _as_dict(robot: nutarm.Robot, r) -> dict:
@@ -56,14 +55,16 @@ def _as_dict(robot: nutarm.Robot, r) -> dict:
         "clearance_m": finite(r.clearance),
         "efforts": r.efforts,
         "margins": None if r.margins is None else [finite(float(m)) for m in r.margins],
+        "margin_ratio": None if r.worst_joint is None else r.margin_ratio,
+        "worst_joint": None if r.worst_joint is None else robot.joint_names[r.worst_joint],
         "unheld_wrench": r.unheld_wrench,
         "joints": robot.joint_names,
     }
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
     scene = nutarm.Scene.load(args.scene)
+    robot = arm.mounted(arm.robot(args), scene, args)
     nuts = [scene.nut(args.nut)] if args.nut else scene.nuts
     if not nuts:
         raise nutarm.NutarmError(f"{args.scene} has no [[nut]] entries: nothing to check")
@@ -94,10 +95,13 @@ def run(args: argparse.Namespace) -> int:
             "posture",
             "misalign °",
             "clear m",
-            "worst margin",
+            "worst margin ratio",
         ]
         print(f"{args.scene}: {len(nuts)} nuts, {sum(r.feasible for r in results)} feasible")
         print(table(headers, rows))
+        note = arm.unlimited_note(robot)
+        if note:
+            print(note)
         for r in results:
             for why in r.reasons:
                 print(f"  {r.nut}: {why}")

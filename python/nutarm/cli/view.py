@@ -6,7 +6,8 @@ import argparse
 import sys
 import threading
 
-from nutarm.cli.common import UsageError, add_command, add_model_option, load_robot
+from nutarm.cli import arm
+from nutarm.cli.common import UsageError, add_command, add_model_option, base_link
 
 DRAWN = {
     "visual": "its URDF visual meshes",
@@ -33,6 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--no-browser", action="store_true", help="do not open a browser")
     add_model_option(p)
+    arm.add_arm_options(p)
     p.set_defaults(run=run)
 
 
@@ -43,12 +45,12 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
 
     if args.port is not None and not 0 <= args.port <= 65535:
         raise UsageError(f"--port {args.port}: a port is between 0 and 65535")
-    robot = load_robot(args)
     scene = nutarm.Scene.load(args.scene) if args.scene else None
+    robot = arm.mounted(arm.robot(args), scene, args)
     # A URDF arm is drawn with its <visual> meshes (a TOML model has none).
     urdf = args.model if args.model and not args.model.lower().endswith(".toml") else None
     viewer = view(robot, scene, port=args.port, open_browser=not args.no_browser, host=args.host,
-                  urdf=urdf, base=args.base, tip=args.tip)  # fmt: skip
+                  urdf=urdf, base=base_link(args), tip=args.tip)  # fmt: skip
     print(f"nutarm view: drawing the arm with {DRAWN[viewer.drawn]}")
     if viewer.drawing_note:
         print(f"nutarm view: {viewer.drawing_note}", file=sys.stderr)

@@ -29,13 +29,19 @@ def _seed_limits() -> np.ndarray:
 
 
 def build_robot(design: dict[str, float], fixed: dict[str, object]) -> nutarm.Robot:
-    """The nut arm of one design: lengths (L0, L1, L3), slider limits [0, travel]."""
+    """The nut arm of one design: lengths (L0, L1, L3), slider limits [0, travel], mounted
+    at (base_x, base_y, base_z) turned base_yaw degrees about +z."""
     limits = _seed_limits().copy()
     limits[SLIDER] = (0.0, design["travel"])
     kwargs = {k: fixed[k] for k in ROBOT_KEYWORDS if k in fixed}
     if "masses" in kwargs:
         kwargs["masses"] = tuple(kwargs["masses"])
-    return nutarm.nut_arm((design["L0"], design["L1"], design["L3"]), limits=limits, **kwargs)
+    robot = nutarm.nut_arm((design["L0"], design["L1"], design["L3"]), limits=limits, **kwargs)
+    x, y, z, yaw = (design.get(k, 0.0) for k in ("base_x", "base_y", "base_z", "base_yaw"))
+    if (x, y, z, yaw) == (0.0, 0.0, 0.0, 0.0):
+        return robot
+    c, s = np.cos(np.radians(yaw)), np.sin(np.radians(yaw))
+    return robot.with_base([[c, -s, 0, x], [s, c, 0, y], [0, 0, 1, z], [0, 0, 0, 1]])
 
 
 def length(design: dict[str, float]) -> float:

@@ -4,9 +4,10 @@ designs are sampled and which nuts they must tighten.
 ```toml
 [family]
 kind = "nut_arm"
-[variables]                 # [low, high]: metres (lengths, travel)
+[variables]                 # [low, high]: metres (lengths, travel, base_x/y/z), degrees (base_yaw)
 L0 = [0.3, 0.7]
 travel = [0.4, 1.2]         # the slider's upper limit; its lower limit stays 0
+base_x = [-0.5, 0.5]        # where the arm is mounted in the scenes (world_T_base)
 [fixed]                     # anything of nut_arm(...) not varied
 masses = [0.05, 0.10, 0.05]
 [sampling]
@@ -32,11 +33,15 @@ from pathlib import Path
 
 import nutarm
 
-VARIABLES = ("L0", "L1", "L3", "travel")
-"""The nut arm's design variables (metres): its three lengths and the slider's travel."""
+BASE_VARIABLES = ("base_x", "base_y", "base_z", "base_yaw")
+"""Where the arm is mounted in the scenes: x, y, z in metres, yaw about +z in degrees."""
 
-SEED_DESIGN = {"L0": 0.5, "L1": 1.1, "L3": 0.5, "travel": 1.0}
-"""The seed's own arm: lengths (50, 110, 50) cm and 1 m of slider travel."""
+VARIABLES = ("L0", "L1", "L3", "travel", *BASE_VARIABLES)
+"""The nut arm's design variables: its three lengths and the slider's travel (metres), and
+its base pose (see `BASE_VARIABLES`)."""
+
+SEED_DESIGN = {"L0": 0.5, "L1": 1.1, "L3": 0.5, "travel": 1.0} | dict.fromkeys(BASE_VARIABLES, 0.0)
+"""The seed's own arm: lengths (50, 110, 50) cm and 1 m of slider travel, at the origin."""
 
 FIXED = ("masses", "radii", "efforts", "velocities", "accelerations", *VARIABLES)
 """What `[fixed]` may hold: the keywords of nut_arm(...) and any variable held constant."""
@@ -154,7 +159,9 @@ def load(path: str | Path) -> Sweep:
     for name in fixed:
         if name in variables:
             raise fail(f"fixed.{name}", "is also a variable: give it in one table")
-        if name in VARIABLES and not _nonnegative(fixed[name]):
+        if name in BASE_VARIABLES and not _finite(fixed[name]):
+            raise fail(f"fixed.{name}", f"{fixed[name]!r}: give a finite number")
+        elif name in VARIABLES and name not in BASE_VARIABLES and not _nonnegative(fixed[name]):
             raise fail(f"fixed.{name}", f"{fixed[name]!r}: give a length ≥ 0 in metres")
 
     sampling = doc["sampling"]
@@ -186,12 +193,20 @@ def load(path: str | Path) -> Sweep:
     return sweep
 
 
+def _finite(x) -> bool:
+    return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x)
+
+
 def _nonnegative(x) -> bool:
-    return isinstance(x, int | float) and not isinstance(x, bool) and math.isfinite(x) and x >= 0
+    return _finite(x) and x >= 0
 
 
 def _range(value, key: str, fail) -> tuple[float, float]:
-    if not (isinstance(value, list) and len(value) == 2 and all(_nonnegative(v) for v in value)):
+    if key.split(".")[-1] in BASE_VARIABLES:
+        if not (isinstance(value, list) and len(value) == 2 and all(_finite(v) for v in value)):
+            unit = "degrees" if key.endswith("yaw") else "metres"
+            raise fail(key, f"{value!r}: give [low, high] in {unit}, both finite")
+    elif not (isinstance(value, list) and len(value) == 2 and all(_nonnegative(v) for v in value)):
         raise fail(key, f"{value!r}: give [low, high] in metres, both finite and ≥ 0")
     low, high = float(value[0]), float(value[1])
     if low > high:

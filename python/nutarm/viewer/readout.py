@@ -94,6 +94,6 @@ def evaluate(
     )
     seconds = time.perf_counter() - start
     return Readout(
-        q, np.concatenate([np.eye(4)[None], frames]), collides, collision, distance, witness,
+        q, np.concatenate([robot.base[None], frames]), collides, collision, distance, witness,
         touching, gravity, task, seconds,
     )  # fmt: skip

@@ -109,7 +109,7 @@ fn check_options(o: &CapabilityOptions) -> Result<()> {
 
 /// The largest cos∠(t, u(φ)) over the closed arcs, t = (t_r, t_z) in the plane's axes
 /// (the out-of-plane part only scales it); −∞ without arcs.
-fn best_cosine(arcs: &[[f64; 2]], t_r: f64, t_z: f64) -> f64 {
+pub(crate) fn best_cosine(arcs: &[[f64; 2]], t_r: f64, t_z: f64) -> f64 {
     let star = t_z.atan2(t_r);
     let mut best = f64::NEG_INFINITY;
     for &[from, to] in arcs {

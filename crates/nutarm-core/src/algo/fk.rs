@@ -7,7 +7,7 @@ use crate::error::{check_count, Counted, Result};
 use crate::lie::Se3;
 use crate::model::{Joint, Model};
 
-/// The tool pose base_T_tool at `q`.
+/// The tool pose base_T_tool at `q` (world_T_tool for a model mounted `with_base`).
 ///
 /// ```
 /// use nutarm_core::build::{nut_arm, NutArmParams};
@@ -26,7 +26,7 @@ pub fn fk(model: &Model, q: &[f64]) -> Result<Se3> {
 /// algorithm that needs per-joint frames is a visitor of this one walk.
 #[inline]
 pub(crate) fn walk(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Se3, &Joint)) -> Se3 {
-    let mut t = Se3::IDENTITY;
+    let mut t = *model.base();
     let joints = model.joints().iter().zip(model.steps());
     for (i, ((joint, step), &qi)) in joints.zip(q).enumerate() {
         t = step.move_link(&t, qi);

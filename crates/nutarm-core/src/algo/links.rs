@@ -15,7 +15,7 @@ use crate::model::{LinkFrame, Model};
 /// base_T_frame at q (trusted).
 fn pose(model: &Model, q: &[f64], frame: &LinkFrame) -> Se3 {
     if frame.link == 0 {
-        return frame.offset;
+        return model.base().compose(&frame.offset);
     }
     let mut link = Se3::IDENTITY;
     walk(model, q, |i, t, _| {

@@ -120,7 +120,7 @@ pub(crate) fn for_each_mass_position(model: &Model, q: &[f64], mut f: impl FnMut
         walk(model, q, |i, t, _| links[i] = *t);
         for (k, m) in model.masses().iter().enumerate() {
             let p = if m.link == 0 {
-                m.com
+                model.base().act_point(m.com)
             } else {
                 links[m.link - 1].act_point(m.com)
             };

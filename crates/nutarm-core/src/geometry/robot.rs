@@ -183,7 +183,7 @@ impl RobotGeometry {
     /// The pose (base frame) of every link at `q`: link 0 is the base.
     pub(crate) fn link_frames(model: &Model, q: &[f64], frames: &mut Vec<Se3>) {
         frames.clear();
-        frames.push(Se3::IDENTITY);
+        frames.push(*model.base());
         crate::algo::fk::walk(model, q, |_, t, _| frames.push(*t));
     }
 

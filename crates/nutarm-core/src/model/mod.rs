@@ -37,6 +37,10 @@ pub struct PointMass {
 /// An immutable serial chain; cheap to share across threads.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
+    /// world_T_base: where the arm is mounted in the scene's frame. Every frame the
+    /// chain walk produces starts here, so FK, Jacobians, link frames, collision and
+    /// statics answer in the world frame (identity: the base is the world).
+    base: Se3,
     joints: Vec<Joint>,
     tool: Se3,
     bodies: Vec<Body>,
@@ -122,6 +126,7 @@ impl Model {
         }
         check_pose("the tool transform", &tool)?;
         let model = Model {
+            base: Se3::IDENTITY,
             steps: joints.iter().map(Step::of).collect(),
             tool_offset: Offset::of(&tool),
             motion_limits: vec![MotionLimits::UNLIMITED; joints.len()],
@@ -208,6 +213,39 @@ impl Model {
             None => self.frames.push(tool),
         }
         Ok(self)
+    }
+
+    /// The same chain mounted at `world_T_base` (replacing any base pose it had): every
+    /// answer is then in the world (the scene's) frame.
+    pub fn with_base(mut self, world_t_base: &Se3) -> Result<Model> {
+        check_pose("the base pose world_T_base", world_t_base)?;
+        self.base = *world_t_base;
+        Ok(self)
+    }
+
+    /// world_T_base, the pose the arm is mounted at (identity unless `with_base`).
+    pub fn base(&self) -> &Se3 {
+        &self.base
+    }
+
+    /// A world-frame vector (gravity) in the base frame, for the recursions that run
+    /// in link frames from the base (RNEA, ABA).
+    pub(crate) fn in_base(&self, v: Vec3) -> Vec3 {
+        let r = &self.base.rot;
+        std::array::from_fn(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
+    }
+
+    /// Whether the base is the world frame.
+    pub fn base_is_world(&self) -> bool {
+        self.base == Se3::IDENTITY
+    }
+
+    /// The same chain with its base at the world origin (the base frame's answers).
+    pub fn unmounted(&self) -> Model {
+        Model {
+            base: Se3::IDENTITY,
+            ..self.clone()
+        }
     }
 
     /// The same chain with another tool axis (normalised; zero or non-finite is an error).

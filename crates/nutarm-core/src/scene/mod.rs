@@ -1,4 +1,5 @@
-//! A scene: named obstacles at poses in the robot's base frame, and the nuts to
+//! A scene: named obstacles at poses in the world frame (the robot's base frame unless
+//! the robot is mounted `with_base`), and the nuts to
 //! tighten. Immutable once built; the broad phase (an AABB tree over the bounded
 //! obstacles) is built with it, so that far obstacles cost little per query.
 
@@ -24,6 +25,9 @@ pub struct Obstacle {
 
 #[derive(Clone, Debug)]
 pub struct Scene {
+    /// world_T_base that the scene asks for (`[base]` in a file), if any: the pose
+    /// the command line and viewer mount the arm at.
+    base: Option<Se3>,
     obstacles: Vec<Obstacle>,
     nuts: Vec<Nut>,
     /// The obstacles compiled for queries, placed once (obstacles do not move).
@@ -36,6 +40,7 @@ pub struct Scene {
 impl Default for Scene {
     fn default() -> Self {
         Scene {
+            base: None,
             obstacles: Vec::new(),
             nuts: Vec::new(),
             fixed: Vec::new(),
@@ -85,6 +90,7 @@ impl Scene {
             }
         }
         Ok(Scene {
+            base: None,
             obstacles: checked,
             nuts: kept,
             fixed,
@@ -97,14 +103,28 @@ impl Scene {
     pub fn with_obstacle(&self, obstacle: Obstacle) -> Result<Scene> {
         let mut obstacles = self.obstacles.clone();
         obstacles.push(obstacle);
-        Scene::new(obstacles, self.nuts.clone())
+        Scene::new(obstacles, self.nuts.clone())?.with_base(self.base)
     }
 
     /// This scene and one more nut.
     pub fn with_nut(&self, nut: Nut) -> Result<Scene> {
         let mut nuts = self.nuts.clone();
         nuts.push(nut);
-        Scene::new(self.obstacles.clone(), nuts)
+        Scene::new(self.obstacles.clone(), nuts)?.with_base(self.base)
+    }
+
+    /// This scene asking for the arm at `world_T_base` (or for none).
+    pub fn with_base(mut self, world_t_base: Option<Se3>) -> Result<Scene> {
+        if let Some(b) = &world_t_base {
+            crate::model::check_pose("the scene's base pose", b)?;
+        }
+        self.base = world_t_base;
+        Ok(self)
+    }
+
+    /// The base pose world_T_base the scene asks for, if any.
+    pub fn base(&self) -> Option<&Se3> {
+        self.base.as_ref()
     }
 
     pub fn obstacles(&self) -> &[Obstacle] {

@@ -10,8 +10,12 @@ pub struct Nut {
     pub position: Vec3,
     /// Unit vector along the bolt, out of the surface toward the tool.
     pub axis: Vec3,
-    /// The tightening torque the socket applies, N·m.
+    /// The torque the socket applies about −axis, N·m: positive tightens, negative
+    /// loosens (see `breakaway`).
     pub torque: f64,
+    /// The factor on `torque` the socket must be able to give once: a seized nut's
+    /// breakaway (1: none). The efforts are those of `torque · breakaway`.
+    pub breakaway: f64,
     /// The force pressing the socket onto the nut, N.
     pub push: f64,
     /// The largest angle between the tool axis and the bolt the socket accepts, rad.
@@ -24,13 +28,14 @@ pub struct Nut {
 
 impl Nut {
     /// A nut at `position` on a bolt along `axis`, with the defaults: no torque or
-    /// push, exact alignment, a 5 cm approach, no seat length.
+    /// push, no breakaway, exact alignment, a 5 cm approach, no seat length.
     pub fn new(name: &str, position: Vec3, axis: Vec3) -> Nut {
         Nut {
             name: name.to_string(),
             position,
             axis,
             torque: 0.0,
+            breakaway: 1.0,
             push: 0.0,
             tolerance: 0.0,
             standoff: 0.05,
@@ -52,8 +57,18 @@ impl Nut {
             ));
         }
         self.axis = self.axis.map(|c| c / n);
+        finite("torque", &[self.torque])?;
+        finite("breakaway", &[self.breakaway])?;
+        if self.breakaway < 1.0 {
+            return Err((
+                "breakaway",
+                format!(
+                    "breakaway = {}: the factor on the torque a seized nut needs is at least 1",
+                    self.breakaway
+                ),
+            ));
+        }
         let fields = [
-            ("torque", self.torque),
             ("push", self.push),
             ("tolerance", self.tolerance),
             ("standoff", self.standoff),

@@ -32,7 +32,8 @@ use crate::lie::{norm, Se3, Vec3};
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use postures::{Seat, Solver};
+use postures::Seat;
+use postures::Solver;
 
 /// Settings of the task check.
 #[derive(Clone, Debug, PartialEq)]
@@ -96,6 +97,8 @@ pub struct Candidate {
     pub margins: Vec<f64>,
     /// min_j margin_j / limit_j (1 when no joint has an effort limit).
     pub margin_ratio: f64,
+    /// The joint of that smallest ratio (`None` when no joint has an effort limit).
+    pub worst_joint: Option<usize>,
     /// The part of the wrench F outside the range of J_world, (m, f).
     pub unheld_wrench: [f64; 6],
     /// Approach postures checked for collision.
@@ -154,7 +157,7 @@ pub(crate) struct Context<'a> {
 const TIP: f64 = 1e-9;
 
 impl<'a> Context<'a> {
-    fn new(
+    pub(crate) fn new(
         model: &'a Model,
         geometry: &'a RobotGeometry,
         scene: &'a Scene,
@@ -204,6 +207,27 @@ impl<'a> Context<'a> {
             tool_axis,
             solver,
         })
+    }
+
+    /// The same context for `model`, the same chain mounted elsewhere (`with_base`):
+    /// what does not depend on the base (the tip split, the radii) is kept.
+    pub(crate) fn remount<'b>(&'b self, model: &'b Model) -> Context<'b> {
+        let solver = match &self.solver {
+            Solver::ClosedForm(g, _) => Solver::ClosedForm(g.clone(), *model.base()),
+            other => other.clone(),
+        };
+        Context {
+            model,
+            geometry: self.geometry,
+            scene: self.scene,
+            options: self.options,
+            tool_axis: self.tool_axis,
+            solver,
+            clear_geometry: self.clear_geometry.clone(),
+            tip_geometry: self.tip_geometry.clone(),
+            radii: self.radii.clone(),
+            nothing: Scene::default(),
+        }
     }
 
     fn check(&self, nut: &Nut) -> Result<TaskResult> {
@@ -268,6 +292,7 @@ impl<'a> Context<'a> {
             misalignment: p.misalignment,
             clearance,
             margin_ratio: wrench::margin_ratio(self.model, &e.margins),
+            worst_joint: wrench::worst_margin(self.model, &e.margins).map(|(j, _)| j),
             efforts: e.efforts,
             margins: e.margins,
             unheld_wrench: e.unheld_wrench,

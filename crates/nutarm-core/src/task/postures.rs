@@ -15,7 +15,7 @@ use std::f64::consts::{PI, TAU};
 use crate::algo::ik::rrpr::{Branch, LimitHit, RrprGeometry, Unreachable};
 use crate::algo::ik::{self, IkOptions, Target};
 use crate::error::Result;
-use crate::lie::{dot, norm, Vec3};
+use crate::lie::{dot, norm, Se3, Vec3};
 use crate::model::{JointKind, Model};
 
 use super::reasons::{AxisCause, Failure};
@@ -44,8 +44,12 @@ pub(super) struct Posture {
 /// How the task finds postures for one model.
 #[derive(Clone, Debug)]
 pub(super) enum Solver {
-    ClosedForm(RrprGeometry),
-    Numeric { seeds: usize, seed: u64 },
+    /// The closed form in the base frame, and world_T_base to carry targets into it.
+    ClosedForm(RrprGeometry, Se3),
+    Numeric {
+        seeds: usize,
+        seed: u64,
+    },
 }
 
 /// The postures at the seat, or why there are none.
@@ -66,8 +70,8 @@ impl Solver {
     /// frame), numeric IK otherwise.
     pub(super) fn for_model(model: &Model, tool_axis: Vec3, seeds: usize, seed: u64) -> Solver {
         let along_x = (tool_axis[0] - 1.0).abs() < 1e-12 && tool_axis[1] == 0.0;
-        match RrprGeometry::from_model(model) {
-            Ok(g) if along_x && tool_axis[2] == 0.0 => Solver::ClosedForm(g),
+        match RrprGeometry::from_model(&model.unmounted()) {
+            Ok(g) if along_x && tool_axis[2] == 0.0 => Solver::ClosedForm(g, *model.base()),
             _ => Solver::Numeric { seeds, seed },
         }
     }
@@ -80,7 +84,19 @@ impl Solver {
         tool_axis: Vec3,
     ) -> Result<Seat> {
         match self {
-            Solver::ClosedForm(g) => closed_form_seat(model, g, point, dir),
+            Solver::ClosedForm(g, base) => {
+                let inv = base.inverse();
+                let seat = closed_form_seat(model, g, inv.act_point(point), inv.act_vector(dir))?;
+                Ok(match seat {
+                    Seat::Postures(mut p) => {
+                        // The tool axis back in the world frame, where the approach runs.
+                        p.iter_mut()
+                            .for_each(|p| p.tool_dir = base.act_vector(p.tool_dir));
+                        Seat::Postures(p)
+                    }
+                    unreachable => unreachable,
+                })
+            }
             Solver::Numeric { seeds, seed } => {
                 numeric_seat(model, point, dir, tool_axis, *seeds, *seed)
             }
@@ -98,7 +114,8 @@ impl Solver {
         tool_axis: Vec3,
     ) -> Result<Follow> {
         match (self, seat.pitch) {
-            (Solver::ClosedForm(g), Some((branch, phi))) => {
+            (Solver::ClosedForm(g, base), Some((branch, phi))) => {
+                let point = base.inverse().act_point(point);
                 let near: [f64; 4] = std::array::from_fn(|i| prev[i]);
                 let k = branch_index(branch);
                 let sol = g.solve_with_pitch(point, phi, Some(&near))?.solutions[k];

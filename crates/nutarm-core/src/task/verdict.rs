@@ -23,11 +23,11 @@ use super::postures::{Posture, Seat};
 use super::{wrench, Context, TaskOptions};
 
 /// A feasible candidate: what ranks it, and its efforts.
-struct Feasible {
-    efforts: Vec<f64>,
-    margin_ratio: f64,
+pub(crate) struct Feasible {
+    pub(crate) efforts: Vec<f64>,
+    pub(crate) margin_ratio: f64,
     /// The smallest clearance along the approach (the seat's is added on a tie).
-    approach_clearance: f64,
+    pub(crate) approach_clearance: f64,
     q: Vec<f64>,
 }
 
@@ -72,8 +72,8 @@ impl Context<'_> {
         }))
     }
 
-    /// The efforts of the best candidate when it is feasible.
-    fn verdict(&self, nut: &Nut) -> Result<Option<Vec<f64>>> {
+    /// The best candidate when it is feasible.
+    pub(crate) fn verdict(&self, nut: &Nut) -> Result<Option<Feasible>> {
         let nut = nut.clone().checked()?;
         let dir = nut.axis.map(|c| -c);
         let postures = match self
@@ -97,7 +97,7 @@ impl Context<'_> {
         };
         feasible.retain(|f| f.margin_ratio.total_cmp(&top).is_eq());
         if feasible.len() == 1 {
-            return Ok(feasible.pop().map(|f| f.efforts));
+            return Ok(feasible.pop());
         }
         let mut best: Option<(f64, Feasible)> = None;
         for f in feasible {
@@ -109,7 +109,7 @@ impl Context<'_> {
                 best = Some((clearance, f));
             }
         }
-        Ok(best.map(|(_, f)| f.efforts))
+        Ok(best.map(|(_, f)| f))
     }
 }
 
@@ -123,5 +123,7 @@ pub fn feasibility_batch(
     options: &TaskOptions,
 ) -> Result<Vec<Option<Vec<f64>>>> {
     let ctx = Context::new(model, geometry, scene, options)?;
-    nuts.par_iter().map(|n| ctx.verdict(n)).collect()
+    nuts.par_iter()
+        .map(|n| Ok(ctx.verdict(n)?.map(|f| f.efforts)))
+        .collect()
 }

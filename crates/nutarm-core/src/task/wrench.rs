@@ -28,13 +28,15 @@ pub struct Efforts {
     pub unheld_wrench: [f64; 6],
 }
 
-/// F = (−torque·axis, −push·axis), in the world frame at the tool point.
+/// F = (−torque·breakaway·axis, −push·axis), in the world frame at the tool point: a
+/// negative torque (loosening) turns the moment about +axis.
 pub fn nut_wrench(nut: &Nut) -> [f64; 6] {
     let a = nut.axis;
+    let torque = nut.torque * nut.breakaway;
     [
-        -nut.torque * a[0],
-        -nut.torque * a[1],
-        -nut.torque * a[2],
+        -torque * a[0],
+        -torque * a[1],
+        -torque * a[2],
         -nut.push * a[0],
         -nut.push * a[1],
         -nut.push * a[2],
@@ -108,6 +110,18 @@ pub(super) fn effort_failure(model: &Model, efforts: &[f64]) -> Option<Failure> 
         limit,
         prismatic: joint.kind == JointKind::Prismatic,
     })
+}
+
+/// The joint of the smallest margin ratio (limit − |τ|) / limit, and that ratio; `None`
+/// when no joint has an effort limit.
+pub(super) fn worst_margin(model: &Model, margins: &[f64]) -> Option<(usize, f64)> {
+    margins
+        .iter()
+        .zip(model.motion_limits())
+        .enumerate()
+        .filter(|(_, (_, l))| l.effort.is_finite())
+        .map(|(j, (m, l))| (j, m / l.effort))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 
 /// The smallest margin as a fraction of its limit (1 when nothing is limited): 1 is

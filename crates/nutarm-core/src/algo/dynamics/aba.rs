@@ -94,7 +94,7 @@ pub(crate) fn aba_unchecked(
         }
         let mut a = Twist {
             w: [0.0; 3],
-            v: [-g[0], -g[1], -g[2]],
+            v: model.in_base(g).map(|c| -c),
         };
         for (i, link) in links.iter().enumerate() {
             let s = joints[i].unit_twist();

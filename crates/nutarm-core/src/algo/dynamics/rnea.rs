@@ -51,7 +51,7 @@ pub(crate) fn rnea_unchecked(
         let mut v = Twist::default();
         let mut a = Twist {
             w: [0.0; 3],
-            v: [-g[0], -g[1], -g[2]],
+            v: model.in_base(g).map(|c| -c),
         };
         let parts = steps.iter().zip(model.link_inertias());
         for (i, (step, inertia)) in parts.enumerate() {

@@ -2,6 +2,9 @@
 //!
 //! ```toml
 //! units = { length = "m", angle = "deg" }   # m | cm | mm; deg | rad (defaults m, deg)
+//! [base]                  # optional: where the arm is mounted, world_T_base
+//! position = [0.2, -0.4, 0]
+//! rpy = [0, 0, 90]
 //! [[obstacle]]
 //! name = "shelf"
 //! type = "box"            # plane | box | sphere | cylinder | capsule | mesh
@@ -16,7 +19,7 @@
 //! plane: point, normal · box: size · sphere: radius · cylinder: radius, length (axis
 //! = the pose's z) · capsule: a, b, radius · mesh: file, scale (a number or three).
 //! Every type but the plane takes position and rpy (default zero). A nut takes torque
-//! (N·m), push (N), tolerance (an angle), standoff and seat (lengths).
+//! (N·m; negative loosens), breakaway (a factor ≥ 1 on it), push (N), tolerance (an angle), standoff and seat (lengths).
 //!
 //! Every error is a `Parse` error with the line and the key: unknown keys (with the
 //! nearest known one), duplicate names, sizes that are not positive, NaN, a zero normal
@@ -35,13 +38,15 @@ mod tables;
 
 type Value<'i> = Spanned<DeValue<'i>>;
 
-const TOP_KEYS: &[&str] = &["units", "obstacle", "nut"];
+const TOP_KEYS: &[&str] = &["units", "base", "obstacle", "nut"];
+const BASE_KEYS: &[&str] = &["position", "rpy"];
 const UNIT_KEYS: &[&str] = &["length", "angle"];
 const NUT_KEYS: &[&str] = &[
     "name",
     "position",
     "axis",
     "torque",
+    "breakaway",
     "push",
     "tolerance",
     "standoff",
@@ -84,7 +89,11 @@ pub fn parse_scene(text: &str, meshes: &dyn MeshSource) -> Result<Scene> {
         |o| &o.name,
     )?;
     let nuts = read_named(&r, root, "nut", |t| r.nut(t, &units), |n| &n.name)?;
-    Scene::new(obstacles, nuts)
+    let scene = Scene::new(obstacles, nuts)?;
+    match root.get("base") {
+        None => Ok(scene),
+        Some(v) => scene.with_base(Some(r.base(v, &units)?)),
+    }
 }
 
 /// The tables of `[[key]]`, each read by `read`; a name used twice is an error on the
@@ -199,6 +208,25 @@ impl<'t> Reader<'t> {
             }
         };
         Ok(Units { length, angle })
+    }
+
+    /// `[base]`: position and rpy (the file's units) of world_T_base.
+    fn base(&self, v: &Value<'_>, units: &Units) -> Result<crate::lie::Se3> {
+        let Some(t) = v.get_ref().as_table() else {
+            return Err(self.fail(
+                self.line(v.span().start),
+                "base",
+                "base must be a table: [base] position = [x, y, z], rpy = [r, p, y]",
+            ));
+        };
+        self.known_keys(t, BASE_KEYS, "[base]")?;
+        let e = Entry {
+            toml: &self.toml,
+            t,
+            label: "[base]".into(),
+            line: self.line(v.span().start),
+        };
+        e.pose(units)
     }
 
     fn name(&self, t: &DeTable<'_>, table: &str) -> Result<String> {

@@ -122,6 +122,7 @@ impl Reader<'_> {
         let axis = e.required_triple("axis")?;
         let mut nut = Nut::new(&name, position, axis);
         nut.torque = e.number("torque")?.unwrap_or(nut.torque);
+        nut.breakaway = e.number("breakaway")?.unwrap_or(nut.breakaway);
         nut.push = e.number("push")?.unwrap_or(nut.push);
         nut.tolerance = e
             .number("tolerance")?

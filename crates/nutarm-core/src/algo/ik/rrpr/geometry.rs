@@ -129,6 +129,15 @@ impl RrprGeometry {
     /// ```
     pub fn from_model(model: &Model) -> Result<RrprGeometry> {
         let not_rrpr = |why: String| Error::Model(ModelError::NotNutArm { why });
+        if !model.base_is_world() {
+            // The closed form answers in the base frame; a mounted arm's targets are in
+            // the world's, and a silent mix would be wrong by the base pose.
+            return Err(not_rrpr(
+                "its base is mounted at a pose (with_base), and the closed form works in \
+                 the base frame"
+                    .into(),
+            ));
+        }
         let kinds: Vec<JointKind> = model.joints().iter().map(|j| j.kind).collect();
         if kinds != KINDS {
             let words: Vec<&str> = kinds.iter().map(|k| k.name()).collect();

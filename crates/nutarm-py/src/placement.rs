@@ -1,0 +1,241 @@
+//! The base as a pose (`Robot.with_base`, `Robot.base`, `Scene.base`) and base
+//! placement (`Robot._place`, wrapped by `nutarm.place`): the core's `place` module.
+
+use std::sync::Arc;
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+
+use nutarm_core::lie::Se3;
+use nutarm_core::place::{self, PlaceOptions};
+
+use crate::build::read_pose;
+use crate::convert::new_array;
+use crate::errors::OrPy;
+use crate::robot::Robot;
+use crate::scene::Scene;
+use crate::task::{nut_arg, task_options};
+
+/// A slider travel (m): positive and finite, or a typed error naming it.
+pub(crate) fn travel(t: f64) -> PyResult<f64> {
+    if t.is_finite() && t > 0.0 {
+        return Ok(t);
+    }
+    Err(crate::errors::to_py(nutarm_core::Error::InvalidValue {
+        name: "travel".into(),
+        value: t,
+        expected: "a positive slider travel in metres".into(),
+    }))
+}
+
+fn pose_array<'py>(py: Python<'py>, t: &Se3) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    new_array(py, &[4, 4], |o| {
+        t.write_matrix(o);
+        Ok(())
+    })
+}
+
+fn array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    v: impl Iterator<Item = f64>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let v: Vec<f64> = v.collect();
+    new_array(py, shape, |o| {
+        o.copy_from_slice(&v);
+        Ok(())
+    })
+}
+
+#[pymethods]
+impl Robot {
+    /// The same robot mounted at `world_T_base` (4×4, replacing any base pose): FK,
+    /// Jacobians, collision, the task and plans are then in the world (the scene's)
+    /// frame. The closed-form IK and the capability map stay in the base frame and
+    /// refuse a mounted robot.
+    #[allow(non_snake_case)] // the Python keyword reads as the pose it is
+    fn with_base(&self, world_T_base: &Bound<'_, PyAny>) -> PyResult<Robot> {
+        let t = read_pose(world_T_base, "world_T_base")?;
+        let model = (*self.model).clone().with_base(&t).or_py()?;
+        Ok(self.derived(model, "with_base(...)"))
+    }
+
+    /// world_T_base (4×4): where the arm is mounted (identity unless `with_base`).
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        pose_array(py, self.model.base())
+    }
+
+    /// The core of `nutarm.place` (see there).
+    #[pyo3(signature = (scene, nuts, region, z, resolution, yaws))]
+    #[allow(clippy::too_many_arguments)]
+    fn _place(
+        &self,
+        py: Python<'_>,
+        scene: &Scene,
+        nuts: Vec<Bound<'_, PyAny>>,
+        region: [f64; 4],
+        z: f64,
+        resolution: f64,
+        yaws: usize,
+    ) -> PyResult<Placement> {
+        let task = task_options(self, None, None, 1e-3, true, false, 8, "auto")?;
+        let options = PlaceOptions {
+            region,
+            z,
+            resolution,
+            yaws,
+            task,
+        };
+        let list = nuts
+            .iter()
+            .map(|n| nut_arg(scene, n))
+            .collect::<PyResult<Vec<_>>>()?;
+        let names = list.iter().map(|n| n.name.clone()).collect();
+        let g = self.collision_geometry()?;
+        let p = py
+            .detach(|| place::place(&self.model, g, &scene.scene, &list, &options))
+            .or_py()?;
+        Ok(Placement {
+            p: Arc::new(p),
+            names,
+        })
+    }
+}
+
+#[pymethods]
+impl Scene {
+    /// The base pose world_T_base (4×4) the scene file asks for (`[base]`), or None.
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArrayDyn<f64>>>> {
+        self.scene.base().map(|b| pose_array(py, b)).transpose()
+    }
+}
+
+/// Base poses over a floor region and yaws, each scored by the task check: see
+/// `nutarm.place`. Maps are (yaw, y, x); `feasible_map` adds the nut axis.
+#[pyclass(module = "nutarm._core", frozen, name = "Placement")]
+pub struct Placement {
+    p: Arc<place::Placement>,
+    names: Vec<String>,
+}
+
+#[pymethods]
+impl Placement {
+    /// world_T_base (4×4) of the best pose: most nuts, then the largest worst margin
+    /// ratio, then the largest approach clearance.
+    #[getter]
+    fn best<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        pose_array(py, &self.p.best)
+    }
+
+    /// Per nut, in the order given, whether it is feasible at the best pose.
+    #[getter]
+    fn feasible(&self) -> Vec<bool> {
+        self.p.best_feasible().to_vec()
+    }
+
+    /// The fraction of the nuts feasible at the best pose.
+    #[getter]
+    fn coverage(&self) -> f64 {
+        let n = self.p.nuts.max(1) as f64;
+        self.p.best_score().count as f64 / n
+    }
+
+    #[getter]
+    fn nuts(&self) -> Vec<String> {
+        self.names.clone()
+    }
+
+    /// The best pose's worst margin ratio and approach clearance (m).
+    #[getter]
+    fn worst_margin_ratio(&self) -> f64 {
+        self.p.best_score().worst_margin_ratio
+    }
+
+    #[getter]
+    fn clearance(&self) -> f64 {
+        self.p.best_score().clearance
+    }
+
+    #[getter]
+    fn best_index(&self) -> [usize; 3] {
+        self.p.best_index
+    }
+
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        array(py, &[self.p.x.len()], self.p.x.iter().copied())
+    }
+
+    #[getter]
+    fn y<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        array(py, &[self.p.y.len()], self.p.y.iter().copied())
+    }
+
+    /// The base yaws, rad.
+    #[getter]
+    fn yaws<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        array(py, &[self.p.yaws.len()], self.p.yaws.iter().copied())
+    }
+
+    /// Feasible nuts per pose, (yaw, y, x).
+    #[getter]
+    fn count_map<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let shape = [self.p.yaws.len(), self.p.y.len(), self.p.x.len()];
+        array(py, &shape, self.p.scores.iter().map(|s| s.count as f64))
+    }
+
+    /// Whether each nut is feasible at each pose, (yaw, y, x, nut), 1.0 or 0.0.
+    #[getter]
+    fn feasible_map<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let shape = [
+            self.p.yaws.len(),
+            self.p.y.len(),
+            self.p.x.len(),
+            self.p.nuts,
+        ];
+        array(
+            py,
+            &shape,
+            self.p.feasible.iter().map(|&b| f64::from(u8::from(b))),
+        )
+    }
+
+    /// Per-(pose, nut) task checks run, the pairs the inversion left (over every
+    /// yaw), and the checks of a brute-force search (poses × nuts).
+    #[getter]
+    fn task_checks(&self) -> usize {
+        self.p.task_checks
+    }
+
+    #[getter]
+    fn candidates(&self) -> usize {
+        self.p.candidates
+    }
+
+    #[getter]
+    fn brute_force(&self) -> usize {
+        self.p.brute_force
+    }
+
+    /// Whether one yaw decided every yaw (see the core's `yaw_symmetric`).
+    #[getter]
+    fn yaw_symmetric(&self) -> bool {
+        self.p.yaw_symmetric
+    }
+
+    fn __repr__(&self) -> String {
+        let s = self.p.best_score();
+        let [x, y, z] = self.p.best.trans;
+        format!(
+            "Placement(best at ({x:.3}, {y:.3}, {z:.3}) m, yaw {:.1}°: {} of {} nuts, \
+             {} task checks of {} brute force)",
+            self.p.yaws[self.p.best_index[0]].to_degrees(),
+            s.count,
+            self.p.nuts,
+            self.p.task_checks,
+            self.p.brute_force
+        )
+    }
+}
