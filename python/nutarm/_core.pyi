@@ -506,6 +506,7 @@ class Robot:
     @property
     def base(self) -> FloatArray:
         """world_T_base (4×4), identity unless with_base."""
+
 def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),
     masses: tuple[float, float, float] = (0.05, 0.10, 0.05),
