@@ -45,6 +45,8 @@ def posture_figure(scene: nutarm.Scene, robot: nutarm.Robot, nut: nutarm.Nut, re
         ax.plot(start[i], start[j], "o", color="#1f77b4", ms=4, zorder=5)
         if q is not None and hits:
             scene_view._draw_shapes(ax, red, i, j, RED, "#7f0000", 0.9)
+        ax.annotate(nut.name, (p[i], p[j]), xytext=(6, -10), textcoords="offset points",
+                    fontsize=8, color="#1f77b4")  # fmt: skip
         ax.legend(loc="upper right", fontsize=8)
     return fig
 
@@ -63,7 +65,8 @@ def effort_figure(robot: nutarm.Robot, result):
     finite = np.isfinite(limit)
     over = finite & (tau > limit)
     ax.barh(y, tau, color=np.where(over, RED, "#2ca02c"), label="|τ|")
-    ax.scatter(limit[finite], y[finite], marker="|", s=300, color="k", label="limit")
+    if finite.any():
+        ax.scatter(limit[finite], y[finite], marker="|", s=300, color="k", label="limit")
     for k in y:
         text = f"{tau[k]:.2f}" + ("" if finite[k] else " (no limit)")
         ax.text(tau[k], k, " " + text, va="center", fontsize=8)
@@ -71,7 +74,12 @@ def effort_figure(robot: nutarm.Robot, result):
     ax.invert_yaxis()
     ax.set_xlabel("effort (N·m, N for prismatic joints)")
     ax.set_title("joint efforts holding the torque, push and gravity")
-    ax.legend(loc="lower right", fontsize=8)
+    if not finite.any():
+        ax.set_title("joint efforts holding the torque, push and gravity (no effort limits)")
+    # Beside the bars, not over them: the legend sits right of the axes.
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    top = max(float(np.max(np.where(finite, limit, tau))), float(tau.max()), 1e-9)
+    ax.set_xlim(0, 1.25 * top)
     fig.tight_layout()
     return fig
 
@@ -83,22 +91,49 @@ def _png(fig) -> str:
     return base64.b64encode(buf.getvalue()).decode()
 
 
-def page(scene_file: str, scene: nutarm.Scene, robot: nutarm.Robot, nuts, results) -> str:
-    """A self-contained HTML page: per nut, the verdict, reasons and both figures."""
+def summary_table(results, advice) -> str:
+    """The table at the top: nut, verdict, failures and the first verified suggestion."""
+    from nutarm.cli.task import suggestion_text
+
+    rows = []
+    for r, a in zip(results, advice, strict=True):
+        cls, verdict = ("ok", "feasible") if r.feasible else ("no", "infeasible")
+        best = html.escape(suggestion_text(a[0])) if a else "-"
+        rows.append(
+            f"<tr><td>{html.escape(r.nut)}</td><td class='{cls}'>{verdict}</td>"
+            f"<td>{html.escape(', '.join(r.failures) or '-')}</td><td>{best}</td></tr>"
+        )
+    head = "<tr><th>nut</th><th>verdict</th><th>failures</th><th>best suggestion</th></tr>"
+    return f"<table>{head}{''.join(rows)}</table>"
+
+
+def page(
+    scene_file: str, scene: nutarm.Scene, robot: nutarm.Robot, nuts, results, advice=None
+) -> str:
+    """A self-contained HTML page: a summary table, then per nut the verdict, reasons,
+    suggestions and both figures."""
+    advice = advice if advice is not None else [[] for _ in results]
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'>",
         f"<title>nutarm task: {html.escape(scene_file)}</title>",
         "<style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
-        ".ok{color:#2ca02c}.no{color:#d62728}img{max-width:100%}</style></head><body>",
+        ".ok{color:#2ca02c}.no{color:#d62728}img{max-width:100%}"
+        "td,th{padding:2px 8px;text-align:left}</style></head><body>",
         f"<h1>Nut task: {html.escape(scene_file)}</h1>",
         f"<p>{sum(r.feasible for r in results)} of {len(results)} nuts feasible.</p>",
+        summary_table(results, advice),
     ]
-    for nut, r in zip(nuts, results, strict=True):
+    for nut, r, a in zip(nuts, results, advice, strict=True):
         cls, verdict = ("ok", "feasible") if r.feasible else ("no", "infeasible")
         parts.append(f"<h2>{html.escape(nut.name)}: <span class='{cls}'>{verdict}</span></h2>")
         if r.reasons:
             items = "".join(f"<li>{html.escape(why)}</li>" for why in r.reasons)
             parts.append(f"<ul>{items}</ul>")
+        if a:
+            from nutarm.cli.task import suggestion_text
+
+            tries = "".join(f"<li>{html.escape(suggestion_text(s))}</li>" for s in a)
+            parts.append(f"<p>What would make it feasible (each verified):</p><ul>{tries}</ul>")
         if r.q is not None:
             best = r.candidates[0]
             parts.append(

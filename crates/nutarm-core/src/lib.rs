@@ -7,6 +7,7 @@
 //! Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f);
 //! SI units, radians for angles, metres for prismatic joints.
 
+pub mod advice;
 pub mod algo;
 pub mod build;
 pub mod error;

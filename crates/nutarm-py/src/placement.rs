@@ -5,6 +5,9 @@ use std::sync::Arc;
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use nutarm_core::advice::{advise, Advice, AdviceOptions, Suggestion};
 
 use nutarm_core::lie::Se3;
 use nutarm_core::place::{self, PlaceOptions};
@@ -100,6 +103,77 @@ impl Robot {
             p: Arc::new(p),
             names,
         })
+    }
+}
+
+/// One verified suggestion as a dict: `kind`, `fixes` (the failure's code) and its
+/// numbers (`base` 4×4 with `distance` m and `yaw` rad; `tolerance` rad; `joint` and
+/// `joints` and their `efforts`; `joint`, `stop`, `limit` and `by`; `travel` m).
+fn advice_dict<'py>(py: Python<'py>, robot: &Robot, a: &Advice) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("kind", a.suggestion.kind())?;
+    d.set_item("fixes", a.fixes)?;
+    let name = |j: usize| robot.model.joints()[j].name.clone();
+    match &a.suggestion {
+        Suggestion::Base {
+            base,
+            distance,
+            yaw,
+        } => {
+            d.set_item("base", pose_array(py, base)?)?;
+            d.set_item("distance", distance)?;
+            d.set_item("yaw", yaw)?;
+        }
+        Suggestion::Tolerance { tolerance } => d.set_item("tolerance", tolerance)?,
+        Suggestion::Effort { needs } => {
+            let joints: Vec<String> = needs.iter().map(|(j, _)| name(*j)).collect();
+            let efforts: Vec<f64> = needs.iter().map(|(_, e)| *e).collect();
+            d.set_item("joints", joints)?;
+            d.set_item("efforts", efforts)?;
+        }
+        Suggestion::Limits {
+            joint,
+            upper,
+            limit,
+            by,
+        } => {
+            d.set_item("joint", name(*joint))?;
+            d.set_item("stop", if *upper { "upper" } else { "lower" })?;
+            d.set_item("limit", limit)?;
+            d.set_item("by", by)?;
+        }
+        Suggestion::Travel { travel } => d.set_item("travel", travel)?,
+    }
+    Ok(d)
+}
+
+#[pymethods]
+impl Robot {
+    /// What to change so that `nut` (a `Nut` or a name) is feasible: per failure, the
+    /// verified suggestions of each kind (see `advice_dict`); empty when it is feasible.
+    /// `base_radius` (m) bounds the base search around the current base.
+    #[pyo3(signature = (scene, nut, *, base_radius = 1.0, base_resolution = 0.05, base_yaws = 8))]
+    fn advise<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &Scene,
+        nut: &Bound<'py, PyAny>,
+        base_radius: f64,
+        base_resolution: f64,
+        base_yaws: usize,
+    ) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let task = task_options(self, None, None, 1e-3, true, false, 8, "auto")?;
+        let options = AdviceOptions {
+            base_radius,
+            base_resolution,
+            base_yaws,
+            task,
+        };
+        let (nut, g) = (nut_arg(scene, nut)?, self.collision_geometry()?);
+        let list = py
+            .detach(|| advise(&self.model, g, &scene.scene, &nut, &options))
+            .or_py()?;
+        list.iter().map(|a| advice_dict(py, self, a)).collect()
     }
 }
 

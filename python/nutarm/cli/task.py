@@ -9,6 +9,8 @@ import argparse
 import math
 from pathlib import Path
 
+import numpy as np
+
 import nutarm
 from nutarm.cli import arm
 from nutarm.cli.common import (
@@ -41,6 +43,29 @@ def _worst_margin(robot: nutarm.Robot, r) -> str:
     return f"{robot.joint_names[r.worst_joint]} {r.margin_ratio:.2f}"
 
 
+def suggestion_text(s: dict) -> str:
+    """One verified suggestion as the line printed under a failure."""
+    kind = s["kind"]
+    if kind == "base":
+        b = np.asarray(s["base"])
+        yaw = math.degrees(math.atan2(b[1, 0], b[0, 0]))
+        what = (
+            f"mount the base at x {b[0, 3]:.3f} m, y {b[1, 3]:.3f} m, yaw {yaw:.1f}° "
+            f"({s['distance']:.3f} m from here)"
+        )
+    elif kind == "tolerance":
+        what = f"a socket that accepts {math.degrees(s['tolerance']):.2f}° of misalignment"
+    elif kind == "effort":
+        what = ", ".join(
+            f"{j} rated for {e:.2f}" for j, e in zip(s["joints"], s["efforts"], strict=True)
+        )
+    elif kind == "limits":
+        what = f"{s['joint']}'s {s['stop']} stop at {s['limit']:.4g} ({s['by']:.4g} further)"
+    else:
+        what = f"a slider travel of {s['travel']:.3f} m"
+    return f"{kind}: {what} (removes: {s['fixes']})"
+
+
 def _as_dict(robot: nutarm.Robot, r) -> dict:
     best = r.candidates[0] if r.candidates else None
     finite = lambda x: x if x is None or math.isfinite(x) else None  # noqa: E731
@@ -62,6 +87,15 @@ def _as_dict(robot: nutarm.Robot, r) -> dict:
     }
 
 
+def _suggestions(robot: nutarm.Robot, scene: nutarm.Scene, nut, r) -> list[dict]:
+    if r.feasible:
+        return []
+    return [
+        {k: (np.asarray(v).tolist() if k == "base" else v) for k, v in s.items()}
+        for s in robot.advise(scene, nut)
+    ]
+
+
 def run(args: argparse.Namespace) -> int:
     scene = nutarm.Scene.load(args.scene)
     robot = arm.mounted(arm.robot(args), scene, args)
@@ -69,8 +103,11 @@ def run(args: argparse.Namespace) -> int:
     if not nuts:
         raise nutarm.NutarmError(f"{args.scene} has no [[nut]] entries: nothing to check")
     results = robot.check_tasks(scene, nuts)
+    advice = [_suggestions(robot, scene, n, r) for n, r in zip(nuts, results, strict=True)]
     if args.json:
-        print_json([_as_dict(robot, r) for r in results])
+        print_json(
+            [_as_dict(robot, r) | {"suggestions": a} for r, a in zip(results, advice, strict=True)]
+        )
     else:
         rows = []
         for r in results:
@@ -102,16 +139,18 @@ def run(args: argparse.Namespace) -> int:
         note = arm.unlimited_note(robot)
         if note:
             print(note)
-        for r in results:
+        for r, a in zip(results, advice, strict=True):
             for why in r.reasons:
                 print(f"  {r.nut}: {why}")
+            for s in a:
+                print(f"    try {suggestion_text(s)}")
     if args.out:
         from nutarm import task_view
 
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         page = out / "task.html"
-        page.write_text(task_view.page(args.scene, scene, robot, nuts, results))
+        page.write_text(task_view.page(args.scene, scene, robot, nuts, results, advice))
         if not args.json:
             print(f"wrote {page}")
     return 0 if all(r.feasible for r in results) else 1

@@ -288,6 +288,20 @@ impl Model {
         frames::find(&self.frames, name)
     }
 
+    /// The same chain with joint `index`'s position limits [lower, upper] (rad, or m).
+    pub fn with_joint_limits(mut self, index: usize, limits: [f64; 2]) -> Result<Model> {
+        let Some(j) = self.joints.get_mut(index) else {
+            return Err(Error::InvalidValue {
+                name: "joint".into(),
+                value: index as f64,
+                expected: format!("a joint index below {}", self.dof()),
+            });
+        };
+        j.limits = limits;
+        j.validate(index)?;
+        Ok(self)
+    }
+
     /// The same chain with these effort, velocity and acceleration limits, one per joint.
     pub fn with_motion_limits(mut self, limits: Vec<MotionLimits>) -> Result<Model> {
         self.check_len("the motion limits", limits.len())?;
