@@ -65,4 +65,9 @@ Robot.to_mjcf = sim.to_mjcf  # type: ignore[attr-defined]
 from nutarm import job  # noqa: E402  (jobs: every nut of a joint, in passes)
 
 Robot.plan_job = job.plan_job  # type: ignore[attr-defined]
+# Base placement (issue 22): nutarm.place and its result class.
+from nutarm._core import Placement  # noqa: E402
+from nutarm.placement import place  # noqa: E402
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)
+
+__all__ += ["Placement", "place"]

@@ -7,6 +7,7 @@
 //! Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f);
 //! SI units, radians for angles, metres for prismatic joints.
 
+pub mod advice;
 pub mod algo;
 pub mod build;
 pub mod error;
@@ -15,6 +16,7 @@ pub mod job;
 pub mod lie;
 pub mod model;
 pub mod motion;
+pub mod place;
 pub mod scene;
 pub mod task;
 pub mod text;

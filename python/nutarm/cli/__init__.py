@@ -23,6 +23,7 @@ from nutarm.cli import (
     ik,
     jacobian,
     job,
+    place,
     plan,
     report,
     scene,
@@ -51,6 +52,7 @@ COMMANDS = [
     view,
     export,
     simulate,
+    place,
 ]
 
 SIGPIPE_STATUS = 128 + 13
