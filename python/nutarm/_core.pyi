@@ -379,6 +379,77 @@ class Robot:
         limits: LimitPolicy = "warn",
     ) -> FloatArray:
         """(..., dof): q̈ = M⁻¹ (τ − C q̇ − g(q))."""
+    # What the structure carries and how far it gives (docs/structure.md).
+    def joint_wrenches(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        wrench: ArrayLike | None = None,
+        frame: Frame = "space",
+        wrench_frame: Literal["joint", "world"] = "joint",
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof, 6): the wrench (m, f) each joint's parent transmits to its child."""
+    def bearing_loads(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: ArrayLike,
+        g: float | ArrayLike | None = None,
+        *,
+        wrench: ArrayLike | None = None,
+        frame: Frame = "space",
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., dof, 4): effort, axial force, radial force, tilting moment per joint."""
+    @property
+    def armature(self) -> list[float]:
+        """Reflected rotor inertia per joint, J_rotor·N² (kg·m², kg for a slider)."""
+    def with_armature(self, armature: Sequence[float]) -> Robot:
+        """The same chain with this armature per joint (in M's diagonal and τ)."""
+    @property
+    def joint_stiffness(self) -> list[float]:
+        """Joint stiffness per joint (N·m/rad, N/m; inf: rigid)."""
+    def with_joint_stiffness(self, stiffness: Sequence[float]) -> Robot:
+        """The same chain with this stiffness per joint (N·m/rad, N/m; inf: rigid)."""
+    @property
+    def beams(
+        self,
+    ) -> list[tuple[str, tuple[int, list[float]], tuple[int, list[float]]]]:
+        """(name, (root link, point), (tip link, point)) of each link beam."""
+    def with_beam(
+        self,
+        name: str,
+        root: tuple[int, Sequence[float]],
+        tip: tuple[int, Sequence[float]],
+        *,
+        outer_diameter: float,
+        inner_diameter: float = 0.0,
+        youngs_modulus: float,
+        shear_modulus: float,
+    ) -> Robot:
+        """The same chain with one more straight tube from root to tip (m, Pa)."""
+    def with_tubes(
+        self,
+        outer_diameter: float,
+        inner_diameter: float = 0.0,
+        *,
+        youngs_modulus: float = 210e9,
+        shear_modulus: float = 81e9,
+    ) -> Robot:
+        """The nut arm's column, sleeve, slider and forearm as tubes of one section."""
+    def deflection(
+        self,
+        q: ArrayLike,
+        wrench: ArrayLike,
+        *,
+        frame: Frame = "world",
+        limits: LimitPolicy = "warn",
+    ) -> FloatArray:
+        """(..., 6): the tool's small displacement twist under the wrench it applies."""
     def with_tool(self, tip_T_tool: ArrayLike) -> Robot:
         """The same chain, its tool frame moved by tip_T_tool (4×4) in the old one."""
     def manipulability(

@@ -16,7 +16,7 @@ use crate::robot::{gravity_vector, Configs, Robot};
 
 /// Reads an input of `width` values per configuration: (width,) or the shape of q's
 /// leading axes followed by (width,).
-fn per_row<'py>(
+pub(crate) fn per_row<'py>(
     obj: &Bound<'py, PyAny>,
     what: &str,
     width: usize,
@@ -44,12 +44,12 @@ fn per_row<'py>(
 }
 
 /// The count of configurations, for `PerRow`.
-fn count(c: &Configs<'_>) -> usize {
+pub(crate) fn count(c: &Configs<'_>) -> usize {
     c.lead.iter().product()
 }
 
 /// A per-joint input checked for the batch.
-fn joint_rows<'a>(
+pub(crate) fn joint_rows<'a>(
     model: &Model,
     what: &str,
     v: &'a Values<'_>,

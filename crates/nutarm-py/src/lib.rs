@@ -4,6 +4,7 @@
 mod build;
 mod capability;
 mod collision;
+mod compliance;
 mod convert;
 mod dynamics;
 mod errors;
@@ -11,6 +12,7 @@ mod files;
 mod ik;
 mod kinematics;
 mod lie;
+mod loads;
 mod model_file;
 mod motion;
 mod motion_task;

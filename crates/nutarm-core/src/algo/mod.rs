@@ -3,6 +3,7 @@
 pub mod batch;
 pub mod capability;
 pub mod collision;
+pub mod compliance;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;

@@ -4,6 +4,7 @@
 pub mod dh;
 pub mod model_file;
 pub mod nut_arm;
+pub mod nut_arm_beams;
 pub mod poe;
 pub mod urdf;
 

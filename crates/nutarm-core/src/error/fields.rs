@@ -216,6 +216,19 @@ impl ModelError {
                 ("joint", Text(joint)),
                 ("value", Float(*bound)),
             ],
+            M::BadJointProperty {
+                what,
+                index,
+                joint,
+                value,
+                ..
+            } => vec![
+                ("what", Text(what)),
+                ("index", Int(*index)),
+                ("joint", Text(joint)),
+                ("value", Float(*value)),
+            ],
+            M::BadBeam { name, .. } => vec![("name", Text(name))],
         }
     }
 }

@@ -155,4 +155,19 @@ pub enum ModelError {
         joint: String,
         bound: f64,
     },
+
+    /// A per-joint property (armature, stiffness) outside its range.
+    #[error("joint {index} ('{joint}') {what} = {value} {unit}: it must be {rule}")]
+    BadJointProperty {
+        what: &'static str,
+        index: usize,
+        joint: String,
+        value: f64,
+        unit: &'static str,
+        rule: &'static str,
+    },
+
+    /// A link beam whose section or ends no beam has.
+    #[error("beam '{name}': {why}")]
+    BadBeam { name: String, why: String },
 }

@@ -5,6 +5,7 @@
 //! unit `axis` through its own origin. A fixed `tool` transform closes the chain.
 //! PoE screws, DH tables and URDF files are doors into this form (see `build`).
 
+mod beam;
 mod frames;
 mod inertia;
 mod joint;
@@ -12,6 +13,7 @@ mod limits;
 mod step;
 mod unit_twist;
 
+pub use beam::{Beam, BeamEnd, TubeSection};
 pub use frames::LinkFrame;
 pub(crate) use inertia::SpatialInertia;
 pub use inertia::{Body, Inertia};
@@ -45,6 +47,12 @@ pub struct Model {
     /// The bodies of each moving link merged, links 1..=dof, about the link's origin.
     link_inertias: Vec<SpatialInertia>,
     motion_limits: Vec<MotionLimits>,
+    /// Reflected rotor and gearbox inertia per joint (kg·m², kg for a slider): added to
+    /// the mass matrix's diagonal and to τ as armature · q̈ (Pinocchio's `armature`).
+    armature: Vec<f64>,
+    /// Joint stiffness (N·m/rad, N/m; ∞: rigid) and the links' beams, for deflection.
+    stiffness: Vec<f64>,
+    beams: Vec<Beam>,
     /// Named frames on the links (see `frames`).
     frames: Vec<LinkFrame>,
     /// `joints` and `tool` sorted for the FK loop (see `step`).
@@ -82,6 +90,29 @@ pub fn check_pose(what: &str, t: &Se3) -> Result<()> {
         }));
     }
     Ok(())
+}
+
+/// Fails naming the first value of a per-joint property (`what`, in `unit`) for which
+/// `ok` fails; `rule` says what `ok` wants.
+pub(crate) fn check_joint_property(
+    model: &Model,
+    (what, unit): (&'static str, &'static str),
+    values: &[f64],
+    ok: impl Fn(f64) -> bool,
+    rule: &'static str,
+) -> Result<()> {
+    model.check_len(&format!("the {what}"), values.len())?;
+    match values.iter().position(|v| !ok(*v)) {
+        None => Ok(()),
+        Some(index) => Err(Error::Model(ModelError::BadJointProperty {
+            what,
+            index,
+            joint: model.joints[index].name.clone(),
+            value: values[index],
+            unit,
+            rule,
+        })),
+    }
 }
 
 /// +x of the tool frame for the nut arm's family, +z for any other chain.
@@ -125,6 +156,9 @@ impl Model {
             steps: joints.iter().map(Step::of).collect(),
             tool_offset: Offset::of(&tool),
             motion_limits: vec![MotionLimits::UNLIMITED; joints.len()],
+            armature: vec![0.0; joints.len()],
+            stiffness: vec![f64::INFINITY; joints.len()],
+            beams: Vec::new(),
             link_inertias: vec![SpatialInertia::ZERO; joints.len()],
             frames: frames::default_frames(joints.len(), &tool),
             joints,
@@ -258,6 +292,50 @@ impl Model {
         }
         self.motion_limits = limits;
         Ok(self)
+    }
+
+    /// The same chain with this armature per joint: the rotor's inertia reflected
+    /// through the gear, J_rotor · N² (kg·m², kg for a slider).
+    pub fn with_armature(mut self, armature: Vec<f64>) -> Result<Model> {
+        let what = ("armature", "kg·m² (kg for a slider)");
+        let ok = |v: f64| v.is_finite() && v >= 0.0;
+        check_joint_property(&self, what, &armature, ok, "finite and not negative")?;
+        self.armature = armature;
+        Ok(self)
+    }
+
+    /// The same chain with this stiffness per joint (N·m/rad, N/m for a slider; ∞ for
+    /// a rigid joint, the default): the drive's and gear's torsional stiffness.
+    pub fn with_joint_stiffness(mut self, stiffness: Vec<f64>) -> Result<Model> {
+        let what = ("stiffness", "N·m/rad (N/m for a slider)");
+        let ok = |v: f64| v > 0.0; // ∞ allowed: a rigid joint
+        check_joint_property(&self, what, &stiffness, ok, "above zero (inf: rigid)")?;
+        self.stiffness = stiffness;
+        Ok(self)
+    }
+
+    /// The stiffness per joint (∞ unless given).
+    pub fn joint_stiffness(&self) -> &[f64] {
+        &self.stiffness
+    }
+
+    /// The same chain with these link beams (replacing any it had), for deflection.
+    pub fn with_beams(mut self, beams: Vec<Beam>) -> Result<Model> {
+        for b in &beams {
+            b.validate(self.dof())?;
+        }
+        self.beams = beams;
+        Ok(self)
+    }
+
+    /// The links' elastic beams (none unless given).
+    pub fn beams(&self) -> &[Beam] {
+        &self.beams
+    }
+
+    /// The reflected rotor inertia per joint (zeros unless given).
+    pub fn armature(&self) -> &[f64] {
+        &self.armature
     }
 
     pub fn dof(&self) -> usize {

@@ -70,7 +70,9 @@ pub(crate) fn aba_unchecked(
             let s = twist_vec(&joints[i].unit_twist());
             let link = &mut links[i];
             link.u_vec = mat_vec6(&link.ia, &s);
-            link.d = dot6(&s, &link.u_vec);
+            // The rotor turns with the joint alone: its inertia adds to D (Featherstone
+            // §7.3 with a rotor; Pinocchio adds `armature` the same way).
+            link.d = dot6(&s, &link.u_vec) + model.armature()[i];
             link.u = tau[i] - dot6(&s, &link.pa);
             if i == 0 {
                 continue;

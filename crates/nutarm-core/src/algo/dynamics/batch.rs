@@ -2,6 +2,9 @@
 //! (`algo::batch`): `q` comes as checked `Rows`, every other per-joint input as a
 //! `PerRow`, one row for all configurations or one per configuration.
 
+use super::wrenches::{
+    bearing_loads_unchecked, joint_wrenches_unchecked, WrenchFrame, BEARING_COLUMNS,
+};
 use super::{
     aba_unchecked, check_accelerations, coriolis_unchecked, crba_unchecked,
     inverse_dynamics_unchecked, nonlinear_effects_unchecked, ToolWrench,
@@ -56,7 +59,7 @@ impl<'a> PerRow<'a> {
     }
 
     #[inline(always)]
-    fn row(&self, r: usize) -> &'a [f64] {
+    pub(crate) fn row(&self, r: usize) -> &'a [f64] {
         if self.shared {
             self.values
         } else {
@@ -78,13 +81,24 @@ pub fn inverse_dynamics_batch<'o>(
     qd: &PerRow<'_>,
     qdd: &PerRow<'_>,
     g: Vec3,
-    wrench: Option<(&PerRow<'_>, crate::algo::Frame)>,
+    wrench: WrenchRows<'_, '_>,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
     let n = model.dof();
     check_width(model, "qd", qd)?;
     check_width(model, "qdd", qdd)?;
     check_finite("g", &g)?;
+    check_wrench(wrench)?;
+    run_rows(model, rows, out, n, |r, q, o| {
+        let tool = tool_row(wrench, r);
+        inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
+    })
+}
+
+/// A tool wrench given per row.
+pub type WrenchRows<'a, 'b> = Option<(&'a PerRow<'b>, crate::algo::Frame)>;
+
+pub(crate) fn check_wrench(wrench: WrenchRows<'_, '_>) -> Result<()> {
     if let Some((w, _)) = wrench {
         let wrench = Counted::Has {
             whole: "a wrench",
@@ -92,12 +106,58 @@ pub fn inverse_dynamics_batch<'o>(
         };
         check_count("each wrench", w.width, 6, wrench)?;
     }
-    run_rows(model, rows, out, n, |r, q, o| {
-        let tool = wrench.map(|(w, frame)| ToolWrench {
-            wrench: std::array::from_fn(|k| w.row(r)[k]),
-            frame,
-        });
-        inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
+    Ok(())
+}
+
+#[inline(always)]
+fn tool_row(wrench: WrenchRows<'_, '_>, r: usize) -> Option<ToolWrench> {
+    wrench.map(|(w, frame)| ToolWrench {
+        wrench: std::array::from_fn(|k| w.row(r)[k]),
+        frame,
+    })
+}
+
+/// Joint reaction wrenches per row (`wrenches::joint_wrenches`), 6 × dof values per
+/// row in `frame`.
+#[allow(clippy::too_many_arguments)]
+pub fn joint_wrenches_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    qdd: &PerRow<'_>,
+    g: Vec3,
+    wrench: WrenchRows<'_, '_>,
+    frame: WrenchFrame,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
+    check_width(model, "qd", qd)?;
+    check_width(model, "qdd", qdd)?;
+    check_finite("g", &g)?;
+    check_wrench(wrench)?;
+    run_rows(model, rows, out, 6 * model.dof(), |r, q, o| {
+        let tool = tool_row(wrench, r);
+        joint_wrenches_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), frame, o)
+    })
+}
+
+/// Bearing loads per row (`wrenches::bearing_loads`), 4 × dof values per row.
+pub fn bearing_loads_batch<'o>(
+    model: &Model,
+    rows: &Rows<'_>,
+    qd: &PerRow<'_>,
+    qdd: &PerRow<'_>,
+    g: Vec3,
+    wrench: WrenchRows<'_, '_>,
+    out: impl Into<Out<'o>>,
+) -> Result<()> {
+    check_width(model, "qd", qd)?;
+    check_width(model, "qdd", qdd)?;
+    check_finite("g", &g)?;
+    check_wrench(wrench)?;
+    let width = BEARING_COLUMNS * model.dof();
+    run_rows(model, rows, out, width, |r, q, o| {
+        let tool = tool_row(wrench, r);
+        bearing_loads_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
     })
 }
 

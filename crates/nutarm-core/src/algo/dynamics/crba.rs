@@ -18,7 +18,8 @@ struct Link {
     composite: SpatialInertia,
 }
 
-/// M(q), dof × dof row-major into `out`. Inputs are trusted.
+/// M(q), dof × dof row-major into `out`, the armature on its diagonal. Inputs are
+/// trusted.
 pub(crate) fn crba_unchecked(model: &Model, q: &[f64], out: &mut [f64]) {
     let n = model.dof();
     let init = Link {
@@ -43,6 +44,7 @@ pub(crate) fn crba_unchecked(model: &Model, q: &[f64], out: &mut [f64]) {
                 out[i * n + j] = m;
                 out[j * n + i] = m;
             }
+            out[j * n + j] += model.armature()[j];
         }
     });
 }

@@ -20,16 +20,17 @@ mod coriolis;
 mod crba;
 mod rnea;
 mod spatial;
+pub mod wrenches;
 
 pub(crate) use aba::aba_unchecked;
 pub(crate) use coriolis::coriolis_unchecked;
 pub(crate) use crba::crba_unchecked;
 pub(crate) use rnea::rnea_unchecked;
 
+use super::fk::fk_unchecked;
 use super::jacobian::Frame;
-use super::statics::joint_torques_unchecked;
 use crate::error::{check_count, check_finite, Counted, Error, Result};
-use crate::lie::Vec3;
+use crate::lie::{Se3, Vec3, Wrench};
 use crate::model::Model;
 
 /// A wrench (m, f) that the tool applies to its environment, expressed in `frame` as
@@ -92,15 +93,24 @@ pub(crate) fn inverse_dynamics_unchecked(
     tool: Option<&ToolWrench>,
     out: &mut [f64],
 ) {
-    rnea_unchecked(model, q, qd, qdd, g, out);
-    if let Some(t) = tool {
-        crate::algo::scratch::with_scratch(model.dof(), 0.0, |statics| {
-            joint_torques_unchecked(model, q, t.wrench, t.frame, statics);
-            out.iter_mut()
-                .zip(statics.iter())
-                .for_each(|(o, s)| *o += s);
-        });
-    }
+    let tip = tool.map_or(Wrench::default(), |t| tip_wrench(model, q, t));
+    rnea_unchecked(model, q, qd, qdd, g, tip, out);
+}
+
+/// The tool's wrench F in the last link's frame, where the RNEA's inward pass takes
+/// it: carried inward with the links' own, it adds Jᵀ F to the efforts.
+pub(crate) fn tip_wrench(model: &Model, q: &[f64], tool: &ToolWrench) -> Wrench {
+    let w = Wrench::from_array(tool.wrench);
+    let in_tool = match tool.frame {
+        Frame::Body => w,
+        Frame::Space => fk_unchecked(model, q).inverse().act_wrench(w),
+        // Base axes at the tool's origin: only the rotation separates it from the tool's.
+        Frame::World => {
+            let r = fk_unchecked(model, q).rot;
+            Se3::from_rotation(r).inverse().act_wrench(w)
+        }
+    };
+    model.tool().act_wrench(in_tool)
 }
 
 /// The joint-space mass matrix M(q), dof × dof row-major into `out`.
@@ -131,7 +141,7 @@ pub(crate) fn nonlinear_effects_unchecked(
     out: &mut [f64],
 ) {
     crate::algo::scratch::with_scratch(model.dof(), 0.0, |zero| {
-        rnea_unchecked(model, q, qd, zero, g, out)
+        rnea_unchecked(model, q, qd, zero, g, Wrench::default(), out)
     });
 }
 

@@ -29,16 +29,41 @@ const BLANK: Link = Link {
     },
 };
 
-/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) into `out` (dof values): the efforts (N·m, N for
-/// prismatic joints) that give the motion (q, q̇, q̈) under gravity `g` (m/s², e.g.
-/// (0, 0, −9.81)). Inputs are trusted (checked by the caller).
+/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (+ Jᵀ F for the tool's wrench `tip`), M with the
+/// armature on its diagonal, into `out`
+/// (dof values): the efforts (N·m, N for prismatic joints) that give the motion
+/// (q, q̇, q̈) under gravity `g` (m/s², e.g. (0, 0, −9.81)). Inputs are trusted
+/// (checked by the caller).
 pub(crate) fn rnea_unchecked(
     model: &Model,
     q: &[f64],
     qd: &[f64],
     qdd: &[f64],
     g: Vec3,
+    tip: Wrench,
     out: &mut [f64],
+) {
+    let (steps, armature) = (model.steps(), model.armature());
+    // The rotor's own inertia loads its motor only, not the links: it adds to the
+    // effort, not to the wrench the joint carries.
+    rnea_passes(model, q, qd, qdd, g, tip, |i, f| {
+        out[i] = steps[i].unit_twist().power(f) + armature[i] * qdd[i];
+    });
+}
+
+/// Both passes of the RNEA, calling `joint(i, f)` inward from the tip with f the
+/// wrench that joint i's parent transmits to its child, in the child's frame (the
+/// joint's). `tip` is the wrench, in the last link's frame, that the tool applies to
+/// its environment: the last link's parent must supply it on top of the chain's own.
+#[inline(always)]
+pub(crate) fn rnea_passes(
+    model: &Model,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+    g: Vec3,
+    tip: Wrench,
+    mut joint: impl FnMut(usize, &Wrench),
 ) {
     let steps = model.steps();
     with_scratch(model.dof(), BLANK, |links| {
@@ -71,10 +96,10 @@ pub(crate) fn rnea_unchecked(
         // The wrench the child passes up is carried in registers, not added into the
         // parent's record: the record's halves, stored and reloaded straight after,
         // stalled the loads.
-        let mut up = Wrench::default();
+        let mut up = tip;
         for i in (0..links.len()).rev() {
             let f = wrench_add(&links[i].f, &up);
-            out[i] = steps[i].unit_twist().power(&f);
+            joint(i, &f);
             if i > 0 {
                 up = joint_to_parent(&links[i].x, &f);
             }

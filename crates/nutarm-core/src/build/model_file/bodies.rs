@@ -139,6 +139,32 @@ pub(super) fn with_motion_limits(
     model.with_motion_limits(limits)
 }
 
+/// The chain with each moving joint's `armature`, the rotor inertia reflected through
+/// its gear (mass units × length units², mass units for a slider; absent: 0), and its
+/// `stiffness` (N·m per angle unit, N per length unit for a slider; absent: rigid).
+pub(super) fn with_drives(
+    joints: &[Row<'_, '_>],
+    moving: &[usize],
+    model: Model,
+    units: &Units,
+    r: &Reader<'_>,
+) -> Result<Model> {
+    let mut armature = Vec::with_capacity(moving.len());
+    let mut stiffness = Vec::with_capacity(moving.len());
+    for (j, &i) in model.joints().iter().zip(moving) {
+        let e = r.row("joint", i, joints[i]);
+        let (inertia, motion) = match j.kind {
+            JointKind::Prismatic => (units.mass, units.length),
+            _ => (units.mass * units.length * units.length, units.angle),
+        };
+        armature.push(e.number("armature")?.unwrap_or(0.0) * inertia);
+        stiffness.push(e.bound("stiffness")?.unwrap_or(f64::INFINITY) / motion);
+    }
+    model
+        .with_armature(armature)?
+        .with_joint_stiffness(stiffness)
+}
+
 /// The nut arm's collision geometry with the radii of `[radii]` (in length units;
 /// those not given keep their defaults, in metres), if the file has that table.
 pub(super) fn radii(

@@ -17,6 +17,8 @@ const POE_KEYS: &[&str] = &[
     "effort",
     "velocity",
     "acceleration",
+    "armature",
+    "stiffness",
 ];
 const DH_KEYS: &[&str] = &[
     "name",
@@ -29,6 +31,8 @@ const DH_KEYS: &[&str] = &[
     "effort",
     "velocity",
     "acceleration",
+    "armature",
+    "stiffness",
 ];
 /// What a fixed DH row may hold: it moves nothing, so it has no limits.
 const FIXED_KEYS: &[&str] = &["name", "type", "a", "alpha", "d", "theta"];

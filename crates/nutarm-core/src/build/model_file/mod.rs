@@ -24,6 +24,10 @@
 //! effort = 20                 # optional: N·m (N for sliders)
 //! velocity = 90               # optional: angle (length) units per second
 //! acceleration = 360          # optional: per second squared
+//! armature = 0.2              # optional: reflected rotor inertia J_rotor·N², mass
+//!                             # units × length units² (mass units for a slider)
+//! stiffness = 500             # optional: N·m per angle unit (N per length unit for a
+//!                             # slider); absent or inf: rigid
 //!
 //! [[mass]]                    # a body: link 0 = base, i + 1 moved by joint i
 //! link = 1

@@ -65,6 +65,7 @@ pub(super) fn read(text: &str) -> Result<ModelFile> {
     let fail = |e| r.build_error(e, &header, &joints, &chain.moving);
     let mut model = bodies::with_bodies(&r, root, chain.model, &units)?;
     model = bodies::with_motion_limits(&joints, &chain.moving, model, &units, &r).map_err(fail)?;
+    model = bodies::with_drives(&joints, &chain.moving, model, &units, &r).map_err(fail)?;
     if let Some(axis) = header.triple("tool_axis")? {
         model = model.with_tool_axis(axis).map_err(fail)?;
     }
@@ -220,6 +221,10 @@ impl<'t> Reader<'t> {
             Error::MotionLimit { index, kind, .. } => {
                 let message = e.to_string();
                 row(moving[index]).fail(kind, message)
+            }
+            Error::Model(ModelError::BadJointProperty { what, index, .. }) => {
+                let message = e.to_string();
+                row(moving[index]).fail(what, message)
             }
             Error::ZeroToolAxis { .. } => model.fail("tool_axis", e.to_string()),
             other => model.fail_table(other.to_string()),

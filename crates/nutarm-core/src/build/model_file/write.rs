@@ -72,12 +72,8 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
     line(format!("xyz = {}", list(&home.trans)));
     line(format!("rpy = {}", list(&rpy_of(&home.rot))));
     let screws = screws(model, ScrewFrame::Space)?;
-    for ((j, s), limits) in model
-        .joints()
-        .iter()
-        .zip(&screws)
-        .zip(model.motion_limits())
-    {
+    let joints = model.joints().iter().zip(&screws);
+    for (((j, s), limits), armature) in joints.zip(model.motion_limits()).zip(model.armature()) {
         line(String::new());
         line("[[joint]]".into());
         line(format!("name = {}", string(&j.name)));
@@ -90,6 +86,14 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
             ("effort", limits.effort),
             ("velocity", limits.velocity),
             ("acceleration", limits.acceleration),
+            (
+                "armature",
+                if *armature > 0.0 {
+                    *armature
+                } else {
+                    f64::INFINITY
+                },
+            ),
         ] {
             if value.is_finite() {
                 line(format!("{key} = {}", num(value)));

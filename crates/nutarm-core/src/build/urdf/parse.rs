@@ -54,6 +54,8 @@ pub(super) struct UrdfJoint {
     /// `<limit effort velocity>`; ∞ where not given (see `dynamics`).
     pub effort: f64,
     pub velocity: f64,
+    /// `<dynamics armature>`, a nutarm extension (see `dynamics`); 0 where not given.
+    pub armature: f64,
 }
 
 #[derive(Debug)]
@@ -232,6 +234,7 @@ impl Context {
             _ => self.limits(node, kind)?,
         };
         let [effort, velocity] = self.effort_velocity(node, motion)?;
+        let armature = self.armature(node)?;
         let mimics = match child(node, "mimic") {
             None => None,
             Some(m) => Some(
@@ -252,6 +255,7 @@ impl Context {
             mimics,
             effort,
             velocity,
+            armature,
         })
     }
 

@@ -263,6 +263,7 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
     rides_on[base] = Some((0, Se3::IDENTITY));
     let mut joints = Vec::new();
     let mut motion_limits = Vec::new();
+    let mut armature = Vec::new();
     for &link in &below[1..] {
         let j = tree.parent_joint[link].unwrap_or_default();
         let joint = &d.joints[j];
@@ -288,6 +289,7 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
                 velocity: joint.velocity,
                 acceleration: f64::INFINITY,
             });
+            armature.push(joint.armature);
             Some((joints.len(), Se3::IDENTITY))
         } else {
             Some((carrier, placement))
@@ -333,6 +335,7 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
         .and_then(|m| m.with_bodies(bodies))
         .and_then(|m| m.with_frames(frames))
         .and_then(|m| m.with_motion_limits(motion_limits))
+        .and_then(|m| m.with_armature(armature))
         .map_err(|e| err(d.robot_line, "<robot>".into(), e.to_string()))
 }
 

@@ -64,6 +64,10 @@ pub fn to_urdf(model: &Model, name: &str) -> Result<String> {
                 )),
                 None => line(format!("    <limit{motion}/>")),
             }
+            let armature = model.armature()[link];
+            if armature > 0.0 {
+                line(format!("    <dynamics armature=\"{}\"/>", number(armature)));
+            }
             line("  </joint>".into());
         }
     }

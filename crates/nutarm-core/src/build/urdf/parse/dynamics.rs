@@ -1,5 +1,9 @@
-//! What dynamics reads from URDF: a link's `<inertia>` and a joint's
-//! `<limit effort velocity>`.
+//! What dynamics reads from URDF: a link's `<inertia>`, a joint's
+//! `<limit effort velocity>` and its `<dynamics armature>`.
+//!
+//! `armature` is nutarm's extension of URDF's `<dynamics damping friction>` (other
+//! readers ignore an unknown attribute): the rotor inertia reflected through the gear,
+//! J_rotor·N² in kg·m² (kg for a prismatic joint), as Pinocchio's `model.armature`.
 //!
 //! URDF has no way to say "unlimited": a missing attribute, 0 (the common placeholder)
 //! and the largest double (what `to_urdf` writes for an unlimited joint) all read as ∞.
@@ -56,5 +60,20 @@ impl Context {
             }
         }
         Ok(out)
+    }
+
+    /// `<dynamics armature>` of a joint; 0 where absent.
+    pub(super) fn armature(&self, joint: Node) -> Result<f64> {
+        let Some(node) = child(joint, "dynamics") else {
+            return Ok(0.0);
+        };
+        match self.optional::<1>(node, "armature")? {
+            None => Ok(0.0),
+            Some([v]) if v >= 0.0 => Ok(v),
+            Some([v]) => Err(self.fail(
+                node,
+                format!("armature = {v} kg·m²: a rotor inertia must not be negative"),
+            )),
+        }
     }
 }

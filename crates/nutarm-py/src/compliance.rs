@@ -1,0 +1,120 @@
+//! Stiffness and deflection on `Robot`: joint stiffness, the links' tubes and the
+//! tool's deflection under a wrench (core: `algo::compliance`).
+
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+
+use nutarm_core::algo::compliance::deflection_batch;
+use nutarm_core::algo::dynamics::batch::PerRow;
+use nutarm_core::algo::Frame;
+use nutarm_core::build::nut_arm_beams::nut_arm_beams;
+use nutarm_core::model::{Beam, BeamEnd, TubeSection};
+
+use crate::dynamics::{count, per_row};
+use crate::errors::OrPy;
+use crate::robot::Robot;
+
+#[pymethods]
+impl Robot {
+    /// Joint stiffness per joint (N·m/rad, N/m for a slider; `inf`: rigid).
+    #[getter]
+    fn joint_stiffness(&self) -> Vec<f64> {
+        self.model.joint_stiffness().to_vec()
+    }
+
+    /// The same chain with this stiffness per joint (N·m/rad, N/m; `inf`: rigid).
+    fn with_joint_stiffness(&self, stiffness: Vec<f64>) -> PyResult<Robot> {
+        let model = (*self.model)
+            .clone()
+            .with_joint_stiffness(stiffness)
+            .or_py()?;
+        Ok(self.derived(model, "with_joint_stiffness(...)"))
+    }
+
+    /// The links' beams as (name, (root link, root point), (tip link, tip point)),
+    /// points in their links' frames (link 0: the base).
+    #[getter]
+    #[allow(clippy::type_complexity)]
+    fn beams(&self) -> Vec<(String, (usize, [f64; 3]), (usize, [f64; 3]))> {
+        let end = |e: &BeamEnd| (e.link, e.point);
+        let beams = self.model.beams().iter();
+        beams
+            .map(|b| (b.name.clone(), end(&b.root), end(&b.tip)))
+            .collect()
+    }
+
+    /// The same chain with one more beam: a straight tube (diameters in m, moduli in
+    /// Pa) from `root` to `tip`, each (link, point in that link's frame).
+    #[pyo3(signature = (name, root, tip, *, outer_diameter, inner_diameter = 0.0, youngs_modulus, shear_modulus))]
+    #[allow(clippy::too_many_arguments)]
+    fn with_beam(
+        &self,
+        name: String,
+        root: (usize, [f64; 3]),
+        tip: (usize, [f64; 3]),
+        outer_diameter: f64,
+        inner_diameter: f64,
+        youngs_modulus: f64,
+        shear_modulus: f64,
+    ) -> PyResult<Robot> {
+        let section = TubeSection {
+            outer_diameter,
+            inner_diameter,
+            youngs_modulus,
+            shear_modulus,
+        };
+        let end = |(link, point)| BeamEnd { link, point };
+        let beam = Beam {
+            name,
+            root: end(root),
+            tip: end(tip),
+            section,
+        };
+        let mut beams = self.model.beams().to_vec();
+        beams.push(beam);
+        let model = (*self.model).clone().with_beams(beams).or_py()?;
+        Ok(self.derived(model, "with_beam(...)"))
+    }
+
+    /// The nut arm's column, sleeve, slider and forearm as tubes of one section
+    /// (diameters in m, moduli in Pa; default steel), replacing any beams.
+    #[pyo3(signature = (outer_diameter, inner_diameter = 0.0, *, youngs_modulus = 210e9, shear_modulus = 81e9))]
+    fn with_tubes(
+        &self,
+        outer_diameter: f64,
+        inner_diameter: f64,
+        youngs_modulus: f64,
+        shear_modulus: f64,
+    ) -> PyResult<Robot> {
+        let section = TubeSection {
+            outer_diameter,
+            inner_diameter,
+            youngs_modulus,
+            shear_modulus,
+        };
+        let beams = nut_arm_beams(&self.model, &[section; 4]).or_py()?;
+        let model = (*self.model).clone().with_beams(beams).or_py()?;
+        Ok(self.derived(model, "with_tubes(...)"))
+    }
+
+    /// The tool's small displacement twist (δθ, δp), shape (..., 6), under the wrench
+    /// F = (m, f) that it applies to its environment; both in `frame` as for `jacobian`
+    /// ("world": rotation and the tool origin's displacement in base axes). δ = −C F
+    /// with C = J K⁻¹ Jᵀ + the links' beams: the tool gives way against its push.
+    #[pyo3(signature = (q, wrench, *, frame = "world", limits = "warn"))]
+    fn deflection<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        wrench: &Bound<'py, PyAny>,
+        frame: &str,
+        limits: &str,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let frame: Frame = frame.parse().or_py()?;
+        let c = self.configs(q, limits)?;
+        let w = per_row(wrench, "wrench", 6, &c)?;
+        let w = PerRow::new("wrench", w.as_slice(), 6, count(&c)).or_py()?;
+        self.run_batch(q.py(), &c, &[6], move |m, rows, o| {
+            deflection_batch(m, rows, &w, frame, o)
+        })
+    }
+}
