@@ -166,3 +166,14 @@ def test_cli_size_names_the_rating_no_drive_gives(capsys):
     assert "boom_extension: no drive covers it; it needs at the output rated ≥ 398.1" in out
     assert main([*args[:-2], "--cycle", "1"]) == 2  # shorter than the motion: one line
     assert "a duty cycle lasts at least its motions" in capsys.readouterr().err
+
+
+def test_with_drives_brings_rotor_and_stiffness():
+    from nutarm.motion.sizing import with_drives
+
+    drives = load_catalogue(ROOT / "catalogues/example_drives.toml")
+    r20, slider = drives[0], drives[4]
+    arm = nutarm.nut_arm().with_armature([0.1, 0, 0, 0])
+    geared = with_drives(arm, [r20, None, slider, r20])
+    np.testing.assert_allclose(geared.armature, [0.1 + 4e-6 * 50**2, 0, 2.0, 4e-6 * 50**2])
+    np.testing.assert_array_equal(geared.joint_stiffness, [4e3, np.inf, 5e6, 4e3])

@@ -14,7 +14,7 @@ import numpy as np
 
 from nutarm.cli.common import UsageError, add_command, fmt, print_json, table
 from nutarm.cli.motion_common import add_motion_options, make_plan
-from nutarm.motion.sizing import SAFETY, duty, load_catalogue, required, size
+from nutarm.motion.sizing import SAFETY, duty, load_catalogue, required, size, with_drives
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -84,6 +84,15 @@ def run(args: argparse.Namespace) -> int:
         if p is None:
             need = required(d, args.safety)
             print(f"  {d.joint}: no drive covers it; it needs at the output {need}")
+    if plan.wrench is not None and all(last.picks):
+        geared = with_drives(robot, last.picks)
+        seat = plan.path[plan.segment("dwell").start]
+        d = geared.deflection(seat, plan.wrench, limits="ignore")
+        print(
+            f"seated, the nut's wrench on the chosen drives' stiffness (links rigid) moves the "
+            f"socket {1e3 * np.linalg.norm(d[3:]):.4f} mm and turns it "
+            f"{np.degrees(np.linalg.norm(d[:3])):.4f}°"
+        )
     return 0 if all(last.picks) else 1
 
 

@@ -33,7 +33,17 @@ if TYPE_CHECKING:
     from nutarm import Robot
     from nutarm.motion.timing import Trajectory
 
-__all__ = ["SAFETY", "Drive", "JointDuty", "duty", "load_catalogue", "pick", "required", "size"]
+__all__ = [
+    "SAFETY",
+    "Drive",
+    "JointDuty",
+    "duty",
+    "load_catalogue",
+    "pick",
+    "required",
+    "size",
+    "with_drives",
+]
 
 SAFETY = 1.5
 """The default safety factor on every requirement."""
@@ -219,7 +229,8 @@ def size(
     cycle: float | None = None,
     passes: int = 4,
 ) -> list[Sizing]:
-    """Pick drives, then re-time the motion with their rotor inertia and pick again,
+    """Pick drives, then re-time the motion with their rotor inertia (`with_drives`) and
+    pick again,
     until the picks stay (at most `passes`). `timing(robot)` gives (trajectories,
     holding efforts, per-trajectory wrenches) for a robot. The first pass ignores the
     drives' rotors (the robot's own armature, the classic sizing); each later one times
@@ -233,7 +244,17 @@ def size(
         out.append(Sizing(current, trajectories, duties, picks))
         if len(out) > 1 and picks == out[-2].picks:
             break
-        armature = [p.armature if p else 0.0 for p in picks]
-        base = np.asarray(robot.armature, dtype=float)
-        current = robot.with_armature(list(base + np.asarray(armature)))
+        current = with_drives(robot, picks)
     return out
+
+
+def with_drives(robot: Robot, picks: list[Drive | None]) -> Robot:
+    """`robot` with the drives' rotors added to its armature and their torsional
+    stiffness as its joints' (where a drive states one; else the robot's own)."""
+    armature = np.asarray(robot.armature) + [p.armature if p else 0.0 for p in picks]
+    own = robot.joint_stiffness
+    stiffness = [
+        p.torsional_stiffness if p and p.torsional_stiffness else k
+        for p, k in zip(picks, own, strict=True)
+    ]
+    return robot.with_armature(list(armature)).with_joint_stiffness(stiffness)
