@@ -1,5 +1,6 @@
 """The python blocks of docs/structure.md and docs/catalogue.md run from the repository
-root, and each console block's `$ nutarm ...` prints exactly what the page shows."""
+root, and each console block's `$ nutarm ...` prints exactly what the page shows, but for
+the planner's wall-clock time on its progress line."""
 
 import os
 import re
@@ -12,6 +13,10 @@ from nutarm.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = [ROOT / "docs/structure.md", ROOT / "docs/catalogue.md"]
+
+
+def clockless(lines: list[str]) -> list[str]:
+    return [re.sub(r"iterations, [0-9.]+ s;", "iterations, … s;", line) for line in lines]
 
 
 def blocks(page: Path, lang: str) -> list[str]:
@@ -35,5 +40,5 @@ def test_console_blocks_print_what_the_page_shows(page, monkeypatch, capsys):
         assert command.startswith("$ nutarm ")
         code = main(shlex.split(os.path.expandvars(command[len("$ nutarm ") :])))
         out = capsys.readouterr()
-        assert (out.err + out.out).rstrip("\n").split("\n") == expected
+        assert clockless((out.err + out.out).rstrip("\n").split("\n")) == clockless(expected)
         assert code in (0, 1)
