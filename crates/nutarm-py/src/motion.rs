@@ -11,8 +11,14 @@ use crate::errors::OrPy;
 use crate::robot::Robot;
 use crate::scene::Scene;
 
-/// (path (K, dof), iterations, tree nodes, motion-bound weights).
-type RawPlan<'py> = (Bound<'py, PyArray2<f64>>, usize, usize, Vec<f64>);
+/// (path (K, dof), iterations, tree nodes, motion-bound weights, (search s, shortcut s)).
+type RawPlan<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    usize,
+    usize,
+    Vec<f64>,
+    (f64, f64),
+);
 
 /// The planner's options from the keyword arguments that `_plan_path` and
 /// `_plan_task` share.
@@ -38,16 +44,19 @@ pub(crate) fn plan_options(
             self_collision,
             check_base,
         },
+        ..PlanOptions::default()
     }
 }
 
 #[pymethods]
 impl Robot {
-    /// The raw planner: (path (K, dof), iterations, tree nodes, motion-bound weights).
+    /// The raw planner: (path (K, dof), iterations, tree nodes, motion-bound weights,
+    /// (search seconds, shortcut seconds)).
     /// `Robot.plan` (in nutarm.motion) wraps it into a `Plan`.
     #[pyo3(signature = (scene, start, goal, seed = 0, resolution = 0.002, step = 1.5,
         max_iterations = 20000, max_time = 10.0, shortcut_rounds = 100,
-        self_collision = true, check_base = false))]
+        self_collision = true, check_base = false, single_joint_samples = true,
+        dynamic_domain = None, keep_blocked_part = true))]
     #[allow(clippy::too_many_arguments)]
     fn _plan_path<'py>(
         &self,
@@ -63,8 +72,11 @@ impl Robot {
         shortcut_rounds: usize,
         self_collision: bool,
         check_base: bool,
+        single_joint_samples: bool,
+        dynamic_domain: Option<f64>,
+        keep_blocked_part: bool,
     ) -> PyResult<RawPlan<'py>> {
-        let options = plan_options(
+        let mut options = plan_options(
             seed,
             resolution,
             step,
@@ -74,12 +86,22 @@ impl Robot {
             self_collision,
             check_base,
         );
+        options.single_joint_samples = single_joint_samples;
+        options.dynamic_domain = dynamic_domain;
+        options.keep_blocked_part = keep_blocked_part;
         let g = self.collision_geometry()?;
         let (m, s) = (&*self.model, &*scene.scene);
         let planned = py
             .detach(|| motion::plan(m, g, s, &start, &goal, &options))
             .or_py()?;
         let path = PyArray2::from_vec2(py, &planned.path)?;
-        Ok((path, planned.iterations, planned.nodes, planned.bound))
+        let seconds = (planned.search_seconds, planned.shortcut_seconds);
+        Ok((
+            path,
+            planned.iterations,
+            planned.nodes,
+            planned.bound,
+            seconds,
+        ))
     }
 }

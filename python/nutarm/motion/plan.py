@@ -169,7 +169,7 @@ def plan(
     keeping ``resolution`` metres from contact (less only next to a start or goal that is
     itself closer).
     """
-    path, iterations, nodes, bound = robot._plan_path(
+    path, iterations, nodes, bound, _seconds = robot._plan_path(
         scene,
         list(np.asarray(start, dtype=float)),
         list(np.asarray(goal, dtype=float)),

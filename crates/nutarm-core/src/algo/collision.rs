@@ -15,7 +15,9 @@ use crate::model::Model;
 use crate::scene::Scene;
 
 mod clearances;
+mod spheres;
 pub(crate) use clearances::{clearances_unchecked, Refresh};
+pub(crate) use spheres::{Centres, SphereWorld};
 
 /// Which pairs a query tests.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -14,7 +14,7 @@
 
 use crate::error::{Error, ModelError, Result};
 use crate::geometry::{RobotGeometry, Shape};
-use crate::lie::{norm, Se3};
+use crate::lie::{dot, norm, vec_sub, Se3, Vec3};
 use crate::model::{JointKind, Model};
 
 /// Per-joint weights wᵢ (m per rad or m per m) of the motion bound.
@@ -111,19 +111,24 @@ impl MotionBound {
     }
 
     /// How fast each robot shape can move along the edge a → b from `q` (a point of
-    /// it, its link frames `frames`): `rates[k] = (A, R)` such that no point of shape k moves more than
-    /// s A / (1 − s R) over the fraction s of δ = b − a from `q`; the bound taken at
-    /// `q`, per shape, instead of over the whole joint box, so steps are longer where
-    /// the arm is folded, the slider retracted, or the pair near contact sits low on
-    /// the chain.
+    /// it, its link frames `frames`): `rates[k] = (A, R)` such that no point of shape k
+    /// moves more than s A / (1 − s R) over the fraction s of δ = b − a from `q`; the
+    /// bound taken at `q`, per shape, instead of over the whole joint box, so steps are
+    /// longer where the arm is folded, the slider retracted, or the pair near contact
+    /// sits low on the chain.
     ///
     /// A revolute joint i moves a point p of shape k at |ωᵢ × (p − oᵢ)| ≤ Lᵢₖ + Bₖ per
     /// unit of Δqᵢ along the step, where Lᵢₖ is the farthest shape k reaches from the
-    /// joint's axis origin at `q` (centre distance + radius) and Bₖ the step's bound
-    /// for shape k (only the joints after i, which move shape k by at most Bₖ, change
-    /// |p − oᵢ|). So Bₖ ≤ s Σ_rev |δᵢ| (Lᵢₖ + Bₖ) + s Σ_pris |δᵢ| over the joints
-    /// before shape k's link, i.e. Bₖ ≤ s A / (1 − s R) with A = Σ_rev |δᵢ| Lᵢₖ +
-    /// Σ_pris |δᵢ| and R = Σ_rev |δᵢ|.
+    /// joint's axis at `q` (the centre's distance to the axis line + the shape's radius)
+    /// and Bₖ the step's bound for shape k (only the joints after i, which move shape k
+    /// by at most Bₖ, change p's distance to the axis). So Bₖ ≤ s Σ_rev |δᵢ| (Lᵢₖ +
+    /// Bₖ) + s Σ_pris |δᵢ| over the joints before shape k's link, i.e. Bₖ ≤ s A / (1 −
+    /// s R) with A = Σ_rev |δᵢ| Lᵢₖ + Σ_pris |δᵢ| and R = Σ_rev |δᵢ|.
+    ///
+    /// `chain` receives the same sums over the first m joints only, per shape and m =
+    /// 0 ..= dof (shape k's at k (dof + 1) + m): shape k's motion relative to link m's
+    /// frame is bounded by the sums over joints m .. link(k) (`relative`), the same
+    /// argument in that frame, which is what a self pair's distance depends on.
     pub(crate) fn rates(
         &self,
         model: &Model,
@@ -131,31 +136,61 @@ impl MotionBound {
         frames: &[Se3],
         delta: impl Fn(usize) -> f64,
         rates: &mut Vec<(f64, f64)>,
+        chain: &mut Vec<(f64, f64)>,
     ) {
+        let joints = model.joints();
+        let n = joints.len();
         rates.clear();
+        chain.clear();
+        // Each joint's axis in the base frame (through frames[i + 1]'s origin).
+        let axes: Vec<(Vec3, f64)> = joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (frames[i + 1].act_vector(j.axis), delta(i).abs()))
+            .collect();
         for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
             let centre = frames[shape.link].act_point(shape.placement.trans);
             let (mut a, mut r) = (0.0, 0.0);
-            for (i, joint) in model.joints().iter().enumerate().take(shape.link) {
-                let d = delta(i).abs();
-                if d == 0.0 {
-                    continue;
-                }
-                let lever = || norm(crate::lie::vec_sub(centre, frames[i + 1].trans)) + rad;
-                match joint.kind {
-                    JointKind::Prismatic => a += d,
-                    JointKind::Revolute => {
-                        a += d * lever();
-                        r += d;
+            chain.push((0.0, 0.0));
+            for (i, joint) in joints.iter().enumerate() {
+                let (axis, d) = axes[i];
+                if i < shape.link && d != 0.0 {
+                    let lever = || {
+                        let v = vec_sub(centre, frames[i + 1].trans);
+                        let along = dot(v, axis);
+                        (dot(v, v) - along * along).max(0.0).sqrt() + rad
+                    };
+                    match joint.kind {
+                        JointKind::Prismatic => a += d,
+                        JointKind::Revolute => {
+                            a += d * lever();
+                            r += d;
+                        }
+                        JointKind::Helical { pitch } => {
+                            a += d * (lever() + pitch.abs());
+                            r += d;
+                        }
                     }
-                    JointKind::Helical { pitch } => {
-                        a += d * (lever() + pitch.abs());
-                        r += d;
-                    }
                 }
+                chain.push((a, r));
             }
+            debug_assert_eq!(chain.len() % (n + 1), 0);
             rates.push((a, r));
         }
+    }
+
+    /// The (A, R) of shape `k` (on link `link_k`) relative to link `m` ≤ `link_k`,
+    /// from `rates`' `chain`.
+    pub(crate) fn relative(
+        chain: &[(f64, f64)],
+        dof: usize,
+        k: usize,
+        link_k: usize,
+        m: usize,
+    ) -> (f64, f64) {
+        let row = &chain[k * (dof + 1)..(k + 1) * (dof + 1)];
+        let (hi, lo) = (row[link_k], row[m.min(link_k)]);
+        (hi.0 - lo.0, hi.1 - lo.1)
     }
 
     /// wᵢ per joint: metres of point motion per radian (or metre) of joint motion.
@@ -225,7 +260,14 @@ mod tests {
             let (q, b) = (sample(&mut rng), sample(&mut rng));
             let delta = |i: usize| b[i] - q[i];
             RobotGeometry::link_frames(&model, &q, &mut frames);
-            bound.rates(&model, &geometry, &frames, delta, &mut rates);
+            bound.rates(
+                &model,
+                &geometry,
+                &frames,
+                delta,
+                &mut rates,
+                &mut Vec::new(),
+            );
             for s in [0.01, 0.05, 0.2] {
                 let n = 200;
                 let at = |t: f64| -> Vec<f64> { (0..4).map(|i| q[i] + t * s * delta(i)).collect() };

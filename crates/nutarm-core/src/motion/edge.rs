@@ -36,10 +36,13 @@ use super::bound::MotionBound;
 use super::lerp_into;
 use crate::algo::collision::{
     clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
+    SphereWorld,
 };
 use crate::geometry::RobotGeometry;
+use crate::lie::Se3;
 use crate::model::Model;
 use crate::scene::Scene;
+use std::cell::RefCell;
 
 /// The planner's view of the world: which configurations and edges are free.
 #[derive(Debug)]
@@ -52,6 +55,19 @@ pub struct EdgeChecker<'a> {
     resolution: f64,
     /// The noted ends within `resolution` of contact, with their distances.
     close_ends: Vec<(Vec<f64>, f64)>,
+    /// The closed-form path for a robot of spheres among primitives (exact
+    /// clearances, no parry), when it applies.
+    spheres: Option<SphereWorld>,
+    scratch: RefCell<Scratch>,
+}
+
+/// Buffers a configuration's query reuses (the checker serves one search at a time).
+#[derive(Debug, Default)]
+struct Scratch {
+    frames: Vec<Se3>,
+    centres: crate::algo::collision::Centres,
+    to_scene: Vec<f64>,
+    to_self: Vec<f64>,
 }
 
 impl<'a> EdgeChecker<'a> {
@@ -81,12 +97,26 @@ impl<'a> EdgeChecker<'a> {
             options,
             resolution,
             close_ends: Vec::new(),
+            spheres: SphereWorld::new(geometry, scene, options),
+            scratch: RefCell::default(),
         })
     }
 
     /// Whether `q` collides with the scene or the robot itself (limits not checked).
     pub fn collides(&self, q: &[f64]) -> bool {
-        collides_unchecked(self.model, self.geometry, self.scene, q, self.options)
+        match &self.spheres {
+            Some(_) => self.sphere_least(q) <= 0.0,
+            None => collides_unchecked(self.model, self.geometry, self.scene, q, self.options),
+        }
+    }
+
+    /// The least exact clearance at `q` on the sphere path.
+    fn sphere_least(&self, q: &[f64]) -> f64 {
+        let sw = self.spheres.as_ref().expect("the sphere path");
+        let s = &mut *self.scratch.borrow_mut();
+        RobotGeometry::link_frames(self.model, q, &mut s.frames);
+        sw.clearances(&s.frames, &mut s.centres, &mut s.to_scene, &mut s.to_self);
+        least(&s.to_scene, &s.to_self)
     }
 
     /// The checks' length scale, m.
@@ -106,7 +136,7 @@ impl<'a> EdgeChecker<'a> {
     /// clearance, so the walk would refuse the edge too: the answer is the same, only
     /// sooner. Probes are spaced at most `PROBE_SPACING` of the motion bound apart,
     /// and at most `2^PROBE_LEVELS − 1` of them.
-    fn probe_hits(&self, a: &[f64], b: &[f64]) -> bool {
+    pub(crate) fn probe_hits(&self, a: &[f64], b: &[f64]) -> bool {
         const PROBE_SPACING: f64 = 0.05;
         const PROBE_LEVELS: u32 = 5;
         let levels = (self.bound.sweep(a, b) / PROBE_SPACING)
@@ -143,6 +173,8 @@ impl<'a> EdgeChecker<'a> {
         let mut q = vec![0.0; a.len()];
         let mut frames = Vec::with_capacity(a.len() + 1);
         let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
+        let mut chain = Vec::new();
+        let mut centres = crate::algo::collision::Centres::default();
         let pairs = self.geometry.self_pairs();
         let mut stale = match at_a {
             Some(c) => {
@@ -160,20 +192,26 @@ impl<'a> EdgeChecker<'a> {
         let (mut floor, mut exact, mut lowered) = (self.resolution, f64::NEG_INFINITY, false);
         loop {
             lerp_into(a, b, s, &mut q);
-            let refresh = stale.due(floor, &mut to_scene, &mut to_self);
-            clearances_unchecked(
-                self.model,
-                self.geometry,
-                self.scene,
-                &q,
-                self.options,
-                exact,
-                refresh,
-                &mut frames,
-                &mut to_scene,
-                &mut to_self,
-            );
-            stale.refreshed(&to_scene, &to_self);
+            if let Some(sw) = &self.spheres {
+                // Exact and cheap: every clearance is taken again at every step.
+                RobotGeometry::link_frames(self.model, &q, &mut frames);
+                sw.clearances(&frames, &mut centres, &mut to_scene, &mut to_self);
+            } else {
+                let refresh = stale.due(floor, &mut to_scene, &mut to_self);
+                clearances_unchecked(
+                    self.model,
+                    self.geometry,
+                    self.scene,
+                    &q,
+                    self.options,
+                    exact,
+                    refresh,
+                    &mut frames,
+                    &mut to_scene,
+                    &mut to_self,
+                );
+                stale.refreshed(&to_scene, &to_self);
+            }
             let d = least(&to_scene, &to_self);
             if d <= floor && !lowered {
                 lowered = true;
@@ -201,7 +239,8 @@ impl<'a> EdgeChecker<'a> {
             }
             let delta = |i: usize| b[i] - a[i];
             let (m, g) = (self.model, self.geometry);
-            self.bound.rates(m, g, &frames, delta, &mut rates);
+            self.bound
+                .rates(m, g, &frames, delta, &mut rates, &mut chain);
             // The fraction s over which a shape with rate (A, R) moves at most m:
             // s A / (1 − s R) ≤ m.
             let within = |m: f64, a: f64, r: f64| {
@@ -215,12 +254,19 @@ impl<'a> EdgeChecker<'a> {
             for (&m, &(ra, rr)) in to_scene.iter().zip(&rates) {
                 advance = advance.min(within(m, ra, rr));
             }
+            // A self pair's distance changes only by the joints between its links:
+            // the farther shape's motion relative to the nearer one's link.
+            let shapes = g.shapes();
             for (&m, &[i, j]) in to_self.iter().zip(pairs) {
-                let ((ai, ri), (aj, rj)) = (rates[i], rates[j]);
-                advance = advance.min(within(m, ai + aj, ri.max(rj)));
+                let (li, lj) = (shapes[i].link, shapes[j].link);
+                let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
+                let (a, r) = MotionBound::relative(&chain, self.model.dof(), k, lk, base);
+                advance = advance.min(within(m, a, r));
             }
             let advance = advance.min(1.0 - s);
-            stale.moved(advance, &rates, pairs);
+            if self.spheres.is_none() {
+                stale.moved(advance, &rates, pairs);
+            }
             s = (s + advance).min(1.0);
         }
     }
@@ -230,6 +276,13 @@ impl<'a> EdgeChecker<'a> {
     /// own nodes are placed beyond `resolution`, so these are the only such ends,
     /// measured once here.
     pub(crate) fn note_end(&mut self, q: &[f64]) {
+        if self.spheres.is_some() {
+            let d = self.sphere_least(q);
+            if d <= self.resolution && d > 0.0 {
+                self.close_ends.push((q.to_vec(), d));
+            }
+            return;
+        }
         let (mut to_scene, mut to_self) = (Vec::new(), Vec::new());
         let (m, g, s, o) = (self.model, self.geometry, self.scene, self.options);
         clearances_unchecked(

@@ -65,6 +65,39 @@ pub struct PlanOptions {
     /// The most shortcut attempts on the found path (fewer when they keep failing).
     pub shortcut_rounds: usize,
     pub collision: CollisionOptions,
+    /// Every other sample of each tree moves one joint of one of its nodes instead of
+    /// all of them (on by default: the nut arm leaves the pocket under the shelf by
+    /// single-joint moves; a 7-joint arm among shelves and cages, MotionBenchMaker's
+    /// Panda problems, is better off without: `docs/motionbench.md`).
+    pub single_joint_samples: bool,
+    /// Dynamic-domain sampling (Yershova, Jaillet, Siméon & LaValle 2005) with this
+    /// radius, m of the motion bound: once a step from a node is blocked, samples
+    /// farther than the radius from it (as their nearest node) are drawn again, so
+    /// the trees stop spending iterations on directions into walls. `None`: off (the
+    /// default). VAMP's setting, in its radians, is a radius of 4 (floored at 1).
+    pub dynamic_domain: Option<f64>,
+    /// A blocked tree step keeps its free part as a new node (on by default: in the
+    /// nut arm's narrow passages the trees creep along the walls). Off, as VAMP and
+    /// OMPL's RRT: a step is added whole or not at all, and is probed at a few points
+    /// before it is walked, so most blocked steps cost a few checks; nodes then never
+    /// sit next to a wall, where every later walk would take tiny steps.
+    pub keep_blocked_part: bool,
+}
+
+impl PlanOptions {
+    /// Settings in the spirit of VAMP's RRT-Connect defaults (range 1 rad, dynamic
+    /// domain on, full-space samples only, steps added whole or not at all) in nutarm's units: a step of 1 m of the
+    /// motion bound and a domain radius of 2 m. What `benchmarks/bench_mbm.py` plans
+    /// MotionBenchMaker's problems with.
+    pub fn vamp_like() -> Self {
+        PlanOptions {
+            step: 1.0,
+            single_joint_samples: false,
+            dynamic_domain: Some(2.0),
+            keep_blocked_part: false,
+            ..PlanOptions::default()
+        }
+    }
 }
 
 impl Default for PlanOptions {
@@ -77,6 +110,9 @@ impl Default for PlanOptions {
             max_time: 10.0,
             shortcut_rounds: 100,
             collision: CollisionOptions::default(),
+            single_joint_samples: true,
+            dynamic_domain: None,
+            keep_blocked_part: true,
         }
     }
 }
@@ -133,6 +169,11 @@ pub struct Planned {
     pub nodes: usize,
     /// The motion bound's weights (m per rad or m per m), as used for the edges.
     pub bound: Vec<f64>,
+    /// Seconds spent finding the path (from the checks of the ends to the trees'
+    /// meeting) and shortening it, by the core's clock (benchmarks compare these with
+    /// other planners' own timers).
+    pub search_seconds: f64,
+    pub shortcut_seconds: f64,
 }
 
 fn outside(model: &Model, which: &'static str, q: &[f64]) -> Option<PlanFailure> {
@@ -211,6 +252,14 @@ pub(crate) fn plan_to(
             expected: "a positive length in metres".into(),
         });
     }
+    if let Some(r) = options.dynamic_domain.filter(|r| r.is_nan() || *r <= 0.0) {
+        return Err(Error::InvalidValue {
+            name: "dynamic_domain".into(),
+            value: r,
+            expected: "a positive radius in metres".into(),
+        });
+    }
+    let clock = Instant::now();
     let mut check = EdgeChecker::new(
         model,
         geometry,
@@ -239,7 +288,6 @@ pub(crate) fn plan_to(
     check.note_end(start);
     check.note_end(&goal);
     let mut rng = SplitMix64::new(options.seed);
-    let clock = Instant::now();
     let (path, iterations, nodes) = if check.edge_free(start, &goal) {
         (vec![start.to_vec(), goal], 0, 2)
     } else {
@@ -247,7 +295,12 @@ pub(crate) fn plan_to(
             &check,
             start,
             &goal,
-            options.step,
+            rrt_connect::Sampling {
+                step: options.step,
+                single_joint: options.single_joint_samples,
+                dynamic_domain: options.dynamic_domain,
+                keep_blocked: options.keep_blocked_part,
+            },
             options.max_iterations,
             &mut rng,
             || clock.elapsed().as_secs_f64() > options.max_time,
@@ -263,11 +316,14 @@ pub(crate) fn plan_to(
             }
         }
     };
+    let search_seconds = clock.elapsed().as_secs_f64();
     let path = shortcut::shortcut(&check, path, options.shortcut_rounds, &mut rng);
     Ok(Planned {
         path,
         iterations,
         nodes,
         bound: check.bound.weights().to_vec(),
+        search_seconds,
+        shortcut_seconds: clock.elapsed().as_secs_f64() - search_seconds,
     })
 }

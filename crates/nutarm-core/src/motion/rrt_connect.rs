@@ -11,6 +11,11 @@ use crate::algo::rng::SplitMix64;
 pub(crate) struct Tree {
     nodes: Vec<Vec<f64>>,
     parent: Vec<usize>,
+    /// Each node's dynamic-domain radius (m of the motion bound; +∞ until a step
+    /// from it is blocked).
+    radius: Vec<f64>,
+    /// Whether a blocked step keeps its free part (`PlanOptions::keep_blocked_part`).
+    keep_blocked: bool,
     /// Each node's clearance bounds, as the walk that placed it left them (the roots:
     /// unknown), so that walks from it start there.
     clear: Vec<Option<Clearances>>,
@@ -23,15 +28,18 @@ enum Growth {
 }
 
 impl Tree {
-    fn new(root: Vec<f64>) -> Self {
+    fn new(root: Vec<f64>, keep_blocked: bool) -> Self {
         Tree {
+            keep_blocked,
             nodes: vec![root],
             parent: vec![0],
+            radius: vec![f64::INFINITY],
             clear: vec![None],
         }
     }
 
-    fn nearest(&self, check: &EdgeChecker<'_>, q: &[f64]) -> usize {
+    /// The nearest node to `q` and its distance.
+    fn nearest(&self, check: &EdgeChecker<'_>, q: &[f64]) -> (usize, f64) {
         let mut best = (0, f64::INFINITY);
         for (i, n) in self.nodes.iter().enumerate() {
             let d = check.bound.sweep(n, q);
@@ -39,22 +47,25 @@ impl Tree {
                 best = (i, d);
             }
         }
-        best.0
+        best
     }
 
     /// One step of at most `step` from the nearest node toward `target`.
     fn extend(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
-        let near = self.nearest(check, target);
-        self.extend_from(check, near, target, step)
+        let (near, _) = self.nearest(check, target);
+        self.extend_from(check, near, target, step, None)
     }
 
-    /// One step of at most `step` from node `near` toward `target`.
+    /// One step of at most `step` from node `near` toward `target`; with `domain`
+    /// (dynamic domains on), a blocked step sets the node's radius to it and a free
+    /// one grows it.
     fn extend_from(
         &mut self,
         check: &EdgeChecker<'_>,
         near: usize,
         target: &[f64],
         step: f64,
+        domain: Option<f64>,
     ) -> Growth {
         let from = &self.nodes[near];
         let d = check.bound.sweep(from, target);
@@ -65,17 +76,35 @@ impl Tree {
         };
         // A blocked step keeps its free part (as OMPL's RRTConnect keeps the last valid
         // state): in a narrow passage the trees creep along the walls instead of
-        // waiting for a sample that points down the passage.
+        // waiting for a sample that points down the passage. Without (`keep_blocked`
+        // off, as VAMP), a step is first probed at a few points, which refutes most
+        // blocked steps before any walk.
+        if !self.keep_blocked && check.probe_hits(from, &new) {
+            if let Some(r) = domain {
+                self.radius[near] = r;
+            }
+            return Growth::Trapped;
+        }
         let (reach, clear) = check.walk(from, &new, self.clear[near].as_ref());
         let (new, reached) = if reach >= 1.0 {
+            if domain.is_some() {
+                self.radius[near] *= 1.0 + DOMAIN_GROWTH;
+            }
             (new, reached)
-        } else if reach * d.min(step) > check.resolution() {
-            (lerp(from, &new, reach), false)
         } else {
-            return Growth::Trapped;
+            // Blocked: samples far beyond here mostly point into the wall.
+            if let Some(r) = domain {
+                self.radius[near] = r;
+            }
+            if self.keep_blocked && reach * d.min(step) > check.resolution() {
+                (lerp(from, &new, reach), false)
+            } else {
+                return Growth::Trapped;
+            }
         };
         self.nodes.push(new);
         self.parent.push(near);
+        self.radius.push(f64::INFINITY);
         self.clear.push(Some(clear));
         let i = self.nodes.len() - 1;
         if reached {
@@ -91,7 +120,7 @@ impl Tree {
     fn connect(&mut self, check: &EdgeChecker<'_>, target: &[f64], step: f64) -> Growth {
         let mut growth = self.extend(check, target, step);
         while let Growth::Advanced(i) = growth {
-            growth = self.extend_from(check, i, target, step);
+            growth = self.extend_from(check, i, target, step, None);
         }
         growth
     }
@@ -111,6 +140,25 @@ impl Tree {
     }
 }
 
+/// A free step from a node grows its dynamic-domain radius by this fraction (Yershova
+/// et al.'s α; VAMP's default is 10⁻⁴, which leaves it all but fixed).
+const DOMAIN_GROWTH: f64 = 1e-4;
+
+/// How the trees sample (`PlanOptions`' sampling fields).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Sampling {
+    pub step: f64,
+    /// Every other sample of each tree moves one joint of a random node.
+    pub single_joint: bool,
+    /// Dynamic domains with this radius (m): a sample farther from its nearest node
+    /// than the node's radius is drawn again (at most `REDRAWS` times).
+    pub dynamic_domain: Option<f64>,
+    pub keep_blocked: bool,
+}
+
+/// The most draws for one dynamic-domain sample before the last is taken anyway.
+const REDRAWS: usize = 100;
+
 /// What a search ended with: a path (start first) or nothing, with its effort.
 pub(crate) struct Search {
     pub path: Option<Vec<Vec<f64>>>,
@@ -123,13 +171,17 @@ pub(crate) fn rrt_connect(
     check: &EdgeChecker<'_>,
     start: &[f64],
     goal: &[f64],
-    step: f64,
+    sampling: Sampling,
     max_iterations: usize,
     rng: &mut SplitMix64,
     out_of_time: impl Fn() -> bool,
 ) -> Search {
     let limits: Vec<[f64; 2]> = check.model.joints().iter().map(|j| j.limits).collect();
-    let mut trees = [Tree::new(start.to_vec()), Tree::new(goal.to_vec())];
+    let keep = sampling.keep_blocked;
+    let mut trees = [
+        Tree::new(start.to_vec(), keep),
+        Tree::new(goal.to_vec(), keep),
+    ];
     let mut sample = vec![0.0; start.len()];
     for it in 0..max_iterations {
         if out_of_time() {
@@ -150,23 +202,32 @@ pub(crate) fn rrt_connect(
                 (-std::f64::consts::PI, std::f64::consts::PI)
             }
         };
-        // Every other sample of a tree moves one joint of one of its nodes: a pocket
-        // (the nut arm at home under the shelf) is often left by a sequence of
+        // Some samples of a tree move one joint of one of its nodes: a pocket (the
+        // nut arm at home under the shelf) is often left by a sequence of
         // single-joint moves (yaw between the legs, pitch up, fold the elbow down)
-        // that full-space samples point along only by chance.
-        let growth = if (it / 2) % 2 == 1 {
+        // that full-space samples point along only by chance. On a 7-joint arm
+        // among shelves they mostly waste iterations (`PlanOptions::single_joint`).
+        let step = sampling.step;
+        let growth = if sampling.single_joint && (it / 2) % 2 == 1 {
             let from = (rng.next_u64() % trees[a].len() as u64) as usize;
             sample.copy_from_slice(&trees[a].nodes[from]);
             let j = (rng.next_u64() % sample.len() as u64) as usize;
             let (lo, hi) = range(j);
             sample[j] = rng.uniform(lo, hi);
-            trees[a].extend_from(check, from, &sample, step)
+            trees[a].extend_from(check, from, &sample, step, None)
         } else {
-            for (j, x) in sample.iter_mut().enumerate() {
-                let (lo, hi) = range(j);
-                *x = rng.uniform(lo, hi);
+            let mut near = (0, 0.0);
+            for _ in 0..REDRAWS {
+                for (j, x) in sample.iter_mut().enumerate() {
+                    let (lo, hi) = range(j);
+                    *x = rng.uniform(lo, hi);
+                }
+                near = trees[a].nearest(check, &sample);
+                if near.1 <= trees[a].radius[near.0] {
+                    break;
+                }
             }
-            trees[a].extend(check, &sample, step)
+            trees[a].extend_from(check, near.0, &sample, step, sampling.dynamic_domain)
         };
         let new = match growth {
             Growth::Trapped => continue,

@@ -1,0 +1,157 @@
+//! The closed forms against parry (the general path): a robot of spheres on the nut
+//! arm's links among seeded boxes, cylinders, spheres, capsules and a floor, at seeded
+//! postures; every sphere's clearance to the scene and every self pair's is parry's
+//! signed distance for that pair to 1e-9 m (apart and overlapping), and the least of
+//! them is `distance_unchecked`'s.
+
+use super::SphereWorld;
+use crate::algo::collision::{distance_unchecked, CollisionOptions};
+use crate::algo::rng::{random_configuration, SplitMix64};
+use crate::build::{nut_arm, NutArmParams};
+use crate::geometry::{LinkShape, RobotGeometry, Shape};
+use crate::lie::{exp_so3, Se3};
+use crate::scene::{Obstacle, Scene};
+
+fn pose(rng: &mut SplitMix64, reach: f64) -> Se3 {
+    let w = [
+        rng.uniform(-3.0, 3.0),
+        rng.uniform(-3.0, 3.0),
+        rng.uniform(-3.0, 3.0),
+    ];
+    let t = [
+        rng.uniform(-reach, reach),
+        rng.uniform(-reach, reach),
+        rng.uniform(0.0, reach),
+    ];
+    Se3 {
+        rot: exp_so3(w),
+        trans: t,
+    }
+}
+
+fn world(rng: &mut SplitMix64) -> (crate::Model, RobotGeometry, Scene) {
+    let model = nut_arm(&NutArmParams::default()).unwrap();
+    let shapes = (0..12)
+        .map(|k| LinkShape {
+            name: format!("s{k}"),
+            link: 1 + k % model.dof(),
+            placement: Se3::from_translation([
+                rng.uniform(-0.3, 0.6),
+                rng.uniform(-0.2, 0.2),
+                rng.uniform(-0.2, 0.2),
+            ]),
+            shape: Shape::Sphere {
+                radius: rng.uniform(0.03, 0.15),
+            },
+        })
+        .collect();
+    let names = (0..=model.dof()).map(|i| format!("link{i}")).collect();
+    let geometry = RobotGeometry::new(&model, names, shapes).unwrap();
+    let mut obstacles = vec![Obstacle {
+        name: "floor".into(),
+        shape: Shape::HalfSpace {
+            normal: [0.0, 0.0, 1.0],
+        },
+        pose: Se3::from_translation([0.0, 0.0, -0.4]),
+    }];
+    for k in 0..8 {
+        let shape = match k % 4 {
+            0 => Shape::Box {
+                size: [
+                    rng.uniform(0.05, 0.6),
+                    rng.uniform(0.05, 0.6),
+                    rng.uniform(0.05, 0.6),
+                ],
+            },
+            1 => Shape::Cylinder {
+                radius: rng.uniform(0.03, 0.3),
+                length: rng.uniform(0.1, 0.8),
+            },
+            2 => Shape::Sphere {
+                radius: rng.uniform(0.05, 0.3),
+            },
+            _ => Shape::Capsule {
+                a: [rng.uniform(-0.3, 0.3), 0.0, 0.0],
+                b: [0.0, rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)],
+                radius: rng.uniform(0.02, 0.2),
+            },
+        };
+        obstacles.push(Obstacle {
+            name: format!("o{k}"),
+            shape,
+            pose: pose(rng, 1.5),
+        });
+    }
+    (model, geometry, Scene::new(obstacles, vec![]).unwrap())
+}
+
+#[test]
+fn closed_forms_are_parrys_distances() {
+    let mut rng = SplitMix64::new(11);
+    let options = CollisionOptions::default();
+    let (mut apart, mut overlapping) = (0, 0);
+    for _ in 0..20 {
+        let (model, geometry, scene) = world(&mut rng);
+        let sw = SphereWorld::new(&geometry, &scene, options).expect("spheres and primitives");
+        for _ in 0..50 {
+            let mut q = vec![0.0; model.dof()];
+            random_configuration(&model, &mut rng, &mut q);
+            let mut frames = Vec::new();
+            RobotGeometry::link_frames(&model, &q, &mut frames);
+            let (mut centres, mut to_scene, mut to_self) = Default::default();
+            sw.clearances(&frames, &mut centres, &mut to_scene, &mut to_self);
+            // Each sphere against each obstacle, and each self pair, by parry.
+            for (k, &got) in to_scene.iter().enumerate() {
+                let shape = geometry.place(k, &frames);
+                let want = (0..scene.obstacles().len())
+                    .map(|o| shape.distance(&scene.placed(o)))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    (got - want).abs() < 1e-9,
+                    "sphere {k}: {got} vs parry {want}"
+                );
+                if want > 0.0 {
+                    apart += 1
+                } else {
+                    overlapping += 1
+                }
+            }
+            for (&got, &[i, j]) in to_self.iter().zip(geometry.self_pairs()) {
+                let want = geometry
+                    .place(i, &frames)
+                    .distance(&geometry.place(j, &frames));
+                assert!(
+                    (got - want).abs() < 1e-9,
+                    "pair {i}-{j}: {got} vs parry {want}"
+                );
+            }
+            let least = to_scene
+                .iter()
+                .chain(&to_self)
+                .fold(f64::INFINITY, |m, &x| m.min(x));
+            let want = distance_unchecked(&model, &geometry, &scene, &q, options);
+            assert!((least - want).abs() < 1e-9, "{least} vs {want}");
+        }
+    }
+    assert!(
+        apart > 1000 && overlapping > 100,
+        "{apart} apart, {overlapping} overlapping"
+    );
+}
+
+#[test]
+fn other_shapes_take_the_general_path() {
+    let mut rng = SplitMix64::new(3);
+    let (_, geometry, scene) = world(&mut rng);
+    let options = CollisionOptions::default();
+    let hull = Obstacle {
+        name: "hull".into(),
+        shape: Shape::ConvexHull {
+            points: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        },
+        pose: Se3::IDENTITY,
+    };
+    let with_hull = scene.with_obstacle(hull).unwrap();
+    assert!(SphereWorld::new(&geometry, &scene, options).is_some());
+    assert!(SphereWorld::new(&geometry, &with_hull, options).is_none());
+}
