@@ -39,6 +39,9 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import mbm_problems  # noqa: E402
 
+# PlanOptions::vamp_like (the core's), spelled out for the binding's keywords.
+VAMP_LIKE = {"step": 1.0, "single_joint_samples": False, "dynamic_domain": 2.0, "keep_blocked_part": False}
+
 PUBLISHED = (
     "VAMP's published figures (its resources/README.md, Ryzen 9 7950X, one core): "
     "699/699 valid problems, planning median 35 µs, simplification median 57 µs"
@@ -132,10 +135,11 @@ class Recheck:
         for o in scene.obstacles:
             geom, tf = coal_scene.coal_placed(o, np.asarray(o["pose"], float))
             obj = coal.CollisionObject(geom, tf)
+            obj.computeAABB()
             self.obstacles.append(obj)
             self.scene_mgr.registerObject(obj)
         self.scene_mgr.setup()
-        self.geoms = [coal_scene.coal_placed(s, np.eye(4))[0] for s in self.shapes]
+        self.geoms = [robot_geom(s) for s in self.shapes]
         self.local = [coal_scene_local(s) for s in self.shapes]
         self.objects = [coal.CollisionObject(g) for g in self.geoms]
         self.robot_mgr = coal.DynamicAABBTreeCollisionManager()
@@ -177,6 +181,7 @@ class Recheck:
                 continue
             for obj, p in zip(self.objects, pk, strict=True):
                 obj.setTransform(coal.Transform3s(p[:3, :3].copy(), p[:3, 3].copy()))
+                obj.computeAABB()  # the broad phase reads the boxes, not the poses
             self.robot_mgr.update()
             cb = coal.CollisionCallBackDefault()
             self.scene_mgr.collide(self.robot_mgr, cb)
@@ -193,10 +198,25 @@ class Recheck:
         return hit
 
 
+def robot_geom(s: dict):
+    """A robot shape in coal; a convex hull (a link's mesh) from its points by qhull."""
+    import coal
+    import coal_scene
+
+    if s["type"] != "convex":
+        return coal_scene.coal_placed(s, np.eye(4))[0]
+    pts = coal.StdVec_Vec3s()
+    for p in np.asarray(s["points"], float):
+        pts.append(p)
+    return coal.Convex.convexHull(pts, False, "")
+
+
 def coal_scene_local(s: dict) -> np.ndarray:
     """A shape's placement on its link, in coal's frame for it (capsules: z along a→b)."""
     import coal_scene
 
+    if s["type"] == "convex":
+        return np.asarray(s["pose"], float)
     _, tf = coal_scene.coal_placed(s, np.asarray(s["pose"], float))
     out = np.eye(4)
     out[:3, :3] = tf.getRotation()
@@ -258,7 +278,7 @@ def main() -> None:
             if row["valid"]:
                 try:
                     path, *_, (plan_s, simp_s) = robot._plan_path(
-                        scene, p.start, p.goal, seed=0, max_time=args.budget
+                        scene, p.start, p.goal, seed=0, max_time=args.budget, **VAMP_LIKE
                     )
                     row |= {"solved": plan_s <= args.budget, "plan": plan_s, "simplify": simp_s}
                     row["length"] = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
