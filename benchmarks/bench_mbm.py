@@ -4,9 +4,10 @@ against VAMP's RRT-Connect on the same problems in the same run.
 
 Per set and model: success within the budget (1 s) over the valid problems (start and
 goal free for that model), median and 95th percentile of planning and of
-simplification time (the core's own clocks), the median path length (joint space, rad),
-and the collisions found when every solved path is re-checked independently: coal
-(Pinocchio's collision library) on a grid of at most `--grid` rad per joint between
+simplification time (the core's own clocks, wall time), the median CPU time of the
+whole call (this thread's clock: on a shared host, the honest figure), the median path
+length (joint space, rad), and the collisions found when every solved path is re-checked
+independently: coal (Pinocchio's collision library) on a grid of at most `--grid` rad per joint between
 checks, robot shapes against the scene through coal's broad phase, self pairs by coal
 (meshes) or by the spheres' closed form.
 
@@ -40,7 +41,12 @@ sys.path.insert(0, str(HERE))
 import mbm_problems  # noqa: E402
 
 # PlanOptions::vamp_like (the core's), spelled out for the binding's keywords.
-VAMP_LIKE = {"step": 1.0, "single_joint_samples": False, "dynamic_domain": 2.0, "keep_blocked_part": False}
+VAMP_LIKE = {
+    "step": 1.0,
+    "single_joint_samples": False,
+    "dynamic_domain": 2.0,
+    "keep_blocked_part": False,
+}
 
 PUBLISHED = (
     "VAMP's published figures (its resources/README.md, Ryzen 9 7950X, one core): "
@@ -75,7 +81,9 @@ def vamp_problem(p: mbm_problems.Problem) -> dict:
         "goals": [p.goal],
         "sphere": [],
         "box": [common(b) | {"half_extents": [s / 2 for s in b["size"]]} for b in p.boxes],
-        "cylinder": [common(c) | {"radius": c["radius"], "length": c["length"]} for c in p.cylinders],
+        "cylinder": [
+            common(c) | {"radius": c["radius"], "length": c["length"]} for c in p.cylinders
+        ],
     }
 
 
@@ -154,7 +162,8 @@ class Recheck:
             for i in range(n)
             for j in range(i + 1, n)
             if self.shapes[i]["link"] != self.shapes[j]["link"]
-            and frozenset((self.shapes[i]["link_name"], self.shapes[j]["link_name"])) not in disabled
+            and frozenset((self.shapes[i]["link_name"], self.shapes[j]["link_name"]))
+            not in disabled
         ]
         self.spheres = all(s["type"] == "sphere" for s in self.shapes)
 
@@ -277,12 +286,17 @@ def main() -> None:
             row["valid"] = not (robot.collides(p.start, scene) or robot.collides(p.goal, scene))
             if row["valid"]:
                 try:
+                    cpu = time.thread_time()
                     path, *_, (plan_s, simp_s) = robot._plan_path(
                         scene, p.start, p.goal, seed=0, max_time=args.budget, **VAMP_LIKE
                     )
+                    cpu = time.thread_time() - cpu
                     row |= {"solved": plan_s <= args.budget, "plan": plan_s, "simplify": simp_s}
+                    row["cpu"] = cpu
                     row["length"] = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
-                    row["collisions"] = int(Recheck(robot, scene).collides(grid(path, args.grid)).sum())
+                    row["collisions"] = int(
+                        Recheck(robot, scene).collides(grid(path, args.grid)).sum()
+                    )
                 except nutarm.PlanningError as e:
                     row |= {"solved": False, "reason": e.reason}
             rows.append(row)
@@ -302,7 +316,10 @@ def cpu_name() -> str:
 
 
 def report(rows: list[dict], vamp: dict | None, sets: list[str]) -> None:
-    head = "| set | model | solved ≤ 1 s | plan median | plan p95 | simplify median | simplify p95 | length | re-check hits |"
+    head = (
+        "| set | model | solved ≤ 1 s | plan median | plan p95 | simplify median | simplify p95"
+        " | CPU median | length | re-check hits |"
+    )
     if vamp is not None:
         head += " VAMP solved | VAMP plan median | VAMP simplify median | plan ratio |"
     print(head)
@@ -315,19 +332,25 @@ def report(rows: list[dict], vamp: dict | None, sets: list[str]) -> None:
             ok = [r for r in valid if r.get("solved")]
             plan = [r["plan"] for r in ok]
             simp = [r["simplify"] for r in ok]
-            line = (
-                f"| {s} | {m} | {len(ok)}/{len(valid)} | {fmt_t(pct(plan, 50))} | {fmt_t(pct(plan, 95))}"
-                f" | {fmt_t(pct(simp, 50))} | {fmt_t(pct(simp, 95))}"
-                f" | {pct([r['length'] for r in ok], 50):.2f} | {sum(r.get('collisions', 0) for r in ok)} |"
-            )
+            hits = sum(r.get("collisions", 0) for r in ok)
+            cells = [
+                s,
+                m,
+                f"{len(ok)}/{len(valid)}",
+                *(fmt_t(pct(xs, k)) for xs in (plan, simp) for k in (50, 95)),
+                fmt_t(pct([r["cpu"] for r in ok], 50)),
+                f"{pct([r['length'] for r in ok], 50):.2f}",
+                str(hits),
+            ]
+            line = "| " + " | ".join(cells) + " |"
             if vamp is not None:
                 vs = [v for (vs_, _), v in vamp.items() if s == "all" or vs_ == s]
                 vv = [v for v in vs if v["valid"]]
                 vok = [v for v in vv if v.get("solved")]
                 vp = pct([v["plan"] for v in vok], 50)
+                vsimp = fmt_t(pct([v["simplify"] for v in vok], 50))
                 line += (
-                    f" {len(vok)}/{len(vv)} | {fmt_t(vp)} | {fmt_t(pct([v['simplify'] for v in vok], 50))}"
-                    f" | {pct(plan, 50) / vp:.1f} |"
+                    f" {len(vok)}/{len(vv)} | {fmt_t(vp)} | {vsimp} | {pct(plan, 50) / vp:.1f} |"
                 )
             print(line, flush=True)
 

@@ -89,7 +89,9 @@ def _objects(scene: dict) -> tuple[list[dict], list[dict]]:
 def _request(req: dict) -> tuple[list[float], list[float]]:
     js = req["start_state"]["joint_state"]
     start = [float(js["position"][js["name"].index(j)]) for j in JOINTS]
-    goal_of = {c["joint_name"]: c["position"] for c in req["goal_constraints"][0]["joint_constraints"]}
+    goal_of = {
+        c["joint_name"]: c["position"] for c in req["goal_constraints"][0]["joint_constraints"]
+    }
     return start, [float(goal_of[j]) for j in JOINTS]
 
 

@@ -98,7 +98,9 @@ def test_yaml_reader_matches_the_fixture():
     boxes, cylinders = mbm_problems._objects(doc)
     pose = np.array(boxes[0]["pose"])
     # A turn of 1 rad about z (the quaternion's half angle is 0.5).
-    assert np.allclose(pose[:3, :3], [[np.cos(1), -np.sin(1), 0], [np.sin(1), np.cos(1), 0], [0, 0, 1]])
+    assert np.allclose(
+        pose[:3, :3], [[np.cos(1), -np.sin(1), 0], [np.sin(1), np.cos(1), 0], [0, 0, 1]]
+    )
     assert boxes[0]["size"] == [0.2, 0.4, 0.6]
     assert cylinders[0]["length"] == 0.5 and cylinders[0]["radius"] == 0.1
     # VAMP's Euler angles for it: R = Rz(c) Ry(b) Rx(a) with c = 1.
