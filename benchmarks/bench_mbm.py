@@ -7,9 +7,9 @@ goal free for that model), median and 95th percentile of planning and of
 simplification time (the core's own clocks, wall time), the median CPU time of the
 whole call (this thread's clock: on a shared host, the honest figure), the median path
 length (joint space, rad), and the collisions found when every solved path is re-checked
-independently: coal (Pinocchio's collision library) on a grid of at most `--grid` rad per joint between
-checks, robot shapes against the scene through coal's broad phase, self pairs by coal
-(meshes) or by the spheres' closed form.
+independently: coal (Pinocchio's collision library) on a grid of at most `--grid` rad
+per joint between checks, robot shapes against the scene through coal's broad phase,
+self pairs by coal (meshes) or by the spheres' closed form.
 
 VAMP (vamp-planner 0.6.4, built from its sdist: shared notes, vamp-offline.md) runs in
 its own interpreter (`--vamp-python`, default $VAMP_PYTHON) on the same problems, its
