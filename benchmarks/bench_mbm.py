@@ -339,7 +339,7 @@ def report(rows: list[dict], vamp: dict | None, sets: list[str]) -> None:
                 f"{len(ok)}/{len(valid)}",
                 *(fmt_t(pct(xs, k)) for xs in (plan, simp) for k in (50, 95)),
                 fmt_t(pct([r["cpu"] for r in ok], 50)),
-                f"{pct([r['length'] for r in ok], 50):.2f}",
+                f"{pct([r['length'] for r in ok], 50):.2f}" if ok else "–",
                 str(hits),
             ]
             line = "| " + " | ".join(cells) + " |"
