@@ -6,9 +6,9 @@
 use std::sync::OnceLock;
 
 use libfuzzer_sys::fuzz_target;
-use nutarm_core::algo::collision::{distance, CollisionOptions};
-use nutarm_core::build::{nut_arm, NutArmParams};
-use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, RobotGeometry};
+use nutarm_core::build::{nut_arm, nut_arm_geometry, NutArmParams, NutArmRadii};
+use nutarm_core::collision::{distance, CollisionOptions};
+use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::scene::{parse_scene, MeshSource};
 use nutarm_core::Model;
 

@@ -12,10 +12,11 @@ use common::{median_seconds, REPEATS};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use nutarm_core::algo::collision::CollisionOptions;
 use nutarm_core::algo::fk_frames;
 use nutarm_core::build::{nut_arm, urdf, NutArmParams};
-use nutarm_core::geometry::{nut_arm_geometry, LinkShape, NutArmRadii, RobotGeometry, Shape};
+use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
+use nutarm_core::collision::CollisionOptions;
+use nutarm_core::geometry::{LinkShape, RobotGeometry, Shape};
 use nutarm_core::lie::Se3;
 use nutarm_core::scene::{parse_scene, Nut, Scene};
 use nutarm_core::task::{check_task, check_tasks, TaskOptions};

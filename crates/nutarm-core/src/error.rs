@@ -130,10 +130,6 @@ pub enum Error {
     #[error("the arm has no link '{name}'; its links are: {known}")]
     UnknownLink { name: String, known: String },
 
-    /// A motion plan that cannot be made, and why (see `motion::PlanFailure`).
-    #[error("no motion plan: {0}")]
-    Plan(crate::motion::PlanFailure),
-
     /// A tool axis of zero length: it must give the tool's direction in the tool frame.
     #[error("tool_axis = {axis:?} has zero length: give the direction, in the tool frame, along which the tool points into the work")]
     ZeroToolAxis { axis: [f64; 3] },
@@ -151,6 +147,56 @@ pub enum Error {
     /// A Denavit–Hartenberg convention other than `standard` or `modified`.
     #[error("unknown DH convention '{0}': give \"standard\" (Denavit–Hartenberg) or \"modified\" (Craig)")]
     UnknownConvention(String),
+
+    /// A file the operating system would not read, with its errno when it gave one.
+    /// The core reads no files: the callers that do (the bindings) report through it,
+    /// so a file error has one form whatever was read (model, scene, mesh, sweep).
+    #[error("{path}: {message}")]
+    File {
+        path: String,
+        errno: Option<i32>,
+        message: String,
+    },
+
+    /// A file longer than its reader accepts, refused before it is read whole.
+    #[error("'{path}' is over {limit} bytes")]
+    FileTooLarge { path: String, limit: u64 },
+
+    /// An array whose shape does not fit: "{what} has shape (2, 2)" and then `needs`,
+    /// which says what would, e.g. ": give a 3-vector or a 4×4 pose".
+    #[error("{what} has shape {}{needs}", shape_text(got))]
+    ArrayShape {
+        what: String,
+        got: Vec<usize>,
+        needs: String,
+    },
+
+    /// A value that is not the kind of value an input takes, e.g. "q must be an array
+    /// of real numbers; got None" (Python's TypeError).
+    #[error("{what} must be {expected}; got {got}")]
+    WrongType {
+        what: String,
+        expected: &'static str,
+        got: String,
+    },
+
+    /// A DH row given as a mapping without one of its columns.
+    #[error("DH row {row} has no '{column}' column")]
+    MissingColumn { row: usize, column: &'static str },
+}
+
+/// "(10, 3)" for a shape, "(3,)" for one axis, as NumPy prints them.
+pub fn shape_text(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        s => format!(
+            "({})",
+            s.iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -5,11 +5,9 @@
 mod common;
 
 use common::{config, nut_arm, nut_q, DEG};
-use nutarm_core::algo::collision::{collides, contacts, distance, CollisionOptions, Other};
-use nutarm_core::build::NutArmParams;
-use nutarm_core::geometry::{
-    nut_arm_geometry, LinkShape, NutArmRadii, PairVerdict, RobotGeometry, Shape,
-};
+use nutarm_core::build::{nut_arm_geometry, NutArmParams, NutArmRadii};
+use nutarm_core::collision::{collides, contacts, distance, CollisionOptions, Other};
+use nutarm_core::geometry::{LinkShape, PairVerdict, RobotGeometry, Shape};
 use nutarm_core::lie::Se3;
 use nutarm_core::scene::{Obstacle, Scene};
 use nutarm_core::Model;

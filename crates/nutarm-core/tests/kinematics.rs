@@ -8,7 +8,7 @@ mod common;
 
 use common::*;
 use nutarm_core::algo::{self, Frame};
-use nutarm_core::build::{screws, ScrewFrame};
+use nutarm_core::algo::{screws, ScrewFrame};
 use nutarm_core::lie::Se3;
 use proptest::prelude::*;
 

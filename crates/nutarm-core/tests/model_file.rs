@@ -5,8 +5,8 @@
 //! DH table, whose frames differ.
 
 use nutarm_core::algo::fk;
+use nutarm_core::build::NutArmRadii;
 use nutarm_core::build::{from_toml, nut_arm, to_toml, NutArmParams};
-use nutarm_core::geometry::nut_arm::NutArmRadii;
 use nutarm_core::{Error, MotionLimits};
 use proptest::prelude::*;
 

@@ -6,14 +6,15 @@
 mod common;
 
 use common::{nut_arm, DEG};
-use nutarm_core::algo::collision::{collides, distance, CollisionOptions};
 use nutarm_core::algo::fk_frames;
 use nutarm_core::build::NutArmParams;
-use nutarm_core::geometry::{nut_arm_geometry, LinkShape, NutArmRadii, RobotGeometry, Shape};
+use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
+use nutarm_core::collision::{collides, distance, CollisionOptions};
+use nutarm_core::geometry::{LinkShape, RobotGeometry, Shape};
 use nutarm_core::lie::{norm, Se3, Vec3};
-use nutarm_core::motion::{plan, EdgeChecker, MotionBound, PlanFailure, PlanOptions};
+use nutarm_core::motion::{plan, EdgeChecker, MotionBound, PlanError, PlanFailure, PlanOptions};
 use nutarm_core::scene::{parse_scene, MeshSource, Obstacle, Scene};
-use nutarm_core::{Error, Model};
+use nutarm_core::Model;
 
 struct Folder(&'static str);
 
@@ -185,7 +186,7 @@ fn plans_in_the_shipped_scenes_pass_a_check_at_ten_times_the_resolution() {
                     }
                     made += 1;
                 }
-                Err(Error::Plan(PlanFailure::Exhausted { .. })) => {}
+                Err(PlanError::Failed(PlanFailure::Exhausted { .. })) => {}
                 Err(e) => panic!("{name}: {e}"),
             }
         }
@@ -249,7 +250,7 @@ fn start_or_goal_in_collision_or_outside_the_limits_fail_with_their_reason() {
     let buried = [0.0, -80.0 * DEG, 1.0, 0.0];
     assert!(collides(&m, &g, &scene, &buried, o.collision).unwrap());
     let failure = |s: &[f64], q: &[f64]| match plan(&m, &g, &scene, s, q, &o) {
-        Err(Error::Plan(f)) => f,
+        Err(PlanError::Failed(f)) => f,
         other => panic!("expected a failure, got {other:?}"),
     };
     assert_eq!(failure(&buried, &free), PlanFailure::StartInCollision);
@@ -316,7 +317,9 @@ fn a_goal_enclosed_by_a_closed_surface_exhausts_the_search() {
     };
     let start = [90.0 * DEG, 0.0, 0.2, 0.0];
     match plan(&m, &g, &scene, &start, &goal, &o) {
-        Err(Error::Plan(PlanFailure::Exhausted { iterations, .. })) => assert_eq!(iterations, 300),
+        Err(PlanError::Failed(PlanFailure::Exhausted { iterations, .. })) => {
+            assert_eq!(iterations, 300)
+        }
         other => panic!("expected exhaustion, got {other:?}"),
     }
 }
@@ -392,7 +395,7 @@ fn a_task_plan_follows_the_bolt_and_an_infeasible_nut_gives_its_failures() {
 
     let blocked = scene.nuts().iter().find(|n| n.name == "bolt0").unwrap();
     match plan_task(&m, &g, &scene, blocked, &[0.0; 4], &options, &task) {
-        Err(Error::Plan(PlanFailure::Task { nut, failures })) => {
+        Err(PlanError::Failed(PlanFailure::Task { nut, failures })) => {
             assert_eq!(nut, "bolt0");
             let codes: Vec<&str> = failures.iter().map(|f| f.code()).collect();
             assert_eq!(codes, ["axis", "collision"]);

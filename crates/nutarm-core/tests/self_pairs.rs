@@ -4,12 +4,12 @@
 //! public `collides`, at the same seeded configurations, on the default arm and on
 //! random designs of the sweep's ranges (L0, L1, travel, L3; radii varied too).
 
-use nutarm_core::algo::collision::{collides, CollisionOptions};
 use nutarm_core::algo::rng::SplitMix64;
-use nutarm_core::build::{nut_arm, NutArmParams};
-use nutarm_core::geometry::{
-    nut_arm_geometry, nut_arm_parts, NutArmRadii, PairVerdict, RobotGeometry, SAMPLES,
+use nutarm_core::build::{
+    nut_arm, nut_arm_geometry, nut_arm_parts, NutArmParams, NutArmRadii, SAMPLES,
 };
+use nutarm_core::collision::{collides, CollisionOptions};
+use nutarm_core::geometry::{PairVerdict, RobotGeometry};
 use nutarm_core::scene::Scene;
 use nutarm_core::{Joint, Model};
 

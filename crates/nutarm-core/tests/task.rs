@@ -6,11 +6,12 @@
 mod common;
 
 use common::{config, nut_arm, DEG};
-use nutarm_core::algo::collision::{collides, contacts, distance, CollisionOptions};
 use nutarm_core::algo::ik::rrpr::RrprGeometry;
 use nutarm_core::algo::{fk, fk_frames};
 use nutarm_core::build::NutArmParams;
-use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, RobotGeometry, Shape};
+use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
+use nutarm_core::collision::{collides, contacts, distance, CollisionOptions};
+use nutarm_core::geometry::{RobotGeometry, Shape};
 use nutarm_core::lie::{cross, dot, log_so3, norm, Se3, Vec3};
 use nutarm_core::scene::{Nut, Obstacle, Scene};
 use nutarm_core::task::{

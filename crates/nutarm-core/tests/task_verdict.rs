@@ -6,7 +6,8 @@ mod common;
 
 use common::{config, nut_arm};
 use nutarm_core::build::NutArmParams;
-use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, Shape};
+use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
+use nutarm_core::geometry::Shape;
 use nutarm_core::lie::Se3;
 use nutarm_core::scene::{Nut, Obstacle, Scene};
 use nutarm_core::task::{check_tasks, feasibility_batch, TaskOptions};

@@ -5,22 +5,23 @@ use pyo3::types::{PyDict, PyString};
 
 use nutarm_core::build::model_file::body_at_home;
 use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
-use nutarm_core::error::check_bottom_row;
+use nutarm_core::error::{check_bottom_row, Counted};
 use nutarm_core::lie::Se3;
 use nutarm_core::{Body, Error, Inertia, Model};
 
-use crate::convert::{check_finite, leading_shape, read, shape_str};
-use crate::errors::{to_py, ModelError, OrPy, ShapeError};
+use crate::convert::{check_finite, leading_shape, read};
+use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
 
 /// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
 pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
     let v = read(obj, what)?;
     if v.shape() != [4, 4] {
-        return Err(ShapeError::new_err(format!(
-            "{what} has shape {}, a pose is 4×4",
-            shape_str(&v.shape())
-        )));
+        return Err(to_py(Error::ArrayShape {
+            what: what.into(),
+            got: v.shape(),
+            needs: ", a pose is 4×4".into(),
+        }));
     }
     let m = v.as_slice();
     check_finite(m, 4, &[4], what)?;
@@ -39,10 +40,11 @@ fn read_rows(
     let shape = v.shape();
     let lead = leading_shape(&shape, n, what, expected)?;
     if lead.len() != 1 {
-        return Err(ShapeError::new_err(format!(
-            "{what} has shape {}: give a list of rows, (k, {n})",
-            shape_str(&shape)
-        )));
+        return Err(to_py(Error::ArrayShape {
+            what: what.into(),
+            got: shape,
+            needs: format!(": give a list of rows, (k, {n})"),
+        }));
     }
     check_finite(v.as_slice(), n, &lead, what)?;
     Ok(v.as_slice().chunks_exact(n).map(<[f64]>::to_vec).collect())
@@ -58,10 +60,11 @@ fn joint_options(
             let v = read(l, "limits")?;
             let lead = leading_shape(&v.shape(), 2, "limits", "give [lower, upper] per joint")?;
             if lead.len() != 1 {
-                return Err(ShapeError::new_err(format!(
-                    "limits has shape {}: give (dof, 2)",
-                    shape_str(&v.shape())
-                )));
+                return Err(to_py(Error::ArrayShape {
+                    what: "limits".into(),
+                    got: v.shape(),
+                    needs: ": give (dof, 2)".into(),
+                }));
             }
             if let Some(k) = v.as_slice().iter().position(|x| x.is_nan()) {
                 return Err(to_py(Error::NonFinite {
@@ -118,11 +121,12 @@ fn with_masses(model: Model, masses: Option<Vec<MassSpec>>) -> PyResult<Model> {
 /// are validated again (lower ≤ upper) by `Model::new`.
 fn with_position_limits(model: Model, rows: Vec<[f64; 2]>) -> PyResult<Model> {
     if rows.len() != model.dof() {
-        return Err(ShapeError::new_err(format!(
-            "limits has {} rows, the arm has {} joints",
-            rows.len(),
-            model.dof()
-        )));
+        return Err(to_py(Error::Shape {
+            what: "limits".into(),
+            got: rows.len(),
+            expected: model.dof(),
+            counted: Counted::JOINTS,
+        }));
     }
     let joints = model
         .joints()
@@ -133,7 +137,7 @@ fn with_position_limits(model: Model, rows: Vec<[f64; 2]>) -> PyResult<Model> {
             ..j.clone()
         })
         .collect();
-    Model::new(joints, *model.tool(), model.masses().to_vec()).or_py()
+    nutarm_core::build::chain(joints, *model.tool(), model.masses().to_vec()).or_py()
 }
 
 /// Reads DH rows: a (k, 4) array of (a, alpha, d, theta) or a list of dicts with those keys.
@@ -148,9 +152,7 @@ fn read_dh_rows(rows: &Bound<'_, PyAny>) -> PyResult<Vec<DhRow>> {
                     .iter()
                     .map(|k| {
                         d.get_item(k)?
-                            .ok_or_else(|| {
-                                ModelError::new_err(format!("DH row {i} has no '{k}' column"))
-                            })?
+                            .ok_or_else(|| to_py(Error::MissingColumn { row: i, column: k }))?
                             .extract::<f64>()
                     })
                     .collect::<PyResult<Vec<f64>>>()

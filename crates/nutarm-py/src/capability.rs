@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 
 use nutarm_core::algo::capability::{self as core, CapabilityOptions};
 
-use crate::convert::{leading_shape, new_array, read, shape_str};
-use crate::errors::{OrPy, ShapeError};
+use crate::convert::{leading_shape, new_array, read};
+use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
 
 /// The reachability index over the vertical half-plane at yaw 0 (see the core's note):
@@ -36,10 +36,11 @@ fn rows3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<[f64; 3]>, bool)> 
     let shape = v.shape();
     let lead = leading_shape(&shape, 3, what, "give (3,) or (N, 3)")?;
     if lead.len() > 1 {
-        return Err(ShapeError::new_err(format!(
-            "{what} has shape {}: give (3,) or (N, 3)",
-            shape_str(&shape)
-        )));
+        return Err(to_py(nutarm_core::Error::ArrayShape {
+            what: what.into(),
+            got: shape,
+            needs: ": give (3,) or (N, 3)".into(),
+        }));
     }
     let rows = v
         .as_slice()

@@ -12,11 +12,12 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use nutarm_core::algo::batch::Rows;
-use nutarm_core::algo::collision::{self, CollisionOptions, Other};
 use nutarm_core::build::urdf::urdf_geometry;
+use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
 use nutarm_core::build::{NutArmParams, UrdfChain};
+use nutarm_core::collision::{self, CollisionOptions, Other};
 use nutarm_core::geometry::mesh::MeshSource;
-use nutarm_core::geometry::{nut_arm_geometry, NutArmRadii, PairVerdict, RobotGeometry};
+use nutarm_core::geometry::{PairVerdict, RobotGeometry};
 use nutarm_core::scene::Scene as CoreScene;
 use nutarm_core::{Error, Model};
 
@@ -78,7 +79,7 @@ impl MeshSource for UrdfMeshes {
         } else {
             self.folder.join(file)
         };
-        crate::scene_files::read_bytes(&path)
+        crate::scene_files::read_bytes(&path).map_err(|e| e.to_string())
     }
 }
 

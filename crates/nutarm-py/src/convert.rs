@@ -98,17 +98,7 @@ fn type_error(obj: &Bound<'_, PyAny>, what: &str, why: &str) -> PyErr {
 
 /// "(10, 3)" for a shape.
 pub fn shape_str(shape: &[usize]) -> String {
-    match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    }
+    nutarm_core::error::shape_text(shape)
 }
 
 /// Checks that the last axis has `n` entries and returns the leading shape; `expected`

@@ -11,7 +11,7 @@ use nutarm_core::algo::Frame;
 use nutarm_core::{Model, MotionLimits};
 
 use crate::convert::{leading_shape, new_array, read, shape_str, Values};
-use crate::errors::{OrPy, ShapeError};
+use crate::errors::{to_py, OrPy};
 use crate::robot::{gravity_vector, Configs, Robot};
 
 /// Reads an input of `width` values per configuration: (width,) or the shape of q's
@@ -34,11 +34,14 @@ fn per_row<'py>(
     };
     let lead = leading_shape(&v.shape(), width, what, &expected)?;
     if !lead.is_empty() && lead != c.lead {
-        return Err(ShapeError::new_err(format!(
-            "{what} has shape {} but q has leading shape {}: give one row ({width},) or one per configuration",
-            shape_str(&v.shape()),
-            shape_str(&c.lead)
-        )));
+        return Err(to_py(nutarm_core::Error::ArrayShape {
+            what: what.into(),
+            got: v.shape(),
+            needs: format!(
+                " but q has leading shape {}: give one row ({width},) or one per configuration",
+                shape_str(&c.lead)
+            ),
+        }));
     }
     Ok(v)
 }

@@ -2,8 +2,9 @@
 //! itself a `ValueError`, so that `except ValueError` still catches them.
 
 use nutarm_core::error::Field;
+use nutarm_core::motion::{PlanError, PlanFailure};
 use nutarm_core::Error;
-use pyo3::exceptions::{PyUserWarning, PyValueError};
+use pyo3::exceptions::{PyOSError, PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::{create_exception, PyErr};
 
@@ -62,6 +63,9 @@ create_exception!(
     "A joint value outside its limits (limits='warn')."
 );
 
+/// errno's "File too large" (the same number on Linux and macOS).
+const EFBIG: i32 = 27;
+
 /// The Python exception for a core error, carrying the core's message and its fields
 /// as attributes (`err.index`, `err.joint`, `err.expected`, `err.got`, …).
 pub fn to_py(e: Error) -> PyErr {
@@ -77,7 +81,21 @@ pub fn to_py(e: Error) -> PyErr {
         | Error::DhOffsetTwice { .. } => ModelError::new_err(msg),
         Error::Parse { .. } => ParseError::new_err(msg),
         Error::UnknownConvention(_) => ConventionError::new_err(msg),
-        Error::Plan(_) => PlanningError::new_err(msg),
+        Error::ArrayShape { .. } => ShapeError::new_err(msg),
+        Error::MissingColumn { .. } => ModelError::new_err(msg),
+        Error::WrongType { .. } => PyTypeError::new_err(msg),
+        // OSError(errno, strerror, filename): Python makes it the matching subclass
+        // (FileNotFoundError, IsADirectoryError, …) with `errno` and `filename` set.
+        Error::File {
+            path,
+            errno: Some(errno),
+            message,
+        } => PyOSError::new_err((*errno, message.clone(), path.clone())),
+        Error::File { .. } => PyOSError::new_err(msg),
+        Error::FileTooLarge { path, limit } => {
+            let text = format!("the file is over {limit} bytes");
+            PyOSError::new_err((EFBIG, text, path.clone()))
+        }
         _ => NutarmError::new_err(msg),
     };
     with_fields(err, &e)
@@ -110,17 +128,30 @@ pub fn with_fields(err: PyErr, e: &Error) -> PyErr {
                 Field::Text(t) => value.setattr(name, t),
                 Field::Floats(xs) => value.setattr(name, xs.to_vec()),
                 Field::Texts(ts) => value.setattr(name, ts.to_vec()),
+                Field::Ints(ns) => value.setattr(name, ns.to_vec()),
             };
         }
-        if let Error::Plan(f) = e {
-            // The code lets callers branch without parsing the message.
-            let _ = value.setattr("reason", f.code());
-            if let nutarm_core::motion::PlanFailure::Task { failures, .. } = f {
-                let codes: Vec<&str> = failures.iter().map(|x| x.code()).collect();
-                let reasons: Vec<String> = failures.iter().map(|x| x.to_string()).collect();
-                let _ = value.setattr("failures", codes);
-                let _ = value.setattr("reasons", reasons);
-            }
+    });
+    err
+}
+
+/// A planner's error: its input errors as `to_py` makes them, no plan as a
+/// `PlanningError` whose `reason` (and, for a task, `failures` and `reasons`) let
+/// callers branch without parsing the message.
+pub fn plan_to_py(e: PlanError) -> PyErr {
+    let f = match e {
+        PlanError::Input(e) => return to_py(e),
+        PlanError::Failed(f) => f,
+    };
+    let err = PlanningError::new_err(PlanError::Failed(f.clone()).to_string());
+    Python::attach(|py| {
+        let value = err.value(py);
+        let _ = value.setattr("reason", f.code());
+        if let PlanFailure::Task { failures, .. } = &f {
+            let codes: Vec<&str> = failures.iter().map(|x| x.code()).collect();
+            let reasons: Vec<String> = failures.iter().map(|x| x.to_string()).collect();
+            let _ = value.setattr("failures", codes);
+            let _ = value.setattr("reasons", reasons);
         }
     });
     err

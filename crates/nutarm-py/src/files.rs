@@ -4,13 +4,12 @@
 use std::io::Read;
 use std::path::Path;
 
-use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 
 use nutarm_core::text::{decode, MAX_TEXT_BYTES};
 use nutarm_core::Error;
 
-use crate::errors::parse_error_in;
+use crate::errors::{parse_error_in, to_py};
 
 /// A `ParseError` "{source}: line N, element: message" with those and the key as
 /// attributes; any other error as its own exception.
@@ -31,22 +30,27 @@ pub fn parse_error(py: Python<'_>, source: &str, e: Error) -> PyErr {
     err
 }
 
-/// An `OSError` naming the file: `OSError(errno, strerror, filename)`, which Python
-/// turns into the matching subclass (`FileNotFoundError`, `IsADirectoryError`, ...).
-fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
-    let filename = path.display().to_string();
-    match e.raw_os_error() {
-        Some(errno) => {
-            // The C library's text without Rust's " (os error N)" suffix.
-            let text = e.to_string();
-            let strerror = text
-                .strip_suffix(&format!(" (os error {errno})"))
-                .unwrap_or(&text)
-                .to_string();
-            PyOSError::new_err((errno, strerror, filename))
-        }
-        None => PyOSError::new_err(format!("{filename}: {e}")),
+/// The core's `File` error for a failed read of `path`: its errno and the C
+/// library's text (which `to_py` makes the matching `OSError` subclass).
+pub fn file_error(path: &Path, e: &std::io::Error) -> Error {
+    let text = e.to_string();
+    let errno = e.raw_os_error();
+    // The C library's text without Rust's " (os error N)" suffix.
+    let message = match errno {
+        Some(n) => text
+            .strip_suffix(&format!(" (os error {n})"))
+            .unwrap_or(&text),
+        None => &text,
+    };
+    Error::File {
+        path: path.display().to_string(),
+        errno,
+        message: message.to_string(),
     }
+}
+
+fn os_error(path: &Path, e: &std::io::Error) -> PyErr {
+    to_py(file_error(path, e))
 }
 
 /// The text of the file at `path` (`kind` names it in the size error: "a URDF file"),

@@ -11,7 +11,7 @@ use nutarm_core::Error;
 
 use crate::build::read_pose;
 use crate::convert::{new_array, read, shape_str};
-use crate::errors::{to_py, OrPy, ShapeError};
+use crate::errors::{to_py, OrPy};
 
 /// Reads exactly N finite numbers (of any shape with N entries, named `what`).
 fn numbers<const N: usize>(
@@ -21,11 +21,11 @@ fn numbers<const N: usize>(
 ) -> PyResult<[f64; N]> {
     let v = read(obj, what)?;
     if v.shape() != shape {
-        return Err(ShapeError::new_err(format!(
-            "{what} has shape {}, it needs {}",
-            shape_str(&v.shape()),
-            shape_str(shape)
-        )));
+        return Err(to_py(Error::ArrayShape {
+            what: what.into(),
+            got: v.shape(),
+            needs: format!(", it needs {}", shape_str(shape)),
+        }));
     }
     let s = v.as_slice();
     if let Some(i) = s.iter().position(|x| !x.is_finite()) {

@@ -4,10 +4,9 @@
 use numpy::PyArray2;
 use pyo3::prelude::*;
 
-use nutarm_core::algo::collision::CollisionOptions;
+use nutarm_core::collision::CollisionOptions;
 use nutarm_core::motion::{self, PlanOptions};
 
-use crate::errors::OrPy;
 use crate::robot::Robot;
 use crate::scene::Scene;
 
@@ -78,7 +77,7 @@ impl Robot {
         let (m, s) = (&*self.model, &*scene.scene);
         let planned = py
             .detach(|| motion::plan(m, g, s, &start, &goal, &options))
-            .or_py()?;
+            .map_err(crate::errors::plan_to_py)?;
         let path = PyArray2::from_vec2(py, &planned.path)?;
         Ok((path, planned.iterations, planned.nodes, planned.bound))
     }

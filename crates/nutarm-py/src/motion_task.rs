@@ -6,7 +6,6 @@ use pyo3::prelude::*;
 
 use nutarm_core::motion;
 
-use crate::errors::OrPy;
 use crate::motion::plan_options;
 use crate::robot::Robot;
 use crate::scene::Scene;
@@ -72,7 +71,7 @@ impl Robot {
         let (m, s) = (&*self.model, &*scene.scene);
         let planned = py
             .detach(|| motion::plan_task(m, g, s, &nut, &start, &options, &task))
-            .or_py()?;
+            .map_err(crate::errors::plan_to_py)?;
         let segments = planned
             .segments
             .iter()

@@ -181,10 +181,11 @@ pub(crate) fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]>
             match v.as_slice() {
                 [x, y, z] if v.shape().len() == 1 => [*x, *y, *z],
                 _ => {
-                    return Err(crate::errors::ShapeError::new_err(format!(
-                        "g has shape {}: give a number (m/s² along −z) or a 3-vector",
-                        shape_str(&v.shape())
-                    )))
+                    return Err(crate::errors::to_py(nutarm_core::Error::ArrayShape {
+                        what: "g".into(),
+                        got: v.shape(),
+                        needs: ": give a number (m/s² along −z) or a 3-vector".into(),
+                    }))
                 }
             }
         }
@@ -279,11 +280,14 @@ impl Robot {
         let w = read(wrench, "wrench")?;
         let wlead = leading_shape(&w.shape(), 6, "wrench", "a wrench has 6 values (m, f)")?;
         if !wlead.is_empty() && wlead != c.lead {
-            return Err(crate::errors::ShapeError::new_err(format!(
-                "wrench has shape {} but q has shape {}: give one wrench (6,) or one per configuration",
-                shape_str(&w.shape()),
-                shape_str(&c.out_shape(&[self.model.dof()]))
-            )));
+            return Err(crate::errors::to_py(nutarm_core::Error::ArrayShape {
+                what: "wrench".into(),
+                got: w.shape(),
+                needs: format!(
+                    " but q has shape {}: give one wrench (6,) or one per configuration",
+                    shape_str(&c.out_shape(&[self.model.dof()]))
+                ),
+            }));
         }
         let ws = w.as_slice();
         self.run_batch(q.py(), &c, &[self.model.dof()], move |m, q, o| {

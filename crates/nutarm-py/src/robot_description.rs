@@ -5,7 +5,7 @@ use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 use nutarm_core::algo;
-use nutarm_core::build::{screws, ScrewFrame};
+use nutarm_core::algo::{screws, ScrewFrame};
 use nutarm_core::JointKind;
 
 use crate::convert::new_array;

@@ -171,7 +171,7 @@ impl Scene {
                 choices: "an .stl or .obj file",
             })
         })?;
-        let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
+        let bytes = read_bytes(&path).or_py()?;
         let shape = parse_mesh(&bytes, format, [scale; 3]).map_err(|message| {
             to_py(
                 nutarm_core::error::ModelError::BadMesh {

@@ -9,26 +9,26 @@ use pyo3::prelude::*;
 use nutarm_core::scene::{self as core, MeshSource};
 use nutarm_core::Error;
 
-use crate::files::parse_error;
+use crate::errors::OrPy;
+use crate::files::{file_error, parse_error};
 use crate::scene::Scene;
 
 /// The largest scene or mesh file read: 64 MiB.
 const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Reads a file whole, refusing files over the bound.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, Error> {
     use std::io::Read;
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
+    let file = std::fs::File::open(path).map_err(|e| file_error(path, &e))?;
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| format!("'{}' cannot be read: {e}", path.display()))?;
+        .map_err(|e| file_error(path, &e))?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(format!(
-            "'{}' is over {MAX_FILE_BYTES} bytes",
-            path.display()
-        ));
+        return Err(Error::FileTooLarge {
+            path: path.display().to_string(),
+            limit: MAX_FILE_BYTES,
+        });
     }
     Ok(bytes)
 }
@@ -38,7 +38,7 @@ struct Folder(PathBuf);
 
 impl MeshSource for Folder {
     fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
-        read_bytes(&self.0.join(file))
+        read_bytes(&self.0.join(file)).map_err(|e| e.to_string())
     }
 }
 
@@ -49,7 +49,7 @@ impl Scene {
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Scene> {
         let source = path.display().to_string();
-        let bytes = read_bytes(&path).map_err(pyo3::exceptions::PyFileNotFoundError::new_err)?;
+        let bytes = read_bytes(&path).or_py()?;
         let text = String::from_utf8(bytes).map_err(|_| {
             parse_error(
                 py,

@@ -218,7 +218,7 @@ pub(crate) fn task_options(
         tool_axis: tool_axis.unwrap_or(defaults.tool_axis),
         gravity: crate::robot::gravity_vector(gravity)?,
         resolution,
-        collision: nutarm_core::algo::collision::CollisionOptions {
+        collision: nutarm_core::collision::CollisionOptions {
             self_collision,
             check_base,
         },

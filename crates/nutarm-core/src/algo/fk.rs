@@ -35,6 +35,14 @@ pub(crate) fn walk(model: &Model, q: &[f64], mut visit: impl FnMut(usize, &Se3, 
     model.tool_offset().apply(&t)
 }
 
+/// The pose (base frame) of every link at `q`, link 0 (the base) first, into
+/// `frames`: what collision geometry is placed on.
+pub(crate) fn link_frames(model: &Model, q: &[f64], frames: &mut Vec<Se3>) {
+    frames.clear();
+    frames.push(Se3::IDENTITY);
+    walk(model, q, |_, t, _| frames.push(*t));
+}
+
 #[inline]
 pub(crate) fn fk_unchecked(model: &Model, q: &[f64]) -> Se3 {
     walk(model, q, |_, _, _| {})

@@ -2,7 +2,6 @@
 
 pub mod batch;
 pub mod capability;
-pub mod collision;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
@@ -12,6 +11,7 @@ pub mod measures;
 pub mod out;
 pub mod rng;
 mod scratch;
+pub mod screws;
 pub mod statics;
 
 pub use dynamics::{
@@ -20,4 +20,5 @@ pub use dynamics::{
 pub use fk::{fk, fk_frames};
 pub use jacobian::{jacobian, Frame};
 pub use measures::{inverse_condition_number, manipulability, Rows6};
+pub use screws::{screws, ScrewFrame};
 pub use statics::{gravity_torques, joint_torques, potential_energy};

@@ -193,5 +193,5 @@ pub fn from_dh(
             DhConvention::Modified => Se3::IDENTITY,
         };
     }
-    Model::new(joints, pending.compose(tool), Vec::new())
+    super::chain(joints, pending.compose(tool), Vec::new())
 }

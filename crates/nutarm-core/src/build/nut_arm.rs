@@ -11,7 +11,8 @@
 //! The seed's table prints v3 = (L0, 0, L1): the sign of its last entry is wrong.
 
 use super::{from_poe, JointOptions};
-use crate::error::{check_finite, Error, ModelError, Result};
+use crate::algo::ik::rrpr::{check_lengths, JOINT_NAMES};
+use crate::error::{check_finite, Result};
 use crate::lie::{Se3, Vec3};
 use crate::model::{Inertia, Model, PointMass};
 
@@ -33,13 +34,6 @@ impl Default for NutArmParams {
     }
 }
 
-pub const JOINT_NAMES: [&str; 4] = [
-    "base_yaw",
-    "shoulder_pitch",
-    "boom_extension",
-    "elbow_pitch",
-];
-
 /// Joint limits: yaw ±180°, shoulder [−89°, 90°], slider [0, 1] m, elbow ±179°.
 pub fn limits() -> [[f64; 2]; 4] {
     let deg = std::f64::consts::PI / 180.0;
@@ -49,19 +43,6 @@ pub fn limits() -> [[f64; 2]; 4] {
         [0.0, 1.0],
         [-179.0 * deg, 179.0 * deg],
     ]
-}
-
-/// Fails unless the lengths (L0, L1, L3) are finite and not negative; the closed form
-/// checks its own lengths here too.
-pub(crate) fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
-    check_finite("lengths", lengths)?;
-    if let Some(i) = lengths.iter().position(|l| *l < 0.0) {
-        return Err(Error::Model(ModelError::NegativeLength {
-            index: i,
-            value: lengths[i],
-        }));
-    }
-    Ok(())
 }
 
 /// The built-in arm with these lengths and masses.

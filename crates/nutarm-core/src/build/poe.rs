@@ -7,10 +7,7 @@
 //! line (a prismatic joint's at the previous joint's origin), so that the local
 //! product X₀ e^(a₀q₀) X₁ ⋯ X_tool equals the PoE product exactly.
 
-use std::str::FromStr;
-
 use super::JointOptions;
-use crate::algo::{jacobian, Frame};
 use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{cross, dot, norm, vec_sub as sub, Se3, Vec3};
 use crate::model::{check_pose, Joint, JointKind, Model};
@@ -44,7 +41,7 @@ pub fn from_poe(screws: &[[f64; 6]], home: &Se3, options: &JointOptions) -> Resu
         rot: home.rot,
         trans: sub(home.trans, previous_origin),
     };
-    Model::new(joints, tool, Vec::new())
+    super::chain(joints, tool, Vec::new())
 }
 
 /// Whether a screw's ω is zero: a slider, whose v is a direction (not a length).
@@ -83,40 +80,4 @@ fn classify(i: usize, w: Vec3, v: Vec3, previous_origin: Vec3) -> Result<(JointK
         JointKind::Helical { pitch }
     };
     Ok((kind, w, origin))
-}
-
-/// Which frame `screws` expresses the axes in: space S_i, or body B_i = Ad_{M⁻¹} S_i.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ScrewFrame {
-    Space,
-    Body,
-}
-
-impl FromStr for ScrewFrame {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<ScrewFrame> {
-        match s {
-            "space" => Ok(ScrewFrame::Space),
-            "body" => Ok(ScrewFrame::Body),
-            other => Err(Error::UnknownChoice {
-                name: "frame".into(),
-                value: other.into(),
-                choices: "\"space\" or \"body\"",
-            }),
-        }
-    }
-}
-
-/// The screw axes of any chain at home: the columns of its Jacobian at q = 0.
-pub fn screws(model: &Model, frame: ScrewFrame) -> Result<Vec<[f64; 6]>> {
-    let n = model.dof();
-    let mut j = vec![0.0; 6 * n];
-    let frame = match frame {
-        ScrewFrame::Space => Frame::Space,
-        ScrewFrame::Body => Frame::Body,
-    };
-    jacobian(model, &vec![0.0; n], frame, &mut j)?;
-    Ok((0..n)
-        .map(|c| std::array::from_fn(|r| j[r * n + c]))
-        .collect())
 }

@@ -12,6 +12,7 @@ pub enum Field<'a> {
     Text(&'a str),
     Floats(&'a [f64]),
     Texts(&'a [String]),
+    Ints(&'a [usize]),
 }
 
 impl Error {
@@ -131,7 +132,36 @@ impl Error {
                 ("index", Int(*index)),
                 ("offset", Float(*offset)),
             ],
-            Error::NoCollisionGeometry | Error::Plan(_) => vec![],
+            Error::NoCollisionGeometry => vec![],
+            Error::File {
+                path,
+                errno,
+                message,
+            } => {
+                let mut f = vec![("filename", Text(path)), ("strerror", Text(message))];
+                f.extend(errno.map(|e| ("errno", Int(e as usize))));
+                f
+            }
+            Error::FileTooLarge { path, limit } => {
+                vec![("filename", Text(path)), ("limit", Int(*limit as usize))]
+            }
+            Error::ArrayShape { what, got, needs } => vec![
+                ("what", Text(what)),
+                ("got", Ints(got)),
+                ("expected", Text(needs.trim_start_matches([',', ':', ' ']))),
+            ],
+            Error::WrongType {
+                what,
+                expected,
+                got,
+            } => vec![
+                ("what", Text(what)),
+                ("expected", Text(expected)),
+                ("got", Text(got)),
+            ],
+            Error::MissingColumn { row, column } => {
+                vec![("row", Int(*row)), ("column", Text(column))]
+            }
         }
     }
 }

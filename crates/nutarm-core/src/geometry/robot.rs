@@ -180,21 +180,9 @@ impl RobotGeometry {
         self.dof
     }
 
-    /// The pose (base frame) of every link at `q`: link 0 is the base.
-    pub(crate) fn link_frames(model: &Model, q: &[f64], frames: &mut Vec<Se3>) {
-        frames.clear();
-        frames.push(Se3::IDENTITY);
-        crate::algo::fk::walk(model, q, |_, t, _| frames.push(*t));
-    }
-
-    /// Every shape placed at `q` (with `frames` as scratch).
-    pub(crate) fn placed(
-        &self,
-        model: &Model,
-        q: &[f64],
-        frames: &mut Vec<Se3>,
-    ) -> Vec<Placed<'_>> {
-        Self::link_frames(model, q, frames);
+    /// Every shape placed on the link frames `frames` (base first, as
+    /// `algo::fk::link_frames` gives them): geometry is told where its links are.
+    pub(crate) fn placed(&self, frames: &[Se3]) -> Vec<Placed<'_>> {
         (0..self.shapes.len())
             .map(|i| self.place(i, frames))
             .collect()

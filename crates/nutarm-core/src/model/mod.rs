@@ -84,17 +84,9 @@ pub fn check_pose(what: &str, t: &Se3) -> Result<()> {
     Ok(())
 }
 
-/// +x of the tool frame for the nut arm's family, +z for any other chain.
-fn default_tool_axis(model: &Model) -> Vec3 {
-    if crate::algo::ik::rrpr::RrprGeometry::from_model(model).is_ok() {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 0.0, 1.0]
-    }
-}
-
-/// `axis` normalised, or an error naming it.
-fn unit_tool_axis(axis: Vec3) -> Result<Vec3> {
+/// `axis` normalised, or an error naming it: the one check of a tool axis, whether
+/// a model or an IK call is given it.
+pub fn unit_tool_axis(axis: Vec3) -> Result<Vec3> {
     check_finite("tool_axis", &axis)?;
     let n = crate::lie::norm(axis);
     if n < 1e-12 {
@@ -105,6 +97,8 @@ fn unit_tool_axis(axis: Vec3) -> Result<Vec3> {
 
 impl Model {
     /// Validates and builds a chain. Axes are normalised; a zero axis is an error.
+    /// The tool axis is +z (the builders in `build` give a chain its family's, see
+    /// `build::chain`).
     pub fn new(mut joints: Vec<Joint>, tool: Se3, masses: Vec<PointMass>) -> Result<Model> {
         for (i, j) in joints.iter_mut().enumerate() {
             j.validate(i)?;
@@ -121,7 +115,7 @@ impl Model {
             }
         }
         check_pose("the tool transform", &tool)?;
-        let model = Model {
+        Model {
             steps: joints.iter().map(Step::of).collect(),
             tool_offset: Offset::of(&tool),
             motion_limits: vec![MotionLimits::UNLIMITED; joints.len()],
@@ -132,9 +126,8 @@ impl Model {
             bodies: Vec::new(),
             masses: Vec::new(),
             tool_axis: [0.0, 0.0, 1.0],
-        };
-        let tool_axis = default_tool_axis(&model);
-        Model { tool_axis, ..model }.with_point_masses(masses)
+        }
+        .with_point_masses(masses)
     }
 
     /// The same chain with these point masses (replacing any bodies it had).
@@ -217,9 +210,9 @@ impl Model {
     }
 
     /// The unit direction, in the tool frame, along which the tool points into the
-    /// work. Chains get +x of the tool frame when they have the nut arm's shape (its
-    /// socket points along the forearm) and +z otherwise (the URDF habit of a tool
-    /// frame whose z points into the work), unless built with another.
+    /// work. The builders give +x of the tool frame to chains of the nut arm's shape
+    /// (its socket points along the forearm) and +z to others (the URDF habit of a
+    /// tool frame whose z points into the work), unless told another (`build::chain`).
     pub fn tool_axis(&self) -> Vec3 {
         self.tool_axis
     }

@@ -181,13 +181,14 @@ mod tests {
     use super::MotionBound;
     use crate::algo::rng::{random_configuration, SplitMix64};
     use crate::build::{nut_arm, NutArmParams};
-    use crate::geometry::{nut_arm_geometry, NutArmRadii, RobotGeometry, Shape};
+    use crate::build::{nut_arm_geometry, NutArmRadii};
+    use crate::geometry::{RobotGeometry, Shape};
     use crate::lie::{norm, vec_sub, Se3, Vec3};
 
     /// Rim points of each shape (a cylinder: 8 around each cap) in the base frame at q.
     fn rims(model: &crate::Model, geometry: &RobotGeometry, q: &[f64]) -> Vec<Vec<Vec3>> {
         let mut frames = Vec::new();
-        RobotGeometry::link_frames(model, q, &mut frames);
+        crate::algo::fk::link_frames(model, q, &mut frames);
         let shapes = geometry.shapes();
         shapes
             .iter()
@@ -224,7 +225,7 @@ mod tests {
         for _ in 0..100 {
             let (q, b) = (sample(&mut rng), sample(&mut rng));
             let delta = |i: usize| b[i] - q[i];
-            RobotGeometry::link_frames(&model, &q, &mut frames);
+            crate::algo::fk::link_frames(&model, &q, &mut frames);
             bound.rates(&model, &geometry, &frames, delta, &mut rates);
             for s in [0.01, 0.05, 0.2] {
                 let n = 200;

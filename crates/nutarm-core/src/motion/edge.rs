@@ -34,7 +34,7 @@
 
 use super::bound::MotionBound;
 use super::lerp_into;
-use crate::algo::collision::{
+use crate::collision::{
     clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
 };
 use crate::geometry::RobotGeometry;

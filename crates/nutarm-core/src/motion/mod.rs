@@ -19,9 +19,9 @@ pub use bound::MotionBound;
 pub use edge::EdgeChecker;
 pub use task::{plan_task, TaskPlan, TaskSegment};
 
-use crate::algo::collision::CollisionOptions;
 use crate::algo::rng::SplitMix64;
-use crate::error::{Error, Result};
+use crate::collision::CollisionOptions;
+use crate::error::Error;
 use crate::geometry::RobotGeometry;
 use crate::model::{JointKind, Model};
 use crate::scene::Scene;
@@ -110,6 +110,26 @@ pub enum PlanFailure {
     },
 }
 
+/// What planning ends in when it makes no plan: an input the core refuses (its
+/// `Error`, the bottom layer's), or a plan that cannot be made (`PlanFailure`, which
+/// the planner owns: it names task failures, a layer above `Error`).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    #[error(transparent)]
+    Input(#[from] Error),
+    #[error("no motion plan: {0}")]
+    Failed(PlanFailure),
+}
+
+impl From<PlanFailure> for PlanError {
+    fn from(f: PlanFailure) -> PlanError {
+        PlanError::Failed(f)
+    }
+}
+
+/// A planner's result.
+pub type PlanResult<T> = std::result::Result<T, PlanError>;
+
 impl PlanFailure {
     /// A short code for the failure: start_collision, goal_collision, limits, task,
     /// exhausted.
@@ -177,7 +197,7 @@ fn short_way(model: &Model, start: &[f64], goal: &[f64]) -> Vec<f64> {
     out
 }
 
-/// A collision-free path from `start` to `goal`; `Err(Error::Plan)` says why not.
+/// A collision-free path from `start` to `goal`; `Err(PlanError::Failed)` says why not.
 pub fn plan(
     model: &Model,
     geometry: &RobotGeometry,
@@ -185,7 +205,7 @@ pub fn plan(
     start: &[f64],
     goal: &[f64],
     options: &PlanOptions,
-) -> Result<Planned> {
+) -> PlanResult<Planned> {
     plan_to(model, geometry, scene, start, goal, options, true)
 }
 
@@ -199,7 +219,7 @@ pub(crate) fn plan_to(
     goal: &[f64],
     options: &PlanOptions,
     short_turns: bool,
-) -> Result<Planned> {
+) -> PlanResult<Planned> {
     model.check_q(start)?;
     model.check_len("goal", goal.len())?;
     crate::error::check_finite("goal", goal)?;
@@ -209,7 +229,8 @@ pub(crate) fn plan_to(
             name: "step".into(),
             value: options.step,
             expected: "a positive length in metres".into(),
-        });
+        }
+        .into());
     }
     let mut check = EdgeChecker::new(
         model,
@@ -218,7 +239,7 @@ pub(crate) fn plan_to(
         options.collision,
         options.resolution,
     )?;
-    let fail = |f: PlanFailure| Err(Error::Plan(f));
+    let fail = |f: PlanFailure| Err(PlanError::Failed(f));
     if let Some(f) = outside(model, "start", start) {
         return fail(f);
     }

@@ -7,8 +7,7 @@
 //! `seat` of its tip): the planner does not re-derive them, so a plan exists exactly
 //! when the task check calls the nut feasible and a free path reaches its standoff.
 
-use super::{plan_to, PlanFailure, PlanOptions};
-use crate::error::{Error, Result};
+use super::{plan_to, PlanFailure, PlanOptions, PlanResult};
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
@@ -41,7 +40,7 @@ pub struct TaskPlan {
     pub task: TaskResult,
 }
 
-/// The motion that tightens `nut` from `start`. `Err(Error::Plan(PlanFailure::Task))`
+/// The motion that tightens `nut` from `start`. `Err(PlanError::Failed(PlanFailure::Task))`
 /// with the task's failures when the nut is infeasible; the free motion's failures
 /// otherwise (e.g. the standoff enclosed). The task check uses the planner's collision
 /// options, so both judge the same geometry.
@@ -53,7 +52,7 @@ pub fn plan_task(
     start: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<TaskPlan> {
+) -> PlanResult<TaskPlan> {
     model.check_q(start)?;
     let task = TaskOptions {
         collision: options.collision,
@@ -61,10 +60,11 @@ pub fn plan_task(
     };
     let found = approach_postures(model, geometry, scene, nut, &task)?;
     let Some(line) = found.postures else {
-        return Err(Error::Plan(PlanFailure::Task {
+        return Err(PlanFailure::Task {
             nut: found.result.nut.clone(),
             failures: found.result.failures(),
-        }));
+        }
+        .into());
     };
     // line: seat first, standoff last.
     let standoff = line.last().expect("the line holds the seat");

@@ -23,9 +23,7 @@
 //! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
 //! metres of the socket over it.
 
-use crate::algo::collision::{
-    collides, deepest_contact, distance, CollisionOptions, Contact, Other,
-};
+use crate::collision::{collides, deepest_contact, distance, CollisionOptions, Contact, Other};
 use crate::error::Result;
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::{dot, norm, Se3, Vec3};
@@ -135,7 +133,7 @@ impl Context<'_> {
 
     /// The bound B on any robot point's motion from `qa` to `qb` (see the module).
     fn motion_bound(&self, qa: &[f64], qb: &[f64], frames: &mut Vec<Se3>) -> f64 {
-        RobotGeometry::link_frames(self.model, qa, frames);
+        crate::algo::fk::link_frames(self.model, qa, frames);
         let eps = self.options.resolution;
         let shapes = self.geometry.shapes();
         let mut bound = 0.0;

@@ -24,7 +24,7 @@ pub use wrench::nut_wrench;
 
 use rayon::prelude::*;
 
-use crate::algo::collision::CollisionOptions;
+use crate::collision::CollisionOptions;
 use crate::error::{check_finite, Error, Result};
 use crate::geometry::adapter::Collider;
 use crate::geometry::{RobotGeometry, Shape};
@@ -281,7 +281,7 @@ impl<'a> Context<'a> {
 fn split_tip(model: &Model, geometry: &RobotGeometry) -> Result<(RobotGeometry, RobotGeometry)> {
     let q = vec![0.0; model.dof()];
     let mut frames = Vec::new();
-    RobotGeometry::link_frames(model, &q, &mut frames);
+    crate::algo::fk::link_frames(model, &q, &mut frames);
     let tip = crate::algo::fk::fk_unchecked(model, &q).trans;
     let collider = |shape: &Shape| Collider::new(shape).map_err(|p| p.clone().of(p.key));
     let probe = collider(&Shape::Sphere { radius: TIP })?;

@@ -13,7 +13,7 @@
 
 use rayon::prelude::*;
 
-use crate::algo::collision::{collides, CollisionOptions};
+use crate::collision::{collides, CollisionOptions};
 use crate::error::Result;
 use crate::geometry::RobotGeometry;
 use crate::model::Model;

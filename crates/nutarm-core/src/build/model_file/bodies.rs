@@ -6,9 +6,9 @@ use toml::de::DeTable;
 
 use super::reader::{Reader, Row, Units};
 use crate::algo::ik::rrpr::RrprGeometry;
+use crate::build::nut_arm_geometry::{nut_arm_geometry, NutArmRadii};
 use crate::build::NutArmParams;
 use crate::error::{Error, ModelError, Result};
-use crate::geometry::nut_arm::{nut_arm_geometry, NutArmRadii};
 use crate::geometry::RobotGeometry;
 use crate::lie::{Mat3, Se3};
 use crate::model::{Body, Inertia, JointKind, Model, MotionLimits};

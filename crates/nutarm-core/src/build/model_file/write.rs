@@ -6,9 +6,9 @@ use std::fmt::Write;
 
 use super::bodies::{bodies_at_home, RADII_KEYS};
 use crate::algo::fk;
-use crate::build::{screws, ScrewFrame};
+use crate::algo::{screws, ScrewFrame};
+use crate::build::nut_arm_geometry::{NutArmRadii, LINK_NAMES};
 use crate::error::Result;
-use crate::geometry::nut_arm::{NutArmRadii, LINK_NAMES};
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::rpy_of;
 use crate::model::Model;

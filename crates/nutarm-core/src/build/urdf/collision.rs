@@ -72,7 +72,7 @@ pub fn urdf_geometry(
     }
     Ok(Some(geometry.disable_by_sampling(
         model,
-        crate::geometry::SAMPLES,
+        crate::build::SAMPLES,
         11,
     )))
 }

@@ -329,7 +329,7 @@ pub(super) fn build(d: &Description, chain: &UrdfChain) -> Result<Model> {
             offset: tool,
         });
     }
-    Model::new(joints, tool, Vec::new())
+    crate::build::chain(joints, tool, Vec::new())
         .and_then(|m| m.with_bodies(bodies))
         .and_then(|m| m.with_frames(frames))
         .and_then(|m| m.with_motion_limits(motion_limits))

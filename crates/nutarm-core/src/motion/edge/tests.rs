@@ -4,10 +4,10 @@
 //! fine grid.
 
 use super::{Clearances, EdgeChecker};
-use crate::algo::collision::{collides, contacts, CollisionOptions, Other};
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
-use crate::geometry::{nut_arm_geometry, NutArmRadii};
+use crate::build::{nut_arm_geometry, NutArmRadii};
+use crate::collision::{collides, contacts, CollisionOptions, Other};
 use crate::motion::lerp;
 use crate::scene::parse_scene;
 

@@ -265,7 +265,7 @@ pub fn solve(
 ) -> Result<IkResult> {
     let target = target.check()?;
     let opts = IkOptions {
-        tool_axis: unit_vector("tool_axis", opts.tool_axis)?,
+        tool_axis: crate::model::unit_tool_axis(opts.tool_axis)?,
         ..opts.clone()
     };
     for (what, v) in [

@@ -30,6 +30,27 @@ use crate::error::{check_finite, Error, ModelError, Result};
 use crate::lie::{log_so3, rot_t_mul, Se3, Vec3};
 use crate::model::{JointKind, Model};
 
+/// The family's joints in order, as the built-in arm names them.
+pub const JOINT_NAMES: [&str; 4] = [
+    "base_yaw",
+    "shoulder_pitch",
+    "boom_extension",
+    "elbow_pitch",
+];
+
+/// Fails unless the lengths (L0, L1, L3) are finite and not negative; the nut arm's
+/// builder checks its lengths here too.
+pub(crate) fn check_lengths(lengths: &[f64; 3]) -> Result<()> {
+    check_finite("lengths", lengths)?;
+    if let Some(i) = lengths.iter().position(|l| *l < 0.0) {
+        return Err(Error::Model(ModelError::NegativeLength {
+            index: i,
+            value: lengths[i],
+        }));
+    }
+    Ok(())
+}
+
 /// Below this radius (relative to the target's size) the target is on the base axis
 /// and the yaw is free.
 const ON_AXIS: f64 = 1e-12;
@@ -94,12 +115,12 @@ pub(super) fn angle_in_limits(a: f64, [lo, hi]: [f64; 2], near: f64) -> f64 {
 impl RrprGeometry {
     /// Checks the lengths and limits. The slider's lower limit must keep L1 + q2 ≥ 0.
     pub fn new(lengths: [f64; 3], limits: [[f64; 2]; 4]) -> Result<RrprGeometry> {
-        crate::build::nut_arm::check_lengths(&lengths)?;
+        check_lengths(&lengths)?;
         for (i, [lo, hi]) in limits.iter().enumerate() {
             if lo.is_nan() || hi.is_nan() || lo > hi {
                 return Err(Error::Model(ModelError::BadLimits {
                     index: i,
-                    joint: crate::build::nut_arm::JOINT_NAMES[i].into(),
+                    joint: JOINT_NAMES[i].into(),
                     lower: *lo,
                     upper: *hi,
                 }));
@@ -140,7 +161,7 @@ impl RrprGeometry {
         }
         // The elbow axis (ω, v) = ((0, −1, 0), −ω × r) through r = (L1, 0, L0) has
         // v = (L0, 0, −L1); the tool sits at (L1 + L3, 0, L0) at home.
-        let s = crate::build::screws(model, crate::build::ScrewFrame::Space)?;
+        let s = crate::algo::screws(model, crate::algo::ScrewFrame::Space)?;
         let home = crate::algo::fk(model, &[0.0; 4])?;
         let (l0, l1) = (s[3][3], -s[3][5]);
         let l3 = home.trans[0] - l1;

@@ -17,7 +17,8 @@ mod pose;
 pub mod seed_descent;
 mod solution;
 
-pub use geometry::{RrprGeometry, KINDS};
+pub(crate) use geometry::check_lengths;
+pub use geometry::{RrprGeometry, JOINT_NAMES, KINDS};
 pub use solution::{
     Branch, BranchFamily, Family, LimitHit, PitchSolutions, PoseSolution, Solution, Unreachable,
 };

@@ -10,12 +10,12 @@ use super::{
 };
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
-use crate::geometry::{nut_arm_geometry, NutArmRadii};
+use crate::build::{nut_arm_geometry, NutArmRadii};
 use crate::scene::parse_scene;
 
 const SCENES: [&str; 2] = [
-    include_str!("../../../../../scenes/bench20.toml"),
-    include_str!("../../../../../scenes/under_shelf.toml"),
+    include_str!("../../../../scenes/bench20.toml"),
+    include_str!("../../../../scenes/under_shelf.toml"),
 ];
 
 fn key(c: &Contact) -> String {

@@ -9,10 +9,9 @@
 //! - the socket, ending exactly at the tool point: a socket seated on a nut touches the
 //!   nut, not the surface the nut stands on.
 
-use super::robot::{DisabledPair, LinkShape, PairVerdict, RobotGeometry};
-use super::shape::Shape;
-use crate::build::NutArmParams;
+use super::NutArmParams;
 use crate::error::{Error, ModelError, Result};
+use crate::geometry::{DisabledPair, LinkShape, PairVerdict, RobotGeometry, Shape};
 use crate::lie::Se3;
 use crate::model::Model;
 
@@ -97,7 +96,7 @@ pub fn nut_arm_geometry(
     let parts = nut_arm_parts(model, params, radii)?;
     let mut verdicts = structural_verdicts(&parts, model, params, radii);
     let known: Vec<[usize; 2]> = verdicts.iter().map(|v| v.links).collect();
-    verdicts.extend(parts.sampled_verdicts(model, super::sampling::SAMPLES, SEED, &known));
+    verdicts.extend(parts.sampled_verdicts(model, super::self_pairs::SAMPLES, SEED, &known));
     verdicts.sort_by_key(|v| v.links);
     Ok(parts.with_verdicts(verdicts))
 }
@@ -157,7 +156,7 @@ pub fn nut_arm_parts(
     }
 
     let mut frames = Vec::new();
-    RobotGeometry::link_frames(model, &[0.0; 4], &mut frames);
+    crate::algo::fk::link_frames(model, &[0.0; 4], &mut frames);
     let shapes = parts
         .into_iter()
         .map(|(name, link, home, shape)| LinkShape {

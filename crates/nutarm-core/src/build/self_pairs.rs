@@ -7,8 +7,8 @@
 //! then stays tested whatever the other samples show), so only the pairs that end up
 //! disabled are tested in every sample; the verdicts are those of the full count.
 
-use super::robot::{DisabledPair, PairVerdict, RobotGeometry};
 use crate::algo::rng::{random_configuration, SplitMix64};
+use crate::geometry::{DisabledPair, PairVerdict, RobotGeometry};
 use crate::model::Model;
 
 /// The default number of sampled configurations.
@@ -83,7 +83,8 @@ impl RobotGeometry {
             if open == 0 {
                 continue;
             }
-            let placed = self.placed(model, &q, &mut frames);
+            crate::algo::fk::link_frames(model, &q, &mut frames);
+            let placed = self.placed(&frames);
             for t in tallies.iter_mut().filter(|t| !t.settled) {
                 for (m, &k) in t.members.iter().enumerate() {
                     let [i, j] = pairs[k];

@@ -5,8 +5,8 @@
 //! when they overlap; `distance` is the minimum over every tested pair. Shapes on the
 //! base link (where the arm is mounted) meet the scene only with `check_base`.
 
-use super::batch::{run_rows, Rows};
-use super::out::Out;
+use crate::algo::batch::{run_rows, Rows};
+use crate::algo::out::Out;
 use crate::error::Result;
 use crate::geometry::adapter::{Bounds, Placed};
 use crate::geometry::RobotGeometry;
@@ -60,7 +60,9 @@ struct Posed<'g> {
 }
 
 fn pose<'g>(model: &Model, geometry: &'g RobotGeometry, q: &[f64]) -> Posed<'g> {
-    let placed = geometry.placed(model, q, &mut Vec::with_capacity(model.dof() + 1));
+    let mut frames = Vec::with_capacity(model.dof() + 1);
+    crate::algo::fk::link_frames(model, q, &mut frames);
+    let placed = geometry.placed(&frames);
     let bounds = placed.iter().map(Placed::bounds).collect();
     Posed { placed, bounds }
 }

@@ -45,7 +45,7 @@ pub(crate) fn clearances_unchecked(
     to_self: &mut Vec<f64>,
 ) {
     // Only the shapes asked about are placed: most steps of a walk ask one or two.
-    RobotGeometry::link_frames(model, q, frames);
+    crate::algo::fk::link_frames(model, q, frames);
     // `beat`: a pair whose value cannot go below it is not refined (see
     // `Placed::clearance_bound`); a shape's clearance is the least of its pairs.
     let pair = |a: &Placed<'_>, b: &Placed<'_>, beat: f64| {
