@@ -1,4 +1,5 @@
-"""nutarm: kinematics and statics of small serial robot arms.
+"""nutarm: kinematics, statics and dynamics of small serial robot arms, with collision
+checking, the nut-tightening task check and motion planning (the RRPR nut arm built in).
 
 Conventions (Lynch & Park, *Modern Robotics*): twist = (ω, v), wrench = (m, f); SI units,
 radians for angles, metres for prismatic joints. Jacobian frames are always named:

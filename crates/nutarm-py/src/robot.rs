@@ -1,4 +1,4 @@
-//! The `Robot` class: one immutable chain and the kinematics and statics on it.
+//! The `Robot` class: one immutable chain, its collision geometry, and the methods on them.
 //! Every method takes `q` of shape (..., dof) and broadcasts over the leading axes;
 //! batches run in Rust with the GIL released, spread over cores.
 
