@@ -125,7 +125,7 @@ impl Robot {
         let (g, m, s) = (self.collision_geometry()?, &*self.model, &*scene.scene);
         let plan = py
             .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))
-            .or_py()?;
+            .map_err(crate::errors::plan_to_py)?;
         let segments = plan
             .segments
             .iter()
@@ -197,7 +197,7 @@ impl Robot {
         let (g, m, s) = (self.collision_geometry()?, &*self.model, &*scene.scene);
         let paths = py
             .detach(|| job::transfers(m, g, s, &nuts, &start, &park, &options, &task))
-            .or_py()?;
+            .map_err(crate::errors::plan_to_py)?;
         paths
             .iter()
             .map(|row| {

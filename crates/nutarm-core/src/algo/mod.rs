@@ -2,7 +2,6 @@
 
 pub mod batch;
 pub mod capability;
-pub mod collision;
 pub mod compliance;
 pub mod dynamics;
 pub mod fk;
@@ -13,6 +12,7 @@ pub mod measures;
 pub mod out;
 pub mod rng;
 mod scratch;
+pub mod screws;
 pub mod statics;
 
 pub use dynamics::{
@@ -21,4 +21,5 @@ pub use dynamics::{
 pub use fk::{fk, fk_frames};
 pub use jacobian::{jacobian, Frame};
 pub use measures::{inverse_condition_number, manipulability, Rows6};
+pub use screws::{screws, ScrewFrame};
 pub use statics::{gravity_torques, joint_torques, potential_energy};

@@ -9,10 +9,9 @@
 
 use std::collections::HashMap;
 
-use crate::error::Result;
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
-use crate::motion::{plan_to, task_seat, tighten, PlanOptions, Planned, TaskSeat};
+use crate::motion::{plan_to, task_seat, tighten, PlanOptions, PlanResult, Planned, TaskSeat};
 use crate::scene::{Nut, Scene};
 use crate::task::{TaskOptions, TaskResult};
 
@@ -60,7 +59,7 @@ pub fn transfer(
     from: &[f64],
     to: &[f64],
     options: &PlanOptions,
-) -> Result<Planned> {
+) -> PlanResult<Planned> {
     plan_to(model, geometry, scene, from, to, options, false)
 }
 
@@ -72,7 +71,7 @@ fn seats(
     nuts: &[Nut],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<Vec<TaskSeat>> {
+) -> PlanResult<Vec<TaskSeat>> {
     nuts.iter()
         .map(|n| task_seat(model, geometry, scene, n, options, task))
         .collect()
@@ -91,7 +90,7 @@ pub fn transfers(
     park: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<Vec<Vec<Option<Vec<Vec<f64>>>>>> {
+) -> PlanResult<Vec<Vec<Option<Vec<Vec<f64>>>>>> {
     model.check_q(start)?;
     model.check_q(park)?;
     let seats = seats(model, geometry, scene, nuts, options, task)?;
@@ -132,7 +131,7 @@ pub fn plan_job(
     park: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<JobPlan> {
+) -> PlanResult<JobPlan> {
     model.check_q(start)?;
     model.check_q(park)?;
     for (i, s) in steps.iter().enumerate() {
@@ -142,13 +141,14 @@ pub fn plan_job(
                 name: format!("step {i}'s nut"),
                 value: s.nut as f64,
                 expected: format!("an index below the job's {} nuts", nuts.len()),
-            });
+            }
+            .into());
         }
     }
     let seats = seats(model, geometry, scene, nuts, options, task)?;
     let mut planned: HashMap<(Option<usize>, Option<usize>), Vec<Vec<f64>>> = HashMap::new();
     let (mut iterations, mut nodes, mut bound) = (0, 0, Vec::new());
-    let mut go = |a: Option<usize>, b: Option<usize>| -> Result<Vec<Vec<f64>>> {
+    let mut go = |a: Option<usize>, b: Option<usize>| -> PlanResult<Vec<Vec<f64>>> {
         if let Some(p) = planned.get(&(a, b)) {
             return Ok(p.clone());
         }
@@ -164,7 +164,7 @@ pub fn plan_job(
     let mut path = vec![start.to_vec()];
     let mut segments = Vec::with_capacity(4 * steps.len() + 1);
     let mut at = None;
-    let mut free = |path: &mut Vec<Vec<f64>>, to: Option<usize>, step| -> Result<JobSegment> {
+    let mut free = |path: &mut Vec<Vec<f64>>, to: Option<usize>, step| -> PlanResult<JobSegment> {
         let first = path.len() - 1;
         path.extend(go(at, to)?.into_iter().skip(1));
         at = to;

@@ -6,9 +6,8 @@
 mod chain;
 mod order;
 pub mod pattern;
-mod spec;
 
+pub use crate::scene::{JobSpec, Pattern};
 pub use chain::{plan_job, transfer, transfers, JobPlan, JobSegment, Tightening};
 pub use order::fastest_order;
 pub use pattern::{fit_bolt_circle, legacy_cross, star_order, BoltCircle};
-pub use spec::{JobSpec, Pattern};

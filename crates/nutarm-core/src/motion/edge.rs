@@ -34,7 +34,7 @@
 
 use super::bound::MotionBound;
 use super::lerp_into;
-use crate::algo::collision::{
+use crate::collision::{
     clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
     SphereWorld,
 };
@@ -65,7 +65,7 @@ pub struct EdgeChecker<'a> {
 #[derive(Debug, Default)]
 struct Scratch {
     frames: Vec<Se3>,
-    centres: crate::algo::collision::Centres,
+    centres: crate::collision::Centres,
     to_scene: Vec<f64>,
     to_self: Vec<f64>,
 }
@@ -114,7 +114,7 @@ impl<'a> EdgeChecker<'a> {
     fn sphere_least(&self, q: &[f64]) -> f64 {
         let sw = self.spheres.as_ref().expect("the sphere path");
         let s = &mut *self.scratch.borrow_mut();
-        RobotGeometry::link_frames(self.model, q, &mut s.frames);
+        crate::algo::fk::link_frames(self.model, q, &mut s.frames);
         sw.clearances(&s.frames, &mut s.centres, &mut s.to_scene, &mut s.to_self);
         least(&s.to_scene, &s.to_self)
     }
@@ -174,7 +174,7 @@ impl<'a> EdgeChecker<'a> {
         let mut frames = Vec::with_capacity(a.len() + 1);
         let (mut to_scene, mut to_self, mut rates) = (Vec::new(), Vec::new(), Vec::new());
         let mut chain = Vec::new();
-        let mut centres = crate::algo::collision::Centres::default();
+        let mut centres = crate::collision::Centres::default();
         let pairs = self.geometry.self_pairs();
         let mut stale = match at_a {
             Some(c) => {
@@ -194,7 +194,7 @@ impl<'a> EdgeChecker<'a> {
             lerp_into(a, b, s, &mut q);
             if let Some(sw) = &self.spheres {
                 // Exact and cheap: every clearance is taken again at every step.
-                RobotGeometry::link_frames(self.model, &q, &mut frames);
+                crate::algo::fk::link_frames(self.model, &q, &mut frames);
                 sw.clearances(&frames, &mut centres, &mut to_scene, &mut to_self);
             } else {
                 let refresh = stale.due(floor, &mut to_scene, &mut to_self);

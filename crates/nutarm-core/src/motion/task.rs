@@ -7,8 +7,7 @@
 //! `seat` of its tip): the planner does not re-derive them, so a plan exists exactly
 //! when the task check calls the nut feasible and a free path reaches its standoff.
 
-use super::{plan_to, PlanFailure, PlanOptions};
-use crate::error::{Error, Result};
+use super::{plan_to, PlanFailure, PlanOptions, PlanResult};
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
@@ -58,7 +57,7 @@ impl TaskSeat {
     }
 }
 
-/// The seat of `nut`: `Err(Error::Plan(PlanFailure::Task))` with the task's failures
+/// The seat of `nut`: `Err(PlanError::Failed(PlanFailure::Task))` with the task's failures
 /// when the nut is infeasible. The task check uses the planner's collision options, so
 /// both judge the same geometry.
 pub fn task_seat(
@@ -68,17 +67,18 @@ pub fn task_seat(
     nut: &Nut,
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<TaskSeat> {
+) -> PlanResult<TaskSeat> {
     let task = TaskOptions {
         collision: options.collision,
         ..task.clone()
     };
     let found = approach_postures(model, geometry, scene, nut, &task)?;
     let Some(line) = found.postures else {
-        return Err(Error::Plan(PlanFailure::Task {
+        return Err(PlanFailure::Task {
             nut: found.result.nut.clone(),
             failures: found.result.failures(),
-        }));
+        }
+        .into());
     };
     Ok(TaskSeat {
         line,
@@ -104,7 +104,7 @@ pub(crate) fn tighten(path: &mut Vec<Vec<f64>>, line: &[Vec<f64>]) -> [TaskSegme
     ]
 }
 
-/// The motion that tightens `nut` from `start`. `Err(Error::Plan(PlanFailure::Task))`
+/// The motion that tightens `nut` from `start`. `Err(PlanError::Failed(PlanFailure::Task))`
 /// with the task's failures when the nut is infeasible; the free motion's failures
 /// otherwise (e.g. the standoff enclosed).
 pub fn plan_task(
@@ -115,7 +115,7 @@ pub fn plan_task(
     start: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<TaskPlan> {
+) -> PlanResult<TaskPlan> {
     model.check_q(start)?;
     let seat = task_seat(model, geometry, scene, nut, options, task)?;
     let free = plan_to(

@@ -3,17 +3,18 @@
 //! tighten. Immutable once built; the broad phase (an AABB tree over the bounded
 //! obstacles) is built with it, so that far obstacles cost little per query.
 
+mod job;
 mod nut;
 pub mod reader;
 
 pub use crate::geometry::mesh::MeshSource;
+pub use job::{JobSpec, Pattern};
 pub use nut::Nut;
 pub use reader::parse_scene;
 
 use crate::error::{Error, ModelError, Result};
 use crate::geometry::adapter::{Anchored, Broadphase, Collider, Placed};
 use crate::geometry::Shape;
-use crate::job::JobSpec;
 use crate::lie::Se3;
 
 #[derive(Clone, Debug, PartialEq)]

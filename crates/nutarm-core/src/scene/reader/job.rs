@@ -14,8 +14,8 @@ use toml::de::DeTable;
 
 use super::Reader;
 use crate::error::Result;
-use crate::job::{JobSpec, Pattern};
 use crate::scene::Nut;
+use crate::scene::{JobSpec, Pattern};
 
 pub(super) const JOB_KEYS: &[&str] = &["name", "nuts", "pattern", "passes", "check_pass"];
 

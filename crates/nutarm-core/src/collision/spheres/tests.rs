@@ -5,9 +5,9 @@
 //! them is `distance_unchecked`'s.
 
 use super::SphereWorld;
-use crate::algo::collision::{distance_unchecked, CollisionOptions};
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
+use crate::collision::{distance_unchecked, CollisionOptions};
 use crate::geometry::{LinkShape, RobotGeometry, Shape};
 use crate::lie::{exp_so3, Se3};
 use crate::scene::{Obstacle, Scene};
@@ -97,7 +97,7 @@ fn closed_forms_are_parrys_distances() {
             let mut q = vec![0.0; model.dof()];
             random_configuration(&model, &mut rng, &mut q);
             let mut frames = Vec::new();
-            RobotGeometry::link_frames(&model, &q, &mut frames);
+            crate::algo::fk::link_frames(&model, &q, &mut frames);
             let (mut centres, mut to_scene, mut to_self) = Default::default();
             sw.clearances(&frames, &mut centres, &mut to_scene, &mut to_self);
             // Each sphere against each obstacle, and each self pair, by parry.
