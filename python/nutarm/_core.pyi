@@ -506,6 +506,16 @@ class Robot:
     @property
     def base(self) -> FloatArray:
         """world_T_base (4×4), identity unless with_base."""
+    def advise(
+        self,
+        scene: Scene,
+        nut: Nut | str,
+        *,
+        base_radius: float = 1.0,
+        base_resolution: float = 0.05,
+        base_yaws: int = 8,
+    ) -> list[dict[str, object]]:
+        """Verified suggestions per failure: kind, fixes and the kind's numbers."""
 
 def nut_arm(
     lengths: tuple[float, float, float] = (0.5, 1.1, 0.5),

@@ -75,7 +75,7 @@ def effort_figure(robot: nutarm.Robot, result):
     ax.set_xlabel("effort (N·m, N for prismatic joints)")
     ax.set_title("joint efforts holding the torque, push and gravity")
     if not finite.any():
-        ax.set_title("joint efforts holding the torque, push and gravity (no effort limits)")
+        ax.set_title("efforts for the torque, push and gravity (no effort limits)")
     # Beside the bars, not over them: the legend sits right of the axes.
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     top = max(float(np.max(np.where(finite, limit, tau))), float(tau.max()), 1e-9)

@@ -132,7 +132,7 @@ fn every_suggestion_removes_its_failure() {
     let mut given = [0usize; 5];
     let mut missing = [0usize; 5];
     let mut failures = std::collections::BTreeMap::<&str, usize>::new();
-    let mut d = Draw(2026_12_21);
+    let mut d = Draw(20261221);
     let mut failing = 0;
     for k in 0..1200 {
         let nut = random_nut(&mut d, k);

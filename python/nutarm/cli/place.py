@@ -76,15 +76,24 @@ def coverage_figure(p, scene: nutarm.Scene, nuts) -> bytes:
         interpolation="nearest", aspect="equal",
     )  # fmt: skip
     fig.colorbar(im, ax=ax, label="nuts feasible (best yaw)")
+    groups: list[tuple[np.ndarray, list[str]]] = []  # nuts within 10 cm share a label
     for n in nuts:
-        ax.plot(n.position[0], n.position[1], "^", color="#ff7f0e", ms=7)
-        ax.annotate(n.name, (n.position[0], n.position[1]), fontsize=8, xytext=(4, 4),
-                    textcoords="offset points")  # fmt: skip
+        at = np.asarray(n.position[:2])
+        ax.plot(at[0], at[1], "^", color="#ff7f0e", ms=7)
+        near = next((g for g in groups if np.linalg.norm(g[0] - at) < 0.1), None)
+        if near is None:
+            groups.append((at, [n.name]))
+        else:
+            near[1].append(n.name)
+    for at, names in groups:
+        side = "right" if at[0] > x[-1] else "left"
+        ax.annotate(", ".join(names), (at[0], at[1]), fontsize=8, xytext=(4, 4),
+                    textcoords="offset points", ha=side)  # fmt: skip
     b = np.asarray(p.best)
     ax.plot(b[0, 3], b[1, 3], "*", color="#d62728", ms=16, mec="w", label="best base")
     r = 0.15 * max(extent[1] - extent[0], extent[3] - extent[2], 0.5)
     ax.arrow(b[0, 3], b[1, 3], r * b[0, 0], r * b[1, 0], color="#d62728", width=r / 25)
-    ax.plot(0, 0, "+", color="w", ms=12, mew=2, label="scene origin")
+    ax.plot(0, 0, "+", color="k", ms=12, mew=2, label="scene origin")
     ax.set_xlabel("base x (m)")
     ax.set_ylabel("base y (m)")
     ax.set_title(f"coverage: best {round(p.coverage * len(nuts))} of {len(nuts)} nuts")
@@ -127,7 +136,9 @@ def run(args: argparse.Namespace) -> int:
         "feasible": sum(p.feasible),
         "nuts": len(nuts),
         "coverage": p.coverage,
-        "worst_margin_ratio": p.worst_margin_ratio if p.feasible.count(True) else None,
+        "worst_margin_ratio": p.worst_margin_ratio
+        if p.feasible.count(True) and arm.unlimited_note(robot) is None
+        else None,
         "clearance_m": p.clearance if p.feasible.count(True) else None,
         "positions": len(p.x) * len(p.y),
         "yaws": len(p.yaws),
@@ -142,7 +153,8 @@ def run(args: argparse.Namespace) -> int:
         print_json(summary)
     else:
         print(f"{args.scene}: best base at {pose_text(best)}")
-        ratio = f"{p.worst_margin_ratio:.2f}" if math.isfinite(p.worst_margin_ratio) else "-"
+        limited = arm.unlimited_note(robot) is None and math.isfinite(p.worst_margin_ratio)
+        ratio = f"{p.worst_margin_ratio:.2f}" if limited else "- (no limits)"
         print(
             f"  {sum(p.feasible)} of {len(nuts)} nuts feasible there (worst margin ratio "
             f"{ratio}); {sum(s.feasible for s in at_start)} at the scene's base"
