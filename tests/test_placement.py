@@ -186,3 +186,13 @@ def test_the_place_command_writes_its_map(tmp_path, capsys):
     assert main(["place", str(HUB), "--region", "1", "0", "0", "1"]) == 2
     err = capsys.readouterr().err
     assert "region of positive size" in err and err.count("\n") == 1
+
+
+def test_nan_in_a_base_is_one_typed_line_everywhere(capsys):
+    with pytest.raises(nutarm.ParseError) as e:
+        nutarm.Scene.from_toml("[base]\nposition = [nan, 0, 0]\n")
+    assert "line 2, position in [base]" in str(e.value) and "\n" not in str(e.value)
+    assert main(["task", str(HUB), "--base", "nan", "0", "0", "0"]) == 2
+    err = capsys.readouterr().err
+    # A usage error: the usage, then one line naming the problem (exit 2).
+    assert err.splitlines()[-1] == "nutarm task: error: --base nan 0 0 0: X Y Z YAW must be finite"
