@@ -196,3 +196,22 @@ def test_nan_in_a_base_is_one_typed_line_everywhere(capsys):
     err = capsys.readouterr().err
     # A usage error: the usage, then one line naming the problem (exit 2).
     assert err.splitlines()[-1] == "nutarm task: error: --base nan 0 0 0: X Y Z YAW must be finite"
+
+
+def test_effort_advice_names_the_smallest_drive_that_holds_it(capsys):
+    from nutarm.motion.sizing import load_catalogue
+
+    cat = ROOT / "catalogues/example_drives.toml"
+    scene = ROOT / "scenes/tasks/plinth.toml"
+    args = ["task", str(scene), "--efforts", "5", "5", "50", "2", "--catalogue", str(cat)]
+    main(args)
+    lines = [ln for ln in capsys.readouterr().out.splitlines() if "try effort" in ln]
+    assert lines
+    drives = load_catalogue(cat)
+    for ln in lines:
+        joint, rest = ln.split("try effort: ")[1].split(" rated for ")
+        effort = float(rest.split()[0])
+        kind = "linear" if joint == "boom_extension" else "rotary"
+        held = [d for d in drives if d.kind == kind and d.rated_out >= effort]
+        want = min(held, key=lambda d: d.rated_out).name if held else "none in the catalogue"
+        assert f"(drive: {want})" in ln

@@ -146,7 +146,7 @@ def load_robot(args: argparse.Namespace) -> Robot:
     if args.model is not None:
         return load_model(args.model, base_link(args), args.tip)
     if base_link(args) is not None or args.tip is not None:
-        raise UsageError("--base LINK and --tip choose a chain of a URDF --model")
+        raise UsageError("--base and --tip choose a chain of a URDF --model")
     return nutarm.nut_arm()
 
 

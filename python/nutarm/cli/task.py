@@ -27,6 +27,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scene", metavar="SCENE", help="a TOML scene file with [[nut]] entries")
     p.add_argument("--nut", metavar="NAME", help="only this nut")
     p.add_argument("--out", metavar="DIR", help="write DIR/task.html with the pictures")
+    p.add_argument(
+        "--catalogue",
+        metavar="FILE",
+        help="a TOML drive catalogue: effort suggestions name its smallest drive that holds it",
+    )
     add_output_options(p)
     add_model_option(p)
     arm.add_arm_options(p)
@@ -43,8 +48,15 @@ def _worst_margin(robot: nutarm.Robot, r) -> str:
     return f"{robot.joint_names[r.worst_joint]} {r.margin_ratio:.2f}"
 
 
-def suggestion_text(s: dict) -> str:
-    """One verified suggestion as the line printed under a failure."""
+def smallest_drive(drives, kind: str, effort: float) -> str:
+    """The catalogue's smallest drive of `kind` whose rated output holds `effort`."""
+    ok = [d for d in drives if d.kind == kind and d.rated_out >= effort]
+    return min(ok, key=lambda d: d.rated_out).name if ok else "none in the catalogue"
+
+
+def suggestion_text(s: dict, robot: nutarm.Robot | None = None, drives=None) -> str:
+    """One verified suggestion as the line printed under a failure (with `drives`, an
+    effort suggestion names the catalogue's smallest drive that holds it)."""
     kind = s["kind"]
     if kind == "base":
         b = np.asarray(s["base"])
@@ -56,9 +68,14 @@ def suggestion_text(s: dict) -> str:
     elif kind == "tolerance":
         what = f"a socket that accepts {math.degrees(s['tolerance']):.2f}° of misalignment"
     elif kind == "effort":
-        what = ", ".join(
-            f"{j} rated for {e:.2f}" for j, e in zip(s["joints"], s["efforts"], strict=True)
-        )
+        parts = []
+        for j, e in zip(s["joints"], s["efforts"], strict=True):
+            parts.append(f"{j} rated for {e:.2f}")
+            if drives is not None and robot is not None:
+                prismatic = robot.joint_types[robot.joint_names.index(j)] == "prismatic"
+                name = smallest_drive(drives, "linear" if prismatic else "rotary", e)
+                parts[-1] += f" (drive: {name})"
+        what = ", ".join(parts)
     elif kind == "limits":
         what = f"{s['joint']}'s {s['stop']} stop at {s['limit']:.4g} ({s['by']:.4g} further)"
     else:
@@ -103,6 +120,11 @@ def run(args: argparse.Namespace) -> int:
     if not nuts:
         raise nutarm.NutarmError(f"{args.scene} has no [[nut]] entries: nothing to check")
     results = robot.check_tasks(scene, nuts)
+    drives = None
+    if args.catalogue:
+        from nutarm.motion.sizing import load_catalogue
+
+        drives = load_catalogue(args.catalogue)
     advice = [_suggestions(robot, scene, n, r) for n, r in zip(nuts, results, strict=True)]
     if args.json:
         print_json(
@@ -143,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
             for why in r.reasons:
                 print(f"  {r.nut}: {why}")
             for s in a:
-                print(f"    try {suggestion_text(s)}")
+                print(f"    try {suggestion_text(s, robot, drives)}")
     if args.out:
         from nutarm import task_view
 
