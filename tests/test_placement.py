@@ -186,3 +186,32 @@ def test_the_place_command_writes_its_map(tmp_path, capsys):
     assert main(["place", str(HUB), "--region", "1", "0", "0", "1"]) == 2
     err = capsys.readouterr().err
     assert "region of positive size" in err and err.count("\n") == 1
+
+
+def test_nan_in_a_base_is_one_typed_line_everywhere(capsys):
+    with pytest.raises(nutarm.ParseError) as e:
+        nutarm.Scene.from_toml("[base]\nposition = [nan, 0, 0]\n")
+    assert "line 2, position in [base]" in str(e.value) and "\n" not in str(e.value)
+    assert main(["task", str(HUB), "--base", "nan", "0", "0", "0"]) == 2
+    err = capsys.readouterr().err
+    # A usage error: the usage, then one line naming the problem (exit 2).
+    assert err.splitlines()[-1] == "nutarm task: error: --base nan 0 0 0: X Y Z YAW must be finite"
+
+
+def test_effort_advice_names_the_smallest_drive_that_holds_it(capsys):
+    from nutarm.motion.sizing import load_catalogue
+
+    cat = ROOT / "catalogues/example_drives.toml"
+    scene = ROOT / "scenes/tasks/plinth.toml"
+    args = ["task", str(scene), "--efforts", "5", "5", "50", "2", "--catalogue", str(cat)]
+    main(args)
+    lines = [ln for ln in capsys.readouterr().out.splitlines() if "try effort" in ln]
+    assert lines
+    drives = load_catalogue(cat)
+    for ln in lines:
+        joint, rest = ln.split("try effort: ")[1].split(" rated for ")
+        effort = float(rest.split()[0])
+        kind = "linear" if joint == "boom_extension" else "rotary"
+        held = [d for d in drives if d.kind == kind and d.rated_out >= effort]
+        want = min(held, key=lambda d: d.rated_out).name if held else "none in the catalogue"
+        assert f"(drive: {want})" in ln
