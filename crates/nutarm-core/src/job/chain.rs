@@ -78,6 +78,9 @@ fn seats(
         .collect()
 }
 
+/// A path: waypoints, start first.
+pub type Path = Vec<Vec<f64>>;
+
 /// The free paths of a job between its ends and its seats: `out[i][j]` from place i
 /// (0: `start`, 1 + k: nut k's standoff) to place j (k: nut k's standoff, n: `park`);
 /// None from a seat to itself.
@@ -91,7 +94,7 @@ pub fn transfers(
     park: &[f64],
     options: &PlanOptions,
     task: &TaskOptions,
-) -> Result<Vec<Vec<Option<Vec<Vec<f64>>>>>> {
+) -> Result<Vec<Vec<Option<Path>>>> {
     model.check_q(start)?;
     model.check_q(park)?;
     let seats = seats(model, geometry, scene, nuts, options, task)?;
@@ -146,9 +149,10 @@ pub fn plan_job(
         }
     }
     let seats = seats(model, geometry, scene, nuts, options, task)?;
-    let mut planned: HashMap<(Option<usize>, Option<usize>), Vec<Vec<f64>>> = HashMap::new();
+    // (from seat, to seat): None is the start as a from, the park as a to.
+    let mut planned: HashMap<(Option<usize>, Option<usize>), Path> = HashMap::new();
     let (mut iterations, mut nodes, mut bound) = (0, 0, Vec::new());
-    let mut go = |a: Option<usize>, b: Option<usize>| -> Result<Vec<Vec<f64>>> {
+    let mut go = |a: Option<usize>, b: Option<usize>| -> Result<Path> {
         if let Some(p) = planned.get(&(a, b)) {
             return Ok(p.clone());
         }

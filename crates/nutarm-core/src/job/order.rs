@@ -49,12 +49,12 @@ pub fn fastest_order(
             if set & (1 << last) == 0 || !t.is_finite() {
                 continue;
             }
-            for next in 0..n {
+            for (next, &step) in transfer[last].iter().enumerate() {
                 if set & (1 << next) != 0 {
                     continue;
                 }
                 let k = (set | 1 << next) * n + next;
-                let c = t + transfer[last][next];
+                let c = t + step;
                 if c < best[k] {
                     best[k] = c;
                     from[k] = last;

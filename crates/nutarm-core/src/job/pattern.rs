@@ -176,8 +176,9 @@ fn solve3(mut m: [[f64; 3]; 3], mut r: [f64; 3], scale: f64) -> Option<[f64; 3]>
         r.swap(col, p);
         for row in col + 1..3 {
             let f = m[row][col] / m[col][col];
-            for k in col..3 {
-                m[row][k] -= f * m[col][k];
+            let pivot = m[col];
+            for (x, p) in m[row].iter_mut().zip(pivot).skip(col) {
+                *x -= f * p;
             }
             r[row] -= f * r[col];
         }
@@ -282,7 +283,7 @@ mod tests {
             .iter()
             .map(|t| add(c, add(scale(0.2 * t.cos(), u), scale(0.2 * t.sin(), v))))
             .collect();
-        let fit = fit_bolt_circle(&p, &vec![n; 6]).unwrap();
+        let fit = fit_bolt_circle(&p, &[n; 6]).unwrap();
         for k in 0..3 {
             assert!((fit.center[k] - c[k]).abs() < 1e-12);
             assert!((fit.normal[k] - n[k]).abs() < 1e-12);
