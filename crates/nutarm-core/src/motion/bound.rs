@@ -303,4 +303,75 @@ mod tests {
             "the rates are loose: at most {tightest} used"
         );
     }
+
+    /// A self pair's relative motion: shape l's rim points, seen from the frame of the
+    /// lower shape k's link, travel no more than `relative`'s s A / (1 − s R) (the
+    /// joints between the two links), and the bound is used (not vacuous).
+    #[test]
+    fn relative_motion_is_bounded_by_the_joints_between() {
+        let params = NutArmParams::default();
+        let model = nut_arm(&params).unwrap();
+        let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
+        let bound = MotionBound::new(&model, &geometry).unwrap();
+        let shapes = geometry.shapes();
+        let mut rng = SplitMix64::new(9);
+        let (mut frames, mut rates, mut chain) = (Vec::new(), Vec::new(), Vec::new());
+        let mut tightest: f64 = 0.0;
+        for _ in 0..60 {
+            let (mut q, mut b) = (vec![0.0; 4], vec![0.0; 4]);
+            random_configuration(&model, &mut rng, &mut q);
+            random_configuration(&model, &mut rng, &mut b);
+            let delta = |i: usize| b[i] - q[i];
+            RobotGeometry::link_frames(&model, &q, &mut frames);
+            bound.rates(&model, &geometry, &frames, delta, &mut rates, &mut chain);
+            let s = 0.05;
+            let at = |t: f64| -> Vec<f64> { (0..4).map(|i| q[i] + t * s * delta(i)).collect() };
+            // Rim points of every shape in every link's frame, along the step.
+            let seen = |t: f64| {
+                let c = at(t);
+                let mut f = Vec::new();
+                RobotGeometry::link_frames(&model, &c, &mut f);
+                let r = rims(&model, &geometry, &c);
+                (f, r)
+            };
+            let n = 100;
+            let mut prev = seen(0.0);
+            let mut travelled = vec![vec![0.0_f64; 5]; shapes.len()];
+            for k in 1..=n {
+                let now = seen(k as f64 / n as f64);
+                for (l, tr) in travelled.iter_mut().enumerate() {
+                    for (m, t) in tr.iter_mut().enumerate() {
+                        let (fa, fb) = (prev.0[m].inverse(), now.0[m].inverse());
+                        let step = prev.1[l]
+                            .iter()
+                            .zip(&now.1[l])
+                            .map(|(x, y)| norm(vec_sub(fa.act_point(*x), fb.act_point(*y))));
+                        *t += step.fold(0.0, f64::max);
+                    }
+                }
+                prev = now;
+            }
+            for (l, tr) in travelled.iter().enumerate() {
+                let link = shapes[l].link;
+                for (m, &moved) in tr.iter().enumerate().take(link + 1) {
+                    let (a, r) = MotionBound::relative(&chain, 4, l, link, m);
+                    if s * r >= 1.0 {
+                        continue;
+                    }
+                    let allowed = s * a / (1.0 - s * r);
+                    assert!(
+                        moved <= allowed * (1.0 + 1e-9) + 1e-12,
+                        "shape {l} from link {m}: {moved} > {allowed}"
+                    );
+                    if allowed > 1e-6 {
+                        tightest = tightest.max(moved / allowed);
+                    }
+                }
+            }
+        }
+        assert!(
+            tightest > 0.5,
+            "the relative rates are loose: at most {tightest} used"
+        );
+    }
 }
