@@ -162,3 +162,51 @@ def test_bad_stiffness_and_tubes_are_named():
         nutarm.Robot.from_urdf(load("ur5")[1], tip="tool0").with_tubes(0.05)
     with pytest.raises(nutarm.ShapeError, match="wrench"):
         arm.deflection(np.zeros(4), [1, 2, 3])
+
+
+def test_model_file_beams_round_trip(tmp_path):
+    """`[[beam]]` tables: ends at home in the base frame, length units for the section."""
+    arm = nutarm.nut_arm().with_joint_stiffness([2e4, 2e4, 5e6, 5e3]).with_tubes(0.06, 0.05)
+    path = tmp_path / "arm.toml"
+    path.write_text(arm.to_toml("tubes"))
+    assert path.read_text().count("[[beam]]") == 4
+    back = nutarm.Robot.load_toml(path)
+    q = np.array([0.3, 0.4, 0.6, -0.5])
+    w = np.array([1.0, 2.0, -3.0, 40.0, 10.0, -20.0])
+    np.testing.assert_allclose(back.deflection(q, w), arm.deflection(q, w), rtol=1e-12)
+    assert [b[0] for b in back.beams] == ["column", "sleeve", "slider", "forearm"]
+    # One tube in centimetres on a one-joint arm: 50 cm long, 6/5 cm, loaded at its tip.
+    cm = tmp_path / "cm.toml"
+    cm.write_text(
+        '[model]\nkind = "poe"\n[units]\nlength = "cm"\nangle = "deg"\nmass = "kg"\n'
+        "[home]\nxyz = [50, 0, 0]\n[[joint]]\nscrew = [0, 0, 1, 0, 0, 0]\nlimits = [-90, 90]\n"
+        '[[beam]]\nname = "arm"\nroot_link = 1\nroot = [0, 0, 0]\ntip_link = 1\n'
+        "tip = [50, 0, 0]\nouter_diameter = 6\ninner_diameter = 5\n"
+        "youngs_modulus = 210e9\nshear_modulus = 81e9\n"
+    )
+    tube = nutarm.Robot.load_toml(cm)
+    bent = tube.deflection(np.zeros(1), [0, 0, 0, 0, 0, -100])
+    second_moment = np.pi * (0.06**4 - 0.05**4) / 64
+    np.testing.assert_allclose(bent[5], 100 * 0.5**3 / (3 * 210e9 * second_moment), rtol=1e-12)
+    cm.write_text(cm.read_text().replace("root_link = 1", "root_link = 9"))
+    with pytest.raises(nutarm.ParseError, match="root_link"):
+        nutarm.Robot.load_toml(cm)
+
+
+def test_nut_arm_tubes_run_base_shoulder_mouth_elbow_tool():
+    """The four parts' ends at home in the base frame, and the slider's exposed length
+    following q2 (a telescopic boom: the slider leaves the sleeve's mouth)."""
+    arm = nutarm.nut_arm().with_tubes(0.06, 0.05)
+    for q2 in (0.0, 0.3):
+        q = np.array([0.0, 0.0, q2, 0.0])
+        frames = np.concatenate([np.eye(4)[None], arm.fk_frames(q)[:-1]])
+        ends = [
+            [(frames[k] @ np.r_[p, 1])[:3] for k, p in (root, tip)] for _, root, tip in arm.beams
+        ]
+        want = [
+            [[0, 0, 0], [0, 0, 0.5]],
+            [[0, 0, 0.5], [1.1, 0, 0.5]],
+            [[1.1, 0, 0.5], [1.1 + q2, 0, 0.5]],
+            [[1.1 + q2, 0, 0.5], [1.6 + q2, 0, 0.5]],
+        ]
+        np.testing.assert_allclose(ends, want, atol=1e-12)

@@ -29,11 +29,13 @@ pub fn nut_arm_beams(model: &Model, sections: &[TubeSection; 4]) -> Result<Vec<B
     };
     let (base, shoulder) = ([0.0, 0.0, 0.0], [0.0, 0.0, l0]);
     let (mouth, tool) = ([l1, 0.0, l0], [l1 + l3, 0.0, l0]);
+    let sleeve = (at(2, shoulder), at(2, mouth));
     let ends = [
         (at(1, base), at(1, shoulder)),
-        (at(2, shoulder), at(2, mouth)),
-        // At home q2 = 0: the slider's end is at the mouth, and leaves it as q2 grows.
-        (at(2, mouth), at(3, mouth)),
+        sleeve,
+        // From the sleeve's mouth (its tip) to the slider's end, which is at the mouth at
+        // home (q2 = 0) and leaves it as q2 grows.
+        (sleeve.1, at(3, mouth)),
         (at(4, mouth), at(4, tool)),
     ];
     let beams = PARTS
@@ -48,4 +50,42 @@ pub fn nut_arm_beams(model: &Model, sections: &[TubeSection; 4]) -> Result<Vec<B
         })
         .collect();
     Ok(beams)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::build::{nut_arm, NutArmParams};
+
+    /// At home the parts run base → shoulder → mouth (sleeve and slider meet there, the
+    /// slider drawn in) → tool, in the base frame.
+    #[test]
+    fn parts_at_home() {
+        let arm = nut_arm(&NutArmParams::default()).unwrap();
+        let section = TubeSection {
+            outer_diameter: 0.05,
+            inner_diameter: 0.0,
+            youngs_modulus: 1.0,
+            shear_modulus: 1.0,
+        };
+        let beams = nut_arm_beams(&arm, &[section; 4]).unwrap();
+        let mut frames = [Se3::IDENTITY; 5];
+        fk_frames(&arm, &[0.0; 4], &mut frames).unwrap();
+        let home = |e: &BeamEnd| frames[e.link - 1].act_point(e.point);
+        let ends: Vec<[Vec3; 2]> = beams
+            .iter()
+            .map(|b| [home(&b.root), home(&b.tip)])
+            .collect();
+        let want = [
+            [[0.0, 0.0, 0.0], [0.0, 0.0, 0.5]],
+            [[0.0, 0.0, 0.5], [1.1, 0.0, 0.5]],
+            [[1.1, 0.0, 0.5], [1.1, 0.0, 0.5]],
+            [[1.1, 0.0, 0.5], [1.6, 0.0, 0.5]],
+        ];
+        for (got, want) in ends.iter().zip(want) {
+            for (g, w) in got.iter().zip(want) {
+                assert!((0..3).all(|k| (g[k] - w[k]).abs() < 1e-12), "{ends:?}");
+            }
+        }
+    }
 }

@@ -24,7 +24,7 @@ pub(super) const RADII_KEYS: [&str; 6] = [
 ];
 
 /// The pose of each link's frame at q = 0, links 0 (the base) ..= dof.
-fn links_at_home(model: &Model) -> Result<Vec<Se3>> {
+pub(super) fn links_at_home(model: &Model) -> Result<Vec<Se3>> {
     let mut frames = vec![Se3::IDENTITY; model.dof() + 1];
     crate::algo::fk_frames(model, &vec![0.0; model.dof()], &mut frames)?;
     // fk_frames gives links 1..=dof and the tool; the base comes first.

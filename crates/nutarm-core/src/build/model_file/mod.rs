@@ -37,6 +37,15 @@
 //!                             # centre of mass, mass units × length units²
 //! rpy = [0, 0, 0]             # optional: the inertia's axes in the base frame at home
 //!
+//! [[beam]]                    # optional: a link's tube, for deflection (see `beams`)
+//! root_link = 4               # its ends: links and points in the base frame at home
+//! root = [110, 0, 50]
+//! tip_link = 4
+//! tip = [160, 0, 50]
+//! outer_diameter = 6          # length units; inner_diameter optional (default 0)
+//! youngs_modulus = 210e9      # Pa
+//! shear_modulus = 81e9        # Pa
+//!
 //! [radii]                     # optional, the nut arm's family only: its collision parts
 //! column = 8                  # in length units; any of column, sleeve, slider,
 //!                             # forearm, socket, socket_length (the rest default)
@@ -51,6 +60,7 @@
 //! is a `Parse` error naming the line and the key, and an unknown key is an error that
 //! suggests the nearest known one.
 
+mod beams;
 mod bodies;
 mod chain;
 mod reader;

@@ -3,13 +3,15 @@
 
 use toml::de::{DeTable, DeValue};
 
-use super::{bodies, chain, ModelFile};
+use super::{beams, bodies, chain, ModelFile};
 use crate::error::{Error, ModelError, Result};
 use crate::toml_text::{Entry, TomlText};
 
-const TOP_POE: &[&str] = &["model", "units", "home", "joint", "mass", "radii"];
-const TOP_ALL: &[&str] = &["model", "units", "home", "tool", "joint", "mass", "radii"];
-const TOP_DH: &[&str] = &["model", "units", "tool", "joint", "mass", "radii"];
+const TOP_POE: &[&str] = &["model", "units", "home", "joint", "mass", "radii", "beam"];
+const TOP_ALL: &[&str] = &[
+    "model", "units", "home", "tool", "joint", "mass", "radii", "beam",
+];
+const TOP_DH: &[&str] = &["model", "units", "tool", "joint", "mass", "radii", "beam"];
 const MODEL_POE: &[&str] = &["name", "kind", "tool_axis"];
 const MODEL_DH: &[&str] = &["name", "kind", "convention", "tool_axis"];
 const UNIT_KEYS: &[&str] = &["length", "angle", "mass"];
@@ -66,6 +68,7 @@ pub(super) fn read(text: &str) -> Result<ModelFile> {
     let mut model = bodies::with_bodies(&r, root, chain.model, &units)?;
     model = bodies::with_motion_limits(&joints, &chain.moving, model, &units, &r).map_err(fail)?;
     model = bodies::with_drives(&joints, &chain.moving, model, &units, &r).map_err(fail)?;
+    model = beams::with_beams(&r, root, model, &units)?;
     if let Some(axis) = header.triple("tool_axis")? {
         model = model.with_tool_axis(axis).map_err(fail)?;
     }

@@ -73,7 +73,9 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
     line(format!("rpy = {}", list(&rpy_of(&home.rot))));
     let screws = screws(model, ScrewFrame::Space)?;
     let joints = model.joints().iter().zip(&screws);
-    for (((j, s), limits), armature) in joints.zip(model.motion_limits()).zip(model.armature()) {
+    let drives = model.armature().iter().zip(model.joint_stiffness());
+    for (((j, s), limits), (&armature, &stiffness)) in joints.zip(model.motion_limits()).zip(drives)
+    {
         line(String::new());
         line("[[joint]]".into());
         line(format!("name = {}", string(&j.name)));
@@ -82,18 +84,19 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
         if j.limits.iter().any(|l| l.is_finite()) {
             line(format!("limits = {}", list(&j.limits)));
         }
+        // Infinite values are the defaults (unlimited, rigid) and are left out, as is
+        // a zero armature.
+        let armature = if armature > 0.0 {
+            armature
+        } else {
+            f64::INFINITY
+        };
         for (key, value) in [
             ("effort", limits.effort),
             ("velocity", limits.velocity),
             ("acceleration", limits.acceleration),
-            (
-                "armature",
-                if *armature > 0.0 {
-                    *armature
-                } else {
-                    f64::INFINITY
-                },
-            ),
+            ("armature", armature),
+            ("stiffness", stiffness),
         ] {
             if value.is_finite() {
                 line(format!("{key} = {}", num(value)));
@@ -111,6 +114,20 @@ pub fn to_toml(model: &Model, radii: Option<&NutArmRadii>, name: &str) -> Result
             let upper = [i[0][0], i[0][1], i[0][2], i[1][1], i[1][2], i[2][2]];
             line(format!("inertia = {}", list(&upper)));
         }
+    }
+    for (b, root, tip) in super::beams::beams_at_home(model)? {
+        line(String::new());
+        line("[[beam]]".into());
+        line(format!("name = {}", string(&b.name)));
+        line(format!("root_link = {}", b.root.link));
+        line(format!("root = {}", list(&root)));
+        line(format!("tip_link = {}", b.tip.link));
+        line(format!("tip = {}", list(&tip)));
+        let s = &b.section;
+        line(format!("outer_diameter = {}", num(s.outer_diameter)));
+        line(format!("inner_diameter = {}", num(s.inner_diameter)));
+        line(format!("youngs_modulus = {}", num(s.youngs_modulus)));
+        line(format!("shear_modulus = {}", num(s.shear_modulus)));
     }
     if let Some(r) = radii {
         line(String::new());
