@@ -323,7 +323,7 @@ mod tests {
             random_configuration(&model, &mut rng, &mut q);
             random_configuration(&model, &mut rng, &mut b);
             let delta = |i: usize| b[i] - q[i];
-            RobotGeometry::link_frames(&model, &q, &mut frames);
+            crate::algo::fk::link_frames(&model, &q, &mut frames);
             bound.rates(&model, &geometry, &frames, delta, &mut rates, &mut chain);
             let s = 0.05;
             let at = |t: f64| -> Vec<f64> { (0..4).map(|i| q[i] + t * s * delta(i)).collect() };
@@ -331,7 +331,7 @@ mod tests {
             let seen = |t: f64| {
                 let c = at(t);
                 let mut f = Vec::new();
-                RobotGeometry::link_frames(&model, &c, &mut f);
+                crate::algo::fk::link_frames(&model, &c, &mut f);
                 let r = rims(&model, &geometry, &c);
                 (f, r)
             };
