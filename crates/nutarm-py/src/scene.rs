@@ -1,5 +1,6 @@
 //! `nutarm.Scene`: obstacles and nuts in the robot's base frame. The core holds the
-//! scene (immutable, with its broad phase); each `add_*` builds the next one. Files
+//! scene; each `add_*` adds one part in place (amortised O(1): the core builds its
+//! broad phase on the next query; a scene shared elsewhere is copied first). Files
 //! (the scene and its meshes) are read here, parsed in the core.
 
 use std::path::PathBuf;
@@ -89,8 +90,9 @@ impl Scene {
             shape,
             pose,
         };
-        self.scene = Arc::new(self.scene.with_obstacle(obstacle).or_py()?);
-        Ok(())
+        Arc::make_mut(&mut self.scene)
+            .add_obstacle(obstacle)
+            .or_py()
     }
 }
 
@@ -207,8 +209,7 @@ impl Scene {
             seat,
             ..core::Nut::new(name, position, axis)
         };
-        self.scene = Arc::new(self.scene.with_nut(nut).or_py()?);
-        Ok(())
+        Arc::make_mut(&mut self.scene).add_nut(nut).or_py()
     }
 
     /// Every obstacle as a dict: name, type, its parameters, pose (4×4).

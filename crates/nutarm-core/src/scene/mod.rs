@@ -1,9 +1,14 @@
 //! A scene: named obstacles at poses in the robot's base frame, and the nuts to
-//! tighten. Immutable once built; the broad phase (an AABB tree over the bounded
-//! obstacles) is built with it, so that far obstacles cost little per query.
+//! tighten. Parts are added one at a time (each checked and placed once, amortised
+//! O(1)); the broad phase (an AABB tree over the bounded obstacles) is built on the
+//! first query after a change, so a scene of n parts costs one O(n log n) build
+//! rather than one per part.
 
 mod nut;
 pub mod reader;
+
+use std::collections::HashSet;
+use std::sync::OnceLock;
 
 pub use crate::geometry::mesh::MeshSource;
 pub use nut::Nut;
@@ -22,27 +27,18 @@ pub struct Obstacle {
     pub pose: Se3,
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Scene {
     obstacles: Vec<Obstacle>,
     nuts: Vec<Nut>,
+    obstacle_names: HashSet<String>,
+    nut_names: HashSet<String>,
     /// The obstacles compiled for queries, placed once (obstacles do not move).
     fixed: Vec<Anchored>,
     /// Indices of the unbounded obstacles (half-spaces), tested every time.
     unbounded: Vec<usize>,
-    broadphase: Broadphase,
-}
-
-impl Default for Scene {
-    fn default() -> Self {
-        Scene {
-            obstacles: Vec::new(),
-            nuts: Vec::new(),
-            fixed: Vec::new(),
-            unbounded: Vec::new(),
-            broadphase: Broadphase::new(&[]),
-        }
-    }
+    /// Built from `fixed` on the first query after a change.
+    broadphase: OnceLock<Broadphase>,
 }
 
 fn duplicate(kind: &'static str, name: &str) -> Error {
@@ -53,58 +49,50 @@ fn duplicate(kind: &'static str, name: &str) -> Error {
 }
 
 impl Scene {
-    /// Checks every obstacle (sizes, unique names) and nut, and builds the broad phase.
+    /// Checks every obstacle (sizes, unique names) and nut.
     pub fn new(obstacles: Vec<Obstacle>, nuts: Vec<Nut>) -> Result<Scene> {
-        let mut checked = Vec::with_capacity(obstacles.len());
-        let mut fixed = Vec::with_capacity(obstacles.len());
-        for (i, o) in obstacles.into_iter().enumerate() {
-            if checked.iter().any(|c: &Obstacle| c.name == o.name) {
-                return Err(duplicate("obstacle", &o.name));
-            }
-            let who = format!("obstacle {i} ('{}')", o.name);
-            crate::model::check_pose(&format!("{who} pose"), &o.pose)?;
-            let shape = o.shape.checked(&who)?;
-            let collider = Collider::new(&shape).map_err(|p| p.of(&who))?;
-            fixed.push(Anchored::new(collider, &o.pose));
-            checked.push(Obstacle { shape, ..o });
+        let mut scene = Scene::default();
+        for o in obstacles {
+            scene.add_obstacle(o)?;
         }
-        let mut kept = Vec::with_capacity(nuts.len());
         for n in nuts {
-            if kept.iter().any(|k: &Nut| k.name == n.name) {
-                return Err(duplicate("nut", &n.name));
-            }
-            kept.push(n.checked()?);
+            scene.add_nut(n)?;
         }
-        let mut unbounded = Vec::new();
-        let mut leaves = Vec::new();
-        for (i, f) in fixed.iter().enumerate() {
-            if f.is_half_space() {
-                unbounded.push(i);
-            } else {
-                leaves.push((i, f.placed().bounds()));
-            }
-        }
-        Ok(Scene {
-            obstacles: checked,
-            nuts: kept,
-            fixed,
-            unbounded,
-            broadphase: Broadphase::new(&leaves),
-        })
+        Ok(scene)
     }
 
-    /// This scene and one more obstacle.
-    pub fn with_obstacle(&self, obstacle: Obstacle) -> Result<Scene> {
-        let mut obstacles = self.obstacles.clone();
-        obstacles.push(obstacle);
-        Scene::new(obstacles, self.nuts.clone())
+    /// Adds one obstacle after checking it (size, pose, a name not yet used); on an
+    /// error the scene is unchanged.
+    pub fn add_obstacle(&mut self, o: Obstacle) -> Result<()> {
+        if self.obstacle_names.contains(&o.name) {
+            return Err(duplicate("obstacle", &o.name));
+        }
+        let i = self.obstacles.len();
+        let who = format!("obstacle {i} ('{}')", o.name);
+        crate::model::check_pose(&format!("{who} pose"), &o.pose)?;
+        let shape = o.shape.checked(&who)?;
+        let collider = Collider::new(&shape).map_err(|p| p.of(&who))?;
+        let anchored = Anchored::new(collider, &o.pose);
+        if anchored.is_half_space() {
+            self.unbounded.push(i);
+        }
+        self.fixed.push(anchored);
+        self.obstacle_names.insert(o.name.clone());
+        self.obstacles.push(Obstacle { shape, ..o });
+        self.broadphase = OnceLock::new();
+        Ok(())
     }
 
-    /// This scene and one more nut.
-    pub fn with_nut(&self, nut: Nut) -> Result<Scene> {
-        let mut nuts = self.nuts.clone();
-        nuts.push(nut);
-        Scene::new(self.obstacles.clone(), nuts)
+    /// Adds one nut after checking it (finite numbers, a unit axis, a name not yet
+    /// used); on an error the scene is unchanged.
+    pub fn add_nut(&mut self, n: Nut) -> Result<()> {
+        if self.nut_names.contains(&n.name) {
+            return Err(duplicate("nut", &n.name));
+        }
+        let n = n.checked()?;
+        self.nut_names.insert(n.name.clone());
+        self.nuts.push(n);
+        Ok(())
     }
 
     pub fn obstacles(&self) -> &[Obstacle] {
@@ -147,6 +135,68 @@ impl Scene {
     }
 
     pub(crate) fn broadphase(&self) -> &Broadphase {
-        &self.broadphase
+        self.broadphase.get_or_init(|| {
+            let leaves: Vec<_> = (self.fixed.iter().enumerate())
+                .filter(|(_, f)| !f.is_half_space())
+                .map(|(i, f)| (i, f.placed().bounds()))
+                .collect();
+            Broadphase::new(&leaves)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cube(i: usize) -> Obstacle {
+        Obstacle {
+            name: format!("b{i}"),
+            shape: Shape::Box { size: [0.1; 3] },
+            pose: Se3::from_translation([0.2 * i as f64, 0.0, 0.0]),
+        }
+    }
+
+    /// Adding parts never builds the tree; the first query builds it once over all
+    /// of them, and the next addition drops it.
+    #[test]
+    fn the_broad_phase_is_built_on_the_first_query_not_per_part() {
+        let mut scene = Scene::default();
+        for i in 0..500 {
+            scene.add_obstacle(cube(i)).unwrap();
+            scene
+                .add_nut(Nut::new(&format!("n{i}"), [0.0; 3], [0.0, 0.0, 1.0]))
+                .unwrap();
+            assert!(scene.broadphase.get().is_none(), "built at part {i}");
+        }
+        let first: *const Broadphase = scene.broadphase();
+        assert!(std::ptr::eq(first, scene.broadphase()), "built twice");
+        let mut hits = Vec::new();
+        let probe = scene.placed(7).bounds();
+        scene.broadphase().overlapping(&probe, |k| {
+            hits.push(k);
+            true
+        });
+        assert_eq!(hits, [7]);
+        scene.add_obstacle(cube(500)).unwrap();
+        assert!(scene.broadphase.get().is_none());
+    }
+
+    #[test]
+    fn a_refused_part_leaves_the_scene_unchanged() {
+        let mut scene = Scene::new(vec![cube(0)], vec![]).unwrap();
+        let _ = scene.broadphase();
+        assert!(scene.add_obstacle(cube(0)).is_err());
+        let bad = Obstacle {
+            shape: Shape::Box {
+                size: [f64::NAN, 1.0, 1.0],
+            },
+            ..cube(1)
+        };
+        assert!(scene.add_obstacle(bad).is_err());
+        assert_eq!(scene.obstacles().len(), 1);
+        assert!(scene.broadphase.get().is_some());
+        scene.add_obstacle(cube(1)).unwrap();
+        assert_eq!(scene.obstacles()[1].name, "b1");
     }
 }
