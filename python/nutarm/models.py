@@ -52,11 +52,18 @@ MAX_FILE_BYTES = 10 * 1024 * 1024
 """The largest model file read (the bound of the core's readers)."""
 
 
-def load(path: str | os.PathLike[str], base: str | None = None, tip: str | None = None) -> Robot:
+def load(
+    path: str | os.PathLike[str],
+    base: str | None = None,
+    tip: str | None = None,
+    package_dirs: dict[str, str | os.PathLike[str]] | None = None,
+    srdf: str | os.PathLike[str] | None = None,
+) -> Robot:
     """The robot described by the file at ``path``: ``.urdf`` or ``.toml``.
 
-    ``base`` and ``tip`` choose the chain of a URDF tree (see ``Robot.from_urdf``).
-    Another suffix (``.xml``, none) is read by its content: XML is URDF, else TOML.
+    ``base`` and ``tip`` choose the chain of a URDF tree, ``package_dirs`` and ``srdf``
+    its collision meshes and pairs (see ``Robot.from_urdf``). Another suffix (``.xml``,
+    none) is read by its content: XML is URDF, else TOML.
     """
     if not os.fspath(path):
         raise ModelError("the model path is empty: give a .urdf or .toml file")
@@ -64,8 +71,14 @@ def load(path: str | os.PathLike[str], base: str | None = None, tip: str | None 
     if suffix not in (".urdf", ".toml"):
         suffix = _sniff(path) or suffix
     if suffix == ".urdf":
-        return Robot.from_urdf(os.fspath(path), base=base, tip=tip)
+        return Robot.from_urdf(
+            os.fspath(path), base=base, tip=tip, package_dirs=package_dirs, srdf=srdf
+        )
     if suffix == ".toml":
+        if package_dirs or srdf is not None:
+            raise ModelError(
+                f"{path}: package_dirs and srdf find a URDF's collision meshes, not a TOML model's"
+            )
         if base is not None or tip is not None:
             raise ModelError(
                 f"{path}: base and tip choose a chain of a URDF tree, not of a TOML model"

@@ -59,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     if args.model is None:
         raise UsageError("give a MODEL file (or --scene FILE)")
     rng = np.random.default_rng(args.seed)
-    a = load_model(args.model, args.base, args.tip)
+    a = load_model(args.model, args.base, args.tip, args.package_dirs, args.srdf)
     if args.model2 is None:
         report = examine(a, random_q(a, args.samples, rng))
         report["model"] = args.model
@@ -74,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
         else:
             print_examination(args.model, a, report)
         return 0
-    b = load_model(args.model2, args.base, args.tip)
+    b = load_model(args.model2, args.base, args.tip, args.package_dirs, args.srdf)
     result = compare(a, b, args.samples, rng)
     result["models"] = [args.model, args.model2]
     result["units"] = {"q": "rad, m", "distance": "m", "angle": "deg"}

@@ -38,7 +38,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
+    robot = load_robot(args, geometry=True)
     scene = nutarm.Scene.load(args.scene)
     q = q_in_si(robot, args.q, args.rad)
     options = {"self_collision": not args.no_self, "check_base": args.check_base}

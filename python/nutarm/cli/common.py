@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
 import sys
 from collections.abc import Sequence
@@ -68,6 +69,25 @@ def add_chain_options(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--tip", metavar="LINK", help="URDF: the chain's tool link (default: the only leaf)"
     )
+    p.add_argument(
+        "--package-dir",
+        dest="package_dirs",
+        action="append",
+        type=package_dir,
+        metavar="NAME=DIR",
+        help="URDF: the folder of package NAME, for package://NAME/... meshes (repeatable)",
+    )
+    p.add_argument(
+        "--srdf", metavar="FILE", help="URDF: an SRDF file whose <disable_collisions> pairs apply"
+    )
+
+
+def package_dir(text: str) -> tuple[str, str]:
+    """An argparse type: NAME=DIR."""
+    name, eq, folder = text.partition("=")
+    if not eq or not name or not folder:
+        raise argparse.ArgumentTypeError(f"'{text}': give NAME=DIR, e.g. panda_description=./panda")
+    return name, folder
 
 
 def add_q_options(p: argparse.ArgumentParser) -> None:
@@ -94,36 +114,82 @@ def add_output_options(p: argparse.ArgumentParser) -> None:
     )
 
 
-def load_model(path: str, base: str | None, tip: str | None) -> Robot:
-    """A model file, with errors that speak of the command line's flags."""
+FLAG_WORDS = (
+    (re.compile(r"with tip="), "with --tip LINK"),
+    (
+        re.compile(
+            r"is not in package_dirs \(give from_urdf\(\.\.\., package_dirs=\{'([^']*)'.*\)\)"
+        ),
+        r"was not given: add --package-dir \1=DIR (the folder holding the package)",
+    ),
+)
+"""The reader's Python words, and the command line's flags that set them."""
+
+
+def load_model(
+    path: str,
+    base: str | None,
+    tip: str | None,
+    package_dirs: Sequence[tuple[str, str]] | None = None,
+    srdf: str | None = None,
+    geometry: bool = False,
+) -> Robot:
+    """A model file, with errors that speak of the command line's flags. With
+    ``geometry`` (a command that checks collisions), a URDF whose ``<collision>``
+    elements cannot be read is an error saying why, not a robot without geometry."""
     from nutarm.models import load
 
     if not path.strip():
         raise UsageError("--model needs a file name, not an empty string")
+    dirs = dict(package_dirs or [])
     try:
-        return load(path, base=base, tip=tip)
+        robot = load(path, base=base, tip=tip, package_dirs=dirs or None, srdf=srdf)
+        if geometry and not dirs and srdf is None and not robot.collision_shapes:
+            _why_no_geometry(path, base, tip)
+        return robot
     except nutarm.ParseError as e:
         # The reader names the Python keywords; here the user typed flags.
-        message = str(e).replace("with tip=", "with --tip LINK")
+        message = str(e)
+        for word, flag in FLAG_WORDS:
+            message = word.sub(flag, message)
         if message == str(e):
             raise
         raise nutarm.ParseError(message) from None
 
 
-def load_robot(args: argparse.Namespace) -> Robot:
-    """The arm named by ``--model`` (and ``--base``, ``--tip``), else the built-in nut arm."""
+def _why_no_geometry(path: str, base: str | None, tip: str | None) -> None:
+    """Raises the reader's error for a URDF with <collision> elements that loaded
+    without geometry (the lenient read keeps such a robot for kinematics)."""
+    from nutarm.models import load
+
+    with open(path, "rb") as f:
+        if b"<collision" not in f.read():
+            return
+    # A package name no URDF uses makes the read strict without resolving anything:
+    # the error is the first mesh that cannot be found, and why.
+    load(path, base=base, tip=tip, package_dirs={"": os.path.dirname(path) or "."})
+
+
+def load_robot(args: argparse.Namespace, geometry: bool = False) -> Robot:
+    """The arm named by ``--model`` (and ``--base``, ``--tip``, ``--package-dir``,
+    ``--srdf``), else the built-in nut arm. ``geometry``: the command checks collisions."""
+    urdf_only = (args.base, args.tip, args.package_dirs, args.srdf)
     if args.model is not None:
-        return load_model(args.model, args.base, args.tip)
-    if args.base is not None or args.tip is not None:
-        raise UsageError("--base and --tip choose a chain of a URDF --model")
+        return load_model(args.model, *urdf_only, geometry=geometry)
+    if any(v is not None for v in urdf_only):
+        raise UsageError(
+            "--base, --tip, --package-dir and --srdf choose a chain and its meshes of a URDF "
+            "--model"
+        )
     return nutarm.nut_arm()
 
 
-def q_in_si(robot: Robot, values: Sequence[float], rad: bool) -> np.ndarray:
-    """Joint values from the command line in rad and m (degrees → rad for rotations)."""
+def q_in_si(robot: Robot, values: Sequence[float], rad: bool, what: str = "q") -> np.ndarray:
+    """Joint values from the command line in rad and m (degrees → rad for rotations);
+    `what` names them in errors as the user gave them (``--to``)."""
     q = np.array(values, dtype=float)
     if len(q) != robot.dof:
-        raise UsageError(f"q has {len(q)} values, the arm has {robot.dof} joints")
+        raise UsageError(f"{what} has {len(q)} values, the arm has {robot.dof} joints")
     if not rad:
         for i, kind in enumerate(robot.joint_types):
             if kind != "prismatic":

@@ -9,12 +9,12 @@ from collections import Counter
 import numpy as np
 
 import nutarm
-from nutarm.cli.common import fmt, print_json
+from nutarm.cli.common import fmt, load_robot, print_json
 
 
 def run(args: argparse.Namespace) -> int:
     scene = nutarm.Scene.load(args.scene)
-    robot = nutarm.nut_arm() if args.model is None else nutarm.models.load(args.model)
+    robot = load_robot(args, geometry=True)
     kinds = Counter(o["type"] for o in scene.obstacles)
     home = np.zeros(robot.dof)
     report: dict[str, object] = {
