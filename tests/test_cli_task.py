@@ -27,14 +27,20 @@ def test_the_walkthrough_scene_names_each_failure(capsys):
 
 def test_json_and_one_nut(capsys):
     assert main(["task", str(SCENES / "tasks/plinth.toml"), "--nut", "tilted", "--json"]) == 0
-    [row] = json.loads(capsys.readouterr().out)
+    out = json.loads(capsys.readouterr().out)
+    [row] = out["nuts"]
     assert row["nut"] == "tilted" and row["feasible"] and row["posture"] == "front"
+    # Every number's unit (issue 29, item 6): the nut arm's slider is the prismatic one.
+    units = out["units"]
+    assert units["q"] == ["rad", "rad", "m", "rad"]
+    assert units["efforts"] == ["N·m", "N·m", "N", "N·m"]
+    assert set(units) >= {k for k in row if k.endswith(("_m", "_rad"))} | {"efforts", "margins"}
     assert row["efforts"][0] == pytest.approx(-4 * 0.984808, abs=1e-6)
 
 
 def test_a_partly_reachable_flange(capsys):
     assert main(["task", str(SCENES / "tasks/flange_wobble.toml"), "--json"]) == 1
-    rows = {r["nut"]: r for r in json.loads(capsys.readouterr().out)}
+    rows = {r["nut"]: r for r in json.loads(capsys.readouterr().out)["nuts"]}
     feasible = sorted(n for n, r in rows.items() if r["feasible"])
     assert feasible == ["bolt1", "bolt2", "bolt3", "bolt5", "bolt6", "bolt7"]
     assert rows["bolt0"]["failures"][0] == "axis"

@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import nutarm
-from nutarm.design import pareto, sampling, spec, sweep
+from nutarm.design import pareto, report, sampling, spec, sweep
 from nutarm.design.spec import SweepError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -65,7 +65,14 @@ def test_the_shipped_sweep_reads():
         ("count = 8", "count = 0", "sampling.count", 12, "≥ 1"),
         ('kind = "nut_arm"', 'kind = "ur5"', "family.kind", 2, "nut_arm"),
         ("[fixed]", "[fixd]", "fixd", 8, "unknown section"),
-        ("masses = [0.05, 0.10, 0.05]", "masses = [0.05, 0.10]", "fixed", 8, "nut_arm"),
+        # The key nut_arm refuses is named, and the values it wants (item 5 of issue 29).
+        (
+            "masses = [0.05, 0.10, 0.05]",
+            "masses = [0.05, 0.10]",
+            "fixed.masses",
+            9,
+            "[0.05, 0.1]: ",
+        ),
         ("masses = [0.05, 0.10, 0.05]", "L0 = 0.4", "fixed.L0", 9, "also a variable"),
         ("flange.toml", "nowhere.toml", "tasks.scenes", 15, "no such file"),
         ("count = 8\n", "", "sampling.count", None, "missing"),
@@ -186,15 +193,31 @@ def test_pareto_csv_by_brute_force(tmp_path):
     lines = (tmp_path / "out" / "pareto.csv").read_text().splitlines()[1:]
     assert {int(line.split(",")[0]) for line in lines} == brute_front(values)
     designs = (tmp_path / "out" / "designs.csv").read_text().splitlines()
-    assert designs[0].split(",")[-6:] == [
-        "coverage",
-        "effort_base_yaw",
-        "effort_shoulder_pitch",
-        "effort_boom_extension",
-        "effort_elbow_pitch",
-        "length",
+    # Each header names its unit (issue 29, item 6).
+    assert designs[0].split(",") == [
+        "design",
+        *(f"{n} [m]" for n in ("L0", "L1", "L3", "travel")),
+        "coverage [1]",
+        "effort_base_yaw [N·m]",
+        "effort_shoulder_pitch [N·m]",
+        "effort_boom_extension [N]",
+        "effort_elbow_pitch [N·m]",
+        "length [m]",
     ]
     assert len(designs) == 9
+    summary = (tmp_path / "out" / "summary.html").read_text()
+    assert "<th>effort_boom_extension [N]</th>" in summary
+
+
+def test_the_summary_names_every_objective_it_ranks_on(tmp_path):
+    """Coverage, every joint's effort (the base yaw's too, which the seed's arm does not
+    need on a vertical bolt plane) and length (issue 29, item 9)."""
+    result = sweep(write(tmp_path), out=tmp_path / "out")
+    text = report.comparison(result)
+    for joint in ("base yaw", "shoulder pitch", "boom extension", "elbow pitch"):
+        assert f"{joint} effort" in text, text
+    assert "shorter" in text or "longer" in text
+    assert "% of these nuts" in text
 
 
 def test_cli_writes_the_table_plot_and_summary(tmp_path, capsys):

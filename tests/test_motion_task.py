@@ -256,6 +256,10 @@ def test_cli_plan_nut_writes_csv_json_html_and_gif(tmp_path, capsys):
     assert doc["nut"] == "bolt2" and len(doc["holding_efforts"]) == 4
     rows = np.loadtxt(tmp_path / "trajectory.csv", delimiter=",", skiprows=1)
     assert rows.shape[1] == 17
+    # Every CSV column names its unit (issue 29, item 6).
+    header = (tmp_path / "trajectory.csv").read_text().splitlines()[0].split(",")
+    assert header[0] == "t [s]" and all(h.endswith("]") for h in header)
+    assert header[3] == "q_boom_extension [m]" and header[-1] == "effort_elbow_pitch [N*m]"
     # --jerk: the same path, timed jerk-limited, never faster than time-optimal.
     assert main(["plan", scene, "--nut", "bolt2", *limits, "--jerk", "20", "--json"]) == 0
     jerked = json.loads(capsys.readouterr().out)
@@ -265,7 +269,10 @@ def test_cli_plan_nut_writes_csv_json_html_and_gif(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out)["feasible"] is False
     cat = str(ROOT / "catalogues/example_drives.toml")
     main(["size", scene, "--nut", "bolt2", *limits, "--catalogue", cat, "--json"])
-    joints = json.loads(capsys.readouterr().out)["joints"]
+    sized = json.loads(capsys.readouterr().out)
+    joints = sized["joints"]
+    assert sized["units"]["peak_effort"] == ["N·m", "N·m", "N", "N·m"]
+    assert set(sized["units"]) >= set(joints[0]) - {"joint", "drive"}
     robot = arm()
     plan = robot.plan_task(nutarm.Scene.load(scene), "bolt2", start=np.zeros(4))
     np.testing.assert_allclose([j["holding_effort"] for j in joints], np.abs(plan.holding()))

@@ -252,8 +252,31 @@ fn start_or_goal_in_collision_or_outside_the_limits_fail_with_their_reason() {
         Err(Error::Plan(f)) => f,
         other => panic!("expected a failure, got {other:?}"),
     };
-    assert_eq!(failure(&buried, &free), PlanFailure::StartInCollision);
-    assert_eq!(failure(&free, &buried), PlanFailure::GoalInCollision);
+    // The parts and depth are named, as the task check names them (issue 29, item 7):
+    // the boom pitched 80° down puts the tool into the floor.
+    for (f, which) in [
+        (failure(&buried, &free), "start"),
+        (failure(&free, &buried), "goal"),
+    ] {
+        let text = f.to_string();
+        assert!(
+            text.starts_with(&format!("the {which} is in collision: ")),
+            "{text}"
+        );
+        assert!(text.contains("hits 'floor'"), "{text}");
+        let hit = match f {
+            PlanFailure::StartInCollision(h) | PlanFailure::GoalInCollision(h) => h,
+            other => panic!("{other:?}"),
+        };
+        let nutarm_core::task::Failure::Collision { depth, .. } = hit else {
+            panic!("{hit:?}")
+        };
+        // The tool, 2.6 m out on a boom pitched 80° down from 0.5 m up, is 2 m below
+        // the floor: a deep contact, not a graze.
+        assert!(depth > 0.01, "{depth}");
+    }
+    assert_eq!(failure(&buried, &free).code(), "start_collision");
+    assert_eq!(failure(&free, &buried).code(), "goal_collision");
     match failure(&free, &[0.0, 0.0, 1.5, 0.0]) {
         PlanFailure::OutsideLimits {
             which: "goal",

@@ -50,16 +50,67 @@ def add_motion_options(p: argparse.ArgumentParser) -> None:
 def robot_with_limits(args: argparse.Namespace) -> nutarm.Robot:
     given = {k: getattr(args, k) for k in ("efforts", "velocities", "accelerations")}
     if all(v is None for v in given.values()):
-        return load_robot(args)
+        return load_robot(args, geometry=True)
     if args.model is not None:
         raise UsageError("--efforts/--velocities/--accelerations set the built-in arm's limits")
     return nutarm.nut_arm(**{k: v for k, v in given.items() if v is not None})
 
 
+def check_motion_limits(args: argparse.Namespace, robot: nutarm.Robot) -> None:
+    """Timing needs finite velocity and acceleration limits: say so before planning,
+    in the command line's words."""
+    for name, flag, lim in (
+        ("velocity", "--velocities", robot.velocity_limits),
+        ("acceleration", "--accelerations", robot.acceleration_limits),
+    ):
+        bad = np.flatnonzero(~np.isfinite(lim))
+        if bad.size == 0:
+            continue
+        k = int(bad[0])
+        how = (
+            f"give {name} limits for every joint in the model file"
+            if args.model is not None
+            else f"give {flag} with {robot.dof} values"
+        )
+        raise UsageError(
+            f"joint {k} '{robot.joint_names[k]}' has no {name} limit, and timing the motion "
+            f"needs one: {how}"
+        )
+
+
+def check_motion_args(args: argparse.Namespace, robot: nutarm.Robot, scene) -> tuple:
+    """Every argument checked before the first computation: the start and goal (their
+    flags named), the nut, the rate, dwell and jerk, and the limits timing needs.
+    Returns (start, goal) in rad and m."""
+    start = (
+        np.zeros(robot.dof)
+        if args.start is None
+        else q_in_si(robot, args.start, args.rad, "--from")
+    )
+    goal = None if args.to is None else q_in_si(robot, args.to, args.rad, "--to")
+    if args.nut:
+        scene.nut(args.nut)
+    if not np.isfinite(args.rate) or args.rate <= 0:
+        raise UsageError(f"--rate {args.rate:g}: give a positive sampling rate in Hz")
+    if not np.isfinite(args.dwell) or args.dwell < 0:
+        raise UsageError(f"--dwell {args.dwell:g}: give a duration in seconds, ≥ 0")
+    if args.jerk is not None:
+        if len(args.jerk) not in (1, robot.dof):
+            raise UsageError(
+                f"--jerk has {len(args.jerk)} values: give one, or one per joint ({robot.dof})"
+            )
+        if not all(np.isfinite(j) and j > 0 for j in args.jerk):
+            raise UsageError(
+                f"--jerk {' '.join(f'{j:g}' for j in args.jerk)}: give positive limits"
+            )
+    check_motion_limits(args, robot)
+    return start, goal
+
+
 def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
-    start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
+    start, goal = check_motion_args(args, robot, scene)
     what = f"nut '{args.nut}'" if args.nut else "the goal"
     print(
         f"planning to {what} in {args.scene} ({len(scene)} obstacles)...",
@@ -72,7 +123,6 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     if args.nut:
         plan = robot.plan_task(scene, args.nut, start=start, dwell=args.dwell, **options)
     else:
-        goal = q_in_si(robot, args.to, args.rad)
         plan = robot.plan(scene, start=start, goal=goal, **options)
     print(
         f"  path: {len(plan.path)} waypoints, {plan.iterations} iterations, "

@@ -82,11 +82,25 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def csv_units(robot) -> dict[str, list[str]]:
+    """Each joint's unit per quantity, in ASCII (the CSV is read by any tool)."""
+    prismatic = [k == "prismatic" for k in robot.joint_types]
+    per = lambda m, r: [m if p else r for p in prismatic]  # noqa: E731
+    return {
+        "q": per("m", "rad"),
+        "qd": per("m/s", "rad/s"),
+        "qdd": per("m/s^2", "rad/s^2"),
+        "effort": per("N", "N*m"),
+    }
+
+
 def write(out: Path, robot, scene_path: str, plan) -> None:
     out.mkdir(parents=True, exist_ok=True)
     tr = plan.trajectory
     names = robot.joint_names
-    header = ["t"] + [f"{k}_{n}" for k in ("q", "qd", "qdd", "effort") for n in names]
+    header = ["t [s]"]
+    for k, units in csv_units(robot).items():
+        header += [f"{k}_{n} [{u}]" for n, u in zip(names, units, strict=True)]
     data = np.column_stack([tr.t, tr.q, tr.qd, tr.qdd, tr.efforts])
     np.savetxt(out / "trajectory.csv", data, delimiter=",", header=",".join(header), comments="")
     text = json.dumps(

@@ -5,8 +5,17 @@ the nut's wrench), and with ``--catalogue`` the smallest drive that covers each 
 from __future__ import annotations
 
 import argparse
+import math
 
-from nutarm.cli.common import add_command, fmt, print_json, table
+from nutarm.cli.common import (
+    UsageError,
+    add_command,
+    effort_units,
+    fmt,
+    joint_units,
+    print_json,
+    table,
+)
 from nutarm.cli.motion_common import add_motion_options, make_plan
 from nutarm.motion.sizing import SAFETY, duty, load_catalogue, pick
 
@@ -20,17 +29,35 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # The catalogue and the safety factor are read before the motion is planned.
+    if not math.isfinite(args.safety) or args.safety <= 0:
+        raise UsageError(f"--safety {args.safety:g}: give a positive factor")
+    drives = load_catalogue(args.catalogue) if args.catalogue else None
     robot, plan = make_plan(args)
     duties = duty(robot, [plan.trajectory], holding=plan.holding())
-    picks = (
-        pick(robot, duties, load_catalogue(args.catalogue), args.safety) if args.catalogue else None
-    )
+    picks = pick(robot, duties, drives, args.safety) if drives is not None else None
     if args.json:
         rows = [
             vars(d) | ({"drive": p.name if p else None} if picks else {})
             for d, p in zip(duties, picks or duties, strict=True)
         ]
-        print_json({"duration_s": plan.trajectory.duration, "safety": args.safety, "joints": rows})
+        units = {
+            "duration_s": "s",
+            "safety": "1",
+            "peak_effort": effort_units(robot),
+            "rms_effort": effort_units(robot),
+            "holding_effort": effort_units(robot),
+            "peak_speed": [u + "/s" for u in joint_units(robot, rad=True)],
+            "peak_power": "W",
+        }
+        print_json(
+            {
+                "units": units,
+                "duration_s": plan.trajectory.duration,
+                "safety": args.safety,
+                "joints": rows,
+            }
+        )
         return 0
     headers = ["joint", "peak effort", "RMS effort", "holding", "peak speed", "peak power W"]
     rows = [

@@ -16,6 +16,8 @@ from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_output_options,
+    effort_units,
+    joint_units,
     load_robot,
     print_json,
     table,
@@ -61,15 +63,27 @@ def _as_dict(robot: nutarm.Robot, r) -> dict:
     }
 
 
+def _units(robot: nutarm.Robot) -> dict:
+    """The unit of every number in a nut's JSON entry (per joint where joints differ)."""
+    return {
+        "q": joint_units(robot, rad=True),
+        "misalignment_rad": "rad",
+        "clearance_m": "m",
+        "efforts": effort_units(robot),
+        "margins": effort_units(robot),  # limit − |τ|
+        "unheld_wrench": ["N·m"] * 3 + ["N"] * 3,
+    }
+
+
 def run(args: argparse.Namespace) -> int:
-    robot = load_robot(args)
+    robot = load_robot(args, geometry=True)
     scene = nutarm.Scene.load(args.scene)
     nuts = [scene.nut(args.nut)] if args.nut else scene.nuts
     if not nuts:
         raise nutarm.NutarmError(f"{args.scene} has no [[nut]] entries: nothing to check")
     results = robot.check_tasks(scene, nuts)
     if args.json:
-        print_json([_as_dict(robot, r) for r in results])
+        print_json({"units": _units(robot), "nuts": [_as_dict(robot, r) for r in results]})
     else:
         rows = []
         for r in results:

@@ -35,6 +35,8 @@ class SweepResult:
     seed: np.ndarray
     """The seed's own arm (lengths 0.5, 1.1, 0.5 m, travel 1 m), in the same columns."""
     out: Path | None
+    units: list[str]
+    """Each column's unit: m, 1 (coverage, a fraction), N·m or N (efforts)."""
 
     def column(self, name: str) -> np.ndarray:
         return self.rows[:, self.columns.index(name)]
@@ -60,8 +62,10 @@ def sweep(
     designs = sampling.sample(s)
     base = {k: v for k, v in s.design(designs[0]).items() if k not in s.names}
     job = Job(s.names, designs, base, s.fixed, scenes)
-    joints = build_robot(s.design(designs[0]), s.fixed).joint_names
-    columns = [*s.names, "coverage", *(f"effort_{j}" for j in joints), "length"]
+    arm = build_robot(s.design(designs[0]), s.fixed)
+    columns = [*s.names, "coverage", *(f"effort_{j}" for j in arm.joint_names), "length"]
+    efforts = ["N" if k == "prismatic" else "N·m" for k in arm.joint_types]
+    units = [*("m" for _ in s.names), "1", *efforts, "m"]
     size = chunk or execute.chunk_size(sum(len(sc.nuts) for sc in scenes))
 
     folder = Path(out) if out is not None else None
@@ -79,7 +83,7 @@ def sweep(
     )
     v = len(s.names)
     front = pareto.front(pareto.objectives(rows[:, v], rows[:, -1], rows[:, v + 1 : -1]))
-    result = SweepResult(columns, rows, front, evaluate_rows(seed_job, 0, 1)[0], folder)
+    result = SweepResult(columns, rows, front, evaluate_rows(seed_job, 0, 1)[0], folder, units)
     if folder is not None:
         report.write(result, s, folder)
     return result

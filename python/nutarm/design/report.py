@@ -22,6 +22,11 @@ def cell(x: float) -> str:
     return "" if math.isnan(x) else repr(float(x))
 
 
+def headers(result) -> list[str]:
+    """Each column's name with its unit: "L0 [m]", "coverage [1]", "effort_shoulder [N·m]"."""
+    return [f"{c} [{u}]" for c, u in zip(result.columns, result.units, strict=True)]
+
+
 def write_csv(path: Path, columns: list[str], rows: np.ndarray, index: np.ndarray) -> None:
     with path.open("w", encoding="utf-8", newline="\n") as f:
         f.write(",".join(["design", *columns]) + "\n")
@@ -32,8 +37,8 @@ def write_csv(path: Path, columns: list[str], rows: np.ndarray, index: np.ndarra
 def write(result, sweep: Sweep, folder: Path) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     index = np.arange(len(result.rows))
-    write_csv(folder / "designs.csv", result.columns, result.rows, index)
-    write_csv(folder / "pareto.csv", result.columns, result.rows[result.pareto], result.pareto)
+    write_csv(folder / "designs.csv", headers(result), result.rows, index)
+    write_csv(folder / "pareto.csv", headers(result), result.rows[result.pareto], result.pareto)
     png = plot(result)
     (folder / "pareto.png").write_bytes(png)
     (folder / "summary.html").write_text(summary(result, sweep, png), encoding="utf-8")
@@ -112,15 +117,25 @@ def comparison(result) -> str:
     if not len(result.pareto):
         return text + "."
     top = result.rows[best(result)[0]]
+    # Every objective the front ranks on is named (coverage, each effort, length).
     changes = []
     for col in _effort_columns(result):
         j = result.columns.index(col)
-        # An effort the seed's arm barely needs (a yaw joint facing a vertical bolt's
-        # plane, 1e-16 N·m) makes no ratio worth reading.
-        if not (math.isnan(top[j]) or math.isnan(result.seed[j]) or abs(result.seed[j]) < 1e-6):
+        joint = col.removeprefix("effort_").replace("_", " ")
+        unit = result.units[j]
+        if math.isnan(top[j]):
+            changes.append(f"no {joint} effort known (no feasible nut)")
+        elif math.isnan(result.seed[j]) or abs(result.seed[j]) < 1e-6:
+            # An effort the seed's arm barely needs (a yaw joint facing a vertical
+            # bolt's plane, 1e-16 N·m) makes no ratio worth reading: give the value.
+            seed = "none feasible" if math.isnan(result.seed[j]) else "about 0"
+            changes.append(f"{joint} effort {top[j]:.2f} {unit} (the seed's arm: {seed})")
+        else:
             r = top[j] / result.seed[j] - 1
-            joint = col.removeprefix("effort_").replace("_", " ")
-            changes.append(f"{abs(100 * r):.0f} % {'less' if r < 0 else 'more'} {joint} effort")
+            changes.append(
+                f"{abs(100 * r):.0f} % {'less' if r < 0 else 'more'} {joint} effort "
+                f"({top[j]:.2f} {unit} against {result.seed[j]:.2f})"
+            )
     length = result.columns.index("length")
     r = top[length] / result.seed[length] - 1
     changes.append(f"{abs(100 * r):.0f} % {'shorter' if r < 0 else 'longer'}")
@@ -141,7 +156,7 @@ def _fmt(col: str, x: float) -> str:
 
 
 def summary(result, sweep: Sweep, png: bytes) -> str:
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in result.columns)
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in headers(result))
     rows = [_row_html(result, result.seed, "the seed's arm", "seed")]
     rows += [_row_html(result, result.rows[i], f"design {i}") for i in best(result)[:BEST]]
     ranges = ", ".join(f"{n} ∈ [{lo:g}, {hi:g}] m" for n, (lo, hi) in sweep.variables.items())

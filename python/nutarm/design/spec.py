@@ -179,11 +179,26 @@ def load(path: str | Path) -> Sweep:
     # The fixed keywords are the core's to judge: build one arm now, not on a worker later.
     from nutarm.design.evaluate import build_robot
 
+    first = sweep.design([lo for lo, _ in variables.values()])
     try:
-        build_robot(sweep.design([lo for lo, _ in variables.values()]), fixed)
+        build_robot(first, fixed)
     except (ValueError, TypeError) as e:  # NutarmError is a ValueError
-        raise fail("fixed", f"nut_arm(...) refuses these values: {e}") from None
+        # Name the key: the first fixed value that nut_arm refuses on its own.
+        key = next((k for k in fixed if _refused(first, {k: fixed[k]})), None)
+        if key is None:
+            raise fail("fixed", f"nut_arm(...) refuses these values together: {e}") from None
+        raise fail(f"fixed.{key}", f"{fixed[key]!r}: nut_arm(...) refuses it: {e}") from None
     return sweep
+
+
+def _refused(design: dict[str, float], fixed: dict[str, object]) -> bool:
+    from nutarm.design.evaluate import build_robot
+
+    try:
+        build_robot(design, fixed)
+    except (ValueError, TypeError):
+        return True
+    return False
 
 
 def _nonnegative(x) -> bool:

@@ -84,10 +84,11 @@ impl Default for PlanOptions {
 /// Why no plan was made.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlanFailure {
-    #[error("the start is in collision")]
-    StartInCollision,
-    #[error("the goal is in collision")]
-    GoalInCollision,
+    /// The deepest contact, named as the task check names it (a `Failure::Collision`).
+    #[error("the start is in collision: {0}")]
+    StartInCollision(crate::task::Failure),
+    #[error("the goal is in collision: {0}")]
+    GoalInCollision(crate::task::Failure),
     #[error("the {which}'s q[{index}] = {value} is outside the limits [{lower}, {upper}] of joint '{joint}'")]
     OutsideLimits {
         which: &'static str,
@@ -115,13 +116,43 @@ impl PlanFailure {
     /// exhausted.
     pub fn code(&self) -> &'static str {
         match self {
-            PlanFailure::StartInCollision => "start_collision",
-            PlanFailure::GoalInCollision => "goal_collision",
+            PlanFailure::StartInCollision(_) => "start_collision",
+            PlanFailure::GoalInCollision(_) => "goal_collision",
             PlanFailure::OutsideLimits { .. } => "limits",
             PlanFailure::Task { .. } => "task",
             PlanFailure::Exhausted { .. } => "exhausted",
         }
     }
+}
+
+/// The deepest contact at q (one the edge checker found), as the task check words a
+/// collision: the robot's part, what it meets (an obstacle or its own part), the depth.
+fn touching(
+    model: &Model,
+    geometry: &RobotGeometry,
+    scene: &Scene,
+    q: &[f64],
+    options: CollisionOptions,
+) -> crate::task::Failure {
+    let found =
+        crate::algo::collision::deepest_contact(model, geometry, scene, q, options, |_| true);
+    let (part, other, depth) = match found {
+        Some(c) => {
+            let other = match c.other {
+                crate::algo::collision::Other::Obstacle(k) => {
+                    format!("'{}'", scene.obstacles()[k].name)
+                }
+                crate::algo::collision::Other::Shape(k) => {
+                    format!("its own {}", geometry.shapes()[k].name)
+                }
+            };
+            let part = geometry.shapes()[c.shape].name.clone();
+            (part, other, (-c.distance).max(0.0))
+        }
+        // The checker's sphere bounds may call a graze the exact query does not.
+        None => ("the arm".into(), "the scene".into(), 0.0),
+    };
+    crate::task::Failure::Collision { part, other, depth }
 }
 
 /// A found path and what finding it took.
@@ -225,11 +256,12 @@ pub(crate) fn plan_to(
     if let Some(f) = outside(model, "goal", goal) {
         return fail(f);
     }
+    let touching = |q: &[f64]| touching(model, geometry, scene, q, options.collision);
     if check.collides(start) {
-        return fail(PlanFailure::StartInCollision);
+        return fail(PlanFailure::StartInCollision(touching(start)));
     }
     if check.collides(goal) {
-        return fail(PlanFailure::GoalInCollision);
+        return fail(PlanFailure::GoalInCollision(touching(goal)));
     }
     let goal = if short_turns {
         short_way(model, start, goal)
