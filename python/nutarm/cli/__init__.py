@@ -18,6 +18,7 @@ from nutarm.cli import (
     check,
     collide,
     design,
+    examples,
     fk,
     ik,
     jacobian,
@@ -45,10 +46,14 @@ COMMANDS = [
     size,
     design,
     view,
+    examples,
 ]
 
 SIGPIPE_STATUS = 128 + 13
 """What a shell reports for a tool stopped by SIGPIPE (`... | head`)."""
+
+INTERRUPTED_STATUS = 128 + 2
+"""What a shell reports for a tool stopped by SIGINT (Ctrl-C)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -74,6 +79,21 @@ def main(argv: list[str] | None = None) -> int:
             code = int(args.run(args) or 0)
         sys.stdout.flush()
         return code
+    except ModuleNotFoundError as e:
+        extra = _extra_for(args.command, e.name or "")
+        if extra is None:
+            raise
+        print(
+            f"nutarm {args.command}: error: this command needs {e.name}, which is not installed: "
+            f"pip install 'nutarm[{extra}]'",
+            file=sys.stderr,
+        )
+        return 2
+    except KeyboardInterrupt:
+        # Ctrl-C: one line, and the status a shell gives a process stopped by SIGINT.
+        say = getattr(args, "interrupted", None)
+        print(f"nutarm {args.command}: {say(args) if say else 'interrupted'}", file=sys.stderr)
+        return INTERRUPTED_STATUS
     except BrokenPipeError:
         # The reader stopped reading: end quietly, and keep Python from complaining
         # again when it flushes stdout at exit.
@@ -90,6 +110,26 @@ def main(argv: list[str] | None = None) -> int:
     except NutarmError as e:
         print(f"nutarm {args.command}: error: {e}", file=sys.stderr)
         return 2
+
+
+EXTRAS = {
+    "motion": ("toppra", "ruckig", "matplotlib"),
+    "design": ("scipy", "dask", "distributed", "matplotlib"),
+    "viewer": ("viser", "trimesh", "collada"),
+    "report": ("matplotlib",),
+}
+"""pyproject.toml's optional dependencies by the top-level module each installs."""
+
+COMMAND_EXTRA = {"plan": "motion", "size": "motion", "design": "design", "view": "viewer"}
+
+
+def _extra_for(command: str, module: str) -> str | None:
+    """The extra that installs `module`: the command's own where it has it."""
+    top = module.partition(".")[0]
+    own = COMMAND_EXTRA.get(command, "report")
+    if top in EXTRAS[own]:
+        return own
+    return next((extra for extra, mods in EXTRAS.items() if top in mods), None)
 
 
 def _os_error(e: OSError) -> str:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from nutarm.cli.common import UsageError, add_command
 
@@ -29,7 +30,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         "LocalCluster of N workers started for the run (default: this machine's cores)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress line")
-    p.set_defaults(run=run)
+    p.set_defaults(run=run, interrupted=_interrupted)
+
+
+def _interrupted(args: argparse.Namespace) -> str:
+    """What Ctrl-C leaves: the finished chunks, from which a re-run resumes."""
+    return f"interrupted; finished chunks kept in {Path(args.out) / 'chunks'}"
 
 
 def run(args: argparse.Namespace) -> int:

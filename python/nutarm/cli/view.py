@@ -57,8 +57,7 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
         print(f"nutarm view: warning: bound to {args.host}, not only this machine", file=sys.stderr)
     try:
         (stop or threading.Event()).wait()
-    except KeyboardInterrupt:
-        pass
     finally:
+        # Ctrl-C goes on to the command line's one-line "interrupted" (status 130).
         viewer.close()
     return 0
