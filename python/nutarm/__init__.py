@@ -60,3 +60,7 @@ from nutarm import lie, models, motion  # noqa: E402, F401  (submodules; they ne
 Robot.plan = motion.plan  # type: ignore[attr-defined]
 Robot.plan_task = motion.plan_task  # type: ignore[attr-defined]
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)
+
+# The shipped examples (scenes, design sweeps, drive catalogues, models) as a folder of
+# the installed package; `nutarm examples DIR` copies them out.
+examples = __import__("pathlib").Path(__file__).parent / "_examples"

@@ -80,11 +80,12 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout.flush()
         return code
     except ModuleNotFoundError as e:
-        extra = _extra_for(args.command, e.name or "")
+        module = (e.name or "").partition(".")[0]
+        extra = _extra_for(args.command, module)
         if extra is None:
             raise
         print(
-            f"nutarm {args.command}: error: this command needs {e.name}, which is not installed: "
+            f"nutarm {args.command}: error: this command needs {module}, which is not installed: "
             f"pip install 'nutarm[{extra}]'",
             file=sys.stderr,
         )
@@ -124,12 +125,11 @@ COMMAND_EXTRA = {"plan": "motion", "size": "motion", "design": "design", "view":
 
 
 def _extra_for(command: str, module: str) -> str | None:
-    """The extra that installs `module`: the command's own where it has it."""
-    top = module.partition(".")[0]
+    """The extra that installs the top-level `module`: the command's own where it has it."""
     own = COMMAND_EXTRA.get(command, "report")
-    if top in EXTRAS[own]:
+    if module in EXTRAS[own]:
         return own
-    return next((extra for extra, mods in EXTRAS.items() if top in mods), None)
+    return next((extra for extra, mods in EXTRAS.items() if module in mods), None)
 
 
 def _os_error(e: OSError) -> str:

@@ -4,6 +4,7 @@ or a nut), the motion limits of the built-in arm, and planning with progress on 
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
 
@@ -104,6 +105,8 @@ def check_motion_args(args: argparse.Namespace, robot: nutarm.Robot, scene) -> t
                 f"--jerk {' '.join(f'{j:g}' for j in args.jerk)}: give positive limits"
             )
     check_motion_limits(args, robot)
+    # The timing's library (an extra): missing, it is named now, not after planning.
+    importlib.import_module("ruckig" if args.jerk is not None else "toppra")
     return start, goal
 
 
