@@ -15,6 +15,7 @@ import math
 import os
 import shutil
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +39,10 @@ HIDE_TOASTS = (
 )
 VARIANCE_FLOOR = 100.0
 """Grey-level variance (0–255 scale) of the 3-D view: a blank or one-colour canvas is ~0."""
+ARM_PIXELS = 200
+"""Pixels of the arm's colour that show it drawn (the seated arm covers thousands)."""
+DRAW_TIMEOUT = 120.0
+"""Seconds the page may take to stream and draw the scene: generous, for a loaded host."""
 
 
 def chromium_or_skip() -> str:
@@ -50,7 +55,7 @@ def chromium_or_skip() -> str:
     return CHROMIUM
 
 
-def wait_until(condition, seconds: float = 15.0) -> bool:
+def wait_until(condition, seconds: float = 60.0) -> bool:
     end = time.monotonic() + seconds
     while time.monotonic() < end:
         if condition():
@@ -59,7 +64,7 @@ def wait_until(condition, seconds: float = 15.0) -> bool:
     return condition()
 
 
-def wait_quiet(items: list, quiet: float = 1.0, seconds: float = 15.0) -> bool:
+def wait_quiet(items: list, quiet: float = 1.0, seconds: float = 60.0) -> bool:
     """Waits until ``items`` (appended to by the server) has not grown for ``quiet``
     seconds: the server has applied every update the page sent, however late."""
     end = time.monotonic() + seconds
@@ -90,37 +95,62 @@ def page_on():
         browser = p.chromium.launch(executable_path=executable, args=FLAGS)
         try:
             page = browser.new_page(viewport=VIEWPORT)
+            page.set_default_timeout(DRAW_TIMEOUT * 1000)
             page.goto(v.url)
-            page.wait_for_selector("canvas", timeout=30_000)
+            page.wait_for_selector("canvas", state="attached")
             # viser's "software WebGL" toast: harmless, in the way.
             page.add_style_tag(content=HIDE_TOASTS)
-            time.sleep(4)  # the scene streams over the websocket, then renders
+            # The scene streams over the websocket, then renders: wait for what the
+            # tests judge, the arm drawn on screen, not for a time (a loaded host can
+            # take tens of seconds of software WebGL).
+            drawn = wait_until(lambda: judged(screenshot(page)).drawn, DRAW_TIMEOUT)
+            assert drawn, f"the arm was not drawn in {DRAW_TIMEOUT} s: {judged(screenshot(page))}"
             yield v, page
         finally:
             browser.close()
 
 
-def test_the_page_draws_the_seated_arm_not_in_collision(page_on, tmp_path):
+@dataclass(frozen=True)
+class Judged:
+    """What a screenshot of the page shows: the 3-D view's grey-level variance and the
+    count of pixels in the arm's colour (lit, so within a margin of it)."""
+
+    variance: float
+    arm_pixels: int
+
+    @property
+    def drawn(self) -> bool:
+        return self.variance > VARIANCE_FLOOR and self.arm_pixels > ARM_PIXELS
+
+
+def screenshot(page) -> bytes:
+    return page.screenshot()
+
+
+def judged(png: bytes) -> Judged:
     import matplotlib.image
 
+    image = matplotlib.image.imread(io.BytesIO(png))[..., :3]
+    view3d = image[:, :PANEL_LEFT] * 255
+    near = np.abs(view3d - np.array(LINK_COLOR)).max(axis=2) < 60
+    return Judged(float(view3d.mean(axis=2).var()), int(near.sum()))
+
+
+def test_the_page_draws_the_seated_arm_not_in_collision(page_on, tmp_path):
     v, page = page_on
     # The socket touches its nut (robot.collides) and collides with nothing (check_task).
     assert v.task.result.feasible
     assert v.robot.collides(v.q, v.scene) and v.robot_nodes.red_links() == set()
-    shot = tmp_path / "viewer.png"
-    page.screenshot(path=str(shot))
-    image = matplotlib.image.imread(io.BytesIO(shot.read_bytes()))[..., :3]
-    view3d = image[:, :PANEL_LEFT] * 255
-    grey = view3d.mean(axis=2)
-    print(f"3-D view grey-level variance {grey.var():.1f} (floor {VARIANCE_FLOOR})")
-    assert grey.var() > VARIANCE_FLOOR
-    # The arm's own colour is on screen (lit, so within a margin of it).
-    near = np.abs(view3d - np.array(LINK_COLOR)).max(axis=2) < 60
-    assert near.sum() > 200, "no pixels of the arm's colour in the 3-D view"
+    png = screenshot(page)
+    seen = judged(png)
+    print(f"3-D view grey-level variance {seen.variance:.1f} (floor {VARIANCE_FLOOR}), "
+          f"{seen.arm_pixels} pixels of the arm's colour (want {ARM_PIXELS})")  # fmt: skip
+    assert seen.variance > VARIANCE_FLOOR
+    assert seen.arm_pixels > ARM_PIXELS, "no pixels of the arm's colour in the 3-D view"
     keep = os.environ.get("NUTARM_VIEWER_SCREENSHOT")
     if keep:
         Path(keep).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(shot, keep)
+        Path(keep).write_bytes(png)
 
 
 def test_a_slider_moved_in_the_page_moves_the_robot(page_on):

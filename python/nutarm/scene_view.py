@@ -97,6 +97,29 @@ def arm_shapes(robot: nutarm.Robot, q: np.ndarray) -> list[tuple[dict, np.ndarra
     return [(s, links[s["link"]] @ np.asarray(s["pose"])) for s in robot.collision_shapes]
 
 
+NUT_LABEL_GAP = 0.03
+"""Nuts whose projections are closer than this (m) share one label ("bolt1, bolt3")."""
+
+
+def _label_nuts(ax, nuts, i: int, j: int) -> None:
+    """Each nut's name beside it, on the side its axis points to; nuts that one view
+    shows at the same place (a flange's bolts seen edge on) are named together."""
+    groups: list[tuple[np.ndarray, float, list[str]]] = []
+    for n in nuts:
+        p = np.asarray(n.position)[[i, j]]
+        for at, _, names in groups:
+            if np.linalg.norm(at - p) < NUT_LABEL_GAP:
+                names.append(n.name)
+                break
+        else:
+            groups.append((p, float(np.asarray(n.axis)[i]), [n.name]))
+    for at, out, names in groups:
+        side = -1.0 if out < 0 else 1.0
+        ax.annotate(", ".join(names), tuple(at), xytext=(8 * side, 3),
+                    textcoords="offset points", fontsize=7, color="#8e2a1f",
+                    ha="left" if side > 0 else "right", va="bottom")  # fmt: skip
+
+
 def draw(scene: nutarm.Scene, robot: nutarm.Robot, q: np.ndarray | None = None, title: str = ""):
     """A figure with the side and top views of `scene` and `robot` at `q` (home)."""
     q = np.zeros(robot.dof) if q is None else np.asarray(q, float)
@@ -120,6 +143,8 @@ def draw(scene: nutarm.Scene, robot: nutarm.Robot, q: np.ndarray | None = None, 
                 (p[i], p[j]),
                 arrowprops={"arrowstyle": "->", "color": "#c0392b"},
             )
+
+        _label_nuts(ax, scene.nuts, i, j)
         ax.autoscale_view()
         ax.set_aspect("equal", adjustable="datalim")
         lo, hi = ax.get_xlim()

@@ -9,21 +9,35 @@ import numpy as np
 import nutarm
 
 
-def top_view_height(cmap: nutarm.CapabilityMap) -> float:
-    """The height whose row holds the most capability (where the top view says most)."""
-    return float(cmap.z[int(np.argmax((cmap.index * cmap.r).sum(axis=1)))])
+def top_view_height(cmap: nutarm.CapabilityMap, floor: float | None = 0.0) -> float:
+    """The height whose row holds the most capability (where the top view says most),
+    among the rows above `floor`."""
+    weight = (cmap.index * cmap.r).sum(axis=1)
+    if floor is not None and (cmap.z >= floor).any():
+        weight = np.where(cmap.z >= floor, weight, -1.0)
+    return float(cmap.z[int(np.argmax(weight))])
 
 
-def figure(cmap: nutarm.CapabilityMap, height: float | None = None, title: str = ""):
-    """A matplotlib figure: the vertical section (r, z) and the top view at `height`
-    (default `top_view_height`)."""
+def figure(
+    cmap: nutarm.CapabilityMap,
+    height: float | None = None,
+    title: str = "",
+    floor: float | None = 0.0,
+):
+    """A matplotlib figure: the vertical section (r, z) above `floor` (the base stands
+    on z = 0; None draws every row) and the top view at `height` (default
+    `top_view_height`). The colour scale runs from 0 to the map's largest index, and its
+    label says so."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     r, z, index, res = cmap.r, cmap.z, cmap.index, cmap.resolution
-    height = top_view_height(cmap) if height is None else height
+    if floor is not None and (z >= floor).any():
+        keep = z >= floor
+        z, index = z[keep], index[keep]
+    height = top_view_height(cmap, floor) if height is None else height
     row = index[int(np.clip(np.floor((height - (z[0] - res / 2)) / res), 0, len(z) - 1))]
     top = np.concatenate([-r[::-1], r])
     x, y = np.meshgrid(top, top)
@@ -44,7 +58,15 @@ def figure(cmap: nutarm.CapabilityMap, height: float | None = None, title: str =
     for ax in axes:
         ax.set_aspect("equal")
         ax.plot([0], [0], "w+", ms=10)  # the base
-    fig.colorbar(im, ax=axes, label="reachability index (fraction of bolt directions)")
+    top = "1, every direction" if vmax >= 1 else f"stops at the map's largest, {vmax:.3g}"
+    fig.colorbar(
+        im, ax=axes, label=f"reachability index (fraction of bolt directions)\nscale: 0 to {top}"
+    )
+    if floor is not None:
+        axes[0].axhline(floor, color="c", lw=2)
+        axes[0].text(0.02, 0.02, f"floor z = {floor:g} m (nothing drawn below)",
+                     transform=axes[0].transAxes, color="w", fontsize=8,
+                     bbox={"fc": "k", "alpha": 0.6, "lw": 0})  # fmt: skip
     fig.suptitle(
         title
         or f"capability map: {res * 100:g} cm cells, {len(cmap.directions)} directions, "

@@ -43,6 +43,10 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
     labels = phase_at(tr.phases, times) if tr.phases else ["at rest"] * len(times)
     fig = draw(scene, robot, qs[0])
     fig.set_dpi(60)
+    # At 60 dpi the figure's default 10-point text is some 8 pixels high: too small to
+    # read in a GIF shown at its size. Text goes up to about 15 pixels.
+    for text in fig.findobj(lambda a: hasattr(a, "set_fontsize")):
+        text.set_fontsize(max(text.get_fontsize() * 1.6, 14))
     # The arm is the second collection of each view (after the obstacles), the tool
     # point's marker its first line.
     arms = [ax.collections[1] for ax in fig.axes]
@@ -52,7 +56,8 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
         ax.plot(tool[:, i], tool[:, j], color="#1f5fbf", lw=0.8, alpha=0.35)
         (trail,) = ax.plot([], [], color="#1f5fbf", lw=1.6)
         trails.append(trail)
-    title = fig.suptitle("")
+    title = fig.suptitle(f"t = {tr.duration:.2f} s of {tr.duration:.2f} s: approach", fontsize=18)
+    fig.tight_layout()  # room for the larger text, the title included
     moving = [*arms, *marks, *trails]
     # The scene is drawn once; each frame redraws only what moves on top of it (blitting).
     for a in [*moving, title]:

@@ -48,9 +48,7 @@ def timeline(robot: Robot, plan: Plan) -> bytes:
                 if name in SHADES:
                     ax.axvspan(t0, t1, color=SHADES[name], alpha=0.15, lw=0)
             ax.plot(tr.t, y[:, j], lw=1.2)
-            for bound in lim[j]:
-                if np.isfinite(bound):
-                    ax.axhline(bound, color="r", ls="--", lw=0.8)
+            _mark_limits(ax, y[:, j], lim[j])
             if r == 0:
                 ax.set_title(robot.joint_names[j], fontsize=9)
             if j == 0:
@@ -60,10 +58,42 @@ def timeline(robot: Robot, plan: Plan) -> bytes:
             ax.tick_params(labelsize=7)
     shaded = ", ".join(f"{n} {c}" for n, c in SHADES.items() if n in {p[0] for p in tr.phases})
     more = f"; shaded: {shaded}" if shaded else ""
-    fig.suptitle(f"joint positions, speeds and efforts; limits dashed red{more}", fontsize=10)
+    fig.suptitle(
+        "joint positions, speeds and efforts, each on its own scale; limits dashed red "
+        f"(or written in red where off the scale){more}",
+        fontsize=10,
+    )
     out = _png(fig)
     plt.close(fig)
     return out
+
+
+def _mark_limits(ax, y: np.ndarray, bounds) -> None:
+    """Scales the axis to the values (small efforts do not look flat against a far
+    limit) and marks each finite limit: a dashed line where it is within a third of the
+    values' span beyond them, else its value written at that edge."""
+    lo, hi = float(np.min(y)), float(np.max(y))
+    # A joint that does not move (or carries no load) gets a unit span around its
+    # value, not one of rounding noise.
+    span = hi - lo if hi - lo > 1e-6 * max(1.0, abs(lo), abs(hi)) else 2.0
+    mid = (lo + hi) / 2
+    view = [min(lo, mid - span / 2) - 0.08 * span, max(hi, mid + span / 2) + 0.08 * span]
+    off = []
+    for bound in bounds:
+        if not np.isfinite(bound):
+            continue
+        if lo - span / 3 <= bound <= hi + span / 3:
+            view = [min(view[0], bound - 0.04 * span), max(view[1], bound + 0.04 * span)]
+            ax.axhline(bound, color="r", ls="--", lw=0.8)
+        else:
+            off.append(bound)
+    ax.set_ylim(*view)
+    for bound in off:
+        top = bound > hi
+        ax.text(0.98, 0.96 if top else 0.04, f"limit {bound:+.3g} {'↑' if top else '↓'}",
+                transform=ax.transAxes, ha="right", va="top" if top else "bottom",
+                color="r", fontsize=7, bbox={"fc": "white", "alpha": 0.75, "lw": 0})  # fmt: skip
+    ax.ticklabel_format(axis="y", useOffset=False)
 
 
 def views(robot: Robot, scene: Scene, plan: Plan) -> bytes:
