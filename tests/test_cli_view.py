@@ -35,7 +35,7 @@ def serve_once(argv: list[str], url_prefix: str = "http://127.0.0.1:", printed=N
     t = threading.Thread(target=serve)
     t.start()
     try:
-        for _ in range(200):
+        for _ in range(1200):  # up to 60 s: a 500-obstacle scene on a loaded host
             if "serving http" in out.getvalue():
                 break
             t.join(0.05)

@@ -178,8 +178,7 @@ def load_robot(args: argparse.Namespace, geometry: bool = False) -> Robot:
         return load_model(args.model, *urdf_only, geometry=geometry)
     if any(v is not None for v in urdf_only):
         raise UsageError(
-            "--base, --tip, --package-dir and --srdf choose a chain and its meshes of a URDF "
-            "--model"
+            "--base and --tip choose a chain of a URDF --model, --package-dir and --srdf its meshes"
         )
     return nutarm.nut_arm()
 
