@@ -86,10 +86,29 @@ def test_urdf_arm_without_geometry_is_a_stick_figure_through_the_joints(which):
 def test_a_slider_moved_by_the_user_moves_the_arm():
     arm = nutarm.nut_arm()
     with viewing(arm) as v:
-        v.joints.fields[2].value = 0.7  # what a browser's edit of the field does
+        v.joints.sliders[2].value = 0.7  # what a browser's edit of the slider's box does
         assert v.q[2] == pytest.approx(0.7)
         np.testing.assert_allclose(pose_of(v.robot_nodes.tool), arm.fk(v.q), atol=TOL)
-        assert v.joints.sliders[2].value == pytest.approx(0.7)
+        # One control per joint: viser's slider has its own number box (issue 29, item 8).
+        assert not hasattr(v.joints, "fields")
+
+
+def test_the_candidate_table_does_not_contradict_itself():
+    """A colliding candidate shows no clearance beside "hits"; an arm without effort
+    limits shows no margin ratio of 1.00 (issue 29, item 8)."""
+    from types import SimpleNamespace as Row
+
+    from nutarm.viewer.task_panel import candidate_table
+
+    hit = Row(label="front", feasible=False, failures=["collision"], clearance=0.058,
+              margin_ratio=1.0)  # fmt: skip
+    free = Row(label="back", feasible=True, failures=[], clearance=0.031, margin_ratio=0.4)
+    result = Row(nut="nut0", feasible=True, candidates=[hit, free], reasons=[])
+    unlimited = candidate_table(result, limited=False).splitlines()
+    assert unlimited[4] == "| 0 | front | collision | in contact | no limits |"
+    assert unlimited[5] == "| 1 | back | ok | 31.0 mm | no limits |"
+    limited = candidate_table(result, limited=True).splitlines()
+    assert limited[5] == "| 1 | back | ok | 31.0 mm | 0.40 |"
 
 
 def test_a_reachable_drag_lands_on_the_target_without_jumping():

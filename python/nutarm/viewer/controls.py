@@ -31,14 +31,15 @@ def slider_range(robot: nutarm.Robot, i: int) -> tuple[float, float]:
 
 
 class JointControls:
-    """One slider and one number field per joint, kept in step; `on_change(i, value)`
-    gets SI values when the user moves either."""
+    """One slider per joint (viser's slider carries its own number box, so a second
+    field would show each value twice); `on_change(q)` gets SI values when the user
+    moves one."""
 
     def __init__(self, gui, robot: nutarm.Robot, on_change: Callable[[np.ndarray], None]):
         self.robot = robot
         self._on_change = on_change
         self._syncing = False
-        self.sliders, self.fields = [], []
+        self.sliders = []
         with gui.add_folder("Joints"):
             for i, (name, kind) in enumerate(
                 zip(robot.joint_names, robot.joint_types, strict=True)
@@ -48,11 +49,8 @@ class JointControls:
                 step = 0.001 if kind == "prismatic" else 0.1
                 start = min(max(0.0, lo), hi)  # the viewer starts at q = 0 within the limits
                 slider = gui.add_slider(f"{name} ({unit})", lo, hi, step, start)
-                field = gui.add_number(f"{name} = ", start, min=lo, max=hi, step=step)
                 slider.on_update(self._moved(i, slider))
-                field.on_update(self._moved(i, field))
                 self.sliders.append(slider)
-                self.fields.append(field)
 
     def _moved(self, i: int, handle):
         def callback(_event) -> None:
@@ -73,14 +71,13 @@ class JointControls:
         )
 
     def show(self, q: np.ndarray) -> None:
-        """Puts q (SI) in the sliders and fields without calling back."""
+        """Puts q (SI) in the sliders without calling back."""
         self._syncing = True
         try:
             for i, kind in enumerate(self.robot.joint_types):
                 lo, hi = slider_range(self.robot, i)
                 v = float(np.clip(q[i] * joint_scale(kind), lo, hi))
                 self.sliders[i].value = v
-                self.fields[i].value = round(v, 3)
         finally:
             self._syncing = False
 

@@ -13,8 +13,11 @@ import nutarm
 NONE = "none"
 
 
-def candidate_table(result) -> str:
-    """The candidates in the core's rank order, as a Markdown table."""
+def candidate_table(result, limited: bool = True) -> str:
+    """The candidates in the core's rank order, as a Markdown table. A candidate that
+    collides shows no clearance (the check's clearance leaves out the seated socket, so
+    a number would contradict "hits"); without effort limits (`limited` False) there is
+    no margin ratio to show."""
     rows = [
         f"**{result.nut}: {'feasible' if result.feasible else 'not feasible'}**",
         "",
@@ -23,8 +26,14 @@ def candidate_table(result) -> str:
     ]
     for i, c in enumerate(result.candidates):
         verdict = "ok" if c.feasible else ", ".join(c.failures)
-        clearance = f"{c.clearance * 1000:.1f} mm" if math.isfinite(c.clearance) else "-"
-        ratio = f"{c.margin_ratio:.2f}" if math.isfinite(c.margin_ratio) else "-"
+        if "collision" in c.failures:
+            clearance = "in contact"
+        else:
+            clearance = f"{c.clearance * 1000:.1f} mm" if math.isfinite(c.clearance) else "-"
+        if not limited:
+            ratio = "no limits"
+        else:
+            ratio = f"{c.margin_ratio:.2f}" if math.isfinite(c.margin_ratio) else "-"
         rows.append(f"| {i} | {c.label} | {verdict} | {clearance} | {ratio} |")
     if not result.feasible:
         rows += ["", *(f"- {r}" for r in result.reasons)]
@@ -63,7 +72,8 @@ class TaskPanel:
         except nutarm.NutarmError as e:
             self.table.content = f"**Task check failed:** {e}"
             return None
-        self.table.content = candidate_table(self.result)
+        limited = bool(np.isfinite(self.robot.effort_limits).any())
+        self.table.content = candidate_table(self.result, limited)
         labels = [f"{i}: {c.label}" for i, c in enumerate(self.result.candidates)] or ["-"]
         self.candidate.options = labels
         self.candidate.value = labels[0]
