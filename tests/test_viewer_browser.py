@@ -127,6 +127,14 @@ def screenshot(page) -> bytes:
     return page.screenshot()
 
 
+def settled(page, pause: float = 0.5) -> bool:
+    """Whether two screenshots `pause` seconds apart are the same: every update the page
+    had received is drawn."""
+    first = screenshot(page)
+    time.sleep(pause)
+    return screenshot(page) == first
+
+
 def judged(png: bytes) -> Judged:
     import matplotlib.image
 
@@ -198,6 +206,10 @@ def test_dragging_the_gizmo_moves_the_arm_by_ik(page_on):
                      key=lambda b: b["width"] * b["height"])  # fmt: skip
         tool = v.robot.fk(v.q)
         np.testing.assert_allclose(pose_of(v.gizmo), tool, atol=1e-6)  # on the tool
+        # The page must draw the gizmo where the server has it before the mouse aims at
+        # its arrow: on a loaded host the last slider test's updates can still be on the
+        # way, and a grab aimed at a stale drawing catches a rotation ring instead.
+        assert wait_until(lambda: settled(page), DRAW_TIMEOUT), "the page kept changing"
         up = np.array([0.0, 0, 1])
         # Grab the gizmo's z arrow (as long as its scale) at 60 % and pull it 0.15 m up.
         grab = tool[:3, 3] + 0.6 * GIZMO_SCALE * up
