@@ -18,6 +18,7 @@ from nutarm.cli import (
     check,
     collide,
     design,
+    examples,
     export,
     fk,
     ik,
@@ -53,10 +54,14 @@ COMMANDS = [
     export,
     simulate,
     place,
+    examples,
 ]
 
 SIGPIPE_STATUS = 128 + 13
 """What a shell reports for a tool stopped by SIGPIPE (`... | head`)."""
+
+INTERRUPTED_STATUS = 128 + 2
+"""What a shell reports for a tool stopped by SIGINT (Ctrl-C)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -82,6 +87,22 @@ def main(argv: list[str] | None = None) -> int:
             code = int(args.run(args) or 0)
         sys.stdout.flush()
         return code
+    except ModuleNotFoundError as e:
+        module = (e.name or "").partition(".")[0]
+        extra = _extra_for(args.command, module)
+        if extra is None:
+            raise
+        print(
+            f"nutarm {args.command}: error: this command needs {module}, which is not installed: "
+            f"pip install 'nutarm[{extra}]'",
+            file=sys.stderr,
+        )
+        return 2
+    except KeyboardInterrupt:
+        # Ctrl-C: one line, and the status a shell gives a process stopped by SIGINT.
+        say = getattr(args, "interrupted", None)
+        print(f"nutarm {args.command}: {say(args) if say else 'interrupted'}", file=sys.stderr)
+        return INTERRUPTED_STATUS
     except BrokenPipeError:
         # The reader stopped reading: end quietly, and keep Python from complaining
         # again when it flushes stdout at exit.
@@ -98,6 +119,25 @@ def main(argv: list[str] | None = None) -> int:
     except NutarmError as e:
         print(f"nutarm {args.command}: error: {e}", file=sys.stderr)
         return 2
+
+
+EXTRAS = {
+    "motion": ("toppra", "ruckig", "matplotlib"),
+    "design": ("scipy", "dask", "distributed", "matplotlib"),
+    "viewer": ("viser", "trimesh", "collada"),
+    "report": ("matplotlib",),
+}
+"""pyproject.toml's optional dependencies by the top-level module each installs."""
+
+COMMAND_EXTRA = {"plan": "motion", "size": "motion", "design": "design", "view": "viewer"}
+
+
+def _extra_for(command: str, module: str) -> str | None:
+    """The extra that installs the top-level `module`: the command's own where it has it."""
+    own = COMMAND_EXTRA.get(command, "report")
+    if module in EXTRAS[own]:
+        return own
+    return next((extra for extra, mods in EXTRAS.items() if module in mods), None)
 
 
 def _os_error(e: OSError) -> str:

@@ -41,12 +41,13 @@ def add_arm_options(p: argparse.ArgumentParser, efforts: bool = True) -> None:
         )
 
 
-def robot(args: argparse.Namespace) -> nutarm.Robot:
-    """The arm: --model, else the built-in one with any of the shape and limit flags."""
+def robot(args: argparse.Namespace, geometry: bool = False) -> nutarm.Robot:
+    """The arm: --model, else the built-in one with any of the shape and limit flags.
+    ``geometry``: the command checks collisions (a URDF must bring its meshes)."""
     given = {k: getattr(args, k, None) for k in SHAPE_FLAGS + LIMIT_FLAGS}
     given = {k: v for k, v in given.items() if v is not None}
     if not given:
-        return load_robot(args)
+        return load_robot(args, geometry=geometry)
     if args.model is not None:
         flags = ", ".join(f"--{k}" for k in given)
         raise UsageError(f"{flags} set the built-in arm; a --model has its own")

@@ -9,10 +9,19 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 
 import numpy as np
 
-from nutarm.cli.common import UsageError, add_command, fmt, print_json, table
+from nutarm.cli.common import (
+    UsageError,
+    add_command,
+    effort_units,
+    fmt,
+    joint_units,
+    print_json,
+    table,
+)
 from nutarm.cli.motion_common import add_motion_options, make_plan
 from nutarm.motion.sizing import SAFETY, duty, load_catalogue, required, size, with_drives
 
@@ -43,8 +52,12 @@ def dwell_wrenches(plan, trajectory) -> np.ndarray | None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # Every argument and the catalogue are checked before the motion is planned.
     if args.cycle is not None and not args.cycle > 0:
         raise UsageError(f"--cycle {args.cycle}: give a duration in seconds above 0")
+    if not math.isfinite(args.safety) or args.safety <= 0:
+        raise UsageError(f"--safety {args.safety:g}: give a positive factor")
+    drives = load_catalogue(args.catalogue) if args.catalogue else None
     robot, plan = make_plan(args)
 
     def timing(r):
@@ -52,14 +65,14 @@ def run(args: argparse.Namespace) -> int:
         tr = p.trajectory
         return [tr], p.holding(), [dwell_wrenches(p, tr)]
 
-    if args.catalogue:
-        passes = size(robot, timing, load_catalogue(args.catalogue), args.safety, args.cycle)
+    if drives is not None:
+        passes = size(robot, timing, drives, args.safety, args.cycle)
     else:
         trajectories, holding, wrenches = timing(robot)
         duties = duty(robot, trajectories, holding, wrenches=wrenches, cycle=args.cycle)
         passes = None
     if args.json:
-        body = {"safety": args.safety, "cycle_s": args.cycle}
+        body = {"units": _units(robot), "safety": args.safety, "cycle_s": args.cycle}
         if passes is None:
             body |= {"duration_s": plan.trajectory.duration, "joints": [vars(d) for d in duties]}
         else:
@@ -94,6 +107,25 @@ def run(args: argparse.Namespace) -> int:
             f"{np.degrees(np.linalg.norm(d[:3])):.4f}°"
         )
     return 0 if all(last.picks) else 1
+
+
+def _units(robot) -> dict:
+    """The unit of every number of the JSON (per joint where joints differ)."""
+    efforts = effort_units(robot)
+    return {
+        "duration_s": "s",
+        "cycle_s": "s",
+        "safety": "1",
+        "peak_effort": efforts,
+        "rms_effort": efforts,
+        "holding_effort": efforts,
+        "peak_speed": [u + "/s" for u in joint_units(robot, rad=True)],
+        "peak_power": "W",
+        "peak_axial": "N",
+        "peak_radial": "N",
+        "peak_moment": "N·m",
+        "armature": ["kg·m²" if u == "rad" else "kg" for u in joint_units(robot, rad=True)],
+    }
 
 
 def _pass_json(s) -> dict:

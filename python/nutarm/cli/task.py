@@ -17,6 +17,8 @@ from nutarm.cli.common import (
     add_command,
     add_model_option,
     add_output_options,
+    effort_units,
+    joint_units,
     print_json,
     table,
 )
@@ -113,23 +115,37 @@ def _suggestions(robot: nutarm.Robot, scene: nutarm.Scene, nut, r) -> list[dict]
     ]
 
 
+def _units(robot: nutarm.Robot) -> dict:
+    """The unit of every number in a nut's JSON entry (per joint where joints differ)."""
+    return {
+        "q": joint_units(robot, rad=True),
+        "misalignment_rad": "rad",
+        "clearance_m": "m",
+        "efforts": effort_units(robot),
+        "margins": effort_units(robot),  # limit − |τ|
+        "margin_ratio": "1",
+        "unheld_wrench": ["N·m"] * 3 + ["N"] * 3,
+    }
+
+
 def run(args: argparse.Namespace) -> int:
     scene = nutarm.Scene.load(args.scene)
-    robot = arm.mounted(arm.robot(args), scene, args)
+    robot = arm.mounted(arm.robot(args, geometry=True), scene, args)
     nuts = [scene.nut(args.nut)] if args.nut else scene.nuts
     if not nuts:
         raise nutarm.NutarmError(f"{args.scene} has no [[nut]] entries: nothing to check")
-    results = robot.check_tasks(scene, nuts)
     drives = None
     if args.catalogue:
         from nutarm.motion.sizing import load_catalogue
 
         drives = load_catalogue(args.catalogue)
+    results = robot.check_tasks(scene, nuts)
     advice = [_suggestions(robot, scene, n, r) for n, r in zip(nuts, results, strict=True)]
     if args.json:
-        print_json(
-            [_as_dict(robot, r) | {"suggestions": a} for r, a in zip(results, advice, strict=True)]
-        )
+        nuts_out = [
+            _as_dict(robot, r) | {"suggestions": a} for r, a in zip(results, advice, strict=True)
+        ]
+        print_json({"units": _units(robot), "nuts": nuts_out})
     else:
         rows = []
         for r in results:

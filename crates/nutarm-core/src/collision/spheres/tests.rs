@@ -151,7 +151,8 @@ fn other_shapes_take_the_general_path() {
         },
         pose: Se3::IDENTITY,
     };
-    let with_hull = scene.with_obstacle(hull).unwrap();
+    let mut with_hull = scene.clone();
+    with_hull.add_obstacle(hull).unwrap();
     assert!(SphereWorld::new(&geometry, &scene, options).is_some());
     assert!(SphereWorld::new(&geometry, &with_hull, options).is_none());
 }
