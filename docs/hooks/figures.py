@@ -1,0 +1,112 @@
+"""MkDocs hook: the manual's figures, drawn at build time from the shipped scenes by the
+package's own figure code, so that a picture cannot show what the code no longer does.
+
+Each figure becomes `figures/NAME.png` in the site (pages link `figures/NAME.png` relative
+to docs/). Nothing is written into docs/.
+"""
+
+from __future__ import annotations
+
+import functools
+import io
+import time
+from pathlib import Path
+
+from mkdocs.structure.files import File
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _fig_png(fig) -> bytes:
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def task_posture() -> bytes:
+    """The plinth's `top` nut: the chosen posture, its approach line, side and top views."""
+    import nutarm
+    from nutarm import task_view
+
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(ROOT / "scenes/tasks/plinth.toml")
+    nut = next(n for n in scene.nuts if n.name == "side")
+    return _fig_png(task_view.posture_figure(scene, arm, nut, arm.check_task(scene, nut)))
+
+
+@functools.cache
+def _bolt2_plan():
+    import numpy as np
+
+    import nutarm
+
+    arm = nutarm.nut_arm(
+        velocities=[1, 1, 0.5, 2], accelerations=[2, 2, 1, 4], efforts=[60, 60, 80, 30]
+    )
+    scene = nutarm.Scene.load(ROOT / "scenes/flange.toml")
+    return arm, scene, arm.plan_task(scene, "bolt2", start=np.zeros(4))
+
+
+def plan_views() -> bytes:
+    """The flange's bolt2: the tool's path in side and top views."""
+    from nutarm.motion import figures
+
+    arm, scene, plan = _bolt2_plan()
+    return figures.views(arm, scene, plan)
+
+
+def plan_timeline() -> bytes:
+    """The same plan's positions, speeds and efforts against their limits over time."""
+    from nutarm.motion import figures
+
+    arm, _, plan = _bolt2_plan()
+    return figures.timeline(arm, plan)
+
+
+def capability_map() -> bytes:
+    """The nut arm's reachability index, 5 cm cells, 200 bolt directions, 10° tolerance."""
+    import numpy as np
+
+    import nutarm
+    from nutarm.design import capability
+
+    cmap = nutarm.nut_arm().capability_map(
+        resolution=0.05, directions=200, tolerance=np.radians(10)
+    )
+    return _fig_png(capability.figure(cmap, title="nut arm, 5 cm cells, 10° tolerance"))
+
+
+def pareto_front() -> bytes:
+    """designs/flange_sweep.toml cut to 32 designs: coverage against length and effort."""
+    import dataclasses
+
+    from nutarm import design
+    from nutarm.design import report, spec
+
+    s = spec.load(ROOT / "designs/flange_sweep.toml")
+    s = dataclasses.replace(s, count=32)
+    return report.plot(design.sweep(s))
+
+
+FIGURES = {
+    "task-plinth-side": task_posture,
+    "plan-bolt2-views": plan_views,
+    "plan-bolt2-timeline": plan_timeline,
+    "capability-map": capability_map,
+    "pareto-front": pareto_front,
+}
+
+
+def on_files(files, config):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    for name, make in FIGURES.items():
+        t = time.perf_counter()
+        png = make()
+        files.append(File.generated(config, f"figures/{name}.png", content=png))
+        print(f"figure {name}: {time.perf_counter() - t:.1f} s")
+    return files
