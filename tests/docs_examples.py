@@ -5,7 +5,7 @@ Three kinds of fenced block are examples:
 - ```python blocks run in order, one namespace per page;
 - ```console blocks hold `$ nutarm ...` commands, each followed by the output it prints
   (stdout and stderr together, as a terminal shows them); a `$ NAME="value"` line sets a
-  variable that later commands of the page use as `$NAME`, and a command line ending in
+  variable that later commands of the page (any block) use as `$NAME`, and a command line ending in
   `\\` goes on on the next line;
 - ```sh blocks list `nutarm ...` command lines without their output: each is parsed by the
   command line's own parser (so a renamed option fails), not run.
@@ -186,6 +186,8 @@ def command_lines(block: Block) -> Iterator[tuple[int, list[str]]]:
             i += 1
             text = text.rstrip()[:-1] + " " + lines[i]
         i += 1
+        if not text.strip().startswith("nutarm "):
+            continue  # another tool, or prose inside the block
         lexer = shlex.shlex(text, posix=True, punctuation_chars="&|;>")
         lexer.whitespace_split = True
         lexer.commenters = "#"
@@ -207,9 +209,9 @@ def update(page: Path) -> int:
     try:
         runnable = [b for b in blocks(page) if b.lang == "console" and b.no_run is None]
         new_blocks = []
+        variables: dict[str, str] = {}  # one page's variables, as in the test
         for block in runnable:  # in page order: later commands may read earlier outputs
             raw = block.text.split("\n")
-            variables: dict[str, str] = {}
             new: list[str] = []
             k = 0
             for cmd in commands(block):
@@ -246,9 +248,10 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--update", action="store_true", help="rewrite the console blocks' output")
     ap.add_argument("--count", action="store_true", help="count the examples")
+    ap.add_argument("pages", nargs="*", type=Path, help="only these pages (default: all)")
     args = ap.parse_args()
     if args.update:
-        for page in pages():
+        for page in [p.resolve() for p in args.pages] or pages():
             if any(b.lang == "console" and b.no_run is None for b in blocks(page)):
                 n = update(page)
                 print(f"{page.relative_to(ROOT)}: {n} console outputs changed")

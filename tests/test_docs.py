@@ -51,6 +51,7 @@ def test_examples_run_and_print_what_the_page_says(page, monkeypatch):
     work = Workdir()
     monkeypatch.chdir(work.path)
     namespace: dict = {"__name__": "__docs__"}
+    variables: dict[str, str] = {}  # `$ NAME=...` lines hold for the rest of the page
     try:
         for block in blocks(page):
             if block.no_run is not None:
@@ -62,7 +63,6 @@ def test_examples_run_and_print_what_the_page_says(page, monkeypatch):
                     warnings.simplefilter("ignore", DeprecationWarning)
                     exec(code, namespace)
             elif block.lang == "console":
-                variables: dict[str, str] = {}
                 for cmd in commands(block):
                     got = run_command(cmd.text, variables, work.path)
                     if got is None:
