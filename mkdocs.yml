@@ -28,6 +28,7 @@ theme:
 
 hooks:
   - docs/hooks/figures.py
+  - docs/hooks/formats.py
 
 plugins:
   - search

@@ -522,6 +522,12 @@ def rotation_to_quaternion(r: ArrayLike) -> FloatArray: ...
 def option_defaults() -> dict[str, dict[str, float | int | bool]]:
     """The core's option defaults of ik, ik_batch and ik_gradient, by keyword."""
 
+def file_keys(name: Literal["model", "scene"]) -> list[tuple[str, str, str, str, str, str]]:
+    """(table, key, type, units, default, meaning) of every key of a model or scene file."""
+
+def reader_keys(name: Literal["model", "scene"]) -> list[tuple[str, list[str]]]:
+    """The keys the core's model-file or scene reader accepts, table by table."""
+
 class Nut:
     """A nut kept for the task: SI units, angles in radians."""
 

@@ -39,3 +39,19 @@ pub fn decode<'b>(bytes: &'b [u8], kind: &str) -> Result<&'b str> {
         fail(line, "the file is not UTF-8 text".into())
     })
 }
+
+/// One key of a file format as its documentation states it (`nutarm help FORMAT`, the
+/// manual's file-format pages): where it goes, its TOML type, its units, its default
+/// ("required" when it has none) and what it means. Each reader keeps the list of the
+/// keys it accepts beside its schema, and a test holds the two equal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FileKey {
+    /// The table it belongs in: "the file" for top-level keys, "[units]", "[[nut]]", ...
+    pub table: &'static str,
+    pub key: &'static str,
+    /// The TOML type: "string", "number", "[x, y, z]", "table", ...
+    pub kind: &'static str,
+    pub units: &'static str,
+    pub default: &'static str,
+    pub meaning: &'static str,
+}

@@ -8,6 +8,7 @@ mod convert;
 mod dynamics;
 mod errors;
 mod files;
+mod formats;
 mod ik;
 mod kinematics;
 mod lie;
@@ -43,5 +44,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<task::TaskCandidate>()?;
     m.add_class::<capability::CapabilityMap>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
+    formats::register(m)?;
     Ok(())
 }

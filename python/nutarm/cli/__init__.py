@@ -29,6 +29,7 @@ from nutarm.cli import (
     task,
     view,
 )
+from nutarm.cli import help as help_formats
 from nutarm.cli.common import Parser, UsageError
 
 COMMANDS = [
@@ -45,6 +46,7 @@ COMMANDS = [
     size,
     design,
     view,
+    help_formats,
 ]
 
 SIGPIPE_STATUS = 128 + 13

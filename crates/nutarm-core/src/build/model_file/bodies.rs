@@ -13,7 +13,7 @@ use crate::geometry::RobotGeometry;
 use crate::lie::{Mat3, Se3};
 use crate::model::{Body, Inertia, JointKind, Model, MotionLimits};
 
-const MASS_KEYS: &[&str] = &["link", "mass", "at", "inertia", "rpy"];
+pub(super) const MASS_KEYS: &[&str] = &["link", "mass", "at", "inertia", "rpy"];
 pub(super) const RADII_KEYS: [&str; 6] = [
     "column",
     "sleeve",

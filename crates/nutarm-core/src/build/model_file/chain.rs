@@ -9,7 +9,7 @@ use crate::error::Result;
 use crate::lie::Se3;
 use crate::toml_text::Entry;
 
-const POE_KEYS: &[&str] = &[
+pub(super) const POE_KEYS: &[&str] = &[
     "name",
     "type",
     "screw",
@@ -18,7 +18,7 @@ const POE_KEYS: &[&str] = &[
     "velocity",
     "acceleration",
 ];
-const DH_KEYS: &[&str] = &[
+pub(super) const DH_KEYS: &[&str] = &[
     "name",
     "type",
     "a",
@@ -31,7 +31,9 @@ const DH_KEYS: &[&str] = &[
     "acceleration",
 ];
 /// What a fixed DH row may hold: it moves nothing, so it has no limits.
-const FIXED_KEYS: &[&str] = &["name", "type", "a", "alpha", "d", "theta"];
+pub(super) const FIXED_KEYS: &[&str] = &["name", "type", "a", "alpha", "d", "theta"];
+/// What `[home]` and `[tool]` take.
+pub(super) const POSE_KEYS: &[&str] = &["xyz", "rpy"];
 const DH_TYPES: &[&str] = &["revolute", "prismatic", "fixed"];
 const DH_COLUMNS: [&str; 4] = ["a", "alpha", "d", "theta"];
 
@@ -165,7 +167,7 @@ fn name_and_limits(
 
 /// `xyz` (required) and `rpy` (default 0) of a `[home]` or `[tool]` table.
 fn pose(r: &Reader<'_>, e: &Entry<'_, '_, '_>, units: &Units) -> Result<Se3> {
-    r.toml.known_keys(e.t, &["xyz", "rpy"], &e.label)?;
+    r.toml.known_keys(e.t, POSE_KEYS, &e.label)?;
     let xyz = e.required_triple("xyz")?;
     let rpy = e.triple("rpy")?.unwrap_or([0.0; 3]);
     Ok(Se3::from_rpy(

@@ -50,6 +50,7 @@
 mod bodies;
 mod chain;
 mod reader;
+pub mod schema;
 mod write;
 
 pub use bodies::{bodies_at_home, body_at_home};

@@ -8,11 +8,11 @@ use crate::error::{Error, ModelError, Result};
 use crate::toml_text::{Entry, TomlText};
 
 const TOP_POE: &[&str] = &["model", "units", "home", "joint", "mass", "radii"];
-const TOP_ALL: &[&str] = &["model", "units", "home", "tool", "joint", "mass", "radii"];
+pub(super) const TOP_ALL: &[&str] = &["model", "units", "home", "tool", "joint", "mass", "radii"];
 const TOP_DH: &[&str] = &["model", "units", "tool", "joint", "mass", "radii"];
-const MODEL_POE: &[&str] = &["name", "kind", "tool_axis"];
-const MODEL_DH: &[&str] = &["name", "kind", "convention", "tool_axis"];
-const UNIT_KEYS: &[&str] = &["length", "angle", "mass"];
+pub(super) const MODEL_POE: &[&str] = &["name", "kind", "tool_axis"];
+pub(super) const MODEL_DH: &[&str] = &["name", "kind", "convention", "tool_axis"];
+pub(super) const UNIT_KEYS: &[&str] = &["length", "angle", "mass"];
 
 /// Metres, radians and kilograms per unit of the file.
 pub(super) struct Units {

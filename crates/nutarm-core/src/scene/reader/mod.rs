@@ -31,6 +31,7 @@ use crate::geometry::mesh::MeshSource;
 use crate::toml_text::{Entry, TomlText};
 
 mod entry;
+pub mod schema;
 mod tables;
 
 type Value<'i> = Spanned<DeValue<'i>>;
@@ -47,6 +48,8 @@ const NUT_KEYS: &[&str] = &[
     "standoff",
     "seat",
 ];
+/// What every obstacle takes; `obstacle_keys` gives the rest, by type.
+const OBSTACLE_KEYS: &[&str] = &["name", "type"];
 const TYPES: &[&str] = &["plane", "box", "sphere", "cylinder", "capsule", "mesh"];
 
 /// The keys each obstacle type takes, besides name and type.

@@ -3,7 +3,7 @@
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
-use super::{obstacle_keys, Reader, Units, NUT_KEYS, TYPES};
+use super::{obstacle_keys, Reader, Units, NUT_KEYS, OBSTACLE_KEYS, TYPES};
 use crate::error::Result;
 use crate::geometry::mesh::{parse_mesh, MeshFormat, MeshSource};
 use crate::geometry::Shape;
@@ -30,7 +30,7 @@ impl Reader<'_> {
                 format!("type = \"{kind}\": give one of {}", TYPES.join(", ")),
             ));
         }
-        let mut known = vec!["name", "type"];
+        let mut known = OBSTACLE_KEYS.to_vec();
         known.extend_from_slice(obstacle_keys(&kind));
         self.known_keys(t, &known, &format!("[[obstacle]] \"{name}\""))?;
         let len = units.length;
