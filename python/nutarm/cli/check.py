@@ -44,9 +44,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("model2", nargs="?", metavar="MODEL2", help="a second description to compare")
     add_chain_options(p)
     p.add_argument(
-        "--samples", type=positive_int, default=1000, help="random q to try (default 1000)"
+        "--samples",
+        type=positive_int,
+        default=1000,
+        help="how many random q to try, unitless (default 1000)",
     )
-    p.add_argument("--seed", type=int, default=0, help="seed of the random q (default 0)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random q, unitless (default 0)")
     p.add_argument("--json", action="store_true", help="print JSON instead of text")
     p.set_defaults(run=run)
 

@@ -71,7 +71,13 @@ def add_chain_options(p: argparse.ArgumentParser) -> None:
 
 
 def add_q_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("q", nargs="+", type=float, metavar="Q", help="joint values, base first")
+    p.add_argument(
+        "q",
+        nargs="+",
+        type=float,
+        metavar="Q",
+        help="joint values, base first: deg (rad with --rad), m for the slider (prismatic joints)",
+    )
     p.add_argument(
         "--rad", action="store_true", help="revolute joints in radians (default: degrees)"
     )

@@ -39,21 +39,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(
         sub, "ik", usage=USAGE, help="inverse kinematics: joint values for a tool point or pose"
     )
-    p.add_argument("xyz", nargs="*", type=float, metavar="X Y Z", help="tool point, m")
+    p.add_argument("xyz", nargs="*", type=float, metavar="X Y Z", help="tool point x y z in m")
     target = p.add_mutually_exclusive_group()
     target.add_argument(
         "--pitch",
         type=float,
         metavar="DEG",
         help="tool pitch: the tool axis' elevation in the vertical plane through the target "
-        "(q1 + q3 of the front branch); default: the middle of the widest allowed range",
+        "(q1 + q3 of the front branch), deg (rad with --rad); default: the middle of the widest "
+        "allowed range",
     )
     target.add_argument(
         "--rpy",
         nargs=3,
         type=float,
         metavar=("ROLL", "PITCH", "YAW"),
-        help="the tool orientation too, R = Rz(yaw) Ry(pitch) Rx(roll) as in URDF",
+        help="the tool orientation too, deg (rad with --rad): R = Rz(yaw) Ry(pitch) Rx(roll) as in "
+        "URDF (default: position and tool axis only)",
     )
     target.add_argument(
         "--pose",

@@ -17,31 +17,57 @@ from nutarm.motion import Plan
 def add_motion_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", metavar="SCENE", help="a TOML scene file")
     target = p.add_mutually_exclusive_group(required=True)
-    target.add_argument("--to", nargs="+", type=float, metavar="Q", help="the goal q")
+    target.add_argument(
+        "--to",
+        nargs="+",
+        type=float,
+        metavar="Q",
+        help="the goal q: deg (rad with --rad), m for the slider (no default: this or --nut)",
+    )
     target.add_argument(
         "--nut",
         metavar="NAME",
         help="the scene's nut to tighten: free motion, approach, dwell, retract",
     )
     p.add_argument(
-        "--dwell", type=float, default=1.0, help="seconds held tightening (--nut; default 1)"
+        "--dwell", type=float, default=1.0, help="time held tightening, s (--nut; default 1)"
     )
     p.add_argument(
-        "--from", dest="start", nargs="+", type=float, metavar="Q", help="the start q (default 0)"
+        "--from",
+        dest="start",
+        nargs="+",
+        type=float,
+        metavar="Q",
+        help="the start q: deg (rad with --rad), m for the slider (default 0: home)",
     )
     p.add_argument("--rad", action="store_true", help="revolute joints in radians (default: deg)")
-    p.add_argument("--seed", type=int, default=0, help="the planner's seed (default 0)")
-    p.add_argument("--rate", type=float, default=100.0, help="samples per second (default 100)")
-    for name, unit in (("efforts", "N·m or N"), ("velocities", "rad/s or m/s")):
-        p.add_argument(f"--{name}", nargs="+", type=float, metavar="X", help=f"limits, {unit}")
-    p.add_argument("--accelerations", nargs="+", type=float, metavar="X", help="limits, SI")
+    p.add_argument("--seed", type=int, default=0, help="the planner's seed, unitless (default 0)")
+    p.add_argument(
+        "--rate", type=float, default=100.0, help="trajectory samples per second, Hz (default 100)"
+    )
+    for name, unit in (("efforts", "N·m (N for the slider)"), ("velocities", "rad/s (m/s)")):
+        p.add_argument(
+            f"--{name}",
+            nargs="+",
+            type=float,
+            metavar="X",
+            help=f"limits of the built-in arm, one per joint, {unit} (default: unlimited)",
+        )
+    p.add_argument(
+        "--accelerations",
+        nargs="+",
+        type=float,
+        metavar="X",
+        help="limits of the built-in arm, one per joint, rad/s² (m/s² for the slider) "
+        "(default: unlimited)",
+    )
     p.add_argument(
         "--jerk",
         nargs="+",
         type=float,
         metavar="X",
         help="jerk limits, rad/s³ or m/s³ (one, or one per joint): a jerk-limited motion "
-        "(ruckig) instead of the time-optimal one",
+        "(ruckig) instead of the time-optimal one (default: none, time-optimal)",
     )
     p.add_argument("--json", action="store_true", help="JSON output")
     add_model_option(p)

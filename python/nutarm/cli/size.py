@@ -15,7 +15,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(sub, "size", help="motor duty along a planned motion, and a drive pick")
     add_motion_options(p)
     p.add_argument("--catalogue", metavar="FILE", help="a TOML drive catalogue")
-    p.add_argument("--safety", type=float, default=SAFETY, help=f"safety factor (default {SAFETY})")
+    p.add_argument(
+        "--safety",
+        type=float,
+        default=SAFETY,
+        help=f"safety factor on every rating, unitless (default {SAFETY})",
+    )
     p.set_defaults(run=run)
 
 

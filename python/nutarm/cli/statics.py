@@ -36,7 +36,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         nargs=6,
         type=float,
         metavar=("MX", "MY", "MZ", "FX", "FY", "FZ"),
-        help="the wrench (mx my mz in N·m, fx fy fz in N) the tool applies to its environment",
+        help="the wrench (mx my mz in N·m, fx fy fz in N) the tool applies to its environment "
+        "(default: none, gravity alone)",
     )
     p.add_argument("--frame", choices=["space", "body", "world"], default="world", help=FRAME_HELP)
     p.add_argument("--g", type=float, default=9.81, help="gravity along −z in m/s² (default 9.81)")

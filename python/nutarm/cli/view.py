@@ -23,7 +23,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--scene", metavar="FILE", help="a TOML scene file to show the arm in")
     p.add_argument(
-        "--port", type=int, metavar="P", help="the port to serve on (default: a free one)"
+        "--port",
+        type=int,
+        metavar="P",
+        help="the TCP port to serve on, unitless (default: a free one)",
     )
     p.add_argument(
         "--host",
