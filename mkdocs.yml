@@ -1,6 +1,6 @@
 # The nutarm manual: `./dev docs` builds it into site/ with --strict; tests/test_docs.py
 # builds it too and runs every example of its pages. No `nav`: every page under docs/ is
-# listed, by folder, so a new page needs no edit here.
+# listed, by folder (docs/hooks/nav.py orders them), so a new page needs no edit here.
 site_name: nutarm
 site_description: Kinematics, statics, dynamics, collision, nut tasks and motion for small serial arms
 docs_dir: docs
@@ -29,6 +29,7 @@ theme:
 hooks:
   - docs/hooks/figures.py
   - docs/hooks/formats.py
+  - docs/hooks/nav.py
 
 plugins:
   - search
