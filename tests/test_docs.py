@@ -103,23 +103,28 @@ def test_the_examples_are_found():
     assert [b for b in readme if b.lang == "console"], "the README shows the tool's output"
 
 
-def test_a_changed_output_line_is_a_drift(tmp_path):
-    """The comparison itself: one character changed in an expected line fails it, a
-    different planning time does not."""
-    page = tmp_path / "page.md"
-    page.write_text(
-        "```console\n$ nutarm fk 0 0 0 0\n",
-        encoding="utf-8",
-    )
+def test_a_changed_output_line_is_a_drift():
+    """The comparison itself: one character changed in an output line fails it, another
+    planning time does not."""
     work = Workdir()
     try:
         got = run_command("nutarm fk 0 0 0 0", {}, work.path)
     finally:
         work.close()
     assert got is not None and normalise(got)
-    changed = list(got)
-    changed[0] = changed[0].replace("1", "2", 1) if "1" in changed[0] else changed[0] + "x"
+    changed = [got[0] + "x", *got[1:]]
     assert normalise(changed) != normalise(got)
     assert normalise(["  path: 3 waypoints, 12 iterations, 0.004 s; timing..."]) == normalise(
         ["  path: 3 waypoints, 12 iterations, 1.250 s; timing..."]
     )
+    assert normalise(["duration 2.8593 s (time-optimal)"]) != normalise(
+        ["duration 2.8594 s (time-optimal)"]
+    )
+
+
+def test_the_readme_is_the_front_door():
+    """At most 250 lines, with the two quick-start commands CI looks for."""
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").splitlines()
+    assert len(lines) <= 250
+    assert any(line.startswith("./dev report   # builds everything into .venv") for line in lines)
+    assert any(line.startswith("./dev test     # builds, then every check") for line in lines)
