@@ -10,6 +10,7 @@ mod convert;
 mod dynamics;
 mod errors;
 mod files;
+mod formats;
 mod ik;
 mod job;
 mod kinematics;
@@ -50,5 +51,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     job::register(m)?;
     m.add_class::<placement::Placement>()?;
+    formats::register(m)?;
     Ok(())
 }

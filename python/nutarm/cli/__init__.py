@@ -34,6 +34,7 @@ from nutarm.cli import (
     task,
     view,
 )
+from nutarm.cli import help as help_formats
 from nutarm.cli.common import Parser, UsageError
 
 COMMANDS = [
@@ -55,6 +56,7 @@ COMMANDS = [
     simulate,
     place,
     examples,
+    help_formats,
 ]
 
 SIGPIPE_STATUS = 128 + 13

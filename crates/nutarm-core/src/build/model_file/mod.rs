@@ -64,6 +64,7 @@ mod beams;
 mod bodies;
 mod chain;
 mod reader;
+pub mod schema;
 mod write;
 
 pub use bodies::{bodies_at_home, body_at_home};

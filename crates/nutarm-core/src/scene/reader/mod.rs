@@ -37,6 +37,7 @@ use crate::toml_text::{Entry, TomlText};
 
 mod entry;
 mod job;
+pub mod schema;
 mod tables;
 
 type Value<'i> = Spanned<DeValue<'i>>;
@@ -55,6 +56,8 @@ const NUT_KEYS: &[&str] = &[
     "standoff",
     "seat",
 ];
+/// What every obstacle takes; `obstacle_keys` gives the rest, by type.
+const OBSTACLE_KEYS: &[&str] = &["name", "type"];
 const TYPES: &[&str] = &["plane", "box", "sphere", "cylinder", "capsule", "mesh"];
 
 /// The keys each obstacle type takes, besides name and type.
