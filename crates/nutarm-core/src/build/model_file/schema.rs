@@ -388,7 +388,7 @@ pub fn model_reader_keys() -> Vec<(String, Vec<&'static str>)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::NutArmRadii;
+    use crate::build::NutArmRadii;
 
     #[test]
     fn the_documented_keys_are_the_accepted_keys() {
