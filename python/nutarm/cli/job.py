@@ -17,7 +17,8 @@ import numpy as np
 
 import nutarm
 from nutarm.cli.common import UsageError, add_command, fmt, print_json, q_in_si, table
-from nutarm.cli.motion_common import add_timing_options, robot_with_limits
+from nutarm.cli import arm
+from nutarm.cli.motion_common import add_timing_options
 
 FORMATS = ("csv", "json", "ros")
 
@@ -84,8 +85,8 @@ def arguments(args: argparse.Namespace, scene: nutarm.Scene) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = robot_with_limits(args)
     scene = nutarm.Scene.load(args.scene)
+    robot = arm.mounted(arm.robot(args, geometry=True), scene, args)
     start = np.zeros(robot.dof) if args.start is None else q_in_si(robot, args.start, args.rad)
     park = None if args.park is None else q_in_si(robot, args.park, args.rad)
     jerk = None if args.jerk is None else args.jerk[0] if len(args.jerk) == 1 else args.jerk

@@ -17,7 +17,8 @@ import numpy as np
 
 import nutarm
 from nutarm.cli.common import UsageError, add_command, fmt, print_json
-from nutarm.cli.motion_common import add_motion_options, make_plan, robot_with_limits
+from nutarm.cli import arm
+from nutarm.cli.motion_common import add_motion_options, make_plan
 from nutarm.motion import Plan
 from nutarm.motion.plan import Segment
 
@@ -63,12 +64,13 @@ def run(args: argparse.Namespace) -> int:
     if args.sim_rate <= 0 or not math.isfinite(args.sim_rate):
         raise UsageError(f"--sim-rate {args.sim_rate}: give a positive rate")
     if args.plan is not None:
-        robot = robot_with_limits(args)
+        scene = nutarm.Scene.load(args.scene)
+        robot = arm.mounted(arm.robot(args, geometry=True), scene, args)
         plan, nut = read_plan(robot, args.plan)
     else:
         robot, plan = make_plan(args)
+        scene = nutarm.Scene.load(args.scene)
         nut = args.nut
-    scene = nutarm.Scene.load(args.scene)
     print(f"simulating at {args.sim_rate:g} Hz...", file=sys.stderr, flush=True)
     result = simulate(robot, scene, plan, rate=args.sim_rate, nut=nut)
     frame = write(Path(args.out), result, scene) if args.out else None
