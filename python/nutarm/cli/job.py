@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 import nutarm
-from nutarm.cli.common import UsageError, add_command, fmt, print_json, q_in_si, table
 from nutarm.cli import arm
+from nutarm.cli.common import UsageError, add_command, fmt, print_json, q_in_si, table
 from nutarm.cli.motion_common import add_timing_options
 
 FORMATS = ("csv", "json", "ros")

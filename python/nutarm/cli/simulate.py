@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 import nutarm
-from nutarm.cli.common import UsageError, add_command, fmt, print_json
 from nutarm.cli import arm
+from nutarm.cli.common import UsageError, add_command, fmt, print_json
 from nutarm.cli.motion_common import add_motion_options, make_plan
 from nutarm.motion import Plan
 from nutarm.motion.plan import Segment
