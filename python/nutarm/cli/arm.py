@@ -21,23 +21,29 @@ LIMIT_FLAGS = ("efforts", "velocities", "accelerations")
 def add_arm_options(p: argparse.ArgumentParser, efforts: bool = True) -> None:
     """--lengths, --masses, --travel, and --efforts unless the command has it already."""
     p.add_argument(
-        "--lengths", nargs=3, type=float, metavar=("L0", "L1", "L3"), help="built-in arm, m"
+        "--lengths",
+        nargs=3,
+        type=float,
+        metavar=("L0", "L1", "L3"),
+        help="built-in arm: L0 L1 L3, m (default 0.5 1.1 0.5)",
     )
     p.add_argument(
         "--masses",
         nargs=3,
         type=float,
         metavar="KG",
-        help="built-in arm: point masses at the shoulder, elbow and tool, kg",
+        help="built-in arm: point masses at the shoulder, elbow and tool, kg (default 0.05 0.1 0.05)",
     )
-    p.add_argument("--travel", type=float, metavar="M", help="built-in arm: slider travel, m")
+    p.add_argument(
+        "--travel", type=float, metavar="M", help="built-in arm: slider travel, m (default 1)"
+    )
     if efforts:
         p.add_argument(
             "--efforts",
             nargs="+",
             type=float,
             metavar="X",
-            help="effort limits per joint, N·m (N for the slider)",
+            help="effort limits per joint, N·m (N for the slider) (default: unlimited)",
         )
 
 

@@ -18,7 +18,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", metavar="FILE", required=True, help="the file to write")
     p.add_argument("--scene", metavar="SCENE", help="a TOML scene: obstacles and nuts")
     p.add_argument(
-        "--efforts", nargs="+", type=float, metavar="X", help="the built-in arm's effort limits"
+        "--efforts",
+        nargs="+",
+        type=float,
+        metavar="X",
+        help="the built-in arm's effort limits, N·m (N for the slider) (default: unlimited)",
     )
     p.add_argument(
         "--timestep", type=float, default=0.001, help="the simulation step, s (default 0.001)"

@@ -30,7 +30,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--nuts", nargs="+", metavar="NUT", help="the nuts (default: the job's, or all)")
     p.add_argument("--pattern", choices=("star", "given", "optimize"), help="default: the job's")
     p.add_argument(
-        "--passes", nargs="+", type=float, metavar="PERCENT", help="torque per pass, % (30 60 100)"
+        "--passes",
+        nargs="+",
+        type=float,
+        metavar="PERCENT",
+        help="torque per pass, %% of the nut's, unitless (default: the job's, else 30 60 100)",
     )
     p.add_argument(
         "--check-pass",
@@ -40,7 +44,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--skip-infeasible", action="store_true", help="plan the rest when some nuts cannot be"
     )
-    p.add_argument("--park", nargs="+", type=float, metavar="Q", help="the end q (default: start)")
+    p.add_argument(
+        "--park",
+        nargs="+",
+        type=float,
+        metavar="Q",
+        help="the end q: deg (rad with --rad), m for the slider (default: the start)",
+    )
     add_timing_options(p)
     p.add_argument("--out", metavar="DIR", help="write job.html and the hand-over files here")
     p.add_argument(

@@ -41,7 +41,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--z", type=float, default=0.0, help="the base's height, m (default 0)")
     p.add_argument(
-        "--yaws", type=positive_int, default=36, help="base yaws over the turn (default 36)"
+        "--yaws",
+        type=positive_int,
+        default=36,
+        help="base yaws over the turn, a count, unitless (default 36)",
     )
     p.add_argument("--resolution", type=float, default=0.02, help="grid spacing, m (default 0.02)")
     p.add_argument("--nut", action="append", metavar="NAME", help="only these nuts (repeatable)")

@@ -27,7 +27,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(sub, "simulate", help="run a planned motion in MuJoCo, the nut pushing back")
     add_motion_options(p, plan_file=True)
     p.add_argument(
-        "--sim-rate", type=float, default=1000.0, help="simulation steps per second (default 1000)"
+        "--sim-rate",
+        type=float,
+        default=1000.0,
+        help="simulation steps per second, Hz (default 1000)",
     )
     p.add_argument("--out", metavar="DIR", help="write sim.html, sim.json (and frame.png) here")
     p.set_defaults(run=run)

@@ -40,7 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--cycle",
         type=float,
         metavar="S",
-        help="duty cycle length in s (at least the motion's): RMS with the idle time",
+        help="duty cycle length, s (at least the motion's): RMS with the idle time (default: the motion alone)",
     )
     p.set_defaults(run=run)
 
