@@ -72,7 +72,7 @@ def test_view_serves_a_urdf_arm(which):
     "argv, message",
     [
         (["--port", "70000"], "between 0 and 65535"),
-        (["--tip", "tool0"], "--base and --tip"),
+        (["--tip", "tool0"], "--base LINK and --tip"),
     ],
 )
 def test_bad_flags_are_usage_errors(argv, message, capsys):

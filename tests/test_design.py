@@ -114,7 +114,7 @@ def test_nut_arm_limits_set_the_slider_travel():
     np.testing.assert_array_equal(arm.fk(q), nutarm.nut_arm().fk(q))
     with pytest.raises(nutarm.NutarmError, match="lower limit must not exceed"):
         nutarm.nut_arm(limits=[[-3, 3], [-1.5, 1.5], [0.5, 0.4], [-3, 3]])
-    with pytest.raises(nutarm.ShapeError, match="limits has 3 rows"):
+    with pytest.raises(nutarm.ShapeError, match="limits has 3 values"):
         nutarm.nut_arm(limits=[[-3, 3], [-1.5, 1.5], [0, 0.4]])
 
 

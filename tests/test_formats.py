@@ -14,7 +14,7 @@ import pytest
 import nutarm
 from nutarm import _core, formats
 from nutarm.design import spec
-from nutarm.motion import sizing
+from nutarm.motion import catalogue
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -66,9 +66,9 @@ def test_help_sweep_lists_the_sweep_readers_keys():
 
 def test_help_catalogue_lists_the_catalogue_readers_keys():
     listed = keys_by_table(help_text("catalogue"))
-    assert sorted(listed["[[drive]]"]) == sorted(["name", "kind", *sizing.FIELDS])
+    assert sorted(listed["[[drive]]"]) == sorted(catalogue.KEYS)
     required = {k for t, k, *_, d, _m in formats.CATALOGUE if t == "[[drive]]" and d == "required"}
-    assert required == set(sizing.FIELDS)
+    assert required == set(catalogue.REQUIRED)
 
 
 @pytest.mark.parametrize("name", formats.FORMATS)

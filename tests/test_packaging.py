@@ -48,11 +48,11 @@ def test_the_extras_are_declared_as_the_requirements_pin_them():
             if "==" in line and not line.startswith("#"):
                 name, version = line.split("==")
                 pins[name.strip()] = version.strip()
-    for extra in ("motion", "design", "viewer", "report"):
+    for extra in ("motion", "design", "viewer", "report", "sim", "job"):
         for req in extras[extra]:
             name, version = req.split("==")
             assert pins[name] == version, req
-    assert extras["all"] == ["nutarm[motion,design,viewer,report]"]
+    assert extras["all"] == ["nutarm[motion,design,viewer,report,sim,job]"]
     # Every module the CLI maps to an extra is installed by that extra.
     installs = {"collada": "pycollada", "dask": "dask[distributed]"}
     for extra, modules in EXTRAS.items():

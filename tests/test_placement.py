@@ -159,7 +159,7 @@ def test_the_task_command_says_when_efforts_are_unlimited(capsys):
     main(["task", scene])
     assert "NOTE: the arm's effort limits are unlimited" in capsys.readouterr().out
     main(["task", scene, "--efforts", "300", "250", "400", "150", "--json"])
-    rows = json.loads(capsys.readouterr().out)
+    rows = json.loads(capsys.readouterr().out)["nuts"]
     assert {r["worst_joint"] for r in rows if r["efforts"]} <= {
         "base_yaw", "shoulder_pitch", "boom_extension", "elbow_pitch"
     }  # fmt: skip

@@ -1,6 +1,6 @@
 """The file formats' keys, for ``nutarm help FORMAT`` and the manual's format pages (one
 text for both). The model and scene schemas are the Rust readers' own (``_core.file_keys``);
-the sweep and catalogue readers are Python's (``design.spec``, ``motion.sizing``), and
+the sweep and catalogue readers are Python's (``design.spec``, ``motion.catalogue``), and
 their rows below are checked against those readers' key lists by the tests."""
 
 from __future__ import annotations
@@ -45,6 +45,10 @@ SWEEP: list[Row] = [
     ("[variables]", "L1", "[low, high]", "m", "fixed at 1.1", "the boom to the elbow at q2 = 0"),
     ("[variables]", "L3", "[low, high]", "m", "fixed at 0.5", "the forearm"),
     ("[variables]", "travel", "[low, high]", "m", "fixed at 1.0", "the slider's upper limit"),
+    ("[variables]", "base_x", "[low, high]", "m", "fixed at 0", "the base's x in the scenes"),
+    ("[variables]", "base_y", "[low, high]", "m", "fixed at 0", "the base's y in the scenes"),
+    ("[variables]", "base_z", "[low, high]", "m", "fixed at 0", "the base's z in the scenes"),
+    ("[variables]", "base_yaw", "[low, high]", "deg", "fixed at 0", "the base's turn about +z"),
     ("[fixed]", "masses", "[m1, m2, m3]", "kg", "(0.05, 0.10, 0.05)", "nut_arm(masses=...)"),
     ("[fixed]", "radii", "table", "m", "the built-in arm's", "nut_arm(radii=...)"),
     ("[fixed]", "efforts", "[4 numbers]", "N·m (slider: N)", "unlimited", "nut_arm(efforts=...)"),
@@ -54,6 +58,10 @@ SWEEP: list[Row] = [
     ("[fixed]", "L1", "number", "m", "1.1", "as L0"),
     ("[fixed]", "L3", "number", "m", "0.5", "as L0"),
     ("[fixed]", "travel", "number", "m", "1.0", "as L0"),
+    ("[fixed]", "base_x", "number", "m", "0", "as L0"),
+    ("[fixed]", "base_y", "number", "m", "0", "as L0"),
+    ("[fixed]", "base_z", "number", "m", "0", "as L0"),
+    ("[fixed]", "base_yaw", "number", "deg", "0", "as L0"),
     ("[sampling]", "method", "string", "", "required", "sobol, grid or random"),
     ("[sampling]", "count", "integer", "designs", "required", "≥ 1"),
     ("[sampling]", "seed", "integer", "", "0", "≥ 0"),
@@ -70,6 +78,22 @@ CATALOGUE: list[Row] = [
     ("[[drive]]", "speed", "number", "rad/s (linear: m/s)", "required", "the motor's rated speed"),
     ("[[drive]]", "ratio", "number", "unitless", "required", "gearbox reduction (linear: 1), > 0"),
     ("[[drive]]", "efficiency", "number", "unitless", "required", "of the gearbox, 0 < η ≤ 1"),
+    ("[[drive]]", "source", "string", "", "none", "where the numbers come from (a datasheet)"),
+    ("[[drive]]", "momentary_torque", "number", T, "unknown", "the short, rare limit, motor"),
+    ("[[drive]]", "torsional_stiffness", "number", "N·m/rad (linear: N/m)", "unknown", "output"),
+    ("[[drive]]", "rotor_inertia", "number", "kg·m² (linear: kg)", "unknown", "motor shaft"),
+    ("[[drive]]", "mass", "number", "kg", "unknown", "of the drive"),
+    ("[[drive]]", "bearing_axial", "number", "N", "unknown", "output bearing's axial limit"),
+    ("[[drive]]", "bearing_radial", "number", "N", "unknown", "output bearing's radial limit"),
+    ("[[drive]]", "bearing_moment", "number", "N·m", "unknown", "output bearing's tilting limit"),
+    (
+        "[[drive]]",
+        "torque_speed",
+        "[[speed, torque], ...]",
+        "rad/s, N·m (motor)",
+        "none",
+        "peak torque up to each speed, 2 to 64 points",
+    ),
 ]
 
 

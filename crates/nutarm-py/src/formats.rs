@@ -4,8 +4,9 @@
 use nutarm_core::build::model_file::schema::{model_reader_keys, MODEL_KEYS};
 use nutarm_core::scene::reader::schema::{scene_reader_keys, SCENE_KEYS};
 use nutarm_core::text::FileKey;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+
+use crate::errors::OrPy;
 
 type Row = (
     &'static str,
@@ -20,9 +21,12 @@ fn core_format(name: &str) -> PyResult<&'static [FileKey]> {
     match name {
         "model" => Ok(MODEL_KEYS),
         "scene" => Ok(SCENE_KEYS),
-        _ => Err(PyValueError::new_err(format!(
-            "format = '{name}': the core reads 'model' and 'scene' files"
-        ))),
+        _ => Err(nutarm_core::Error::UnknownChoice {
+            name: "format".into(),
+            value: name.into(),
+            choices: "'model' or 'scene' (the files the core reads)",
+        })
+        .or_py(),
     }
 }
 

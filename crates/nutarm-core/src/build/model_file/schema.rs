@@ -1,6 +1,7 @@
 //! The model file's keys as documented (`nutarm help model`), and the keys the reader
 //! accepts, table by table, taken from its own lists; a test holds them equal.
 
+use super::beams::BEAM_KEYS;
 use super::bodies::{MASS_KEYS, RADII_KEYS};
 use super::chain::{DH_KEYS, FIXED_KEYS, POE_KEYS, POSE_KEYS};
 use super::reader::{MODEL_DH, MODEL_POE, TOP_ALL, UNIT_KEYS};
@@ -88,6 +89,14 @@ pub const MODEL_KEYS: &[FileKey] = &[
         "",
         "the built-in arm's",
         "the nut arm's collision parts (a chain of its shape only)",
+    ),
+    key(
+        "the file",
+        "beam",
+        "array of tables",
+        "",
+        "none: rigid links",
+        "the links' tubes, one [[beam]] each (deflection)",
     ),
     key("[model]", "name", "string", "", "none", "the arm's name"),
     key(
@@ -211,6 +220,22 @@ pub const MODEL_KEYS: &[FileKey] = &[
         "",
     ),
     key(
+        JOINT_POE,
+        "armature",
+        "number",
+        "kg·m² (slider: kg)",
+        "0",
+        "reflected rotor inertia J_rotor·N², added to M's diagonal",
+    ),
+    key(
+        JOINT_POE,
+        "stiffness",
+        "number",
+        "N·m/rad (slider: N/m)",
+        "inf: rigid",
+        "the drive's torsional (axial) stiffness",
+    ),
+    key(
         JOINT_DH,
         "name",
         "string",
@@ -282,6 +307,22 @@ pub const MODEL_KEYS: &[FileKey] = &[
         "angle (length) unit per s²",
         "unlimited",
         "",
+    ),
+    key(
+        JOINT_DH,
+        "armature",
+        "number",
+        "kg·m² (slider: kg)",
+        "0",
+        "reflected rotor inertia J_rotor·N², added to M's diagonal",
+    ),
+    key(
+        JOINT_DH,
+        "stiffness",
+        "number",
+        "N·m/rad (slider: N/m)",
+        "inf: rigid",
+        "the drive's torsional (axial) stiffness",
     ),
     key(
         JOINT_FIXED,
@@ -363,6 +404,78 @@ pub const MODEL_KEYS: &[FileKey] = &[
         "0.06 m",
         "the socket's length, ending at the tool point",
     ),
+    key(
+        "[[beam]]",
+        "name",
+        "string",
+        "",
+        "required",
+        "the beam's name",
+    ),
+    key(
+        "[[beam]]",
+        "root_link",
+        "integer",
+        "",
+        "required",
+        "the link the beam's root is fixed to (0: base)",
+    ),
+    key(
+        "[[beam]]",
+        "root",
+        "array of 3 numbers",
+        "length unit",
+        "required",
+        "the root's position at home, base frame",
+    ),
+    key(
+        "[[beam]]",
+        "tip_link",
+        "integer",
+        "",
+        "required",
+        "the link the tip rides on",
+    ),
+    key(
+        "[[beam]]",
+        "tip",
+        "array of 3 numbers",
+        "length unit",
+        "required",
+        "the tip's position at home, base frame",
+    ),
+    key(
+        "[[beam]]",
+        "outer_diameter",
+        "number",
+        "length unit",
+        "required",
+        "the tube's outer diameter",
+    ),
+    key(
+        "[[beam]]",
+        "inner_diameter",
+        "number",
+        "length unit",
+        "0: solid",
+        "the tube's inner diameter",
+    ),
+    key(
+        "[[beam]]",
+        "youngs_modulus",
+        "number",
+        "Pa",
+        "required",
+        "E of the material",
+    ),
+    key(
+        "[[beam]]",
+        "shear_modulus",
+        "number",
+        "Pa",
+        "required",
+        "G of the material",
+    ),
 ];
 
 /// The keys the reader accepts, table by table, from the lists it checks files against.
@@ -379,6 +492,7 @@ pub fn model_reader_keys() -> Vec<(String, Vec<&'static str>)> {
         (JOINT_FIXED, FIXED_KEYS),
         ("[[mass]]", MASS_KEYS),
         ("[radii]", &RADII_KEYS),
+        ("[[beam]]", BEAM_KEYS),
     ]
     .into_iter()
     .map(|(t, k)| (t.to_string(), k.to_vec()))

@@ -1,7 +1,8 @@
 //! The scene file's keys as documented (`nutarm help scene`), and the keys the reader
 //! accepts, table by table, taken from its own lists; a test holds them equal.
 
-use super::{obstacle_keys, NUT_KEYS, OBSTACLE_KEYS, TOP_KEYS, TYPES, UNIT_KEYS};
+use super::job::JOB_KEYS;
+use super::{obstacle_keys, BASE_KEYS, NUT_KEYS, OBSTACLE_KEYS, TOP_KEYS, TYPES, UNIT_KEYS};
 use crate::text::FileKey;
 
 const fn key(
@@ -26,7 +27,7 @@ const L: &str = "length unit";
 const A: &str = "angle unit";
 const XYZ: &str = "[x, y, z]";
 
-/// Every key of a scene file. Positions are in the arm's base frame.
+/// Every key of a scene file. Positions are in the world frame.
 pub const SCENE_KEYS: &[FileKey] = &[
     key(
         "the file",
@@ -35,6 +36,14 @@ pub const SCENE_KEYS: &[FileKey] = &[
         "",
         "{ length = \"m\", angle = \"deg\" }",
         "the units of every length and angle below",
+    ),
+    key(
+        "the file",
+        "base",
+        "table",
+        "",
+        "none: the arm at the origin",
+        "where the command line and viewer mount the arm (world_T_base)",
     ),
     key(
         "the file",
@@ -51,6 +60,14 @@ pub const SCENE_KEYS: &[FileKey] = &[
         "",
         "none",
         "the nuts to tighten, one [[nut]] each",
+    ),
+    key(
+        "the file",
+        "job",
+        "array of tables",
+        "",
+        "none",
+        "jobs over the file's nuts (pattern, passes), one [[job]] each",
     ),
     key(
         "[units]",
@@ -282,7 +299,15 @@ pub const SCENE_KEYS: &[FileKey] = &[
         "number",
         "N·m",
         "0",
-        "the tightening moment the socket applies about −axis",
+        "the tightening moment the socket applies about −axis (negative loosens)",
+    ),
+    key(
+        "[[nut]]",
+        "breakaway",
+        "number",
+        "",
+        "1",
+        "a factor ≥ 1 on the torque: a seized nut's once-only breakaway",
     ),
     key(
         "[[nut]]",
@@ -316,6 +341,62 @@ pub const SCENE_KEYS: &[FileKey] = &[
         "0",
         "how much of the socket's end may touch the nut",
     ),
+    key(
+        "[base]",
+        "position",
+        "array of 3 numbers",
+        L,
+        "[0, 0, 0]",
+        "the base's origin in the world",
+    ),
+    key(
+        "[base]",
+        "rpy",
+        "array of 3 numbers",
+        A,
+        "[0, 0, 0]",
+        "the base's orientation, R = Rz(y) Ry(p) Rx(r)",
+    ),
+    key(
+        "[[job]]",
+        "name",
+        "string",
+        "",
+        "required",
+        "the job's name",
+    ),
+    key(
+        "[[job]]",
+        "nuts",
+        "array of strings",
+        "",
+        "every nut, in the file's order",
+        "the nuts of the joint, each once",
+    ),
+    key(
+        "[[job]]",
+        "pattern",
+        "string",
+        "",
+        "\"star\"",
+        "star (PCC-1 legacy cross), given or optimize",
+    ),
+    key(
+        "[[job]]",
+        "passes",
+        "array of numbers",
+        "% of each nut's torque",
+        "[30, 60, 100]",
+        "the passes of rising torque",
+    ),
+    key(
+        "[[job]]",
+        "check_pass",
+        "boolean",
+        "",
+        "false",
+        "a pass at 100 % round the circle after the pattern",
+    ),
 ];
 
 /// The keys the reader accepts, table by table, from the lists it checks files against.
@@ -329,6 +410,8 @@ pub fn scene_reader_keys() -> Vec<(String, Vec<&'static str>)> {
         out.push((format!("type = \"{kind}\""), obstacle_keys(kind).to_vec()));
     }
     out.push(("[[nut]]".to_string(), NUT_KEYS.to_vec()));
+    out.push(("[base]".to_string(), BASE_KEYS.to_vec()));
+    out.push(("[[job]]".to_string(), JOB_KEYS.to_vec()));
     out
 }
 
