@@ -111,6 +111,7 @@ def _members(source: Path):
 def load(source: str | Path, sets: list[str] | None = None) -> dict[str, list[Problem]]:
     """Every problem per set (set names without `_panda`), sorted by index."""
     import yaml  # here, so that VAMP's interpreter (the worker) needs no PyYAML
+
     scenes: dict[tuple[str, int], dict] = {}
     requests: dict[tuple[str, int], dict] = {}
     for folder, name, data in _members(Path(source)):
