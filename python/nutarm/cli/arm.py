@@ -32,7 +32,8 @@ def add_arm_options(p: argparse.ArgumentParser, efforts: bool = True) -> None:
         nargs=3,
         type=float,
         metavar="KG",
-        help="built-in arm: point masses at the shoulder, elbow and tool, kg (default 0.05 0.1 0.05)",
+        help="built-in arm: point masses at the shoulder, elbow and tool, kg "
+        "(default 0.05 0.1 0.05)",
     )
     p.add_argument(
         "--travel", type=float, metavar="M", help="built-in arm: slider travel, m (default 1)"

@@ -40,7 +40,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--cycle",
         type=float,
         metavar="S",
-        help="duty cycle length, s (at least the motion's): RMS with the idle time (default: the motion alone)",
+        help="duty cycle length, s (at least the motion's): RMS with the idle time "
+        "(default: the motion alone)",
     )
     p.set_defaults(run=run)
 
