@@ -208,3 +208,18 @@ def test_contacts_name_both_sides(arm):
     assert c["other_link"] is None and c["distance"] == pytest.approx(-0.05)
     disabled = arm.with_disabled_collisions([("boom", "forearm")]).disabled_collision_pairs
     assert ("boom", "forearm", "by hand") in disabled
+
+
+def test_pickle_keeps_the_base_pose_and_a_nuts_breakaway():
+    s = nutarm.Scene.from_toml(
+        "[base]\nposition = [0.4, -0.2, 0.1]\nrpy = [0, 0, 30]\n"
+        '[[nut]]\nname = "seized"\nposition = [1.5, 0, 0.6]\naxis = [-1, 0, 0]\n'
+        "torque = -40\nbreakaway = 1.8\n"
+    )
+    back = pickle.loads(pickle.dumps(s))
+    np.testing.assert_array_equal(back.base, s.base)
+    assert s.base[0, 3] == 0.4 and abs(s.base[1, 0] - 0.5) < 1e-15  # sin 30°
+    (n,) = back.nuts
+    assert (n.torque, n.breakaway) == (-40.0, 1.8)
+    assert nutarm.Scene.from_toml("").base is None
+    assert pickle.loads(pickle.dumps(nutarm.Scene())).base is None

@@ -1,5 +1,6 @@
 //! Pickling: a scene goes to other processes as its obstacles (dicts, as `obstacles`
-//! gives them) and its nuts (plain tuples), read back exactly.
+//! gives them), its nuts (plain tuples) and its base pose, read back exactly. (Its
+//! `[[job]]` tables stay behind: planning a job is given its nuts and passes.)
 
 use std::sync::Arc;
 
@@ -29,10 +30,18 @@ impl Scene {
                     n.name.clone(),
                     n.position,
                     n.axis,
-                    [n.torque, n.push, n.tolerance, n.standoff, n.seat],
+                    [
+                        n.torque,
+                        n.push,
+                        n.tolerance,
+                        n.standoff,
+                        n.seat,
+                        n.breakaway,
+                    ],
                 )
             })
             .collect();
+        let base = me.scene.base().map(|b| b.to_matrix());
         let rebuild = slf.get_type().getattr("_from_state")?;
         PyTuple::new(
             py,
@@ -43,6 +52,7 @@ impl Scene {
                     [
                         obstacles.into_pyobject(py)?.into_any(),
                         nuts.into_pyobject(py)?.into_any(),
+                        base.into_pyobject(py)?.into_any(),
                     ],
                 )?
                 .into_any(),
@@ -54,7 +64,8 @@ impl Scene {
     #[allow(clippy::type_complexity)]
     fn _from_state(
         obstacles: Vec<Bound<'_, PyDict>>,
-        nuts: Vec<(String, Vec3, Vec3, [f64; 5])>,
+        nuts: Vec<(String, Vec3, Vec3, [f64; 6])>,
+        base: Option<[[f64; 4]; 4]>,
     ) -> PyResult<Scene> {
         let mut list = Vec::with_capacity(obstacles.len());
         for d in &obstacles {
@@ -78,18 +89,24 @@ impl Scene {
         let nuts = nuts
             .into_iter()
             .map(
-                |(name, p, a, [torque, push, tolerance, standoff, seat])| core::Nut {
+                |(name, p, a, [torque, push, tolerance, standoff, seat, breakaway])| core::Nut {
                     torque,
                     push,
                     tolerance,
                     standoff,
                     seat,
+                    breakaway,
                     ..core::Nut::new(&name, p, a)
                 },
             )
             .collect();
+        let base = base.map(|m| Se3::from_matrix_slice(&m.concat()));
+        let scene = core::Scene::new(list, nuts)
+            .or_py()?
+            .with_base(base)
+            .or_py()?;
         Ok(Scene {
-            scene: Arc::new(core::Scene::new(list, nuts).or_py()?),
+            scene: Arc::new(scene),
         })
     }
 }
