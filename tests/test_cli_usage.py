@@ -326,3 +326,12 @@ def test_check_names_continuous_joints_counts_in_english_and_flags_frozen_ranges
     code, out, _ = run(capsys, "check", fork, "--tip", "hand", "--samples", "10", "--json")
     joints = json.loads(out)["joints"]
     assert joints[1]["type"] == "continuous" and joints[1]["limits"] is None
+
+
+def test_the_top_help_names_what_nutarm_does_now(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    assert "Kinematics and statics of" not in out
+    for word in ("collision", "nut task", "placement", "motion planning", "jobs", "sizing"):
+        assert word in out, word

@@ -69,8 +69,10 @@ INTERRUPTED_STATUS = 128 + 2
 def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="nutarm",
-        description="Kinematics and statics of serial arms (URDF or TOML models); the seed's "
-        "RRPR nut arm is built in.",
+        description="Design and check small serial arms (URDF or TOML models): kinematics, "
+        "statics and dynamics, collision, the nut task, base placement, motion planning and "
+        "timing, jobs, drive sizing, simulation and design sweeps; the seed's RRPR nut arm "
+        "is built in.",
     )
     parser.add_argument(
         "--version", action="version", version=f"nutarm {importlib.metadata.version('nutarm')}"
