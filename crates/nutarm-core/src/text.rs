@@ -55,3 +55,22 @@ pub struct FileKey {
     pub default: &'static str,
     pub meaning: &'static str,
 }
+
+/// One documented key, its fields in `FileKey`'s order: the schemas' tables read as rows.
+pub const fn key(
+    table: &'static str,
+    key: &'static str,
+    kind: &'static str,
+    units: &'static str,
+    default: &'static str,
+    meaning: &'static str,
+) -> FileKey {
+    FileKey {
+        table,
+        key,
+        kind,
+        units,
+        default,
+        meaning,
+    }
+}

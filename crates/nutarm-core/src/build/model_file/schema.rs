@@ -5,25 +5,7 @@ use super::beams::BEAM_KEYS;
 use super::bodies::{MASS_KEYS, RADII_KEYS};
 use super::chain::{DH_KEYS, FIXED_KEYS, POE_KEYS, POSE_KEYS};
 use super::reader::{MODEL_DH, MODEL_POE, TOP_ALL, UNIT_KEYS};
-use crate::text::FileKey;
-
-const fn key(
-    table: &'static str,
-    key: &'static str,
-    kind: &'static str,
-    units: &'static str,
-    default: &'static str,
-    meaning: &'static str,
-) -> FileKey {
-    FileKey {
-        table,
-        key,
-        kind,
-        units,
-        default,
-        meaning,
-    }
-}
+use crate::text::{key, FileKey};
 
 const L: &str = "length unit";
 const A: &str = "angle unit";

@@ -3,25 +3,7 @@
 
 use super::job::JOB_KEYS;
 use super::{obstacle_keys, BASE_KEYS, NUT_KEYS, OBSTACLE_KEYS, TOP_KEYS, TYPES, UNIT_KEYS};
-use crate::text::FileKey;
-
-const fn key(
-    table: &'static str,
-    key: &'static str,
-    kind: &'static str,
-    units: &'static str,
-    default: &'static str,
-    meaning: &'static str,
-) -> FileKey {
-    FileKey {
-        table,
-        key,
-        kind,
-        units,
-        default,
-        meaning,
-    }
-}
+use crate::text::{key, FileKey};
 
 const L: &str = "length unit";
 const A: &str = "angle unit";
