@@ -17,8 +17,8 @@ import numpy as np
 
 import nutarm
 from nutarm.cli import arm
-from nutarm.cli.common import UsageError, add_command, fmt, print_json, q_in_si, table
-from nutarm.cli.motion_common import add_timing_options
+from nutarm.cli.common import add_command, fmt, print_json, q_in_si, table
+from nutarm.cli.motion_common import add_timing_options, file_job
 
 FORMATS = ("csv", "json", "ros")
 
@@ -57,28 +57,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--format", nargs="+", choices=FORMATS, default=list(FORMATS), help="files for --out"
     )
     p.set_defaults(run=run)
-
-
-def file_job(scene: nutarm.Scene, name: str | None) -> dict:
-    """The keyword arguments of ``plan_job`` from the scene's [[job]] called ``name``
-    (its first when ``name`` is empty or None; every nut in a star when it has none)."""
-    jobs = scene.jobs
-    if name:
-        found = [j for j in jobs if j["name"] == name]
-        if not found:
-            known = ", ".join(j["name"] for j in jobs) or "none"
-            raise UsageError(f"the scene has no [[job]] named '{name}' (its jobs: {known})")
-        job = found[0]
-    elif jobs:
-        job = jobs[0]
-    else:
-        return {}
-    return {
-        "nuts": job["nuts"] or None,
-        "pattern": job["pattern"],
-        "passes": job["passes"],
-        "check_pass": job["check_pass"],
-    }
 
 
 def arguments(args: argparse.Namespace, scene: nutarm.Scene) -> dict:

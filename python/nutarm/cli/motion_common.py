@@ -181,8 +181,6 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
     jerk = None if args.jerk is None else args.jerk[0] if len(args.jerk) == 1 else args.jerk
     options = {"seed": args.seed, "rate": args.rate, "jerk": jerk}
     if getattr(args, "job", None) is not None:
-        from nutarm.cli.job import file_job
-
         job = file_job(scene, args.job)
         if getattr(args, "nuts", None):  # simulate's --nuts, --pattern and --passes
             job["nuts"] = args.nuts
@@ -202,3 +200,25 @@ def make_plan(args: argparse.Namespace) -> tuple[nutarm.Robot, Plan]:
         flush=True,
     )
     return robot, plan
+
+
+def file_job(scene: nutarm.Scene, name: str | None) -> dict:
+    """The keyword arguments of ``plan_job`` from the scene's [[job]] called ``name``
+    (its first when ``name`` is empty or None; every nut in a star when it has none)."""
+    jobs = scene.jobs
+    if name:
+        found = [j for j in jobs if j["name"] == name]
+        if not found:
+            known = ", ".join(j["name"] for j in jobs) or "none"
+            raise UsageError(f"the scene has no [[job]] named '{name}' (its jobs: {known})")
+        job = found[0]
+    elif jobs:
+        job = jobs[0]
+    else:
+        return {}
+    return {
+        "nuts": job["nuts"] or None,
+        "pattern": job["pattern"],
+        "passes": job["passes"],
+        "check_pass": job["check_pass"],
+    }

@@ -97,7 +97,7 @@ def run(args: argparse.Namespace, stop: threading.Event | None = None) -> int:
 
 def play_job(viewer, robot, scene, job: str, start) -> None:
     """Plays the job file, or plans the scene's job from ``start`` (rad, m) and plays it."""
-    from nutarm.cli.job import file_job
+    from nutarm.cli.motion_common import file_job
 
     if job.endswith(".json"):
         viewer.show_job(job)

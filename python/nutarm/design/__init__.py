@@ -44,6 +44,10 @@ class SweepResult:
     def column(self, name: str) -> np.ndarray:
         return self.rows[:, self.columns.index(name)]
 
+    def headers(self) -> list[str]:
+        """Each column's name with its unit: "L0 [m]", "coverage [1]", "effort_shoulder [N·m]"."""
+        return [f"{c} [{u}]" for c, u in zip(self.columns, self.units, strict=True)]
+
 
 class ResumeError(nutarm.NutarmError):
     """The output folder holds chunks of another sweep."""

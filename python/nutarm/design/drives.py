@@ -10,9 +10,14 @@ under its tightening wrench and gravity) is into its drive's stated bearing limi
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from nutarm.motion.catalogue import Drive
+
+DRIVE = re.compile(r"^drive_(\d+)$")
+"""A categorical variable's key: joint N's drive, among catalogue names."""
 
 
 def kind(joint_type: str) -> str:
@@ -25,8 +30,6 @@ def choices(
     """drive_N → the catalogue indices joint N may take."""
     if not drives:
         return {}
-    from nutarm.design.spec import DRIVE
-
     out = {}
     for key in variables:
         if (m := DRIVE.match(key)) and int(m.group(1)) >= len(joint_types):

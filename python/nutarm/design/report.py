@@ -19,11 +19,6 @@ def cell(x: float) -> str:
     return "" if math.isnan(x) else repr(float(x))
 
 
-def headers(result) -> list[str]:
-    """Each column's name with its unit: "L0 [m]", "coverage [1]", "effort_shoulder [N·m]"."""
-    return [f"{c} [{u}]" for c, u in zip(result.columns, result.units, strict=True)]
-
-
 def write_csv(path: Path, columns: list[str], rows: np.ndarray, index: np.ndarray) -> None:
     with path.open("w", encoding="utf-8", newline="\n") as f:
         f.write(",".join(["design", *columns]) + "\n")
@@ -34,8 +29,8 @@ def write_csv(path: Path, columns: list[str], rows: np.ndarray, index: np.ndarra
 def write(result, sweep: Sweep, folder: Path) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     index = np.arange(len(result.rows))
-    write_csv(folder / "designs.csv", headers(result), result.rows, index)
-    write_csv(folder / "pareto.csv", headers(result), result.rows[result.pareto], result.pareto)
+    write_csv(folder / "designs.csv", result.headers(), result.rows, index)
+    write_csv(folder / "pareto.csv", result.headers(), result.rows[result.pareto], result.pareto)
     import nutarm
     from nutarm.design import explain, summary
 

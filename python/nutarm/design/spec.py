@@ -42,6 +42,8 @@ from pathlib import Path
 import nutarm
 from nutarm._core import read_file
 from nutarm.design import cycle
+from nutarm.design import drives as drive_vars
+from nutarm.design.drives import DRIVE
 from nutarm.design.goals import Objectives
 from nutarm.motion.catalogue import Drive
 
@@ -88,9 +90,6 @@ UNITS = {v.name: v.unit for v in TABLE}
 
 SEED_DESIGN = {v.name: v.seed for v in TABLE}
 """The seed's own arm: lengths (50, 110, 50) cm and 1 m of slider travel, at the origin."""
-
-DRIVE = re.compile(r"^drive_(\d+)$")
-"""A categorical variable: joint N's drive, among catalogue names (see `design.drives`)."""
 
 FIXED = ("masses", "radii", "efforts", "velocities", "accelerations", *VARIABLES)
 """What `[fixed]` may hold: the keywords of nut_arm(...) and any variable held constant."""
@@ -283,7 +282,6 @@ def load(path: str | Path) -> Sweep:
             raise fail("tasks.scenes", f"'{s}' (read as {r}): no such file")
 
     # The fixed keywords are the core's to judge: build one arm now, not on a worker later.
-    from nutarm.design import drives as drive_vars
     from nutarm.design import goals
     from nutarm.design.evaluate import build_robot
 

@@ -92,11 +92,10 @@ def _plain(text: str) -> str:
 
 
 def page(result, sweep: Sweep, png: bytes, scenes, lead: str) -> str:
-    from nutarm.design.report import headers
 
     listed = choices(result, sweep)
     k = knee(result, sweep)
-    names = headers(result)
+    names = result.headers()
     head = "".join(f"<th>{html.escape(names[i])}</th>" for i in shown(result, sweep))
     rows = [_row(result, sweep, result.seed, "the seed's arm", "for comparison", "seed")]
     rows += [

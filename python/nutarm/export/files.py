@@ -6,14 +6,24 @@ import csv
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
 import numpy as np
 
 from nutarm import NutarmError
 
-if TYPE_CHECKING:
-    from nutarm.motion.plan import Plan
+
+class Plan(Protocol):
+    """What the writers read of a plan (`nutarm.motion.Plan`; a job's `JobPlan` adds its
+    ``order``, ``pattern``, ``passes``, ``steps`` and ``timeline()``). A protocol, so the
+    writers depend on no planner module and the planner's ``to_csv`` & co. can call them."""
+
+    robot: Any
+    jerk: Any
+
+    @property
+    def trajectory(self) -> Any: ...
+
 
 FIELDS = ("q", "qd", "qdd", "efforts")
 UNITS = {

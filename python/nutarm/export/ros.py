@@ -12,14 +12,10 @@ velocities, accelerations and ``effort`` in SI units.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nutarm.export.files import Samples, samples
-
-if TYPE_CHECKING:
-    from nutarm.motion.plan import Plan
+from nutarm.export.files import Plan, Samples, samples
 
 TOPIC = "/joint_trajectory"
 TYPE = "trajectory_msgs/msg/JointTrajectory"

@@ -30,7 +30,7 @@ use crate::lie::{dot, norm, Se3, Vec3};
 use crate::model::JointKind;
 use crate::scene::Nut;
 
-use super::postures::{Follow, Posture};
+use super::posture::{Follow, Posture};
 use super::reasons::{ApproachBlock, Failure};
 use super::Context;
 

@@ -2,17 +2,20 @@
 //!
 //! For a nut (a point on a bolt axis, the axis pointing out of the surface toward the
 //! tool, a torque, a push, a tolerance, an approach length) and a scene, every posture
-//! that seats the socket is a candidate (`postures`), checked for: reach, alignment of
+//! that seats the socket is a candidate (`solver`), checked for: reach, alignment of
 //! the tool axis with −axis within the tolerance, joint limits, collision at the seat,
 //! a collision-free approach along the bolt (`approach`), and the joint efforts that
 //! hold the tightening wrench and gravity (`wrench`). Candidates are ranked
 //! (`ranking`); the best one answers, with its failures as reasons (`reasons`).
 
 mod approach;
-mod postures;
+mod closed_form;
+mod numeric;
+mod posture;
 mod ranking;
 mod reasons;
 mod refine;
+mod solver;
 mod stiffness;
 mod trace;
 mod verdict;
@@ -35,8 +38,8 @@ use crate::lie::{norm, Se3, Vec3};
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use postures::Seat;
-use postures::Solver;
+use posture::Seat;
+use solver::Solver;
 
 /// Settings of the task check.
 #[derive(Clone, Debug, PartialEq)]
@@ -272,7 +275,7 @@ impl<'a> Context<'a> {
         })
     }
 
-    fn evaluate(&self, nut: &Nut, p: &postures::Posture) -> Result<Candidate> {
+    fn evaluate(&self, nut: &Nut, p: &posture::Posture) -> Result<Candidate> {
         let mut failures = Vec::new();
         if p.misalignment > nut.tolerance + 1e-9 {
             failures.push(Failure::Axis {
@@ -326,7 +329,7 @@ impl<'a> Context<'a> {
     }
 
     /// Whether the stiffness check (when on) passes at `p`.
-    fn stiff_enough(&self, nut: &Nut, p: &postures::Posture) -> bool {
+    fn stiff_enough(&self, nut: &Nut, p: &posture::Posture) -> bool {
         self.options.stiffness.map_or(true, |check| {
             let d = stiffness::deflection_at(self.model, &p.q, nut, self.tool_axis);
             stiffness::stiffness_failure(&d, nut, p.misalignment, &check).is_none()

@@ -9,7 +9,7 @@ use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use super::postures::Seat;
+use super::posture::Seat;
 use super::{Context, TaskOptions, TaskResult};
 
 /// The task's answer for a nut and, when it is feasible, the approach of its chosen

@@ -20,7 +20,7 @@ use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use super::postures::{Posture, Seat};
+use super::posture::{Posture, Seat};
 use super::{wrench, Context, TaskOptions};
 
 /// A feasible candidate: what ranks it, and its efforts.

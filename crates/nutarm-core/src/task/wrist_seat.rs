@@ -10,7 +10,8 @@ use crate::error::Result;
 use crate::lie::Vec3;
 use crate::model::Model;
 
-use super::postures::{closed_form_seat, limits_failure, place, Posture, Seat};
+use super::closed_form;
+use super::posture::{limits_failure, place, Posture, Seat};
 use super::reasons::AxisCause;
 use super::refine::{align, angle};
 
@@ -33,7 +34,7 @@ pub(super) fn seat(
         // Computed once, and only when a branch needs it.
         let fallback = match &in_plane {
             Some(s) => s,
-            None => in_plane.insert(closed_form_seat(model, &g.in_plane(), p, d)?),
+            None => in_plane.insert(closed_form::seat(model, &g.in_plane(), p, d)?),
         };
         let Seat::Postures(near) = fallback else {
             continue;
