@@ -19,6 +19,7 @@
 //! `<mimic>` on a fixed joint is ignored). Parsing is linear in the text's length.
 
 mod carriers;
+mod chain;
 mod collision;
 mod parse;
 mod tree;
@@ -48,5 +49,5 @@ pub struct UrdfChain {
 /// Reads the chain `chain` of the URDF `text`.
 pub fn from_urdf(text: &str, chain: &UrdfChain) -> Result<Model> {
     let description = parse::parse(text)?;
-    tree::build(&description, chain)
+    chain::build(&description, chain)
 }
