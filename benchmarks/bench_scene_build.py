@@ -6,10 +6,10 @@ the same run, and the growth per doubling of n (linear building gives 2). Median
 from __future__ import annotations
 
 import argparse
-import statistics
 import tempfile
-import time
 from pathlib import Path
+
+from timing import median_seconds
 
 import nutarm
 
@@ -41,15 +41,6 @@ def scene_file(n: int, kind: str, folder: Path) -> Path:
     return path
 
 
-def median(f, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="short timings (a smoke run)")
@@ -62,8 +53,8 @@ def main() -> None:
             last = None
             for n in sizes:
                 path = scene_file(n, kind, Path(tmp))
-                adds = median(lambda n=n, k=kind: build(n, k), repeat)
-                load = median(lambda p=path: nutarm.Scene.load(p), repeat)
+                adds = median_seconds(lambda n=n, k=kind: build(n, k), repeat)
+                load = median_seconds(lambda p=path: nutarm.Scene.load(p), repeat)
                 growth = f"{adds / last:6.2f}x" if last else f"{'':>7}"
                 label = f"{n} {'boxes' if kind == 'box' else 'nuts'}"
                 print(f"{label:>16} {adds:10.4f} s {load:9.4f} s {adds / load:6.2f} {growth}")

@@ -16,27 +16,17 @@ The issue's target: the whole run under 1 s of wall time. ``--quick`` shortens i
 from __future__ import annotations
 
 import argparse
-import statistics
-import time
 from pathlib import Path
 
 import mujoco
 import numpy as np
+from timing import median_seconds
 
 import nutarm
 from nutarm.sim import run
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET_SECONDS = 1.0
-
-
-def median_of(f, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
 
 
 def main() -> None:
@@ -63,8 +53,8 @@ def main() -> None:
             data.ctrl[:] = tau
             mujoco.mj_step(model, data)
 
-    ours = median_of(lambda: run(robot, scene, plan), repeat)
-    alone = median_of(bare, repeat)
+    ours = median_seconds(lambda: run(robot, scene, plan), repeat)
+    alone = median_seconds(bare, repeat)
     steps = len(tr.t)
     print(f"plan: {tr.duration:.3f} s, {steps} steps at 1 kHz (MuJoCo {mujoco.__version__})")
     print(f"  nutarm.sim.run  {ours:8.3f} s  ({tr.duration / ours:5.1f}x real time)")
