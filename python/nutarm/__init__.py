@@ -68,6 +68,11 @@ from nutarm.placement import place  # noqa: E402
 from nutarm.viewer import Viewer, view  # noqa: E402, F401  (the browser viewer; viser loads on use)
 
 __all__ += ["Placement", "place"]
+
+# A shape's surface as collision tessellates it (the viewer's meshes).
+from nutarm._core import surface  # noqa: E402
+
+__all__ += ["surface"]
 # The shipped examples (scenes, design sweeps, drive catalogues, models) as a folder of
 # the installed package; `nutarm examples DIR` copies them out.
 examples = __import__("pathlib").Path(__file__).parent / "_examples"

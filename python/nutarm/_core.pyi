@@ -1126,6 +1126,16 @@ def read_file(path: str | os.PathLike[str], limit: int = 67108864) -> bytes:
         limit: the largest file read, in bytes (a count, unitless)
     """
 
+def surface(shape: Mapping[str, object]) -> dict[str, object] | None:
+    """A shape's surface as a mesh shape dict ("type": "mesh", "vertices" (n, 3) m in the
+    shape's frame, "triangles" (m, 3) uint32 wound outwards), tessellated by the
+    collision library from the solid it tests (a convex shape's hull is its hull); None
+    for a plane.
+
+    Args:
+        shape: a shape dict as ``Scene.obstacles`` and ``Robot.collision_shapes`` give
+    """
+
 def option_defaults() -> dict[str, dict[str, float | int | bool]]:
     """The core's option defaults of ik, ik_batch and ik_gradient, by keyword."""
 

@@ -55,5 +55,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<placement::Placement>()?;
     formats::register(m)?;
     m.add_function(wrap_pyfunction!(scene_files::read_file, m)?)?;
+    m.add_function(wrap_pyfunction!(shapes::surface, m)?)?;
     Ok(())
 }

@@ -4,7 +4,8 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use nutarm_core::geometry::Shape;
+use numpy::PyArray2;
+use nutarm_core::geometry::{self, Shape};
 use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
@@ -95,4 +96,34 @@ pub fn shape_dict<'py>(
     d.set_item("name", name)?;
     d.set_item("pose", pose.to_matrix())?;
     Ok(d)
+}
+
+/// The shape's surface as a mesh shape (`type` "mesh", `vertices` (n, 3) m in the
+/// shape's frame, `triangles` (m, 3) wound outwards), tessellated by the collision
+/// library from the solid it tests; None for a plane.
+#[pyfunction]
+pub fn surface<'py>(
+    py: Python<'py>,
+    shape: &Bound<'py, PyDict>,
+) -> PyResult<Option<Bound<'py, PyDict>>> {
+    let shape = shape_from_state(shape)?;
+    let Some((vertices, triangles)) =
+        geometry::surface(&shape).map_err(|p| to_py(p.of("the shape")))?
+    else {
+        return Ok(None);
+    };
+    let d = PyDict::new(py);
+    d.set_item("type", "mesh")?;
+    d.set_item(
+        "vertices",
+        PyArray2::from_vec2(py, &vertices.iter().map(|v| v.to_vec()).collect::<Vec<_>>())?,
+    )?;
+    d.set_item(
+        "triangles",
+        PyArray2::from_vec2(
+            py,
+            &triangles.iter().map(|t| t.to_vec()).collect::<Vec<_>>(),
+        )?,
+    )?;
+    Ok(Some(d))
 }

@@ -10,5 +10,12 @@ pub mod mesh;
 pub mod robot;
 pub mod shape;
 
+pub use adapter::{Triangles, SEGMENTS};
 pub use robot::{DisabledPair, LinkShape, PairVerdict, RobotGeometry};
 pub use shape::{Shape, ShapeProblem};
+
+/// A shape's surface as parry tessellates the solid collision tests: vertices in the
+/// shape's frame and outward-wound triangles; `None` for a half-space.
+pub fn surface(shape: &Shape) -> Result<Option<Triangles>, ShapeProblem> {
+    Ok(adapter::Collider::new(&shape.clone().validated()?)?.surface())
+}

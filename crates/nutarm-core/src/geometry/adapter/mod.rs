@@ -15,9 +15,11 @@ use parry3d_f64::shape::SharedShape;
 mod bounds;
 mod broadphase;
 mod capsules;
+mod surface;
 
 pub(crate) use broadphase::{Bounds, Broadphase};
 use capsules::{hulls, Capsule};
+pub use surface::{Triangles, SEGMENTS};
 
 use super::shape::{Shape, ShapeProblem};
 use crate::lie::{Se3, Vec3};
