@@ -287,9 +287,10 @@ def main() -> None:
             if row["valid"]:
                 try:
                     cpu = time.thread_time()
-                    path, *_, (plan_s, simp_s) = robot._plan_path(
+                    raw = robot._plan_path(
                         scene, p.start, p.goal, seed=0, max_time=args.budget, **VAMP_LIKE
                     )
+                    path, plan_s, simp_s = raw.path, raw.search_seconds, raw.shortcut_seconds
                     cpu = time.thread_time() - cpu
                     row |= {"solved": plan_s <= args.budget, "plan": plan_s, "simplify": simp_s}
                     row["cpu"] = cpu

@@ -136,7 +136,7 @@ def main() -> None:
         med = statistics.median(t for _, t in ours)
         row = f"| {label} | {100 * len(ok) / len(gs):.0f} % | {1e3 * med:.2f} ms"
         if have_ompl:
-            bound = arm._plan_path(scene, list(start), list(start))[3]
+            bound = arm._plan_path(scene, list(start), list(start)).bound
             setup = ompl_setup(arm, scene, bound)
             theirs = [run_ompl(setup, start, g, budget) for g in gs]
             tok = [t for s, t in theirs if s and t <= budget]

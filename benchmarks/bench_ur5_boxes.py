@@ -66,7 +66,8 @@ def main() -> None:
         for scene, start, goal in cases:
             t = time.thread_time()
             try:
-                path, *_, (p, _s) = robot._plan_path(scene, start, goal, max_time=1.0, **kw)
+                raw = robot._plan_path(scene, start, goal, max_time=1.0, **kw)
+                path, p = raw.path, raw.search_seconds
             except nutarm.PlanningError:
                 continue
             cpu.append(time.thread_time() - t)

@@ -44,11 +44,10 @@ def test_the_fixture_is_the_spherized_panda(panda):
 @pytest.mark.parametrize("problem", PROBLEMS, ids=lambda p: f"{p.set}{p.index}")
 def test_solved_and_free_on_recheck(panda, problem):
     scene = mbm_problems.scene(problem)
-    path, *_, seconds = panda._plan_path(
-        scene, problem.start, problem.goal, max_time=30.0, **bench_mbm.VAMP_LIKE
-    )
+    raw = panda._plan_path(scene, problem.start, problem.goal, max_time=30.0, **bench_mbm.VAMP_LIKE)
+    path = raw.path
     assert np.allclose(path[0], problem.start) and np.allclose(path[-1], problem.goal)
-    assert all(s >= 0 for s in seconds)
+    assert raw.search_seconds >= 0 and raw.shortcut_seconds >= 0
     dense = bench_mbm.grid(np.asarray(path), 0.005)
     hits = bench_mbm.Recheck(panda, scene).collides(dense)
     assert not hits.any(), f"{hits.sum()} of {len(dense)} grid points collide"

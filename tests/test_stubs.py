@@ -50,24 +50,69 @@ def test_stub_defaults_are_the_cores():
             assert stub[name] == value and type(stub[name]) is type(value), (method, name)
 
 
-def test_planning_wrappers_defaults_are_the_cores():
-    """The planner's defaults are PlanOptions::default(); the Python wrappers that
-    repeat them in their signatures (for help() and the docs) must agree."""
+def stub_class(name: str) -> ast.ClassDef:
+    tree = ast.parse(STUB.read_text())
+    return next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == name)
+
+
+def signature_defaults(f: ast.FunctionDef) -> dict[str, object]:
+    """The keyword-only defaults of a stub's function (`...` left out)."""
+    named = zip(f.args.kwonlyargs, f.args.kw_defaults, strict=True)
+    out = {a.arg: ast.literal_eval(d) for a, d in named if d is not None}
+    return {k: v for k, v in out.items() if v is not Ellipsis}
+
+
+OPTION_CLASSES = ("PlanOptions", "TaskOptions", "CollisionOptions")
+
+
+@pytest.mark.parametrize("name", OPTION_CLASSES)
+def test_option_class_stubs_are_the_cores(name):
+    """Each options class's stub lists every keyword its constructor takes, with the
+    core's default: written in the stub, the default builds the default object, and
+    where it is not None (None: "not given") it is the getter's value and type."""
+    cls = getattr(_core, name)
+    node = stub_class(name)
+    init = next(n for n in node.body if isinstance(n, ast.FunctionDef) and n.name == "__init__")
+    stub = signature_defaults(init)
+    with pytest.raises(TypeError) as e:
+        cls(_not_a_keyword=1)
+    assert set(stub) == set(e.value.known), name
+    default = cls()
+    for k, v in stub.items():
+        assert cls(**{k: v}) == default, (name, k, v)
+        if v is not None:
+            got = getattr(default, k)
+            assert got == v and type(got) is type(v), (name, k, got, v)
+    props = {n.name for n in node.body if isinstance(n, ast.FunctionDef)} - {"__init__"}
+    assert props == {n for n in dir(cls) if not n.startswith("_")}, name
+
+
+def test_planning_stub_defaults_are_the_cores():
+    """Robot.plan, plan_task and plan_job's stubs restate the planner's defaults (for
+    help() and type checkers): each is PlanOptions'; the rest are the Python face's."""
     import inspect
 
     from nutarm.job.plan import plan_job
     from nutarm.motion.plan import plan
     from nutarm.motion.task import plan_task
 
-    core = _core.Robot._plan_defaults()
-    assert {"seed", "resolution", "step", "max_iterations", "max_time"} <= set(core)
+    robot = stub_class("Robot")
+    with pytest.raises(TypeError) as e:
+        nutarm.PlanOptions(_not_a_keyword=1)
+    fields = set(e.value.known)
     for wrapper in (plan, plan_task, plan_job):
-        params = inspect.signature(wrapper).parameters
-        shared = [k for k in core if k in params]
-        assert len(shared) >= 6, (wrapper.__name__, shared)
-        for k in shared:
-            d = params[k].default
-            assert d == core[k] and type(d) is type(core[k]), (wrapper.__name__, k, d)
+        f = next(
+            n for n in robot.body if isinstance(n, ast.FunctionDef) and n.name == wrapper.__name__
+        )
+        stub = signature_defaults(f)
+        face = inspect.signature(wrapper).parameters
+        assert len(set(stub) & fields) >= 6, wrapper.__name__
+        for k, v in stub.items():
+            if k in fields:
+                assert nutarm.PlanOptions(**{k: v}) == nutarm.PlanOptions(), (wrapper.__name__, k)
+                assert getattr(nutarm.PlanOptions(), k) == v, (wrapper.__name__, k)
+            else:
+                assert face[k].default == v, (wrapper.__name__, k)
 
 
 def test_an_unknown_or_ill_typed_option_is_a_type_error_naming_it(arm):

@@ -71,3 +71,9 @@ __all__ += ["Placement", "place"]
 # The shipped examples (scenes, design sweeps, drive catalogues, models) as a folder of
 # the installed package; `nutarm examples DIR` copies them out.
 examples = __import__("pathlib").Path(__file__).parent / "_examples"
+
+# The core's option structs and planners' answers as classes (issue 21): options=
+# takes them wherever the keywords are taken.
+from nutarm._core import CollisionOptions, PlanOptions, TaskOptions  # noqa: E402
+
+__all__ += ["CollisionOptions", "PlanOptions", "TaskOptions"]

@@ -212,6 +212,7 @@ class Robot:
         start: ArrayLike,
         goal: ArrayLike,
         *,
+        options: PlanOptions | None = None,
         seed: int = 0,
         resolution: float = 0.002,
         rate: float = 100.0,
@@ -237,6 +238,7 @@ class Robot:
         nut: Nut | str,
         start: ArrayLike,
         *,
+        options: PlanOptions | None = None,
         dwell: float = 1.0,
         seed: int = 0,
         resolution: float = 0.002,
@@ -264,6 +266,7 @@ class Robot:
         scene: Scene,
         nuts: Sequence[Nut | str] | None = None,
         *,
+        options: PlanOptions | None = None,
         start: ArrayLike,
         park: ArrayLike | None = None,
         pattern: Literal["star", "given", "optimize"] = "star",
@@ -337,6 +340,7 @@ class Robot:
         scene: Scene,
         nut: Nut | str,
         *,
+        options: TaskOptions | None = None,
         tool_axis: Sequence[float] | None = None,
         gravity: Sequence[float] | None = None,
         resolution: float = 1e-3,
@@ -369,6 +373,7 @@ class Robot:
         scene: Scene,
         nuts: Sequence[Nut | str] | None = None,
         *,
+        options: TaskOptions | None = None,
         positions: ArrayLike | None = None,
         axes: ArrayLike | None = None,
         torque: float = 0.0,
@@ -1409,3 +1414,232 @@ class Placement:
     def brute_force(self) -> int: ...
     @property
     def yaw_symmetric(self) -> bool: ...
+
+# The core's option structs and planners' answers (issue 21). Each options class's
+# constructor takes the keywords of the methods that take it; a keyword not given is
+# the core's default (tests/test_stubs.py checks these defaults against the core).
+class CollisionOptions:
+    """Which collision pairs are tested (the core's ``CollisionOptions``)."""
+
+    def __init__(self, *, self_collision: bool = True, check_base: bool = False) -> None: ...
+    @property
+    def self_collision(self) -> bool:
+        """Test the robot's links against each other (the enabled pairs)."""
+    @property
+    def check_base(self) -> bool:
+        """Test the shapes on the base link against the scene too."""
+
+class PlanOptions:
+    """How to plan (the core's ``PlanOptions``); ``options=`` of ``Robot.plan``,
+    ``plan_task`` and ``plan_job``, whose planner keywords then replace its fields."""
+
+    def __init__(
+        self,
+        *,
+        seed: int = 0,
+        resolution: float = 0.002,
+        step: float = 1.5,
+        max_iterations: int = 20000,
+        max_time: float = 10.0,
+        shortcut_rounds: int = 100,
+        self_collision: bool = True,
+        check_base: bool = False,
+        single_joint_samples: bool = True,
+        dynamic_domain: float | None = None,
+        keep_blocked_part: bool = True,
+    ) -> None:
+        """Args:
+        resolution: edges keep this far from contact, m
+        step: the longest tree edge, m of the chain's motion bound
+        max_time: the search gives up after this, s
+        dynamic_domain: the dynamic-domain sampling radius, m of the motion bound
+            (None: off)
+        """
+    def replace(
+        self,
+        *,
+        seed: int = ...,
+        resolution: float = ...,
+        step: float = ...,
+        max_iterations: int = ...,
+        max_time: float = ...,
+        shortcut_rounds: int = ...,
+        self_collision: bool = ...,
+        check_base: bool = ...,
+        single_joint_samples: bool = ...,
+        dynamic_domain: float | None = ...,
+        keep_blocked_part: bool = ...,
+    ) -> PlanOptions:
+        """These options with the keywords given replaced."""
+    @staticmethod
+    def vamp_like() -> PlanOptions:
+        """VAMP's RRT-Connect settings in nutarm's units (step 1 m, dynamic domain 2 m)."""
+    @property
+    def seed(self) -> int: ...
+    @property
+    def resolution(self) -> float:
+        """m."""
+    @property
+    def step(self) -> float:
+        """m of the chain's motion bound."""
+    @property
+    def max_iterations(self) -> int: ...
+    @property
+    def max_time(self) -> float:
+        """s."""
+    @property
+    def shortcut_rounds(self) -> int: ...
+    @property
+    def collision(self) -> CollisionOptions: ...
+    @property
+    def self_collision(self) -> bool: ...
+    @property
+    def check_base(self) -> bool: ...
+    @property
+    def single_joint_samples(self) -> bool: ...
+    @property
+    def dynamic_domain(self) -> float | None:
+        """m of the motion bound; None: off."""
+    @property
+    def keep_blocked_part(self) -> bool: ...
+
+class TaskOptions:
+    """Settings of the task check (the core's ``TaskOptions``); ``options=`` of
+    ``Robot.check_task`` and ``check_tasks``, whose keywords then replace its fields."""
+
+    def __init__(
+        self,
+        *,
+        tool_axis: Sequence[float] | None = None,
+        gravity: Sequence[float] | float | None = None,
+        resolution: float = 1e-3,
+        self_collision: bool = True,
+        check_base: bool = False,
+        seeds: int = 8,
+        method: Literal["auto", "numeric"] = "auto",
+        stiffness: bool | Mapping[str, float] | None = None,
+    ) -> None:
+        """Args:
+        tool_axis: (3,) the socket's axis in the tool frame, unitless (None: the robot's)
+        gravity: (3,) m/s², or a number of m/s² along −z (None: 9.81 m/s² down)
+        resolution: the step of the approach's collision checks, m
+        stiffness: True (play 1 mm, tilt 0.5°) or {"play": m, "tilt": rad}; None or
+            False: off
+        """
+    def replace(
+        self,
+        *,
+        tool_axis: Sequence[float] | None = ...,
+        gravity: Sequence[float] | float | None = ...,
+        resolution: float = ...,
+        self_collision: bool = ...,
+        check_base: bool = ...,
+        seeds: int = ...,
+        method: Literal["auto", "numeric"] = ...,
+        stiffness: bool | Mapping[str, float] | None = ...,
+    ) -> TaskOptions:
+        """These options with the keywords given replaced (None: kept)."""
+    @property
+    def tool_axis(self) -> tuple[float, float, float] | None:
+        """Unitless, tool frame; None: the robot's."""
+    @property
+    def gravity(self) -> tuple[float, float, float]:
+        """m/s², world frame."""
+    @property
+    def resolution(self) -> float:
+        """m."""
+    @property
+    def collision(self) -> CollisionOptions: ...
+    @property
+    def self_collision(self) -> bool: ...
+    @property
+    def check_base(self) -> bool: ...
+    @property
+    def seeds(self) -> int: ...
+    @property
+    def seed(self) -> int:
+        """The numeric IK's random seed."""
+    @property
+    def method(self) -> Literal["auto", "numeric"]: ...
+    @property
+    def stiffness(self) -> dict[str, float] | None:
+        """{"play": m, "tilt": rad}, or None (not checked)."""
+
+class PathSegment:
+    """Waypoints ``start..=stop`` of a planned path: "free", "approach", "dwell" or
+    "retract"; ``step`` the job's tightening (None: a task's, or the way to park)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def start(self) -> int: ...
+    @property
+    def stop(self) -> int: ...
+    @property
+    def step(self) -> int | None: ...
+
+class Planned:
+    """The core planner's free path (``Robot._plan_path``); ``Robot.plan`` times it."""
+
+    @property
+    def path(self) -> FloatArray:
+        """(K, dof) waypoints, rad (m for prismatic joints)."""
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def nodes(self) -> int: ...
+    @property
+    def bound(self) -> FloatArray:
+        """The motion bound's weights, m per rad (m per m)."""
+    @property
+    def search_seconds(self) -> float:
+        """s."""
+    @property
+    def shortcut_seconds(self) -> float:
+        """s."""
+    @property
+    def options(self) -> PlanOptions: ...
+
+class PlannedTask:
+    """A nut task's motion from the core (``Robot._plan_task``)."""
+
+    @property
+    def path(self) -> FloatArray:
+        """(K, dof) waypoints, rad (m for prismatic joints)."""
+    @property
+    def segments(self) -> list[PathSegment]: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def nodes(self) -> int: ...
+    @property
+    def bound(self) -> FloatArray: ...
+    @property
+    def wrench(self) -> FloatArray:
+        """(6,) the socket's (m, f) in the dwell, N·m and N, world frame."""
+    @property
+    def task(self) -> TaskResult: ...
+    @property
+    def options(self) -> PlanOptions: ...
+
+class PlannedJob:
+    """A job's chained motion from the core (``Robot._plan_job``)."""
+
+    @property
+    def path(self) -> FloatArray:
+        """(K, dof) waypoints, rad (m for prismatic joints)."""
+    @property
+    def segments(self) -> list[PathSegment]: ...
+    @property
+    def wrenches(self) -> FloatArray:
+        """(steps, 6) each dwell's (m, f), N·m and N, world frame."""
+    @property
+    def tasks(self) -> list[TaskResult]: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def nodes(self) -> int: ...
+    @property
+    def bound(self) -> FloatArray: ...
+    @property
+    def options(self) -> PlanOptions: ...

@@ -11,9 +11,10 @@ use nutarm_core::job::{self, Tightening};
 
 use crate::errors::OrPy;
 use crate::options::{self as opts, Keywords};
+use crate::plan_types::PlannedJob;
 use crate::robot::Robot;
 use crate::scene::Scene;
-use crate::task::{nut_arg, TaskResult};
+use crate::task::nut_arg;
 
 /// (order (nut indices), centre, normal, radius, RMS residual, angles round the circle).
 type Star = (Vec<usize>, [f64; 3], [f64; 3], f64, f64, Vec<f64>);
@@ -48,38 +49,27 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// (path (K, dof), segments (name, start, stop, step or None), per-step wrenches,
-/// per-nut task answers, iterations, tree nodes, motion-bound weights).
-type RawJob<'py> = (
-    Bound<'py, PyArray2<f64>>,
-    Vec<(&'static str, usize, usize, Option<usize>)>,
-    Vec<[f64; 6]>,
-    Vec<TaskResult>,
-    usize,
-    usize,
-    Vec<f64>,
-);
-
 /// Transfer paths: `[i][j]` from place i (start, then each seat) to place j (each
 /// seat, then park); None from a seat to itself.
 type RawTransfers<'py> = Vec<Vec<Option<Bound<'py, PyArray2<f64>>>>>;
 
 #[pymethods]
 impl Robot {
-    /// The raw job planner; `nutarm.job.plan_job` wraps it into a `JobPlan`.
+    /// The raw job planner's `PlannedJob`; `nutarm.job.plan_job` times it as a `JobPlan`.
     #[pyo3(signature = (scene, nuts, steps, start, park, **options))]
-    fn _plan_job<'py>(
-        slf: &Bound<'py, Self>,
+    fn _plan_job(
+        slf: &Bound<'_, Self>,
         scene: &Scene,
         nuts: Vec<Bound<'_, PyAny>>,
         steps: Vec<(usize, usize, f64)>,
         start: Vec<f64>,
         park: Vec<f64>,
         options: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<RawJob<'py>> {
+    ) -> PyResult<PlannedJob> {
         let (py, robot) = (slf.py(), slf.get());
         let kw = Keywords::new("_plan_job", options, &[opts::PLAN, opts::PLAN_TASK])?;
-        let (options, task) = (opts::plan(&kw)?, opts::plan_task(robot, &kw)?);
+        let options = opts::plan(&kw)?;
+        let task = opts::plan_task(robot, &kw, &options)?;
         let nuts = nuts
             .iter()
             .map(|n| nut_arg(scene, n))
@@ -96,25 +86,7 @@ impl Robot {
         let plan = py
             .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))
             .map_err(crate::errors::plan_to_py)?;
-        let segments = plan
-            .segments
-            .iter()
-            .map(|x| (x.name, x.start, x.stop, x.step))
-            .collect();
-        let tasks = plan
-            .tasks
-            .iter()
-            .map(|t| TaskResult::build(py, t))
-            .collect::<PyResult<Vec<_>>>()?;
-        Ok((
-            PyArray2::from_vec2(py, &plan.path)?,
-            segments,
-            plan.wrenches,
-            tasks,
-            plan.iterations,
-            plan.nodes,
-            plan.bound,
-        ))
+        Ok(PlannedJob { plan, options })
     }
 
     /// The raw transfer paths of a job between its start, seats and park.
@@ -129,7 +101,8 @@ impl Robot {
         options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<RawTransfers<'py>> {
         let kw = Keywords::new("_job_transfers", options, &[opts::PLAN, opts::PLAN_TASK])?;
-        let (options, task) = (opts::plan(&kw)?, opts::plan_task(self, &kw)?);
+        let options = opts::plan(&kw)?;
+        let task = opts::plan_task(self, &kw, &options)?;
         let nuts = nuts
             .iter()
             .map(|n| nut_arg(scene, n))

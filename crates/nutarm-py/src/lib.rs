@@ -36,6 +36,9 @@ mod task_verdict;
 mod tool_axis;
 mod urdf;
 mod visuals;
+// The core's option and plan structs as Python classes (issue 21).
+mod option_types;
+mod plan_types;
 
 use pyo3::prelude::*;
 
@@ -55,5 +58,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<placement::Placement>()?;
     formats::register(m)?;
     m.add_function(wrap_pyfunction!(scene_files::read_file, m)?)?;
+    option_types::register(m)?;
+    plan_types::register(m)?;
     Ok(())
 }

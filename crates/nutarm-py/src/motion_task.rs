@@ -1,61 +1,38 @@
 //! `Robot._plan_task`: the core's nut-task motion (free, approach, dwell, retract) with
 //! the GIL released; `nutarm.motion.plan_task` wraps it into a `Plan` and times it.
 
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use nutarm_core::motion;
 
 use crate::options::{self as opts, Keywords};
+use crate::plan_types::PlannedTask;
 use crate::robot::Robot;
 use crate::scene::Scene;
-use crate::task::{nut_arg, TaskResult};
-
-/// (path (K, dof), segments (name, start, stop), iterations, tree nodes, motion-bound
-/// weights, the dwell's wrench (m, f) in the world frame, the task's answer).
-type RawTaskPlan<'py> = (
-    Bound<'py, PyArray2<f64>>,
-    Vec<(&'static str, usize, usize)>,
-    usize,
-    usize,
-    Vec<f64>,
-    [f64; 6],
-    TaskResult,
-);
+use crate::task::nut_arg;
 
 #[pymethods]
 impl Robot {
-    /// The raw task planner; `Robot.plan_task` (in nutarm.motion) wraps it into a `Plan`.
+    /// The raw task planner's `PlannedTask`; `Robot.plan_task` (in nutarm.motion) times
+    /// it as a `Plan`.
     #[pyo3(signature = (scene, nut, start, **options))]
-    fn _plan_task<'py>(
+    fn _plan_task(
         &self,
-        py: Python<'py>,
+        py: Python<'_>,
         scene: &Scene,
         nut: &Bound<'_, PyAny>,
         start: Vec<f64>,
         options: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<RawTaskPlan<'py>> {
+    ) -> PyResult<PlannedTask> {
         let kw = Keywords::new("_plan_task", options, &[opts::PLAN, opts::PLAN_TASK])?;
-        let (options, task) = (opts::plan(&kw)?, opts::plan_task(self, &kw)?);
+        let options = opts::plan(&kw)?;
+        let task = opts::plan_task(self, &kw, &options)?;
         let (nut, g) = (nut_arg(scene, nut)?, self.collision_geometry()?);
         let (m, s) = (&*self.model, &*scene.scene);
-        let planned = py
+        let plan = py
             .detach(|| motion::plan_task(m, g, s, &nut, &start, &options, &task))
             .map_err(crate::errors::plan_to_py)?;
-        let segments = planned
-            .segments
-            .iter()
-            .map(|x| (x.name, x.start, x.stop))
-            .collect();
-        Ok((
-            PyArray2::from_vec2(py, &planned.path)?,
-            segments,
-            planned.iterations,
-            planned.nodes,
-            planned.bound,
-            planned.wrench,
-            TaskResult::build(py, &planned.task)?,
-        ))
+        Ok(PlannedTask { plan, options })
     }
 }

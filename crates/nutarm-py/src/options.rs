@@ -2,7 +2,10 @@
 //! at the core's `Default` (a default is written once, in the core), a keyword given
 //! replaces it (None counts as not given: every option that may be None defaults to
 //! None), and a keyword the method does not take is a TypeError that names those it
-//! does. The methods that take options receive them as `**options` and call here.
+//! does. The methods that take options receive them as `**options` and call here;
+//! `options=` (a `nutarm.PlanOptions` or `TaskOptions`, `option_types.rs`) replaces
+//! the core's `Default` as the start, the other keywords then replace its fields. The
+//! option classes' constructors are built here too, so there is one path.
 
 use pyo3::conversion::FromPyObjectOwned;
 use pyo3::prelude::*;
@@ -15,10 +18,13 @@ use nutarm_core::task::TaskOptions;
 use nutarm_core::Error;
 
 use crate::errors::to_py;
+use crate::option_types::{PlanOptionsPy, TaskOptionsPy};
 use crate::robot::{gravity_vector, Robot};
 
-/// The planner's keywords (the fields of `PlanOptions` and its `CollisionOptions`).
+/// The planner's keywords (`options=` and the fields of `PlanOptions` and its
+/// `CollisionOptions`).
 pub(crate) const PLAN: &[&str] = &[
+    "options",
     "seed",
     "resolution",
     "step",
@@ -32,12 +38,16 @@ pub(crate) const PLAN: &[&str] = &[
     "keep_blocked_part",
 ];
 
+/// The collision keywords (`CollisionOptions`' fields).
+pub(crate) const COLLISION: &[&str] = &["self_collision", "check_base"];
+
 /// The task check's keywords inside a plan: its gravity and its own resolution (the
 /// collision options are the plan's).
 pub(crate) const PLAN_TASK: &[&str] = &["gravity", "task_resolution"];
 
-/// The task check's keywords (`TaskOptions`).
+/// The task check's keywords (`options=` and `TaskOptions`' fields).
 pub(crate) const TASK: &[&str] = &[
+    "options",
     "tool_axis",
     "gravity",
     "resolution",
@@ -47,6 +57,20 @@ pub(crate) const TASK: &[&str] = &[
     "method",
     "stiffness",
 ];
+
+/// The keywords of the `PlanOptions` constructor: the planner's less `options=`.
+pub(crate) const PLAN_FIELDS: &[&str] = fields(PLAN);
+
+/// The keywords of the `TaskOptions` constructor: the task check's less `options=`.
+pub(crate) const TASK_FIELDS: &[&str] = fields(TASK);
+
+/// `group` less its first keyword, `options=`.
+const fn fields(group: &'static [&'static str]) -> &'static [&'static str] {
+    match group.split_first() {
+        Some((_, rest)) => rest,
+        None => group,
+    }
+}
 
 /// The fields `check_tasks` shares among nuts given as arrays (`Nut`'s).
 pub(crate) const SHARED_NUT: &[&str] = &[
@@ -121,13 +145,19 @@ fn expected<T>() -> &'static str {
         "bool" => "True or False",
         "[f64; 3]" | "core::option::Option<[f64; 3]>" => "three real numbers",
         "alloc::string::String" => "text",
+        name if name.ends_with("PlanOptionsPy") => "a nutarm.PlanOptions",
+        name if name.ends_with("TaskOptionsPy") => "a nutarm.TaskOptions",
         _ => "a value of its kind",
     }
 }
 
-/// The planner's options.
+/// The planner's options: `options=` or the core's default, with the keywords given.
 pub(crate) fn plan(kw: &Keywords<'_, '_>) -> PyResult<PlanOptions> {
-    let d = PlanOptions::default();
+    plan_over(kw, kw.or("options", PlanOptionsPy::default())?.0)
+}
+
+/// `d` with the planner's keywords given.
+pub(crate) fn plan_over(kw: &Keywords<'_, '_>, d: PlanOptions) -> PyResult<PlanOptions> {
     Ok(PlanOptions {
         seed: kw.or("seed", d.seed)?,
         resolution: kw.or("resolution", d.resolution)?,
@@ -142,48 +172,80 @@ pub(crate) fn plan(kw: &Keywords<'_, '_>) -> PyResult<PlanOptions> {
     })
 }
 
-fn collision(kw: &Keywords<'_, '_>, d: CollisionOptions) -> PyResult<CollisionOptions> {
+/// `d` with the collision keywords given.
+pub(crate) fn collision(kw: &Keywords<'_, '_>, d: CollisionOptions) -> PyResult<CollisionOptions> {
     Ok(CollisionOptions {
         self_collision: kw.or("self_collision", d.self_collision)?,
         check_base: kw.or("check_base", d.check_base)?,
     })
 }
 
+/// The `gravity` keyword as a vector (a number is m/s² along −z), or `d`.
+fn gravity(kw: &Keywords<'_, '_>, d: [f64; 3]) -> PyResult<[f64; 3]> {
+    match kw.value("gravity")? {
+        Some(g) => gravity_vector(Some(&g)),
+        None => Ok(d),
+    }
+}
+
 /// The task check inside a plan: `robot`'s defaults with the plan's collision options,
 /// `gravity` and `task_resolution`.
-pub(crate) fn plan_task(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<TaskOptions> {
+pub(crate) fn plan_task(
+    robot: &Robot,
+    kw: &Keywords<'_, '_>,
+    plan: &PlanOptions,
+) -> PyResult<TaskOptions> {
     let d = TaskOptions::for_model(&robot.model);
     Ok(TaskOptions {
-        gravity: gravity_vector(kw.value("gravity")?.as_ref())?,
+        gravity: gravity(kw, d.gravity)?,
         resolution: kw.or("task_resolution", d.resolution)?,
-        collision: collision(kw, d.collision)?,
+        collision: plan.collision,
         ..d
     })
 }
 
-/// The task check's options, `robot`'s tool axis unless `tool_axis` is given.
+/// The task check's options: `options=` or the core's default with the keywords
+/// given, on `robot`'s tool axis unless one is given.
 pub(crate) fn task(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<TaskOptions> {
-    let d = TaskOptions::for_model(&robot.model);
-    let closed_form = match kw.or("method", "auto".to_string())?.as_str() {
-        "auto" => true,
-        "numeric" => false,
-        other => {
-            return Err(to_py(Error::UnknownChoice {
-                name: "method".into(),
-                value: other.into(),
-                choices: "\"auto\" (the closed form where the arm has one) or \"numeric\"",
-            }))
-        }
-    };
+    let t = task_over(kw, kw.or("options", TaskOptionsPy::default())?)?;
     Ok(TaskOptions {
+        tool_axis: t.tool_axis.unwrap_or_else(|| robot.model.tool_axis()),
+        ..t.options
+    })
+}
+
+/// `d` with the task check's keywords given.
+pub(crate) fn task_over(kw: &Keywords<'_, '_>, d: TaskOptionsPy) -> PyResult<TaskOptionsPy> {
+    let closed_form = match kw.value("method")? {
+        None => d.options.closed_form,
+        Some(_) => match kw.or("method", String::new())?.as_str() {
+            "auto" => true,
+            "numeric" => false,
+            other => {
+                return Err(to_py(Error::UnknownChoice {
+                    name: "method".into(),
+                    value: other.into(),
+                    choices: "\"auto\" (the closed form where the arm has one) or \"numeric\"",
+                }))
+            }
+        },
+    };
+    let stiffness = match kw.value("stiffness")? {
+        None => d.options.stiffness,
+        Some(s) => crate::task::stiffness_check(Some(&s))?,
+    };
+    let o = d.options;
+    Ok(TaskOptionsPy {
         tool_axis: kw.or("tool_axis", d.tool_axis)?,
-        gravity: gravity_vector(kw.value("gravity")?.as_ref())?,
-        resolution: kw.or("resolution", d.resolution)?,
-        collision: collision(kw, d.collision)?,
-        seeds: kw.or("seeds", d.seeds)?,
-        closed_form,
-        stiffness: crate::task::stiffness_check(kw.value("stiffness")?.as_ref())?,
-        ..d
+        options: TaskOptions {
+            gravity: gravity(kw, o.gravity)?,
+            resolution: kw.or("resolution", o.resolution)?,
+            collision: collision(kw, o.collision)?,
+            seeds: kw.or("seeds", o.seeds)?,
+            closed_form,
+            stiffness,
+            ..o
+        },
     })
 }
 
@@ -229,20 +291,4 @@ pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     d.set_item("check_task", check)?;
     d.set_item("check_tasks", many)?;
     Ok(d)
-}
-
-/// The planner's defaults that the Python wrappers' signatures (`nutarm.motion.plan`,
-/// `plan_task`, `nutarm.job.plan_job`) repeat; a test checks them against these.
-pub(crate) fn plan_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-    let p = PlanOptions::default();
-    let plan = PyDict::new(py);
-    plan.set_item("seed", p.seed)?;
-    plan.set_item("resolution", p.resolution)?;
-    plan.set_item("step", p.step)?;
-    plan.set_item("max_iterations", p.max_iterations)?;
-    plan.set_item("max_time", p.max_time)?;
-    plan.set_item("shortcut_rounds", p.shortcut_rounds)?;
-    plan.set_item("self_collision", p.collision.self_collision)?;
-    plan.set_item("check_base", p.collision.check_base)?;
-    Ok(plan)
 }

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nutarm import NutarmError, PlanningError
+from nutarm._core import PlanOptions
 from nutarm.job.pattern import PATTERNS, BoltCircle, fastest_order, star_order
 from nutarm.motion.plan import Plan, Segment
 
@@ -63,6 +64,7 @@ class JobPlan(Plan):
     start: np.ndarray | None = None
     park: np.ndarray | None = None
     plan_options: dict = field(default_factory=dict, repr=False)
+    """The planner's keywords: ``options`` (a ``nutarm.PlanOptions``) and ``gravity``."""
     _matrix: np.ndarray | None = field(default=None, repr=False)
 
     def dwell_wrench(self, seg: Segment) -> np.ndarray | None:
@@ -208,15 +210,11 @@ def plan_job(
     check_pass: bool = False,
     dwell: float = 1.0,
     skip_infeasible: bool = False,
-    seed: int = 0,
-    resolution: float = 0.002,
     rate: float = 100.0,
-    step: float = 1.5,
-    max_iterations: int = 20_000,
-    max_time: float = 10.0,
-    self_collision: bool = True,
     gravity: ArrayLike | None = None,
     jerk: ArrayLike | None = None,
+    options: PlanOptions | None = None,
+    **planner,
 ) -> JobPlan:
     """One plan from ``start`` through every nut (default: the scene's) in every pass and
     back to ``park`` (default ``start``).
@@ -233,12 +231,14 @@ def plan_job(
         start: the first posture, rad (m for prismatic joints); ``park`` the last.
         passes: fractions of each nut's torque and push, unitless in (0, 1].
         dwell: seconds held at each seat.
-        resolution: the planner's edge checks keep this far from contact, m.
         rate: trajectory samples per second, Hz.
-        step: the planner's longest tree edge, m of the chain's motion bound.
-        max_time: the planner gives up after this, s (per free motion).
         gravity: (3,) the acceleration of gravity, m/s² (None: 9.81 m/s² down).
         jerk: jerk limits, rad/s³ (m/s³ for prismatic joints), one or one per joint.
+        options: a ``nutarm.PlanOptions`` (default: its defaults, the core's); its
+            ``max_time`` (s) bounds each free motion.
+        planner: ``PlanOptions`` fields by keyword (seed, resolution m, step m of the
+            chain's motion bound, max_iterations, max_time s, self_collision, ...),
+            replacing those of ``options``.
     """
     if pattern not in PATTERNS:
         raise NutarmError(f"pattern = {pattern!r}: give 'star', 'given' or 'optimize'")
@@ -246,18 +246,10 @@ def plan_job(
     start = np.asarray(start, dtype=float)
     park = start if park is None else np.asarray(park, dtype=float)
     job_nuts = _nut_list(scene, nuts)
-    options = dict(
-        seed=seed,
-        resolution=resolution,
-        step=step,
-        max_iterations=max_iterations,
-        max_time=max_time,
-        self_collision=self_collision,
-        gravity=gravity,
-    )
-    answers = [
-        robot.check_task(scene, n, self_collision=self_collision, gravity=gravity) for n in job_nuts
-    ]
+    chosen = PlanOptions(**planner) if options is None else options.replace(**planner)
+    keywords = dict(options=chosen, gravity=gravity)
+    collision = dict(self_collision=chosen.self_collision, check_base=chosen.check_base)
+    answers = [robot.check_task(scene, n, gravity=gravity, **collision) for n in job_nuts]
     bad = {a.nut: a for a in answers if not a.feasible}
     if bad and not skip_infeasible:
         lines = "; ".join(f"'{k}': {', '.join(a.reasons)}" for k, a in bad.items())
@@ -283,7 +275,7 @@ def plan_job(
     jerk_limits = None if jerk is None else np.broadcast_to(np.asarray(jerk, float), (robot.dof,))
     matrix = None
     if pattern == "optimize":
-        matrix = _transfer_matrix(robot, scene, seats, start, park, jerk_limits, options)
+        matrix = _transfer_matrix(robot, scene, seats, start, park, jerk_limits, keywords)
         orders, at = [], None
         for k in range(len(fractions)):
             entry = matrix[0, :-1] if at is None else matrix[1 + at, :-1]
@@ -292,28 +284,27 @@ def plan_job(
             orders.append(o)
             at = o[-1]
     steps = [(i, p, f) for p, (f, o) in enumerate(zip(fractions, orders, strict=True)) for i in o]
-    raw = robot._plan_job(scene, seats, steps, list(start), list(park), **options)
-    path, segments, wrenches, tasks, iterations, nodes, bound = raw
+    raw = robot._plan_job(scene, seats, steps, list(start), list(park), **keywords)
     names = [n.name for n in seats]
     segs = [
         JobSegment(
-            name,
-            a,
-            b,
-            k,
-            None if k is None else names[steps[k][0]],
-            None if k is None else steps[k][1],
+            s.name,
+            s.start,
+            s.stop,
+            s.step,
+            None if s.step is None else names[steps[s.step][0]],
+            None if s.step is None else steps[s.step][1],
         )
-        for name, a, b, k in segments
+        for s in raw.segments
     ]
     return JobPlan(
         robot=robot,
-        path=path,
+        path=raw.path,
         segments=segs,
-        resolution=resolution,
-        iterations=iterations,
-        nodes=nodes,
-        bound=np.asarray(bound),
+        resolution=chosen.resolution,
+        iterations=raw.iterations,
+        nodes=raw.nodes,
+        bound=raw.bound,
         rate=rate,
         dwell=float(dwell),
         jerk=jerk,
@@ -322,13 +313,13 @@ def plan_job(
         passes=fractions,
         check_pass=check_pass,
         steps=[(names[i], p) for i, p, _ in steps],
-        wrenches=np.asarray(wrenches).reshape(-1, 6),
-        tasks=dict(zip(names, tasks, strict=True)),
+        wrenches=raw.wrenches,
+        tasks=dict(zip(names, raw.tasks, strict=True)),
         skipped=bad,
         circle=circle,
         scene=scene,
         start=start,
         park=park,
-        plan_options=options,
+        plan_options=keywords,
         _matrix=matrix,
     )

@@ -14,7 +14,7 @@ from nutarm.motion.timing import assemble, edges, hold, time_piece
 from nutarm.motion.trajectory import Trajectory, check_rate
 
 if TYPE_CHECKING:
-    from nutarm import Robot, Scene, TaskResult
+    from nutarm import PlanOptions, Robot, Scene, TaskResult
 
 
 @dataclass(frozen=True)
@@ -179,14 +179,10 @@ def plan(
     start: np.ndarray,
     goal: np.ndarray,
     *,
-    seed: int = 0,
-    resolution: float = 0.002,
     rate: float = 100.0,
-    step: float = 1.5,
-    max_iterations: int = 20_000,
-    max_time: float = 10.0,
-    self_collision: bool = True,
     jerk: ArrayLike | None = None,
+    options: PlanOptions | None = None,
+    **planner,
 ) -> Plan:
     """A collision-free path from ``start`` to ``goal`` in ``scene``; its
     ``trajectory`` is jerk-limited (ruckig) when ``jerk`` limits are given.
@@ -199,29 +195,27 @@ def plan(
 
     Args:
         rate: trajectory samples per second, Hz.
-        step: the planner's longest tree edge, m of the chain's motion bound.
-        max_time: the planner gives up after this, s.
         jerk: jerk limits, rad/s³ (m/s³ for prismatic joints), one or one per joint.
+        options: a ``nutarm.PlanOptions`` (default: its defaults, the core's).
+        planner: ``PlanOptions`` fields by keyword (seed, resolution m, step m of the
+            chain's motion bound, max_iterations, max_time s, self_collision, ...),
+            replacing those of ``options``.
     """
-    path, iterations, nodes, bound, _seconds = robot._plan_path(
+    raw = robot._plan_path(
         scene,
         list(np.asarray(start, dtype=float)),
         list(np.asarray(goal, dtype=float)),
-        seed=seed,
-        resolution=resolution,
-        step=step,
-        max_iterations=max_iterations,
-        max_time=max_time,
-        self_collision=self_collision,
+        options=options,
+        **planner,
     )
     return Plan(
         robot=robot,
-        path=path,
-        segments=[Segment("free", 0, len(path) - 1)],
-        resolution=resolution,
-        iterations=iterations,
-        nodes=nodes,
-        bound=np.asarray(bound),
+        path=raw.path,
+        segments=[Segment("free", 0, len(raw.path) - 1)],
+        resolution=raw.options.resolution,
+        iterations=raw.iterations,
+        nodes=raw.nodes,
+        bound=raw.bound,
         rate=rate,
         jerk=jerk,
     )

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike
 from nutarm.motion.plan import Plan, Segment
 
 if TYPE_CHECKING:
-    from nutarm import Nut, Robot, Scene
+    from nutarm import Nut, PlanOptions, Robot, Scene
 
 
 def plan_task(
@@ -21,15 +21,11 @@ def plan_task(
     start: ArrayLike,
     *,
     dwell: float = 1.0,
-    seed: int = 0,
-    resolution: float = 0.002,
     rate: float = 100.0,
-    step: float = 1.5,
-    max_iterations: int = 20_000,
-    max_time: float = 10.0,
-    self_collision: bool = True,
     gravity: ArrayLike | None = None,
     jerk: ArrayLike | None = None,
+    options: PlanOptions | None = None,
+    **planner,
 ) -> Plan:
     """Free motion from ``start`` to the standoff of the posture ``robot.check_task``
     chooses, the straight approach along the bolt into the seat, ``dwell`` seconds of
@@ -42,37 +38,33 @@ def plan_task(
 
     Args:
         start: the first posture, rad (m for prismatic joints).
-        resolution: the planner's edges keep this far from contact, m.
         rate: trajectory samples per second, Hz.
-        step: the planner's longest tree edge, m of the chain's motion bound.
-        max_time: the planner gives up after this, s.
         jerk: jerk limits, rad/s³ (m/s³ for prismatic joints), one or one per joint.
         gravity: (3,) the acceleration of gravity, m/s² (None: 9.81 m/s² down).
+        options: a ``nutarm.PlanOptions`` (default: its defaults, the core's).
+        planner: ``PlanOptions`` fields by keyword (seed, resolution m, step m of the
+            chain's motion bound, max_iterations, max_time s, self_collision, ...),
+            replacing those of ``options``.
     """
     raw = robot._plan_task(
         scene,
         nut,
         list(np.asarray(start, dtype=float)),
-        seed=seed,
-        resolution=resolution,
-        step=step,
-        max_iterations=max_iterations,
-        max_time=max_time,
-        self_collision=self_collision,
         gravity=gravity,
+        options=options,
+        **planner,
     )
-    path, segments, iterations, nodes, bound, wrench, result = raw
     return Plan(
         robot=robot,
-        path=path,
-        segments=[Segment(*s) for s in segments],
-        resolution=resolution,
-        iterations=iterations,
-        nodes=nodes,
-        bound=np.asarray(bound),
+        path=raw.path,
+        segments=[Segment(s.name, s.start, s.stop) for s in raw.segments],
+        resolution=raw.options.resolution,
+        iterations=raw.iterations,
+        nodes=raw.nodes,
+        bound=raw.bound,
         rate=rate,
-        task=result,
+        task=raw.task,
         dwell=float(dwell),
-        wrench=np.asarray(wrench),
+        wrench=raw.wrench,
         jerk=jerk,
     )
