@@ -262,3 +262,22 @@ def test_a_task_plan_crosses_as_segments_and_its_task():
     assert raw.wrench.shape == (6,)
     plan = robot.plan_task(scene, "bolt2", np.zeros(4), seed=1, options=PlanOptions(seed=9))
     np.testing.assert_array_equal(plan.path, raw.path)
+
+
+def test_a_star_order_crosses_as_the_cores_bolt_circle():
+    from nutarm.job import BoltCircle, star_order
+
+    nuts = nutarm.Scene.load(SCENES / "flange_job.toml").nuts
+    order, circle = star_order(nuts)
+    assert isinstance(circle, BoltCircle) and sorted(order) == list(range(len(nuts)))
+    # Independently: the nuts' distances from the centre in the circle's plane are the
+    # radius (to the fit's RMS), and the numbering is the angles sorted.
+    p = np.array([n.position for n in nuts]) - circle.center
+    inplane = p - np.outer(p @ circle.normal, circle.normal)
+    r = np.linalg.norm(inplane, axis=1)
+    assert np.sqrt(np.mean((r - circle.radius) ** 2)) <= circle.rms + 1e-12
+    assert circle.numbering() == list(np.argsort(circle.angles, kind="stable"))
+    assert abs(np.linalg.norm(circle.normal) - 1.0) < 1e-12
+    with pytest.raises(AttributeError):
+        circle.radius = 1.0
+    assert "BoltCircle(8 nuts" in repr(circle)

@@ -1643,3 +1643,33 @@ class PlannedJob:
     def bound(self) -> FloatArray: ...
     @property
     def options(self) -> PlanOptions: ...
+
+class BoltCircle:
+    """The circle fitted to a joint's nuts (the core's ``job::BoltCircle``)."""
+
+    @property
+    def center(self) -> FloatArray:
+        """(3,) m."""
+    @property
+    def normal(self) -> FloatArray:
+        """(3,) unit, the nuts' mean axis."""
+    @property
+    def radius(self) -> float:
+        """m."""
+    @property
+    def rms(self) -> float:
+        """The RMS distance of the projected nuts from the circle, m."""
+    @property
+    def angles(self) -> FloatArray:
+        """Each nut's angle round the circle, rad, counter-clockwise from the first."""
+    def numbering(self) -> list[int]:
+        """The nuts' indices round the circle, bolt 1 (the first nut) first."""
+
+class StarOrder:
+    """A pass in PCC-1's legacy cross pattern (``_star_order``)."""
+
+    @property
+    def order(self) -> list[int]:
+        """The nuts' indices in the order tightened."""
+    @property
+    def circle(self) -> BoltCircle: ...

@@ -1,7 +1,6 @@
-//! The job's core pieces for `nutarm.job`: the star pattern round the fitted bolt
-//! circle, the fastest order of a pass, the transfer paths between seats and the
-//! chained plan, each with the GIL released where it plans. `Scene.jobs` reads the
-//! file's `[[job]]` tables.
+//! The job's planning for `nutarm.job`: the transfer paths between seats and the
+//! chained plan, with the GIL released (the orders of a pass are `job_pattern.rs`).
+//! `Scene.jobs` reads the file's `[[job]]` tables.
 
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -9,44 +8,15 @@ use pyo3::types::PyDict;
 
 use nutarm_core::job::{self, Tightening};
 
-use crate::errors::OrPy;
 use crate::options::{self as opts, Keywords};
 use crate::plan_types::PlannedJob;
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::task::nut_arg;
 
-/// (order (nut indices), centre, normal, radius, RMS residual, angles round the circle).
-type Star = (Vec<usize>, [f64; 3], [f64; 3], f64, f64, Vec<f64>);
-
-/// The nuts' star order and their fitted bolt circle.
-#[pyfunction]
-fn _star_order(positions: Vec<[f64; 3]>, axes: Vec<[f64; 3]>) -> PyResult<Star> {
-    let (order, c) = job::star_order(&positions, &axes).or_py()?;
-    Ok((order, c.center, c.normal, c.radius, c.rms, c.angles))
-}
-
-/// PCC-1's legacy cross pattern: bolt numbers (1-based) in the order tightened.
-#[pyfunction]
-fn _legacy_cross(count: usize) -> PyResult<Vec<usize>> {
-    job::legacy_cross(count).or_py()
-}
-
-/// The order of least time through a pass (exact search) and that time.
-#[pyfunction]
-fn _fastest_order(
-    entry: Vec<f64>,
-    transfer: Vec<Vec<f64>>,
-    exit: Vec<f64>,
-) -> PyResult<(Vec<usize>, f64)> {
-    job::fastest_order(&entry, &transfer, &exit).or_py()
-}
-
+/// The job's module-level pieces: the orders of a pass (`job_pattern.rs`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(_star_order, m)?)?;
-    m.add_function(wrap_pyfunction!(_legacy_cross, m)?)?;
-    m.add_function(wrap_pyfunction!(_fastest_order, m)?)?;
-    Ok(())
+    crate::job_pattern::register(m)
 }
 
 /// Transfer paths: `[i][j]` from place i (start, then each seat) to place j (each

@@ -37,6 +37,7 @@ mod tool_axis;
 mod urdf;
 mod visuals;
 // The core's option and plan structs as Python classes (issue 21).
+mod job_pattern;
 mod option_types;
 mod plan_types;
 

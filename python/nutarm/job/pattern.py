@@ -10,7 +10,6 @@ four bolts a quarter turn apart at a time. Other counts are refused with a
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -24,31 +23,18 @@ if TYPE_CHECKING:
 PATTERNS = ("star", "given", "optimize")
 
 
-@dataclass(frozen=True)
-class BoltCircle:
-    """The fitted circle: centre (m), unit normal (the nuts' mean axis), radius (m), the
-    RMS distance of the nuts from it (m), and each nut's angle round it (rad,
-    counter-clockwise about the normal from the first nut)."""
-
-    center: np.ndarray
-    normal: np.ndarray
-    radius: float
-    rms: float
-    angles: np.ndarray
-
-    def numbering(self) -> list[int]:
-        """Nut indices round the circle: bolt 1 (the first nut) first."""
-        return [int(i) for i in np.argsort(self.angles, kind="stable")]
+BoltCircle = _core.BoltCircle
+"""The fitted circle (the core's): ``center`` (m), unit ``normal`` (the nuts' mean
+axis), ``radius`` (m), ``rms`` distance of the nuts from it (m), each nut's ``angles``
+round it (rad, counter-clockwise about the normal from the first nut), and
+``numbering()``: the nut indices round the circle, bolt 1 (the first nut) first."""
 
 
 def star_order(nuts: list[Nut]) -> tuple[list[int], BoltCircle]:
     """The nuts' indices in PCC-1's legacy cross order, and the circle they were numbered
     round (bolt 1 = the first nut, counter-clockwise about the mean axis)."""
-    order, center, normal, radius, rms, angles = _core._star_order(
-        [list(n.position) for n in nuts], [list(n.axis) for n in nuts]
-    )
-    circle = BoltCircle(np.asarray(center), np.asarray(normal), radius, rms, np.asarray(angles))
-    return list(order), circle
+    star = _core._star_order([list(n.position) for n in nuts], [list(n.axis) for n in nuts])
+    return list(star.order), star.circle
 
 
 def legacy_cross(count: int) -> list[int]:
