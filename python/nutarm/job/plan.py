@@ -12,7 +12,7 @@ for the rest and ``plan.skipped`` holds the answers of those left out.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -214,7 +214,7 @@ def plan_job(
     gravity: ArrayLike | None = None,
     jerk: ArrayLike | None = None,
     options: PlanOptions | None = None,
-    **planner,
+    **planner: Any,
 ) -> JobPlan:
     """One plan from ``start`` through every nut (default: the scene's) in every pass and
     back to ``park`` (default ``start``).

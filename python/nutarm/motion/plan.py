@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -182,7 +182,7 @@ def plan(
     rate: float = 100.0,
     jerk: ArrayLike | None = None,
     options: PlanOptions | None = None,
-    **planner,
+    **planner: Any,
 ) -> Plan:
     """A collision-free path from ``start`` to ``goal`` in ``scene``; its
     ``trajectory`` is jerk-limited (ruckig) when ``jerk`` limits are given.

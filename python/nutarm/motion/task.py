@@ -3,7 +3,7 @@ standoff, the approach along the bolt, the dwell, the retract), as a :class:`Pla
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -25,7 +25,7 @@ def plan_task(
     gravity: ArrayLike | None = None,
     jerk: ArrayLike | None = None,
     options: PlanOptions | None = None,
-    **planner,
+    **planner: Any,
 ) -> Plan:
     """Free motion from ``start`` to the standoff of the posture ``robot.check_task``
     chooses, the straight approach along the bolt into the seat, ``dwell`` seconds of
