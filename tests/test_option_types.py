@@ -281,3 +281,21 @@ def test_a_star_order_crosses_as_the_cores_bolt_circle():
     with pytest.raises(AttributeError):
         circle.radius = 1.0
     assert "BoltCircle(8 nuts" in repr(circle)
+
+
+@pytest.mark.parametrize(
+    "o",
+    [
+        PlanOptions(seed=3, dynamic_domain=2.0),
+        TaskOptions(tool_axis=[0, 0, 1], stiffness=True, gravity=3.7),
+        CollisionOptions(check_base=True),
+    ],
+    ids=repr,
+)
+def test_options_pickle_and_copy(o):
+    """A sweep ships its options to other processes (dask): pickle keeps them whole."""
+    import copy
+    import pickle
+
+    assert pickle.loads(pickle.dumps(o)) == o
+    assert copy.deepcopy(o) == o and copy.copy(o) == o

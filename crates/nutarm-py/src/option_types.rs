@@ -47,6 +47,9 @@ impl CollisionOptionsPy {
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         fields_repr(slf, "CollisionOptions", opts::COLLISION)
     }
+    fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
+        new_args(slf, opts::COLLISION)
+    }
 }
 
 /// How to plan (`motion::PlanOptions`).
@@ -124,6 +127,9 @@ impl PlanOptionsPy {
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         fields_repr(slf, "PlanOptions", opts::PLAN_FIELDS)
     }
+    fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
+        new_args(slf, opts::PLAN_FIELDS)
+    }
 }
 
 /// `Name(k=v, ...)` over the getters named `keywords` (those of the constructor).
@@ -138,6 +144,18 @@ fn fields_repr(obj: &Bound<'_, PyAny>, name: &str, keywords: &[&str]) -> PyResul
         })
         .collect::<PyResult<Vec<_>>>()?;
     Ok(format!("{name}({})", args.join(", ")))
+}
+
+/// Pickle's and copy's way to make the object again: `(args, kwargs)` of its
+/// constructor, the getters named `keywords`.
+type NewArgs<'py> = ((), Bound<'py, PyDict>);
+
+fn new_args<'py>(obj: &Bound<'py, PyAny>, keywords: &[&str]) -> PyResult<NewArgs<'py>> {
+    let d = PyDict::new(obj.py());
+    for &k in keywords {
+        d.set_item(k, obj.getattr(PyString::new(obj.py(), k))?)?;
+    }
+    Ok(((), d))
 }
 
 /// Settings of the task check (`task::TaskOptions`); `tool_axis` None is the robot's.
@@ -221,6 +239,9 @@ impl TaskOptionsPy {
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         fields_repr(slf, "TaskOptions", opts::TASK_FIELDS)
+    }
+    fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
+        new_args(slf, opts::TASK_FIELDS)
     }
 }
 
