@@ -299,3 +299,11 @@ def test_options_pickle_and_copy(o):
 
     assert pickle.loads(pickle.dumps(o)) == o
     assert copy.deepcopy(o) == o and copy.copy(o) == o
+
+
+def test_a_plan_keeps_the_options_it_was_planned_with(problem):
+    arm, scene, start, goal = problem
+    plan = arm.plan(scene, start, goal, options=PlanOptions(step=1.0), seed=3)
+    assert plan.options == PlanOptions(step=1.0, seed=3)
+    again = arm.plan(scene, start, goal, options=plan.options)
+    np.testing.assert_array_equal(again.path, plan.path)

@@ -320,6 +320,7 @@ def plan_job(
         scene=scene,
         start=start,
         park=park,
+        options=raw.options,
         plan_options=keywords,
         _matrix=matrix,
     )

@@ -51,6 +51,8 @@ class Plan:
     jerk: np.ndarray | None = None
     """Jerk limits per joint (rad/s³ or m/s³) of ``trajectory``, which ruckig then
     times; None: time-optimal by TOPP-RA."""
+    options: PlanOptions | None = None
+    """The planner's settings the path was found with (``nutarm.PlanOptions``)."""
     _timed: dict[tuple, Trajectory] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -218,4 +220,5 @@ def plan(
         bound=raw.bound,
         rate=rate,
         jerk=jerk,
+        options=raw.options,
     )

@@ -67,4 +67,5 @@ def plan_task(
         dwell=float(dwell),
         wrench=raw.wrench,
         jerk=jerk,
+        options=raw.options,
     )
