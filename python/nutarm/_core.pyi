@@ -225,6 +225,7 @@ class Robot:
         the package).
 
         Args:
+            options: the planner's settings; the keywords given replace its fields
             start: the first posture, rad (m for prismatic joints)
             goal: the last posture, rad (m for prismatic joints)
             resolution: the planner's edges keep this far from contact, m
@@ -253,6 +254,7 @@ class Robot:
         (nutarm.motion; set on Robot by the package).
 
         Args:
+            options: the planner's settings; the keywords given replace its fields
             start: the first posture, rad (m for prismatic joints)
             dwell: time held at the seat, s
             resolution: the planner's edges keep this far from contact, m
@@ -288,6 +290,7 @@ class Robot:
         (nutarm.job; set on Robot by the package).
 
         Args:
+            options: the planner's settings; the keywords given replace its fields
             start: the first posture, rad (m for prismatic joints)
             park: the last posture, rad (m for prismatic joints) (None: ``start``)
             passes: fractions of each nut's torque and push, unitless in (0, 1]
@@ -353,6 +356,7 @@ class Robot:
         """Can the arm tighten this nut here, and in which posture (see TaskResult).
 
         Args:
+            options: the check's settings; the keywords given replace its fields
             tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
             gravity: the acceleration of gravity, (3,) m/s² (None: 9.81 m/s² down)
             resolution: the step of the approach's collision checks, m
@@ -393,6 +397,7 @@ class Robot:
         """check_task for the scene's nuts, a list, or (N, 3) positions and axes, on all cores.
 
         Args:
+            options: the check's settings; the keywords given replace its fields
             positions: (N, 3) nut positions, m
             axes: (N, 3) bolt axes, unitless unit vectors
             torque: the tightening torque, N·m (negative loosens)

@@ -220,11 +220,7 @@ impl TaskOptionsPy {
     /// "auto" (the closed form where the arm has one) or "numeric".
     #[getter]
     fn method(&self) -> &'static str {
-        if self.options.closed_form {
-            "auto"
-        } else {
-            "numeric"
-        }
+        opts::method_name(self.options.closed_form)
     }
     /// The stiffness check's {"play": m, "tilt": rad}, or None (not checked).
     #[getter]

@@ -214,21 +214,34 @@ pub(crate) fn task(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<TaskOptions
     })
 }
 
+/// The task check's `method` keyword: its names and `TaskOptions::closed_form`.
+const METHODS: [(&str, bool); 2] = [("auto", true), ("numeric", false)];
+
+/// The `method` name of `closed_form`.
+pub(crate) fn method_name(closed_form: bool) -> &'static str {
+    METHODS
+        .iter()
+        .find(|(_, c)| *c == closed_form)
+        .map_or("auto", |m| m.0)
+}
+
 /// `d` with the task check's keywords given.
 pub(crate) fn task_over(kw: &Keywords<'_, '_>, d: TaskOptionsPy) -> PyResult<TaskOptionsPy> {
     let closed_form = match kw.value("method")? {
         None => d.options.closed_form,
-        Some(_) => match kw.or("method", String::new())?.as_str() {
-            "auto" => true,
-            "numeric" => false,
-            other => {
-                return Err(to_py(Error::UnknownChoice {
-                    name: "method".into(),
-                    value: other.into(),
-                    choices: "\"auto\" (the closed form where the arm has one) or \"numeric\"",
-                }))
+        Some(_) => {
+            let name = kw.or("method", String::new())?;
+            match METHODS.iter().find(|(n, _)| *n == name) {
+                Some(&(_, closed_form)) => closed_form,
+                None => {
+                    return Err(to_py(Error::UnknownChoice {
+                        name: "method".into(),
+                        value: name,
+                        choices: "\"auto\" (the closed form where the arm has one) or \"numeric\"",
+                    }))
+                }
             }
-        },
+        }
     };
     let stiffness = match kw.value("stiffness")? {
         None => d.options.stiffness,
@@ -280,7 +293,7 @@ pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     check.set_item("self_collision", t.collision.self_collision)?;
     check.set_item("check_base", t.collision.check_base)?;
     check.set_item("seeds", t.seeds)?;
-    check.set_item("method", if t.closed_form { "auto" } else { "numeric" })?;
+    check.set_item("method", method_name(t.closed_form))?;
     let many = check.copy()?;
     many.set_item("torque", n.torque)?;
     many.set_item("push", n.push)?;
