@@ -167,6 +167,9 @@ def test_an_unknown_keyword_is_a_type_error_naming_the_accepted_ones(make, name,
     except TypeError as e:
         assert e.name == "x" and sorted(e.known) == sorted(known)
         assert all(k in str(e) for k in known)
+    if make is not CollisionOptions:
+        with pytest.raises(TypeError, match=f"{name}.replace\\(\\) got an unexpected keyword"):
+            make().replace(x=1)
     # options= is the methods', not a field.
     with pytest.raises(TypeError, match="unexpected keyword argument 'options'"):
         make(options=make())

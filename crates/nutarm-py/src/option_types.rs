@@ -68,7 +68,7 @@ impl PlanOptionsPy {
     /// These options with the keywords given replaced.
     #[pyo3(signature = (**keywords))]
     fn replace(&self, keywords: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let kw = Keywords::new("replace", keywords, &[opts::PLAN_FIELDS])?;
+        let kw = Keywords::new("PlanOptions.replace", keywords, &[opts::PLAN_FIELDS])?;
         Ok(PlanOptionsPy(opts::plan_over(&kw, self.0)?))
     }
     /// VAMP's RRT-Connect settings in nutarm's units (`PlanOptions::vamp_like`).
@@ -178,7 +178,7 @@ impl TaskOptionsPy {
     /// These options with the keywords given replaced.
     #[pyo3(signature = (**keywords))]
     fn replace(&self, keywords: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let kw = Keywords::new("replace", keywords, &[opts::TASK_FIELDS])?;
+        let kw = Keywords::new("TaskOptions.replace", keywords, &[opts::TASK_FIELDS])?;
         opts::task_over(&kw, self.clone())
     }
     /// The socket's direction in the tool frame; None: the robot's (`Robot.tool_axis`).
