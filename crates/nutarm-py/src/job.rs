@@ -1,7 +1,6 @@
-//! The job's core pieces for `nutarm.job`: the star pattern round the fitted bolt
-//! circle, the fastest order of a pass, the transfer paths between seats and the
-//! chained plan, each with the GIL released where it plans. `Scene.jobs` reads the
-//! file's `[[job]]` tables.
+//! The job's planning for `nutarm.job`: the transfer paths between seats and the
+//! chained plan, with the GIL released (the orders of a pass are `job_pattern.rs`).
+//! `Scene.jobs` reads the file's `[[job]]` tables.
 
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -9,56 +8,16 @@ use pyo3::types::PyDict;
 
 use nutarm_core::job::{self, Tightening};
 
-use crate::errors::OrPy;
 use crate::options::{self as opts, Keywords};
+use crate::plan_types::PlannedJob;
 use crate::robot::Robot;
 use crate::scene::Scene;
-use crate::task::{nut_arg, TaskResult};
+use crate::task::nut_arg;
 
-/// (order (nut indices), centre, normal, radius, RMS residual, angles round the circle).
-type Star = (Vec<usize>, [f64; 3], [f64; 3], f64, f64, Vec<f64>);
-
-/// The nuts' star order and their fitted bolt circle.
-#[pyfunction]
-fn _star_order(positions: Vec<[f64; 3]>, axes: Vec<[f64; 3]>) -> PyResult<Star> {
-    let (order, c) = job::star_order(&positions, &axes).or_py()?;
-    Ok((order, c.center, c.normal, c.radius, c.rms, c.angles))
-}
-
-/// PCC-1's legacy cross pattern: bolt numbers (1-based) in the order tightened.
-#[pyfunction]
-fn _legacy_cross(count: usize) -> PyResult<Vec<usize>> {
-    job::legacy_cross(count).or_py()
-}
-
-/// The order of least time through a pass (exact search) and that time.
-#[pyfunction]
-fn _fastest_order(
-    entry: Vec<f64>,
-    transfer: Vec<Vec<f64>>,
-    exit: Vec<f64>,
-) -> PyResult<(Vec<usize>, f64)> {
-    job::fastest_order(&entry, &transfer, &exit).or_py()
-}
-
+/// The job's module-level pieces: the orders of a pass (`job_pattern.rs`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(_star_order, m)?)?;
-    m.add_function(wrap_pyfunction!(_legacy_cross, m)?)?;
-    m.add_function(wrap_pyfunction!(_fastest_order, m)?)?;
-    Ok(())
+    crate::job_pattern::register(m)
 }
-
-/// (path (K, dof), segments (name, start, stop, step or None), per-step wrenches,
-/// per-nut task answers, iterations, tree nodes, motion-bound weights).
-type RawJob<'py> = (
-    Bound<'py, PyArray2<f64>>,
-    Vec<(&'static str, usize, usize, Option<usize>)>,
-    Vec<[f64; 6]>,
-    Vec<TaskResult>,
-    usize,
-    usize,
-    Vec<f64>,
-);
 
 /// Transfer paths: `[i][j]` from place i (start, then each seat) to place j (each
 /// seat, then park); None from a seat to itself.
@@ -66,20 +25,21 @@ type RawTransfers<'py> = Vec<Vec<Option<Bound<'py, PyArray2<f64>>>>>;
 
 #[pymethods]
 impl Robot {
-    /// The raw job planner; `nutarm.job.plan_job` wraps it into a `JobPlan`.
+    /// The raw job planner's `PlannedJob`; `nutarm.job.plan_job` times it as a `JobPlan`.
     #[pyo3(signature = (scene, nuts, steps, start, park, **options))]
-    fn _plan_job<'py>(
-        slf: &Bound<'py, Self>,
+    fn _plan_job(
+        slf: &Bound<'_, Self>,
         scene: &Scene,
         nuts: Vec<Bound<'_, PyAny>>,
         steps: Vec<(usize, usize, f64)>,
         start: Vec<f64>,
         park: Vec<f64>,
         options: Option<&Bound<'_, PyDict>>,
-    ) -> PyResult<RawJob<'py>> {
+    ) -> PyResult<PlannedJob> {
         let (py, robot) = (slf.py(), slf.get());
         let kw = Keywords::new("_plan_job", options, &[opts::PLAN, opts::PLAN_TASK])?;
-        let (options, task) = (opts::plan(&kw)?, opts::plan_task(robot, &kw)?);
+        let options = opts::plan(&kw)?;
+        let task = opts::plan_task(robot, &kw, &options)?;
         let nuts = nuts
             .iter()
             .map(|n| nut_arg(scene, n))
@@ -96,25 +56,7 @@ impl Robot {
         let plan = py
             .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))
             .map_err(crate::errors::plan_to_py)?;
-        let segments = plan
-            .segments
-            .iter()
-            .map(|x| (x.name, x.start, x.stop, x.step))
-            .collect();
-        let tasks = plan
-            .tasks
-            .iter()
-            .map(|t| TaskResult::build(py, t))
-            .collect::<PyResult<Vec<_>>>()?;
-        Ok((
-            PyArray2::from_vec2(py, &plan.path)?,
-            segments,
-            plan.wrenches,
-            tasks,
-            plan.iterations,
-            plan.nodes,
-            plan.bound,
-        ))
+        Ok(PlannedJob { plan, options })
     }
 
     /// The raw transfer paths of a job between its start, seats and park.
@@ -129,7 +71,8 @@ impl Robot {
         options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<RawTransfers<'py>> {
         let kw = Keywords::new("_job_transfers", options, &[opts::PLAN, opts::PLAN_TASK])?;
-        let (options, task) = (opts::plan(&kw)?, opts::plan_task(self, &kw)?);
+        let options = opts::plan(&kw)?;
+        let task = opts::plan_task(self, &kw, &options)?;
         let nuts = nuts
             .iter()
             .map(|n| nut_arg(scene, n))

@@ -36,6 +36,10 @@ mod task_verdict;
 mod tool_axis;
 mod urdf;
 mod visuals;
+// The core's option and plan structs as Python classes (issue 21).
+mod job_pattern;
+mod option_types;
+mod plan_types;
 
 use pyo3::prelude::*;
 
@@ -56,5 +60,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     formats::register(m)?;
     m.add_function(wrap_pyfunction!(scene_files::read_file, m)?)?;
     m.add_function(wrap_pyfunction!(shapes::surface, m)?)?;
+    option_types::register(m)?;
+    plan_types::register(m)?;
     Ok(())
 }
