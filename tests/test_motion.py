@@ -167,6 +167,25 @@ def test_a_seed_gives_one_plan():
     np.testing.assert_array_equal(a, b)
 
 
+def test_piece_sampling_equals_toppras_own_constant_acceleration_parametriser():
+    """timing samples a TOPP-RA profile by the constant-acceleration formulas, vectorised;
+    toppra's own ParametrizeConstAccel (a per-sample Python loop) on the same grid and
+    ṡ gives the same grid times (1e-12) and the same q, q̇, q̈ (1e-6: it recomputes u
+    from ṡ² differences, where timing keeps TOPP-RA's controls)."""
+    from toppra.parametrizer import ParametrizeConstAccel
+
+    from nutarm.motion import timing
+
+    robot = nutarm.nut_arm(velocities=[1, 1, 0.5, 2], accelerations=[2, 2, 1, 4])
+    piece = timing.time_piece(robot, timing._Line(np.zeros(4), np.array([1.0, 0.5, 0.3, 0.2])))
+    theirs = ParametrizeConstAccel(piece.path, piece.s, piece.sd)
+    assert theirs.duration == pytest.approx(piece.duration, rel=1e-12)
+    t = np.linspace(0.0, piece.duration, 997)[:-1]
+    ours = piece.states(t, np.zeros(len(t), bool))
+    for order, mine in enumerate(ours):
+        np.testing.assert_allclose(mine, theirs(t, order), rtol=0, atol=1e-6)
+
+
 def test_timing_needs_finite_limits():
     plan = nutarm.nut_arm().plan(nutarm.Scene(), start=np.zeros(4), goal=[0.5, 0, 0, 0])
     with pytest.raises(nutarm.NutarmError, match="velocity limit"):
