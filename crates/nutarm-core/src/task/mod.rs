@@ -166,6 +166,9 @@ pub(crate) struct Context<'a> {
     nothing: Scene,
 }
 
+/// A candidate's approach postures as followed, seat first, when recorded.
+type Trace = Option<Vec<Vec<f64>>>;
+
 /// Shapes within this distance of the tool point (at q = 0) are the tip.
 const TIP: f64 = 1e-9;
 
@@ -248,6 +251,13 @@ impl<'a> Context<'a> {
     }
 
     fn check(&self, nut: &Nut) -> Result<TaskResult> {
+        Ok(self.check_recording(nut, false)?.0)
+    }
+
+    /// `check`, and with `record` each ranked candidate's approach as it was followed
+    /// (the seat first; `None` where the approach was not walked), so a plan follows
+    /// exactly the postures the check judged.
+    fn check_recording(&self, nut: &Nut, record: bool) -> Result<(TaskResult, Vec<Trace>)> {
         let nut = nut.clone().checked()?;
         let dir = nut.axis.map(|c| -c);
         let seat = self
@@ -255,27 +265,36 @@ impl<'a> Context<'a> {
             .seat(self.model, nut.position, dir, self.tool_axis)?;
         let postures = match seat {
             Seat::Unreachable(f) => {
-                return Ok(TaskResult {
+                let result = TaskResult {
                     nut: nut.name,
                     candidates: Vec::new(),
                     unreachable: Some(f),
-                })
+                };
+                return Ok((result, Vec::new()));
             }
             Seat::Postures(p) => p,
         };
-        let mut candidates = postures
+        let mut evaluated = postures
             .iter()
-            .map(|p| self.evaluate(&nut, p))
+            .map(|p| self.evaluate(&nut, p, record))
             .collect::<Result<Vec<_>>>()?;
-        ranking::rank(&mut candidates);
-        Ok(TaskResult {
+        // A stable sort by the ranking, the traces riding along.
+        evaluated.sort_by(|a, b| ranking::compare(&a.0, &b.0));
+        let (candidates, traces) = evaluated.into_iter().unzip();
+        let result = TaskResult {
             nut: nut.name,
             candidates,
             unreachable: None,
-        })
+        };
+        Ok((result, traces))
     }
 
-    fn evaluate(&self, nut: &Nut, p: &posture::Posture) -> Result<Candidate> {
+    fn evaluate(
+        &self,
+        nut: &Nut,
+        p: &posture::Posture,
+        record: bool,
+    ) -> Result<(Candidate, Trace)> {
         let mut failures = Vec::new();
         if p.misalignment > nut.tolerance + 1e-9 {
             failures.push(Failure::Axis {
@@ -290,11 +309,14 @@ impl<'a> Context<'a> {
         }
         let mut clearance = self.clearance(&p.q)?;
         let mut approach_checks = 0;
+        let mut trace = None;
         // The approach is followed only from a seat that passes every seat check: one
         // outside the limits, off the axis or hitting something is out already, and
         // this keeps sweeps over many nuts fast.
         if failures.is_empty() {
-            let (fail, c, checks) = self.approach(nut, p, None)?;
+            let mut followed = record.then(|| vec![p.q.clone()]);
+            let (fail, c, checks) = self.approach(nut, p, followed.as_mut())?;
+            trace = followed;
             failures.extend(fail);
             clearance = clearance.min(c);
             approach_checks = checks;
@@ -311,7 +333,7 @@ impl<'a> Context<'a> {
             ));
             d
         });
-        Ok(Candidate {
+        let candidate = Candidate {
             label: p.label.clone(),
             q: p.q.clone(),
             feasible: failures.is_empty(),
@@ -325,7 +347,8 @@ impl<'a> Context<'a> {
             unheld_wrench: e.unheld_wrench,
             approach_checks,
             deflection,
-        })
+        };
+        Ok((candidate, trace))
     }
 
     /// Whether the stiffness check (when on) passes at `p`.

@@ -9,11 +9,7 @@ use std::cmp::Ordering;
 
 use super::Candidate;
 
-pub(super) fn rank(candidates: &mut [Candidate]) {
-    candidates.sort_by(compare);
-}
-
-fn compare(a: &Candidate, b: &Candidate) -> Ordering {
+pub(super) fn compare(a: &Candidate, b: &Candidate) -> Ordering {
     let within = |c: &Candidate| !c.failures.iter().any(|f| f.code() == "limits");
     b.feasible
         .cmp(&a.feasible)

@@ -9,7 +9,6 @@ use crate::geometry::RobotGeometry;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use super::posture::Seat;
 use super::{Context, TaskOptions, TaskResult};
 
 /// The task's answer for a nut and, when it is feasible, the approach of its chosen
@@ -25,8 +24,8 @@ pub struct TaskApproach {
     pub blocked: Option<Vec<f64>>,
 }
 
-/// Checks `nut` and, when feasible, follows its chosen posture's approach again,
-/// recording the postures (seat first, standoff last).
+/// Checks `nut`, recording the approach of each posture as the check follows it, and
+/// keeps the chosen one's (seat first, standoff last).
 pub fn approach_postures(
     model: &Model,
     geometry: &RobotGeometry,
@@ -35,39 +34,26 @@ pub fn approach_postures(
     options: &TaskOptions,
 ) -> Result<TaskApproach> {
     let ctx = Context::new(model, geometry, scene, options)?;
-    let result = ctx.check(nut)?;
-    let followed = |c: &&super::Candidate| c.failures.iter().all(|f| f.code() != "approach");
-    let Some(best) = result.best().filter(|c| c.feasible || !followed(c)) else {
-        return Ok(TaskApproach {
+    let (result, traces) = ctx.check_recording(nut, true)?;
+    let stopped = |c: &super::Candidate| c.failures.iter().any(|f| f.code() == "approach");
+    // The best candidate's (first in rank) when it is feasible or stopped on its approach.
+    let kept = result.best().is_some_and(|c| c.feasible || stopped(c));
+    let trace = traces.into_iter().next().flatten().filter(|_| kept);
+    Ok(match trace {
+        Some(trace) if result.feasible() => TaskApproach {
             result,
-            postures: None,
+            postures: Some(trace),
             blocked: None,
-        });
-    };
-    let nut = nut.clone().checked()?;
-    let dir = nut.axis.map(|c| -c);
-    let Seat::Postures(postures) = ctx.solver.seat(model, nut.position, dir, ctx.tool_axis)? else {
-        unreachable!("a candidate comes from seated postures")
-    };
-    // The seat solve is deterministic: the chosen candidate's posture is the one with
-    // its label and q.
-    let seat = postures
-        .iter()
-        .find(|p| p.label == best.label && p.q == best.q)
-        .expect("the chosen candidate comes from these postures");
-    let mut trace = vec![seat.q.clone()];
-    let (failure, _, _) = ctx.approach(&nut, seat, Some(&mut trace))?;
-    if !best.feasible {
-        return Ok(TaskApproach {
+        },
+        Some(mut trace) => TaskApproach {
             blocked: trace.pop(),
             result,
             postures: None,
-        });
-    }
-    debug_assert!(failure.is_none(), "a feasible candidate's approach is free");
-    Ok(TaskApproach {
-        result,
-        postures: Some(trace),
-        blocked: None,
+        },
+        None => TaskApproach {
+            result,
+            postures: None,
+            blocked: None,
+        },
     })
 }
