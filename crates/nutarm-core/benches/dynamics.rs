@@ -9,7 +9,7 @@ use common::{median_seconds, REPEATS};
 use std::hint::black_box;
 use std::time::Duration;
 
-use nutarm_core::algo::dynamics::batch::{inverse_dynamics_batch, PerRow};
+use nutarm_core::algo::dynamics::batch::{inverse_dynamics_batch, MotionRows, PerRow};
 use nutarm_core::algo::{self, batch::Rows};
 use nutarm_core::build::{nut_arm, NutArmParams};
 
@@ -53,7 +53,13 @@ fn main() {
     time("inverse_dynamics ×100,000", || {
         let rows = Rows::new(&model, &qs).unwrap();
         let r = PerRow::new("qd", &rates, 4, n).unwrap();
-        inverse_dynamics_batch(&model, &rows, &r, &r, G, None, &mut outs).unwrap();
+        let motion = MotionRows {
+            qd: r,
+            qdd: r,
+            g: G,
+            wrench: None,
+        };
+        inverse_dynamics_batch(&model, &rows, &motion, &mut outs).unwrap();
         black_box(&outs);
     });
 }

@@ -2,7 +2,7 @@
 //! accelerations back from those efforts, and a batch of 1,000 states.
 
 use nutarm_core::algo::batch::Rows;
-use nutarm_core::algo::dynamics::batch::{inverse_dynamics_batch, PerRow};
+use nutarm_core::algo::dynamics::batch::{inverse_dynamics_batch, MotionRows, PerRow};
 use nutarm_core::algo::{self, Frame, ToolWrench};
 use nutarm_core::build::{nut_arm, NutArmParams};
 
@@ -40,7 +40,13 @@ fn main() -> nutarm_core::Result<()> {
         PerRow::new("qdd", &qdd, 4, 1000)?,
     );
     let mut out = vec![0.0; 4000];
-    inverse_dynamics_batch(&arm, &rows, &rates, &accelerations, g, None, &mut out)?;
+    let motion = MotionRows {
+        qd: rates,
+        qdd: accelerations,
+        g,
+        wrench: None,
+    };
+    inverse_dynamics_batch(&arm, &rows, &motion, &mut out)?;
     println!("last of 1,000 rows: {:?}", &out[3996..]);
     Ok(())
 }

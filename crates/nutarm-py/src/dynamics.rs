@@ -6,12 +6,16 @@
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
-use nutarm_core::algo::dynamics::batch::{self, PerRow};
+use pyo3::types::PyDict;
+
+use nutarm_core::algo::dynamics::batch::{self, MotionRows, PerRow, WrenchRows};
 use nutarm_core::algo::Frame;
+use nutarm_core::lie::Vec3;
 use nutarm_core::{Model, MotionLimits};
 
 use crate::convert::{leading_shape, new_array, read, shape_str, Values};
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Dynamics, Keywords};
 use crate::robot::{gravity_vector, Configs, Robot};
 
 /// Reads an input of `width` values per configuration: (width,) or the shape of q's
@@ -71,41 +75,47 @@ pub(crate) struct Motion<'py> {
 }
 
 impl<'py> Motion<'py> {
+    /// q̇, q̈ and the wrench of `o` as Python gives them, shaped for the batch `c`.
     pub(crate) fn read(
         model: &Model,
-        (qd, qdd, wrench): MotionArgs<'_, 'py>,
+        qd: &Bound<'py, PyAny>,
+        qdd: &Bound<'py, PyAny>,
+        o: &Dynamics<'py>,
         c: &Configs<'_>,
     ) -> PyResult<Motion<'py>> {
         let n = model.dof();
         Ok(Motion {
             qd: per_row(qd, "qd", n, c)?,
             qdd: per_row(qdd, "qdd", n, c)?,
-            wrench: wrench.map(|w| per_row(w, "wrench", 6, c)).transpose()?,
+            wrench: o
+                .wrench
+                .as_ref()
+                .map(|w| per_row(w, "wrench", 6, c))
+                .transpose()?,
         })
     }
 
-    /// (q̇, q̈, wrench) checked for the batch of `c`.
-    pub(crate) fn rows(&self, model: &Model, c: &Configs<'_>) -> PyResult<MotionRows<'_>> {
-        let w = self.wrench.as_ref();
-        Ok((
-            joint_rows(model, "qd", &self.qd, c)?,
-            joint_rows(model, "qdd", &self.qdd, c)?,
-            w.map(|w| PerRow::new("wrench", w.as_slice(), 6, count(c)))
-                .transpose()
-                .or_py()?,
-        ))
+    /// The core's batch inputs: these rows checked for `c`, with gravity `g` and the
+    /// wrench in `frame`.
+    pub(crate) fn rows(
+        &self,
+        model: &Model,
+        c: &Configs<'_>,
+        g: Vec3,
+        frame: Frame,
+    ) -> PyResult<MotionRows<'_>> {
+        let wrench = self.wrench.as_ref().map(|w| {
+            let rows = PerRow::new("wrench", w.as_slice(), 6, count(c)).or_py()?;
+            Ok::<_, PyErr>(WrenchRows { rows, frame })
+        });
+        Ok(MotionRows {
+            qd: joint_rows(model, "qd", &self.qd, c)?,
+            qdd: joint_rows(model, "qdd", &self.qdd, c)?,
+            g,
+            wrench: wrench.transpose()?,
+        })
     }
 }
-
-/// q̇, q̈ and the optional wrench as Python gives them.
-pub(crate) type MotionArgs<'a, 'py> = (
-    &'a Bound<'py, PyAny>,
-    &'a Bound<'py, PyAny>,
-    Option<&'a Bound<'py, PyAny>>,
-);
-
-/// q̇, q̈ and the optional wrench, checked for a batch.
-pub(crate) type MotionRows<'a> = (PerRow<'a>, PerRow<'a>, Option<PerRow<'a>>);
 
 /// Limits from an optional sequence, one per joint; `None` keeps `own`.
 fn limit_list(
@@ -209,25 +219,25 @@ impl Robot {
     /// + C q̇ + g(q) that give the motion, under gravity `g` (a magnitude along −z,
     /// default 9.81 m/s², or a 3-vector). With `wrench` F = (m, f), the wrench the tool
     /// applies to its environment expressed in `frame` as for `jacobian`, τ gains Jᵀ F.
-    #[pyo3(signature = (q, qd, qdd, g = None, *, wrench = None, frame = "space", limits = "warn"))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (q, qd, qdd, g = None, **options))]
     fn inverse_dynamics<'py>(
         &self,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         g: Option<&Bound<'py, PyAny>>,
-        wrench: Option<&Bound<'py, PyAny>>,
-        frame: &str,
-        limits: &str,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let (g, frame): (_, Frame) = (gravity_vector(g)?, frame.parse().or_py()?);
-        let c = self.configs(q, limits)?;
-        let n = self.model.dof();
-        let inputs = Motion::read(&self.model, (qd, qdd, wrench), &c)?;
-        let (qd, qdd, w) = inputs.rows(&self.model, &c)?;
-        self.run_batch(q.py(), &c, &[n], move |m, rows, o| {
-            batch::inverse_dynamics_batch(m, rows, &qd, &qdd, g, w.as_ref().map(|w| (w, frame)), o)
+        let o = opts::dynamics(&Keywords::new(
+            "inverse_dynamics",
+            options,
+            &[opts::DYNAMICS],
+        )?)?;
+        let (g, c) = (gravity_vector(g)?, self.configs_with(q, o.limits)?);
+        let motion = Motion::read(&self.model, qd, qdd, &o, &c)?;
+        let rows = motion.rows(&self.model, &c, g, o.frame)?;
+        self.run_batch(q.py(), &c, &[self.model.dof()], move |m, r, out| {
+            batch::inverse_dynamics_batch(m, r, &rows, out)
         })
     }
 

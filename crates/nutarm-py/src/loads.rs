@@ -4,13 +4,14 @@
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use nutarm_core::algo::dynamics::batch;
 use nutarm_core::algo::dynamics::wrenches::{WrenchFrame, BEARING_COLUMNS};
-use nutarm_core::algo::Frame;
 
 use crate::dynamics::Motion;
 use crate::errors::OrPy;
+use crate::options::{self as opts, Keywords};
 use crate::robot::{gravity_vector, Robot};
 
 #[pymethods]
@@ -33,35 +34,29 @@ impl Robot {
     /// (the child link's frame at the joint, Pinocchio's `data.f`) or "world" (base
     /// axes at the joint's origin). `wrench` is the tool's on its environment, in
     /// `frame` as for `jacobian`.
-    #[pyo3(signature = (q, qd, qdd, g = None, *, wrench = None, frame = "space", wrench_frame = "joint", limits = "warn"))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (q, qd, qdd, g = None, **options))]
     fn joint_wrenches<'py>(
         &self,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         g: Option<&Bound<'py, PyAny>>,
-        wrench: Option<&Bound<'py, PyAny>>,
-        frame: &str,
-        wrench_frame: &str,
-        limits: &str,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let (g, frame): (_, Frame) = (gravity_vector(g)?, frame.parse().or_py()?);
-        let out_frame: WrenchFrame = wrench_frame.parse().or_py()?;
-        let c = self.configs(q, limits)?;
-        let inputs = Motion::read(&self.model, (qd, qdd, wrench), &c)?;
-        let (qd, qdd, w) = inputs.rows(&self.model, &c)?;
-        self.run_batch(q.py(), &c, &[self.model.dof(), 6], move |m, rows, o| {
-            batch::joint_wrenches_batch(
-                m,
-                rows,
-                &qd,
-                &qdd,
-                g,
-                w.as_ref().map(|w| (w, frame)),
-                out_frame,
-                o,
-            )
+        let kw = Keywords::new(
+            "joint_wrenches",
+            options,
+            &[opts::DYNAMICS, opts::WRENCH_FRAME],
+        )?;
+        let (o, out_frame) = (
+            opts::dynamics(&kw)?,
+            opts::choice::<WrenchFrame>(&kw, "wrench_frame")?,
+        );
+        let (g, c) = (gravity_vector(g)?, self.configs_with(q, o.limits)?);
+        let motion = Motion::read(&self.model, qd, qdd, &o, &c)?;
+        let rows = motion.rows(&self.model, &c, g, o.frame)?;
+        self.run_batch(q.py(), &c, &[self.model.dof(), 6], move |m, r, out| {
+            batch::joint_wrenches_batch(m, r, &rows, out_frame, out)
         })
     }
 
@@ -69,29 +64,22 @@ impl Robot {
     /// `inverse_dynamics`), then what its bearing carries: the axial force (N), the
     /// radial force (N) and the tilting moment (N·m; a prismatic joint's guide carries
     /// every moment).
-    #[pyo3(signature = (q, qd, qdd, g = None, *, wrench = None, frame = "space", limits = "warn"))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (q, qd, qdd, g = None, **options))]
     fn bearing_loads<'py>(
         &self,
         q: &Bound<'py, PyAny>,
         qd: &Bound<'py, PyAny>,
         qdd: &Bound<'py, PyAny>,
         g: Option<&Bound<'py, PyAny>>,
-        wrench: Option<&Bound<'py, PyAny>>,
-        frame: &str,
-        limits: &str,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let (g, frame): (_, Frame) = (gravity_vector(g)?, frame.parse().or_py()?);
-        let c = self.configs(q, limits)?;
-        let inputs = Motion::read(&self.model, (qd, qdd, wrench), &c)?;
-        let (qd, qdd, w) = inputs.rows(&self.model, &c)?;
-        self.run_batch(
-            q.py(),
-            &c,
-            &[self.model.dof(), BEARING_COLUMNS],
-            move |m, rows, o| {
-                batch::bearing_loads_batch(m, rows, &qd, &qdd, g, w.as_ref().map(|w| (w, frame)), o)
-            },
-        )
+        let o = opts::dynamics(&Keywords::new("bearing_loads", options, &[opts::DYNAMICS])?)?;
+        let (g, c) = (gravity_vector(g)?, self.configs_with(q, o.limits)?);
+        let motion = Motion::read(&self.model, qd, qdd, &o, &c)?;
+        let rows = motion.rows(&self.model, &c, g, o.frame)?;
+        let width = [self.model.dof(), BEARING_COLUMNS];
+        self.run_batch(q.py(), &c, &width, move |m, r, out| {
+            batch::bearing_loads_batch(m, r, &rows, out)
+        })
     }
 }

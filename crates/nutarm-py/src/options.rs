@@ -246,3 +246,8 @@ pub(crate) fn plan_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>
     plan.set_item("check_base", p.collision.check_base)?;
     Ok(plan)
 }
+
+// The keywords of the dynamics, IK, build, scene and placement methods, each group
+// building a core option struct from its `Default` as the task's and the planner's do.
+mod groups;
+pub(crate) use groups::*;

@@ -37,15 +37,25 @@ pub struct Robot {
     pub source: String,
 }
 
-/// What to do with q outside the joint limits.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What to do with q outside the joint limits (warn by default).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum LimitPolicy {
     Raise,
+    #[default]
     Warn,
     Ignore,
 }
 
 impl LimitPolicy {
+    /// The policy's name, as `parse` reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitPolicy::Raise => "raise",
+            LimitPolicy::Warn => "warn",
+            LimitPolicy::Ignore => "ignore",
+        }
+    }
+
     pub fn parse(s: &str) -> PyResult<Self> {
         match s {
             "raise" => Ok(LimitPolicy::Raise),
@@ -108,7 +118,15 @@ impl Robot {
 
     /// Reads q of shape (..., dof) and the limit policy.
     pub fn configs<'py>(&self, q: &Bound<'py, PyAny>, limits: &str) -> PyResult<Configs<'py>> {
-        let policy = LimitPolicy::parse(limits)?;
+        self.configs_with(q, LimitPolicy::parse(limits)?)
+    }
+
+    /// Reads q of shape (..., dof), to be checked under `policy`.
+    pub fn configs_with<'py>(
+        &self,
+        q: &Bound<'py, PyAny>,
+        policy: LimitPolicy,
+    ) -> PyResult<Configs<'py>> {
         let values = read(q, "q")?;
         let n = self.model.dof();
         let lead = match &values {

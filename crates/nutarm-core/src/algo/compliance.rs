@@ -77,7 +77,7 @@ pub fn deflection_batch<'o>(
     frame: Frame,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    check_wrench(Some((wrench, frame)))?;
+    check_wrench(wrench)?;
     run_rows(model, rows, out, 6, |r, q, o| {
         let w = std::array::from_fn(|k| wrench.row(r)[k]);
         o.copy_from_slice(&deflection_unchecked(model, q, w, frame));

@@ -12,11 +12,25 @@ use crate::error::{check_count, Counted, Error, Result};
 use crate::lie::{cross, Se3, Twist};
 use crate::model::Model;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The frame a Jacobian (or a wrench given as for one) is expressed in; the space
+/// (base) frame by default.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Frame {
+    #[default]
     Space,
     Body,
     World,
+}
+
+impl Frame {
+    /// The frame's name, as `from_str` reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Frame::Space => "space",
+            Frame::Body => "body",
+            Frame::World => "world",
+        }
+    }
 }
 
 impl FromStr for Frame {

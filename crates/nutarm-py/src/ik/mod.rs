@@ -1,18 +1,22 @@
 //! Inverse kinematics on `Robot`: `ik` and `ik_batch` (Levenberg–Marquardt, any
 //! chain); for nut-arm-shaped chains `ik_closed_form` and `ik_closed_form_batch`
 //! (`closed_form.rs`). The seed's gradient descent is `ik_gradient`
-//! (`gradient.rs`). Options and their defaults are the core's `IkOptions`.
+//! (`gradient.rs`). Options and their defaults are the core's `IkOptions`, built from
+//! the keywords by `crate::options`.
 
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use nutarm_core::algo::ik::rrpr::RrprGeometry;
-use nutarm_core::algo::ik::{self, IkOptions, Target};
+use nutarm_core::algo::ik::{self, Target};
 use nutarm_core::Error;
 
 use crate::convert::read;
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
-use targets::{point, read_targets, target_of, vec3};
+pub(crate) use targets::vec3;
+use targets::{point, read_targets, target_of};
 
 mod closed_form;
 mod gradient;
@@ -62,15 +66,7 @@ impl Robot {
     /// distinct solutions. Converged means FK within position_tolerance (m) and
     /// orientation_tolerance (rad). `method` is "lm", the only one; the seed's gradient
     /// descent is `ik_gradient`.
-    #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", *,
-                        position_tolerance = IkOptions::default().position_tolerance,
-                        orientation_tolerance = IkOptions::default().orientation_tolerance,
-                        max_iterations = IkOptions::default().max_iterations as i64,
-                        restarts = IkOptions::default().restarts as i64,
-                        seed = IkOptions::default().seed as i64,
-                        tool_axis = None, axis = None,
-                        all_solutions = IkOptions::default().all_solutions))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", **options))]
     fn ik(
         &self,
         py: Python<'_>,
@@ -78,61 +74,36 @@ impl Robot {
         task: &str,
         q0: Option<Vec<f64>>,
         method: &str,
-        position_tolerance: f64,
-        orientation_tolerance: f64,
-        max_iterations: i64,
-        restarts: i64,
-        seed: i64,
-        tool_axis: Option<Vec<f64>>,
-        axis: Option<Vec<f64>>,
-        all_solutions: bool,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<IkResult> {
         check_method(method)?;
-        let rows = read_targets(target, false)?;
-        let q0 = self.q_near(q0, "q0")?;
-        let tolerances = (position_tolerance, orientation_tolerance);
-        let counts = (max_iterations, restarts, seed);
-        let opts = lm_options(tolerances, counts, tool_axis, all_solutions, self)?;
-        let t = target_of(task, rows.values(), vec3(axis, "axis")?, opts.tool_axis)?;
-        let model = &*self.model;
-        let r = py
-            .detach(|| ik::solve(model, &t, q0.as_deref(), &opts))
-            .or_py()?;
-        Ok(IkResult::from_lm(r))
+        let kw = Keywords::new("ik", options, &[opts::IK, opts::IK_ALL, opts::IK_AXIS])?;
+        let (rows, q0) = (read_targets(target, false)?, self.q_near(q0, "q0")?);
+        let (o, axis) = (opts::ik(self, &kw)?, vec3(kw.or("axis", None)?, "axis")?);
+        let t = target_of(task, rows.values(), axis, o.tool_axis)?;
+        let r = py.detach(|| ik::solve(&self.model, &t, q0.as_deref(), &o));
+        Ok(IkResult::from_lm(r.or_py()?))
     }
 
     /// Numeric IK (Levenberg–Marquardt) for many targets at once, in Rust on all cores
     /// with the GIL released: `targets` (N, 3) positions or (N, 4, 4) poses; `axis`
     /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik`.
-    #[pyo3(signature = (targets, task = "pose", q0 = None, *,
-                        position_tolerance = IkOptions::default().position_tolerance,
-                        orientation_tolerance = IkOptions::default().orientation_tolerance,
-                        max_iterations = IkOptions::default().max_iterations as i64,
-                        restarts = IkOptions::default().restarts as i64,
-                        seed = IkOptions::default().seed as i64,
-                        tool_axis = None, axis = None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (targets, task = "pose", q0 = None, **options))]
     fn ik_batch(
         &self,
         py: Python<'_>,
         targets: &Bound<'_, PyAny>,
         task: &str,
         q0: Option<Vec<f64>>,
-        position_tolerance: f64,
-        orientation_tolerance: f64,
-        max_iterations: i64,
-        restarts: i64,
-        seed: i64,
-        tool_axis: Option<Vec<f64>>,
-        axis: Option<&Bound<'_, PyAny>>,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<IkBatchResult> {
+        let kw = Keywords::new("ik_batch", options, &[opts::IK, opts::IK_AXIS])?;
         let rows = read_targets(targets, true)?;
         let q0 = self.q_near(q0, "q0")?;
         let n = rows.values().len() / rows.per_row;
-        let tolerances = (position_tolerance, orientation_tolerance);
-        let counts = (max_iterations, restarts, seed);
-        let opts = lm_options(tolerances, counts, tool_axis, false, self)?;
-        let axes: Option<Vec<f64>> = match axis {
+        let opts = opts::ik(self, &kw)?;
+        let axis = kw.value("axis")?;
+        let axes: Option<Vec<f64>> = match axis.as_ref() {
             None => None,
             Some(a) => {
                 let v = read(a, "axis")?;
@@ -199,26 +170,6 @@ fn check_method(method: &str) -> PyResult<()> {
             choices: "\"lm\" (Levenberg–Marquardt, the only method of ik)",
         })),
     }
-}
-
-/// The LM options from Python's keywords: (position, orientation) tolerances and the
-/// counts (max_iterations, restarts, seed), each checked and named if negative.
-fn lm_options(
-    (position_tolerance, orientation_tolerance): (f64, f64),
-    (max_iterations, restarts, seed): (i64, i64, i64),
-    tool_axis: Option<Vec<f64>>,
-    all_solutions: bool,
-    robot: &Robot,
-) -> PyResult<IkOptions> {
-    Ok(IkOptions {
-        position_tolerance,
-        orientation_tolerance,
-        max_iterations: count("max_iterations", max_iterations)?,
-        restarts: count("restarts", restarts)?,
-        seed: count("seed", seed)? as u64,
-        tool_axis: vec3(tool_axis, "tool_axis")?.unwrap_or(robot.model.tool_axis()),
-        all_solutions,
-    })
 }
 
 /// A count option (`restarts`, `seed`, `max_iterations`) as usize, or an error naming it.

@@ -110,7 +110,7 @@ pub(super) fn target_of(
     }
 }
 
-pub(super) fn vec3(v: Option<Vec<f64>>, what: &str) -> PyResult<Option<[f64; 3]>> {
+pub(crate) fn vec3(v: Option<Vec<f64>>, what: &str) -> PyResult<Option<[f64; 3]>> {
     match v {
         None => Ok(None),
         Some(v) if v.len() == 3 => Ok(Some([v[0], v[1], v[2]])),

@@ -3,7 +3,7 @@
 //! `PerRow`, one row for all configurations or one per configuration.
 
 use super::wrenches::{
-    bearing_loads_unchecked, joint_wrenches_unchecked, WrenchFrame, BEARING_COLUMNS,
+    bearing_loads_unchecked, joint_wrenches_unchecked, Inputs, WrenchFrame, BEARING_COLUMNS,
 };
 use super::{
     aba_unchecked, check_accelerations, coriolis_unchecked, crba_unchecked,
@@ -11,6 +11,7 @@ use super::{
 };
 use crate::algo::batch::{prepare, run_rows, Rows};
 use crate::algo::out::{try_for_each_row, Out};
+use crate::algo::Frame;
 use crate::error::{all_finite, check_count, check_finite, Counted, Error, Result};
 use crate::lie::Vec3;
 use crate::model::Model;
@@ -73,70 +74,87 @@ fn check_width(model: &Model, what: &str, input: &PerRow<'_>) -> Result<()> {
     model.check_len(&format!("each row of {what}"), input.width)
 }
 
-/// Inverse dynamics per row, dof values per row; `wrench` (6 values per row, or one
-/// for every row) in `frame` is applied by the tool when given.
+/// A batch's motion and loads: q̇ and q̈ (one row for every configuration or one
+/// each), gravity `g` and, when given, the wrench the tool applies.
+#[derive(Clone, Copy, Debug)]
+pub struct MotionRows<'a> {
+    pub qd: PerRow<'a>,
+    pub qdd: PerRow<'a>,
+    pub g: Vec3,
+    pub wrench: Option<WrenchRows<'a>>,
+}
+
+/// A tool wrench given per row (6 values (m, f) per row, or one for every row),
+/// expressed in `frame` as for the Jacobian of that name.
+#[derive(Clone, Copy, Debug)]
+pub struct WrenchRows<'a> {
+    pub rows: PerRow<'a>,
+    pub frame: Frame,
+}
+
+impl MotionRows<'_> {
+    /// Checks the widths (one value per joint, 6 per wrench) and `g`.
+    fn check(&self, model: &Model) -> Result<()> {
+        check_width(model, "qd", &self.qd)?;
+        check_width(model, "qdd", &self.qdd)?;
+        check_finite("g", &self.g)?;
+        match &self.wrench {
+            Some(w) => check_wrench(&w.rows),
+            None => Ok(()),
+        }
+    }
+
+    /// Row `r`'s motion and loads at the configuration `q`.
+    #[inline(always)]
+    fn at<'q>(&'q self, q: &'q [f64], r: usize) -> Inputs<'q> {
+        Inputs {
+            q,
+            qd: self.qd.row(r),
+            qdd: self.qdd.row(r),
+            g: self.g,
+            tool: self.wrench.map(|w| ToolWrench {
+                wrench: std::array::from_fn(|k| w.rows.row(r)[k]),
+                frame: w.frame,
+            }),
+        }
+    }
+}
+
+/// Inverse dynamics per row, dof values per row, the tool's wrench applied when given.
 pub fn inverse_dynamics_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
-    qd: &PerRow<'_>,
-    qdd: &PerRow<'_>,
-    g: Vec3,
-    wrench: WrenchRows<'_, '_>,
+    motion: &MotionRows<'_>,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    let n = model.dof();
-    check_width(model, "qd", qd)?;
-    check_width(model, "qdd", qdd)?;
-    check_finite("g", &g)?;
-    check_wrench(wrench)?;
-    run_rows(model, rows, out, n, |r, q, o| {
-        let tool = tool_row(wrench, r);
-        inverse_dynamics_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
+    motion.check(model)?;
+    run_rows(model, rows, out, model.dof(), |r, q, o| {
+        let x = motion.at(q, r);
+        inverse_dynamics_unchecked(model, q, x.qd, x.qdd, x.g, x.tool.as_ref(), o)
     })
 }
 
-/// A tool wrench given per row.
-pub type WrenchRows<'a, 'b> = Option<(&'a PerRow<'b>, crate::algo::Frame)>;
-
-pub(crate) fn check_wrench(wrench: WrenchRows<'_, '_>) -> Result<()> {
-    if let Some((w, _)) = wrench {
-        let wrench = Counted::Has {
-            whole: "a wrench",
-            parts: "values (m, f)",
-        };
-        check_count("each wrench", w.width, 6, wrench)?;
-    }
-    Ok(())
-}
-
-#[inline(always)]
-fn tool_row(wrench: WrenchRows<'_, '_>, r: usize) -> Option<ToolWrench> {
-    wrench.map(|(w, frame)| ToolWrench {
-        wrench: std::array::from_fn(|k| w.row(r)[k]),
-        frame,
-    })
+/// Checks that a wrench input has 6 values (m, f) per row.
+pub(crate) fn check_wrench(w: &PerRow<'_>) -> Result<()> {
+    let wrench = Counted::Has {
+        whole: "a wrench",
+        parts: "values (m, f)",
+    };
+    check_count("each wrench", w.width, 6, wrench)
 }
 
 /// Joint reaction wrenches per row (`wrenches::joint_wrenches`), 6 × dof values per
 /// row in `frame`.
-#[allow(clippy::too_many_arguments)]
 pub fn joint_wrenches_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
-    qd: &PerRow<'_>,
-    qdd: &PerRow<'_>,
-    g: Vec3,
-    wrench: WrenchRows<'_, '_>,
+    motion: &MotionRows<'_>,
     frame: WrenchFrame,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    check_width(model, "qd", qd)?;
-    check_width(model, "qdd", qdd)?;
-    check_finite("g", &g)?;
-    check_wrench(wrench)?;
+    motion.check(model)?;
     run_rows(model, rows, out, 6 * model.dof(), |r, q, o| {
-        let tool = tool_row(wrench, r);
-        joint_wrenches_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), frame, o)
+        joint_wrenches_unchecked(model, &motion.at(q, r), frame, o)
     })
 }
 
@@ -144,20 +162,13 @@ pub fn joint_wrenches_batch<'o>(
 pub fn bearing_loads_batch<'o>(
     model: &Model,
     rows: &Rows<'_>,
-    qd: &PerRow<'_>,
-    qdd: &PerRow<'_>,
-    g: Vec3,
-    wrench: WrenchRows<'_, '_>,
+    motion: &MotionRows<'_>,
     out: impl Into<Out<'o>>,
 ) -> Result<()> {
-    check_width(model, "qd", qd)?;
-    check_width(model, "qdd", qdd)?;
-    check_finite("g", &g)?;
-    check_wrench(wrench)?;
+    motion.check(model)?;
     let width = BEARING_COLUMNS * model.dof();
     run_rows(model, rows, out, width, |r, q, o| {
-        let tool = tool_row(wrench, r);
-        bearing_loads_unchecked(model, q, qd.row(r), qdd.row(r), g, tool.as_ref(), o)
+        bearing_loads_unchecked(model, &motion.at(q, r), o)
     })
 }
 

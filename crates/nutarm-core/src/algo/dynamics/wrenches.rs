@@ -28,6 +28,16 @@ pub enum WrenchFrame {
     World,
 }
 
+impl WrenchFrame {
+    /// The frame's name, as `from_str` reads it.
+    pub fn name(self) -> &'static str {
+        match self {
+            WrenchFrame::Joint => "joint",
+            WrenchFrame::World => "world",
+        }
+    }
+}
+
 impl FromStr for WrenchFrame {
     type Err = Error;
     fn from_str(s: &str) -> Result<WrenchFrame> {
@@ -48,78 +58,70 @@ impl FromStr for WrenchFrame {
 /// moment.
 pub const BEARING_COLUMNS: usize = 4;
 
-/// The wrench (m, f) each joint's parent transmits to its child under the motion
-/// (q, q̇, q̈), gravity `g` and the tool's wrench, 6 values per joint into `out`.
-#[allow(clippy::too_many_arguments)]
+/// One configuration's motion (q, q̇, q̈), gravity `g` and, when given, the wrench the
+/// tool applies: what the recursion's inward pass balances.
+#[derive(Clone, Copy, Debug)]
+pub struct Inputs<'a> {
+    pub q: &'a [f64],
+    pub qd: &'a [f64],
+    pub qdd: &'a [f64],
+    pub g: Vec3,
+    pub tool: Option<ToolWrench>,
+}
+
+impl Inputs<'_> {
+    /// Checks q, q̇, q̈, `g` and the wrench, and that `out` values hold `per_joint`
+    /// values per joint.
+    fn check(&self, model: &Model, out: usize, per_joint: usize) -> Result<()> {
+        let rates = [("qd", self.qd), ("qdd", self.qdd)];
+        check(model, self.q, &rates, self.g, out, per_joint)?;
+        match &self.tool {
+            Some(t) => check_finite("wrench", &t.wrench),
+            None => Ok(()),
+        }
+    }
+
+    /// The wrench the tool's environment puts on the tip (none without a tool wrench).
+    fn tip(&self, model: &Model) -> Wrench {
+        self.tool
+            .map_or(Wrench::default(), |t| tip_wrench(model, self.q, &t))
+    }
+}
+
+/// The wrench (m, f) each joint's parent transmits to its child under `x`'s motion,
+/// gravity and tool wrench, 6 values per joint into `out`.
 pub fn joint_wrenches(
     model: &Model,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    g: Vec3,
-    tool: Option<ToolWrench>,
+    x: &Inputs<'_>,
     frame: WrenchFrame,
     out: &mut [f64],
 ) -> Result<()> {
-    check_inputs(model, q, qd, qdd, g, tool.as_ref(), out.len(), 6)?;
-    joint_wrenches_unchecked(model, q, qd, qdd, g, tool.as_ref(), frame, out);
+    x.check(model, out.len(), 6)?;
+    joint_wrenches_unchecked(model, x, frame, out);
     Ok(())
 }
 
 /// Per joint: the effort along the joint (the motor's share, `inverse_dynamics`), the
 /// axial force, the radial force and the tilting moment its bearing carries, 4
 /// values per joint into `out` (see the module's notes).
-pub fn bearing_loads(
-    model: &Model,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    g: Vec3,
-    tool: Option<ToolWrench>,
-    out: &mut [f64],
-) -> Result<()> {
-    let width = BEARING_COLUMNS;
-    check_inputs(model, q, qd, qdd, g, tool.as_ref(), out.len(), width)?;
-    bearing_loads_unchecked(model, q, qd, qdd, g, tool.as_ref(), out);
+pub fn bearing_loads(model: &Model, x: &Inputs<'_>, out: &mut [f64]) -> Result<()> {
+    x.check(model, out.len(), BEARING_COLUMNS)?;
+    bearing_loads_unchecked(model, x, out);
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
-fn check_inputs(
-    model: &Model,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    g: Vec3,
-    tool: Option<&ToolWrench>,
-    out: usize,
-    per_joint: usize,
-) -> Result<()> {
-    check(model, q, &[("qd", qd), ("qdd", qdd)], g, out, per_joint)?;
-    match tool {
-        Some(t) => check_finite("wrench", &t.wrench),
-        None => Ok(()),
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn joint_wrenches_unchecked(
     model: &Model,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    g: Vec3,
-    tool: Option<&ToolWrench>,
+    x: &Inputs<'_>,
     frame: WrenchFrame,
     out: &mut [f64],
 ) {
-    let tip = tool.map_or(Wrench::default(), |t| tip_wrench(model, q, t));
-    rnea_passes(model, q, qd, qdd, g, tip, |i, f| {
+    rnea_passes(model, x.q, x.qd, x.qdd, x.g, x.tip(model), |i, f| {
         out[6 * i..6 * i + 3].copy_from_slice(&f.m);
         out[6 * i + 3..6 * i + 6].copy_from_slice(&f.f);
     });
     if frame == WrenchFrame::World {
-        walk(model, q, |i, base_t_link, _| {
+        walk(model, x.q, |i, base_t_link, _| {
             let turn = Se3::from_rotation(base_t_link.rot);
             let w = turn.act_wrench(Wrench::from_array(std::array::from_fn(|k| out[6 * i + k])));
             out[6 * i..6 * i + 3].copy_from_slice(&w.m);
@@ -128,20 +130,11 @@ pub(crate) fn joint_wrenches_unchecked(
     }
 }
 
-pub(crate) fn bearing_loads_unchecked(
-    model: &Model,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    g: Vec3,
-    tool: Option<&ToolWrench>,
-    out: &mut [f64],
-) {
-    let tip = tool.map_or(Wrench::default(), |t| tip_wrench(model, q, t));
+pub(crate) fn bearing_loads_unchecked(model: &Model, x: &Inputs<'_>, out: &mut [f64]) {
     let (steps, joints, armature) = (model.steps(), model.joints(), model.armature());
-    rnea_passes(model, q, qd, qdd, g, tip, |i, f| {
+    rnea_passes(model, x.q, x.qd, x.qdd, x.g, x.tip(model), |i, f| {
         // The motor's effort also turns its own rotor (as `rnea_unchecked`).
-        let effort = steps[i].unit_twist().power(f) + armature[i] * qdd[i];
+        let effort = steps[i].unit_twist().power(f) + armature[i] * x.qdd[i];
         let a = joints[i].axis;
         let axial = dot(f.f, a);
         let radial = norm(off_axis(f.f, a, axial));
@@ -177,17 +170,14 @@ mod tests {
         let q = [0.3, 0.4, 0.2, -0.5];
         let g = [0.0, 0.0, -9.81];
         let mut out = [0.0; 24];
-        joint_wrenches(
-            &arm,
-            &q,
-            &[0.0; 4],
-            &[0.0; 4],
+        let x = Inputs {
+            q: &q,
+            qd: &[0.0; 4],
+            qdd: &[0.0; 4],
             g,
-            None,
-            WrenchFrame::World,
-            &mut out,
-        )
-        .unwrap();
+            tool: None,
+        };
+        joint_wrenches(&arm, &x, WrenchFrame::World, &mut out).unwrap();
         let total: f64 = arm.masses().iter().map(|m| m.mass).sum();
         let mut origin = [0.0; 3];
         walk(&arm, &q, |i, t, _| {

@@ -27,6 +27,16 @@ pub enum GradientStop {
     Error,
 }
 
+impl GradientStop {
+    /// The rule's name: "step" or "error".
+    pub fn name(self) -> &'static str {
+        match self {
+            GradientStop::Step => "step",
+            GradientStop::Error => "error",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GradientOptions {
     /// The learning rate α (the seed's 0.001).

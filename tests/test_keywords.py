@@ -1,0 +1,58 @@
+"""Methods that take their options as keywords build the core's option structs in one
+place (`crates/nutarm-py/src/options`): an unknown keyword is a TypeError naming the
+ones the method takes, and the defaults are the core's."""
+
+import numpy as np
+import pytest
+
+import nutarm
+
+UNEXPECTED = "\\(\\) got an unexpected keyword argument"
+
+
+def calls(arm):
+    q = np.zeros(arm.dof)
+    pose = arm.fk(q)
+    return {
+        "ik": (lambda **kw: arm.ik(pose, **kw), "restarts"),
+        "ik_batch": (lambda **kw: arm.ik_batch(pose[None], **kw), "restarts"),
+        "ik_gradient": (lambda **kw: arm.ik_gradient(pose[:3, 3], **kw), "rate"),
+        "inverse_dynamics": (lambda **kw: arm.inverse_dynamics(q, q, q, **kw), "wrench"),
+        "joint_wrenches": (lambda **kw: arm.joint_wrenches(q, q, q, **kw), "wrench_frame"),
+        "bearing_loads": (lambda **kw: arm.bearing_loads(q, q, q, **kw), "limits"),
+    }
+
+
+@pytest.mark.parametrize(
+    "method",
+    ["ik", "ik_batch", "ik_gradient", "inverse_dynamics", "joint_wrenches", "bearing_loads"],
+)
+def test_an_unknown_keyword_is_a_type_error_naming_the_known(arm, method):
+    call, known = calls(arm)[method]
+    with pytest.raises(TypeError, match=f"{method}{UNEXPECTED} 'tolerance'") as e:
+        call(tolerance=1e-3)
+    assert e.value.name == "tolerance" and known in e.value.known
+
+
+def test_ik_batch_does_not_take_all_solutions(arm):
+    with pytest.raises(TypeError, match=f"ik_batch{UNEXPECTED} 'all_solutions'"):
+        arm.ik_batch(arm.fk(np.zeros(arm.dof))[None], all_solutions=True)
+
+
+def test_a_negative_count_is_named(arm):
+    with pytest.raises(nutarm.NutarmError, match="restarts"):
+        arm.ik(arm.fk(np.zeros(arm.dof)), restarts=-1)
+
+
+def test_defaults_given_explicitly_change_nothing(arm):
+    """Every default `option_defaults` reports, given by hand, gives the same result."""
+    defaults = nutarm._core.option_defaults()
+    q = np.array([0.1, 0.2, 0.3, -0.4])
+    for method in ("inverse_dynamics", "joint_wrenches", "bearing_loads"):
+        f = getattr(arm, method)
+        np.testing.assert_array_equal(f(q, q, q, **defaults[method]), f(q, q, q))
+    pose = arm.fk(q)
+    a, b = arm.ik(pose, **defaults["ik"]), arm.ik(pose)
+    np.testing.assert_array_equal(a.q, b.q)
+    a, b = arm.ik_gradient(pose[:3, 3], **defaults["ik_gradient"]), arm.ik_gradient(pose[:3, 3])
+    np.testing.assert_array_equal(a.q, b.q)
