@@ -8,7 +8,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::geometry::{angle_in_limits, RrprGeometry, KINDS, UNIT_SLACK};
+use super::geometry::{angle_in_limits, InPlane, RrprGeometry, KINDS, UNIT_SLACK};
 use super::solution::{Branch, BranchFamily, Family, LimitHit, Solution, Unreachable};
 use crate::algo::ik::common::{wrap, LIMIT_SLACK};
 use crate::error::{check_finite, Result};
@@ -96,7 +96,7 @@ impl RrprGeometry {
         }
         let near = [f64::NAN; 4];
         let feasible = |phi: f64| {
-            self.branch_solution(branch, yaw, rho, h, phi, &near)
+            self.branch_solution(branch, InPlane { yaw, rho, h }, phi, &near)
                 .within_limits()
         };
         let to_front = |psi: f64| match branch {
@@ -155,8 +155,9 @@ impl RrprGeometry {
             None => pick_widest(&branches),
         };
         let near_q = near.copied().unwrap_or([f64::NAN; 4]);
-        let pick =
-            choice.map(|(k, phi)| self.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near_q));
+        let pick = choice.map(|(k, phi)| {
+            self.branch_solution(Branch::BOTH[k], InPlane { yaw, rho, h }, phi, &near_q)
+        });
         let reason = match pick {
             Some(_) => None,
             None => Some(self.family_reason(rho, h, yaw)),
@@ -212,7 +213,7 @@ impl RrprGeometry {
         for joint in [0, 1, 3, 2] {
             let g = relaxed(&[joint]);
             if let Some((k, phi)) = pick_widest(&g.branch_families(yaw, rho, h)) {
-                let s = g.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near);
+                let s = g.branch_solution(Branch::BOTH[k], InPlane { yaw, rho, h }, phi, &near);
                 let [lower, upper] = self.limits[joint];
                 let value = if KINDS[joint] == JointKind::Revolute {
                     angle_in_limits(s.q[joint], [lower, upper], f64::NAN)
@@ -231,7 +232,7 @@ impl RrprGeometry {
         // revolute joint free.
         let g = relaxed(&[0, 1, 3]);
         let hit = pick_widest(&g.branch_families(yaw, rho, h)).and_then(|(k, phi)| {
-            self.branch_solution(Branch::BOTH[k], yaw, rho, h, phi, &near)
+            self.branch_solution(Branch::BOTH[k], InPlane { yaw, rho, h }, phi, &near)
                 .blocked
         });
         match hit {

@@ -112,6 +112,30 @@ pub(super) fn angle_in_limits(a: f64, [lo, hi]: [f64; 2], near: f64) -> f64 {
     }
 }
 
+/// A target point as the arm's plane sees it: the base yaw that faces it, its radius
+/// from the base axis and its height above the shoulder.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct InPlane {
+    pub yaw: f64,
+    pub rho: f64,
+    pub h: f64,
+}
+
+/// A front-plane tool pitch φ with its sine and cosine, computed once.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Pitch {
+    pub phi: f64,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl Pitch {
+    pub(super) fn new(phi: f64) -> Pitch {
+        let (sin, cos) = phi.sin_cos();
+        Pitch { phi, sin, cos }
+    }
+}
+
 impl RrprGeometry {
     /// Checks the lengths and limits. The slider's lower limit must keep L1 + q2 ≥ 0.
     pub fn new(lengths: [f64; 3], limits: [[f64; 2]; 4]) -> Result<RrprGeometry> {
@@ -242,31 +266,26 @@ impl RrprGeometry {
     pub(super) fn branch_solution(
         &self,
         branch: Branch,
-        yaw: f64,
-        rho: f64,
-        h: f64,
+        at: InPlane,
         phi: f64,
         near: &[f64; 4],
     ) -> Solution {
-        self.branch_solution_trig(branch, yaw, rho, h, phi, phi.sin_cos(), near)
+        self.branch_solution_trig(branch, at, Pitch::new(phi), near)
     }
 
-    /// `branch_solution` given (sin φ, cos φ) too, for callers that have them already
-    /// (both branches of one pitch share them: sin(π − φ) = sin φ, cos(π − φ) = −cos φ).
-    #[allow(clippy::too_many_arguments)]
+    /// `branch_solution` given the pitch's sine and cosine too, for callers that have
+    /// them already (both branches of one pitch share them: sin(π − φ) = sin φ,
+    /// cos(π − φ) = −cos φ).
     pub(super) fn branch_solution_trig(
         &self,
         branch: Branch,
-        yaw: f64,
-        rho: f64,
-        h: f64,
-        phi: f64,
-        (sin_phi, cos_phi): (f64, f64),
+        InPlane { yaw, rho, h }: InPlane,
+        Pitch { phi, sin, cos }: Pitch,
         near: &[f64; 4],
     ) -> Solution {
         let (q0, r, psi, sp, cp) = match branch {
-            Branch::Front => (yaw, rho, phi, sin_phi, cos_phi),
-            Branch::Back => (yaw + PI, -rho, PI - phi, sin_phi, -cos_phi),
+            Branch::Front => (yaw, rho, phi, sin, cos),
+            Branch::Back => (yaw + PI, -rho, PI - phi, sin, -cos),
         };
         // Step 2: the elbow in the arm's plane; step 3: the boom's angle and length.
         let (er, eh) = (r - self.l3 * cp, h - self.l3 * sp);
@@ -308,9 +327,8 @@ impl RrprGeometry {
         let near = near.copied().unwrap_or([f64::NAN; 4]);
         let (yaw, yaw_free, rho) = self.yaw_of(p, near[0].is_finite().then_some(near[0]));
         let h = p[2] - self.l0;
-        let trig = phi.sin_cos();
-        let solutions =
-            Branch::BOTH.map(|b| self.branch_solution_trig(b, yaw, rho, h, phi, trig, &near));
+        let (at, pitch) = (InPlane { yaw, rho, h }, Pitch::new(phi));
+        let solutions = Branch::BOTH.map(|b| self.branch_solution_trig(b, at, pitch, &near));
         // Neither branch within limits: out of reach, else the first blocked joint.
         let reason = match solutions.iter().any(Solution::within_limits) {
             true => None,

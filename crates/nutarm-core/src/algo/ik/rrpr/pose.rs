@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use super::family::nearest_in_arcs;
-use super::geometry::{direction_sin_cos, RrprGeometry};
+use super::geometry::{direction_sin_cos, InPlane, Pitch, RrprGeometry};
 use super::solution::{Branch, PoseSolution, Solution};
 use crate::algo::ik::common::{check_target_pose, robust_norm};
 use crate::error::Result;
@@ -72,7 +72,7 @@ impl RrprGeometry {
                 PI - psi_star
             };
             let phi = nearest_in_arcs(&bf.pitch_intervals, phi_star);
-            let s = self.branch_solution(bf.branch, yaw, rho, h, phi, &near_q);
+            let s = self.branch_solution(bf.branch, InPlane { yaw, rho, h }, phi, &near_q);
             let err = norm(log_so3(&rot_t_mul(&self.fk(&s.q).rot, r)));
             if best.map_or(true, |(e, _)| err < e) {
                 best = Some((err, s));
@@ -115,8 +115,14 @@ impl RrprGeometry {
         let radius = p[0] * cy + p[1] * sy;
         let near_q = near.copied().unwrap_or([f64::NAN; 4]);
         let h = p[2] - self.l0;
-        let trig = direction_sin_cos(ps, pc);
-        let mut s = self.branch_solution_trig(Branch::Front, yaw, radius, h, psi, trig, &near_q);
+        let (sin, cos) = direction_sin_cos(ps, pc);
+        let at = InPlane {
+            yaw,
+            rho: radius,
+            h,
+        };
+        let pitch = Pitch { phi: psi, sin, cos };
+        let mut s = self.branch_solution_trig(Branch::Front, at, pitch, &near_q);
         let (_, yaw_free, _) = self.yaw_of(p, Some(yaw));
         if radius < 0.0 && !yaw_free {
             s.branch = Branch::Back;
