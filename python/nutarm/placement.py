@@ -43,7 +43,9 @@ def place(
 
         raise NutarmError(f"yaws = {yaws!r}: give a whole number of yaws, at least 1")
     chosen = list(scene.nuts if nuts is None else nuts)
-    return robot._place(scene, chosen, region, float(z), float(resolution), yaws)
+    return robot._place(
+        scene, chosen, region=region, z=float(z), resolution=float(resolution), yaws=yaws
+    )
 
 
 def yaw_degrees(p: Placement) -> float:

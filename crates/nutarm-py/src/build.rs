@@ -11,6 +11,7 @@ use nutarm_core::{Body, Error, Inertia, Model};
 
 use crate::convert::{check_finite, leading_shape, read};
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
 
 /// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
@@ -220,25 +221,25 @@ impl Robot {
     /// (one per moving joint) may give those instead, with the row's variable left 0.
     /// `degrees=True` reads alpha, theta and offsets of revolute joints in degrees.
     #[staticmethod]
-    #[pyo3(signature = (rows, *, convention, joint_types, offsets = None, degrees = false,
-                        tool = None, limits = None, names = None, masses = None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (rows, *, convention, joint_types, **options))]
     fn from_dh(
         rows: &Bound<'_, PyAny>,
         convention: &str,
         joint_types: &Bound<'_, PyAny>,
-        offsets: Option<Vec<f64>>,
-        degrees: bool,
-        tool: Option<&Bound<'_, PyAny>>,
-        limits: Option<&Bound<'_, PyAny>>,
-        names: Option<Vec<String>>,
-        masses: Option<Vec<MassSpec>>,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Robot> {
+        let kw = Keywords::new("from_dh", options, &[opts::DH, opts::JOINTS])?;
         let source = format!("from_dh(convention='{convention}', ...)");
         let convention: DhConvention = convention.parse().or_py()?;
         let types = read_joint_types(joint_types)?;
         let mut rows = read_dh_rows(rows)?;
-        let unit = if degrees {
+        let (offsets, tool) = (
+            kw.or::<Option<Vec<f64>>>("offsets", None)?,
+            kw.value("tool")?,
+        );
+        let (names, limits) = (kw.or("names", None)?, kw.value("limits")?);
+        let masses: Option<Vec<MassSpec>> = kw.or("masses", None)?;
+        let unit = if kw.or("degrees", false)? {
             std::f64::consts::PI / 180.0
         } else {
             1.0
@@ -250,7 +251,7 @@ impl Robot {
         if let Some(offsets) = offsets {
             build::apply_offsets(&mut rows, &types, &offsets, unit).or_py()?;
         }
-        let tool = match tool {
+        let tool = match &tool {
             Some(t) => read_pose(t, "tool")?,
             None => Se3::IDENTITY,
         };
@@ -259,7 +260,7 @@ impl Robot {
             convention,
             &types,
             &tool,
-            &joint_options(names, limits)?,
+            &joint_options(names, limits.as_ref())?,
         )
         .or_py()?;
         Ok(Robot::wrap(with_masses(model, masses)?).named_source(source))
@@ -309,26 +310,21 @@ impl Robot {
 /// and/or `limits` ([lower, upper], rad) adds a fifth joint after the elbow that turns the
 /// socket out of the arm's plane; `limits` and the motion limits then have 5 rows.
 #[pyfunction]
-#[pyo3(signature = (lengths = (0.5, 1.1, 0.5), masses = (0.05, 0.10, 0.05), radii = None, *,
-                    efforts = None, velocities = None, accelerations = None, limits = None,
-                    travel = None, wrist = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (lengths = tuple3(NutArmParams::default().lengths),
+                    masses = tuple3(NutArmParams::default().masses), radii = None, **options))]
 pub fn nut_arm(
     lengths: (f64, f64, f64),
     masses: (f64, f64, f64),
     radii: Option<std::collections::HashMap<String, f64>>,
-    efforts: Option<Vec<Option<f64>>>,
-    velocities: Option<Vec<Option<f64>>>,
-    accelerations: Option<Vec<Option<f64>>>,
-    limits: Option<&Bound<'_, PyAny>>,
-    travel: Option<f64>,
-    wrist: Option<&Bound<'_, PyAny>>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Robot> {
+    let kw = Keywords::new("nut_arm", options, &[opts::MOTION_LIMITS, opts::NUT_ARM])?;
     let params = NutArmParams {
         lengths: [lengths.0, lengths.1, lengths.2],
         masses: [masses.0, masses.1, masses.2],
     };
-    let wrist = read_wrist(wrist)?;
+    let (limits, travel) = (kw.value("limits")?, kw.or::<Option<f64>>("travel", None)?);
+    let wrist = read_wrist(kw.value("wrist")?.as_ref())?;
     let source = match &wrist {
         None => format!("nut_arm(lengths={lengths:?}, masses={masses:?})"),
         Some(w) => format!(
@@ -341,7 +337,7 @@ pub fn nut_arm(
         Some(w) => build::nut_arm_with_wrist(&params, w),
     }
     .or_py()?;
-    if let Some(rows) = joint_options(None, limits)?.limits {
+    if let Some(rows) = joint_options(None, limits.as_ref())?.limits {
         model = with_position_limits(model, rows)?;
     }
     if let Some(t) = travel {
@@ -349,11 +345,16 @@ pub fn nut_arm(
         rows[2] = [0.0, crate::placement::travel(t)?];
         model = with_position_limits(model, rows)?;
     }
-    let model = crate::dynamics::with_motion_limits(model, efforts, velocities, accelerations)?;
+    let model = crate::dynamics::with_motion_limits(model, opts::motion_limits(&kw)?)?;
     Ok(
         crate::collision::with_nut_arm_geometry(model, &params, radii.unwrap_or_default())?
             .named_source(source),
     )
+}
+
+/// (a, b, c) of [a, b, c], as the signature's defaults read.
+const fn tuple3([a, b, c]: [f64; 3]) -> (f64, f64, f64) {
+    (a, b, c)
 }
 
 /// `nut_arm(wrist=...)`: `None`/`False` none, `True` the default, or a dict overriding

@@ -3,6 +3,7 @@
 
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use nutarm_core::algo::compliance::deflection_batch;
 use nutarm_core::algo::dynamics::batch::PerRow;
@@ -12,6 +13,7 @@ use nutarm_core::model::{Beam, BeamEnd, TubeSection};
 
 use crate::dynamics::{count, per_row};
 use crate::errors::OrPy;
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
 
 /// A link by index (0: the base) or by the name of one of its frames.
@@ -53,24 +55,15 @@ impl Robot {
     /// The same chain with one more beam: a straight tube (diameters in m, moduli in
     /// Pa) from `root` to `tip`, each (link, point in that link's frame), the link by
     /// index or by a frame's name (a URDF link's, see `link_names`).
-    #[pyo3(signature = (name, root, tip, *, outer_diameter, inner_diameter = 0.0, youngs_modulus, shear_modulus))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (name, root, tip, **section))]
     fn with_beam(
         &self,
         name: String,
         root: (LinkRef, [f64; 3]),
         tip: (LinkRef, [f64; 3]),
-        outer_diameter: f64,
-        inner_diameter: f64,
-        youngs_modulus: f64,
-        shear_modulus: f64,
+        section: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Robot> {
-        let section = TubeSection {
-            outer_diameter,
-            inner_diameter,
-            youngs_modulus,
-            shear_modulus,
-        };
+        let section = opts::tube(&Keywords::new("with_beam", section, &[opts::TUBE])?)?;
         let end = |(link, point): (LinkRef, [f64; 3])| match link {
             LinkRef::Index(link) => Ok(BeamEnd { link, point }),
             LinkRef::Name(frame) => self.model.beam_end(&frame, point).or_py(),

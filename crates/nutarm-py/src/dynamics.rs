@@ -133,17 +133,22 @@ fn limit_list(
     }
 }
 
-/// The model with these effort, velocity and acceleration limits (`None`: keep the
-/// model's own; a `None` entry: unlimited).
-pub fn with_motion_limits(
-    model: Model,
-    efforts: Option<Vec<Option<f64>>>,
-    velocities: Option<Vec<Option<f64>>>,
-    accelerations: Option<Vec<Option<f64>>>,
-) -> PyResult<Model> {
-    let e = limit_list(&model, "efforts", efforts, |l| l.effort)?;
-    let v = limit_list(&model, "velocities", velocities, |l| l.velocity)?;
-    let a = limit_list(&model, "accelerations", accelerations, |l| l.acceleration)?;
+/// Effort, velocity and acceleration limits as Python gives them, one value per joint
+/// each (a list left `None`: keep the model's own; a `None` entry: unlimited).
+#[derive(Default)]
+pub struct LimitLists {
+    pub efforts: Option<Vec<Option<f64>>>,
+    pub velocities: Option<Vec<Option<f64>>>,
+    pub accelerations: Option<Vec<Option<f64>>>,
+}
+
+/// The model with these effort, velocity and acceleration limits.
+pub fn with_motion_limits(model: Model, given: LimitLists) -> PyResult<Model> {
+    let e = limit_list(&model, "efforts", given.efforts, |l| l.effort)?;
+    let v = limit_list(&model, "velocities", given.velocities, |l| l.velocity)?;
+    let a = limit_list(&model, "accelerations", given.accelerations, |l| {
+        l.acceleration
+    })?;
     let limits = (0..model.dof())
         .map(|i| MotionLimits {
             effort: e[i],
@@ -211,7 +216,12 @@ impl Robot {
         accelerations: Option<Vec<Option<f64>>>,
     ) -> PyResult<Robot> {
         let model = (*self.model).clone();
-        let model = with_motion_limits(model, efforts, velocities, accelerations)?;
+        let given = LimitLists {
+            efforts,
+            velocities,
+            accelerations,
+        };
+        let model = with_motion_limits(model, given)?;
         Ok(self.derived(model, "with_motion_limits(...)"))
     }
 

@@ -7,14 +7,15 @@ use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use nutarm_core::advice::{advise, Advice, AdviceOptions, Suggestion, Unsuggested, LENGTH_NAMES};
+use nutarm_core::advice::{advise, Advice, Suggestion, Unsuggested, LENGTH_NAMES};
 use nutarm_core::lie::Se3;
-use nutarm_core::place::{self, PlaceOptions};
+use nutarm_core::place;
 use nutarm_core::task::{approach_postures, TaskOptions};
 
 use crate::build::read_pose;
 use crate::convert::new_array;
 use crate::errors::OrPy;
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::task::nut_arg;
@@ -70,26 +71,15 @@ impl Robot {
     }
 
     /// The core of `nutarm.place` (see there).
-    #[pyo3(signature = (scene, nuts, region, z, resolution, yaws))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (scene, nuts, **options))]
     fn _place(
         &self,
         py: Python<'_>,
         scene: &Scene,
         nuts: Vec<Bound<'_, PyAny>>,
-        region: [f64; 4],
-        z: f64,
-        resolution: f64,
-        yaws: usize,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Placement> {
-        let task = TaskOptions::for_model(&self.model);
-        let options = PlaceOptions {
-            region,
-            z,
-            resolution,
-            yaws,
-            task,
-        };
+        let options = opts::place(self, &Keywords::new("_place", options, &[opts::PLACE])?)?;
         let list = nuts
             .iter()
             .map(|n| nut_arg(scene, n))
@@ -175,30 +165,15 @@ impl Robot {
     /// `unsuggested`, the (failure, kind) pairs tried that got none, with why (see
     /// `unsuggested_dict`); both empty when it is feasible. `base_radius` (m) bounds
     /// the base search around the current base; `stiffness` turns the stiffness check on.
-    #[pyo3(signature = (scene, nut, *, base_radius = 1.0, base_resolution = 0.05, base_yaws = 8,
-                        stiffness = None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (scene, nut, **options))]
     fn advise<'py>(
         &self,
         py: Python<'py>,
         scene: &Scene,
         nut: &Bound<'py, PyAny>,
-        base_radius: f64,
-        base_resolution: f64,
-        base_yaws: usize,
-        stiffness: Option<&Bound<'py, PyAny>>,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let task = TaskOptions {
-            stiffness: crate::task::stiffness_check(stiffness)?,
-            ..TaskOptions::for_model(&self.model)
-        };
-        let options = AdviceOptions {
-            base_radius,
-            base_resolution,
-            base_yaws,
-            task,
-            ..AdviceOptions::default()
-        };
+        let options = opts::advice(self, &Keywords::new("advise", options, &[opts::ADVICE])?)?;
         let (nut, g) = (nut_arg(scene, nut)?, self.collision_geometry()?);
         let report = py
             .detach(|| advise(&self.model, g, &scene.scene, &nut, &options))

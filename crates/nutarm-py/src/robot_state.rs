@@ -148,6 +148,20 @@ fn geometry_of(
         .or_py()
 }
 
+/// A robot's parts by name, as `__reduce__` writes them and `_from_parts` reads them.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+struct RobotParts<'py> {
+    joints: Vec<JointParts>,
+    tool: Vec<f64>,
+    bodies: Vec<BodyParts>,
+    limits: Vec<[f64; 3]>,
+    frames: Vec<FrameParts>,
+    geometry: Option<GeometryParts<'py>>,
+    source: String,
+    tool_axis: [f64; 3],
+}
+
 #[pymethods]
 impl Robot {
     /// `pickle` support: the robot's parts, rebuilt by `Robot._from_parts`.
@@ -174,33 +188,33 @@ impl Robot {
             .as_deref()
             .map(|g| geometry_parts(py, g))
             .transpose()?;
+        let parts = PyDict::new(py);
+        parts.set_item("joints", joints)?;
+        parts.set_item("tool", matrix(m.tool()))?;
+        parts.set_item("bodies", bodies)?;
+        parts.set_item("limits", limits)?;
+        parts.set_item("frames", frames)?;
+        parts.set_item("geometry", geometry)?;
+        parts.set_item("source", self.source.clone())?;
+        parts.set_item("tool_axis", m.tool_axis())?;
         let rebuild = py.get_type::<Robot>().getattr("_from_parts")?;
-        let args = (
-            joints,
-            matrix(m.tool()),
-            bodies,
-            limits,
-            frames,
-            geometry,
-            self.source.clone(),
-            m.tool_axis(),
-        );
-        PyTuple::new(py, [rebuild.into_any(), args.into_pyobject(py)?.into_any()])
+        let args = (parts,).into_pyobject(py)?;
+        PyTuple::new(py, [rebuild.into_any(), args.into_any()])
     }
 
     /// The inverse of `__reduce__`.
     #[staticmethod]
-    #[allow(clippy::too_many_arguments)]
-    fn _from_parts(
-        joints: Vec<JointParts>,
-        tool: Vec<f64>,
-        bodies: Vec<BodyParts>,
-        limits: Vec<[f64; 3]>,
-        frames: Vec<FrameParts>,
-        geometry: Option<GeometryParts<'_>>,
-        source: String,
-        tool_axis: [f64; 3],
-    ) -> PyResult<Robot> {
+    fn _from_parts(parts: RobotParts<'_>) -> PyResult<Robot> {
+        let RobotParts {
+            joints,
+            tool,
+            bodies,
+            limits,
+            frames,
+            geometry,
+            source,
+            tool_axis,
+        } = parts;
         let joints = joints.into_iter().map(joint_of).collect::<PyResult<_>>()?;
         let tool = pose_of("tool", &tool)?;
         let bodies = bodies

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
 
 use nutarm_core::geometry::mesh::{parse_mesh, MeshFormat};
 use nutarm_core::geometry::Shape;
@@ -17,6 +17,7 @@ use nutarm_core::Error;
 
 use crate::build::read_pose;
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Keywords};
 use crate::scene_files::read_bytes;
 use crate::shapes::shape_dict;
 
@@ -192,29 +193,19 @@ impl Scene {
     /// A nut (kept for the task): `axis` along the bolt out of the surface (normalised),
     /// `torque` N·m (about −axis; negative loosens), `push` N, `tolerance` rad,
     /// `standoff` and `seat` m; `breakaway` (≥ 1) scales the torque a seized nut needs.
-    #[pyo3(signature = (name, position, axis, torque = 0.0, push = 0.0, tolerance = 0.0, standoff = 0.05, seat = 0.0, *, breakaway = 1.0))]
-    #[allow(clippy::too_many_arguments)]
+    /// The fields after `axis` may also come by position, in the order of `NUT`.
+    #[pyo3(signature = (name, position, axis, *fields, **options))]
     fn add_nut(
         &mut self,
         name: &str,
         position: [f64; 3],
         axis: [f64; 3],
-        torque: f64,
-        push: f64,
-        tolerance: f64,
-        standoff: f64,
-        seat: f64,
-        breakaway: f64,
+        fields: &Bound<'_, PyTuple>,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<()> {
-        let nut = core::Nut {
-            torque,
-            breakaway,
-            push,
-            tolerance,
-            standoff,
-            seat,
-            ..core::Nut::new(name, position, axis)
-        };
+        let given = opts::by_position("add_nut", 3, opts::NUT, fields, options)?;
+        let kw = Keywords::new("add_nut", given.as_ref(), &[opts::NUT, opts::NUT_BREAKAWAY])?;
+        let nut = opts::nut(&kw, core::Nut::new(name, position, axis))?;
         Arc::make_mut(&mut self.scene).add_nut(nut).or_py()
     }
 

@@ -17,6 +17,16 @@ pub struct TubeSection {
 }
 
 impl TubeSection {
+    /// A solid rod (inner diameter 0) of this outer diameter (m) and moduli (Pa).
+    pub fn solid(outer_diameter: f64, youngs_modulus: f64, shear_modulus: f64) -> TubeSection {
+        TubeSection {
+            outer_diameter,
+            inner_diameter: 0.0,
+            youngs_modulus,
+            shear_modulus,
+        }
+    }
+
     /// Area A = π (D² − d²) / 4, m².
     pub fn area(&self) -> f64 {
         let (d, i) = (self.outer_diameter, self.inner_diameter);

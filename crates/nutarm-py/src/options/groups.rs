@@ -2,8 +2,15 @@
 //! builds its core option struct from the core's `Default` through `Keywords`, and
 //! `defaults` reports those defaults for the stubs test.
 
+use pyo3::conversion::FromPyObjectOwned;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple};
+
+use nutarm_core::advice::AdviceOptions;
+use nutarm_core::model::TubeSection;
+use nutarm_core::place::PlaceOptions;
+use nutarm_core::scene::Nut;
+use nutarm_core::task::TaskOptions;
 
 use nutarm_core::algo::dynamics::wrenches::WrenchFrame;
 use nutarm_core::algo::ik::rrpr::seed_descent::{GradientOptions, GradientStop};
@@ -12,6 +19,7 @@ use nutarm_core::algo::Frame;
 use nutarm_core::Error;
 
 use super::Keywords;
+use crate::dynamics::LimitLists;
 use crate::errors::to_py;
 use crate::ik::{count, vec3};
 use crate::robot::{LimitPolicy, Robot};
@@ -125,6 +133,147 @@ pub(crate) fn gradient(kw: &Keywords<'_, '_>) -> PyResult<GradientOptions> {
     })
 }
 
+/// The value of a keyword the method requires (it has no default).
+fn required<'py, T: FromPyObjectOwned<'py>>(
+    kw: &Keywords<'_, 'py>,
+    name: &'static str,
+) -> PyResult<T> {
+    match kw.or::<Option<T>>(name, None)? {
+        Some(v) => Ok(v),
+        None => Err(to_py(Error::WrongType {
+            what: format!("{}() keyword '{name}'", kw.method),
+            expected: "given (it has no default)",
+            got: "nothing".into(),
+        })),
+    }
+}
+
+/// A beam's tube section (`TubeSection`): the outer diameter and the moduli are
+/// required, the inner diameter is a solid rod's unless given.
+pub(crate) const TUBE: &[&str] = &[
+    "outer_diameter",
+    "inner_diameter",
+    "youngs_modulus",
+    "shear_modulus",
+];
+
+pub(crate) fn tube(kw: &Keywords<'_, '_>) -> PyResult<TubeSection> {
+    let d = TubeSection::solid(
+        required(kw, "outer_diameter")?,
+        required(kw, "youngs_modulus")?,
+        required(kw, "shear_modulus")?,
+    );
+    Ok(TubeSection {
+        inner_diameter: kw.or("inner_diameter", d.inner_diameter)?,
+        ..d
+    })
+}
+
+/// A nut's fields after its name, position and axis, in the order `add_nut` takes
+/// them by position (`Nut`'s).
+pub(crate) const NUT: &[&str] = &["torque", "push", "tolerance", "standoff", "seat"];
+
+/// `add_nut`'s keyword-only field.
+pub(crate) const NUT_BREAKAWAY: &[&str] = &["breakaway"];
+
+/// `d` (a nut at its position and axis) with the fields given, each `Nut`'s default
+/// unless given.
+pub(crate) fn nut(kw: &Keywords<'_, '_>, d: Nut) -> PyResult<Nut> {
+    let n = super::shared_nut(kw, &d.name, d.position, d.axis)?;
+    Ok(Nut {
+        breakaway: kw.or("breakaway", n.breakaway)?,
+        ..n
+    })
+}
+
+/// `options` with `args`, the arguments after a method's `before` named ones given by
+/// position, under the names they take in order (`names`); each given once.
+pub(crate) fn by_position<'py>(
+    method: &'static str,
+    before: usize,
+    names: &[&'static str],
+    args: &Bound<'py, PyTuple>,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Option<Bound<'py, PyDict>>> {
+    if args.is_empty() {
+        return Ok(options.cloned());
+    }
+    if args.len() > names.len() {
+        return Err(to_py(Error::WrongType {
+            what: format!("{method}()'s positional arguments"),
+            expected: "at most the named ones and the fields after them",
+            got: format!("{} arguments", before + args.len()),
+        }));
+    }
+    let all = match options {
+        Some(d) => d.copy()?,
+        None => PyDict::new(args.py()),
+    };
+    for (name, value) in names.iter().zip(args.iter()) {
+        if all.contains(*name)? {
+            return Err(to_py(Error::WrongType {
+                what: format!("{method}() argument '{name}'"),
+                expected: "given once, by position or by keyword",
+                got: "both".into(),
+            }));
+        }
+        all.set_item(*name, value)?;
+    }
+    Ok(Some(all))
+}
+
+/// Base placement's grid (`PlaceOptions`), with `robot`'s task options.
+pub(crate) const PLACE: &[&str] = &["region", "z", "resolution", "yaws"];
+
+pub(crate) fn place(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<PlaceOptions> {
+    let d = PlaceOptions::default();
+    Ok(PlaceOptions {
+        region: kw.or("region", d.region)?,
+        z: kw.or("z", d.z)?,
+        resolution: kw.or("resolution", d.resolution)?,
+        yaws: kw.or("yaws", d.yaws)?,
+        task: TaskOptions::for_model(&robot.model),
+    })
+}
+
+/// The advice's base search (`AdviceOptions`) and the task's stiffness check.
+pub(crate) const ADVICE: &[&str] = &["base_radius", "base_resolution", "base_yaws", "stiffness"];
+
+pub(crate) fn advice(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<AdviceOptions> {
+    let d = AdviceOptions::default();
+    let task = TaskOptions {
+        stiffness: crate::task::stiffness_check(kw.value("stiffness")?.as_ref())?,
+        ..TaskOptions::for_model(&robot.model)
+    };
+    Ok(AdviceOptions {
+        base_radius: kw.or("base_radius", d.base_radius)?,
+        base_resolution: kw.or("base_resolution", d.base_resolution)?,
+        base_yaws: kw.or("base_yaws", d.base_yaws)?,
+        task,
+        ..d
+    })
+}
+
+/// Effort, velocity and acceleration limits, one per joint (`nut_arm`'s).
+pub(crate) const MOTION_LIMITS: &[&str] = &["efforts", "velocities", "accelerations"];
+
+pub(crate) fn motion_limits(kw: &Keywords<'_, '_>) -> PyResult<LimitLists> {
+    Ok(LimitLists {
+        efforts: kw.or("efforts", None)?,
+        velocities: kw.or("velocities", None)?,
+        accelerations: kw.or("accelerations", None)?,
+    })
+}
+
+/// `nut_arm`'s position limits, slider travel and wrist.
+pub(crate) const NUT_ARM: &[&str] = &["limits", "travel", "wrist"];
+
+/// A DH table's offsets, angle unit, tool and bodies (`from_dh`).
+pub(crate) const DH: &[&str] = &["offsets", "degrees", "tool", "masses"];
+
+/// A built chain's joint names and position limits (`JointOptions`).
+pub(crate) const JOINTS: &[&str] = &["names", "limits"];
+
 /// The defaults of the methods whose options these groups build, by method and
 /// keyword, from the core (the stubs test checks `_core.pyi` against them).
 pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -155,5 +304,11 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
     d.set_item("bearing_loads", dynamics.copy()?)?;
     dynamics.set_item("wrench_frame", WrenchFrame::default().name())?;
     d.set_item("joint_wrenches", dynamics)?;
+    let a = AdviceOptions::default();
+    let advise = PyDict::new(py);
+    advise.set_item("base_radius", a.base_radius)?;
+    advise.set_item("base_resolution", a.base_resolution)?;
+    advise.set_item("base_yaws", a.base_yaws)?;
+    d.set_item("advise", advise)?;
     Ok(d)
 }
