@@ -28,10 +28,16 @@ def test_stub_matches_runtime():
 
 
 def stub_defaults(method: str) -> dict[str, object]:
-    """The keyword defaults that `_core.pyi` gives Robot.`method`."""
+    """The keyword defaults that `_core.pyi` gives Robot.`method` (or `Class.method`,
+    or `_core.function` for a module-level one)."""
     tree = ast.parse(STUB.read_text())
-    robot = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "Robot")
-    f = next(n for n in robot.body if isinstance(n, ast.FunctionDef) and n.name == method)
+    owner, _, method = method.rpartition(".")
+    if owner == "_core":
+        body = tree.body
+    else:
+        cls = owner or "Robot"
+        body = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls).body
+    f = next(n for n in body if isinstance(n, ast.FunctionDef) and n.name == method)
     args = f.args
     named = (
         list(zip(args.args[-len(args.defaults) :], args.defaults, strict=True))

@@ -1126,8 +1126,9 @@ def read_file(path: str | os.PathLike[str], limit: int = 67108864) -> bytes:
         limit: the largest file read, in bytes (a count, unitless)
     """
 
-def option_defaults() -> dict[str, dict[str, float | int | bool]]:
-    """The core's option defaults of ik, ik_batch and ik_gradient, by keyword."""
+def option_defaults() -> dict[str, dict[str, object]]:
+    """The core's option defaults by method ("Robot.method" written "method",
+    "Scene.add_nut", "_core.nut_arm") and keyword."""
 
 def file_keys(name: Literal["model", "scene"]) -> list[tuple[str, str, str, str, str, str]]:
     """(table, key, type, units, default, meaning) of every key of a model or scene file."""

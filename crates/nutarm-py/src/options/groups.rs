@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use nutarm_core::advice::AdviceOptions;
+use nutarm_core::build::NutArmParams;
 use nutarm_core::model::TubeSection;
 use nutarm_core::place::PlaceOptions;
 use nutarm_core::scene::Nut;
@@ -310,5 +311,26 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
     advise.set_item("base_resolution", a.base_resolution)?;
     advise.set_item("base_yaws", a.base_yaws)?;
     d.set_item("advise", advise)?;
+    let beam = PyDict::new(py);
+    beam.set_item(
+        "inner_diameter",
+        TubeSection::solid(1.0, 1.0, 1.0).inner_diameter,
+    )?;
+    d.set_item("with_beam", beam)?;
+    let n = Nut::new("", [0.0; 3], [1.0, 0.0, 0.0]);
+    let nut = PyDict::new(py);
+    for (name, value) in NUT
+        .iter()
+        .zip([n.torque, n.push, n.tolerance, n.standoff, n.seat])
+    {
+        nut.set_item(*name, value)?;
+    }
+    nut.set_item("breakaway", n.breakaway)?;
+    d.set_item("Scene.add_nut", nut)?;
+    let arm = NutArmParams::default();
+    let nut_arm = PyDict::new(py);
+    nut_arm.set_item("lengths", PyTuple::new(py, arm.lengths)?)?;
+    nut_arm.set_item("masses", PyTuple::new(py, arm.masses)?)?;
+    d.set_item("_core.nut_arm", nut_arm)?;
     Ok(d)
 }
