@@ -51,9 +51,24 @@ def stub_defaults(method: str) -> dict[str, object]:
 def test_stub_defaults_are_the_cores():
     """Each default is defined once, in the core's options; the stubs must agree."""
     for method, defaults in _core.option_defaults().items():
+        if method.startswith("nutarm."):
+            continue  # a Python wrapper's, below
         stub = stub_defaults(method)
         for name, value in defaults.items():
             assert stub[name] == value and type(stub[name]) is type(value), (method, name)
+
+
+def test_python_wrappers_defaults_are_the_cores():
+    """Python wrappers that repeat a core default in their signature agree with it."""
+    import inspect
+
+    wrappers = {k: v for k, v in _core.option_defaults().items() if k.startswith("nutarm.")}
+    assert "nutarm.place" in wrappers
+    for name, defaults in wrappers.items():
+        params = inspect.signature(getattr(nutarm, name.removeprefix("nutarm."))).parameters
+        for k, value in defaults.items():
+            d = params[k].default
+            assert d == value and type(d) is type(value), (name, k, d)
 
 
 def test_planning_wrappers_defaults_are_the_cores():

@@ -332,5 +332,12 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
     nut_arm.set_item("lengths", PyTuple::new(py, arm.lengths)?)?;
     nut_arm.set_item("masses", PyTuple::new(py, arm.masses)?)?;
     d.set_item("_core.nut_arm", nut_arm)?;
+    // The Python wrapper `nutarm.place` repeats these in its signature for help().
+    let p = PlaceOptions::default();
+    let place = PyDict::new(py);
+    place.set_item("z", p.z)?;
+    place.set_item("resolution", p.resolution)?;
+    place.set_item("yaws", p.yaws)?;
+    d.set_item("nutarm.place", place)?;
     Ok(d)
 }
