@@ -76,6 +76,7 @@ def test_the_builders_name_an_unknown_keyword(arm):
             ),
             "inner_diameter",
         ),
+        ("with_tubes", lambda **kw: arm.with_tubes(0.05, **kw), "shear_modulus"),
     ]
     for method, call, known in cases:
         with pytest.raises(TypeError, match=f"{method}{UNEXPECTED} 'tolerance'") as e:

@@ -82,20 +82,15 @@ impl Robot {
 
     /// The nut arm's column, sleeve, slider and forearm as tubes of one section
     /// (diameters in m, moduli in Pa; default steel), replacing any beams.
-    #[pyo3(signature = (outer_diameter, inner_diameter = 0.0, *, youngs_modulus = 210e9, shear_modulus = 81e9))]
+    #[pyo3(signature = (outer_diameter, inner_diameter = 0.0, **moduli))]
     fn with_tubes(
         &self,
         outer_diameter: f64,
         inner_diameter: f64,
-        youngs_modulus: f64,
-        shear_modulus: f64,
+        moduli: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Robot> {
-        let section = TubeSection {
-            outer_diameter,
-            inner_diameter,
-            youngs_modulus,
-            shear_modulus,
-        };
+        let kw = Keywords::new("with_tubes", moduli, &[opts::MODULI])?;
+        let section = opts::moduli(&kw, TubeSection::steel(outer_diameter, inner_diameter))?;
         let beams = nut_arm_beams(&self.model, &[section; 4]).or_py()?;
         let model = (*self.model).clone().with_beams(beams).or_py()?;
         Ok(self.derived(model, "with_tubes(...)"))

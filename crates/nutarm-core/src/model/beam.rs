@@ -17,6 +17,16 @@ pub struct TubeSection {
 }
 
 impl TubeSection {
+    /// A structural steel tube (E = 210 GPa, G = 81 GPa) of these diameters (m).
+    pub fn steel(outer_diameter: f64, inner_diameter: f64) -> TubeSection {
+        TubeSection {
+            outer_diameter,
+            inner_diameter,
+            youngs_modulus: 210e9,
+            shear_modulus: 81e9,
+        }
+    }
+
     /// A solid rod (inner diameter 0) of this outer diameter (m) and moduli (Pa).
     pub fn solid(outer_diameter: f64, youngs_modulus: f64, shear_modulus: f64) -> TubeSection {
         TubeSection {

@@ -170,6 +170,18 @@ pub(crate) fn tube(kw: &Keywords<'_, '_>) -> PyResult<TubeSection> {
     })
 }
 
+/// A tube's moduli (`with_tubes`'), steel's unless given.
+pub(crate) const MODULI: &[&str] = &["youngs_modulus", "shear_modulus"];
+
+/// `d` with the moduli given.
+pub(crate) fn moduli(kw: &Keywords<'_, '_>, d: TubeSection) -> PyResult<TubeSection> {
+    Ok(TubeSection {
+        youngs_modulus: kw.or("youngs_modulus", d.youngs_modulus)?,
+        shear_modulus: kw.or("shear_modulus", d.shear_modulus)?,
+        ..d
+    })
+}
+
 /// A nut's fields after its name, position and axis, in the order `add_nut` takes
 /// them by position (`Nut`'s).
 pub(crate) const NUT: &[&str] = &["torque", "push", "tolerance", "standoff", "seat"];
@@ -317,6 +329,11 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
         TubeSection::solid(1.0, 1.0, 1.0).inner_diameter,
     )?;
     d.set_item("with_beam", beam)?;
+    let steel = TubeSection::steel(1.0, 0.0);
+    let tubes = PyDict::new(py);
+    tubes.set_item("youngs_modulus", steel.youngs_modulus)?;
+    tubes.set_item("shear_modulus", steel.shear_modulus)?;
+    d.set_item("with_tubes", tubes)?;
     let n = Nut::new("", [0.0; 3], [1.0, 0.0, 0.0]);
     let nut = PyDict::new(py);
     for (name, value) in NUT
