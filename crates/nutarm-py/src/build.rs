@@ -51,7 +51,7 @@ fn read_rows(
     Ok(v.as_slice().chunks_exact(n).map(<[f64]>::to_vec).collect())
 }
 
-fn joint_options(
+pub(crate) fn joint_options(
     names: Option<Vec<String>>,
     limits: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<JointOptions> {
@@ -231,38 +231,9 @@ impl Robot {
         let kw = Keywords::new("from_dh", options, &[opts::DH, opts::JOINTS])?;
         let source = format!("from_dh(convention='{convention}', ...)");
         let convention: DhConvention = convention.parse().or_py()?;
-        let types = read_joint_types(joint_types)?;
-        let mut rows = read_dh_rows(rows)?;
-        let (offsets, tool) = (
-            kw.or::<Option<Vec<f64>>>("offsets", None)?,
-            kw.value("tool")?,
-        );
-        let (names, limits) = (kw.or("names", None)?, kw.value("limits")?);
-        let masses: Option<Vec<MassSpec>> = kw.or("masses", None)?;
-        let unit = if kw.or("degrees", false)? {
-            std::f64::consts::PI / 180.0
-        } else {
-            1.0
-        };
-        for r in &mut rows {
-            r.alpha *= unit;
-            r.theta *= unit;
-        }
-        if let Some(offsets) = offsets {
-            build::apply_offsets(&mut rows, &types, &offsets, unit).or_py()?;
-        }
-        let tool = match &tool {
-            Some(t) => read_pose(t, "tool")?,
-            None => Se3::IDENTITY,
-        };
-        let model = build::from_dh(
-            &rows,
-            convention,
-            &types,
-            &tool,
-            &joint_options(names, limits.as_ref())?,
-        )
-        .or_py()?;
+        let (types, rows) = (read_joint_types(joint_types)?, read_dh_rows(rows)?);
+        let (options, masses) = (opts::dh(&kw)?, kw.or("masses", None)?);
+        let model = build::from_dh_table(rows, convention, &types, &options).or_py()?;
         Ok(Robot::wrap(with_masses(model, masses)?).named_source(source))
     }
 

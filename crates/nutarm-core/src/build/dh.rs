@@ -142,6 +142,40 @@ impl DhRow {
     }
 }
 
+/// How a DH table is read beside its rows: the moving joints' values at q = 0 given
+/// apart (`offsets`, the rows' variables left 0), angles (alpha, theta and revolute
+/// offsets) in degrees, the tool transform, and the joints' names and limits.
+#[derive(Clone, Debug, Default)]
+pub struct DhOptions {
+    pub offsets: Option<Vec<f64>>,
+    pub degrees: bool,
+    pub tool: Se3,
+    pub joints: JointOptions,
+}
+
+/// `from_dh` of a table as a user writes it (`DhOptions`): its angles converted to
+/// radians and the offsets applied first.
+pub fn from_dh_table(
+    mut rows: Vec<DhRow>,
+    convention: DhConvention,
+    types: &[DhJoint],
+    options: &DhOptions,
+) -> Result<Model> {
+    let unit = if options.degrees {
+        std::f64::consts::PI / 180.0
+    } else {
+        1.0
+    };
+    for r in &mut rows {
+        r.alpha *= unit;
+        r.theta *= unit;
+    }
+    if let Some(offsets) = &options.offsets {
+        apply_offsets(&mut rows, types, offsets, unit)?;
+    }
+    from_dh(&rows, convention, types, &options.tool, &options.joints)
+}
+
 /// Builds a chain from a DH table; `types[i]` says what row i's joint does and
 /// `tool` is appended after the last row. Names and limits are per moving joint.
 pub fn from_dh(

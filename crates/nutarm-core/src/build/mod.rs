@@ -11,7 +11,7 @@ pub mod poe;
 mod self_pairs;
 pub mod urdf;
 
-pub use dh::{apply_offsets, from_dh, DhConvention, DhJoint, DhRow};
+pub use dh::{apply_offsets, from_dh, from_dh_table, DhConvention, DhJoint, DhOptions, DhRow};
 pub use model_file::{from_toml, to_toml, ModelFile};
 pub use nut_arm::{nut_arm, point_mass_at_home, NutArmParams};
 pub use nut_arm_geometry::{nut_arm_geometry, nut_arm_parts, NutArmRadii};

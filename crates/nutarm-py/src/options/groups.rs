@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use nutarm_core::advice::AdviceOptions;
-use nutarm_core::build::NutArmParams;
+use nutarm_core::build::{DhOptions, NutArmParams};
 use nutarm_core::model::TubeSection;
 use nutarm_core::place::PlaceOptions;
 use nutarm_core::scene::Nut;
@@ -20,6 +20,7 @@ use nutarm_core::algo::Frame;
 use nutarm_core::Error;
 
 use super::Keywords;
+use crate::build::{joint_options, read_pose};
 use crate::dynamics::LimitLists;
 use crate::errors::to_py;
 use crate::ik::{count, vec3};
@@ -287,6 +288,19 @@ pub(crate) const DH: &[&str] = &["offsets", "degrees", "tool", "masses"];
 /// A built chain's joint names and position limits (`JointOptions`).
 pub(crate) const JOINTS: &[&str] = &["names", "limits"];
 
+/// How `from_dh` reads its table (`DhOptions`), from the core's defaults.
+pub(crate) fn dh(kw: &Keywords<'_, '_>) -> PyResult<DhOptions> {
+    let d = DhOptions::default();
+    let tool = kw.value("tool")?;
+    let limits = kw.value("limits")?;
+    Ok(DhOptions {
+        offsets: kw.or("offsets", d.offsets)?,
+        degrees: kw.or("degrees", d.degrees)?,
+        tool: tool.map_or(Ok(d.tool), |t| read_pose(&t, "tool"))?,
+        joints: joint_options(kw.or("names", None)?, limits.as_ref())?,
+    })
+}
+
 /// The defaults of the methods whose options these groups build, by method and
 /// keyword, from the core (the stubs test checks `_core.pyi` against them).
 pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -349,6 +363,9 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
     nut_arm.set_item("lengths", PyTuple::new(py, arm.lengths)?)?;
     nut_arm.set_item("masses", PyTuple::new(py, arm.masses)?)?;
     d.set_item("_core.nut_arm", nut_arm)?;
+    let from_dh = PyDict::new(py);
+    from_dh.set_item("degrees", DhOptions::default().degrees)?;
+    d.set_item("Robot.from_dh", from_dh)?;
     // The Python wrapper `nutarm.place` repeats these in its signature for help().
     let p = PlaceOptions::default();
     let place = PyDict::new(py);
