@@ -29,9 +29,15 @@ def test_stub_matches_runtime():
 
 def stub_defaults(method: str) -> dict[str, object]:
     """The keyword defaults that `_core.pyi` gives Robot.`method` (or `Class.method`,
-    or `_core.function` for a module-level one)."""
+    or `_core.function` for a module-level one); for `nutarm.function`, a Python
+    wrapper that repeats core defaults, those of its signature."""
+    import inspect
+
     tree = ast.parse(STUB.read_text())
     owner, _, method = method.rpartition(".")
+    if owner == "nutarm":
+        params = inspect.signature(getattr(nutarm, method)).parameters.values()
+        return {p.name: p.default for p in params if p.default is not p.empty}
     if owner == "_core":
         body = tree.body
     else:
@@ -51,24 +57,9 @@ def stub_defaults(method: str) -> dict[str, object]:
 def test_stub_defaults_are_the_cores():
     """Each default is defined once, in the core's options; the stubs must agree."""
     for method, defaults in _core.option_defaults().items():
-        if method.startswith("nutarm."):
-            continue  # a Python wrapper's, below
         stub = stub_defaults(method)
         for name, value in defaults.items():
             assert stub[name] == value and type(stub[name]) is type(value), (method, name)
-
-
-def test_python_wrappers_defaults_are_the_cores():
-    """Python wrappers that repeat a core default in their signature agree with it."""
-    import inspect
-
-    wrappers = {k: v for k, v in _core.option_defaults().items() if k.startswith("nutarm.")}
-    assert "nutarm.place" in wrappers
-    for name, defaults in wrappers.items():
-        params = inspect.signature(getattr(nutarm, name.removeprefix("nutarm."))).parameters
-        for k, value in defaults.items():
-            d = params[k].default
-            assert d == value and type(d) is type(value), (name, k, d)
 
 
 def test_planning_wrappers_defaults_are_the_cores():
