@@ -98,61 +98,60 @@ impl Robot {
         options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<IkBatchResult> {
         let kw = Keywords::new("ik_batch", options, &[opts::IK, opts::IK_AXIS])?;
-        let rows = read_targets(targets, true)?;
-        let q0 = self.q_near(q0, "q0")?;
-        let n = rows.values().len() / rows.per_row;
-        let opts = opts::ik(self, &kw)?;
-        let axis = kw.value("axis")?;
-        let axes: Option<Vec<f64>> = match axis.as_ref() {
-            None => None,
-            Some(a) => {
-                let v = read(a, "axis")?;
-                let flat = v.as_slice().to_vec();
-                match v.shape().as_slice() {
-                    [3] => Some(flat.iter().copied().cycle().take(3 * n).collect()),
-                    [m, 3] if *m == n => Some(flat),
-                    s => {
-                        return Err(to_py(Error::ArrayShape {
-                            what: "axis".into(),
-                            got: s.to_vec(),
-                            needs: format!(": give (3,) or ({n}, 3)"),
-                        }))
-                    }
-                }
-            }
-        };
-        let list: Vec<Target> = rows
-            .values()
-            .chunks_exact(rows.per_row)
-            .enumerate()
-            .map(|(k, row)| {
-                target_of(
-                    task,
-                    row,
-                    axes.as_ref().map(|a| point(&a[3 * k..])),
-                    opts.tool_axis,
-                )
-            })
-            .collect::<PyResult<_>>()?;
-        let model = &*self.model;
-        let solve = || ik::solve_many(model, &list, q0.as_deref(), &opts);
-        let results = if n >= DETACH_ROWS {
+        let (rows, q0, o) = (
+            read_targets(targets, true)?,
+            self.q_near(q0, "q0")?,
+            opts::ik(self, &kw)?,
+        );
+        let list = batch_targets(task, &rows, kw.value("axis")?.as_ref(), o.tool_axis)?;
+        let solve = || ik::solve_many(&self.model, &list, q0.as_deref(), &o);
+        let results = if list.len() >= DETACH_ROWS {
             py.detach(solve)
         } else {
             solve()
-        }
-        .or_py()?;
-        Ok(IkBatchResult {
-            rows: n,
-            dof: model.dof(),
-            q: results.iter().flat_map(|r| r.q.iter().copied()).collect(),
-            converged: results.iter().map(|r| r.converged).collect(),
-            position_error: results.iter().map(|r| r.position_error).collect(),
-            orientation_error: results.iter().map(|r| r.orientation_error).collect(),
-            iterations: results.iter().map(|r| r.iterations as f64).collect(),
-            stop: results.iter().map(|r| r.stop.name()).collect(),
-        })
+        };
+        Ok(IkBatchResult::from_lm(&results.or_py()?, self.model.dof()))
     }
+}
+
+/// One target per row of `rows` for `task`, each row's `axis` ((3,) for all or (N, 3)).
+fn batch_targets(
+    task: &str,
+    rows: &targets::TargetRows<'_>,
+    axis: Option<&Bound<'_, PyAny>>,
+    tool_axis: [f64; 3],
+) -> PyResult<Vec<Target>> {
+    let n = rows.values().len() / rows.per_row;
+    let axes: Option<Vec<f64>> = match axis {
+        None => None,
+        Some(a) => {
+            let v = read(a, "axis")?;
+            let flat = v.as_slice().to_vec();
+            match v.shape().as_slice() {
+                [3] => Some(flat.iter().copied().cycle().take(3 * n).collect()),
+                [m, 3] if *m == n => Some(flat),
+                s => {
+                    return Err(to_py(Error::ArrayShape {
+                        what: "axis".into(),
+                        got: s.to_vec(),
+                        needs: format!(": give (3,) or ({n}, 3)"),
+                    }))
+                }
+            }
+        }
+    };
+    rows.values()
+        .chunks_exact(rows.per_row)
+        .enumerate()
+        .map(|(k, row)| {
+            target_of(
+                task,
+                row,
+                axes.as_ref().map(|a| point(&a[3 * k..])),
+                tool_axis,
+            )
+        })
+        .collect()
 }
 
 /// `method` of `ik`: "lm" is the only method; the seed's gradient descent has its own.

@@ -187,6 +187,22 @@ pub struct IkBatchResult {
     pub(super) stop: Vec<&'static str>,
 }
 
+impl IkBatchResult {
+    /// The numeric IK's answers, one per row, for a chain of `dof` joints.
+    pub(super) fn from_lm(results: &[ik::IkResult], dof: usize) -> IkBatchResult {
+        IkBatchResult {
+            rows: results.len(),
+            dof,
+            q: results.iter().flat_map(|r| r.q.iter().copied()).collect(),
+            converged: results.iter().map(|r| r.converged).collect(),
+            position_error: results.iter().map(|r| r.position_error).collect(),
+            orientation_error: results.iter().map(|r| r.orientation_error).collect(),
+            iterations: results.iter().map(|r| r.iterations as f64).collect(),
+            stop: results.iter().map(|r| r.stop.name()).collect(),
+        }
+    }
+}
+
 #[pymethods]
 impl IkBatchResult {
     /// (N, dof) joint values.
