@@ -305,3 +305,7 @@ pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     d.set_item("check_tasks", many)?;
     Ok(d)
 }
+// The keywords of the dynamics, IK, build, scene and placement methods, each group
+// building a core option struct from its `Default` as the task's and the planner's do.
+mod groups;
+pub(crate) use groups::*;
