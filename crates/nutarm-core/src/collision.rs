@@ -3,12 +3,15 @@
 //!
 //! Signed distance: the gap between two shapes when apart, minus the penetration depth
 //! when they overlap; `distance` is the minimum over every tested pair. Shapes on the
-//! base link (where the arm is mounted) meet the scene only with `check_base`.
+//! base link (where the arm is mounted) meet the scene only with `check_base`. Every
+//! query is a visitor of one walk over the tested pairs (`walk`).
+
+use std::ops::ControlFlow;
 
 use crate::algo::batch::{run_rows, Rows};
 use crate::algo::out::Out;
 use crate::error::Result;
-use crate::geometry::adapter::{Bounds, Placed};
+use crate::geometry::adapter::{Placed, Witness};
 use crate::geometry::RobotGeometry;
 use crate::lie::Vec3;
 use crate::model::Model;
@@ -16,10 +19,13 @@ use crate::scene::Scene;
 
 mod clearances;
 mod spheres;
+mod walk;
 pub(crate) use clearances::{clearances_unchecked, Refresh};
 #[cfg(test)]
 pub(crate) use spheres::tests::world as sphere_world;
 pub(crate) use spheres::{Centres, SphereWorld};
+use walk::{placed_pair, walk, Reach, Side, Tested, Visitor};
+pub(crate) use walk::{Posed, World};
 
 /// Which pairs a query tests.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,7 +46,7 @@ impl Default for CollisionOptions {
 }
 
 /// What a robot shape met: an obstacle of the scene or another robot shape.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Other {
     Obstacle(usize),
     Shape(usize),
@@ -55,29 +61,6 @@ pub struct Contact {
     pub distance: f64,
     pub on_shape: Vec3,
     pub on_other: Vec3,
-}
-
-/// The shapes at q, with their boxes.
-struct Posed<'g> {
-    placed: Vec<Placed<'g>>,
-    bounds: Vec<Bounds>,
-}
-
-fn pose<'g>(model: &Model, geometry: &'g RobotGeometry, q: &[f64]) -> Posed<'g> {
-    let mut frames = Vec::with_capacity(model.dof() + 1);
-    crate::algo::fk::link_frames(model, q, &mut frames);
-    let placed = geometry.placed(&frames);
-    let bounds = placed.iter().map(Placed::bounds).collect();
-    Posed { placed, bounds }
-}
-
-/// The robot shapes tested against the scene.
-fn scene_shapes(
-    geometry: &RobotGeometry,
-    options: CollisionOptions,
-) -> impl Iterator<Item = usize> + '_ {
-    let shapes = geometry.shapes();
-    (0..shapes.len()).filter(move |&i| options.check_base || shapes[i].link != 0)
 }
 
 fn check(model: &Model, geometry: &RobotGeometry, q: &[f64]) -> Result<()> {
@@ -105,30 +88,41 @@ pub(crate) fn collides_unchecked(
     q: &[f64],
     options: CollisionOptions,
 ) -> bool {
-    let posed = pose(model, geometry, q);
-    for i in scene_shapes(geometry, options) {
-        let shape = &posed.placed[i];
-        if scene
-            .unbounded()
-            .iter()
-            .any(|&k| shape.intersects(&scene.placed(k)))
-        {
-            return true;
+    let world = World {
+        model,
+        geometry,
+        scene,
+        options,
+    };
+    collides_in(&world, q, &mut Posed::default())
+}
+
+/// `collides` with the caller's scratch.
+pub(crate) fn collides_in(world: &World<'_>, q: &[f64], posed: &mut Posed) -> bool {
+    /// Stops at the first pair that touches.
+    struct Touch;
+    impl Visitor for Touch {
+        fn reach(&self, _: Side) -> Reach {
+            Reach::Within(0.0)
         }
-        let mut hit = false;
-        scene.broadphase().overlapping(&posed.bounds[i], |k| {
-            hit = shape.intersects(&scene.placed(k));
-            !hit
-        });
-        if hit {
-            return true;
+        fn visit(&mut self, _: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
+            if a.intersects(b) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
         }
     }
-    options.self_collision
-        && geometry.self_pairs().iter().any(|&[i, j]| {
-            posed.bounds[i].overlaps(&posed.bounds[j])
-                && posed.placed[i].intersects(&posed.placed[j])
-        })
+    posed.at(world.model, world.geometry, q);
+    let shapes = posed.of(world.geometry);
+    walk(
+        world.geometry,
+        world.scene,
+        world.options,
+        &shapes,
+        &mut Touch,
+    )
+    .is_break()
 }
 
 /// The signed minimum distance over every tested pair at `q` (+∞ when none is tested).
@@ -151,33 +145,43 @@ pub(crate) fn distance_unchecked(
     q: &[f64],
     options: CollisionOptions,
 ) -> f64 {
-    let posed = pose(model, geometry, q);
-    let mut best = f64::INFINITY;
-    for i in scene_shapes(geometry, options) {
-        let shape = &posed.placed[i];
-        for &k in scene.unbounded() {
-            best = best.min(shape.distance(&scene.placed(k)));
+    let world = World {
+        model,
+        geometry,
+        scene,
+        options,
+    };
+    distance_in(&world, q, &mut Posed::default())
+}
+
+/// `distance` with the caller's scratch.
+pub(crate) fn distance_in(world: &World<'_>, q: &[f64], posed: &mut Posed) -> f64 {
+    /// The least distance so far: farther boxes are not offered.
+    struct Nearest(f64);
+    impl Visitor for Nearest {
+        fn reach(&self, _: Side) -> Reach {
+            Reach::Below(self.0)
         }
-        scene
-            .broadphase()
-            .within(&posed.bounds[i], &mut best, |k, best| {
-                *best = closer(shape, &scene.placed(k), *best);
-            });
-    }
-    if options.self_collision {
-        for &[i, j] in geometry.self_pairs() {
-            let gap = posed.bounds[i].gap(&posed.bounds[j]);
-            if gap > 0.0 && gap >= best {
-                continue;
-            }
-            best = closer(&posed.placed[i], &posed.placed[j], best);
+        fn visit(&mut self, _: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
+            self.0 = closer(a, b, self.0);
+            ControlFlow::Continue(())
         }
     }
-    best
+    posed.at(world.model, world.geometry, q);
+    let shapes = posed.of(world.geometry);
+    let mut nearest = Nearest(f64::INFINITY);
+    let _ = walk(
+        world.geometry,
+        world.scene,
+        world.options,
+        &shapes,
+        &mut nearest,
+    );
+    nearest.0
 }
 
 /// min(best, distance(a, b)), skipping the exact distance where the bounding
-/// capsules already show it cannot be lower.
+/// capsules already show it cannot be lower (never for half-spaces: no capsule).
 fn closer(a: &Placed<'_>, b: &Placed<'_>, best: f64) -> f64 {
     let bound = a.lower_bound(b);
     if bound > 0.0 && bound >= best {
@@ -195,42 +199,44 @@ pub fn contacts(
     options: CollisionOptions,
     margin: f64,
 ) -> Result<Vec<Contact>> {
+    /// The pairs within the margin.
+    struct Near {
+        margin: f64,
+        found: Vec<Contact>,
+    }
+    impl Visitor for Near {
+        fn reach(&self, _: Side) -> Reach {
+            Reach::Within(self.margin.max(0.0))
+        }
+        fn visit(&mut self, pair: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
+            let w = a.witness(b);
+            if w.distance <= self.margin {
+                self.found.push(contact(pair, &w));
+            }
+            ControlFlow::Continue(())
+        }
+    }
     check(model, geometry, q)?;
     crate::error::check_finite("margin", &[margin])?;
-    let posed = pose(model, geometry, q);
-    let mut found = Vec::new();
-    let mut keep = |shape: usize, other: Other, a: &Placed<'_>, b: &Placed<'_>| {
-        let w = a.witness(b);
-        if w.distance <= margin {
-            found.push(Contact {
-                shape,
-                other,
-                distance: w.distance,
-                on_shape: w.on_a,
-                on_other: w.on_b,
-            });
-        }
+    let mut posed = Posed::default();
+    posed.at(model, geometry, q);
+    let mut near = Near {
+        margin,
+        found: Vec::new(),
     };
-    for i in scene_shapes(geometry, options) {
-        let shape = &posed.placed[i];
-        for &k in scene.unbounded() {
-            keep(i, Other::Obstacle(k), shape, &scene.placed(k));
-        }
-        let reach = posed.bounds[i].grown(margin.max(0.0));
-        scene.broadphase().overlapping(&reach, |k| {
-            keep(i, Other::Obstacle(k), shape, &scene.placed(k));
-            true
-        });
+    let _ = walk(geometry, scene, options, &posed.of(geometry), &mut near);
+    near.found.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    Ok(near.found)
+}
+
+fn contact(pair: Tested, w: &Witness) -> Contact {
+    Contact {
+        shape: pair.shape(),
+        other: pair.other(),
+        distance: w.distance,
+        on_shape: w.on_a,
+        on_other: w.on_b,
     }
-    if options.self_collision {
-        for &[i, j] in geometry.self_pairs() {
-            if posed.bounds[i].gap(&posed.bounds[j]) <= margin.max(0.0) {
-                keep(i, Other::Shape(j), &posed.placed[i], &posed.placed[j]);
-            }
-        }
-    }
-    found.sort_by(|a, b| a.distance.total_cmp(&b.distance));
-    Ok(found)
 }
 
 /// Capsule bounds above this settle a pair as apart (slack for GJK's rounding), m.
@@ -253,55 +259,72 @@ pub(crate) fn deepest_contact(
     options: CollisionOptions,
     accept: impl Fn(&Contact) -> bool,
 ) -> Option<Contact> {
-    let posed = pose(model, geometry, q);
-    let other_of = |other: &Other| match *other {
-        Other::Obstacle(k) => scene.placed(k),
-        Other::Shape(j) => posed.placed[j].clone(),
+    let world = World {
+        model,
+        geometry,
+        scene,
+        options,
     };
-    // (the most depth, order in `contacts`, shape, other) of each pair that may touch.
-    let mut pairs: Vec<(f64, usize, usize, Other)> = Vec::new();
-    let mut add = |shape: usize, other: Other| {
-        let bound = posed.placed[shape].lower_bound(&other_of(&other));
-        if bound <= APART {
-            pairs.push((-bound, pairs.len(), shape, other));
+    deepest_contact_in(&world, q, &mut Deepest::default(), accept)
+}
+
+/// The scratch of `deepest_contact_in`: the shapes at q, and the pairs that may touch
+/// as (the most depth, order in `contacts`, pair).
+#[derive(Debug, Default)]
+pub(crate) struct Deepest {
+    pub posed: Posed,
+    candidates: Vec<(f64, usize, Tested)>,
+}
+
+/// `deepest_contact` with the caller's scratch.
+pub(crate) fn deepest_contact_in(
+    world: &World<'_>,
+    q: &[f64],
+    scratch: &mut Deepest,
+    accept: impl Fn(&Contact) -> bool,
+) -> Option<Contact> {
+    /// The pairs whose capsules are not apart, with their depth bound.
+    struct MayTouch<'s>(&'s mut Vec<(f64, usize, Tested)>);
+    impl Visitor for MayTouch<'_> {
+        fn reach(&self, _: Side) -> Reach {
+            Reach::Within(0.0)
         }
-    };
-    for i in scene_shapes(geometry, options) {
-        for &k in scene.unbounded() {
-            add(i, Other::Obstacle(k));
-        }
-        scene.broadphase().overlapping(&posed.bounds[i], |k| {
-            add(i, Other::Obstacle(k));
-            true
-        });
-    }
-    if options.self_collision {
-        for &[i, j] in geometry.self_pairs() {
-            if posed.bounds[i].gap(&posed.bounds[j]) <= 0.0 {
-                add(i, Other::Shape(j));
+        fn visit(&mut self, pair: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
+            let bound = a.lower_bound(b);
+            if bound <= APART {
+                self.0.push((-bound, self.0.len(), pair));
             }
+            ControlFlow::Continue(())
         }
     }
-    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    let Deepest { posed, candidates } = scratch;
+    posed.at(world.model, world.geometry, q);
+    let shapes = posed.of(world.geometry);
+    candidates.clear();
+    let _ = walk(
+        world.geometry,
+        world.scene,
+        world.options,
+        &shapes,
+        &mut MayTouch(candidates),
+    );
+    // The order in `contacts` is unique, so the unstable sort (which allocates
+    // nothing) gives the one order.
+    candidates.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
     let mut best: Option<(usize, Contact)> = None;
-    for (most, order, shape, other) in pairs {
+    for &(most, order, pair) in candidates.iter() {
         if best
             .as_ref()
             .is_some_and(|(_, b)| most < -b.distance - DEPTH_SLACK)
         {
             break;
         }
-        let w = posed.placed[shape].witness(&other_of(&other));
+        let (a, b) = placed_pair(world.scene, &shapes, pair);
+        let w = a.witness(&b);
         if w.distance > 0.0 {
             continue;
         }
-        let c = Contact {
-            shape,
-            other,
-            distance: w.distance,
-            on_shape: w.on_a,
-            on_other: w.on_b,
-        };
+        let c = contact(pair, &w);
         let better = match &best {
             None => true,
             Some((k, b)) => c.distance < b.distance || (c.distance == b.distance && order < *k),

@@ -2,15 +2,17 @@
 //! the nut arm among the benchmark's 20 obstacles and the under-shelf scene, self-collision
 //! on, the contact it returns is the first of `contacts(.., margin = 0)` that the filter
 //! takes: the same shape, the same other, the same distance, bit for bit. And the edge
-//! walk's cheap clearance bound against the exact distance (parry's GJK, refined).
+//! walk's cheap clearance bound against the exact distance (parry's GJK, refined). And
+//! the pair walk against every pair asked by brute force.
 
 use super::{
-    clearances_unchecked, contacts, deepest_contact, distance_unchecked, CollisionOptions, Contact,
-    Refresh,
+    clearances_unchecked, collides_unchecked, contacts, deepest_contact, distance_unchecked,
+    CollisionOptions, Contact, Other, Refresh,
 };
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
 use crate::build::{nut_arm_geometry, NutArmRadii};
+use crate::geometry::adapter::Placed;
 use crate::scene::parse_scene;
 
 const SCENES: [&str; 2] = [
@@ -134,4 +136,96 @@ fn a_cylinder_over_a_box_gets_the_vertical_gap() {
     assert!((bound - 0.14).abs() < 1e-12, "{bound}");
     let exact = distance_unchecked(&model, &geometry, &scene, &q, scene_only);
     assert!((exact - 0.045f64.hypot(0.14)).abs() < 1e-9, "{exact}");
+}
+
+/// Every pair the rules test, placed, by brute force: each robot shape off the base
+/// link (all with `check_base`) against every obstacle, then the enabled self pairs.
+fn brute_pairs<'a>(
+    geometry: &'a crate::geometry::RobotGeometry,
+    scene: &'a crate::scene::Scene,
+    frames: &[crate::lie::Se3],
+    options: CollisionOptions,
+) -> Vec<(usize, Other, Placed<'a>, Placed<'a>)> {
+    let mut pairs = Vec::new();
+    for (i, s) in geometry.shapes().iter().enumerate() {
+        if s.link == 0 && !options.check_base {
+            continue;
+        }
+        for k in 0..scene.obstacles().len() {
+            let a = geometry.place(i, frames);
+            pairs.push((i, Other::Obstacle(k), a, scene.placed(k)));
+        }
+    }
+    if options.self_collision {
+        for &[i, j] in geometry.self_pairs() {
+            let (a, b) = (geometry.place(i, frames), geometry.place(j, frames));
+            pairs.push((i, Other::Shape(j), a, b));
+        }
+    }
+    pairs
+}
+
+#[test]
+fn the_walk_answers_as_every_pair_asked_without_the_broad_phase() {
+    // `collides`, `distance` and `contacts` against the same numbers over every
+    // tested pair, no box, tree or capsule pruning: equal to the bit (the pruning only
+    // skips pairs that cannot change the answer), at seeded postures in two scenes,
+    // with self-collision on and off and the base shapes in and out.
+    let params = NutArmParams::default();
+    let model = nut_arm(&params).unwrap();
+    let geometry = nut_arm_geometry(&model, &params, &NutArmRadii::default()).unwrap();
+    let mut rng = SplitMix64::new(23);
+    let margin = 0.05;
+    let (mut hits, mut listed) = (0, 0);
+    for text in SCENES {
+        let scene = parse_scene(text, &()).unwrap();
+        for (self_collision, check_base) in [(true, false), (false, false), (true, true)] {
+            let options = CollisionOptions {
+                self_collision,
+                check_base,
+            };
+            for _ in 0..300 {
+                let mut q = vec![0.0; model.dof()];
+                random_configuration(&model, &mut rng, &mut q);
+                let mut frames = Vec::new();
+                crate::algo::fk::link_frames(&model, &q, &mut frames);
+                let pairs = brute_pairs(&geometry, &scene, &frames, options);
+                let hit = pairs.iter().any(|(_, _, a, b)| a.intersects(b));
+                let least = pairs
+                    .iter()
+                    .fold(f64::INFINITY, |m, (_, _, a, b)| m.min(a.distance(b)));
+                let mut want: Vec<String> = pairs
+                    .iter()
+                    .filter_map(|(i, other, a, b)| {
+                        let w = a.witness(b);
+                        (w.distance <= margin).then(|| {
+                            format!("{i} {other:?} {:e} {:?} {:?}", w.distance, w.on_a, w.on_b)
+                        })
+                    })
+                    .collect();
+                let got = contacts(&model, &geometry, &scene, &q, options, margin).unwrap();
+                let mut got: Vec<String> = got
+                    .iter()
+                    .map(|c| {
+                        let (s, o, d) = (c.shape, c.other, c.distance);
+                        format!("{s} {o:?} {d:e} {:?} {:?}", c.on_shape, c.on_other)
+                    })
+                    .collect();
+                want.sort();
+                got.sort();
+                assert_eq!(got, want, "contacts at q = {q:?}");
+                let d = distance_unchecked(&model, &geometry, &scene, &q, options);
+                assert_eq!(d.to_bits(), least.to_bits(), "distance at q = {q:?}");
+                let c = collides_unchecked(&model, &geometry, &scene, &q, options);
+                assert_eq!(c, hit, "collides at q = {q:?}");
+                hits += usize::from(hit);
+                listed += want.len();
+            }
+        }
+    }
+    // The postures are not all free, nor all far from everything.
+    assert!(
+        hits > 300 && listed > 1000,
+        "{hits} colliding, {listed} listed"
+    );
 }

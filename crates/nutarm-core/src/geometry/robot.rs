@@ -194,6 +194,11 @@ impl RobotGeometry {
         self.colliders[i].at(&frames[s.link].compose(&s.placement))
     }
 
+    /// Shape `i` compiled for queries.
+    pub(crate) fn collider(&self, i: usize) -> &Collider {
+        &self.colliders[i]
+    }
+
     /// Fails unless this geometry was built for a model with `model`'s joints.
     pub fn check_model(&self, model: &Model) -> Result<()> {
         let what = "the collision geometry's links (less the base)";

@@ -1,6 +1,8 @@
 //! The broad phase: axis-aligned bounds in the base frame and a tree over them, so
 //! that far shapes are ruled out by one box test per subtree.
 
+use std::ops::ControlFlow;
+
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::Vector;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, TraversalAction};
@@ -64,25 +66,31 @@ impl Broadphase {
         }
     }
 
-    /// Calls `visit(id, best)` for each leaf whose box may hold something closer to
-    /// `query` than `best` (which `visit` lowers): subtrees whose box is farther are
-    /// skipped. Once `best` ≤ 0, only overlapping boxes are visited, as a deeper
-    /// penetration may still lie in them.
-    pub(crate) fn within(
+    /// Calls `visit(state, id)` for each leaf whose box may hold something closer to
+    /// `query` than `best(state)` (which the visits lower), until one breaks: subtrees
+    /// whose box is farther are skipped. Once the best is ≤ 0, only overlapping boxes
+    /// are visited, as a deeper penetration may still lie in them.
+    pub(crate) fn within<S>(
         &self,
         query: &Bounds,
-        best: &mut f64,
-        mut visit: impl FnMut(usize, &mut f64),
-    ) {
+        state: &mut S,
+        best: impl Fn(&S) -> f64,
+        mut visit: impl FnMut(&mut S, usize) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        let mut flow = ControlFlow::Continue(());
         self.bvh.traverse(|node| {
             let g = gap(&node.aabb(), &query.0);
-            if g > 0.0 && g >= *best {
+            if g > 0.0 && g >= best(state) {
                 return TraversalAction::Prune;
             }
             if let Some(leaf) = node.leaf_data() {
-                visit(self.ids[leaf as usize], best);
+                flow = visit(state, self.ids[leaf as usize]);
+                if flow.is_break() {
+                    return TraversalAction::EarlyExit;
+                }
             }
             TraversalAction::Continue
         });
+        flow
     }
 }

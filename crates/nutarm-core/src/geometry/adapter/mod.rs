@@ -5,6 +5,7 @@
 //! turn about x); a half-space has no bounds, so the broad phase keeps half-spaces
 //! apart and tests them every time (one support point each).
 
+use std::borrow::Cow;
 use std::cell::OnceCell;
 
 use parry3d_f64::bounding_volume::Aabb;
@@ -127,9 +128,16 @@ impl Collider {
     pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
         Placed {
             c: self,
-            at: *at,
-            pose: OnceCell::new(),
-            outer: OnceCell::new(),
+            s: Cow::Owned(Placement::new(*at)),
+        }
+    }
+
+    /// The collider at a placement kept by the caller (a query's scratch), so what
+    /// one query derives from it serves the next pairs too.
+    pub(crate) fn placed<'a>(&'a self, s: &'a Placement) -> Placed<'a> {
+        Placed {
+            c: self,
+            s: Cow::Borrowed(s),
         }
     }
 
@@ -143,7 +151,8 @@ impl Collider {
     }
 }
 
-/// A collider kept at one pose (an obstacle), its parry pose computed once.
+/// A collider kept at one pose (an obstacle), its parry pose and capsule made once
+/// (plain values, not cells, so that a scene is shared across threads).
 #[derive(Clone, Debug)]
 pub(crate) struct Anchored {
     collider: Collider,
@@ -165,11 +174,14 @@ impl Anchored {
     }
 
     pub(crate) fn placed(&self) -> Placed<'_> {
-        Placed {
-            c: &self.collider,
+        let s = Placement {
             at: self.at,
             pose: OnceCell::from(self.pose),
             outer: OnceCell::from(self.outer),
+        };
+        Placed {
+            c: &self.collider,
+            s: Cow::Owned(s),
         }
     }
 
@@ -178,19 +190,35 @@ impl Anchored {
     }
 }
 
+/// Where a collider is: its owner's pose `at` in the base frame, and what queries
+/// derive from it, each made when first needed and then kept: parry's pose (a
+/// quaternion; the bounds and capsules work from `at`) and the outer capsule (a robot
+/// shape meets every nearby obstacle at the same pose).
+#[derive(Clone, Debug)]
+pub(crate) struct Placement {
+    at: Se3,
+    pose: OnceCell<Pose>,
+    outer: OnceCell<Capsule>,
+}
+
+impl Placement {
+    pub(crate) fn new(at: Se3) -> Placement {
+        Placement {
+            at,
+            pose: OnceCell::new(),
+            outer: OnceCell::new(),
+        }
+    }
+}
+
 /// The most alternating projections in a refinement (each a closed form).
 const REFINE_STEPS: usize = 64;
 
-/// A collider at a pose in the base frame. parry's pose (a quaternion) is made only
-/// when a query needs it: the bounds and capsules work from `at`.
+/// A collider at a placement, its own or one kept by the caller.
 #[derive(Clone, Debug)]
 pub(crate) struct Placed<'a> {
     c: &'a Collider,
-    at: Se3,
-    pose: OnceCell<Pose>,
-    /// The outer capsule at `at`, made once: a robot shape meets every nearby
-    /// obstacle at the same pose.
-    outer: OnceCell<Capsule>,
+    s: Cow<'a, Placement>,
 }
 
 /// The signed distance between two placed shapes and their witness points (base
@@ -204,7 +232,7 @@ pub(crate) struct Witness {
 
 impl Placed<'_> {
     fn pose(&self) -> &Pose {
-        self.pose.get_or_init(|| self.c.parry_pose(&self.at))
+        self.s.pose.get_or_init(|| self.c.parry_pose(&self.s.at))
     }
 
     pub(crate) fn bounds(&self) -> Bounds {
@@ -213,12 +241,12 @@ impl Placed<'_> {
         };
         // A cylinder along u: h|u_k| + r √(1 − u_k²) on each side along axis k
         // (parry finds the box with six support points).
-        let rot = &self.at.rot;
+        let rot = &self.s.at.rot;
         let half = Vector::from_array(std::array::from_fn(|k| {
             let u = rot[k][2];
             h * u.abs() + r * (1.0 - u * u).max(0.0).sqrt()
         }));
-        let c = vector(self.at.trans);
+        let c = vector(self.s.at.trans);
         Bounds(Aabb::new(c - half, c + half))
     }
 
@@ -231,7 +259,7 @@ impl Placed<'_> {
     }
 
     fn outer(&self) -> &Capsule {
-        self.outer.get_or_init(|| self.c.outer.moved(&self.at))
+        self.s.outer.get_or_init(|| self.c.outer.moved(&self.s.at))
     }
 
     /// Whether the shapes overlap or touch: settled by the capsules around and inside
@@ -245,7 +273,7 @@ impl Placed<'_> {
                 return false;
             }
             if let (Some(a), Some(b)) = (self.c.inner, other.c.inner) {
-                if a.moved(&self.at).gap(&b.moved(&other.at)) <= 0.0 {
+                if a.moved(&self.s.at).gap(&b.moved(&other.s.at)) <= 0.0 {
                     return true;
                 }
             }
@@ -269,8 +297,8 @@ impl Placed<'_> {
             .or_else(|| self.penetration(other))
             .unwrap_or(Witness {
                 distance: 0.0,
-                on_a: self.at.trans,
-                on_b: other.at.trans,
+                on_a: self.s.at.trans,
+                on_b: other.s.at.trans,
             })
     }
 
