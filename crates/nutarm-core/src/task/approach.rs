@@ -23,19 +23,16 @@
 //! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
 //! metres of the socket over it.
 
-use crate::collision::{collides, deepest_contact, distance, CollisionOptions, Contact, Other};
+use crate::collision::{distance, CollisionOptions, Contact, Deepest};
 use crate::error::Result;
-use crate::geometry::{RobotGeometry, Shape};
-use crate::lie::{dot, norm, Se3, Vec3};
+use crate::geometry::Shape;
+use crate::lie::{norm, Se3, Vec3};
 use crate::model::JointKind;
 use crate::scene::Nut;
 
 use super::postures::{Follow, Posture};
 use super::reasons::{ApproachBlock, Failure};
 use super::Context;
-
-/// Slack on the seat allowance, m.
-const SEAT_SLACK: f64 = 1e-6;
 
 /// The radius of a sphere about the shape's frame origin that holds the shape.
 pub(super) fn bounding_radius(shape: &Shape) -> f64 {
@@ -55,71 +52,19 @@ pub(super) fn bounding_radius(shape: &Shape) -> f64 {
 pub(super) type Hit = (String, String, f64);
 
 impl Context<'_> {
-    /// The deepest contact at `q` that the seat allowance does not excuse. Asked in
-    /// three cheap yes/no queries first (the body against the scene, the tip against the
-    /// scene, the robot against itself); the deepest contact is sought only for a part
-    /// that touches, to name it or to excuse it.
+    /// The deepest contact at `q` that the seat allowance does not excuse (`seat`).
     pub(super) fn hit(&self, q: &[f64], nut: &Nut) -> Result<Option<Hit>> {
-        let scene_only = CollisionOptions {
-            self_collision: false,
-            ..self.options.collision
-        };
-        let (model, scene) = (self.model, self.scene);
-        let name = |g: &RobotGeometry, c: &Contact| {
-            let other = match c.other {
-                Other::Obstacle(k) => format!("'{}'", scene.obstacles()[k].name),
-                Other::Shape(k) => format!("its own {}", g.shapes()[k].name),
-            };
-            (
-                g.shapes()[c.shape].name.clone(),
-                other,
-                (-c.distance).max(0.0),
-            )
-        };
-        if collides(model, &self.clear_geometry, scene, q, scene_only)? {
-            let found =
-                deepest_contact(model, &self.clear_geometry, scene, q, scene_only, |_| true);
-            if let Some(c) = found {
-                return Ok(Some(name(&self.clear_geometry, &c)));
-            }
-        }
-        if let Some(c) = self.tip_contact(q, nut)? {
-            return Ok(Some(name(&self.tip_geometry, &c)));
-        }
-        if self.options.collision.self_collision {
-            let opts = CollisionOptions {
-                self_collision: true,
-                check_base: false,
-            };
-            if collides(model, self.geometry, &self.nothing, q, opts)? {
-                let found = deepest_contact(model, self.geometry, &self.nothing, q, opts, |_| true);
-                if let Some(c) = found {
-                    return Ok(Some(name(self.geometry, &c)));
-                }
-            }
-        }
-        Ok(None)
+        self.model.check_q(q)?;
+        let parts = self.parts();
+        let hit = parts.hit(q, nut, &mut Deepest::default());
+        Ok(hit.map(|h| parts.named(&h)))
     }
 
     /// The deepest contact of the tip shapes with the scene at `q` that the seat
-    /// allowance does not excuse (its depth and point decide, so it is sought exactly).
+    /// allowance does not excuse.
     pub(super) fn tip_contact(&self, q: &[f64], nut: &Nut) -> Result<Option<Contact>> {
-        let scene_only = CollisionOptions {
-            self_collision: false,
-            ..self.options.collision
-        };
-        let (model, scene) = (self.model, self.scene);
-        if !collides(model, &self.tip_geometry, scene, q, scene_only)? {
-            return Ok(None);
-        }
-        let tool = crate::algo::fk::fk_unchecked(model, q);
-        let axis = tool.act_vector(self.tool_axis);
-        let reach = nut.seat + SEAT_SLACK;
-        let bad = deepest_contact(model, &self.tip_geometry, scene, q, scene_only, |c| {
-            let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
-            behind_tip > reach || -c.distance > reach
-        });
-        Ok(bad)
+        self.model.check_q(q)?;
+        Ok(self.parts().tip_contact(q, nut, &mut Deepest::default()))
     }
 
     /// The distance from the scene to the robot less the shapes at its tip.

@@ -13,6 +13,7 @@ mod postures;
 mod ranking;
 mod reasons;
 mod refine;
+mod seat;
 mod stiffness;
 mod trace;
 mod verdict;
@@ -20,6 +21,7 @@ mod wrench;
 mod wrist_seat;
 
 pub use reasons::{ApproachBlock, AxisCause, Failure};
+pub use seat::{SeatHit, SeatPart, SeatProbe};
 pub use stiffness::{stiffening, Deflection, StiffnessCheck};
 pub use trace::{approach_postures, TaskApproach};
 pub use verdict::feasibility_batch;
@@ -380,11 +382,8 @@ pub fn check_tasks(
     nuts.par_iter().map(|n| ctx.check(n)).collect()
 }
 
-/// What the task check calls a collision at `q` with the socket on `nut`: the first
-/// contact (the body against the scene, then the tip, then the links against each
-/// other) that the seat allowance does not excuse, as a `Failure::Collision`; `None`
-/// when the robot touches nothing or only where the socket seats. A viewer colours by
-/// it, so that a seated socket is not drawn as a collision the check would not report.
+/// `SeatProbe`'s verdict at one `q`, as a `Failure::Collision` (a viewer colours by it,
+/// so that a seated socket is not drawn as a collision the check would not report).
 pub fn seat_collision(
     model: &Model,
     geometry: &RobotGeometry,
@@ -393,7 +392,7 @@ pub fn seat_collision(
     q: &[f64],
     options: &TaskOptions,
 ) -> Result<Option<Failure>> {
-    let ctx = Context::new(model, geometry, scene, options)?;
-    let hit = ctx.hit(q, &nut.clone().checked()?)?;
-    Ok(hit.map(|(part, other, depth)| Failure::Collision { part, other, depth }))
+    let mut probe = SeatProbe::new(model, geometry, scene, nut, options)?;
+    let hit = probe.hit(model, geometry, scene, q)?;
+    Ok(hit.map(|h| probe.failure(model, geometry, scene, &h)))
 }
