@@ -92,3 +92,21 @@ def test_the_viewer_colours_only_what_the_task_check_calls_a_collision(arm, wobb
         v.q = r.q
         assert v.readout.collides and v.robot_nodes.red_links() == {arm.dof}
         assert "seats" not in v.status.clearance.content
+
+
+def test_a_probe_answers_as_seat_collision_along_a_drag():
+    # The viewer's drag path: one SeatProbe per (robot, scene, nut), called per frame,
+    # against seat_collision (which makes everything afresh) at every frame of a drag
+    # from the seated posture out through the scene.
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(Path(__file__).resolve().parents[1] / "scenes" / "under_shelf.toml")
+    nut = scene.nuts[0].name
+    seated = np.asarray(arm.check_task(scene, nut).candidates[0].q)
+    far = np.array([1.0, 0.4, 0.2, -1.0])
+    probe = arm.seat_probe(scene, nut)
+    answers = []
+    for s in np.linspace(0.0, 1.0, 25):
+        q = list(seated + s * (far - seated))
+        answers.append(probe(q))
+        assert answers[-1] == arm.seat_collision(q, scene, nut)
+    assert any(a is None for a in answers) and any(a is not None for a in answers)

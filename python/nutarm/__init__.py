@@ -71,3 +71,8 @@ __all__ += ["Placement", "place"]
 # The shipped examples (scenes, design sweeps, drive catalogues, models) as a folder of
 # the installed package; `nutarm examples DIR` copies them out.
 examples = __import__("pathlib").Path(__file__).parent / "_examples"
+
+# The viewer's drag path (issue 21): the seat verdict made once, called per posture.
+from nutarm._core import SeatProbe  # noqa: E402
+
+__all__ += ["SeatProbe"]

@@ -403,6 +403,18 @@ class Robot:
         """
     def task_verdicts(self, scene: Scene) -> tuple[npt.NDArray[np.bool_], FloatArray]:
         """(feasible (N,), efforts (N, dof)): check_tasks' verdicts, NaN rows where infeasible."""
+    def seat_probe(
+        self,
+        scene: Scene,
+        nut: Nut | str,
+        *,
+        tool_axis: Sequence[float] | None = None,
+    ) -> SeatProbe:
+        """seat_collision made once for (scene, nut) and called per posture (a drag).
+
+        Args:
+            tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
+        """
     def seat_collision(
         self,
         q: Sequence[float],
@@ -1409,3 +1421,12 @@ class Placement:
     def brute_force(self) -> int: ...
     @property
     def yaw_symmetric(self) -> bool: ...
+
+class SeatProbe:
+    """check_task's collision at one posture for one robot, scene and nut, kept between calls."""
+    def __call__(self, q: Sequence[float]) -> dict[str, object] | None:
+        """part, link, other, depth, reason of the collision at q, or None.
+
+        Args:
+            q: one posture, rad (m for prismatic joints)
+        """

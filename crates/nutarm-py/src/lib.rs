@@ -49,6 +49,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     lie::register(m)?;
     m.add_class::<task::TaskResult>()?;
     m.add_class::<task::TaskCandidate>()?;
+    m.add_class::<seat::SeatProbe>()?;
     m.add_class::<capability::CapabilityMap>()?;
     m.add_function(wrap_pyfunction!(build::nut_arm, m)?)?;
     job::register(m)?;

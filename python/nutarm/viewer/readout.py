@@ -44,6 +44,22 @@ class Readout:
         return self.gravity + self.task
 
 
+# One `SeatProbe` per (robot, scene, nut) seen, made on the first frame of a drag and
+# called on the next ones (the core then rebuilds and allocates nothing per frame); the
+# objects are kept with it, so their ids stay theirs.
+_PROBES: dict[tuple[int, int, int], tuple[object, object, object, nutarm.SeatProbe]] = {}
+
+
+def seat_probe(robot: nutarm.Robot, scene: nutarm.Scene, nut: nutarm.Nut) -> nutarm.SeatProbe:
+    """The cached `robot.seat_probe(scene, nut)`."""
+    key = (id(robot), id(scene), id(nut))
+    if key not in _PROBES:
+        if len(_PROBES) > 16:
+            _PROBES.clear()
+        _PROBES[key] = (robot, scene, nut, robot.seat_probe(scene, nut))
+    return _PROBES[key][3]
+
+
 def nut_wrench(nut: nutarm.Nut) -> np.ndarray:
     """The wrench the socket applies to a nut in the world frame at the tool point: a
     moment `torque` and a force `push`, both along −axis (into the joint)."""
@@ -82,7 +98,7 @@ def evaluate(
                 if name is not None
             )
         else:
-            hit = robot.seat_collision(list(q), scene, nut)
+            hit = seat_probe(robot, scene, nut)(list(q))
             collides = hit is not None
             collision = hit["reason"] if hit else None
             touching = frozenset([hit["link"]] if hit else [])
