@@ -14,7 +14,7 @@ use std::cell::OnceCell;
 use std::ops::ControlFlow;
 
 use super::{CollisionOptions, Other};
-use crate::geometry::adapter::{Bounds, Placed, Placement};
+use crate::geometry::adapter::{Bounds, Derived, Placed};
 use crate::geometry::RobotGeometry;
 use crate::lie::Se3;
 use crate::model::Model;
@@ -176,24 +176,32 @@ pub(crate) fn walk(
 }
 
 /// The scratch of the queries (Pinocchio's `GeometryData`): the link frames at the
-/// last configuration, and each shape's placement and box there, made when a query
-/// first asks for them. Kept by the caller, it allocates nothing once sized.
+/// last configuration, and each shape's pose, what is derived from it and its box
+/// there, made when a query first asks for them. Kept by the caller, it allocates
+/// nothing once sized.
 #[derive(Debug, Default)]
 pub(crate) struct Posed {
     frames: Vec<Se3>,
-    placements: Vec<OnceCell<Placement>>,
-    bounds: Vec<OnceCell<Bounds>>,
+    shapes: Vec<Slot>,
+}
+
+/// One shape's pose, what is derived from it and its box, each made when first asked.
+#[derive(Debug, Default)]
+struct Slot {
+    at: OnceCell<Se3>,
+    derived: Derived,
+    bounds: OnceCell<Bounds>,
 }
 
 impl Posed {
     /// The robot at `q`: its link frames, and nothing placed yet.
     pub(crate) fn at(&mut self, model: &Model, geometry: &RobotGeometry, q: &[f64]) {
+        // Sized before the frames are pushed, so that a fresh scratch grows once.
+        self.frames.reserve(model.dof() + 1);
         crate::algo::fk::link_frames(model, q, &mut self.frames);
-        let n = geometry.shapes().len();
-        self.placements.clear();
-        self.placements.resize_with(n, OnceCell::new);
-        self.bounds.clear();
-        self.bounds.resize_with(n, OnceCell::new);
+        self.shapes.clear();
+        self.shapes
+            .resize_with(geometry.shapes().len(), Slot::default);
     }
 
     /// The shapes of `geometry`, which must be the geometry of the last `at`.
@@ -213,15 +221,16 @@ pub(crate) struct Cached<'a> {
 
 impl Shapes for Cached<'_> {
     fn placed(&self, i: usize) -> Placed<'_> {
-        let placement = self.posed.placements[i].get_or_init(|| {
+        let slot = &self.posed.shapes[i];
+        let at = slot.at.get_or_init(|| {
             let s = &self.geometry.shapes()[i];
-            Placement::new(self.posed.frames[s.link].compose(&s.placement))
+            self.posed.frames[s.link].compose(&s.placement)
         });
-        self.geometry.collider(i).placed(placement)
+        self.geometry.collider(i).placed(at, &slot.derived)
     }
 
     fn bounds(&self, i: usize, placed: &Placed<'_>) -> Bounds {
-        *self.posed.bounds[i].get_or_init(|| placed.bounds())
+        *self.posed.shapes[i].bounds.get_or_init(|| placed.bounds())
     }
 }
 

@@ -10,7 +10,7 @@ impl Placed<'_> {
     /// frame's origin), for boxes and cylinders (closed forms of their support
     /// functions); `None` for other shapes.
     fn extent(&self, n: Vec3) -> Option<f64> {
-        let rot = &self.s.at.rot;
+        let rot = &self.at.rot;
         let along = |k: usize| n[0] * rot[0][k] + n[1] * rot[1][k] + n[2] * rot[2][k];
         if let Some(h) = self.c.cuboid {
             return Some((0..3).map(|k| h[k] * along(k).abs()).sum());
@@ -43,7 +43,7 @@ impl Placed<'_> {
         if capsules >= beat || !supported(self) || !supported(other) {
             return capsules;
         }
-        let between = crate::lie::vec_sub(other.s.at.trans, self.s.at.trans);
+        let between = crate::lie::vec_sub(other.at.trans, self.at.trans);
         // The gap of the projections on the unit axis n (both shapes have closed forms).
         let gap = |n: Vec3| {
             let (ea, eb) = (self.extent(n), other.extent(n));
@@ -51,8 +51,7 @@ impl Placed<'_> {
                 - ea.unwrap_or(f64::INFINITY)
                 - eb.unwrap_or(f64::INFINITY)
         };
-        let column =
-            |p: &Placed<'_>, k: usize| [p.s.at.rot[0][k], p.s.at.rot[1][k], p.s.at.rot[2][k]];
+        let column = |p: &Placed<'_>, k: usize| [p.at.rot[0][k], p.at.rot[1][k], p.at.rot[2][k]];
         // The boxes' axes first (a face usually holds the closest point), and no more
         // once the bound reaches `beat`. Along its own axis k a shape's half width is
         // its half extent there (a box) or half length (a cylinder's axis).
@@ -85,14 +84,10 @@ impl Placed<'_> {
     /// h |u·n| + r √(1 − (u·n)²), u its axis.
     pub(super) fn cylinder_above(&self, plane: &Placed<'_>) -> Option<f64> {
         let ((h, r), local) = (self.c.cylinder?, plane.c.normal?);
-        let n = plane.s.at.act_vector(local);
-        let u = [
-            self.s.at.rot[0][2],
-            self.s.at.rot[1][2],
-            self.s.at.rot[2][2],
-        ];
+        let n = plane.at.act_vector(local);
+        let u = [self.at.rot[0][2], self.at.rot[1][2], self.at.rot[2][2]];
         let un = crate::lie::dot(u, n);
-        let height = crate::lie::dot(n, crate::lie::vec_sub(self.s.at.trans, plane.s.at.trans));
+        let height = crate::lie::dot(n, crate::lie::vec_sub(self.at.trans, plane.at.trans));
         Some(height - h * un.abs() - r * (1.0 - un * un).max(0.0).sqrt())
     }
 }

@@ -128,16 +128,18 @@ impl Collider {
     pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
         Placed {
             c: self,
-            s: Cow::Owned(Placement::new(*at)),
+            at: *at,
+            d: Cow::Owned(Derived::default()),
         }
     }
 
-    /// The collider at a placement kept by the caller (a query's scratch), so what
-    /// one query derives from it serves the next pairs too.
-    pub(crate) fn placed<'a>(&'a self, s: &'a Placement) -> Placed<'a> {
+    /// The collider at `at` with what is derived from it kept by the caller (a
+    /// query's scratch, `d` made for this `at`), so that it serves the next pairs too.
+    pub(crate) fn placed<'a>(&'a self, at: &Se3, d: &'a Derived) -> Placed<'a> {
         Placed {
             c: self,
-            s: Cow::Borrowed(s),
+            at: *at,
+            d: Cow::Borrowed(d),
         }
     }
 
@@ -174,14 +176,14 @@ impl Anchored {
     }
 
     pub(crate) fn placed(&self) -> Placed<'_> {
-        let s = Placement {
-            at: self.at,
+        let d = Derived {
             pose: OnceCell::from(self.pose),
             outer: OnceCell::from(self.outer),
         };
         Placed {
             c: &self.collider,
-            s: Cow::Owned(s),
+            at: self.at,
+            d: Cow::Owned(d),
         }
     }
 
@@ -190,35 +192,26 @@ impl Anchored {
     }
 }
 
-/// Where a collider is: its owner's pose `at` in the base frame, and what queries
-/// derive from it, each made when first needed and then kept: parry's pose (a
-/// quaternion; the bounds and capsules work from `at`) and the outer capsule (a robot
-/// shape meets every nearby obstacle at the same pose).
-#[derive(Clone, Debug)]
-pub(crate) struct Placement {
-    at: Se3,
+/// What queries derive from a collider's placement, each made when first needed and
+/// then kept: parry's pose (a quaternion; the bounds and capsules work from the pose
+/// `at` itself) and the outer capsule (a robot shape meets every nearby obstacle at
+/// the same pose).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Derived {
     pose: OnceCell<Pose>,
     outer: OnceCell<Capsule>,
-}
-
-impl Placement {
-    pub(crate) fn new(at: Se3) -> Placement {
-        Placement {
-            at,
-            pose: OnceCell::new(),
-            outer: OnceCell::new(),
-        }
-    }
 }
 
 /// The most alternating projections in a refinement (each a closed form).
 const REFINE_STEPS: usize = 64;
 
-/// A collider at a placement, its own or one kept by the caller.
+/// A collider at a pose `at` in the base frame, with what is derived from it (its own
+/// or kept by the caller).
 #[derive(Clone, Debug)]
 pub(crate) struct Placed<'a> {
     c: &'a Collider,
-    s: Cow<'a, Placement>,
+    at: Se3,
+    d: Cow<'a, Derived>,
 }
 
 /// The signed distance between two placed shapes and their witness points (base
@@ -232,7 +225,7 @@ pub(crate) struct Witness {
 
 impl Placed<'_> {
     fn pose(&self) -> &Pose {
-        self.s.pose.get_or_init(|| self.c.parry_pose(&self.s.at))
+        self.d.pose.get_or_init(|| self.c.parry_pose(&self.at))
     }
 
     pub(crate) fn bounds(&self) -> Bounds {
@@ -241,12 +234,12 @@ impl Placed<'_> {
         };
         // A cylinder along u: h|u_k| + r √(1 − u_k²) on each side along axis k
         // (parry finds the box with six support points).
-        let rot = &self.s.at.rot;
+        let rot = &self.at.rot;
         let half = Vector::from_array(std::array::from_fn(|k| {
             let u = rot[k][2];
             h * u.abs() + r * (1.0 - u * u).max(0.0).sqrt()
         }));
-        let c = vector(self.s.at.trans);
+        let c = vector(self.at.trans);
         Bounds(Aabb::new(c - half, c + half))
     }
 
@@ -259,7 +252,7 @@ impl Placed<'_> {
     }
 
     fn outer(&self) -> &Capsule {
-        self.s.outer.get_or_init(|| self.c.outer.moved(&self.s.at))
+        self.d.outer.get_or_init(|| self.c.outer.moved(&self.at))
     }
 
     /// Whether the shapes overlap or touch: settled by the capsules around and inside
@@ -273,7 +266,7 @@ impl Placed<'_> {
                 return false;
             }
             if let (Some(a), Some(b)) = (self.c.inner, other.c.inner) {
-                if a.moved(&self.s.at).gap(&b.moved(&other.s.at)) <= 0.0 {
+                if a.moved(&self.at).gap(&b.moved(&other.at)) <= 0.0 {
                     return true;
                 }
             }
@@ -297,8 +290,8 @@ impl Placed<'_> {
             .or_else(|| self.penetration(other))
             .unwrap_or(Witness {
                 distance: 0.0,
-                on_a: self.s.at.trans,
-                on_b: other.s.at.trans,
+                on_a: self.at.trans,
+                on_b: other.at.trans,
             })
     }
 
