@@ -6,12 +6,14 @@ seeded plans. Floats are written as `float.hex`, so a change of one bit shows.
     python benchmarks/collision_record.py --write before.json   # on the old build
     python benchmarks/collision_record.py --check before.json   # on the new one
 
-`--check` prints the first differing entries and exits 1 when any differ.
+`--check` prints the first differing entries and exits 1 when any differ. Both print
+the record's SHA-256, to compare runs without keeping the file.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import sys
 from pathlib import Path
@@ -92,8 +94,10 @@ def main() -> None:
     group.add_argument("--check", type=Path)
     args = ap.parse_args()
     got = record()
+    text = json.dumps(got)
+    print(f"sha256 {hashlib.sha256(text.encode()).hexdigest()}")
     if args.write:
-        args.write.write_text(json.dumps(got))
+        args.write.write_text(text)
         print(f"{len(got)} entries written to {args.write}")
         return
     want = json.loads(args.check.read_text())
