@@ -82,3 +82,8 @@ examples = __import__("pathlib").Path(__file__).parent / "_examples"
 from nutarm._core import CollisionOptions, PlanOptions, TaskOptions  # noqa: E402
 
 __all__ += ["CollisionOptions", "PlanOptions", "TaskOptions"]
+
+# The viewer's drag path (issue 21): the seat verdict made once, called per posture.
+from nutarm._core import SeatProbe  # noqa: E402
+
+__all__ += ["SeatProbe"]

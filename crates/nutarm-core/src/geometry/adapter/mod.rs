@@ -5,6 +5,7 @@
 //! turn about x); a half-space has no bounds, so the broad phase keeps half-spaces
 //! apart and tests them every time (one support point each).
 
+use std::borrow::Cow;
 use std::cell::OnceCell;
 
 use parry3d_f64::bounding_volume::Aabb;
@@ -130,8 +131,17 @@ impl Collider {
         Placed {
             c: self,
             at: *at,
-            pose: OnceCell::new(),
-            outer: OnceCell::new(),
+            d: Cow::Owned(Derived::default()),
+        }
+    }
+
+    /// The collider at `at` with what is derived from it kept by the caller (a
+    /// query's scratch, `d` made for this `at`), so that it serves the next pairs too.
+    pub(crate) fn placed<'a>(&'a self, at: &Se3, d: &'a Derived) -> Placed<'a> {
+        Placed {
+            c: self,
+            at: *at,
+            d: Cow::Borrowed(d),
         }
     }
 
@@ -145,7 +155,8 @@ impl Collider {
     }
 }
 
-/// A collider kept at one pose (an obstacle), its parry pose computed once.
+/// A collider kept at one pose (an obstacle), its parry pose and capsule made once
+/// (plain values, not cells, so that a scene is shared across threads).
 #[derive(Clone, Debug)]
 pub(crate) struct Anchored {
     collider: Collider,
@@ -167,11 +178,14 @@ impl Anchored {
     }
 
     pub(crate) fn placed(&self) -> Placed<'_> {
+        let d = Derived {
+            pose: OnceCell::from(self.pose),
+            outer: OnceCell::from(self.outer),
+        };
         Placed {
             c: &self.collider,
             at: self.at,
-            pose: OnceCell::from(self.pose),
-            outer: OnceCell::from(self.outer),
+            d: Cow::Owned(d),
         }
     }
 
@@ -180,19 +194,26 @@ impl Anchored {
     }
 }
 
+/// What queries derive from a collider's placement, each made when first needed and
+/// then kept: parry's pose (a quaternion; the bounds and capsules work from the pose
+/// `at` itself) and the outer capsule (a robot shape meets every nearby obstacle at
+/// the same pose).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Derived {
+    pose: OnceCell<Pose>,
+    outer: OnceCell<Capsule>,
+}
+
 /// The most alternating projections in a refinement (each a closed form).
 const REFINE_STEPS: usize = 64;
 
-/// A collider at a pose in the base frame. parry's pose (a quaternion) is made only
-/// when a query needs it: the bounds and capsules work from `at`.
+/// A collider at a pose `at` in the base frame, with what is derived from it (its own
+/// or kept by the caller).
 #[derive(Clone, Debug)]
 pub(crate) struct Placed<'a> {
     c: &'a Collider,
     at: Se3,
-    pose: OnceCell<Pose>,
-    /// The outer capsule at `at`, made once: a robot shape meets every nearby
-    /// obstacle at the same pose.
-    outer: OnceCell<Capsule>,
+    d: Cow<'a, Derived>,
 }
 
 /// The signed distance between two placed shapes and their witness points (base
@@ -206,7 +227,7 @@ pub(crate) struct Witness {
 
 impl Placed<'_> {
     fn pose(&self) -> &Pose {
-        self.pose.get_or_init(|| self.c.parry_pose(&self.at))
+        self.d.pose.get_or_init(|| self.c.parry_pose(&self.at))
     }
 
     pub(crate) fn bounds(&self) -> Bounds {
@@ -233,7 +254,7 @@ impl Placed<'_> {
     }
 
     fn outer(&self) -> &Capsule {
-        self.outer.get_or_init(|| self.c.outer.moved(&self.at))
+        self.d.outer.get_or_init(|| self.c.outer.moved(&self.at))
     }
 
     /// Whether the shapes overlap or touch: settled by the capsules around and inside
