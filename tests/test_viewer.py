@@ -18,7 +18,6 @@ import nutarm
 from nutarm import lie
 from nutarm.viewer.follow import joint_gap
 from nutarm.viewer.poses import pose_of
-from nutarm.viewer.readout import nut_wrench
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 TOL = 1e-6  # m and rotation-matrix entries: viser keeps poses as float64 arrays
@@ -196,15 +195,14 @@ def test_the_witness_points_are_the_minimum_distance_apart(flange):
                                            atol=1e-5)  # fmt: skip
 
 
-def test_task_efforts_are_the_transposed_jacobian_times_the_nut_wrench(flange):
+def test_task_efforts_are_the_transposed_jacobian_times_the_nut_wrench():
     arm = nutarm.nut_arm()
-    nut = flange.nuts[0]
-    f = nut_wrench(nut)
-    a = np.asarray(nut.axis)
-    # The socket's moment and push both point into the joint (along −axis).
-    assert np.dot(f[:3], a) == pytest.approx(-nut.torque)
-    assert np.dot(f[3:], a) == pytest.approx(-nut.push)
-    with viewing(arm, flange) as v:
+    scene = nutarm.Scene()
+    scene.add_nut("seized", [0.5, 0.1, 0.3], [0, 0, 1], torque=20, push=30, breakaway=1.5)
+    nut = scene.nut("seized")
+    # The socket's moment (torque · breakaway) and push both point into the joint (−axis).
+    f = np.concatenate([-20 * 1.5 * np.array([0, 0, 1]), -30 * np.array([0, 0, 1])])
+    with viewing(arm, scene) as v:
         v.q = [0.1, 0.3, 0.5, -0.3]
         assert not np.any(v.readout.task)
         v.select_nut(nut.name)

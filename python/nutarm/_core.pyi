@@ -1184,6 +1184,10 @@ class Nut:
     @property
     def breakaway(self) -> float:
         """The factor on torque to break the nut loose, unitless ratio (≥ 1)."""
+    @property
+    def wrench(self) -> list[float]:
+        """(6,) what the socket applies, world frame at the tool point: the moment
+        −torque·breakaway·axis (N·m) then the force −push·axis (N)."""
 
 Vec3 = Sequence[float]
 

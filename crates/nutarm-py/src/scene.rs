@@ -13,6 +13,7 @@ use nutarm_core::geometry::mesh::{parse_mesh, MeshFormat};
 use nutarm_core::geometry::Shape;
 use nutarm_core::lie::{Se3, Vec3};
 use nutarm_core::scene::{self as core, Obstacle};
+use nutarm_core::task::nut_wrench;
 use nutarm_core::Error;
 
 use crate::build::read_pose;
@@ -50,6 +51,34 @@ impl Nut {
             "Nut('{}', position={:?}, axis={:?}, torque={}, push={})",
             self.name, self.position, self.axis, self.torque, self.push
         )
+    }
+}
+
+/// The nut's numbers the core computes, so no floor above re-derives them.
+#[pymethods]
+impl Nut {
+    /// The wrench the socket applies (`task::nut_wrench`): (−torque·breakaway·axis,
+    /// −push·axis), N·m then N, world frame at the tool point.
+    #[getter]
+    fn wrench(&self) -> [f64; 6] {
+        nut_wrench(&self.to_core())
+    }
+}
+
+impl Nut {
+    /// The core's nut with these numbers.
+    fn to_core(&self) -> core::Nut {
+        core::Nut {
+            name: self.name.clone(),
+            position: self.position,
+            axis: self.axis,
+            torque: self.torque,
+            breakaway: self.breakaway,
+            push: self.push,
+            tolerance: self.tolerance,
+            standoff: self.standoff,
+            seat: self.seat,
+        }
     }
 }
 

@@ -44,13 +44,6 @@ class Readout:
         return self.gravity + self.task
 
 
-def nut_wrench(nut: nutarm.Nut) -> np.ndarray:
-    """The wrench the socket applies to a nut in the world frame at the tool point: a
-    moment `torque` and a force `push`, both along −axis (into the joint)."""
-    a = np.asarray(nut.axis, float)
-    return np.concatenate([-nut.torque * a, -nut.push * a])
-
-
 def evaluate(
     robot: nutarm.Robot,
     scene: nutarm.Scene,
@@ -90,7 +83,7 @@ def evaluate(
     task = (
         np.zeros(robot.dof)
         if nut is None
-        else robot.joint_torques(q, nut_wrench(nut), frame="world", limits="ignore")
+        else robot.joint_torques(q, nut.wrench, frame="world", limits="ignore")
     )
     seconds = time.perf_counter() - start
     return Readout(
