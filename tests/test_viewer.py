@@ -16,7 +16,6 @@ from viewer_helpers import PANDA, UR5, urdf_arm, viewing
 
 import nutarm
 from nutarm import lie
-from nutarm.viewer.follow import joint_gap
 from nutarm.viewer.poses import pose_of
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
@@ -124,7 +123,7 @@ def test_a_reachable_drag_lands_on_the_target_without_jumping():
             assert np.linalg.norm(tool[:3, 3] - target[:3, 3]) < 1e-9
             # The 4-DOF arm keeps the target's tool axis (its x axis).
             assert np.linalg.norm(tool[:3, 0] - target[:3, 0]) < 1e-9
-            assert joint_gap(arm, v.q, previous) < 0.2  # a step, not a branch jump
+            assert arm.posture_gap(v.q, previous) < 0.2  # a step, not a branch jump
             previous = v.q
             assert np.all(v.q >= arm.limits[:, 0] - 1e-9) and np.all(v.q <= arm.limits[:, 1] + 1e-9)
 
@@ -137,7 +136,7 @@ def test_a_drag_by_numeric_ik_lands_on_the_target():
         target = ur5.fk(q0 + 0.05)
         assert v.drag_to(target)
         np.testing.assert_allclose(ur5.fk(v.q), target, atol=1e-8)
-        assert joint_gap(ur5, v.q, q0 + 0.05) < 1e-6  # the branch it started on
+        assert ur5.posture_gap(v.q, q0 + 0.05) < 1e-6  # the branch it started on
 
 
 def test_an_unreachable_drag_keeps_the_posture_and_says_why():
@@ -398,3 +397,30 @@ def test_save_writes_the_posture(tmp_path):
     assert saved["q"] == pytest.approx([0.1, 0.2, 0.3, 0.4])
     assert saved["units"] == ["rad", "rad", "m", "rad"]
     np.testing.assert_allclose(saved["tool"], arm.fk([0.1, 0.2, 0.3, 0.4]), atol=1e-12)
+
+
+def test_a_drag_to_an_orientation_the_arm_cannot_take_reaches_the_point_nearest_it():
+    # The 4-DOF arm takes a 2-parameter family of orientations at a point; a gizmo turned
+    # out of it is reached at the point with the nearest one, here checked by a scan of
+    # the family's pitch (independent of the core's closed-form optimum).
+    from scipy.spatial.transform import Rotation
+
+    arm = nutarm.nut_arm()
+    with viewing(arm) as v:
+        v.q = [0.3, 0.4, 0.5, -0.5]
+        target = arm.fk([0.32, 0.42, 0.52, -0.48])
+        target[:3, :3] = Rotation.from_rotvec([0.2, 0.1, 0.0]).as_matrix() @ target[:3, :3]
+        assert v.drag_to(target)
+        tool = arm.fk(v.q)
+        assert np.linalg.norm(tool[:3, 3] - target[:3, 3]) < 1e-9
+
+        def off(rotation) -> float:
+            return Rotation.from_matrix(rotation.T @ target[:3, :3]).magnitude()
+
+        scanned = [
+            off(arm.fk(b.q)[:3, :3])
+            for pitch in np.linspace(-math.pi, math.pi, 721)
+            for b in arm.ik_closed_form(target[:3, 3], pitch=float(pitch)).branches
+            if b.within_limits
+        ]
+        assert off(tool[:3, :3]) <= min(scanned) + 1e-9

@@ -974,6 +974,18 @@ class Robot:
             pitch: the tool's pitch φ = q1 + q3 of the front branch, rad (None: free)
         """
 
+    # The core's decisions for the viewer's drag follower (issue 21)
+    @property
+    def has_closed_form(self) -> bool:
+        """Whether ik_closed_form takes this chain (the nut arm's family)."""
+    def posture_gap(self, a: ArrayLike, b: ArrayLike) -> float:
+        """The largest joint-wise |a − b|, revolute joints modulo a turn.
+
+        Args:
+            a: (dof,) a posture, rad (m for prismatic joints)
+            b: (dof,) another posture, rad (m for prismatic joints)
+        """
+
     # Base placement (issue 22)
     def with_base(self, world_T_base: ArrayLike) -> Robot:
         """The same robot mounted at world_T_base (4×4): every answer in the world frame.

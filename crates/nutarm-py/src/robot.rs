@@ -198,6 +198,25 @@ pub(crate) fn gravity_vector(g: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]>
     }
 }
 
+/// What the viewer's drag follower asks the core instead of deciding itself.
+#[pymethods]
+impl Robot {
+    /// Whether `ik_closed_form` takes this chain (the nut arm's family: base yaw, then
+    /// pitch–slide–pitch in a vertical plane), decided once by the core.
+    #[getter]
+    fn has_closed_form(&self) -> bool {
+        self.geometry().is_ok()
+    }
+
+    /// How far apart two postures are: the largest joint-wise |Δq| (rad or m), revolute
+    /// joints compared modulo a turn (the task check's measure of "the same posture").
+    fn posture_gap(&self, a: Vec<f64>, b: Vec<f64>) -> PyResult<f64> {
+        self.model.check_values("a", &a).or_py()?;
+        self.model.check_values("b", &b).or_py()?;
+        Ok(nutarm_core::task::posture_gap(&self.model, &a, &b))
+    }
+}
+
 #[pymethods]
 impl Robot {
     /// Tool pose base_T_tool, shape (..., 4, 4), for q of shape (..., dof).

@@ -23,6 +23,7 @@ mod wrench;
 mod wrist_seat;
 
 pub use reasons::{ApproachBlock, AxisCause, Failure};
+pub use refine::posture_gap;
 pub use stiffness::{stiffening, Deflection, StiffnessCheck};
 pub use trace::{approach_postures, TaskApproach};
 pub use verdict::feasibility_batch;

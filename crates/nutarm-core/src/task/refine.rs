@@ -128,8 +128,10 @@ pub(super) fn angle(a: Vec3, b: Vec3) -> f64 {
     norm(cross(a, b)).atan2(crate::lie::dot(a, b))
 }
 
-/// The joint-wise distance between two postures, revolute joints modulo a turn.
-pub(super) fn posture_gap(model: &Model, a: &[f64], b: &[f64]) -> f64 {
+/// The joint-wise distance between two postures, revolute joints modulo a turn: the
+/// largest |Δq_i| (max-norm, rad or m), so one number bounds every joint's move. The
+/// caller checks that both have one value per joint.
+pub fn posture_gap(model: &Model, a: &[f64], b: &[f64]) -> f64 {
     use std::f64::consts::{PI, TAU};
     model
         .joints()
