@@ -108,7 +108,7 @@ def test_the_job_s_infeasible_nuts_carry_their_suggestions(capsys):
 
 
 def test_the_page_draws_a_blocked_nut_at_its_stop_with_the_contact_red(tmp_path):
-    from nutarm import task_view
+    from nutarm.drawing import task_view
 
     scene = nutarm.Scene.load(PLINTH)
     arm = nutarm.nut_arm()

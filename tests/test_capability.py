@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import nutarm
-from nutarm.design.capability import figure
+from nutarm.drawing.capability import figure
 
 TOL = np.radians(10)
 

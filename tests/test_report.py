@@ -14,7 +14,8 @@ import pytest
 
 import nutarm
 from nutarm.cli import main
-from nutarm.report import figures, forensics, seed
+from nutarm.drawing import report_figures as figures
+from nutarm.report import forensics, seed
 from nutarm.report import seed_errors as se
 from nutarm.report.build import build_report
 

@@ -15,7 +15,7 @@ import pytest
 
 import nutarm
 from nutarm.cli import main
-from nutarm.report import figures
+from nutarm.drawing import report_figures as figures
 from nutarm.report.build import build_report
 from nutarm.report.sections.common import characteristic_length, manipulability_index, q_text
 

@@ -46,7 +46,7 @@ def _fig_png(fig) -> bytes:
 def task_posture() -> bytes:
     """The plinth's `top` nut: the chosen posture, its approach line, side and top views."""
     import nutarm
-    from nutarm import task_view
+    from nutarm.drawing import task_view
 
     arm = nutarm.nut_arm()
     scene = nutarm.Scene.load(ROOT / "scenes/tasks/plinth.toml")
@@ -71,7 +71,7 @@ def _bolt2_plan():
 
 def plan_views() -> bytes:
     """The flange's bolt2: the tool's path in side and top views."""
-    from nutarm.motion import figures
+    from nutarm.drawing import motion_figures as figures
 
     arm, scene, plan = _bolt2_plan()
     return figures.views(arm, scene, plan)
@@ -79,7 +79,7 @@ def plan_views() -> bytes:
 
 def plan_timeline() -> bytes:
     """The same plan's positions, speeds and efforts against their limits over time."""
-    from nutarm.motion import figures
+    from nutarm.drawing import motion_figures as figures
 
     arm, _, plan = _bolt2_plan()
     return figures.timeline(arm, plan)
@@ -90,7 +90,7 @@ def capability_map() -> bytes:
     import numpy as np
 
     import nutarm
-    from nutarm.design import capability
+    from nutarm.drawing import capability
 
     cmap = nutarm.nut_arm().capability_map(
         resolution=0.05, directions=200, tolerance=np.radians(10)
@@ -128,14 +128,14 @@ def _flange_job():
 
 def job_timeline() -> bytes:
     """The flange job's timeline: nut by nut, pass by pass, coloured by segment."""
-    from nutarm.job import figures
+    from nutarm.drawing import job_figures as figures
 
     return figures.timeline(_flange_job())
 
 
 def job_order() -> bytes:
     """The flange job's first pass drawn on its fitted bolt circle."""
-    from nutarm.job import figures
+    from nutarm.drawing import job_figures as figures
 
     return figures.order_on_circle(_flange_job(), 0)
 

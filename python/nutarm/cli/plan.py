@@ -17,8 +17,8 @@ import numpy as np
 import nutarm
 from nutarm.cli.common import add_command, fmt, print_json
 from nutarm.cli.motion_common import add_motion_options, make_plan
+from nutarm.drawing.motion_figures import timeline, views
 from nutarm.motion.animation import gif
-from nutarm.motion.figures import timeline, views
 
 
 def register(sub: argparse._SubParsersAction) -> None:

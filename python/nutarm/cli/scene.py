@@ -19,7 +19,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from nutarm import scene_view
+    from nutarm.drawing import scene_view
 
     scene = nutarm.Scene.load(args.file)
     robot = load_robot(args)

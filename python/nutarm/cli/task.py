@@ -185,7 +185,7 @@ def run(args: argparse.Namespace) -> int:
             for u in worth_saying(a):
                 print(f"    {unsuggested_text(u)}")
     if args.out:
-        from nutarm import task_view
+        from nutarm.drawing import task_view
 
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)

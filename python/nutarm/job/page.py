@@ -8,8 +8,8 @@ import base64
 import html
 from typing import TYPE_CHECKING
 
-from nutarm.job.figures import order_on_circle, timeline
-from nutarm.motion import figures
+from nutarm.drawing import motion_figures as figures
+from nutarm.drawing.job_figures import order_on_circle, timeline
 
 if TYPE_CHECKING:
     from nutarm.job.plan import JobPlan

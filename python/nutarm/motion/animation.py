@@ -33,7 +33,7 @@ def gif(robot: Robot, scene: Scene, plan: Plan, fps: float = 12.0, max_frames: i
     import matplotlib.pyplot as plt
     from PIL import Image
 
-    from nutarm.scene_view import VIEWS, arm_shapes, draw, polygons
+    from nutarm.drawing.scene_view import VIEWS, arm_shapes, draw, polygons
 
     tr = plan.trajectory
     times = frame_times(tr.duration, fps, max_frames)

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nutarm.motion.figures import SHADES
+from nutarm.drawing.motion_figures import SHADES
 from nutarm.sim import render
 
 if TYPE_CHECKING:

@@ -8,7 +8,8 @@ import math
 
 import numpy as np
 
-from nutarm.report import figures, seed
+from nutarm.drawing import report_figures as figures
+from nutarm.report import seed
 from nutarm.report import seed_errors as se
 from nutarm.report.document import Figure, Section, Table, Text
 from nutarm.report.forensics import span, stop_readings

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from nutarm.builtin import nut_arm_dh
-from nutarm.report import figures
+from nutarm.drawing import report_figures as figures
 from nutarm.report.document import Figure, Pre, Section, Table, Text
 from nutarm.report.sections.common import (
     DEFAULT_POSE,

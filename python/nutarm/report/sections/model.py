@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from nutarm.builtin import DH_JOINT_TYPES, dh_table
-from nutarm.report import figures
+from nutarm.drawing import report_figures as figures
 from nutarm.report.document import Figure, Pre, Section, Table, Text
 from nutarm.report.forensics import mass_positions
 from nutarm.report.sections.common import Context, mat, num, vec

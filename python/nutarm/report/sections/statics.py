@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nutarm.report import figures
+from nutarm.drawing import report_figures as figures
 from nutarm.report.document import Figure, Section, Table, Text
 from nutarm.report.forensics import mass_positions
 from nutarm.report.sections.common import (

@@ -101,7 +101,7 @@ def views(robot: Robot, scene: Scene, plan: Plan) -> bytes:
     over it and the waypoints' tool points."""
     import matplotlib.pyplot as plt
 
-    from nutarm.scene_view import VIEWS, draw
+    from nutarm.drawing.scene_view import VIEWS, draw
 
     if plan.task is None:
         fig = draw(scene, robot, plan.path[-1], title="the tool's path (arm drawn at the goal)")

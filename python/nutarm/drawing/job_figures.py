@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from nutarm.motion.figures import _png
+from nutarm.drawing.motion_figures import _png
 
 if TYPE_CHECKING:
     from nutarm.job.plan import JobPlan

@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import nutarm  # noqa: E402
-from nutarm import scene_view  # noqa: E402
+from nutarm.drawing import scene_view  # noqa: E402
 
 RED = "#d62728"
 BLUE = "#1f77b4"
