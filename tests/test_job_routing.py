@@ -39,7 +39,7 @@ def joint_space_case(n, seed):
 @pytest.mark.parametrize("seed", [0, 1])
 def test_routing_equals_the_exact_search_on_small_passes(n, seed):
     entry, m, exit = joint_space_case(n, seed)
-    exact, best = _core._fastest_order(list(entry), m.tolist(), list(exit))
+    best = _core._fastest_order(list(entry), m.tolist(), list(exit)).seconds
     order, total = routing_order(entry, m, exit, seconds=SEARCH)
     assert sorted(order) == list(range(n))
     assert total == pytest.approx(best, abs=1e-5)  # the solver's costs are whole µs
@@ -77,7 +77,7 @@ def test_the_exact_search_ends_where_routing_starts():
     with pytest.raises(nutarm.NutarmError, match=f"at most {EXACT_MOST}"):
         _core._fastest_order(list(entry), m.tolist(), list(exit))
     e, m16, x = joint_space_case(EXACT_MOST, 3)
-    assert _core._fastest_order(list(e), m16.tolist(), list(x))[1] > 0
+    assert _core._fastest_order(list(e), m16.tolist(), list(x)).seconds > 0
 
 
 def test_bad_matrices_beyond_the_exact_search_are_named():

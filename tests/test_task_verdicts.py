@@ -7,6 +7,7 @@ import tomllib
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -30,7 +31,8 @@ def sweep_scenes() -> list[nutarm.Scene]:
 
 def assert_same(robot: nutarm.Robot, scene: nutarm.Scene) -> int:
     results = robot.check_tasks(scene)
-    feasible, efforts = robot.task_verdicts(scene)
+    v = robot.task_verdicts(scene)
+    feasible, efforts = v.feasible, v.efforts
     assert feasible.shape == (len(results),)
     assert efforts.shape == (len(results), robot.dof)
     assert feasible.tolist() == [r.feasible for r in results]
@@ -82,7 +84,8 @@ def test_random_nuts_give_check_tasks_verdicts(seed, design, fixed):
 
 
 def test_no_nuts_give_empty_arrays():
-    feasible, efforts = nutarm.nut_arm().task_verdicts(nutarm.Scene())
+    v = nutarm.nut_arm().task_verdicts(nutarm.Scene())
+    feasible, efforts = v.feasible, v.efforts
     assert feasible.shape == (0,) and efforts.shape == (0, 4)
 
 
@@ -97,3 +100,22 @@ def test_two_feasible_branches_are_ranked_as_check_tasks_ranks_them():
     for r in arm.check_tasks(scene):
         assert [c.feasible for c in r.candidates] == [True, True]
     assert assert_same(arm, scene) == 2
+
+
+def test_options_reach_the_verdicts_as_they_reach_check_tasks():
+    # Without gravity the efforts are the nut's wrench alone, and the numeric solver
+    # finds its own postures: both visibly change the answer, so the options arrive.
+    arm = nutarm.nut_arm()
+    scene = nutarm.Scene.load(ROOT / "scenes" / "flange.toml")
+    options = nutarm.TaskOptions(gravity=0.0, method="numeric")
+    v = arm.task_verdicts(scene, options=options)
+    results = arm.check_tasks(scene, options=options)
+    assert v.feasible.tolist() == [r.feasible for r in results] and v.feasible.any()
+    for r, e in zip(results, v.efforts, strict=True):
+        np.testing.assert_array_equal(e, r.efforts if r.feasible else [np.nan] * 4)
+    default = arm.task_verdicts(scene)
+    assert not np.allclose(v.efforts[v.feasible], default.efforts[v.feasible], equal_nan=True)
+    by_keyword = arm.task_verdicts(scene, gravity=[0, 0, 0], method="numeric")
+    np.testing.assert_array_equal(by_keyword.efforts, v.efforts)
+    with pytest.raises(TypeError, match="task_verdicts"):
+        arm.task_verdicts(scene, resolutoin=1e-3)

@@ -411,8 +411,30 @@ class Robot:
             stiffness: the opt-in stiffness check: True (play 1 mm, tilt 0.5°) or
                 {"play": m, "tilt": rad}; None or False: off
         """
-    def task_verdicts(self, scene: Scene) -> tuple[npt.NDArray[np.bool_], FloatArray]:
-        """(feasible (N,), efforts (N, dof)): check_tasks' verdicts, NaN rows where infeasible."""
+    def task_verdicts(
+        self,
+        scene: Scene,
+        *,
+        options: TaskOptions | None = None,
+        tool_axis: Sequence[float] | None = None,
+        gravity: Sequence[float] | None = None,
+        resolution: float = 1e-3,
+        self_collision: bool = True,
+        check_base: bool = False,
+        seeds: int = 8,
+        method: Literal["auto", "numeric"] = "auto",
+        stiffness: bool | Mapping[str, float] | None = None,
+    ) -> TaskVerdicts:
+        """check_tasks' verdicts and efforts for the scene's nuts, without the reasons.
+
+        Args:
+            options: the check's settings; the keywords given replace its fields
+            tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
+            gravity: the acceleration of gravity, (3,) m/s² (None: 9.81 m/s² down)
+            resolution: the step of the approach's collision checks, m
+            stiffness: the opt-in stiffness check: True (play 1 mm, tilt 0.5°) or
+                {"play": m, "tilt": rad}; None or False: off
+        """
     def seat_collision(
         self,
         q: Sequence[float],
@@ -1704,3 +1726,39 @@ class StarOrder:
         """The nuts' indices in the order tightened."""
     @property
     def circle(self) -> BoltCircle: ...
+
+class Tightening:
+    """One tightening of a job (``Robot._plan_job``'s steps)."""
+
+    def __init__(self, nut: int, pass_index: int, fraction: float) -> None:
+        """Args:
+        nut: an index into the job's nuts, unitless
+        pass_index: the pass, from 0, unitless
+        fraction: the share of the nut's torque and push, unitless ratio
+        """
+    @property
+    def nut(self) -> int: ...
+    @property
+    def pass_index(self) -> int: ...
+    @property
+    def fraction(self) -> float: ...
+
+class FastestOrder:
+    """The order of least time through a pass (``_fastest_order``, an exact search)."""
+
+    @property
+    def order(self) -> list[int]:
+        """The seats' indices in the order visited."""
+    @property
+    def seconds(self) -> float:
+        """The pass's time in that order, s."""
+
+class TaskVerdicts:
+    """``Robot.task_verdicts``: the scene's nuts in order, without the reasons."""
+
+    @property
+    def feasible(self) -> npt.NDArray[np.bool_]:
+        """(N,) whether each nut is feasible."""
+    @property
+    def efforts(self) -> FloatArray:
+        """(N, dof) the chosen posture's efforts, N·m (N for a slide); NaN rows where infeasible."""

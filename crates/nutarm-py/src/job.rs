@@ -14,9 +14,46 @@ use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::task::nut_arg;
 
-/// The job's module-level pieces: the orders of a pass (`job_pattern.rs`).
+/// The job's module-level pieces: its steps and the orders of a pass (`job_pattern.rs`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<TighteningPy>()?;
     crate::job_pattern::register(m)
+}
+
+/// One tightening of a job (the core's `Tightening`): the nut (an index into the job's
+/// nuts), the pass (from 0) and the fraction of the nut's torque and push.
+#[pyclass(frozen, module = "nutarm", name = "Tightening")]
+pub struct TighteningPy(Tightening);
+
+#[pymethods]
+impl TighteningPy {
+    #[new]
+    fn new(nut: usize, pass_index: usize, fraction: f64) -> TighteningPy {
+        TighteningPy(Tightening {
+            nut,
+            pass: pass_index,
+            fraction,
+        })
+    }
+    #[getter]
+    fn nut(&self) -> usize {
+        self.0.nut
+    }
+    #[getter]
+    fn pass_index(&self) -> usize {
+        self.0.pass
+    }
+    #[getter]
+    fn fraction(&self) -> f64 {
+        self.0.fraction
+    }
+    fn __repr__(&self) -> String {
+        let t = &self.0;
+        format!(
+            "Tightening(nut={}, pass_index={}, fraction={})",
+            t.nut, t.pass, t.fraction
+        )
+    }
 }
 
 /// Transfer paths: `[i][j]` from place i (start, then each seat) to place j (each
@@ -31,7 +68,7 @@ impl Robot {
         slf: &Bound<'_, Self>,
         scene: &Scene,
         nuts: Vec<Bound<'_, PyAny>>,
-        steps: Vec<(usize, usize, f64)>,
+        steps: Vec<PyRef<'_, TighteningPy>>,
         start: Vec<f64>,
         park: Vec<f64>,
         options: Option<&Bound<'_, PyDict>>,
@@ -44,14 +81,7 @@ impl Robot {
             .iter()
             .map(|n| nut_arg(scene, n))
             .collect::<PyResult<Vec<_>>>()?;
-        let steps: Vec<Tightening> = steps
-            .into_iter()
-            .map(|(nut, pass, fraction)| Tightening {
-                nut,
-                pass,
-                fraction,
-            })
-            .collect();
+        let steps: Vec<Tightening> = steps.iter().map(|t| t.0).collect();
         let (g, m, s) = (robot.collision_geometry()?, &*robot.model, &*scene.scene);
         let plan = py
             .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))

@@ -89,20 +89,42 @@ fn _legacy_cross(count: usize) -> PyResult<Vec<usize>> {
     job::legacy_cross(count).or_py()
 }
 
-/// The order of least time through a pass (exact search) and that time, s (the
-/// core's pair).
+/// The order of least time through a pass (`job::fastest_order`, an exact search).
+#[pyclass(frozen, module = "nutarm", name = "FastestOrder")]
+pub struct FastestOrder {
+    /// The seats (indices into the entry times) in the order visited.
+    #[pyo3(get)]
+    order: Vec<usize>,
+    /// The pass's time in that order, s.
+    #[pyo3(get)]
+    seconds: f64,
+}
+
+#[pymethods]
+impl FastestOrder {
+    fn __repr__(&self) -> String {
+        format!(
+            "FastestOrder(order={:?}, seconds={})",
+            self.order, self.seconds
+        )
+    }
+}
+
+/// The order of least time through a pass (exact search) and that time.
 #[pyfunction]
 fn _fastest_order(
     entry: Vec<f64>,
     transfer: Vec<Vec<f64>>,
     exit: Vec<f64>,
-) -> PyResult<(Vec<usize>, f64)> {
-    job::fastest_order(&entry, &transfer, &exit).or_py()
+) -> PyResult<FastestOrder> {
+    let (order, seconds) = job::fastest_order(&entry, &transfer, &exit).or_py()?;
+    Ok(FastestOrder { order, seconds })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<BoltCirclePy>()?;
     m.add_class::<StarOrder>()?;
+    m.add_class::<FastestOrder>()?;
     m.add_function(wrap_pyfunction!(_star_order, m)?)?;
     m.add_function(wrap_pyfunction!(_legacy_cross, m)?)?;
     m.add_function(wrap_pyfunction!(_fastest_order, m)?)?;

@@ -241,5 +241,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PathSegment>()?;
     m.add_class::<PlannedPy>()?;
     m.add_class::<PlannedTask>()?;
-    m.add_class::<PlannedJob>()
+    m.add_class::<PlannedJob>()?;
+    // The sweep's verdict-only answer (task_verdict.rs), a result class like these.
+    m.add_class::<crate::task_verdict::TaskVerdicts>()
 }

@@ -58,7 +58,7 @@ class CycleJob:
     def cycle_time(self, robot: nutarm.Robot) -> float:
         """The plan's duration (s); NaN where a nut of the job is infeasible for this arm
         (checked first, without planning) or no plan is found."""
-        feasible, _ = robot.task_verdicts(self.scene)
+        feasible = robot.task_verdicts(self.scene).feasible
         names = [n.name for n in self.scene.nuts]
         if not all(feasible[names.index(n)] for n in self.nuts):
             return math.nan

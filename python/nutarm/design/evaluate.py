@@ -81,7 +81,8 @@ def nut_results(robot: nutarm.Robot, scene: nutarm.Scene) -> tuple[np.ndarray, n
     """(feasible (nuts,), efforts (nuts, dof); NaN rows where infeasible) for every nut of
     the scene, from the core's verdict-only task check (all nuts in one batch): the same
     verdicts and efforts as `check_tasks`, without the reasons' penetration depths."""
-    return robot.task_verdicts(scene)
+    v = robot.task_verdicts(scene)
+    return v.feasible, v.efforts
 
 
 def evaluate(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray]:

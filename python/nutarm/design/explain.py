@@ -117,7 +117,7 @@ def plateaus(sweep: Sweep, coverage: np.ndarray, rows: np.ndarray, scenes, top: 
         missed = None
         for i in pick:
             arm = robot(sweep, rows[i])
-            feasible = np.concatenate([arm.task_verdicts(sc)[0] for sc in scenes])
+            feasible = np.concatenate([arm.task_verdicts(sc).feasible for sc in scenes])
             missed = ~feasible if missed is None else missed & ~feasible
         pairs = zip(sweep.scenes, scenes, strict=True)
         names = [f"{p.name}:{n.name}" for p, sc in pairs for n in sc.nuts]

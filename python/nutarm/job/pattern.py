@@ -64,7 +64,7 @@ def fastest_order(
         if not all(np.all(np.isfinite(x)) for x in (entry, transfer, exit)):
             raise NutarmError("the transfer times must be finite (s)")
         return routing.routing_order(entry, transfer, exit, seconds)
-    order, total = _core._fastest_order(
+    best = _core._fastest_order(
         [float(x) for x in entry], transfer.tolist(), [float(x) for x in exit]
     )
-    return list(order), total
+    return best.order, best.seconds

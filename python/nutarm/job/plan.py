@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from nutarm import NutarmError, PlanningError
-from nutarm._core import PlanOptions
+from nutarm._core import PlanOptions, Tightening
 from nutarm.job.pattern import PATTERNS, BoltCircle, fastest_order, star_order
 from nutarm.motion.plan import Plan, Segment
 
@@ -283,7 +283,8 @@ def plan_job(
             o, _ = fastest_order(np.nan_to_num(entry), np.nan_to_num(matrix[1:, :-1]), exit)
             orders.append(o)
             at = o[-1]
-    steps = [(i, p, f) for p, (f, o) in enumerate(zip(fractions, orders, strict=True)) for i in o]
+    passes = enumerate(zip(fractions, orders, strict=True))
+    steps = [Tightening(i, p, f) for p, (f, o) in passes for i in o]
     raw = robot._plan_job(scene, seats, steps, list(start), list(park), **keywords)
     names = [n.name for n in seats]
     segs = [
@@ -292,8 +293,8 @@ def plan_job(
             s.start,
             s.stop,
             s.step,
-            None if s.step is None else names[steps[s.step][0]],
-            None if s.step is None else steps[s.step][1],
+            None if s.step is None else names[steps[s.step].nut],
+            None if s.step is None else steps[s.step].pass_index,
         )
         for s in raw.segments
     ]
@@ -312,7 +313,7 @@ def plan_job(
         order=[[names[i] for i in o] for o in orders],
         passes=fractions,
         check_pass=check_pass,
-        steps=[(names[i], p) for i, p, _ in steps],
+        steps=[(names[t.nut], t.pass_index) for t in steps],
         wrenches=raw.wrenches,
         tasks=dict(zip(names, raw.tasks, strict=True)),
         skipped=bad,
