@@ -411,8 +411,6 @@ class Robot:
             stiffness: the opt-in stiffness check: True (play 1 mm, tilt 0.5°) or
                 {"play": m, "tilt": rad}; None or False: off
         """
-    def task_verdicts(self, scene: Scene) -> tuple[npt.NDArray[np.bool_], FloatArray]:
-        """(feasible (N,), efforts (N, dof)): check_tasks' verdicts, NaN rows where infeasible."""
     def seat_probe(
         self,
         scene: Scene,
@@ -424,6 +422,30 @@ class Robot:
 
         Args:
             tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
+        """
+    def task_verdicts(
+        self,
+        scene: Scene,
+        *,
+        options: TaskOptions | None = None,
+        tool_axis: Sequence[float] | None = None,
+        gravity: Sequence[float] | None = None,
+        resolution: float = 1e-3,
+        self_collision: bool = True,
+        check_base: bool = False,
+        seeds: int = 8,
+        method: Literal["auto", "numeric"] = "auto",
+        stiffness: bool | Mapping[str, float] | None = None,
+    ) -> TaskVerdicts:
+        """check_tasks' verdicts and efforts for the scene's nuts, without the reasons.
+
+        Args:
+            options: the check's settings; the keywords given replace its fields
+            tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
+            gravity: the acceleration of gravity, (3,) m/s² (None: 9.81 m/s² down)
+            resolution: the step of the approach's collision checks, m
+            stiffness: the opt-in stiffness check: True (play 1 mm, tilt 0.5°) or
+                {"play": m, "tilt": rad}; None or False: off
         """
     def seat_collision(
         self,
@@ -986,6 +1008,18 @@ class Robot:
             pitch: the tool's pitch φ = q1 + q3 of the front branch, rad (None: free)
         """
 
+    # The core's decisions for the viewer's drag follower (issue 21)
+    @property
+    def has_closed_form(self) -> bool:
+        """Whether ik_closed_form takes this chain (the nut arm's family)."""
+    def posture_gap(self, a: ArrayLike, b: ArrayLike) -> float:
+        """The largest joint-wise |a − b|, revolute joints modulo a turn.
+
+        Args:
+            a: (dof,) a posture, rad (m for prismatic joints)
+            b: (dof,) another posture, rad (m for prismatic joints)
+        """
+
     # Base placement (issue 22)
     def with_base(self, world_T_base: ArrayLike) -> Robot:
         """The same robot mounted at world_T_base (4×4): every answer in the world frame.
@@ -1197,6 +1231,10 @@ class Nut:
     @property
     def breakaway(self) -> float:
         """The factor on torque to break the nut loose, unitless ratio (≥ 1)."""
+    @property
+    def wrench(self) -> list[float]:
+        """(6,) what the socket applies, world frame at the tool point: the moment
+        −torque·breakaway·axis (N·m) then the force −push·axis (N)."""
 
 Vec3 = Sequence[float]
 
@@ -1710,3 +1748,39 @@ class SeatProbe:
         Args:
             q: one posture, rad (m for prismatic joints)
         """
+
+class Tightening:
+    """One tightening of a job (``Robot._plan_job``'s steps)."""
+
+    def __init__(self, nut: int, pass_index: int, fraction: float) -> None:
+        """Args:
+        nut: an index into the job's nuts, unitless
+        pass_index: the pass, from 0, unitless
+        fraction: the share of the nut's torque and push, unitless ratio
+        """
+    @property
+    def nut(self) -> int: ...
+    @property
+    def pass_index(self) -> int: ...
+    @property
+    def fraction(self) -> float: ...
+
+class FastestOrder:
+    """The order of least time through a pass (``_fastest_order``, an exact search)."""
+
+    @property
+    def order(self) -> list[int]:
+        """The seats' indices in the order visited."""
+    @property
+    def seconds(self) -> float:
+        """The pass's time in that order, s."""
+
+class TaskVerdicts:
+    """``Robot.task_verdicts``: the scene's nuts in order, without the reasons."""
+
+    @property
+    def feasible(self) -> npt.NDArray[np.bool_]:
+        """(N,) whether each nut is feasible."""
+    @property
+    def efforts(self) -> FloatArray:
+        """(N, dof) the chosen posture's efforts, N·m (N for a slide); NaN rows where infeasible."""

@@ -60,13 +60,6 @@ def seat_probe(robot: nutarm.Robot, scene: nutarm.Scene, nut: nutarm.Nut) -> nut
     return _PROBES[key][3]
 
 
-def nut_wrench(nut: nutarm.Nut) -> np.ndarray:
-    """The wrench the socket applies to a nut in the world frame at the tool point: a
-    moment `torque` and a force `push`, both along −axis (into the joint)."""
-    a = np.asarray(nut.axis, float)
-    return np.concatenate([-nut.torque * a, -nut.push * a])
-
-
 def evaluate(
     robot: nutarm.Robot,
     scene: nutarm.Scene,
@@ -106,7 +99,7 @@ def evaluate(
     task = (
         np.zeros(robot.dof)
         if nut is None
-        else robot.joint_torques(q, nut_wrench(nut), frame="world", limits="ignore")
+        else robot.joint_torques(q, nut.wrench, frame="world", limits="ignore")
     )
     seconds = time.perf_counter() - start
     return Readout(
