@@ -300,12 +300,8 @@ def test_bearing_loads_hold_the_task_checks_efforts():
         scene = nutarm.Scene.load(ROOT / "scenes" / name)
         for nut, r in zip(scene.nuts, arm.check_tasks(scene), strict=True):
             if r.feasible:
-                from nutarm.design.evaluate import nut_wrench
-
                 z = np.zeros(4)
-                b = arm.bearing_loads(
-                    r.q, z, z, wrench=nut_wrench(nut), frame="world", limits="ignore"
-                )
+                b = arm.bearing_loads(r.q, z, z, wrench=nut.wrench, frame="world", limits="ignore")
                 np.testing.assert_allclose(b[:, 0], r.efforts, atol=1e-9)
 
 

@@ -95,13 +95,6 @@ def evaluate(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray]:
     return float(feasible.mean()) if len(feasible) else 0.0, worst
 
 
-def nut_wrench(nut: nutarm.Nut) -> np.ndarray:
-    """The wrench the socket applies tightening `nut` (m, f; world frame at the tool):
-    (−torque·breakaway·axis, −push·axis), as the core's task check takes it."""
-    a = np.asarray(nut.axis, dtype=float)
-    return np.concatenate([-nut.torque * nut.breakaway * a, -nut.push * a])
-
-
 def evaluate_bearings(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray, np.ndarray]:
     """`evaluate`'s (coverage, worst efforts) from check_tasks' postures, and the peak
     (axial, radial, moment) bearing load per joint over the feasible nuts ((dof, 3);
@@ -112,7 +105,7 @@ def evaluate_bearings(robot: nutarm.Robot, scenes) -> tuple[float, np.ndarray, n
             feasible.append(r.feasible)
             if r.feasible:
                 z = np.zeros(robot.dof)
-                w = nut_wrench(nut)
+                w = nut.wrench
                 b = robot.bearing_loads(r.q, z, z, wrench=w, frame="world", limits="ignore")
                 efforts.append(r.efforts)
                 loads.append(np.abs(b[:, 1:]))
