@@ -1,16 +1,15 @@
 //! A collision path for robots made of spheres (MotionBenchMaker's spherized Panda,
 //! VAMP's models): every sphere's exact signed distance to every primitive obstacle
 //! (boxes, cylinders, spheres, capsules, half-spaces) in closed form, and every self
-//! pair's, in structure-of-arrays loops over the spheres that the compiler
-//! vectorises. Exact distances are the best lower bounds the edge walk can have, so
-//! its conservative advancement takes the longest steps the motion bound allows.
+//! pair's. Exact distances are the best lower bounds the edge walk can have, so its
+//! conservative advancement takes the longest steps the motion bound allows.
 //!
 //! Each link's spheres sit inside one bounding ball (built once): a ball's distance to
 //! an obstacle, or to another link's ball, is a lower bound for every sphere (or
-//! sphere pair) inside, so where that bound is already beyond a `cutoff` the walk does
-//! not need (it would not limit the step), the spheres inside are not visited. On
-//! the Panda that leaves most of the 690 self pairs and most sphere–obstacle pairs to
-//! a handful of ball tests per step.
+//! sphere pair) inside, so the spheres inside are visited only where that bound could
+//! matter (`certify`: it could shorten the step or reach the floor; `collides`: it is
+//! not above 0). On the Panda that leaves most of the 690 self pairs and most
+//! sphere–obstacle pairs to a handful of ball tests per configuration.
 //!
 //! Used when every robot shape is a sphere and every obstacle a primitive; any other
 //! robot or scene goes through parry (`clearances_unchecked`).
@@ -38,18 +37,15 @@ enum Primitive {
 /// The robot's spheres and the scene's primitives.
 #[derive(Clone, Debug)]
 pub(crate) struct SphereWorld {
-    /// Per sphere: link, centre in the link's frame, radius, tested against the scene.
+    /// Per sphere: link, centre in the link's frame, radius.
     link: Vec<usize>,
     local: Vec<Vec3>,
     radius: Vec<f64>,
-    to_scene: Vec<bool>,
     obstacles: Vec<(Se3, Primitive)>,
-    /// Self pairs (indices into the spheres), empty without self-collision.
-    pairs: Vec<[usize; 2]>,
     /// Per link that carries spheres: its bounding ball and the spheres inside.
     balls: Vec<Ball>,
-    /// Self pairs grouped by their links' balls: (ball i, ball j, pair indices).
-    groups: Vec<(usize, usize, Vec<usize>)>,
+    /// Self pairs grouped by their links' balls (empty without self-collision).
+    groups: Vec<Group>,
 }
 
 /// A ball around all of one link's spheres (the link's frame).
@@ -58,15 +54,22 @@ struct Ball {
     link: usize,
     local: Vec3,
     radius: f64,
+    /// The farthest sphere centre from the ball's (what the centres' motion adds to
+    /// the ball centre's).
+    reach: f64,
     /// The spheres inside (those tested against the scene, for `to_scene`).
     members: Vec<usize>,
 }
 
-/// The balls' centres in the base frame, and the spheres', scratch.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct Centres {
-    spheres: [Vec<f64>; 3],
-    balls: Vec<Vec3>,
+/// The self pairs between two links: per sphere of the farther link (higher on the
+/// chain, whose motion relative to the nearer link is what changes the pairs'
+/// distances), the nearer link's spheres it is paired with.
+#[derive(Clone, Debug)]
+struct Group {
+    /// The balls of the nearer and the farther link.
+    near: usize,
+    far: usize,
+    rows: Vec<(usize, Vec<usize>)>,
 }
 
 /// The bounding ball of spheres (centres, radii): centred at their centres' mean,
@@ -129,10 +132,10 @@ impl SphereWorld {
             if on.is_empty() {
                 continue;
             }
-            let (c, r) = bounding_ball(
-                &on.iter().map(|&k| local[k]).collect::<Vec<_>>(),
-                &on.iter().map(|&k| radius[k]).collect::<Vec<_>>(),
-            );
+            let centres: Vec<Vec3> = on.iter().map(|&k| local[k]).collect();
+            let radii: Vec<f64> = on.iter().map(|&k| radius[k]).collect();
+            let (c, r) = bounding_ball(&centres, &radii);
+            let reach = centres.iter().map(|&p| dist(p, c)).fold(0.0, f64::max);
             for &k in &on {
                 ball_of[k] = balls.len();
             }
@@ -140,20 +143,33 @@ impl SphereWorld {
                 link: l,
                 local: c,
                 radius: r,
+                reach,
                 members: on,
             });
         }
-        let pairs = if options.self_collision {
-            geometry.self_pairs().to_vec()
-        } else {
-            Vec::new()
-        };
-        let mut groups: Vec<(usize, usize, Vec<usize>)> = Vec::new();
-        for (p, &[i, j]) in pairs.iter().enumerate() {
-            let (bi, bj) = (ball_of[i], ball_of[j]);
-            match groups.iter_mut().find(|g| (g.0, g.1) == (bi, bj)) {
-                Some(g) => g.2.push(p),
-                None => groups.push((bi, bj, vec![p])),
+        let mut groups: Vec<Group> = Vec::new();
+        let pairs = geometry
+            .self_pairs()
+            .iter()
+            .filter(|_| options.self_collision);
+        for &[i, j] in pairs {
+            let (n, f) = if link[i] <= link[j] { (i, j) } else { (j, i) };
+            let (near, far) = (ball_of[n], ball_of[f]);
+            let g = match groups.iter().position(|g| (g.near, g.far) == (near, far)) {
+                Some(g) => g,
+                None => {
+                    groups.push(Group {
+                        near,
+                        far,
+                        rows: Vec::new(),
+                    });
+                    groups.len() - 1
+                }
+            };
+            let rows = &mut groups[g].rows;
+            match rows.iter_mut().find(|r| r.0 == f) {
+                Some(r) => r.1.push(n),
+                None => rows.push((f, vec![n])),
             }
         }
         let to_scene: Vec<bool> = link.iter().map(|&l| options.check_base || l != 0).collect();
@@ -164,99 +180,36 @@ impl SphereWorld {
             link,
             local,
             radius,
-            to_scene,
             obstacles,
-            pairs,
             balls,
             groups,
         })
     }
 
-    /// Places the spheres on the link frames `frames` (`RobotGeometry::link_frames`).
-    fn place(&self, frames: &[Se3], centres: &mut Centres) {
-        for c in centres.spheres.iter_mut() {
-            c.resize(self.link.len(), 0.0);
-        }
-        for k in 0..self.link.len() {
-            let p = frames[self.link[k]].act_point(self.local[k]);
-            for (c, x) in centres.spheres.iter_mut().zip(p) {
-                c[k] = x;
-            }
-        }
-        centres.balls.clear();
-        centres
-            .balls
-            .extend(self.balls.iter().map(|b| frames[b.link].act_point(b.local)));
-    }
-
-    /// Signed clearances at the link frames `frames` (the centres into `centres`): per
-    /// sphere to the scene (+∞ where it is not tested or the scene is empty) and per
-    /// self pair, into `to_scene` and `to_self` (resized). Each is exact where it is at
-    /// most `cutoff`; above it a value may be its ball's bound instead (a lower bound,
-    /// still above `cutoff`). `cutoff` = +∞: exact everywhere.
-    pub(crate) fn clearances(
-        &self,
-        frames: &[Se3],
-        cutoff: f64,
-        centres: &mut Centres,
-        to_scene: &mut Vec<f64>,
-        to_self: &mut Vec<f64>,
-    ) {
-        self.place(frames, centres);
-        let n = self.link.len();
-        // Centre distances first (the radii come off at the end).
-        to_scene.clear();
-        to_scene.resize(n, f64::INFINITY);
-        let [xs, ys, zs] = &centres.spheres;
-        let sph = [&xs[..], &ys[..], &zs[..]];
-        for (inv, prim) in &self.obstacles {
-            let out = &mut to_scene[..];
-            let exact = |p: Vec3| prim.distance(p);
-            for (ball, &c) in self.balls.iter().zip(&centres.balls) {
-                let far = exact(inv.act_point(c)) - ball.radius;
-                if far > cutoff {
-                    // Every sphere inside is at least `far` from the obstacle.
-                    for &k in &ball.members {
-                        out[k] = out[k].min(far + self.radius[k]);
-                    }
-                    continue;
-                }
-                match *prim {
-                    Primitive::Box(h) => {
-                        nearest(out, sph, &ball.members, inv, |p| box_distance(p, h))
-                    }
-                    Primitive::Cylinder(rad, half) => nearest(out, sph, &ball.members, inv, |p| {
-                        cylinder_distance(p, rad, half)
-                    }),
-                    _ => nearest(out, sph, &ball.members, inv, exact),
-                }
-            }
-        }
-        for (k, d) in to_scene.iter_mut().enumerate() {
-            *d = if self.to_scene[k] {
-                *d - self.radius[k]
-            } else {
-                f64::INFINITY
-            };
-        }
-        to_self.clear();
-        to_self.resize(self.pairs.len(), f64::INFINITY);
-        for (bi, bj, members) in &self.groups {
-            let far = dist(centres.balls[*bi], centres.balls[*bj])
-                - self.balls[*bi].radius
-                - self.balls[*bj].radius;
-            if far > cutoff {
-                for &p in members {
-                    to_self[p] = far;
-                }
-                continue;
-            }
-            for &p in members {
-                let [i, j] = self.pairs[p];
-                let (dx, dy, dz) = (xs[i] - xs[j], ys[i] - ys[j], zs[i] - zs[j]);
-                to_self[p] = (dx * dx + dy * dy + dz * dz).sqrt() - self.radius[i] - self.radius[j];
-            }
-        }
+    /// Every sphere's exact clearance to the scene (+∞ where it is not tested or the
+    /// scene is empty) and every self pair's at the link frames `frames`, one by one:
+    /// the reference `certify` and `collides` are tested against (`pairs`: the
+    /// geometry's self pairs).
+    #[cfg(test)]
+    pub(crate) fn clearances(&self, frames: &[Se3], pairs: &[[usize; 2]]) -> (Vec<f64>, Vec<f64>) {
+        let centre = |k: usize| frames[self.link[k]].act_point(self.local[k]);
+        let to_scene = (0..self.link.len())
+            .map(
+                |k| match self.balls.iter().any(|b| b.members.contains(&k)) {
+                    true => self
+                        .obstacles
+                        .iter()
+                        .map(|(inv, prim)| prim.distance(inv.act_point(centre(k))) - self.radius[k])
+                        .fold(f64::INFINITY, f64::min),
+                    false => f64::INFINITY,
+                },
+            )
+            .collect();
+        let to_self = pairs
+            .iter()
+            .map(|&[i, j]| dist(centre(i), centre(j)) - self.radius[i] - self.radius[j])
+            .collect();
+        (to_scene, to_self)
     }
 }
 
@@ -271,29 +224,6 @@ impl Primitive {
             Primitive::Capsule(a, b, rad) => segment_distance(p, a, b) - rad,
             Primitive::HalfSpace(nrm) => p[0] * nrm[0] + p[1] * nrm[1] + p[2] * nrm[2],
         }
-    }
-}
-
-/// out[k] = min(out[k], f(centre k in the obstacle's frame)) for the spheres k of
-/// one ball: a loop over the arrays of centres (generic in `f`, so it is inlined).
-#[inline]
-fn nearest(
-    out: &mut [f64],
-    [xs, ys, zs]: [&[f64]; 3],
-    members: &[usize],
-    inv: &Se3,
-    f: impl Fn(Vec3) -> f64,
-) {
-    let (r, t) = (&inv.rot, inv.trans);
-    for &k in members {
-        let o = &mut out[k];
-        let (x, y, z) = (xs[k], ys[k], zs[k]);
-        let p = [
-            r[0][0] * x + r[0][1] * y + r[0][2] * z + t[0],
-            r[1][0] * x + r[1][1] * y + r[1][2] * z + t[1],
-            r[2][0] * x + r[2][1] * y + r[2][2] * z + t[2],
-        ];
-        *o = o.min(f(p));
     }
 }
 
@@ -326,6 +256,9 @@ fn segment_distance(p: Vec3, a: Vec3, b: Vec3) -> f64 {
     let d = [ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]];
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
+
+mod certify;
+pub(crate) use certify::Centres;
 
 #[cfg(test)]
 pub(crate) mod tests;

@@ -147,46 +147,80 @@ impl MotionBound {
         out: &mut Rates,
     ) {
         let Rates { rates, chain, axes } = out;
-        let joints = model.joints();
-        let n = joints.len();
+        let n = model.dof();
         rates.clear();
         chain.clear();
-        // Each joint's axis in the base frame (through frames[i + 1]'s origin).
+        Self::axes_into(model, frames, delta, axes);
+        for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
+            let centre = frames[shape.link].act_point(shape.placement.trans);
+            let at = chain.len();
+            chain.resize(at + n + 1, (0.0, 0.0));
+            Self::chain_into(
+                model,
+                frames,
+                axes,
+                centre,
+                shape.link,
+                *rad,
+                &mut chain[at..],
+            );
+            rates.push(chain[at + n]);
+        }
+    }
+
+    /// Each joint's axis in the base frame (through frames[i + 1]'s origin) and |δᵢ|
+    /// along the step, into `axes`: what `chain_into` reads.
+    pub(crate) fn axes_into(
+        model: &Model,
+        frames: &[Se3],
+        delta: impl Fn(usize) -> f64,
+        axes: &mut Vec<(Vec3, f64)>,
+    ) {
         axes.clear();
         axes.extend(
-            joints
+            model
+                .joints()
                 .iter()
                 .enumerate()
                 .map(|(i, j)| (frames[i + 1].act_vector(j.axis), delta(i).abs())),
         );
-        for (shape, rad) in geometry.shapes().iter().zip(&self.radii) {
-            let centre = frames[shape.link].act_point(shape.placement.trans);
-            let (mut a, mut r) = (0.0, 0.0);
-            chain.push((0.0, 0.0));
-            for (i, joint) in joints.iter().enumerate() {
-                let (axis, d) = axes[i];
-                if i < shape.link && d != 0.0 {
-                    let lever = || {
-                        let v = vec_sub(centre, frames[i + 1].trans);
-                        let along = dot(v, axis);
-                        (dot(v, v) - along * along).max(0.0).sqrt() + rad
-                    };
-                    match joint.kind {
-                        JointKind::Prismatic => a += d,
-                        JointKind::Revolute => {
-                            a += d * lever();
-                            r += d;
-                        }
-                        JointKind::Helical { pitch } => {
-                            a += d * (lever() + pitch.abs());
-                            r += d;
-                        }
+    }
+
+    /// `rates`' sums (A, R) for the points within `rad` of `centre` (base frame) on
+    /// link `link`, over the first m joints for m = 0 ..= dof, into `out` (dof + 1
+    /// long): `chain`'s row for one shape (see `rates`).
+    pub(crate) fn chain_into(
+        model: &Model,
+        frames: &[Se3],
+        axes: &[(Vec3, f64)],
+        centre: Vec3,
+        link: usize,
+        rad: f64,
+        out: &mut [(f64, f64)],
+    ) {
+        let (mut a, mut r) = (0.0, 0.0);
+        out[0] = (0.0, 0.0);
+        for (i, joint) in model.joints().iter().enumerate() {
+            let (axis, d) = axes[i];
+            if i < link && d != 0.0 {
+                let lever = || {
+                    let v = vec_sub(centre, frames[i + 1].trans);
+                    let along = dot(v, axis);
+                    (dot(v, v) - along * along).max(0.0).sqrt() + rad
+                };
+                match joint.kind {
+                    JointKind::Prismatic => a += d,
+                    JointKind::Revolute => {
+                        a += d * lever();
+                        r += d;
+                    }
+                    JointKind::Helical { pitch } => {
+                        a += d * (lever() + pitch.abs());
+                        r += d;
                     }
                 }
-                chain.push((a, r));
             }
-            debug_assert_eq!(chain.len() % (n + 1), 0);
-            rates.push((a, r));
+            out[i + 1] = (a, r);
         }
     }
 

@@ -30,9 +30,13 @@
 //! less, with exact distances below it. Joint limits hold along every edge because the
 //! joint box is convex and both ends are checked inside it.
 //!
-//! A yes-or-no question about an edge (`edge_free`, the shortcutter's) first probes a
-//! few of its points for collision, which refutes most of the edges that cross an
-//! obstacle in a few checks instead of a walk up to it.
+//! A yes-or-no question about an edge (`clear`: the shortcutter's, and the tree's when
+//! a blocked step is dropped whole) first probes a few of its points for collision,
+//! which refutes most of the edges that cross an obstacle in a few checks instead of a
+//! walk up to it. On the sphere path it is answered by bisection instead (`certified`):
+//! each checked point's step holds both ways, so it certifies an interval around it,
+//! and the intervals left are checked at their midpoints, coarse to fine. An edge
+//! through an obstacle is refuted at the first point inside it, without probes.
 
 mod clearances;
 
@@ -82,12 +86,11 @@ struct Scratch {
     to_scene: Vec<f64>,
     to_self: Vec<f64>,
     rates: super::bound::Rates,
+    /// The sphere path's: joint axes for `MotionBound::chain_into`, and the intervals
+    /// `certified` has still to check.
+    axes: Vec<(crate::lie::Vec3, f64)>,
+    queue: Vec<(f64, f64)>,
 }
-
-/// On the sphere path, clearances beyond this multiple of the last step's least
-/// clearance may be their link balls' bounds (`SphereWorld::clearances`): they
-/// rarely limit the next step, which the least one does.
-const BALL_CUTOFF: f64 = 4.0;
 
 /// For a robot of hulls or meshes, pairs whose cheap bound is within this multiple of
 /// the floor get their exact distance in the walk (`EdgeChecker::exact_below`).
@@ -152,21 +155,45 @@ impl<'a> EdgeChecker<'a> {
     /// Whether `q` collides with the scene or the robot itself (limits not checked).
     pub fn collides(&self, q: &[f64]) -> bool {
         match &self.spheres {
-            // Only the sign is asked: ball bounds above 0 decide.
-            Some(_) => self.sphere_least(q, 0.0) <= 0.0,
+            Some(sw) => {
+                let s = &mut *self.scratch.borrow_mut();
+                crate::algo::fk::link_frames(self.model, q, &mut s.frames);
+                sw.collides(&s.frames, &mut s.centres)
+            }
             None => collides_unchecked(self.model, self.geometry, self.scene, q, self.options),
         }
     }
 
-    /// The least clearance at `q` on the sphere path: exact where it is at most
-    /// `cutoff`, else some bound above `cutoff`.
-    fn sphere_least(&self, q: &[f64], cutoff: f64) -> f64 {
-        let sw = self.spheres.as_ref().expect("the sphere path");
-        let s = &mut *self.scratch.borrow_mut();
-        crate::algo::fk::link_frames(self.model, q, &mut s.frames);
-        let (c, sc, se) = (&mut s.centres, &mut s.to_scene, &mut s.to_self);
-        sw.clearances(&s.frames, cutoff, c, sc, se);
-        least(&s.to_scene, &s.to_self)
+    /// On the sphere path, at `s.q` on the edge a → b: (least clearance, exact where
+    /// at most `floor`; the step either way), `SphereWorld::certify`.
+    fn certify_at(
+        &self,
+        sw: &SphereWorld,
+        a: &[f64],
+        b: &[f64],
+        floor: f64,
+        s: &mut Scratch,
+    ) -> (f64, f64) {
+        let m = self.model;
+        crate::algo::fk::link_frames(m, &s.q, &mut s.frames);
+        MotionBound::axes_into(m, &s.frames, |i| b[i] - a[i], &mut s.axes);
+        let (frames, axes) = (&s.frames, &s.axes);
+        let sums = |c, link, reach, out: &mut [(f64, f64)]| {
+            MotionBound::chain_into(m, frames, axes, c, link, reach, out)
+        };
+        sw.certify(frames, floor, m.dof(), sums, &mut s.centres)
+    }
+
+    /// The floor of an edge a → b: `resolution`, or less where an end is itself
+    /// closer to contact (see the module).
+    fn floor(&self, a: &[f64], b: &[f64]) -> Option<f64> {
+        let ends = self
+            .close_ends
+            .iter()
+            .filter(|(e, _)| e == a || e == b)
+            .fold(f64::INFINITY, |m, &(_, d)| m.min(d));
+        ends.is_finite()
+            .then(|| (self.resolution / 4.0).min(ends / 2.0))
     }
 
     /// Below which cheap bound a walk with floor `floor` asks a pair's exact distance.
@@ -191,7 +218,69 @@ impl<'a> EdgeChecker<'a> {
     /// Whether the whole edge a → b is free and `b` within the limits; `a` is assumed
     /// checked.
     pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
-        self.model.within_limits(b) && !self.probe_hits(a, b) && self.free_until(a, b) >= 1.0
+        self.model.within_limits(b) && self.clear(a, b, None).is_some()
+    }
+
+    /// Whether the whole edge a → b is free (limits not checked; `a` assumed checked),
+    /// with the bounds at `b` for the tree (`walk`; `at_a` as there).
+    pub(crate) fn clear(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        at_a: Option<&Clearances>,
+    ) -> Option<Clearances> {
+        if let Some(sw) = &self.spheres {
+            return self.certified(sw, a, b).then(Clearances::default);
+        }
+        if self.probe_hits(a, b) {
+            return None;
+        }
+        let (reach, kept) = self.walk(a, b, at_a);
+        (reach >= 1.0).then_some(kept)
+    }
+
+    /// The sphere path's `clear`: every point of a → b within the step of a checked
+    /// point that kept its clearance above the floor; the ends first (a blocked tree
+    /// step is most often blocked at its end), then the midpoints of what is left,
+    /// coarse to fine.
+    fn certified(&self, sw: &SphereWorld, a: &[f64], b: &[f64]) -> bool {
+        let floor = self.floor(a, b).unwrap_or(self.resolution);
+        let s = &mut *self.walking.borrow_mut();
+        s.q.resize(a.len(), 0.0);
+        let check = |t: f64, s: &mut Scratch| {
+            lerp_into(a, b, t, &mut s.q);
+            let (d, step) = self.certify_at(sw, a, b, floor, s);
+            (d > floor).then_some(step)
+        };
+        let Some(hb) = check(1.0, s) else {
+            return false;
+        };
+        let Some(ha) = check(0.0, s) else {
+            return false;
+        };
+        let mut queue = std::mem::take(&mut s.queue);
+        queue.clear();
+        if ha < 1.0 - hb {
+            queue.push((ha, 1.0 - hb));
+        }
+        let mut next = 0;
+        let mut free = true;
+        while let Some(&(lo, hi)) = queue.get(next) {
+            next += 1;
+            let mid = 0.5 * (lo + hi);
+            let Some(h) = check(mid, s) else {
+                free = false;
+                break;
+            };
+            if mid - h > lo {
+                queue.push((lo, mid - h));
+            }
+            if mid + h < hi {
+                queue.push((mid + h, hi));
+            }
+        }
+        s.queue = queue;
+        free
     }
 
     /// Whether a few points of a → b, in bisection order (the midpoint first), collide:
@@ -235,29 +324,21 @@ impl<'a> EdgeChecker<'a> {
         at_a: Option<&Clearances>,
     ) -> (f64, Clearances) {
         let buffers = &mut *self.walking.borrow_mut();
-        let Scratch {
-            q,
-            frames,
-            centres,
-            to_scene,
-            to_self,
-            rates,
-        } = buffers;
-        q.resize(a.len(), 0.0);
+        buffers.q.resize(a.len(), 0.0);
         let pairs = self.geometry.self_pairs();
         // The sphere path takes every clearance again at every step, so it neither
         // starts from carried bounds nor hands any back.
         let carried = at_a.filter(|_| self.spheres.is_none());
         let mut stale = match carried {
             Some(c) => {
-                to_scene.clone_from(&c.to_scene);
-                to_self.clone_from(&c.to_self);
-                Stale::taken(to_scene, to_self)
+                buffers.to_scene.clone_from(&c.to_scene);
+                buffers.to_self.clone_from(&c.to_self);
+                Stale::taken(&buffers.to_scene, &buffers.to_self)
             }
             None => {
                 // Empty: the first query takes every bound (`Stale::due`).
-                to_scene.clear();
-                to_self.clear();
+                buffers.to_scene.clear();
+                buffers.to_self.clear();
                 Stale::new(self.geometry.shapes().len(), pairs.len())
             }
         };
@@ -268,45 +349,45 @@ impl<'a> EdgeChecker<'a> {
         let (mut s, mut last) = (0.0, 0.0);
         let (mut floor, mut lowered) = (self.resolution, false);
         let mut exact = self.exact_below(floor);
-        // Sphere path: clearances above `cutoff` may be ball bounds (exact below).
-        let mut cutoff = f64::INFINITY;
         loop {
-            lerp_into(a, b, s, q);
-            if let Some(sw) = &self.spheres {
-                // Exact and cheap: every clearance is taken again at every step.
-                crate::algo::fk::link_frames(self.model, q, frames);
-                sw.clearances(frames, cutoff, centres, to_scene, to_self);
-            } else {
-                let refresh = stale.due(floor, to_scene, to_self);
-                clearances_unchecked(
-                    self.model,
-                    self.geometry,
-                    self.scene,
-                    q,
-                    self.options,
-                    exact,
-                    refresh,
-                    frames,
-                    to_scene,
-                    to_self,
-                );
-                stale.refreshed(to_scene, to_self);
-            }
-            let d = least(to_scene, to_self);
-            // Values at most `cutoff` are exact, so d is the least exact clearance
-            // whenever it matters (it is at most `cutoff`).
-            cutoff = BALL_CUTOFF * d;
+            lerp_into(a, b, s, &mut buffers.q);
+            // The sphere path's step comes with its clearances (`certify_at`).
+            let (d, sphere_step) = match &self.spheres {
+                Some(sw) => {
+                    let (d, step) = self.certify_at(sw, a, b, floor, buffers);
+                    (d, Some(step))
+                }
+                None => {
+                    let Scratch {
+                        q,
+                        frames,
+                        to_scene,
+                        to_self,
+                        ..
+                    } = &mut *buffers;
+                    let refresh = stale.due(floor, to_scene, to_self);
+                    clearances_unchecked(
+                        self.model,
+                        self.geometry,
+                        self.scene,
+                        q,
+                        self.options,
+                        exact,
+                        refresh,
+                        frames,
+                        to_scene,
+                        to_self,
+                    );
+                    stale.refreshed(to_scene, to_self);
+                    (least(to_scene, to_self), None)
+                }
+            };
             if d <= floor && !lowered {
                 lowered = true;
-                let ends = self
-                    .close_ends
-                    .iter()
-                    .filter(|(e, _)| e == a || e == b)
-                    .fold(f64::INFINITY, |m, &(_, d)| m.min(d));
-                if ends.is_finite() {
-                    floor = (self.resolution / 4.0).min(ends / 2.0);
+                if let Some(f) = self.floor(a, b) {
+                    floor = f;
                     exact = floor.max(self.exact_below(floor));
-                    stale = Stale::new(to_scene.len(), to_self.len());
+                    stale = Stale::new(buffers.to_scene.len(), buffers.to_self.len());
                     continue; // this configuration again, with exact distances
                 }
             }
@@ -315,45 +396,55 @@ impl<'a> EdgeChecker<'a> {
             }
             last = s;
             if self.spheres.is_none() {
-                kept.to_scene.clone_from(to_scene);
-                kept.to_self.clone_from(to_self);
+                kept.to_scene.clone_from(&buffers.to_scene);
+                kept.to_self.clone_from(&buffers.to_self);
             }
             // b itself is checked too, so that it keeps the clearance of the rest.
             if s >= 1.0 {
                 return (1.0, kept);
             }
-            let delta = |i: usize| b[i] - a[i];
-            let (m, g) = (self.model, self.geometry);
-            self.bound.rates(m, g, frames, delta, rates);
-            let (chain, rates) = (&rates.chain, &rates.rates);
-            // The fraction s over which a shape with rate (A, R) moves at most m:
-            // s A / (1 − s R) ≤ m.
-            let within = |m: f64, a: f64, r: f64| {
-                if m.is_finite() {
-                    m / (a + m * r)
-                } else {
-                    f64::INFINITY
-                }
-            };
-            let mut advance = f64::INFINITY;
-            for (&m, &(ra, rr)) in to_scene.iter().zip(rates.iter()) {
-                advance = advance.min(within(m, ra, rr));
+            let advance = match sphere_step {
+                Some(step) => step,
+                None => self.general_step(a, b, buffers),
             }
-            // A self pair's distance changes only by the joints between its links:
-            // the farther shape's motion relative to the nearer one's link.
-            let shapes = g.shapes();
-            for (&m, &[i, j]) in to_self.iter().zip(pairs) {
-                let (li, lj) = (shapes[i].link, shapes[j].link);
-                let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
-                let (a, r) = MotionBound::relative(chain, self.model.dof(), k, lk, base);
-                advance = advance.min(within(m, a, r));
-            }
-            let advance = advance.min(1.0 - s);
+            .min(1.0 - s);
             if self.spheres.is_none() {
-                stale.moved(advance, rates, pairs);
+                stale.moved(advance, &buffers.rates.rates, pairs);
             }
             s = (s + advance).min(1.0);
         }
+    }
+
+    /// The general path's step from `s.q` on a → b: the longest fraction over which
+    /// no shape moves more than its clearance bound (`s.to_scene`, `s.to_self`).
+    fn general_step(&self, a: &[f64], b: &[f64], s: &mut Scratch) -> f64 {
+        let delta = |i: usize| b[i] - a[i];
+        let (m, g) = (self.model, self.geometry);
+        self.bound.rates(m, g, &s.frames, delta, &mut s.rates);
+        let (chain, rates) = (&s.rates.chain, &s.rates.rates);
+        // The fraction s over which a shape with rate (A, R) moves at most m:
+        // s A / (1 − s R) ≤ m.
+        let within = |m: f64, a: f64, r: f64| {
+            if m.is_finite() {
+                m / (a + m * r)
+            } else {
+                f64::INFINITY
+            }
+        };
+        let mut advance = f64::INFINITY;
+        for (&m, &(ra, rr)) in s.to_scene.iter().zip(rates.iter()) {
+            advance = advance.min(within(m, ra, rr));
+        }
+        // A self pair's distance changes only by the joints between its links:
+        // the farther shape's motion relative to the nearer one's link.
+        let shapes = g.shapes();
+        for (&m, &[i, j]) in s.to_self.iter().zip(g.self_pairs()) {
+            let (li, lj) = (shapes[i].link, shapes[j].link);
+            let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
+            let (a, r) = MotionBound::relative(chain, self.model.dof(), k, lk, base);
+            advance = advance.min(within(m, a, r));
+        }
+        advance
     }
 
     /// Notes a start or goal: where the walk's bounds put it within `resolution` of
@@ -361,8 +452,12 @@ impl<'a> EdgeChecker<'a> {
     /// own nodes are placed beyond `resolution`, so these are the only such ends,
     /// measured once here.
     pub(crate) fn note_end(&mut self, q: &[f64]) {
-        if self.spheres.is_some() {
-            let d = self.sphere_least(q, self.resolution);
+        if let Some(sw) = &self.spheres {
+            let s = &mut *self.scratch.borrow_mut();
+            s.q.clear();
+            s.q.extend_from_slice(q);
+            // No motion: only the clearance is asked.
+            let (d, _) = self.certify_at(sw, q, q, self.resolution, s);
             if d <= self.resolution && d > 0.0 {
                 self.close_ends.push((q.to_vec(), d));
             }

@@ -10,6 +10,11 @@ use crate::algo::rng::SplitMix64;
 
 pub(crate) struct Tree {
     nodes: Vec<Vec<f64>>,
+    /// The nodes scaled by the motion bound's weights, one after another: the
+    /// bound's distance is their L1 distance, scanned contiguously (`nearest`).
+    scaled: Vec<f64>,
+    /// `nearest`'s query, scaled.
+    query: Vec<f64>,
     parent: Vec<usize>,
     /// Each node's dynamic-domain radius (m of the motion bound; +∞ until a step
     /// from it is blocked).
@@ -28,9 +33,12 @@ enum Growth {
 }
 
 impl Tree {
-    fn new(root: Vec<f64>, keep_blocked: bool) -> Self {
+    fn new(check: &EdgeChecker<'_>, root: Vec<f64>, keep_blocked: bool) -> Self {
+        let w = check.bound.weights();
         Tree {
             keep_blocked,
+            scaled: root.iter().zip(w).map(|(x, w)| x * w).collect(),
+            query: Vec::new(),
             nodes: vec![root],
             parent: vec![0],
             radius: vec![f64::INFINITY],
@@ -38,11 +46,14 @@ impl Tree {
         }
     }
 
-    /// The nearest node to `q` and its distance.
-    fn nearest(&self, check: &EdgeChecker<'_>, q: &[f64]) -> (usize, f64) {
+    /// The nearest node to `q` and its distance (the motion bound's sweep).
+    fn nearest(&mut self, check: &EdgeChecker<'_>, q: &[f64]) -> (usize, f64) {
+        let w = check.bound.weights();
+        self.query.clear();
+        self.query.extend(q.iter().zip(w).map(|(x, w)| x * w));
         let mut best = (0, f64::INFINITY);
-        for (i, n) in self.nodes.iter().enumerate() {
-            let d = check.bound.sweep(n, q);
+        for (i, n) in self.scaled.chunks_exact(q.len()).enumerate() {
+            let d: f64 = n.iter().zip(&self.query).map(|(x, y)| (x - y).abs()).sum();
             if d < best.1 {
                 best = (i, d);
             }
@@ -77,31 +88,39 @@ impl Tree {
         // A blocked step keeps its free part (as OMPL's RRTConnect keeps the last valid
         // state): in a narrow passage the trees creep along the walls instead of
         // waiting for a sample that points down the passage. Without (`keep_blocked`
-        // off, as VAMP), a step is first probed at a few points, which refutes most
-        // blocked steps before any walk.
-        if !self.keep_blocked && check.probe_hits(from, &new) {
-            if let Some(r) = domain {
-                self.radius[near] = r;
-            }
-            return Growth::Trapped;
-        }
-        let (reach, clear) = check.walk(from, &new, self.clear[near].as_ref());
-        let (new, reached) = if reach >= 1.0 {
-            if domain.is_some() {
-                self.radius[near] *= 1.0 + DOMAIN_GROWTH;
-            }
-            (new, reached)
+        // off, as VAMP), the step is only asked whether it is free (`clear`), which
+        // refutes most blocked steps in a few checks.
+        let walked = if self.keep_blocked {
+            let (reach, clear) = check.walk(from, &new, self.clear[near].as_ref());
+            (reach, Some(clear))
         } else {
-            // Blocked: samples far beyond here mostly point into the wall.
-            if let Some(r) = domain {
-                self.radius[near] = r;
-            }
-            if self.keep_blocked && reach * d.min(step) > check.resolution() {
-                (lerp(from, &new, reach), false)
-            } else {
-                return Growth::Trapped;
+            match check.clear(from, &new, self.clear[near].as_ref()) {
+                Some(clear) => (1.0, Some(clear)),
+                None => (0.0, None),
             }
         };
+        let (new, reached, clear) = match walked {
+            (reach, Some(clear)) if reach >= 1.0 => {
+                if domain.is_some() {
+                    self.radius[near] *= 1.0 + DOMAIN_GROWTH;
+                }
+                (new, reached, clear)
+            }
+            (reach, clear) => {
+                // Blocked: samples far beyond here mostly point into the wall.
+                if let Some(r) = domain {
+                    self.radius[near] = r;
+                }
+                match clear {
+                    Some(c) if self.keep_blocked && reach * d.min(step) > check.resolution() => {
+                        (lerp(from, &new, reach), false, c)
+                    }
+                    _ => return Growth::Trapped,
+                }
+            }
+        };
+        let w = check.bound.weights();
+        self.scaled.extend(new.iter().zip(w).map(|(x, w)| x * w));
         self.nodes.push(new);
         self.parent.push(near);
         self.radius.push(f64::INFINITY);
@@ -179,8 +198,8 @@ pub(crate) fn rrt_connect(
     let limits: Vec<[f64; 2]> = check.model.joints().iter().map(|j| j.limits).collect();
     let keep = sampling.keep_blocked;
     let mut trees = [
-        Tree::new(start.to_vec(), keep),
-        Tree::new(goal.to_vec(), keep),
+        Tree::new(check, start.to_vec(), keep),
+        Tree::new(check, goal.to_vec(), keep),
     ];
     let mut sample = vec![0.0; start.len()];
     for it in 0..max_iterations {

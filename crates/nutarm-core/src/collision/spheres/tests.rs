@@ -98,14 +98,7 @@ fn closed_forms_are_parrys_distances() {
             random_configuration(&model, &mut rng, &mut q);
             let mut frames = Vec::new();
             crate::algo::fk::link_frames(&model, &q, &mut frames);
-            let (mut centres, mut to_scene, mut to_self) = Default::default();
-            sw.clearances(
-                &frames,
-                f64::INFINITY,
-                &mut centres,
-                &mut to_scene,
-                &mut to_self,
-            );
+            let (to_scene, to_self) = sw.clearances(&frames, geometry.self_pairs());
             // Each sphere against each obstacle, and each self pair, by parry.
             for (k, &got) in to_scene.iter().enumerate() {
                 let shape = geometry.place(k, &frames);
@@ -161,4 +154,91 @@ fn other_shapes_take_the_general_path() {
     with_hull.add_obstacle(hull).unwrap();
     assert!(SphereWorld::new(&geometry, &scene, options).is_some());
     assert!(SphereWorld::new(&geometry, &with_hull, options).is_none());
+}
+
+/// `certify` (ball tests, refined only where they could matter) against every sphere
+/// and pair taken one by one (`clearances`) with the general walk's step rule
+/// (`MotionBound::rates`, centred, and `relative` for self pairs), on seeded sphere
+/// robots, postures, edge directions and floors: the same step to 1e-12 (relative),
+/// the exact least clearance wherever it is at most the floor and a bound above the
+/// floor elsewhere; and `collides` says whether the least clearance is ≤ 0.
+#[test]
+fn certificates_are_the_one_by_one_step() {
+    use crate::motion::MotionBound;
+    let mut rng = SplitMix64::new(17);
+    let options = CollisionOptions::default();
+    let (mut below, mut above, mut hits) = (0, 0, 0);
+    for _ in 0..20 {
+        let (model, geometry, scene) = world(&mut rng);
+        let sw = SphereWorld::new(&geometry, &scene, options).expect("spheres and primitives");
+        let bound = MotionBound::new(&model, &geometry).unwrap().centred();
+        let shapes = geometry.shapes();
+        let mut centres = super::Centres::default();
+        for _ in 0..50 {
+            let (mut q, mut b) = (vec![0.0; model.dof()], vec![0.0; model.dof()]);
+            random_configuration(&model, &mut rng, &mut q);
+            random_configuration(&model, &mut rng, &mut b);
+            let floor = rng.uniform(0.0, 0.1);
+            let delta = |i: usize| b[i] - q[i];
+            let mut frames = Vec::new();
+            crate::algo::fk::link_frames(&model, &q, &mut frames);
+            let (to_scene, to_self) = sw.clearances(&frames, geometry.self_pairs());
+            let mut rates = Default::default();
+            bound.rates(&model, &geometry, &frames, delta, &mut rates);
+            let within = |m: f64, (a, r): (f64, f64)| {
+                if m <= 0.0 {
+                    0.0
+                } else if m.is_finite() {
+                    m / (a + m * r)
+                } else {
+                    f64::INFINITY
+                }
+            };
+            let mut want = to_scene
+                .iter()
+                .zip(&rates.rates)
+                .fold(f64::INFINITY, |s, (&m, &r)| s.min(within(m, r)));
+            for (&m, &[i, j]) in to_self.iter().zip(geometry.self_pairs()) {
+                let (li, lj) = (shapes[i].link, shapes[j].link);
+                let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
+                let rel = MotionBound::relative(&rates.chain, model.dof(), k, lk, base);
+                want = want.min(within(m, rel));
+            }
+            let exact = to_scene
+                .iter()
+                .chain(&to_self)
+                .fold(f64::INFINITY, |m, &x| m.min(x));
+            let mut axes = Vec::new();
+            MotionBound::axes_into(&model, &frames, delta, &mut axes);
+            let sums = |c, link, reach, out: &mut [(f64, f64)]| {
+                MotionBound::chain_into(&model, &frames, &axes, c, link, reach, out)
+            };
+            let (least, step) = sw.certify(&frames, floor, model.dof(), sums, &mut centres);
+            assert!(
+                (step - want).abs() <= 1e-12 * want.abs().max(1e-300) || step == want,
+                "step {step} vs one by one {want}"
+            );
+            if exact <= floor {
+                assert!((least - exact).abs() < 1e-12, "least {least} vs {exact}");
+                below += 1;
+            } else {
+                assert!(
+                    least > floor && least <= exact + 1e-12,
+                    "{least}: floor {floor}, exact {exact}"
+                );
+                above += 1;
+            }
+            let collides = sw.collides(&frames, &mut centres);
+            assert_eq!(
+                collides,
+                exact <= 0.0,
+                "collides at least clearance {exact}"
+            );
+            hits += usize::from(collides);
+        }
+    }
+    assert!(
+        below > 100 && above > 100 && hits > 50,
+        "{below} below, {above} above, {hits} hits"
+    );
 }

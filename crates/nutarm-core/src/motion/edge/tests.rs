@@ -84,20 +84,22 @@ fn carried_bounds_are_lower_bounds_and_walks_from_them_stay_free() {
     );
 }
 
-/// The sphere path's walk (ball bounds beyond a cutoff, centre levers) against the
-/// general path's (parry, full levers, carried bounds) on the same seeded sphere
-/// robots, scenes and edges: the sphere walk proves free every edge the general one
-/// does, and the verdicts agree on most (seen 218 of 240: the general path's cheap
-/// bounds, below the exact distances, stop some walks at the floor early), and every
-/// part the sphere walk calls free keeps a clearance on a grid of 0.5 mm of the
-/// motion bound, by parry.
+/// The sphere path's walk (ball certificates, centre levers) against the general
+/// path's (parry, full levers, carried bounds) on the same seeded sphere robots,
+/// scenes and edges: the sphere walk proves free every edge the general one does, and
+/// the verdicts agree on most (seen 218 of 240: the general path's cheap bounds,
+/// below the exact distances, stop some walks at the floor early), and every part the
+/// sphere walk calls free keeps a clearance on a grid of 0.5 mm of the motion bound,
+/// by parry. The sphere path's yes-or-no answer (`clear`, by bisection) gives the
+/// forward walk's verdict on nearly every edge (both certify the same floor at
+/// different points), and every edge it calls free keeps a clearance on that grid.
 #[test]
 fn sphere_walks_agree_with_the_general_path_and_stay_free() {
     use crate::collision::{distance_unchecked, sphere_world};
     let mut rng = SplitMix64::new(21);
     let options = CollisionOptions::default();
     let (mut edges, mut agree, mut free, mut blocked) = (0, 0, 0, 0);
-    let mut only_general = 0;
+    let (mut only_general, mut bisected) = (0, 0);
     for _ in 0..6 {
         let (model, geometry, scene) = sphere_world(&mut rng);
         let fast = EdgeChecker::new(&model, &geometry, &scene, options, 0.002).unwrap();
@@ -124,6 +126,9 @@ fn sphere_walks_agree_with_the_general_path_and_stay_free() {
             only_general += usize::from(s < 1.0 && g >= 1.0);
             free += usize::from(s >= 1.0);
             blocked += usize::from(s < 1.0);
+            let cleared = fast.clear(&a, &b, None).is_some();
+            bisected += usize::from(cleared == (s >= 1.0));
+            let s = if cleared { 1.0 } else { s };
             let n = (general.bound.sweep(&a, &b) * s / 5e-4).ceil() as usize;
             for k in 0..=n {
                 let q = lerp(&a, &b, s * k as f64 / n.max(1) as f64);
@@ -137,5 +142,9 @@ fn sphere_walks_agree_with_the_general_path_and_stay_free() {
     assert!(
         agree * 100 >= edges * 85,
         "{agree} of {edges} verdicts agree"
+    );
+    assert!(
+        bisected * 100 >= edges * 95,
+        "bisection: {bisected} of {edges} verdicts agree with the walk"
     );
 }
