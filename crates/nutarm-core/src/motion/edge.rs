@@ -38,10 +38,12 @@
 //! and the intervals left are checked at their midpoints, coarse to fine. An edge
 //! through an obstacle is refuted at the first point inside it, without probes.
 
+mod bisect;
 mod clearances;
+mod walk;
 
+use clearances::least;
 pub(crate) use clearances::Clearances;
-use clearances::{least, Stale};
 
 use super::bound::MotionBound;
 use super::lerp_into;
@@ -164,26 +166,6 @@ impl<'a> EdgeChecker<'a> {
         }
     }
 
-    /// On the sphere path, at `s.q` on the edge a → b: (least clearance, exact where
-    /// at most `floor`; the step either way), `SphereWorld::certify`.
-    fn certify_at(
-        &self,
-        sw: &SphereWorld,
-        a: &[f64],
-        b: &[f64],
-        floor: f64,
-        s: &mut Scratch,
-    ) -> (f64, f64) {
-        let m = self.model;
-        crate::algo::fk::link_frames(m, &s.q, &mut s.frames);
-        MotionBound::axes_into(m, &s.frames, |i| b[i] - a[i], &mut s.axes);
-        let (frames, axes) = (&s.frames, &s.axes);
-        let sums = |c, link, reach, out: &mut [(f64, f64)]| {
-            MotionBound::chain_into(m, frames, axes, c, link, reach, out)
-        };
-        sw.certify(frames, floor, m.dof(), sums, &mut s.centres)
-    }
-
     /// The floor of an edge a → b: `resolution`, or less where an end is itself
     /// closer to contact (see the module).
     fn floor(&self, a: &[f64], b: &[f64]) -> Option<f64> {
@@ -239,50 +221,6 @@ impl<'a> EdgeChecker<'a> {
         (reach >= 1.0).then_some(kept)
     }
 
-    /// The sphere path's `clear`: every point of a → b within the step of a checked
-    /// point that kept its clearance above the floor; the ends first (a blocked tree
-    /// step is most often blocked at its end), then the midpoints of what is left,
-    /// coarse to fine.
-    fn certified(&self, sw: &SphereWorld, a: &[f64], b: &[f64]) -> bool {
-        let floor = self.floor(a, b).unwrap_or(self.resolution);
-        let s = &mut *self.walking.borrow_mut();
-        s.q.resize(a.len(), 0.0);
-        let check = |t: f64, s: &mut Scratch| {
-            lerp_into(a, b, t, &mut s.q);
-            let (d, step) = self.certify_at(sw, a, b, floor, s);
-            (d > floor).then_some(step)
-        };
-        let Some(hb) = check(1.0, s) else {
-            return false;
-        };
-        let Some(ha) = check(0.0, s) else {
-            return false;
-        };
-        let mut queue = std::mem::take(&mut s.queue);
-        queue.clear();
-        if ha < 1.0 - hb {
-            queue.push((ha, 1.0 - hb));
-        }
-        let mut next = 0;
-        let mut free = true;
-        while let Some(&(lo, hi)) = queue.get(next) {
-            next += 1;
-            let mid = 0.5 * (lo + hi);
-            let Some(h) = check(mid, s) else {
-                free = false;
-                break;
-            };
-            if mid - h > lo {
-                queue.push((lo, mid - h));
-            }
-            if mid + h < hi {
-                queue.push((mid + h, hi));
-            }
-        }
-        s.queue = queue;
-        free
-    }
-
     /// Whether a few points of a → b, in bisection order (the midpoint first), collide:
     /// most edges the shortcutter asks about pass through an obstacle, and a probe
     /// finds it long before the walk from `a` gets there. A colliding point has no
@@ -311,140 +249,6 @@ impl<'a> EdgeChecker<'a> {
     /// itself has none). Limits are not checked.
     pub fn free_until(&self, a: &[f64], b: &[f64]) -> f64 {
         self.walk(a, b, None).0
-    }
-
-    /// `free_until`, also giving the clearance bounds at the fraction it returns; with
-    /// `at_a`, the bounds a walk left at `a`, the walk starts from them instead of
-    /// asking every pair at `a` again (a tree grows each step from a node that a walk
-    /// ended at, and that first full query was a large part of a short walk).
-    pub(crate) fn walk(
-        &self,
-        a: &[f64],
-        b: &[f64],
-        at_a: Option<&Clearances>,
-    ) -> (f64, Clearances) {
-        let buffers = &mut *self.walking.borrow_mut();
-        buffers.q.resize(a.len(), 0.0);
-        let pairs = self.geometry.self_pairs();
-        // The sphere path takes every clearance again at every step, so it neither
-        // starts from carried bounds nor hands any back.
-        let carried = at_a.filter(|_| self.spheres.is_none());
-        let mut stale = match carried {
-            Some(c) => {
-                buffers.to_scene.clone_from(&c.to_scene);
-                buffers.to_self.clone_from(&c.to_self);
-                Stale::taken(&buffers.to_scene, &buffers.to_self)
-            }
-            None => {
-                // Empty: the first query takes every bound (`Stale::due`).
-                buffers.to_scene.clear();
-                buffers.to_self.clear();
-                Stale::new(self.geometry.shapes().len(), pairs.len())
-            }
-        };
-        // The bounds at the last fraction that kept its clearance.
-        let mut kept = Clearances::default();
-        // s: the fraction of the edge walked; pairs at most `exact` apart get their
-        // exact distance (none until an end near contact lowers the floor).
-        let (mut s, mut last) = (0.0, 0.0);
-        let (mut floor, mut lowered) = (self.resolution, false);
-        let mut exact = self.exact_below(floor);
-        loop {
-            lerp_into(a, b, s, &mut buffers.q);
-            // The sphere path's step comes with its clearances (`certify_at`).
-            let (d, sphere_step) = match &self.spheres {
-                Some(sw) => {
-                    let (d, step) = self.certify_at(sw, a, b, floor, buffers);
-                    (d, Some(step))
-                }
-                None => {
-                    let Scratch {
-                        q,
-                        frames,
-                        to_scene,
-                        to_self,
-                        ..
-                    } = &mut *buffers;
-                    let refresh = stale.due(floor, to_scene, to_self);
-                    clearances_unchecked(
-                        self.model,
-                        self.geometry,
-                        self.scene,
-                        q,
-                        self.options,
-                        exact,
-                        refresh,
-                        frames,
-                        to_scene,
-                        to_self,
-                    );
-                    stale.refreshed(to_scene, to_self);
-                    (least(to_scene, to_self), None)
-                }
-            };
-            if d <= floor && !lowered {
-                lowered = true;
-                if let Some(f) = self.floor(a, b) {
-                    floor = f;
-                    exact = floor.max(self.exact_below(floor));
-                    stale = Stale::new(buffers.to_scene.len(), buffers.to_self.len());
-                    continue; // this configuration again, with exact distances
-                }
-            }
-            if d <= floor {
-                return (last, kept);
-            }
-            last = s;
-            if self.spheres.is_none() {
-                kept.to_scene.clone_from(&buffers.to_scene);
-                kept.to_self.clone_from(&buffers.to_self);
-            }
-            // b itself is checked too, so that it keeps the clearance of the rest.
-            if s >= 1.0 {
-                return (1.0, kept);
-            }
-            let advance = match sphere_step {
-                Some(step) => step,
-                None => self.general_step(a, b, buffers),
-            }
-            .min(1.0 - s);
-            if self.spheres.is_none() {
-                stale.moved(advance, &buffers.rates.rates, pairs);
-            }
-            s = (s + advance).min(1.0);
-        }
-    }
-
-    /// The general path's step from `s.q` on a → b: the longest fraction over which
-    /// no shape moves more than its clearance bound (`s.to_scene`, `s.to_self`).
-    fn general_step(&self, a: &[f64], b: &[f64], s: &mut Scratch) -> f64 {
-        let delta = |i: usize| b[i] - a[i];
-        let (m, g) = (self.model, self.geometry);
-        self.bound.rates(m, g, &s.frames, delta, &mut s.rates);
-        let (chain, rates) = (&s.rates.chain, &s.rates.rates);
-        // The fraction s over which a shape with rate (A, R) moves at most m:
-        // s A / (1 − s R) ≤ m.
-        let within = |m: f64, a: f64, r: f64| {
-            if m.is_finite() {
-                m / (a + m * r)
-            } else {
-                f64::INFINITY
-            }
-        };
-        let mut advance = f64::INFINITY;
-        for (&m, &(ra, rr)) in s.to_scene.iter().zip(rates.iter()) {
-            advance = advance.min(within(m, ra, rr));
-        }
-        // A self pair's distance changes only by the joints between its links:
-        // the farther shape's motion relative to the nearer one's link.
-        let shapes = g.shapes();
-        for (&m, &[i, j]) in s.to_self.iter().zip(g.self_pairs()) {
-            let (li, lj) = (shapes[i].link, shapes[j].link);
-            let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
-            let (a, r) = MotionBound::relative(chain, self.model.dof(), k, lk, base);
-            advance = advance.min(within(m, a, r));
-        }
-        advance
     }
 
     /// Notes a start or goal: where the walk's bounds put it within `resolution` of
