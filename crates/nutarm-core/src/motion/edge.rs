@@ -30,14 +30,20 @@
 //! less, with exact distances below it. Joint limits hold along every edge because the
 //! joint box is convex and both ends are checked inside it.
 //!
-//! A yes-or-no question about an edge (`edge_free`, the shortcutter's) first probes a
-//! few of its points for collision, which refutes most of the edges that cross an
-//! obstacle in a few checks instead of a walk up to it.
+//! A yes-or-no question about an edge (`clear`: the shortcutter's, and the tree's when
+//! a blocked step is dropped whole) first probes a few of its points for collision,
+//! which refutes most of the edges that cross an obstacle in a few checks instead of a
+//! walk up to it. On the sphere path it is answered by bisection instead (`certified`):
+//! each checked point's step holds both ways, so it certifies an interval around it,
+//! and the intervals left are checked at their midpoints, coarse to fine. An edge
+//! through an obstacle is refuted at the first point inside it, without probes.
 
+mod bisect;
 mod clearances;
+mod walk;
 
+use clearances::least;
 pub(crate) use clearances::Clearances;
-use clearances::{least, Stale};
 
 use super::bound::MotionBound;
 use super::lerp_into;
@@ -82,12 +88,11 @@ struct Scratch {
     to_scene: Vec<f64>,
     to_self: Vec<f64>,
     rates: super::bound::Rates,
+    /// The sphere path's: joint axes for `MotionBound::chain_into`, and the intervals
+    /// `certified` has still to check.
+    axes: Vec<(crate::lie::Vec3, f64)>,
+    queue: Vec<(f64, f64)>,
 }
-
-/// On the sphere path, clearances beyond this multiple of the last step's least
-/// clearance may be their link balls' bounds (`SphereWorld::clearances`): they
-/// rarely limit the next step, which the least one does.
-const BALL_CUTOFF: f64 = 4.0;
 
 /// For a robot of hulls or meshes, pairs whose cheap bound is within this multiple of
 /// the floor get their exact distance in the walk (`EdgeChecker::exact_below`).
@@ -152,21 +157,25 @@ impl<'a> EdgeChecker<'a> {
     /// Whether `q` collides with the scene or the robot itself (limits not checked).
     pub fn collides(&self, q: &[f64]) -> bool {
         match &self.spheres {
-            // Only the sign is asked: ball bounds above 0 decide.
-            Some(_) => self.sphere_least(q, 0.0) <= 0.0,
+            Some(sw) => {
+                let s = &mut *self.scratch.borrow_mut();
+                crate::algo::fk::link_frames(self.model, q, &mut s.frames);
+                sw.collides(&s.frames, &mut s.centres)
+            }
             None => collides_unchecked(self.model, self.geometry, self.scene, q, self.options),
         }
     }
 
-    /// The least clearance at `q` on the sphere path: exact where it is at most
-    /// `cutoff`, else some bound above `cutoff`.
-    fn sphere_least(&self, q: &[f64], cutoff: f64) -> f64 {
-        let sw = self.spheres.as_ref().expect("the sphere path");
-        let s = &mut *self.scratch.borrow_mut();
-        crate::algo::fk::link_frames(self.model, q, &mut s.frames);
-        let (c, sc, se) = (&mut s.centres, &mut s.to_scene, &mut s.to_self);
-        sw.clearances(&s.frames, cutoff, c, sc, se);
-        least(&s.to_scene, &s.to_self)
+    /// The floor of an edge a → b: `resolution`, or less where an end is itself
+    /// closer to contact (see the module).
+    fn floor(&self, a: &[f64], b: &[f64]) -> Option<f64> {
+        let ends = self
+            .close_ends
+            .iter()
+            .filter(|(e, _)| e == a || e == b)
+            .fold(f64::INFINITY, |m, &(_, d)| m.min(d));
+        ends.is_finite()
+            .then(|| (self.resolution / 4.0).min(ends / 2.0))
     }
 
     /// Below which cheap bound a walk with floor `floor` asks a pair's exact distance.
@@ -191,7 +200,25 @@ impl<'a> EdgeChecker<'a> {
     /// Whether the whole edge a → b is free and `b` within the limits; `a` is assumed
     /// checked.
     pub fn edge_free(&self, a: &[f64], b: &[f64]) -> bool {
-        self.model.within_limits(b) && !self.probe_hits(a, b) && self.free_until(a, b) >= 1.0
+        self.model.within_limits(b) && self.clear(a, b, None).is_some()
+    }
+
+    /// Whether the whole edge a → b is free (limits not checked; `a` assumed checked),
+    /// with the bounds at `b` for the tree (`walk`; `at_a` as there).
+    pub(crate) fn clear(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        at_a: Option<&Clearances>,
+    ) -> Option<Clearances> {
+        if let Some(sw) = &self.spheres {
+            return self.certified(sw, a, b).then(Clearances::default);
+        }
+        if self.probe_hits(a, b) {
+            return None;
+        }
+        let (reach, kept) = self.walk(a, b, at_a);
+        (reach >= 1.0).then_some(kept)
     }
 
     /// Whether a few points of a → b, in bisection order (the midpoint first), collide:
@@ -224,145 +251,17 @@ impl<'a> EdgeChecker<'a> {
         self.walk(a, b, None).0
     }
 
-    /// `free_until`, also giving the clearance bounds at the fraction it returns; with
-    /// `at_a`, the bounds a walk left at `a`, the walk starts from them instead of
-    /// asking every pair at `a` again (a tree grows each step from a node that a walk
-    /// ended at, and that first full query was a large part of a short walk).
-    pub(crate) fn walk(
-        &self,
-        a: &[f64],
-        b: &[f64],
-        at_a: Option<&Clearances>,
-    ) -> (f64, Clearances) {
-        let buffers = &mut *self.walking.borrow_mut();
-        let Scratch {
-            q,
-            frames,
-            centres,
-            to_scene,
-            to_self,
-            rates,
-        } = buffers;
-        q.resize(a.len(), 0.0);
-        let pairs = self.geometry.self_pairs();
-        // The sphere path takes every clearance again at every step, so it neither
-        // starts from carried bounds nor hands any back.
-        let carried = at_a.filter(|_| self.spheres.is_none());
-        let mut stale = match carried {
-            Some(c) => {
-                to_scene.clone_from(&c.to_scene);
-                to_self.clone_from(&c.to_self);
-                Stale::taken(to_scene, to_self)
-            }
-            None => {
-                // Empty: the first query takes every bound (`Stale::due`).
-                to_scene.clear();
-                to_self.clear();
-                Stale::new(self.geometry.shapes().len(), pairs.len())
-            }
-        };
-        // The bounds at the last fraction that kept its clearance.
-        let mut kept = Clearances::default();
-        // s: the fraction of the edge walked; pairs at most `exact` apart get their
-        // exact distance (none until an end near contact lowers the floor).
-        let (mut s, mut last) = (0.0, 0.0);
-        let (mut floor, mut lowered) = (self.resolution, false);
-        let mut exact = self.exact_below(floor);
-        // Sphere path: clearances above `cutoff` may be ball bounds (exact below).
-        let mut cutoff = f64::INFINITY;
-        loop {
-            lerp_into(a, b, s, q);
-            if let Some(sw) = &self.spheres {
-                // Exact and cheap: every clearance is taken again at every step.
-                crate::algo::fk::link_frames(self.model, q, frames);
-                sw.clearances(frames, cutoff, centres, to_scene, to_self);
-            } else {
-                let refresh = stale.due(floor, to_scene, to_self);
-                clearances_unchecked(
-                    self.model,
-                    self.geometry,
-                    self.scene,
-                    q,
-                    self.options,
-                    exact,
-                    refresh,
-                    frames,
-                    to_scene,
-                    to_self,
-                );
-                stale.refreshed(to_scene, to_self);
-            }
-            let d = least(to_scene, to_self);
-            // Values at most `cutoff` are exact, so d is the least exact clearance
-            // whenever it matters (it is at most `cutoff`).
-            cutoff = BALL_CUTOFF * d;
-            if d <= floor && !lowered {
-                lowered = true;
-                let ends = self
-                    .close_ends
-                    .iter()
-                    .filter(|(e, _)| e == a || e == b)
-                    .fold(f64::INFINITY, |m, &(_, d)| m.min(d));
-                if ends.is_finite() {
-                    floor = (self.resolution / 4.0).min(ends / 2.0);
-                    exact = floor.max(self.exact_below(floor));
-                    stale = Stale::new(to_scene.len(), to_self.len());
-                    continue; // this configuration again, with exact distances
-                }
-            }
-            if d <= floor {
-                return (last, kept);
-            }
-            last = s;
-            if self.spheres.is_none() {
-                kept.to_scene.clone_from(to_scene);
-                kept.to_self.clone_from(to_self);
-            }
-            // b itself is checked too, so that it keeps the clearance of the rest.
-            if s >= 1.0 {
-                return (1.0, kept);
-            }
-            let delta = |i: usize| b[i] - a[i];
-            let (m, g) = (self.model, self.geometry);
-            self.bound.rates(m, g, frames, delta, rates);
-            let (chain, rates) = (&rates.chain, &rates.rates);
-            // The fraction s over which a shape with rate (A, R) moves at most m:
-            // s A / (1 − s R) ≤ m.
-            let within = |m: f64, a: f64, r: f64| {
-                if m.is_finite() {
-                    m / (a + m * r)
-                } else {
-                    f64::INFINITY
-                }
-            };
-            let mut advance = f64::INFINITY;
-            for (&m, &(ra, rr)) in to_scene.iter().zip(rates.iter()) {
-                advance = advance.min(within(m, ra, rr));
-            }
-            // A self pair's distance changes only by the joints between its links:
-            // the farther shape's motion relative to the nearer one's link.
-            let shapes = g.shapes();
-            for (&m, &[i, j]) in to_self.iter().zip(pairs) {
-                let (li, lj) = (shapes[i].link, shapes[j].link);
-                let (k, lk, base) = if li <= lj { (j, lj, li) } else { (i, li, lj) };
-                let (a, r) = MotionBound::relative(chain, self.model.dof(), k, lk, base);
-                advance = advance.min(within(m, a, r));
-            }
-            let advance = advance.min(1.0 - s);
-            if self.spheres.is_none() {
-                stale.moved(advance, rates, pairs);
-            }
-            s = (s + advance).min(1.0);
-        }
-    }
-
     /// Notes a start or goal: where the walk's bounds put it within `resolution` of
     /// contact, edges from or to it may come closer (see the module). The planner's
     /// own nodes are placed beyond `resolution`, so these are the only such ends,
     /// measured once here.
     pub(crate) fn note_end(&mut self, q: &[f64]) {
-        if self.spheres.is_some() {
-            let d = self.sphere_least(q, self.resolution);
+        if let Some(sw) = &self.spheres {
+            let s = &mut *self.scratch.borrow_mut();
+            s.q.clear();
+            s.q.extend_from_slice(q);
+            // No motion: only the clearance is asked.
+            let (d, _) = self.certify_at(sw, q, q, self.resolution, s);
             if d <= self.resolution && d > 0.0 {
                 self.close_ends.push((q.to_vec(), d));
             }
