@@ -20,7 +20,8 @@ FILES = [
     *(PY / f for f in ("lie.py", "models.py", "placement.py")),
     *sorted((PY / "job").glob("*.py")),
     *(PY / "motion" / f for f in ("plan.py", "task.py", "timing.py", "trajectory.py", "sizing.py")),
-    *(PY / "design" / f for f in ("__init__.py", "capability.py")),
+    PY / "design" / "__init__.py",
+    PY / "drawing" / "capability.py",
     *(PY / "viewer" / f for f in ("app.py", "job.py", "plan.py")),
 ]
 """The stubs and the modules docs/reference documents (and what they re-export)."""

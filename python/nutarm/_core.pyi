@@ -1516,6 +1516,7 @@ class PlanOptions:
     ) -> None:
         """Args:
         resolution: edges keep this far from contact, m
+        shortcut_rounds: a count, unitless
         step: the longest tree edge, m of the chain's motion bound
         max_time: the search gives up after this, s
         dynamic_domain: the dynamic-domain sampling radius, m of the motion bound
@@ -1536,7 +1537,15 @@ class PlanOptions:
         dynamic_domain: float | None = ...,
         keep_blocked_part: bool = ...,
     ) -> PlanOptions:
-        """These options with the keywords given replaced."""
+        """These options with the keywords given replaced (units as in the constructor).
+
+        Args:
+            resolution: m
+            step: m of the chain's motion bound
+            max_time: s
+            shortcut_rounds: a count, unitless
+            dynamic_domain: m of the motion bound (None: off)
+        """
     @staticmethod
     def vamp_like() -> PlanOptions:
         """VAMP's RRT-Connect settings in nutarm's units (step 1 m, dynamic domain 2 m)."""
@@ -1554,7 +1563,8 @@ class PlanOptions:
     def max_time(self) -> float:
         """s."""
     @property
-    def shortcut_rounds(self) -> int: ...
+    def shortcut_rounds(self) -> int:
+        """A count, unitless."""
     @property
     def collision(self) -> CollisionOptions: ...
     @property
@@ -1604,7 +1614,14 @@ class TaskOptions:
         method: Literal["auto", "numeric"] = ...,
         stiffness: bool | Mapping[str, float] | None = ...,
     ) -> TaskOptions:
-        """These options with the keywords given replaced (None: kept)."""
+        """These options with the keywords given replaced (None: kept).
+
+        Args:
+            tool_axis: (3,) unitless, tool frame
+            gravity: (3,) m/s², or a number of m/s² along −z
+            resolution: m
+            stiffness: True or {"play": m, "tilt": rad}
+        """
     @property
     def tool_axis(self) -> tuple[float, float, float] | None:
         """Unitless, tool frame; None: the robot's."""
@@ -1638,11 +1655,14 @@ class PathSegment:
     @property
     def name(self) -> str: ...
     @property
-    def start(self) -> int: ...
+    def start(self) -> int:
+        """The first waypoint's index, unitless."""
     @property
-    def stop(self) -> int: ...
+    def stop(self) -> int:
+        """The last waypoint's index, unitless."""
     @property
-    def step(self) -> int | None: ...
+    def step(self) -> int | None:
+        """The job's tightening index, unitless; None for a task's or the way to park."""
 
 class Planned:
     """The core planner's free path (``Robot._plan_path``); ``Robot.plan`` times it."""
@@ -1679,7 +1699,8 @@ class PlannedTask:
     @property
     def nodes(self) -> int: ...
     @property
-    def bound(self) -> FloatArray: ...
+    def bound(self) -> FloatArray:
+        """The motion bound's weights, m per rad (m per m)."""
     @property
     def wrench(self) -> FloatArray:
         """(6,) the socket's (m, f) in the dwell, N·m and N, world frame."""
@@ -1706,7 +1727,8 @@ class PlannedJob:
     @property
     def nodes(self) -> int: ...
     @property
-    def bound(self) -> FloatArray: ...
+    def bound(self) -> FloatArray:
+        """The motion bound's weights, m per rad (m per m)."""
     @property
     def options(self) -> PlanOptions: ...
 
@@ -1718,7 +1740,7 @@ class BoltCircle:
         """(3,) m."""
     @property
     def normal(self) -> FloatArray:
-        """(3,) unit, the nuts' mean axis."""
+        """(3,) unitless unit vector, the nuts' mean axis."""
     @property
     def radius(self) -> float:
         """m."""
@@ -1736,7 +1758,7 @@ class StarOrder:
 
     @property
     def order(self) -> list[int]:
-        """The nuts' indices in the order tightened."""
+        """The nuts' indices (unitless) in the order tightened."""
     @property
     def circle(self) -> BoltCircle: ...
 
@@ -1759,18 +1781,20 @@ class Tightening:
         fraction: the share of the nut's torque and push, unitless ratio
         """
     @property
-    def nut(self) -> int: ...
+    def nut(self) -> int:
+        """An index into the job's nuts, unitless."""
     @property
     def pass_index(self) -> int: ...
     @property
-    def fraction(self) -> float: ...
+    def fraction(self) -> float:
+        """The share of the nut's torque and push, unitless ratio."""
 
 class FastestOrder:
     """The order of least time through a pass (``_fastest_order``, an exact search)."""
 
     @property
     def order(self) -> list[int]:
-        """The seats' indices in the order visited."""
+        """The seats' indices (unitless) in the order visited."""
     @property
     def seconds(self) -> float:
         """The pass's time in that order, s."""
