@@ -20,7 +20,7 @@ use crate::scene::Scene;
 mod clearances;
 mod spheres;
 mod walk;
-pub(crate) use clearances::{clearances_unchecked, Refresh};
+pub(crate) use clearances::{clearance_bounds, ClearancesOut, Refresh};
 #[cfg(test)]
 pub(crate) use spheres::tests::world as sphere_world;
 pub(crate) use spheres::{Centres, SphereWorld};

@@ -7,6 +7,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use nutarm_core::job::{self, Tightening};
+use nutarm_core::motion::PlanOptions;
+use nutarm_core::scene::Nut;
+use nutarm_core::task::TaskOptions;
 
 use crate::options::{self as opts, Keywords};
 use crate::plan_types::PlannedJob;
@@ -60,6 +63,24 @@ impl TighteningPy {
 /// seat, then park); None from a seat to itself.
 type RawTransfers<'py> = Vec<Vec<Option<Bound<'py, PyArray2<f64>>>>>;
 
+/// The core's view of a job on this robot and scene.
+fn job_world<'a>(
+    robot: &'a Robot,
+    scene: &'a Scene,
+    nuts: &'a [Nut],
+    options: &'a PlanOptions,
+    task: &'a TaskOptions,
+) -> PyResult<job::JobWorld<'a>> {
+    Ok(job::JobWorld {
+        model: &robot.model,
+        geometry: robot.collision_geometry()?,
+        scene: &scene.scene,
+        nuts,
+        options,
+        task,
+    })
+}
+
 #[pymethods]
 impl Robot {
     /// The raw job planner's `PlannedJob`; `nutarm.job.plan_job` times it as a `JobPlan`.
@@ -82,9 +103,9 @@ impl Robot {
             .map(|n| nut_arg(scene, n))
             .collect::<PyResult<Vec<_>>>()?;
         let steps: Vec<Tightening> = steps.iter().map(|t| t.0).collect();
-        let (g, m, s) = (robot.collision_geometry()?, &*robot.model, &*scene.scene);
+        let world = job_world(robot, scene, &nuts, &options, &task)?;
         let plan = py
-            .detach(|| job::plan_job(m, g, s, &nuts, &steps, &start, &park, &options, &task))
+            .detach(|| job::plan_job(&world, &steps, &start, &park))
             .map_err(crate::errors::plan_to_py)?;
         Ok(PlannedJob { plan, options })
     }
@@ -107,9 +128,9 @@ impl Robot {
             .iter()
             .map(|n| nut_arg(scene, n))
             .collect::<PyResult<Vec<_>>>()?;
-        let (g, m, s) = (self.collision_geometry()?, &*self.model, &*scene.scene);
+        let world = job_world(self, scene, &nuts, &options, &task)?;
         let paths = py
-            .detach(|| job::transfers(m, g, s, &nuts, &start, &park, &options, &task))
+            .detach(|| job::transfers(&world, &start, &park))
             .map_err(crate::errors::plan_to_py)?;
         paths
             .iter()

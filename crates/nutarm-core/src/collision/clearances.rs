@@ -5,12 +5,8 @@
 use std::ops::ControlFlow;
 
 use super::walk::{walk, OnFrames, Reach, Side, Tested, Visitor, World};
-use super::CollisionOptions;
 use crate::geometry::adapter::Placed;
-use crate::geometry::RobotGeometry;
 use crate::lie::Se3;
-use crate::model::Model;
-use crate::scene::Scene;
 
 /// Which clearances a call recomputes: the robot shapes' to the scene and the self
 /// pairs', by index; an empty list means all (and sizes the outputs).
@@ -124,29 +120,4 @@ impl Visitor for Bounds<'_> {
         }
         ControlFlow::Continue(())
     }
-}
-
-/// `clearance_bounds` as the edge walk calls it today, kept while `motion::edge`
-/// moves to it (its owner is reworking that module).
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn clearances_unchecked(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    q: &[f64],
-    options: CollisionOptions,
-    near: f64,
-    refresh: Refresh<'_>,
-    frames: &mut Vec<Se3>,
-    to_scene: &mut Vec<f64>,
-    to_self: &mut Vec<f64>,
-) {
-    let world = World {
-        model,
-        geometry,
-        scene,
-        options,
-    };
-    let out = ClearancesOut { to_scene, to_self };
-    clearance_bounds(&world, q, near, refresh, frames, out);
 }

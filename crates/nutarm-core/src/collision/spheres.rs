@@ -12,7 +12,7 @@
 //! sphere–obstacle pairs to a handful of ball tests per configuration.
 //!
 //! Used when every robot shape is a sphere and every obstacle a primitive; any other
-//! robot or scene goes through parry (`clearances_unchecked`).
+//! robot or scene goes through parry (`clearance_bounds`).
 
 use super::CollisionOptions;
 use crate::geometry::{RobotGeometry, Shape};

@@ -6,8 +6,8 @@
 //! the pair walk against every pair asked by brute force.
 
 use super::{
-    clearances_unchecked, collides_unchecked, contacts, deepest_contact, distance_unchecked,
-    CollisionOptions, Contact, Other, Refresh,
+    clearance_bounds, collides_unchecked, contacts, deepest_contact, distance_unchecked,
+    ClearancesOut, CollisionOptions, Contact, Other, Refresh, World,
 };
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
@@ -65,18 +65,17 @@ fn least_clearance(
 ) -> f64 {
     let (mut to_scene, mut to_self) = (Vec::new(), Vec::new());
     let near = f64::NEG_INFINITY;
-    clearances_unchecked(
+    let world = World {
         model,
         geometry,
         scene,
-        q,
         options,
-        near,
-        Refresh::ALL,
-        &mut Vec::new(),
-        &mut to_scene,
-        &mut to_self,
-    );
+    };
+    let out = ClearancesOut {
+        to_scene: &mut to_scene,
+        to_self: &mut to_self,
+    };
+    clearance_bounds(&world, q, near, Refresh::ALL, &mut Vec::new(), out);
     to_scene
         .iter()
         .chain(&to_self)

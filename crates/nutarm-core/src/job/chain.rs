@@ -80,20 +80,34 @@ fn seats(
 /// A path: waypoints, start first.
 pub type Path = Vec<Vec<f64>>;
 
+/// What a job is planned in: the arm, its collision geometry, the scene, the job's nuts
+/// (a step's `nut` indexes them), and how to plan and to check each nut.
+#[derive(Clone, Copy, Debug)]
+pub struct JobWorld<'a> {
+    pub model: &'a Model,
+    pub geometry: &'a RobotGeometry,
+    pub scene: &'a Scene,
+    pub nuts: &'a [Nut],
+    pub options: &'a PlanOptions,
+    pub task: &'a TaskOptions,
+}
+
 /// The free paths of a job between its ends and its seats: `out[i][j]` from place i
 /// (0: `start`, 1 + k: nut k's standoff) to place j (k: nut k's standoff, n: `park`);
 /// None from a seat to itself.
-#[allow(clippy::too_many_arguments)]
 pub fn transfers(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    nuts: &[Nut],
+    world: &JobWorld<'_>,
     start: &[f64],
     park: &[f64],
-    options: &PlanOptions,
-    task: &TaskOptions,
 ) -> PlanResult<Vec<Vec<Option<Path>>>> {
+    let JobWorld {
+        model,
+        geometry,
+        scene,
+        nuts,
+        options,
+        task,
+    } = *world;
     model.check_q(start)?;
     model.check_q(park)?;
     let seats = seats(model, geometry, scene, nuts, options, task)?;
@@ -123,18 +137,20 @@ pub fn transfers(
 
 /// The job's motion: `steps` in order from `start`, then to `park`. Fails with the
 /// first infeasible nut's task failure, or a transfer's planning failure.
-#[allow(clippy::too_many_arguments)]
 pub fn plan_job(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    nuts: &[Nut],
+    world: &JobWorld<'_>,
     steps: &[Tightening],
     start: &[f64],
     park: &[f64],
-    options: &PlanOptions,
-    task: &TaskOptions,
 ) -> PlanResult<JobPlan> {
+    let JobWorld {
+        model,
+        geometry,
+        scene,
+        nuts,
+        options,
+        task,
+    } = *world;
     model.check_q(start)?;
     model.check_q(park)?;
     for (i, s) in steps.iter().enumerate() {

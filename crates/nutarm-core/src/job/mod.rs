@@ -8,6 +8,6 @@ mod order;
 pub mod pattern;
 
 pub use crate::scene::{JobSpec, Pattern};
-pub use chain::{plan_job, transfer, transfers, JobPlan, JobSegment, Tightening};
+pub use chain::{plan_job, transfer, transfers, JobPlan, JobSegment, JobWorld, Tightening};
 pub use order::fastest_order;
 pub use pattern::{fit_bolt_circle, legacy_cross, star_order, BoltCircle};

@@ -48,8 +48,8 @@ pub(crate) use clearances::Clearances;
 use super::bound::MotionBound;
 use super::lerp_into;
 use crate::collision::{
-    clearances_unchecked, collides_unchecked, distance_unchecked, CollisionOptions, Refresh,
-    SphereWorld,
+    clearance_bounds, collides_unchecked, distance_unchecked, ClearancesOut, CollisionOptions,
+    Refresh, SphereWorld, World,
 };
 use crate::geometry::RobotGeometry;
 use crate::lie::Se3;
@@ -269,17 +269,23 @@ impl<'a> EdgeChecker<'a> {
         }
         let (mut to_scene, mut to_self) = (Vec::new(), Vec::new());
         let (m, g, s, o) = (self.model, self.geometry, self.scene, self.options);
-        clearances_unchecked(
-            m,
-            g,
-            s,
+        let world = World {
+            model: m,
+            geometry: g,
+            scene: s,
+            options: o,
+        };
+        let out = ClearancesOut {
+            to_scene: &mut to_scene,
+            to_self: &mut to_self,
+        };
+        clearance_bounds(
+            &world,
             q,
-            o,
             f64::NEG_INFINITY,
             Refresh::ALL,
             &mut Vec::new(),
-            &mut to_scene,
-            &mut to_self,
+            out,
         );
         if least(&to_scene, &to_self) > self.resolution {
             return;

@@ -4,7 +4,7 @@
 
 use super::clearances::{least, Stale};
 use super::{Clearances, EdgeChecker, Scratch};
-use crate::collision::clearances_unchecked;
+use crate::collision::{clearance_bounds, ClearancesOut, World};
 use crate::motion::bound::MotionBound;
 use crate::motion::lerp_into;
 
@@ -62,18 +62,14 @@ impl EdgeChecker<'_> {
                         ..
                     } = &mut *buffers;
                     let refresh = stale.due(floor, to_scene, to_self);
-                    clearances_unchecked(
-                        self.model,
-                        self.geometry,
-                        self.scene,
-                        q,
-                        self.options,
-                        exact,
-                        refresh,
-                        frames,
-                        to_scene,
-                        to_self,
-                    );
+                    let world = World {
+                        model: self.model,
+                        geometry: self.geometry,
+                        scene: self.scene,
+                        options: self.options,
+                    };
+                    let out = ClearancesOut { to_scene, to_self };
+                    clearance_bounds(&world, q, exact, refresh, frames, out);
                     stale.refreshed(to_scene, to_self);
                     (least(to_scene, to_self), None)
                 }
