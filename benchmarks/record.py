@@ -7,7 +7,10 @@ It records, every float as its exact hex (`float.hex`), so "equal" means the sam
 - `check_tasks` on every nut of every shipped scene (feasible, the posture, misalignment,
   clearance, efforts, margins, every candidate's posture and failures);
 - `plan` and `plan_task` for fixed seeds (path, iterations, nodes, motion bounds);
-- a 32-design sobol sweep of `designs/flange_sweep.toml`: its `designs.csv` text.
+- a 32-design sobol sweep of `designs/flange_sweep.toml`: its `designs.csv` text;
+- the collision queries at 200 seeded postures in each shipped scene, with self-collision
+  on and off and the base shapes in and out: `collides`, `distance`, `contacts` within
+  5 cm, and `seat_collision` at each nut's seated posture and 40 of those postures.
 `--compare` prints the first keys that differ and exits 1 if any does.
 """
 
@@ -75,6 +78,44 @@ def record() -> dict:
     return doc
 
 
+COLLISION_SCENES = ["bench20", "bench500", "under_shelf", "flange", "engine_bay"]
+COLLISION_OPTIONS = [(True, False), (False, False), (True, True)]
+
+
+def contact_record(c: dict) -> list:
+    return [c["shape"], c["other"], bits(c["distance"]), bits(c["point"]), bits(c["other_point"])]
+
+
+def seat_record(hit: dict | None) -> list | None:
+    if hit is None:
+        return None
+    return [hit["part"], hit["link"], hit["other"], bits(hit["depth"]), hit["reason"]]
+
+
+def collision_record() -> dict:
+    arm = nutarm.nut_arm()
+    rng = np.random.default_rng(20261221)
+    doc: dict = {}
+    for name in COLLISION_SCENES:
+        scene = nutarm.Scene.load(ROOT / "scenes" / f"{name}.toml")
+        qs = rng.uniform(*arm.limits.T, size=(200, arm.dof))
+        for self_collision, check_base in COLLISION_OPTIONS:
+            opts = {"self_collision": self_collision, "check_base": check_base}
+            tag = f"{name} self={self_collision} base={check_base}"
+            doc[f"{tag} collides"] = [bool(x) for x in arm.collides(qs, scene, **opts)]
+            doc[f"{tag} distance"] = bits(arm.distance(qs, scene, **opts))
+            doc[f"{tag} contacts"] = [
+                [contact_record(c) for c in arm.contacts(list(q), scene, 0.05, **opts)] for q in qs
+            ]
+        seats = {}
+        for nut in scene.nuts:
+            seated = arm.check_task(scene, nut.name)
+            probes = [list(c.q) for c in seated.candidates[:1]] + [list(q) for q in qs[:40]]
+            seats[nut.name] = [seat_record(arm.seat_collision(q, scene, nut.name)) for q in probes]
+        doc[f"{name} seat_collision"] = seats
+    return doc
+
+
 def compare(old: dict, new: dict) -> list[str]:
     return [k for k in sorted(old.keys() | new.keys()) if old.get(k) != new.get(k)]
 
@@ -85,7 +126,7 @@ def main() -> int:
     group.add_argument("--write", type=Path, help="write the record to this JSON file")
     group.add_argument("--compare", type=Path, help="compare with a record written before")
     args = ap.parse_args()
-    doc = record()
+    doc = record() | collision_record()
     if args.write:
         args.write.write_text(json.dumps(doc, indent=0, sort_keys=True))
         print(f"recorded {len(doc)} entries in {args.write}")

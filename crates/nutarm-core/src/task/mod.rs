@@ -10,6 +10,7 @@
 
 mod approach;
 mod closed_form;
+mod context;
 mod numeric;
 mod posture;
 mod ranking;
@@ -34,15 +35,13 @@ pub use wrench::nut_wrench;
 use rayon::prelude::*;
 
 use crate::collision::CollisionOptions;
-use crate::error::{check_finite, Error, Result};
-use crate::geometry::adapter::Collider;
-use crate::geometry::{RobotGeometry, Shape};
-use crate::lie::{norm, Se3, Vec3};
+use crate::error::Result;
+use crate::geometry::RobotGeometry;
+use crate::lie::Vec3;
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use posture::Seat;
-use solver::Solver;
+pub(crate) use context::Context;
 
 /// Settings of the task check.
 #[derive(Clone, Debug, PartialEq)]
@@ -149,241 +148,6 @@ impl TaskResult {
             (None, None) => Vec::new(),
         }
     }
-}
-
-/// What one model, geometry, scene and options share over many nuts.
-pub(crate) struct Context<'a> {
-    model: &'a Model,
-    geometry: &'a RobotGeometry,
-    scene: &'a Scene,
-    options: &'a TaskOptions,
-    tool_axis: Vec3,
-    solver: Solver,
-    /// The geometry without its tip shapes, for the clearance.
-    clear_geometry: RobotGeometry,
-    /// The tip shapes alone (those that hold the tool point and seat on the nut).
-    tip_geometry: RobotGeometry,
-    /// Each shape's bounding radius about its frame's origin.
-    radii: Vec<f64>,
-    /// An empty scene, for self-collision alone.
-    nothing: Scene,
-}
-
-/// A candidate's approach postures as followed, seat first, when recorded.
-type Trace = Option<Vec<Vec<f64>>>;
-
-/// Shapes within this distance of the tool point (at q = 0) are the tip.
-const TIP: f64 = 1e-9;
-
-impl<'a> Context<'a> {
-    pub(crate) fn new(
-        model: &'a Model,
-        geometry: &'a RobotGeometry,
-        scene: &'a Scene,
-        options: &'a TaskOptions,
-    ) -> Result<Context<'a>> {
-        geometry.check_model(model)?;
-        check_finite("tool_axis", &options.tool_axis)?;
-        check_finite("gravity", &options.gravity)?;
-        let n = norm(options.tool_axis);
-        if n < 1e-12 {
-            return Err(Error::ZeroDirection {
-                name: "tool_axis".into(),
-                value: options.tool_axis,
-                direction: "the socket's direction in the tool frame",
-            });
-        }
-        if !(options.resolution.is_finite() && options.resolution > 0.0) {
-            return Err(Error::InvalidValue {
-                name: "resolution".into(),
-                value: options.resolution,
-                expected: "a positive length in metres".into(),
-            });
-        }
-        if let Some(check) = &options.stiffness {
-            check.validate()?;
-        }
-        let tool_axis = options.tool_axis.map(|c| c / n);
-        let solver = if options.closed_form {
-            Solver::for_model(model, tool_axis, options.seeds, options.seed)
-        } else {
-            Solver::Numeric {
-                seeds: options.seeds,
-                seed: options.seed,
-            }
-        };
-        let (clear_geometry, tip_geometry) = split_tip(model, geometry)?;
-        Ok(Context {
-            clear_geometry,
-            tip_geometry,
-            radii: geometry
-                .shapes()
-                .iter()
-                .map(|s| approach::bounding_radius(&s.shape))
-                .collect(),
-            nothing: Scene::default(),
-            model,
-            geometry,
-            scene,
-            options,
-            tool_axis,
-            solver,
-        })
-    }
-
-    /// The same context for `model`, the same chain mounted elsewhere (`with_base`):
-    /// what does not depend on the base (the tip split, the radii) is kept.
-    pub(crate) fn remount<'b>(&'b self, model: &'b Model) -> Context<'b> {
-        let solver = match &self.solver {
-            Solver::ClosedForm(g, _) => Solver::ClosedForm(g.clone(), *model.base()),
-            Solver::Wrist(g, _) => Solver::Wrist(g.clone(), *model.base()),
-            other => other.clone(),
-        };
-        Context {
-            model,
-            geometry: self.geometry,
-            scene: self.scene,
-            options: self.options,
-            tool_axis: self.tool_axis,
-            solver,
-            clear_geometry: self.clear_geometry.clone(),
-            tip_geometry: self.tip_geometry.clone(),
-            radii: self.radii.clone(),
-            nothing: Scene::default(),
-        }
-    }
-
-    fn check(&self, nut: &Nut) -> Result<TaskResult> {
-        Ok(self.check_recording(nut, false)?.0)
-    }
-
-    /// `check`, and with `record` each ranked candidate's approach as it was followed
-    /// (the seat first; `None` where the approach was not walked), so a plan follows
-    /// exactly the postures the check judged.
-    fn check_recording(&self, nut: &Nut, record: bool) -> Result<(TaskResult, Vec<Trace>)> {
-        let nut = nut.clone().checked()?;
-        let dir = nut.axis.map(|c| -c);
-        let seat = self
-            .solver
-            .seat(self.model, nut.position, dir, self.tool_axis)?;
-        let postures = match seat {
-            Seat::Unreachable(f) => {
-                let result = TaskResult {
-                    nut: nut.name,
-                    candidates: Vec::new(),
-                    unreachable: Some(f),
-                };
-                return Ok((result, Vec::new()));
-            }
-            Seat::Postures(p) => p,
-        };
-        let mut evaluated = postures
-            .iter()
-            .map(|p| self.evaluate(&nut, p, record))
-            .collect::<Result<Vec<_>>>()?;
-        // A stable sort by the ranking, the traces riding along.
-        evaluated.sort_by(|a, b| ranking::compare(&a.0, &b.0));
-        let (candidates, traces) = evaluated.into_iter().unzip();
-        let result = TaskResult {
-            nut: nut.name,
-            candidates,
-            unreachable: None,
-        };
-        Ok((result, traces))
-    }
-
-    fn evaluate(
-        &self,
-        nut: &Nut,
-        p: &posture::Posture,
-        record: bool,
-    ) -> Result<(Candidate, Trace)> {
-        let mut failures = Vec::new();
-        if p.misalignment > nut.tolerance + 1e-9 {
-            failures.push(Failure::Axis {
-                misalignment: p.misalignment,
-                tolerance: nut.tolerance,
-                cause: p.axis_cause,
-            });
-        }
-        failures.extend(p.limits.clone());
-        if let Some((part, other, depth)) = self.hit(&p.q, nut)? {
-            failures.push(Failure::Collision { part, other, depth });
-        }
-        let mut clearance = self.clearance(&p.q)?;
-        let mut approach_checks = 0;
-        let mut trace = None;
-        // The approach is followed only from a seat that passes every seat check: one
-        // outside the limits, off the axis or hitting something is out already, and
-        // this keeps sweeps over many nuts fast.
-        if failures.is_empty() {
-            let mut followed = record.then(|| vec![p.q.clone()]);
-            let (fail, c, checks) = self.approach(nut, p, followed.as_mut())?;
-            trace = followed;
-            failures.extend(fail);
-            clearance = clearance.min(c);
-            approach_checks = checks;
-        }
-        let e = wrench::efforts(self.model, &p.q, nut, self.options.gravity);
-        failures.extend(wrench::effort_failure(self.model, &e.efforts));
-        let deflection = self.options.stiffness.map(|check| {
-            let d = stiffness::deflection_at(self.model, &p.q, nut, self.tool_axis);
-            failures.extend(stiffness::stiffness_failure(
-                &d,
-                nut,
-                p.misalignment,
-                &check,
-            ));
-            d
-        });
-        let candidate = Candidate {
-            label: p.label.clone(),
-            q: p.q.clone(),
-            feasible: failures.is_empty(),
-            failures,
-            misalignment: p.misalignment,
-            clearance,
-            margin_ratio: wrench::margin_ratio(self.model, &e.margins),
-            worst_joint: wrench::worst_margin(self.model, &e.margins).map(|(j, _)| j),
-            efforts: e.efforts,
-            margins: e.margins,
-            unheld_wrench: e.unheld_wrench,
-            approach_checks,
-            deflection,
-        };
-        Ok((candidate, trace))
-    }
-
-    /// Whether the stiffness check (when on) passes at `p`.
-    fn stiff_enough(&self, nut: &Nut, p: &posture::Posture) -> bool {
-        self.options.stiffness.map_or(true, |check| {
-            let d = stiffness::deflection_at(self.model, &p.q, nut, self.tool_axis);
-            stiffness::stiffness_failure(&d, nut, p.misalignment, &check).is_none()
-        })
-    }
-}
-
-/// The geometry split into the shapes on the last link that touch the tool point at
-/// q = 0 (the tip) and the others.
-fn split_tip(model: &Model, geometry: &RobotGeometry) -> Result<(RobotGeometry, RobotGeometry)> {
-    let q = vec![0.0; model.dof()];
-    let mut frames = Vec::new();
-    crate::algo::fk::link_frames(model, &q, &mut frames);
-    let tip = crate::algo::fk::fk_unchecked(model, &q).trans;
-    let collider = |shape: &Shape| Collider::new(shape).map_err(|p| p.clone().of(p.key));
-    let probe = collider(&Shape::Sphere { radius: TIP })?;
-    let probe = probe.at(&Se3::from_translation(tip));
-    let (mut body, mut tip) = (Vec::new(), Vec::new());
-    for s in geometry.shapes() {
-        let pose = frames[s.link].compose(&s.placement);
-        let at_tip = s.link == model.dof() && collider(&s.shape)?.at(&pose).distance(&probe) <= TIP;
-        if at_tip { &mut tip } else { &mut body }.push(s.clone());
-    }
-    let names = geometry.link_names().to_vec();
-    Ok((
-        RobotGeometry::new(model, names.clone(), body)?,
-        RobotGeometry::new(model, names, tip)?,
-    ))
 }
 
 /// Checks one nut: every seated posture, ranked.
