@@ -55,28 +55,12 @@ impl Solver {
             Solver::ClosedForm(g, base) => {
                 let inv = base.inverse();
                 let seat = closed_form::seat(model, g, inv.act_point(point), inv.act_vector(dir))?;
-                Ok(match seat {
-                    Seat::Postures(mut p) => {
-                        // The tool axis back in the world frame, where the approach runs.
-                        p.iter_mut()
-                            .for_each(|p| p.tool_dir = base.act_vector(p.tool_dir));
-                        Seat::Postures(p)
-                    }
-                    unreachable => unreachable,
-                })
+                Ok(to_world(seat, base))
             }
             Solver::Wrist(g, base) => {
                 let inv = base.inverse();
                 let (p, d) = (inv.act_point(point), inv.act_vector(dir));
-                let seat = wrist_seat::seat(model, g, p, d, tool_axis)?;
-                Ok(match seat {
-                    Seat::Postures(mut p) => {
-                        p.iter_mut()
-                            .for_each(|p| p.tool_dir = base.act_vector(p.tool_dir));
-                        Seat::Postures(p)
-                    }
-                    unreachable => unreachable,
-                })
+                Ok(to_world(wrist_seat::seat(model, g, p, d, tool_axis)?, base))
             }
             Solver::Numeric { seeds, seed } => {
                 numeric::seat(model, point, dir, tool_axis, *seeds, *seed)
@@ -108,5 +92,18 @@ impl Solver {
             }
             _ => numeric::follow(model, seat, point, prev, tool_axis),
         }
+    }
+}
+
+/// A closed form's seat with its postures' tool axes carried from the base frame back
+/// into the world frame, where the approach runs.
+fn to_world(seat: Seat, base: &Se3) -> Seat {
+    match seat {
+        Seat::Postures(mut p) => {
+            p.iter_mut()
+                .for_each(|p| p.tool_dir = base.act_vector(p.tool_dir));
+            Seat::Postures(p)
+        }
+        unreachable => unreachable,
     }
 }
