@@ -5,30 +5,13 @@ use pyo3::types::{PyDict, PyString};
 
 use nutarm_core::build::model_file::body_at_home;
 use nutarm_core::build::{self, DhConvention, DhJoint, DhRow, JointOptions, NutArmParams};
-use nutarm_core::error::{check_bottom_row, Counted};
-use nutarm_core::lie::Se3;
+use nutarm_core::error::Counted;
 use nutarm_core::{Body, Error, Inertia, Model};
 
-use crate::convert::{check_finite, leading_shape, read};
+use crate::convert::{check_finite, leading_shape, read, read_pose};
 use crate::errors::{to_py, OrPy};
 use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
-
-/// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
-pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
-    let v = read(obj, what)?;
-    if v.shape() != [4, 4] {
-        return Err(to_py(Error::ArrayShape {
-            what: what.into(),
-            got: v.shape(),
-            needs: ", a pose is 4×4".into(),
-        }));
-    }
-    let m = v.as_slice();
-    check_finite(m, 4, &[4], what)?;
-    check_bottom_row(what, m).or_py()?;
-    Ok(Se3::from_matrix_slice(m))
-}
 
 /// Reads rows of `n` numbers as a (k, n) array.
 fn read_rows(
@@ -313,7 +296,7 @@ pub fn nut_arm(
     }
     if let Some(t) = travel {
         let mut rows: Vec<[f64; 2]> = model.joints().iter().map(|j| j.limits).collect();
-        rows[2] = [0.0, crate::placement::travel(t)?];
+        rows[2] = [0.0, crate::convert::travel(t)?];
         model = with_position_limits(model, rows)?;
     }
     let model = crate::dynamics::with_motion_limits(model, opts::motion_limits(&kw)?)?;

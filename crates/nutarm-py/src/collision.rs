@@ -79,7 +79,7 @@ impl MeshSource for UrdfMeshes {
         } else {
             self.folder.join(file)
         };
-        crate::scene_files::read_bytes(&path).map_err(|e| e.to_string())
+        crate::files::read_bytes(&path).map_err(|e| e.to_string())
     }
 }
 

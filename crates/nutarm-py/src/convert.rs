@@ -8,10 +8,12 @@ use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethod
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
+use nutarm_core::error::check_bottom_row;
 use nutarm_core::error::entry_name;
+use nutarm_core::lie::Se3;
 use nutarm_core::Error;
 
-use crate::errors::to_py;
+use crate::errors::{to_py, OrPy};
 
 /// Values read from Python, with their shape.
 #[derive(Debug)]
@@ -178,4 +180,32 @@ pub fn new_batch_array<'py>(
     let out = unsafe { std::slice::from_raw_parts_mut(arr.data().cast::<MaybeUninit<f64>>(), len) };
     fill(out)?;
     Ok(arr)
+}
+
+/// Reads a 4×4 homogeneous transform; the bottom row must be (0, 0, 0, 1).
+pub(crate) fn read_pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Se3> {
+    let v = read(obj, what)?;
+    if v.shape() != [4, 4] {
+        return Err(to_py(Error::ArrayShape {
+            what: what.into(),
+            got: v.shape(),
+            needs: ", a pose is 4×4".into(),
+        }));
+    }
+    let m = v.as_slice();
+    check_finite(m, 4, &[4], what)?;
+    check_bottom_row(what, m).or_py()?;
+    Ok(Se3::from_matrix_slice(m))
+}
+
+/// A slider travel (m): positive and finite, or a typed error naming it.
+pub(crate) fn travel(t: f64) -> PyResult<f64> {
+    if t.is_finite() && t > 0.0 {
+        return Ok(t);
+    }
+    Err(crate::errors::to_py(nutarm_core::Error::InvalidValue {
+        name: "travel".into(),
+        value: t,
+        expected: "a positive slider travel in metres".into(),
+    }))
 }

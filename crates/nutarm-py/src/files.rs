@@ -1,5 +1,6 @@
-//! Model and scene files from Python: read with the core's size bound and UTF-8 rules,
-//! and their parse errors as `ParseError` with `source`, `line`, `element` and `key`.
+//! Model, scene and mesh files from Python: read whole with a size bound (the core's
+//! UTF-8 rules for text), and their parse errors as `ParseError` with `source`, `line`,
+//! `element` and `key`.
 
 use std::io::Read;
 use std::path::Path;
@@ -64,4 +65,28 @@ pub fn read_text(py: Python<'_>, path: &Path, kind: &str) -> PyResult<String> {
     decode(&bytes, kind)
         .map(str::to_string)
         .map_err(|e| parse_error(py, &path.display().to_string(), e))
+}
+
+/// The largest scene or mesh file read: 64 MiB.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Reads a file whole, refusing files over the bound.
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, Error> {
+    read_bounded(path, MAX_FILE_BYTES)
+}
+
+/// Reads a file whole, refusing one over `limit` bytes before holding more of it.
+pub fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
+    let file = std::fs::File::open(path).map_err(|e| file_error(path, &e))?;
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| file_error(path, &e))?;
+    if bytes.len() as u64 > limit {
+        return Err(Error::FileTooLarge {
+            path: path.display().to_string(),
+            limit,
+        });
+    }
+    Ok(bytes)
 }

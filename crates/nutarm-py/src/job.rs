@@ -14,8 +14,8 @@ use nutarm_core::task::TaskOptions;
 use crate::options::{self as opts, Keywords};
 use crate::plan_types::PlannedJob;
 use crate::robot::Robot;
+use crate::scene::nut_arg;
 use crate::scene::Scene;
-use crate::task::nut_arg;
 
 /// The job's module-level pieces: its steps and the orders of a pass (`job_pattern.rs`).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

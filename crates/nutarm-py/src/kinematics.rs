@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use nutarm_core::algo::measures::{inverse_condition_batch, manipulability_batch, Rows6};
 use nutarm_core::algo::Frame;
 
-use crate::build::read_pose;
+use crate::convert::read_pose;
 use crate::errors::OrPy;
 use crate::robot::Robot;
 

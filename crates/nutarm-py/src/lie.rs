@@ -9,7 +9,7 @@ use nutarm_core::lie::{self, Mat3, Se3, Twist};
 use nutarm_core::model::check_pose;
 use nutarm_core::Error;
 
-use crate::build::read_pose;
+use crate::convert::read_pose;
 use crate::convert::{new_array, read, shape_str};
 use crate::errors::{to_py, OrPy};
 

@@ -9,8 +9,8 @@ use nutarm_core::motion;
 use crate::options::{self as opts, Keywords};
 use crate::plan_types::PlannedTask;
 use crate::robot::Robot;
+use crate::scene::nut_arg;
 use crate::scene::Scene;
-use crate::task::nut_arg;
 
 #[pymethods]
 impl Robot {

@@ -9,21 +9,8 @@ use pyo3::types::{PyDict, PyString};
 
 use nutarm_core::collision::CollisionOptions;
 use nutarm_core::motion::PlanOptions;
-use nutarm_core::task::TaskOptions;
 
-use crate::options::{self as opts, Keywords};
-
-/// Whether the robot's links are tested against each other and the base against the
-/// scene (`collision::CollisionOptions`).
-#[pyclass(
-    frozen,
-    eq,
-    from_py_object,
-    module = "nutarm",
-    name = "CollisionOptions"
-)]
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct CollisionOptionsPy(pub(crate) CollisionOptions);
+use crate::options::{self as opts, CollisionOptionsPy, Keywords, PlanOptionsPy, TaskOptionsPy};
 
 #[pymethods]
 impl CollisionOptionsPy {
@@ -51,11 +38,6 @@ impl CollisionOptionsPy {
         new_args(slf, opts::COLLISION)
     }
 }
-
-/// How to plan (`motion::PlanOptions`).
-#[pyclass(frozen, eq, from_py_object, module = "nutarm", name = "PlanOptions")]
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct PlanOptionsPy(pub(crate) PlanOptions);
 
 #[pymethods]
 impl PlanOptionsPy {
@@ -156,15 +138,6 @@ fn new_args<'py>(obj: &Bound<'py, PyAny>, keywords: &[&str]) -> PyResult<NewArgs
         d.set_item(k, obj.getattr(PyString::new(obj.py(), k))?)?;
     }
     Ok(((), d))
-}
-
-/// Settings of the task check (`task::TaskOptions`); `tool_axis` None is the robot's.
-#[pyclass(frozen, eq, from_py_object, module = "nutarm", name = "TaskOptions")]
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct TaskOptionsPy {
-    /// The core's options; their `tool_axis` is unused when `tool_axis` is None.
-    pub(crate) options: TaskOptions,
-    pub(crate) tool_axis: Option<[f64; 3]>,
 }
 
 #[pymethods]

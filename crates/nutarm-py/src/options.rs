@@ -14,12 +14,40 @@ use pyo3::types::PyDict;
 use nutarm_core::collision::CollisionOptions;
 use nutarm_core::motion::PlanOptions;
 use nutarm_core::scene::Nut as CoreNut;
-use nutarm_core::task::TaskOptions;
+use nutarm_core::task::{StiffnessCheck, TaskOptions};
 use nutarm_core::Error;
 
 use crate::errors::to_py;
-use crate::option_types::{PlanOptionsPy, TaskOptionsPy};
 use crate::robot::{gravity_vector, Robot};
+
+// The core's option structs as Python values (their methods: `option_types`), so that
+// `options=` reads them here, where the keywords are read.
+
+/// Whether the robot's links are tested against each other and the base against the
+/// scene (`collision::CollisionOptions`).
+#[pyclass(
+    frozen,
+    eq,
+    from_py_object,
+    module = "nutarm",
+    name = "CollisionOptions"
+)]
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CollisionOptionsPy(pub(crate) CollisionOptions);
+
+/// How to plan (`motion::PlanOptions`).
+#[pyclass(frozen, eq, from_py_object, module = "nutarm", name = "PlanOptions")]
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanOptionsPy(pub(crate) PlanOptions);
+
+/// Settings of the task check (`task::TaskOptions`); `tool_axis` None is the robot's.
+#[pyclass(frozen, eq, from_py_object, module = "nutarm", name = "TaskOptions")]
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TaskOptionsPy {
+    /// The core's options; their `tool_axis` is unused when `tool_axis` is None.
+    pub(crate) options: TaskOptions,
+    pub(crate) tool_axis: Option<[f64; 3]>,
+}
 
 /// The planner's keywords (`options=` and the fields of `PlanOptions` and its
 /// `CollisionOptions`).
@@ -245,7 +273,7 @@ pub(crate) fn task_over(kw: &Keywords<'_, '_>, d: TaskOptionsPy) -> PyResult<Tas
     };
     let stiffness = match kw.value("stiffness")? {
         None => d.options.stiffness,
-        Some(s) => crate::task::stiffness_check(Some(&s))?,
+        Some(s) => stiffness_check(Some(&s))?,
     };
     let o = d.options;
     Ok(TaskOptionsPy {
@@ -305,6 +333,29 @@ pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     d.set_item("check_tasks", many)?;
     Ok(d)
 }
+/// The `stiffness=` argument: None or False (off), True (the core's default play), or
+/// a mapping with `play` (m) and/or `tilt` (rad), the rest the default.
+pub(crate) fn stiffness_check(arg: Option<&Bound<'_, PyAny>>) -> PyResult<Option<StiffnessCheck>> {
+    let Some(arg) = arg.filter(|a| !a.is_none()) else {
+        return Ok(None);
+    };
+    if let Ok(on) = arg.extract::<bool>() {
+        return Ok(on.then(StiffnessCheck::default));
+    }
+    let d = StiffnessCheck::default();
+    let get = |key: &str, default: f64| -> PyResult<f64> {
+        match arg.get_item(key) {
+            Ok(v) => v.extract(),
+            Err(e) if e.is_instance_of::<pyo3::exceptions::PyKeyError>(arg.py()) => Ok(default),
+            Err(e) => Err(e),
+        }
+    };
+    Ok(Some(StiffnessCheck {
+        play: get("play", d.play)?,
+        tilt: get("tilt", d.tilt)?,
+    }))
+}
+
 // The keywords of the dynamics, IK, build, scene and placement methods, each group
 // building a core option struct from its `Default` as the task's and the planner's do.
 mod groups;

@@ -12,25 +12,13 @@ use nutarm_core::lie::Se3;
 use nutarm_core::place;
 use nutarm_core::task::{approach_postures, TaskOptions};
 
-use crate::build::read_pose;
 use crate::convert::new_array;
+use crate::convert::read_pose;
 use crate::errors::OrPy;
 use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
+use crate::scene::nut_arg;
 use crate::scene::Scene;
-use crate::task::nut_arg;
-
-/// A slider travel (m): positive and finite, or a typed error naming it.
-pub(crate) fn travel(t: f64) -> PyResult<f64> {
-    if t.is_finite() && t > 0.0 {
-        return Ok(t);
-    }
-    Err(crate::errors::to_py(nutarm_core::Error::InvalidValue {
-        name: "travel".into(),
-        value: t,
-        expected: "a positive slider travel in metres".into(),
-    }))
-}
 
 fn pose_array<'py>(py: Python<'py>, t: &Se3) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     new_array(py, &[4, 4], |o| {

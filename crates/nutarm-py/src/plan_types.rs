@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use nutarm_core::job::{JobPlan, JobSegment};
 use nutarm_core::motion::{PlanOptions, Planned, TaskPlan};
 
-use crate::option_types::PlanOptionsPy;
+use crate::options::PlanOptionsPy;
 use crate::task::TaskResult;
 
 /// Waypoints `start..=stop` of a plan's path: "free", "approach", "dwell" or "retract",

@@ -16,10 +16,10 @@ use nutarm_core::scene::{self as core, Obstacle};
 use nutarm_core::task::nut_wrench;
 use nutarm_core::Error;
 
-use crate::build::read_pose;
+use crate::convert::read_pose;
 use crate::errors::{to_py, OrPy};
+use crate::files::read_bytes;
 use crate::options::{self as opts, Keywords};
-use crate::scene_files::read_bytes;
 use crate::shapes::shape_dict;
 
 /// A nut to tighten (see `Scene.add_nut`): SI units, angles in radians.
@@ -268,4 +268,29 @@ impl Scene {
             self.scene.nuts().len()
         )
     }
+}
+
+/// A nut given by name (looked up in the scene) or as a `Nut`.
+pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<core::Nut> {
+    if let Ok(name) = nut.cast::<pyo3::types::PyString>() {
+        let name = name.to_str()?;
+        return scene.scene.nut(name).cloned().or_py();
+    }
+    let f = |key: &str| -> PyResult<f64> { nut.getattr(key)?.extract() };
+    let v = |key: &str| -> PyResult<[f64; 3]> { nut.getattr(key)?.extract() };
+    let breakaway = match nut.getattr("breakaway") {
+        Ok(b) => b.extract()?,
+        Err(_) => 1.0, // a nut-like object of its own, without one
+    };
+    Ok(core::Nut {
+        name: nut.getattr("name")?.extract()?,
+        position: v("position")?,
+        axis: v("axis")?,
+        torque: f("torque")?,
+        breakaway,
+        push: f("push")?,
+        tolerance: f("tolerance")?,
+        standoff: f("standoff")?,
+        seat: f("seat")?,
+    })
 }

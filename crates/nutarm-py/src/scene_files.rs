@@ -1,5 +1,5 @@
-//! Scene files: `Scene.load` and `Scene.from_toml`, the bounded file reading (shared
-//! with mesh files), and parse errors that name the file, line and key.
+//! Scene files: `Scene.load` and `Scene.from_toml` (files read by `files`, bounded),
+//! and parse errors that name the file, line and key.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -10,33 +10,8 @@ use nutarm_core::scene::{self as core, MeshSource};
 use nutarm_core::Error;
 
 use crate::errors::OrPy;
-use crate::files::{file_error, parse_error};
+use crate::files::{parse_error, read_bounded, read_bytes, MAX_FILE_BYTES};
 use crate::scene::Scene;
-
-/// The largest scene or mesh file read: 64 MiB.
-const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
-
-/// Reads a file whole, refusing files over the bound.
-pub fn read_bytes(path: &Path) -> Result<Vec<u8>, Error> {
-    read_bounded(path, MAX_FILE_BYTES)
-}
-
-/// Reads a file whole, refusing one over `limit` bytes before holding more of it.
-pub fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
-    use std::io::Read;
-    let file = std::fs::File::open(path).map_err(|e| file_error(path, &e))?;
-    let mut bytes = Vec::new();
-    file.take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(|e| file_error(path, &e))?;
-    if bytes.len() as u64 > limit {
-        return Err(Error::FileTooLarge {
-            path: path.display().to_string(),
-            limit,
-        });
-    }
-    Ok(bytes)
-}
 
 /// `read_file(path, limit=64 MiB)`: the bytes of a file that Python reads (sweep
 /// files, drive catalogues), so that its failures are the same `OSError` subclasses,

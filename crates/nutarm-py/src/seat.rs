@@ -15,8 +15,8 @@ use nutarm_core::Model;
 
 use crate::errors::OrPy;
 use crate::robot::Robot;
+use crate::scene::nut_arg;
 use crate::scene::Scene;
-use crate::task::nut_arg;
 
 /// The seat verdict for one robot, scene and nut, made once and called per posture.
 #[pyclass(module = "nutarm._core")]

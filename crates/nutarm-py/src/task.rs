@@ -4,16 +4,16 @@
 
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::PyDict;
 
 use nutarm_core::scene::Nut as CoreNut;
-use nutarm_core::task::{self, Candidate, StiffnessCheck};
+use nutarm_core::task::{self, Candidate};
 use nutarm_core::Error;
 
 use crate::errors::{to_py, OrPy};
 use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
-use crate::scene::Scene;
+use crate::scene::{nut_arg, Scene};
 
 /// One posture considered for a nut, with every check's outcome.
 #[pyclass(frozen, module = "nutarm", name = "TaskCandidate")]
@@ -195,54 +195,6 @@ impl TaskResult {
             self.nut, self.feasible, self.failures
         )
     }
-}
-
-/// A nut given by name (looked up in the scene) or as a `Nut`.
-pub(crate) fn nut_arg(scene: &Scene, nut: &Bound<'_, PyAny>) -> PyResult<CoreNut> {
-    if let Ok(name) = nut.cast::<PyString>() {
-        let name = name.to_str()?;
-        return scene.scene.nut(name).cloned().or_py();
-    }
-    let f = |key: &str| -> PyResult<f64> { nut.getattr(key)?.extract() };
-    let v = |key: &str| -> PyResult<[f64; 3]> { nut.getattr(key)?.extract() };
-    let breakaway = match nut.getattr("breakaway") {
-        Ok(b) => b.extract()?,
-        Err(_) => 1.0, // a nut-like object of its own, without one
-    };
-    Ok(CoreNut {
-        name: nut.getattr("name")?.extract()?,
-        position: v("position")?,
-        axis: v("axis")?,
-        torque: f("torque")?,
-        breakaway,
-        push: f("push")?,
-        tolerance: f("tolerance")?,
-        standoff: f("standoff")?,
-        seat: f("seat")?,
-    })
-}
-
-/// The `stiffness=` argument: None or False (off), True (the core's default play), or
-/// a mapping with `play` (m) and/or `tilt` (rad), the rest the default.
-pub(crate) fn stiffness_check(arg: Option<&Bound<'_, PyAny>>) -> PyResult<Option<StiffnessCheck>> {
-    let Some(arg) = arg.filter(|a| !a.is_none()) else {
-        return Ok(None);
-    };
-    if let Ok(on) = arg.extract::<bool>() {
-        return Ok(on.then(StiffnessCheck::default));
-    }
-    let d = StiffnessCheck::default();
-    let get = |key: &str, default: f64| -> PyResult<f64> {
-        match arg.get_item(key) {
-            Ok(v) => v.extract(),
-            Err(e) if e.is_instance_of::<pyo3::exceptions::PyKeyError>(arg.py()) => Ok(default),
-            Err(e) => Err(e),
-        }
-    };
-    Ok(Some(StiffnessCheck {
-        play: get("play", d.play)?,
-        tilt: get("tilt", d.tilt)?,
-    }))
 }
 
 #[pymethods]

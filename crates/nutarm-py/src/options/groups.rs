@@ -20,7 +20,8 @@ use nutarm_core::algo::Frame;
 use nutarm_core::Error;
 
 use super::Keywords;
-use crate::build::{joint_options, read_pose};
+use crate::build::joint_options;
+use crate::convert::read_pose;
 use crate::dynamics::LimitLists;
 use crate::errors::to_py;
 use crate::ik::{count, vec3};
@@ -256,7 +257,7 @@ pub(crate) const ADVICE: &[&str] = &["base_radius", "base_resolution", "base_yaw
 pub(crate) fn advice(robot: &Robot, kw: &Keywords<'_, '_>) -> PyResult<AdviceOptions> {
     let d = AdviceOptions::default();
     let task = TaskOptions {
-        stiffness: crate::task::stiffness_check(kw.value("stiffness")?.as_ref())?,
+        stiffness: crate::options::stiffness_check(kw.value("stiffness")?.as_ref())?,
         ..TaskOptions::for_model(&robot.model)
     };
     Ok(AdviceOptions {
