@@ -4,6 +4,7 @@
 //! enclosed by a closed surface); a nut task as a motion.
 
 mod common;
+mod motion_support;
 
 use common::{nut_arm, DEG};
 use nutarm_core::algo::fk_frames;
@@ -13,63 +14,10 @@ use nutarm_core::collision::{collides, distance, CollisionOptions};
 use nutarm_core::geometry::{LinkShape, RobotGeometry, Shape};
 use nutarm_core::lie::{norm, Se3, Vec3};
 use nutarm_core::motion::{plan, EdgeChecker, MotionBound, PlanError, PlanFailure, PlanOptions};
-use nutarm_core::scene::{parse_scene, MeshSource, Obstacle, Scene};
+use nutarm_core::scene::{Obstacle, Scene};
 use nutarm_core::Model;
 
-struct Folder(&'static str);
-
-impl MeshSource for Folder {
-    fn bytes(&self, file: &str) -> Result<Vec<u8>, String> {
-        std::fs::read(format!("{}/{file}", self.0)).map_err(|e| e.to_string())
-    }
-}
-
-const SCENES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes");
-
-fn shipped(name: &str) -> Scene {
-    let text = std::fs::read_to_string(format!("{SCENES}/{name}.toml")).unwrap();
-    parse_scene(&text, &Folder(SCENES)).unwrap()
-}
-
-fn arm() -> (Model, RobotGeometry) {
-    let m = nut_arm();
-    let g = nut_arm_geometry(&m, &NutArmParams::default(), &NutArmRadii::default()).unwrap();
-    (m, g)
-}
-
-/// A seeded stream of uniform configurations within the limits (an LCG: independent of
-/// the planner's generator).
-struct Samples(u64);
-
-impl Samples {
-    fn q(&mut self, model: &Model) -> Vec<f64> {
-        model
-            .joints()
-            .iter()
-            .map(|j| {
-                self.0 = self
-                    .0
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                let u = (self.0 >> 11) as f64 / (1u64 << 53) as f64;
-                j.limits[0] + u * (j.limits[1] - j.limits[0])
-            })
-            .collect()
-    }
-
-    fn free(&mut self, m: &Model, g: &RobotGeometry, s: &Scene) -> Vec<f64> {
-        loop {
-            let q = self.q(m);
-            if !collides(m, g, s, &q, CollisionOptions::default()).unwrap() {
-                return q;
-            }
-        }
-    }
-}
-
-fn lerp(a: &[f64], b: &[f64], t: f64) -> Vec<f64> {
-    a.iter().zip(b).map(|(x, y)| x + t * (y - x)).collect()
-}
+use motion_support::*;
 
 fn dist(a: Vec3, b: Vec3) -> f64 {
     norm([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
@@ -129,24 +77,6 @@ fn the_bound_covers_the_measured_motion_of_robot_points() {
         tightest > 0.33,
         "the bound is loose: at most {tightest} of it is used"
     );
-}
-
-/// Every edge sampled on a fixed grid whose steps move no point more than `spacing`
-/// (independent of the planner's conservative advancement), with `collides` and limits.
-fn recheck(m: &Model, g: &RobotGeometry, s: &Scene, path: &[Vec<f64>], spacing: f64) -> usize {
-    let bound = MotionBound::new(m, g).unwrap();
-    let o = CollisionOptions::default();
-    let mut checked = 0;
-    for w in path.windows(2) {
-        let n = ((bound.sweep(&w[0], &w[1]) / spacing).ceil() as usize).max(1);
-        for k in 0..=n {
-            let q = lerp(&w[0], &w[1], k as f64 / n as f64);
-            assert!(m.within_limits(&q), "{q:?} outside the limits");
-            assert!(!collides(m, g, s, &q, o).unwrap(), "{q:?} collides");
-            checked += 1;
-        }
-    }
-    checked
 }
 
 #[test]
@@ -369,60 +299,4 @@ fn a_joint_wider_than_a_turn_takes_the_short_way_where_its_limits_allow() {
     let p = plan(&m, &g, &scene, &start, &goal, &o).unwrap();
     let end = p.path.last().unwrap()[0];
     assert!((end - (0.1 + std::f64::consts::TAU)).abs() < 1e-12, "{end}");
-}
-
-/// The nut task as a motion: the free motion ends where the approach starts, the
-/// approach and retract postures put the tool point on the bolt's line (forward
-/// kinematics, not the tracking's own numbers) within the limits, and every free edge
-/// passes a re-check at a tenth of the resolution.
-#[test]
-fn a_task_plan_follows_the_bolt_and_an_infeasible_nut_gives_its_failures() {
-    use nutarm_core::motion::plan_task;
-    use nutarm_core::task::TaskOptions;
-    let (m, g) = arm();
-    let scene = shipped("flange");
-    let nut = scene
-        .nuts()
-        .iter()
-        .find(|n| n.name == "bolt2")
-        .unwrap()
-        .clone();
-    let options = PlanOptions::default();
-    let task = TaskOptions::for_model(&m);
-    let p = plan_task(&m, &g, &scene, &nut, &[0.0; 4], &options, &task).unwrap();
-    let names: Vec<&str> = p.segments.iter().map(|s| s.name).collect();
-    assert_eq!(names, ["free", "approach", "dwell", "retract"]);
-    let (free, app, dwell) = (&p.segments[0], &p.segments[1], &p.segments[2]);
-    assert_eq!(free.stop, app.start);
-    assert_eq!(p.path[dwell.start], p.path[dwell.stop]);
-    assert_eq!(p.path[dwell.start], p.task.best().unwrap().q);
-    let axis = nut.axis;
-    for q in &p.path[app.start..=app.stop] {
-        assert!(m.within_limits(q));
-        let tool = nutarm_core::algo::fk(&m, q).unwrap().trans;
-        let rel: Vec3 = std::array::from_fn(|i| tool[i] - nut.position[i]);
-        let along: f64 = (0..3).map(|i| rel[i] * axis[i]).sum();
-        let off: Vec3 = std::array::from_fn(|i| rel[i] - along * axis[i]);
-        assert!(norm(off) < 1e-9, "{off:?}");
-        assert!((-1e-9..=nut.standoff + 1e-9).contains(&along));
-    }
-    recheck(
-        &m,
-        &g,
-        &scene,
-        &p.path[..=free.stop],
-        options.resolution / 10.0,
-    );
-    // F = (−torque·axis, −push·axis) with axis −x, 25 N·m and 10 N.
-    assert_eq!(p.wrench, [25.0, 0.0, 0.0, 10.0, 0.0, 0.0]);
-
-    let blocked = scene.nuts().iter().find(|n| n.name == "bolt0").unwrap();
-    match plan_task(&m, &g, &scene, blocked, &[0.0; 4], &options, &task) {
-        Err(PlanError::Failed(PlanFailure::Task { nut, failures })) => {
-            assert_eq!(nut, "bolt0");
-            let codes: Vec<&str> = failures.iter().map(|f| f.code()).collect();
-            assert_eq!(codes, ["axis", "collision"]);
-        }
-        other => panic!("{other:?}"),
-    }
 }
