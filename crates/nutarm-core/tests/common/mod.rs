@@ -9,6 +9,8 @@ use proptest::prelude::*;
 
 pub const L: [f64; 3] = [0.5, 1.1, 0.5];
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
+/// Gravity, m/s², down −z.
+pub const G: [f64; 3] = [0.0, 0.0, -9.81];
 
 pub fn nut_arm() -> Model {
     build::nut_arm(&NutArmParams::default()).unwrap()
@@ -184,4 +186,11 @@ pub fn random_chain() -> impl Strategy<Value = (Model, Vec<f64>)> {
         let model = Model::new(joints, tool, masses).ok()?;
         Some((model, q))
     })
+}
+
+/// Inverse dynamics (RNEA) without a tool wrench.
+pub fn rnea(m: &Model, q: &[f64], qd: &[f64], qdd: &[f64], g: [f64; 3]) -> Vec<f64> {
+    let mut out = vec![0.0; m.dof()];
+    algo::inverse_dynamics(m, q, qd, qdd, g, None, &mut out).unwrap();
+    out
 }
