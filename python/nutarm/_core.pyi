@@ -164,6 +164,13 @@ class Robot:
     @property
     def limits(self) -> FloatArray:
         """(dof, 2) of [lower, upper], rad or m."""
+    def outside_limits(self, q: Sequence[float]) -> list[int]:
+        """The joints (indices) whose value in q is outside their limits, by the rule every
+        check uses: within 1e-9 of a limit counts as inside.
+
+        Args:
+            q: one posture, rad (m for prismatic joints)
+        """
     @property
     def pitches(self) -> list[float]:
         """Per joint, the screw pitch: m/rad for helical joints, 0 otherwise."""

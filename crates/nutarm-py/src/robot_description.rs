@@ -42,6 +42,13 @@ impl Robot {
         })
     }
 
+    /// The joints (indices) whose value in `q` (rad, m) is outside their limits, by the
+    /// rule every check uses (1e-9 of slack).
+    fn outside_limits(&self, q: Vec<f64>) -> PyResult<Vec<usize>> {
+        self.model.check_q(&q).or_py()?;
+        Ok(self.model.outside_limits(&q))
+    }
+
     /// Helical pitches (m/rad) per joint, 0 for revolute and prismatic joints.
     #[getter]
     fn pitches(&self) -> Vec<f64> {

@@ -19,9 +19,6 @@ from nutarm import Robot
 NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-inf(inity)?$", re.IGNORECASE)
 """A negative number as a user types it: argparse alone takes '-1e308' for an option."""
 
-LIMIT_SLACK = 1e-9
-"""Joint values within this much (rad or m) of a limit count as inside, as in the core."""
-
 
 class Parser(argparse.ArgumentParser):
     """argparse that reads every negative number (-1e308, -.5) as a value."""
@@ -256,9 +253,7 @@ def limit_violations(robot: Robot, q: np.ndarray, rad: bool) -> list[str]:
     lows = q_in_user_units(robot, robot.limits[:, 0], rad)
     highs = q_in_user_units(robot, robot.limits[:, 1], rad)
     units = joint_units(robot, rad)
-    for i, (value, (lo, hi)) in enumerate(zip(q, robot.limits, strict=True)):
-        if lo - LIMIT_SLACK <= value <= hi + LIMIT_SLACK:
-            continue
+    for i in robot.outside_limits(q):
         u = units[i]
         out.append(
             f"joint {i} '{robot.joint_names[i]}' = {user[i]:g} {u} is outside its limits "

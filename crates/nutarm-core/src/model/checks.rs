@@ -42,13 +42,23 @@ impl Model {
         })
     }
 
+    /// The joints whose value in `q` is outside their limits, in joint order (the rule of
+    /// `within_limits`: the command line names each one).
+    pub fn outside_limits(&self, q: &[f64]) -> Vec<usize> {
+        (0..self.joints.len().min(q.len()))
+            .filter(|&i| self.is_outside(i, q[i]))
+            .collect()
+    }
+
+    fn first_outside_limits(&self, q: &[f64]) -> Option<usize> {
+        (0..self.joints.len().min(q.len())).find(|&i| self.is_outside(i, q[i]))
+    }
+
     /// Limits are compared with a slack of 1e-9 (rad or m) so that a limit converted
     /// from degrees and back still counts as inside.
-    fn first_outside_limits(&self, q: &[f64]) -> Option<usize> {
-        self.joints.iter().zip(q).position(|(j, &value)| {
-            let [lower, upper] = j.limits;
-            value < lower - LIMIT_SLACK || value > upper + LIMIT_SLACK
-        })
+    fn is_outside(&self, joint: usize, value: f64) -> bool {
+        let [lower, upper] = self.joints[joint].limits;
+        value < lower - LIMIT_SLACK || value > upper + LIMIT_SLACK
     }
 
     /// Each joint value of `q` clamped into that joint's limits, in place.
