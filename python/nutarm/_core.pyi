@@ -468,6 +468,13 @@ class Robot:
             q: one posture, rad (m for prismatic joints)
             tool_axis: (3,) the tool's axis in the tool frame, a unitless unit vector
         """
+    def shape_poses(self, q: Sequence[float]) -> FloatArray:
+        """(n, 4, 4) each collision shape's pose at q in the base frame (its link's frame
+        times its placement), as collision places it; limits not checked.
+
+        Args:
+            q: one posture, rad (m for prismatic joints)
+        """
     @property
     def collision_shapes(self) -> list[dict[str, object]]: ...
     @property

@@ -13,7 +13,7 @@ use crate::algo::out::Out;
 use crate::error::Result;
 use crate::geometry::adapter::{Placed, Witness};
 use crate::geometry::RobotGeometry;
-use crate::lie::Vec3;
+use crate::lie::{Se3, Vec3};
 use crate::model::Model;
 use crate::scene::Scene;
 
@@ -66,6 +66,17 @@ pub struct Contact {
 fn check(model: &Model, geometry: &RobotGeometry, q: &[f64]) -> Result<()> {
     geometry.check_model(model)?;
     model.check_q(q)
+}
+
+/// Each robot shape's pose at `q` in the base frame (its link's frame times its
+/// placement), as every query here places it: a drawing places the shapes the same way.
+pub fn shape_poses(model: &Model, geometry: &RobotGeometry, q: &[f64]) -> Result<Vec<Se3>> {
+    geometry.check_model(model)?;
+    model.check_q(q)?;
+    let mut frames = Vec::with_capacity(model.dof() + 1);
+    crate::algo::fk::link_frames(model, q, &mut frames);
+    let place = |s: &crate::geometry::LinkShape| frames[s.link].compose(&s.placement);
+    Ok(geometry.shapes().iter().map(place).collect())
 }
 
 /// Whether any tested pair touches or overlaps at `q`.

@@ -21,6 +21,7 @@ use nutarm_core::geometry::{PairVerdict, RobotGeometry};
 use nutarm_core::scene::Scene as CoreScene;
 use nutarm_core::{Error, Model};
 
+use crate::convert::new_array;
 use crate::errors::{to_py, OrPy};
 use crate::robot::Robot;
 use crate::scene::Scene;
@@ -250,6 +251,25 @@ impl Robot {
                 Ok(d)
             })
             .collect()
+    }
+
+    /// Each collision shape's pose at q (rad, m) in the base frame, (n, 4, 4): the pose
+    /// collision queries place it at. Limits are not checked: a drawing shows any q.
+    fn shape_poses<'py>(
+        &self,
+        py: Python<'py>,
+        q: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let poses = match self.geometry.as_deref() {
+            Some(g) => collision::shape_poses(&self.model, g, &q).or_py()?,
+            None => Vec::new(), // no shapes, as `collision_shapes` lists none
+        };
+        new_array(py, &[poses.len(), 4, 4], |out| {
+            out.chunks_exact_mut(16)
+                .zip(&poses)
+                .for_each(|(o, p)| p.write_matrix(o));
+            Ok(())
+        })
     }
 
     /// The collision shapes: dicts with name, link (index), link_name, type, the

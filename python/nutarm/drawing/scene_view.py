@@ -91,10 +91,9 @@ def _draw_shapes(ax, items, i: int, j: int, face: str, edge: str, alpha: float) 
 
 
 def arm_shapes(robot: nutarm.Robot, q: np.ndarray) -> list[tuple[dict, np.ndarray]]:
-    """The robot's collision shapes at q with their world poses."""
-    frames = robot.fk_frames(q, limits="ignore")
-    links = [robot.base, *frames[:-1]]
-    return [(s, links[s["link"]] @ np.asarray(s["pose"])) for s in robot.collision_shapes]
+    """The robot's collision shapes at q with their world poses (the core's, as its
+    collision queries place them)."""
+    return list(zip(robot.collision_shapes, robot.shape_poses(q), strict=True))
 
 
 NUT_LABEL_GAP = 0.03
