@@ -63,20 +63,6 @@ pub fn transfer(
     plan_to(model, geometry, scene, from, to, options, false)
 }
 
-/// Every nut's seat; the first infeasible nut's task failure otherwise.
-fn seats(
-    model: &Model,
-    geometry: &RobotGeometry,
-    scene: &Scene,
-    nuts: &[Nut],
-    options: &PlanOptions,
-    task: &TaskOptions,
-) -> PlanResult<Vec<TaskSeat>> {
-    nuts.iter()
-        .map(|n| task_seat(model, geometry, scene, n, options, task))
-        .collect()
-}
-
 /// A path: waypoints, start first.
 pub type Path = Vec<Vec<f64>>;
 
@@ -92,6 +78,35 @@ pub struct JobWorld<'a> {
     pub task: &'a TaskOptions,
 }
 
+impl JobWorld<'_> {
+    /// Checks that `start` and `park` are postures of the arm.
+    fn check_ends(&self, start: &[f64], park: &[f64]) -> PlanResult<()> {
+        self.model.check_q(start)?;
+        Ok(self.model.check_q(park)?)
+    }
+
+    /// Every nut's seat; the first infeasible nut's task failure otherwise.
+    fn seats(&self) -> PlanResult<Vec<TaskSeat>> {
+        let (m, g, s) = (self.model, self.geometry, self.scene);
+        self.nuts
+            .iter()
+            .map(|n| task_seat(m, g, s, n, self.options, self.task))
+            .collect()
+    }
+
+    /// The free path from `from` to `to`.
+    fn transfer(&self, from: &[f64], to: &[f64]) -> PlanResult<Planned> {
+        transfer(
+            self.model,
+            self.geometry,
+            self.scene,
+            from,
+            to,
+            self.options,
+        )
+    }
+}
+
 /// The free paths of a job between its ends and its seats: `out[i][j]` from place i
 /// (0: `start`, 1 + k: nut k's standoff) to place j (k: nut k's standoff, n: `park`);
 /// None from a seat to itself.
@@ -100,17 +115,8 @@ pub fn transfers(
     start: &[f64],
     park: &[f64],
 ) -> PlanResult<Vec<Vec<Option<Path>>>> {
-    let JobWorld {
-        model,
-        geometry,
-        scene,
-        nuts,
-        options,
-        task,
-    } = *world;
-    model.check_q(start)?;
-    model.check_q(park)?;
-    let seats = seats(model, geometry, scene, nuts, options, task)?;
+    world.check_ends(start, park)?;
+    let seats = world.seats()?;
     let n = seats.len();
     let from = |i: usize| {
         if i == 0 {
@@ -127,8 +133,7 @@ pub fn transfers(
                     if i >= 1 && j == i - 1 {
                         return Ok(None);
                     }
-                    let p = transfer(model, geometry, scene, from(i), to(j), options)?;
-                    Ok(Some(p.path))
+                    Ok(Some(world.transfer(from(i), to(j))?.path))
                 })
                 .collect()
         })
@@ -143,16 +148,8 @@ pub fn plan_job(
     start: &[f64],
     park: &[f64],
 ) -> PlanResult<JobPlan> {
-    let JobWorld {
-        model,
-        geometry,
-        scene,
-        nuts,
-        options,
-        task,
-    } = *world;
-    model.check_q(start)?;
-    model.check_q(park)?;
+    world.check_ends(start, park)?;
+    let nuts = world.nuts;
     for (i, s) in steps.iter().enumerate() {
         crate::error::check_finite(&format!("step {i}'s fraction"), &[s.fraction])?;
         if s.nut >= nuts.len() {
@@ -164,7 +161,7 @@ pub fn plan_job(
             .into());
         }
     }
-    let seats = seats(model, geometry, scene, nuts, options, task)?;
+    let seats = world.seats()?;
     // (from seat, to seat): None is the start as a from, the park as a to.
     let mut planned: HashMap<(Option<usize>, Option<usize>), Path> = HashMap::new();
     let (mut iterations, mut nodes, mut bound) = (0, 0, Vec::new());
@@ -174,7 +171,7 @@ pub fn plan_job(
         }
         let from = a.map_or(start, |k| seats[k].standoff());
         let to = b.map_or(park, |k| seats[k].standoff());
-        let p = transfer(model, geometry, scene, from, to, options)?;
+        let p = world.transfer(from, to)?;
         iterations += p.iterations;
         nodes += p.nodes;
         bound = p.bound;
