@@ -74,7 +74,7 @@ def signature_defaults(f: ast.FunctionDef) -> dict[str, object]:
     return {k: v for k, v in out.items() if v is not Ellipsis}
 
 
-OPTION_CLASSES = ("PlanOptions", "TaskOptions", "CollisionOptions")
+OPTION_CLASSES = ("PlanOptions", "TaskOptions", "CollisionOptions", "IkOptions", "GradientOptions")
 
 
 @pytest.mark.parametrize("name", OPTION_CLASSES)

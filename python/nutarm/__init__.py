@@ -83,6 +83,11 @@ from nutarm._core import CollisionOptions, PlanOptions, TaskOptions  # noqa: E40
 
 __all__ += ["CollisionOptions", "PlanOptions", "TaskOptions"]
 
+# The IK's option classes (issue 21): options= of Robot.ik, ik_batch and ik_gradient.
+from nutarm._core import GradientOptions, IkOptions  # noqa: E402
+
+__all__ += ["GradientOptions", "IkOptions"]
+
 # The viewer's drag path (issue 21): the seat verdict made once, called per posture.
 from nutarm._core import SeatProbe  # noqa: E402
 

@@ -940,6 +940,7 @@ class Robot:
         q0: ArrayLike | None = None,
         method: Literal["lm"] = "lm",
         *,
+        options: IkOptions | None = None,
         position_tolerance: float = 1e-9,
         orientation_tolerance: float = 1e-9,
         max_iterations: int = 30,
@@ -950,6 +951,9 @@ class Robot:
         all_solutions: bool = False,
     ) -> IkResult:
         """Inverse kinematics by Levenberg–Marquardt with seeded restarts.
+
+        ``options=`` (an ``IkOptions``) starts from those options instead of the
+        defaults; the keywords given beside it replace its fields.
 
         Args:
             target: (4, 4) tool pose, translation in m (task 'position': a (3,) point, m)
@@ -963,6 +967,7 @@ class Robot:
         self,
         target: ArrayLike,
         *,
+        options: GradientOptions | None = None,
         rate: float = 0.001,
         threshold: float = 0.0001,
         gradient_stop: Literal["step", "error"] = "step",
@@ -970,7 +975,9 @@ class Robot:
         record_q_history: bool = False,
         position_tolerance: float = 1e-9,
     ) -> IkResult:
-        """The seed's gradient descent on the position error (for comparison).
+        """The seed's gradient descent on the position error (for comparison);
+        ``options=`` (a ``GradientOptions``), the keywords given beside it replacing its
+        fields.
 
         Args:
             target: (4, 4) tool pose, translation in m (task 'position': a (3,) point, m)
@@ -984,6 +991,7 @@ class Robot:
         task: Literal["pose", "position", "axis"] = "pose",
         q0: ArrayLike | None = None,
         *,
+        options: IkOptions | None = None,
         position_tolerance: float = 1e-9,
         orientation_tolerance: float = 1e-9,
         max_iterations: int = 30,
@@ -992,7 +1000,8 @@ class Robot:
         tool_axis: ArrayLike | None = None,
         axis: ArrayLike | None = None,
     ) -> IkBatchResult:
-        """ik for many targets, on all cores.
+        """ik for many targets, on all cores (``options=`` as for ``ik``; one solution
+        per target, so not ``all_solutions``).
 
         Args:
             targets: (N, 4, 4) tool poses, translation in m (task 'position': (N, 3) points, m)
@@ -1661,6 +1670,117 @@ class TaskOptions:
     @property
     def stiffness(self) -> dict[str, float] | None:
         """{"play": m, "tilt": rad}, or None (not checked)."""
+
+class IkOptions:
+    """Settings of the numeric IK (the core's ``IkOptions``); ``options=`` of
+    ``Robot.ik`` and ``ik_batch``, whose keywords then replace its fields."""
+
+    def __init__(
+        self,
+        *,
+        position_tolerance: float = 1e-9,
+        orientation_tolerance: float = 1e-9,
+        max_iterations: int = 30,
+        restarts: int = 60,
+        seed: int = 0,
+        tool_axis: Sequence[float] | None = None,
+        all_solutions: bool = False,
+    ) -> None:
+        """Args:
+        position_tolerance: converged when the position error is below this, m
+        orientation_tolerance: converged when the orientation (pose) or axis (task
+            'axis') error is below this, rad
+        tool_axis: (3,) the axis task's tool axis in the tool frame, unitless (None:
+            the robot's)
+        """
+    def replace(
+        self,
+        *,
+        position_tolerance: float = ...,
+        orientation_tolerance: float = ...,
+        max_iterations: int = ...,
+        restarts: int = ...,
+        seed: int = ...,
+        tool_axis: Sequence[float] | None = ...,
+        all_solutions: bool = ...,
+    ) -> IkOptions:
+        """These options with the keywords given replaced (None: kept).
+
+        Args:
+            position_tolerance: m
+            orientation_tolerance: rad
+            tool_axis: (3,) unitless, tool frame
+        """
+    @property
+    def position_tolerance(self) -> float:
+        """m."""
+    @property
+    def orientation_tolerance(self) -> float:
+        """rad."""
+    @property
+    def max_iterations(self) -> int: ...
+    @property
+    def restarts(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def tool_axis(self) -> tuple[float, float, float] | None:
+        """Unitless, tool frame; None: the robot's."""
+    @property
+    def all_solutions(self) -> bool: ...
+
+class GradientOptions:
+    """Settings of the seed's gradient descent (the core's ``GradientOptions``);
+    ``options=`` of ``Robot.ik_gradient``, whose keywords then replace its fields."""
+
+    def __init__(
+        self,
+        *,
+        rate: float = 0.001,
+        threshold: float = 0.0001,
+        gradient_stop: Literal["step", "error"] = "step",
+        max_iterations: int = 1000000,
+        record_q_history: bool = False,
+        position_tolerance: float = 1e-9,
+    ) -> None:
+        """Args:
+        rate: the learning rate α, unitless (the seed's rule mixes rad and m)
+        threshold: the stopping rule's bound, rad (m for the slider; gradient_stop
+            'error': m)
+        position_tolerance: converged when the position error is below this, m
+        """
+    def replace(
+        self,
+        *,
+        rate: float = ...,
+        threshold: float = ...,
+        gradient_stop: Literal["step", "error"] = ...,
+        max_iterations: int = ...,
+        record_q_history: bool = ...,
+        position_tolerance: float = ...,
+    ) -> GradientOptions:
+        """These options with the keywords given replaced.
+
+        Args:
+            rate: unitless
+            threshold: rad (m for the slider; gradient_stop 'error': m)
+            position_tolerance: m
+        """
+    @property
+    def rate(self) -> float:
+        """The learning rate α, unitless (the seed's rule mixes rad and m)."""
+    @property
+    def threshold(self) -> float:
+        """rad (m for the slider; gradient_stop 'error': m)."""
+    @property
+    def gradient_stop(self) -> Literal["step", "error"]: ...
+    @property
+    def max_iterations(self) -> int: ...
+    @property
+    def record_q_history(self) -> bool: ...
+    @property
+    def position_tolerance(self) -> float:
+        """m."""
 
 class PathSegment:
     """Waypoints ``start..=stop`` of a planned path: "free", "approach", "dwell" or

@@ -1,5 +1,6 @@
 //! The core's option structs as frozen Python classes: `nutarm.PlanOptions`,
-//! `TaskOptions` and `CollisionOptions`. Each constructor takes the keywords the
+//! `TaskOptions` and `CollisionOptions` (the IK's, `IkOptions` and `GradientOptions`:
+//! `ik.rs`). Each constructor takes the keywords the
 //! methods take (built by `options.rs`, the one path from keywords to a struct, over
 //! the core's `Default`), each field has a read-only getter, and the repr is a call of
 //! the constructor that makes an equal object.
@@ -32,10 +33,10 @@ impl CollisionOptionsPy {
         self.0.check_base
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        fields_repr(slf, "CollisionOptions", opts::COLLISION)
+        fields_repr(slf, "CollisionOptions", &[opts::COLLISION])
     }
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        new_args(slf, opts::COLLISION)
+        new_args(slf, &[opts::COLLISION])
     }
 }
 
@@ -107,17 +108,18 @@ impl PlanOptionsPy {
         self.0.keep_blocked_part
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        fields_repr(slf, "PlanOptions", opts::PLAN_FIELDS)
+        fields_repr(slf, "PlanOptions", &[opts::PLAN_FIELDS])
     }
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        new_args(slf, opts::PLAN_FIELDS)
+        new_args(slf, &[opts::PLAN_FIELDS])
     }
 }
 
 /// `Name(k=v, ...)` over the getters named `keywords` (those of the constructor).
-fn fields_repr(obj: &Bound<'_, PyAny>, name: &str, keywords: &[&str]) -> PyResult<String> {
+fn fields_repr(obj: &Bound<'_, PyAny>, name: &str, keywords: &[&[&str]]) -> PyResult<String> {
     let args = keywords
         .iter()
+        .flat_map(|g| g.iter())
         .map(|&k| {
             Ok(format!(
                 "{k}={}",
@@ -132,9 +134,9 @@ fn fields_repr(obj: &Bound<'_, PyAny>, name: &str, keywords: &[&str]) -> PyResul
 /// constructor, the getters named `keywords`.
 type NewArgs<'py> = ((), Bound<'py, PyDict>);
 
-fn new_args<'py>(obj: &Bound<'py, PyAny>, keywords: &[&str]) -> PyResult<NewArgs<'py>> {
+fn new_args<'py>(obj: &Bound<'py, PyAny>, keywords: &[&[&str]]) -> PyResult<NewArgs<'py>> {
     let d = PyDict::new(obj.py());
-    for &k in keywords {
+    for &k in keywords.iter().flat_map(|g| g.iter()) {
         d.set_item(k, obj.getattr(PyString::new(obj.py(), k))?)?;
     }
     Ok(((), d))
@@ -207,15 +209,18 @@ impl TaskOptionsPy {
         Ok(Some(d))
     }
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
-        fields_repr(slf, "TaskOptions", opts::TASK_FIELDS)
+        fields_repr(slf, "TaskOptions", &[opts::TASK_FIELDS])
     }
     fn __getnewargs_ex__<'py>(slf: &Bound<'py, Self>) -> PyResult<NewArgs<'py>> {
-        new_args(slf, opts::TASK_FIELDS)
+        new_args(slf, &[opts::TASK_FIELDS])
     }
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CollisionOptionsPy>()?;
     m.add_class::<PlanOptionsPy>()?;
-    m.add_class::<TaskOptionsPy>()
+    m.add_class::<TaskOptionsPy>()?;
+    ik::register(m)
 }
+
+mod ik;

@@ -3,7 +3,8 @@
 //! replaces it (None counts as not given: every option that may be None defaults to
 //! None), and a keyword the method does not take is a TypeError that names those it
 //! does. The methods that take options receive them as `**options` and call here;
-//! `options=` (a `nutarm.PlanOptions` or `TaskOptions`, `option_types.rs`) replaces
+//! `options=` (a `nutarm.PlanOptions`, `TaskOptions`, `IkOptions` or
+//! `GradientOptions`, `option_types.rs`) replaces
 //! the core's `Default` as the start, the other keywords then replace its fields. The
 //! option classes' constructors are built here too, so there is one path.
 
@@ -169,12 +170,16 @@ impl<'a, 'py> Keywords<'a, 'py> {
 fn expected<T>() -> &'static str {
     match std::any::type_name::<T>() {
         "u64" | "usize" => "a whole number ≥ 0",
+        "i64" => "a whole number",
+        "core::option::Option<alloc::vec::Vec<f64>>" => "a sequence of real numbers",
         "f64" | "core::option::Option<f64>" => "a real number",
         "bool" => "True or False",
         "[f64; 3]" | "core::option::Option<[f64; 3]>" => "three real numbers",
         "alloc::string::String" => "text",
         name if name.ends_with("PlanOptionsPy") => "a nutarm.PlanOptions",
         name if name.ends_with("TaskOptionsPy") => "a nutarm.TaskOptions",
+        name if name.ends_with("IkOptionsPy") => "a nutarm.IkOptions",
+        name if name.ends_with("GradientOptionsPy") => "a nutarm.GradientOptions",
         _ => "a value of its kind",
     }
 }
@@ -359,4 +364,6 @@ pub(crate) fn stiffness_check(arg: Option<&Bound<'_, PyAny>>) -> PyResult<Option
 // The keywords of the dynamics, IK, build, scene and placement methods, each group
 // building a core option struct from its `Default` as the task's and the planner's do.
 mod groups;
+mod ik;
 pub(crate) use groups::*;
+pub(crate) use ik::*;

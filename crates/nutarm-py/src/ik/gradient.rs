@@ -23,6 +23,8 @@ impl Robot {
     /// `history` holds its error per iteration, and with `record_q_history=True`
     /// `q_history` its every iterate; threshold=0 runs all of max_iterations.
     /// `converged` means within position_tolerance (m) and the joint limits.
+    /// `options=` (a `nutarm.GradientOptions`) starts from those options instead of the
+    /// defaults; keywords given beside it replace its fields.
     #[pyo3(signature = (target, **options))]
     fn ik_gradient(
         &self,

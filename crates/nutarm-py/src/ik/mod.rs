@@ -1,8 +1,8 @@
 //! Inverse kinematics on `Robot`: `ik` and `ik_batch` (Levenberg–Marquardt, any
 //! chain); for nut-arm-shaped chains `ik_closed_form` and `ik_closed_form_batch`
 //! (`closed_form.rs`). The seed's gradient descent is `ik_gradient`
-//! (`gradient.rs`). Options and their defaults are the core's `IkOptions`, built from
-//! the keywords by `crate::options`.
+//! (`gradient.rs`). Options and their defaults are the core's `IkOptions` (as Python's
+//! `nutarm.IkOptions`, `options=`), built with the keywords by `crate::options`.
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -64,8 +64,9 @@ impl Robot {
     /// exclude 0) and then up to `restarts` seeded random starts, each attempt
     /// `max_iterations` trials; `all_solutions=True` spends them all and collects the
     /// distinct solutions. Converged means FK within position_tolerance (m) and
-    /// orientation_tolerance (rad). `method` is "lm", the only one; the seed's gradient
-    /// descent is `ik_gradient`.
+    /// orientation_tolerance (rad). `options=` (a `nutarm.IkOptions`) starts from those
+    /// options instead of the defaults; keywords given beside it replace its fields.
+    /// `method` is "lm", the only one; the seed's gradient descent is `ik_gradient`.
     #[pyo3(signature = (target, task = "pose", q0 = None, method = "lm", **options))]
     fn ik(
         &self,
@@ -87,7 +88,8 @@ impl Robot {
 
     /// Numeric IK (Levenberg–Marquardt) for many targets at once, in Rust on all cores
     /// with the GIL released: `targets` (N, 3) positions or (N, 4, 4) poses; `axis`
-    /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik`.
+    /// (N, 3) or (3,) for task="axis" with positions. Options as for `ik` but
+    /// `all_solutions` (one solution per target).
     #[pyo3(signature = (targets, task = "pose", q0 = None, **options))]
     fn ik_batch(
         &self,
@@ -101,7 +103,7 @@ impl Robot {
         let (rows, q0, o) = (
             read_targets(targets, true)?,
             self.q_near(q0, "q0")?,
-            opts::ik(self, &kw)?,
+            opts::ik_batch(self, &kw)?,
         );
         let list = batch_targets(task, &rows, kw.value("axis")?.as_ref(), o.tool_axis)?;
         let solve = || ik::solve_many(&self.model, &list, q0.as_deref(), &o);
