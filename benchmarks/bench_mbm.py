@@ -155,7 +155,7 @@ class Recheck:
             if self.shapes[i]["link"] != 0:
                 self.robot_mgr.registerObject(obj)
         self.robot_mgr.setup()
-        disabled = {frozenset((a, b)) for a, b, _ in robot.disabled_collision_pairs}
+        disabled = {frozenset((p.link1, p.link2)) for p in robot.disabled_collision_pairs}
         n = len(self.shapes)
         self.pairs = [
             (i, j)

@@ -61,7 +61,7 @@ class CoalWorld:
         self.shapes = robot.collision_shapes
         self.obstacles = [coal_placed(o, np.asarray(o["pose"], float)) for o in scene.obstacles]
         self.names = [o["name"] for o in scene.obstacles]
-        disabled = {frozenset((a, b)) for a, b, _ in robot.disabled_collision_pairs}
+        disabled = {frozenset((p.link1, p.link2)) for p in robot.disabled_collision_pairs}
         n = len(self.shapes)
         self.self_pairs = [
             (i, j)

@@ -42,7 +42,7 @@ def keys_by_table(text: str) -> dict[str, list[str]]:
 @pytest.mark.parametrize("name", ["scene", "model"])
 def test_help_lists_every_key_the_core_reader_accepts(name):
     listed = keys_by_table(help_text(name))
-    accepted = {table: sorted(keys) for table, keys in _core.reader_keys(name)}
+    accepted = {table: sorted(keys) for table, keys in _core.reader_keys(name).items()}
     assert {t: sorted(k) for t, k in listed.items()} == accepted
 
 

@@ -89,8 +89,8 @@ def test_a_pickled_robot_keeps_inertias_limits_frames_and_collision_geometry(ran
         np.testing.assert_array_equal(back.fk(q), robot.fk(q))
         np.testing.assert_array_equal(back.distance(q, scene), robot.distance(q, scene))
         np.testing.assert_array_equal(back.collides(q, scene), robot.collides(q, scene))
-        assert sorted(p[:2] for p in back.disabled_collision_pairs) == sorted(
-            p[:2] for p in robot.disabled_collision_pairs
+        assert sorted((p.link1, p.link2) for p in back.disabled_collision_pairs) == sorted(
+            (p.link1, p.link2) for p in robot.disabled_collision_pairs
         )
 
 

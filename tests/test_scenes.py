@@ -207,7 +207,7 @@ def test_contacts_name_both_sides(arm):
     assert c["shape"] == "socket" and c["link"] == "forearm" and c["other"] == "ball"
     assert c["other_link"] is None and c["distance"] == pytest.approx(-0.05)
     disabled = arm.with_disabled_collisions([("boom", "forearm")]).disabled_collision_pairs
-    assert ("boom", "forearm", "by hand") in disabled
+    assert ("boom", "forearm", "by hand") in [(p.link1, p.link2, p.reason) for p in disabled]
 
 
 def test_pickle_keeps_the_base_pose_and_a_nuts_breakaway():

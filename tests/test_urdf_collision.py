@@ -85,7 +85,8 @@ def test_srdf_pairs_are_disabled(tmp_path):
     )
     robot = nutarm.Robot.from_urdf(write(tmp_path, "meshes/bracket.obj"), srdf=srdf)
     # "tip" is fixed to "arm": the pair is base–arm, already adjacent, so nothing new.
-    assert ("base", "arm", "adjacent") in robot.disabled_collision_pairs
+    pairs = [(p.link1, p.link2, p.reason) for p in robot.disabled_collision_pairs]
+    assert ("base", "arm", "adjacent") in pairs
 
 
 def test_ur5_meshes_from_example_robot_data():

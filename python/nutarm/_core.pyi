@@ -313,20 +313,29 @@ class Robot:
         self,
         q: ArrayLike,
         scene: Scene,
+        *,
+        limits: LimitPolicy = "warn",
+        options: CollisionOptions | None = None,
         self_collision: bool = True,
         check_base: bool = False,
-        limits: LimitPolicy = "warn",
     ) -> bool | npt.NDArray[np.bool_]:
-        """Whether the robot touches the scene or itself; a bool array over q's leading axes."""
+        """Whether the robot touches the scene or itself; a bool array over q's leading axes.
+
+        ``options=`` (a ``CollisionOptions``) starts from those options instead of the
+        defaults; ``self_collision`` and ``check_base`` given beside it replace its fields.
+        """
     def distance(
         self,
         q: ArrayLike,
         scene: Scene,
+        *,
+        limits: LimitPolicy = "warn",
+        options: CollisionOptions | None = None,
         self_collision: bool = True,
         check_base: bool = False,
-        limits: LimitPolicy = "warn",
     ) -> float | FloatArray:
-        """Signed minimum distance (m; negative = penetration depth).
+        """Signed minimum distance (m; negative = penetration depth); ``options=`` as for
+        ``collides``.
 
         Args:
             q: joint positions, rad (m for prismatic joints), shape (..., dof)
@@ -336,10 +345,13 @@ class Robot:
         q: Sequence[float],
         scene: Scene,
         margin: float = 0.0,
+        *,
+        options: CollisionOptions | None = None,
         self_collision: bool = True,
         check_base: bool = False,
     ) -> list[dict[str, object]]:
-        """Every pair within `margin`: shape, link, other, other_link, distance, points.
+        """Every pair within `margin`: shape, link, other, other_link, distance, points;
+        ``options=`` as for ``collides``.
 
         Args:
             q: one posture, rad (m for prismatic joints)
@@ -478,7 +490,8 @@ class Robot:
     @property
     def collision_shapes(self) -> list[dict[str, object]]: ...
     @property
-    def disabled_collision_pairs(self) -> list[tuple[str, str, str]]: ...
+    def disabled_collision_pairs(self) -> list[DisabledPair]:
+        """The link pairs left out of self-collision, and why."""
     def with_disabled_collisions(self, pairs: Sequence[tuple[str, str]]) -> Robot: ...
     def jacobian(
         self,
@@ -1219,11 +1232,41 @@ def option_defaults() -> dict[str, dict[str, object]]:
     """The core's option defaults by method ("Robot.method" written "method",
     "Scene.add_nut", "_core.nut_arm") and keyword."""
 
-def file_keys(name: Literal["model", "scene"]) -> list[tuple[str, str, str, str, str, str]]:
-    """(table, key, type, units, default, meaning) of every key of a model or scene file."""
+def file_keys(name: Literal["model", "scene"]) -> list[FileKey]:
+    """Every key of a model or scene file, as documented, in the manual's order."""
 
-def reader_keys(name: Literal["model", "scene"]) -> list[tuple[str, list[str]]]:
-    """The keys the core's model-file or scene reader accepts, table by table."""
+def reader_keys(name: Literal["model", "scene"]) -> dict[str, list[str]]:
+    """The keys the core's model-file or scene reader accepts, by table."""
+
+class FileKey:
+    """One documented key of a model or scene file (the core's ``FileKey``)."""
+
+    @property
+    def table(self) -> str:
+        """ "the file" for top-level keys, "[units]", "[[nut]]", ..."""
+    @property
+    def key(self) -> str: ...
+    @property
+    def kind(self) -> str:
+        """The TOML type: "string", "number", "[x, y, z]", "table", ..."""
+    @property
+    def units(self) -> str: ...
+    @property
+    def default(self) -> str:
+        """The default as the manual shows it ("required" where it has none)."""
+    @property
+    def meaning(self) -> str: ...
+
+class DisabledPair:
+    """Two links whose self-collision is not tested (MoveIt's ``<disable_collisions>``)."""
+
+    @property
+    def link1(self) -> str: ...
+    @property
+    def link2(self) -> str: ...
+    @property
+    def reason(self) -> Literal["adjacent", "never", "always", "by hand"]:
+        """ "adjacent" (a joint joins them), "never" or "always" (by sampling), "by hand"."""
 
 class Nut:
     """A nut kept for the task: SI units, angles in radians."""

@@ -153,7 +153,9 @@ CATALOGUE: list[Row] = [
 def rows(name: str) -> list[Row]:
     """Every key of a format, as documented."""
     if name in ("model", "scene"):
-        return list(_core.file_keys(name))
+        return [
+            (k.table, k.key, k.kind, k.units, k.default, k.meaning) for k in _core.file_keys(name)
+        ]
     if name == "sweep":
         return _sweep_rows()
     if name == "catalogue":

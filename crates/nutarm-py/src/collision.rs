@@ -1,6 +1,8 @@
 //! Collision queries on `Robot`: `collides`, `distance` (batched over the leading axes
 //! of q, GIL released) and `contacts` (one q), against a `Scene` and the robot's own
-//! links; and the robot's collision geometry for drawing and cross-checks.
+//! links, with the core's `CollisionOptions` (`options=` or its keywords); and the
+//! robot's collision geometry for drawing and cross-checks (its disabled pairs:
+//! `disabled_pairs.rs`).
 
 use std::collections::HashMap;
 use std::mem::MaybeUninit;
@@ -17,12 +19,13 @@ use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
 use nutarm_core::build::{NutArmParams, UrdfChain};
 use nutarm_core::collision::{self, CollisionOptions, Other};
 use nutarm_core::geometry::mesh::MeshSource;
-use nutarm_core::geometry::{PairVerdict, RobotGeometry};
+use nutarm_core::geometry::RobotGeometry;
 use nutarm_core::scene::Scene as CoreScene;
 use nutarm_core::{Error, Model};
 
 use crate::convert::new_array;
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::shapes::shape_dict;
@@ -113,17 +116,13 @@ impl Robot {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         scene: &Scene,
-        (self_collision, check_base): (bool, bool),
+        options: CollisionOptions,
         limits: &str,
         batch: impl Fn(SceneQuery<'_>, &Rows<'_>, &mut [MaybeUninit<f64>]) -> Result<(), Error>
             + Send
             + Sync,
     ) -> PyResult<(bool, Bound<'py, PyArrayDyn<f64>>)> {
-        let on = (
-            self.collision_geometry()?,
-            &*scene.scene,
-            options(self_collision, check_base),
-        );
+        let on = (self.collision_geometry()?, &*scene.scene, options);
         let c = self.configs(q, limits)?;
         let out = self.run_batch(py, &c, &[], |m, rows, out| {
             batch((m, on.0, on.1, on.2), rows, out)
@@ -140,41 +139,23 @@ type SceneQuery<'a> = (
     CollisionOptions,
 );
 
-fn options(self_collision: bool, check_base: bool) -> CollisionOptions {
-    CollisionOptions {
-        self_collision,
-        check_base,
-    }
-}
-
-fn verdict_name(v: PairVerdict) -> &'static str {
-    match v {
-        PairVerdict::Adjacent => "adjacent",
-        PairVerdict::Never => "never",
-        PairVerdict::Always => "always",
-        PairVerdict::ByHand => "by hand",
-    }
-}
-
 #[pymethods]
 impl Robot {
     /// Whether the robot at q touches the scene or (with `self_collision`) itself:
     /// a bool for one q, a bool array of q's leading shape otherwise.
-    #[pyo3(signature = (q, scene, self_collision = true, check_base = false, limits = "warn"))]
+    #[pyo3(signature = (q, scene, *, limits = "warn", **options))]
     fn collides<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         scene: &Scene,
-        self_collision: bool,
-        check_base: bool,
         limits: &str,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let flags = (self_collision, check_base);
-        let (one, out) =
-            self.scene_query(py, q, scene, flags, limits, |(m, g, s, o), rows, out| {
-                collision::collides_batch(m, g, s, rows, o, out)
-            })?;
+        let o = opts::collision_query(&Keywords::new("collides", options, &[opts::COLLIDE])?)?;
+        let (one, out) = self.scene_query(py, q, scene, o, limits, |(m, g, s, o), rows, out| {
+            collision::collides_batch(m, g, s, rows, o, out)
+        })?;
         if one {
             return out.call_method0("item")?.call_method0("__bool__");
         }
@@ -183,21 +164,19 @@ impl Robot {
 
     /// The signed minimum distance (m; negative = penetration depth) between the robot
     /// and the scene and, with `self_collision`, between its own links.
-    #[pyo3(signature = (q, scene, self_collision = true, check_base = false, limits = "warn"))]
+    #[pyo3(signature = (q, scene, *, limits = "warn", **options))]
     fn distance<'py>(
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         scene: &Scene,
-        self_collision: bool,
-        check_base: bool,
         limits: &str,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let flags = (self_collision, check_base);
-        let (one, out) =
-            self.scene_query(py, q, scene, flags, limits, |(m, g, s, o), rows, out| {
-                collision::distance_batch(m, g, s, rows, o, out)
-            })?;
+        let o = opts::collision_query(&Keywords::new("distance", options, &[opts::COLLIDE])?)?;
+        let (one, out) = self.scene_query(py, q, scene, o, limits, |(m, g, s, o), rows, out| {
+            collision::distance_batch(m, g, s, rows, o, out)
+        })?;
         if one {
             return out.call_method0("item");
         }
@@ -207,26 +186,18 @@ impl Robot {
     /// For one q, every pair within `margin` (m), closest first: dicts with the robot
     /// shape and its link, the other (an obstacle, or a shape and its link), the signed
     /// distance and the witness points in the base frame.
-    #[pyo3(signature = (q, scene, margin = 0.0, self_collision = true, check_base = false))]
+    #[pyo3(signature = (q, scene, margin = 0.0, **options))]
     fn contacts<'py>(
         &self,
         py: Python<'py>,
         q: Vec<f64>,
         scene: &Scene,
         margin: f64,
-        self_collision: bool,
-        check_base: bool,
+        options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        let o = opts::collision_query(&Keywords::new("contacts", options, &[opts::COLLIDE])?)?;
         let g = self.collision_geometry()?;
-        let found = collision::contacts(
-            &self.model,
-            g,
-            &scene.scene,
-            &q,
-            options(self_collision, check_base),
-            margin,
-        )
-        .or_py()?;
+        let found = collision::contacts(&self.model, g, &scene.scene, &q, o, margin).or_py()?;
         let shapes = g.shapes();
         let links = g.link_names();
         found
@@ -288,38 +259,5 @@ impl Robot {
                 Ok(d)
             })
             .collect()
-    }
-
-    /// The link pairs left out of self-collision: (link, link, why), why one of
-    /// "adjacent", "never", "always" (by sampling) or "by hand".
-    #[getter]
-    fn disabled_collision_pairs(&self) -> Vec<(String, String, &'static str)> {
-        let Some(g) = self.geometry.as_deref() else {
-            return Vec::new();
-        };
-        let names = g.link_names();
-        g.disabled_pairs()
-            .iter()
-            .map(|d| {
-                (
-                    names[d.links[0]].clone(),
-                    names[d.links[1]].clone(),
-                    verdict_name(d.verdict),
-                )
-            })
-            .collect()
-    }
-
-    /// The same robot with these link pairs (by name) left out of self-collision.
-    fn with_disabled_collisions(&self, pairs: Vec<(String, String)>) -> PyResult<Robot> {
-        let g = self
-            .collision_geometry()?
-            .clone()
-            .with_disabled(&pairs)
-            .or_py()?;
-        Ok(Robot {
-            geometry: Some(Arc::new(g)),
-            ..self.derived((*self.model).clone(), "with_disabled_collisions(...)")
-        })
     }
 }

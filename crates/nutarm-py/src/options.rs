@@ -67,8 +67,11 @@ pub(crate) const PLAN: &[&str] = &[
     "keep_blocked_part",
 ];
 
-/// The collision keywords (`CollisionOptions`' fields).
-pub(crate) const COLLISION: &[&str] = &["self_collision", "check_base"];
+/// The collision queries' keywords (`options=` and `CollisionOptions`' fields).
+pub(crate) const COLLIDE: &[&str] = &["options", "self_collision", "check_base"];
+
+/// The collision keywords (`CollisionOptions`' fields): the queries' less `options=`.
+pub(crate) const COLLISION: &[&str] = fields(COLLIDE);
 
 /// The task check's keywords inside a plan: its gravity and its own resolution (the
 /// collision options are the plan's).
@@ -177,6 +180,7 @@ fn expected<T>() -> &'static str {
         "[f64; 3]" | "core::option::Option<[f64; 3]>" => "three real numbers",
         "alloc::string::String" => "text",
         name if name.ends_with("PlanOptionsPy") => "a nutarm.PlanOptions",
+        name if name.ends_with("CollisionOptionsPy") => "a nutarm.CollisionOptions",
         name if name.ends_with("TaskOptionsPy") => "a nutarm.TaskOptions",
         name if name.ends_with("IkOptionsPy") => "a nutarm.IkOptions",
         name if name.ends_with("GradientOptionsPy") => "a nutarm.GradientOptions",
@@ -203,6 +207,12 @@ pub(crate) fn plan_over(kw: &Keywords<'_, '_>, d: PlanOptions) -> PyResult<PlanO
         dynamic_domain: kw.or("dynamic_domain", d.dynamic_domain)?,
         keep_blocked_part: kw.or("keep_blocked_part", d.keep_blocked_part)?,
     })
+}
+
+/// The collision queries' options: `options=` or the core's default, with the
+/// keywords given.
+pub(crate) fn collision_query(kw: &Keywords<'_, '_>) -> PyResult<CollisionOptions> {
+    collision(kw, kw.or("options", CollisionOptionsPy::default())?.0)
 }
 
 /// `d` with the collision keywords given.
@@ -314,7 +324,8 @@ pub(crate) fn shared_nut(
     })
 }
 
-/// The defaults that the signatures of `check_task` and `check_tasks` document, from
+/// The defaults that the signatures of `check_task`, `check_tasks` and the collision
+/// queries document, from
 /// the core (the stubs test checks `_core.pyi` against them).
 pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     let (t, n) = (
@@ -336,6 +347,13 @@ pub(crate) fn defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("check_task", check)?;
     d.set_item("check_tasks", many)?;
+    let c = CollisionOptions::default();
+    for query in ["collides", "distance", "contacts"] {
+        let q = PyDict::new(py);
+        q.set_item("self_collision", c.self_collision)?;
+        q.set_item("check_base", c.check_base)?;
+        d.set_item(query, q)?;
+    }
     Ok(d)
 }
 /// The `stiffness=` argument: None or False (off), True (the core's default play), or

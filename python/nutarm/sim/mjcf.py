@@ -317,7 +317,8 @@ def _excludes(root: ET.Element, robot: Robot, shapes: list[dict]) -> None:
     """nutarm's disabled link pairs, by the links' bodies."""
     index = {s["link_name"]: s["link"] for s in shapes}
     contact = ET.SubElement(root, "contact")
-    for a, b, _ in robot.disabled_collision_pairs:
+    for pair in robot.disabled_collision_pairs:
+        a, b = pair.link1, pair.link2
         if a in index and b in index and index[a] != index[b]:
             ET.SubElement(contact, "exclude", body1=f"link{index[a]}", body2=f"link{index[b]}")
 
