@@ -1,5 +1,6 @@
 """The collision queries take the core's CollisionOptions (options= or its keywords,
-defaults from the core once), and what crossed the boundary as bare tuples are classes
+defaults from the core once), the capability map its CapabilityOptions' keywords, and
+what crossed the boundary as bare tuples are classes
 with named fields: the disabled self-collision pairs (DisabledPair) and the file
 formats' documented keys (FileKey), the readers' keys a dict by table."""
 
@@ -137,3 +138,25 @@ def test_an_unknown_format_is_named():
         _core.file_keys("sweep")
     with pytest.raises(nutarm.NutarmError, match="format"):
         _core.reader_keys("catalogue")
+
+
+def test_the_capability_maps_keywords_are_the_cores_options(arm):
+    """Its defaults (option_defaults, from CapabilityOptions) given by hand build the map
+    that giving nothing builds; an unknown keyword names the known; no positions."""
+    d = _core.option_defaults()["capability_map"]
+    assert set(d) == {"resolution", "directions", "tolerance"}
+    coarse = dict(resolution=0.1)
+    a = arm.capability_map(**coarse)
+    b = arm.capability_map(**coarse, directions=d["directions"], tolerance=d["tolerance"])
+    np.testing.assert_array_equal(a.index, b.index)
+    np.testing.assert_array_equal(a.capable, b.capable)
+    assert (a.resolution, a.tolerance, len(a.directions)) == (0.1, d["tolerance"], d["directions"])
+    # Sensitive: a tolerance makes more of the grid capable.
+    assert arm.capability_map(**coarse, tolerance=0.2).index.sum() > a.index.sum()
+    with pytest.raises(TypeError, match="capability_map\\(\\) got an unexpected keyword") as e:
+        arm.capability_map(step=0.1)
+    assert sorted(e.value.known) == ["directions", "resolution", "tolerance"]
+    with pytest.raises(TypeError):
+        arm.capability_map(0.1)
+    with pytest.raises(TypeError, match="keyword 'directions' must be a whole number"):
+        arm.capability_map(directions=-5)

@@ -383,7 +383,7 @@ class Robot:
                 {"play": m, "tilt": rad}; None or False: off
         """
     def capability_map(
-        self, resolution: float = 0.02, directions: int = 500, tolerance: float = 0.0
+        self, *, resolution: float = 0.02, directions: int = 500, tolerance: float = 0.0
     ) -> CapabilityMap:
         """The reachability index over (r, z), reduced by the base yaw's symmetry.
 

@@ -4,11 +4,13 @@ use std::sync::Arc;
 
 use numpy::{PyArray1, PyArrayDyn};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
-use nutarm_core::algo::capability::{self as core, CapabilityOptions};
+use nutarm_core::algo::capability as core;
 
 use crate::convert::{leading_shape, new_array, read};
 use crate::errors::{to_py, OrPy};
+use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
 
 /// The reachability index over the vertical half-plane at yaw 0 (see the core's note):
@@ -121,21 +123,16 @@ impl CapabilityMap {
 impl Robot {
     /// The capability map (reachability index) of a nut-arm-family robot whose base
     /// yaw turns a full circle: `resolution` (m), `directions` sampled on the sphere,
-    /// `tolerance` (rad) between the tool axis and −axis.
-    #[pyo3(signature = (resolution = 0.02, directions = 500, tolerance = 0.0))]
+    /// `tolerance` (rad) between the tool axis and −axis; each the core's
+    /// `CapabilityOptions` default unless given.
+    #[pyo3(signature = (**options))]
     fn capability_map(
         &self,
         py: Python<'_>,
-        resolution: f64,
-        directions: usize,
-        tolerance: f64,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<CapabilityMap> {
-        let options = CapabilityOptions {
-            resolution,
-            directions,
-            tolerance,
-        };
-        let model = Arc::clone(&self.model);
+        let kw = Keywords::new("capability_map", options, &[opts::CAPABILITY])?;
+        let (options, model) = (opts::capability(&kw)?, Arc::clone(&self.model));
         let map = py
             .detach(|| core::capability_map(&model, &options))
             .or_py()?;

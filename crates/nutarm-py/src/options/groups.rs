@@ -13,6 +13,7 @@ use nutarm_core::place::PlaceOptions;
 use nutarm_core::scene::Nut;
 use nutarm_core::task::TaskOptions;
 
+use nutarm_core::algo::capability::CapabilityOptions;
 use nutarm_core::algo::dynamics::wrenches::WrenchFrame;
 use nutarm_core::algo::Frame;
 use nutarm_core::Error;
@@ -163,6 +164,18 @@ pub(crate) fn by_position<'py>(
     Ok(Some(all))
 }
 
+/// A capability map's grid, bolt directions and tolerance (`CapabilityOptions`).
+pub(crate) const CAPABILITY: &[&str] = &["resolution", "directions", "tolerance"];
+
+pub(crate) fn capability(kw: &Keywords<'_, '_>) -> PyResult<CapabilityOptions> {
+    let d = CapabilityOptions::default();
+    Ok(CapabilityOptions {
+        resolution: kw.or("resolution", d.resolution)?,
+        directions: kw.or("directions", d.directions)?,
+        tolerance: kw.or("tolerance", d.tolerance)?,
+    })
+}
+
 /// Base placement's grid (`PlaceOptions`), with `robot`'s task options.
 pub(crate) const PLACE: &[&str] = &["region", "z", "resolution", "yaws"];
 
@@ -245,6 +258,12 @@ pub(crate) fn groups_defaults<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDic
     advise.set_item("base_resolution", a.base_resolution)?;
     advise.set_item("base_yaws", a.base_yaws)?;
     d.set_item("advise", advise)?;
+    let c = CapabilityOptions::default();
+    let capability = PyDict::new(py);
+    capability.set_item("resolution", c.resolution)?;
+    capability.set_item("directions", c.directions)?;
+    capability.set_item("tolerance", c.tolerance)?;
+    d.set_item("capability_map", capability)?;
     let beam = PyDict::new(py);
     beam.set_item(
         "inner_diameter",
