@@ -1,8 +1,8 @@
 """The collision queries take the core's CollisionOptions (options= or its keywords,
 defaults from the core once), the capability map its CapabilityOptions' keywords, and
-what crossed the boundary as bare tuples are classes
-with named fields: the disabled self-collision pairs (DisabledPair) and the file
-formats' documented keys (FileKey), the readers' keys a dict by table."""
+what crossed the boundary as bare tuples are classes with named fields: the disabled self-collision pairs (DisabledPair), the file formats'
+documented keys (FileKey; the readers' keys a dict by table), and the chain's bodies
+(Body, Inertia), named frames (LinkFrame) and beams (Beam, BeamEnd)."""
 
 from pathlib import Path
 
@@ -160,3 +160,53 @@ def test_the_capability_maps_keywords_are_the_cores_options(arm):
         arm.capability_map(0.1)
     with pytest.raises(TypeError, match="keyword 'directions' must be a whole number"):
         arm.capability_map(directions=-5)
+
+
+def test_the_bodies_are_the_point_masses_with_their_inertia(arm):
+    """inertias' Body objects carry what masses lists (link, kg, position), and each
+    link's merged Inertia has the total mass and the mass-weighted centre."""
+    bodies = arm.inertias
+    assert all(isinstance(b, _core.Body) and isinstance(b.inertia, _core.Inertia) for b in bodies)
+    assert [(b.link, b.inertia.mass, tuple(b.inertia.com)) for b in bodies] == [
+        (link, m, tuple(p)) for link, m, p in arm.masses
+    ]
+    for link, merged in enumerate(arm.link_inertias):
+        on = [b.inertia for b in bodies if b.link == link]
+        if not on:
+            assert merged is None
+            continue
+        total = sum(i.mass for i in on)
+        assert merged.mass == pytest.approx(total, rel=1e-15)
+        centre = sum(i.mass * np.array(i.com) for i in on) / total
+        np.testing.assert_allclose(merged.com, centre, rtol=0, atol=1e-15)
+    with pytest.raises(AttributeError):
+        bodies[0].link = 2
+
+
+def test_a_link_frame_is_its_links_pose_times_its_offset(arm):
+    """fk(q, link=name) is the link's frame (fk_frames, link 0 the base) composed with
+    the frame's offset, at seeded postures."""
+    q = np.random.default_rng(5).uniform(*arm.limits.T, size=(6, arm.dof))
+    links = np.concatenate([np.broadcast_to(np.eye(4), (6, 1, 4, 4)), arm.fk_frames(q)], axis=1)
+    frames = arm.link_frames
+    assert frames and all(isinstance(f, _core.LinkFrame) for f in frames)
+    for f in frames:
+        want = links[:, f.link] @ np.asarray(f.offset)
+        np.testing.assert_allclose(arm.fk(q, link=f.name), want, rtol=0, atol=1e-12)
+    with pytest.raises(AttributeError):
+        frames[0].name = "other"
+
+
+def test_a_beam_has_named_ends(arm):
+    tubes = arm.with_tubes(0.06, 0.05)
+    beams = tubes.beams
+    assert [b.name for b in beams] == ["column", "sleeve", "slider", "forearm"]
+    assert all(isinstance(b.root, _core.BeamEnd) and len(b.tip.point) == 3 for b in beams)
+    assert all(0 <= b.root.link <= b.tip.link <= arm.dof for b in beams)
+    steel = dict(outer_diameter=0.05, youngs_modulus=210e9, shear_modulus=81e9)
+    one = arm.with_beam("b", (1, [0.0, 0.0, 0.1]), (3, [0.2, 0.0, 0.0]), **steel).beams
+    assert [(b.root.link, b.root.point, b.tip.link, b.tip.point) for b in one] == [
+        (1, [0.0, 0.0, 0.1], 3, [0.2, 0.0, 0.0])
+    ]
+    with pytest.raises(AttributeError):
+        beams[0].root = beams[0].tip

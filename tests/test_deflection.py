@@ -174,7 +174,7 @@ def test_model_file_beams_round_trip(tmp_path):
     q = np.array([0.3, 0.4, 0.6, -0.5])
     w = np.array([1.0, 2.0, -3.0, 40.0, 10.0, -20.0])
     np.testing.assert_allclose(back.deflection(q, w), arm.deflection(q, w), rtol=1e-12)
-    assert [b[0] for b in back.beams] == ["column", "sleeve", "slider", "forearm"]
+    assert [b.name for b in back.beams] == ["column", "sleeve", "slider", "forearm"]
     # One tube in centimetres on a one-joint arm: 50 cm long, 6/5 cm, loaded at its tip.
     cm = tmp_path / "cm.toml"
     cm.write_text(
@@ -201,7 +201,7 @@ def test_nut_arm_tubes_run_base_shoulder_mouth_elbow_tool():
         q = np.array([0.0, 0.0, q2, 0.0])
         frames = np.concatenate([np.eye(4)[None], arm.fk_frames(q)[:-1]])
         ends = [
-            [(frames[k] @ np.r_[p, 1])[:3] for k, p in (root, tip)] for _, root, tip in arm.beams
+            [(frames[e.link] @ np.r_[e.point, 1])[:3] for e in (b.root, b.tip)] for b in arm.beams
         ]
         want = [
             [[0, 0, 0], [0, 0, 0.5]],

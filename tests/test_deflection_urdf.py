@@ -72,7 +72,7 @@ def test_names_and_indices_give_the_same_beam():
     frames = [robot.base, *robot.fk_frames(q)]  # the base, links 1 … 6, the tool
     tip_world = world_point(robot, q, "tool0", point)
     root_world = world_point(robot, q, "upper_arm_link", [0, 0, 0.1])
-    link_of = {name: link for name, link, _ in robot.link_frames}
+    link_of = {f.name: f.link for f in robot.link_frames}
     r, t = link_of["upper_arm_link"], link_of["tool0"]
     local = lambda k, p: (np.linalg.inv(frames[k]) @ np.r_[p, 1])[:3]  # noqa: E731
     by_index = robot.with_beam(

@@ -79,8 +79,8 @@ def test_mass_matrix_is_positive_definite_away_from_singular_poses():
 
 
 def test_the_nut_arm_has_point_masses_and_no_limits_beyond_position():
-    assert [(link, mass) for link, mass, _, _ in ARM.inertias] == [(1, 0.05), (3, 0.10), (4, 0.05)]
-    assert all(np.array_equal(r, np.zeros((3, 3))) for *_, r in ARM.inertias)
+    assert [(b.link, b.inertia.mass) for b in ARM.inertias] == [(1, 0.05), (3, 0.10), (4, 0.05)]
+    assert all(np.array_equal(b.inertia.rotational, np.zeros((3, 3))) for b in ARM.inertias)
     assert [m[:2] for m in ARM.masses] == [(1, 0.05), (3, 0.10), (4, 0.05)]
     for limits in (ARM.effort_limits, ARM.velocity_limits, ARM.acceleration_limits):
         assert limits.shape == (4,) and np.isinf(limits).all()
@@ -128,7 +128,8 @@ def rpy_matrix(r, p, y):
 
 def test_urdf_inertial_origin_rotates_the_inertia(tmp_path):
     robot = nutarm.Robot.from_urdf(INERTIAL_URDF)
-    [(link, mass, com, rot)] = robot.inertias
+    [body] = robot.inertias
+    link, mass, com, rot = body.link, body.inertia.mass, body.inertia.com, body.inertia.rotational
     own = np.array([[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]])
     r = rpy_matrix(0.3, -0.5, 1.2)
     assert (link, mass) == (1, 2.0)
@@ -143,7 +144,7 @@ def test_urdf_inertial_origin_rotates_the_inertia(tmp_path):
     np.testing.assert_allclose(robot.mass_matrix([0.3]), [[expected]], rtol=1e-14)
     assert robot.effort_limits.tolist() == [7.0] and robot.velocity_limits.tolist() == [0.5]
     back = nutarm.Robot.from_urdf(robot.to_urdf("one"))
-    np.testing.assert_allclose(back.inertias[0][3], rot, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(back.inertias[0].inertia.rotational, rot, rtol=0, atol=1e-15)
 
 
 @pytest.mark.parametrize(

@@ -120,7 +120,7 @@ def test_world_frame_rotates_each_joint_wrench_into_base_axes():
         np.testing.assert_allclose(world[i, :3], r @ local[i, :3], atol=1e-12)
         np.testing.assert_allclose(world[i, 3:], r @ local[i, 3:], atol=1e-12)
     # Standing still, the base joint carries the whole weight, straight down.
-    weight = 9.81 * sum(m for _, m, _, _ in arm.inertias)
+    weight = 9.81 * sum(b.inertia.mass for b in arm.inertias)
     np.testing.assert_allclose(world[0, 3:], [0, 0, weight], atol=1e-12)
 
 

@@ -214,7 +214,7 @@ def test_rotational_inertia_matches_the_urdf_readers_inertial():
     q = np.random.default_rng(3).uniform(-np.pi, np.pi, size=(20, 2))
     np.testing.assert_allclose(robot.mass_matrix(q), ref.mass_matrix(q), rtol=1e-12, atol=1e-16)
     np.testing.assert_allclose(robot.gravity_torques(q), ref.gravity_torques(q), atol=1e-14)
-    i = np.array(robot.inertias[0][3])
+    i = np.array(robot.inertias[0].inertia.rotational)
     np.testing.assert_allclose(i, i.T, atol=0)
     assert np.trace(i) == pytest.approx(1.4e-3, rel=1e-12)
 

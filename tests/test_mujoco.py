@@ -81,7 +81,7 @@ def test_kinematics_and_dynamics_match_mujoco(name, gravity, tmp_path):
     assert (model.nq, model.nv, model.nu) == (robot.dof,) * 3
     q, qd, qdd = samples(robot, seed=len(name))
     frames = robot.fk_frames(q)
-    named = {f"frame:{n}": robot.fk(q, link=n) for n, _, _ in robot.link_frames}
+    named = {f"frame:{f.name}": robot.fk(q, link=f.name) for f in robot.link_frames}
     mass = robot.mass_matrix(q)
     bias = robot.nonlinear_effects(q, qd, gravity)
     tau = robot.inverse_dynamics(q, qd, qdd, gravity)
@@ -194,7 +194,7 @@ def test_link_inertias_merge_the_bodies_of_a_link():
     arm = nutarm.nut_arm().with_masses([(3, 2.0, (1.0, 0, 0)), (3, 1.0, (0, 0.3, 0))], "link")
     merged = arm.link_inertias
     assert merged[0] is None and merged[1] is None and merged[2] is None
-    mass, com, rot = merged[3]
+    mass, com, rot = merged[3].mass, merged[3].com, merged[3].rotational
     assert mass == 3.0
     np.testing.assert_allclose(com, [2 / 3, 0.1, 0], rtol=0, atol=1e-15)
     expected = np.zeros((3, 3))

@@ -580,10 +580,8 @@ class Robot:
     def acceleration_limits(self) -> FloatArray:
         """(dof,) rad/s² or m/s², inf where unlimited."""
     @property
-    def inertias(
-        self,
-    ) -> list[tuple[int, float, tuple[float, float, float], list[list[float]]]]:
-        """(link, kg, centre of mass, 3×3 kg·m² about it), in the link's frame."""
+    def inertias(self) -> list[Body]:
+        """The rigid bodies (``Body``: link, and its ``Inertia`` in kg, m and kg·m²)."""
     @property
     def joint_placements(self) -> FloatArray:
         """(dof, 4, 4): joint i's frame in link i's frame (link 0 the base) at q = 0."""
@@ -594,14 +592,12 @@ class Robot:
     def tool_transform(self) -> FloatArray:
         """(4, 4): the tool frame in the last link's frame."""
     @property
-    def link_inertias(
-        self,
-    ) -> list[tuple[float, list[float], list[list[float]]] | None]:
-        """Per link 0 … dof: (kg, centre of mass, 3×3 kg·m² about it) of its bodies
-        merged, in the link's frame; None where it carries none."""
+    def link_inertias(self) -> list[Inertia | None]:
+        """Per link 0 … dof: the ``Inertia`` (kg, centre of mass in m, 3×3 kg·m² about it)
+        of its bodies merged, in the link's frame; None where it carries none."""
     @property
-    def link_frames(self) -> list[tuple[str, int, list[list[float]]]]:
-        """Every named frame: (name, link index, 4×4 offset in that link's frame)."""
+    def link_frames(self) -> list[LinkFrame]:
+        """Every named frame (``LinkFrame``: name, link index, 4×4 offset in m)."""
     def to_mjcf(
         self,
         path: str | os.PathLike[str],
@@ -772,13 +768,9 @@ class Robot:
     def with_joint_stiffness(self, stiffness: Sequence[float]) -> Robot:
         """The same chain with this stiffness per joint (N·m/rad, N/m; inf: rigid)."""
     @property
-    def beams(
-        self,
-    ) -> list[tuple[str, tuple[int, list[float]], tuple[int, list[float]]]]:
-        """(name, (root link, point), (tip link, point)) of each link beam.
-
-        Points in m, in their link's frame.
-        """
+    def beams(self) -> list[Beam]:
+        """Each link beam (``Beam``: name, root and tip ends, points in m in their
+        link's frame)."""
     def with_beam(
         self,
         name: str,
@@ -1256,6 +1248,57 @@ class FileKey:
         """The default as the manual shows it ("required" where it has none)."""
     @property
     def meaning(self) -> str: ...
+
+class Inertia:
+    """A mass, its centre and rotational inertia in a link's frame (the core's ``Inertia``)."""
+
+    @property
+    def mass(self) -> float:
+        """kg."""
+    @property
+    def com(self) -> list[float]:
+        """(3,) the centre of mass, m."""
+    @property
+    def rotational(self) -> list[list[float]]:
+        """3×3 rotational inertia about the centre of mass, kg·m²."""
+
+class Body:
+    """A rigid body fixed to a link (0: the base; the core's ``Body``)."""
+
+    @property
+    def link(self) -> int: ...
+    @property
+    def inertia(self) -> Inertia: ...
+
+class LinkFrame:
+    """A named frame fixed to a link (0: the base; the core's ``LinkFrame``)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def link(self) -> int: ...
+    @property
+    def offset(self) -> list[list[float]]:
+        """4×4 pose in the link's frame, translation in m."""
+
+class BeamEnd:
+    """One end of a beam: a point fixed in a link's frame (0: the base)."""
+
+    @property
+    def link(self) -> int: ...
+    @property
+    def point(self) -> list[float]:
+        """(3,) m, in the link's frame."""
+
+class Beam:
+    """A link's beam for the deflection model, from ``root`` (held) to ``tip``."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def root(self) -> BeamEnd: ...
+    @property
+    def tip(self) -> BeamEnd: ...
 
 class DisabledPair:
     """Two links whose self-collision is not tested (MoveIt's ``<disable_collisions>``)."""

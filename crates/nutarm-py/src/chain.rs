@@ -6,10 +6,8 @@ use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 use crate::convert::new_array;
+use crate::description_types::{InertiaPy, LinkFramePy};
 use crate::robot::Robot;
-
-/// (kg, centre of mass, 3×3 kg·m² about it), in the link's frame.
-type LinkInertia = (f64, [f64; 3], [[f64; 3]; 3]);
 
 #[pymethods]
 impl Robot {
@@ -48,22 +46,20 @@ impl Robot {
 
     /// Per link 0 (the base) … dof: its bodies merged, or None where it carries none.
     #[getter]
-    fn link_inertias(&self) -> Vec<Option<LinkInertia>> {
+    fn link_inertias(&self) -> Vec<Option<InertiaPy>> {
         (0..=self.model.dof())
-            .map(|k| {
-                let i = self.model.link_inertia(k)?;
-                Some((i.mass, i.com, i.rotational))
-            })
+            .map(|k| self.model.link_inertia(k).map(InertiaPy))
             .collect()
     }
 
-    /// Every named frame: (name, link index, 4×4 offset in that link's frame).
+    /// Every named frame (`LinkFrame`: name, link index, 4×4 offset in that link's frame).
     #[getter]
-    fn link_frames(&self) -> Vec<(String, usize, [[f64; 4]; 4])> {
+    fn link_frames(&self) -> Vec<LinkFramePy> {
         self.model
             .frames()
             .iter()
-            .map(|f| (f.name.clone(), f.link, f.offset.to_matrix()))
+            .cloned()
+            .map(LinkFramePy)
             .collect()
     }
 }

@@ -11,6 +11,7 @@ use nutarm_core::algo::Frame;
 use nutarm_core::build::nut_arm_beams::nut_arm_beams;
 use nutarm_core::model::{Beam, BeamEnd, TubeSection};
 
+use crate::description_types::BeamPy;
 use crate::dynamics::{count, per_row};
 use crate::errors::OrPy;
 use crate::options::{self as opts, Keywords};
@@ -40,16 +41,11 @@ impl Robot {
         Ok(self.derived(model, "with_joint_stiffness(...)"))
     }
 
-    /// The links' beams as (name, (root link, root point), (tip link, tip point)),
-    /// points in their links' frames (link 0: the base).
+    /// The links' beams (`Beam`: name, root and tip, each a link and a point in its
+    /// frame; link 0: the base).
     #[getter]
-    #[allow(clippy::type_complexity)]
-    fn beams(&self) -> Vec<(String, (usize, [f64; 3]), (usize, [f64; 3]))> {
-        let end = |e: &BeamEnd| (e.link, e.point);
-        let beams = self.model.beams().iter();
-        beams
-            .map(|b| (b.name.clone(), end(&b.root), end(&b.tip)))
-            .collect()
+    fn beams(&self) -> Vec<BeamPy> {
+        self.model.beams().iter().cloned().map(BeamPy).collect()
     }
 
     /// The same chain with one more beam: a straight tube (diameters in m, moduli in

@@ -14,6 +14,7 @@ use nutarm_core::lie::Vec3;
 use nutarm_core::{Model, MotionLimits};
 
 use crate::convert::{leading_shape, new_array, read, shape_str, Values};
+use crate::description_types::BodyPy;
 use crate::errors::{to_py, OrPy};
 use crate::options::{self as opts, Dynamics, Keywords};
 use crate::robot::{gravity_vector, Configs, Robot};
@@ -193,16 +194,12 @@ impl Robot {
         self.limit_array(py, |l| l.acceleration)
     }
 
-    /// The rigid bodies as (link, mass in kg, centre of mass, 3×3 rotational inertia
-    /// about the centre of mass in kg·m²), both in the link's frame; link 0 is the base.
+    /// The rigid bodies (`Body`: link, and its inertia's mass in kg, centre of mass in
+    /// m and 3×3 rotational inertia about it in kg·m², in the link's frame); link 0 is
+    /// the base.
     #[getter]
-    #[allow(clippy::type_complexity)]
-    fn inertias(&self) -> Vec<(usize, f64, [f64; 3], [[f64; 3]; 3])> {
-        self.model
-            .bodies()
-            .iter()
-            .map(|b| (b.link, b.inertia.mass, b.inertia.com, b.inertia.rotational))
-            .collect()
+    fn inertias(&self) -> Vec<BodyPy> {
+        self.model.bodies().iter().cloned().map(BodyPy).collect()
     }
 
     /// The same chain with other effort, velocity or acceleration limits: a sequence of

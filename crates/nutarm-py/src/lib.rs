@@ -41,6 +41,7 @@ mod job_pattern;
 mod option_types;
 mod plan_types;
 // Results as frozen classes, not tuples (issue 21).
+mod description_types;
 mod disabled_pairs;
 
 use pyo3::prelude::*;
@@ -65,6 +66,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shapes::surface, m)?)?;
     option_types::register(m)?;
     plan_types::register(m)?;
+    description_types::register(m)?;
     disabled_pairs::register(m)?;
     Ok(())
 }

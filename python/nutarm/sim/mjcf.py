@@ -148,8 +148,8 @@ def _geom(parent: ET.Element, shape: dict, meshes: _Meshes, name: str, moving: b
 def _joint_inertial(body: ET.Element, inertia) -> None:
     if inertia is None:
         return
-    mass, com, rot = inertia
-    i = np.asarray(rot, dtype=float)
+    mass, com = inertia.mass, inertia.com
+    i = np.asarray(inertia.rotational, dtype=float)
     full = [i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2], i[1, 2]]
     ET.SubElement(
         body,
@@ -281,9 +281,9 @@ def mjcf_text(
         bodies.append(body)
     for s in shapes:
         _geom(bodies[s["link"]], s, meshes, s["name"], s["link"] > 0)
-    for fname, link, offset in robot.link_frames:
-        site = ET.SubElement(bodies[link], "site", name=f"frame:{fname}", size="0.005")
-        place(site, np.asarray(offset))
+    for frame in robot.link_frames:
+        site = ET.SubElement(bodies[frame.link], "site", name=f"frame:{frame.name}", size="0.005")
+        place(site, np.asarray(frame.offset))
     if scene is not None:
         for o in scene.obstacles:
             _geom(world, o, meshes, SCENE_PREFIX + o["name"], False)
