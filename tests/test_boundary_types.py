@@ -1,8 +1,9 @@
 """The collision queries take the core's CollisionOptions (options= or its keywords,
 defaults from the core once), the capability map its CapabilityOptions' keywords, and
-what crossed the boundary as bare tuples are classes with named fields: the disabled self-collision pairs (DisabledPair), the file formats'
-documented keys (FileKey; the readers' keys a dict by table), and the chain's bodies
-(Body, Inertia), named frames (LinkFrame) and beams (Beam, BeamEnd)."""
+what crossed the boundary as bare tuples are classes with named fields: the disabled
+self-collision pairs (DisabledPair), the file formats' documented keys (FileKey; the
+readers' keys a dict by table), and the chain's bodies (Body, Inertia, PointMass),
+named frames (LinkFrame) and beams (Beam, BeamEnd)."""
 
 from pathlib import Path
 
@@ -168,7 +169,7 @@ def test_the_bodies_are_the_point_masses_with_their_inertia(arm):
     bodies = arm.inertias
     assert all(isinstance(b, _core.Body) and isinstance(b.inertia, _core.Inertia) for b in bodies)
     assert [(b.link, b.inertia.mass, tuple(b.inertia.com)) for b in bodies] == [
-        (link, m, tuple(p)) for link, m, p in arm.masses
+        (m.link, m.mass, tuple(m.com)) for m in arm.masses
     ]
     for link, merged in enumerate(arm.link_inertias):
         on = [b.inertia for b in bodies if b.link == link]
@@ -210,3 +211,19 @@ def test_a_beam_has_named_ends(arm):
     ]
     with pytest.raises(AttributeError):
         beams[0].root = beams[0].tip
+
+
+def test_the_reported_masses_and_bodies_rebuild_the_arm(arm):
+    """masses (PointMass) and inertias (Body), given back to with_masses in the link
+    frame they are reported in, rebuild an arm with the same gravity torques, bit for
+    bit; as tuples they give the same arm."""
+    q = [0.3, 0.4, 0.5, -0.6]
+    masses = arm.masses
+    assert all(isinstance(m, _core.PointMass) for m in masses)
+    as_tuples = [(m.link, m.mass, tuple(m.com)) for m in masses]
+    want = arm.gravity_torques(q)
+    for given in (masses, arm.inertias, as_tuples):
+        again = arm.with_masses(given, frame="link")
+        np.testing.assert_array_equal(again.gravity_torques(q), want)
+    with pytest.raises(AttributeError):
+        masses[0].mass = 1.0

@@ -81,7 +81,7 @@ def test_mass_matrix_is_positive_definite_away_from_singular_poses():
 def test_the_nut_arm_has_point_masses_and_no_limits_beyond_position():
     assert [(b.link, b.inertia.mass) for b in ARM.inertias] == [(1, 0.05), (3, 0.10), (4, 0.05)]
     assert all(np.array_equal(b.inertia.rotational, np.zeros((3, 3))) for b in ARM.inertias)
-    assert [m[:2] for m in ARM.masses] == [(1, 0.05), (3, 0.10), (4, 0.05)]
+    assert [(m.link, m.mass) for m in ARM.masses] == [(1, 0.05), (3, 0.10), (4, 0.05)]
     for limits in (ARM.effort_limits, ARM.velocity_limits, ARM.acceleration_limits):
         assert limits.shape == (4,) and np.isinf(limits).all()
 

@@ -103,7 +103,7 @@ def test_fk_frames_end_with_the_tool(arm, random_q):
     assert np.abs(frames[:, -1] - arm.fk(random_q[:100])).max() == 0
     # The elbow frame (after the slider) sits (L1 + q2) along the boom from the shoulder
     # in the corrected PoE model; its origin is where joint 3's axis passes.
-    elbow_axis_point = frames[:, 2, :3, :3] @ arm.masses[1][2] + frames[:, 2, :3, 3]
+    elbow_axis_point = frames[:, 2, :3, :3] @ arm.masses[1].com + frames[:, 2, :3, 3]
     q0, q1, q2 = random_q[:100, 0], random_q[:100, 1], random_q[:100, 2]
     boom = np.stack([np.cos(q0) * np.cos(q1), np.sin(q0) * np.cos(q1), np.sin(q1)], -1)
     expected = np.array([0, 0, 0.5]) + (1.1 + q2)[:, None] * boom

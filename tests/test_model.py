@@ -20,7 +20,7 @@ def test_nut_arm_description(arm):
         [[0, 0, 1, 0, 0, 0], [0, -1, 0, l0, 0, 0], [0, 0, 0, 1, 0, 0], [0, -1, 0, l0, 0, -l1]]
     )
     assert np.abs(arm.screws("space") - expected).max() < 1e-15
-    assert [m[:2] for m in arm.masses] == [(1, 0.05), (3, 0.10), (4, 0.05)]
+    assert [(m.link, m.mass) for m in arm.masses] == [(1, 0.05), (3, 0.10), (4, 0.05)]
     assert "base_yaw (revolute)" in repr(arm)
 
 

@@ -19,14 +19,14 @@ def test_mass_positions_are_the_link_frames_applied_to_the_masses(arm, random_q)
     got = arm.mass_positions(q)
     assert got.shape == (50, len(arm.masses), 3)
     frames = arm.fk_frames(q)
-    for k, (link, _, com) in enumerate(arm.masses):
+    for k, (link, com) in enumerate((m.link, m.com) for m in arm.masses):
         pose = np.broadcast_to(np.eye(4), (50, 4, 4)) if link == 0 else frames[:, link - 1]
         want = pose[:, :3, :3] @ np.array(com) + pose[:, :3, 3]
         np.testing.assert_allclose(got[:, k], want, atol=1e-12)
     # The tool point mass sits on the tool origin; one configuration gives (masses, 3).
     np.testing.assert_allclose(arm.mass_positions(q[0])[2], arm.fk(q[0])[:3, 3], atol=1e-12)
     # The potential energy is −Σ m g·p over those positions.
-    mass = np.array([m for _, m, _ in arm.masses])
+    mass = np.array([m.mass for m in arm.masses])
     v = -(mass * (got @ np.array([0, 0, -9.81]))).sum(axis=1)
     np.testing.assert_allclose(v, arm.potential_energy(q), atol=1e-12)
 

@@ -41,7 +41,7 @@ def test_floating_planar_and_fixed_mimic_joints_off_the_chain_are_read():
     np.testing.assert_allclose(robot.fk(q)[:3, 3], [0.5 * np.cos(0.4), 0.5 * np.sin(0.4), 0])
     # Masses below the base ride along: the puck (on the frozen planar joint) at the base,
     # the upper link's own, and the finger on the fixed joint at the elbow.
-    kg = sorted(m for _, m, _ in robot.masses)
+    kg = sorted(m.mass for m in robot.masses)
     assert kg == [0.5, 2.0, 5.0]
     # From the root, the chain runs through the floating joint's frame at 0 (1 m up).
     below = nutarm.Robot.from_urdf(TREE, base="base", tip="finger")

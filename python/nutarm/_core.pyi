@@ -181,8 +181,9 @@ class Robot:
         Translation in m.
         """
     @property
-    def masses(self) -> list[tuple[int, float, tuple[float, float, float]]]:
-        """(link, kg, position in the link's frame); link 0 is the base."""
+    def masses(self) -> list[PointMass]:
+        """The point masses (link, kg, position in m in the link's frame); link 0 is the
+        base. ``with_masses(masses, frame="link")`` takes them back."""
     def screws(self, frame: Literal["space", "body"] = "space") -> FloatArray:
         """(dof, 6) screw axes (ω, v) at home.
 
@@ -858,10 +859,13 @@ class Robot:
             A unitless ratio in [0, 1].
         """
     def with_masses(
-        self, masses: Sequence[PointMassSpec], frame: Literal["home", "link"] = "home"
+        self,
+        masses: Sequence[PointMassSpec | PointMass | Body],
+        frame: Literal["home", "link"] = "home",
     ) -> Robot:
-        """The same chain with these point masses; positions in the base frame at home
-        or in each link's frame."""
+        """The same chain with these point masses (or the ``PointMass`` and ``Body``
+        objects ``masses`` and ``inertias`` give); positions in the base frame at home
+        or in each link's frame (as those report them)."""
     @staticmethod
     def from_poe(
         screws: ArrayLike,
@@ -1269,6 +1273,18 @@ class Body:
     def link(self) -> int: ...
     @property
     def inertia(self) -> Inertia: ...
+
+class PointMass:
+    """A point mass on a link (0: the base; the core's ``PointMass``)."""
+
+    @property
+    def link(self) -> int: ...
+    @property
+    def mass(self) -> float:
+        """kg."""
+    @property
+    def com(self) -> list[float]:
+        """(3,) its position in the link's frame, m."""
 
 class LinkFrame:
     """A named frame fixed to a link (0: the base; the core's ``LinkFrame``)."""

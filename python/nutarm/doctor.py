@@ -85,8 +85,8 @@ def examine(robot: Robot, qs: np.ndarray) -> dict:
     frames = robot.fk_frames(np.zeros(robot.dof), limits="ignore")
     at_home = robot.mass_positions(np.zeros(robot.dof), limits="ignore")
     masses = [
-        {"link": link, "kg": kg, "at_home": p}
-        for (link, kg, _), p in zip(robot.masses, at_home, strict=True)
+        {"link": pm.link, "kg": pm.mass, "at_home": p}
+        for pm, p in zip(robot.masses, at_home, strict=True)
     ]
     return {
         "dof": robot.dof,

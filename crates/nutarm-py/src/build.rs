@@ -9,6 +9,7 @@ use nutarm_core::error::Counted;
 use nutarm_core::{Body, Error, Inertia, Model};
 
 use crate::convert::{check_finite, leading_shape, read, read_pose};
+use crate::description_types::{BodyPy, PointMassPy};
 use crate::errors::{to_py, OrPy};
 use crate::options::{self as opts, Keywords};
 use crate::robot::Robot;
@@ -63,11 +64,14 @@ pub(crate) fn joint_options(
 }
 
 /// A body as Python gives it: (link, kg, centre of mass) or (link, kg, centre of mass,
-/// 3×3 rotational inertia about it in kg·m²), in the frame the caller names.
+/// 3×3 rotational inertia about it in kg·m²), or a `PointMass` or `Body` as `masses`
+/// and `inertias` report them, in the frame the caller names.
 #[derive(FromPyObject)]
 pub(crate) enum MassSpec {
     Body(usize, f64, [f64; 3], [[f64; 3]; 3]),
     Point(usize, f64, [f64; 3]),
+    Reported(PointMassPy),
+    Rigid(BodyPy),
 }
 
 impl MassSpec {
@@ -82,6 +86,8 @@ impl MassSpec {
                 },
             ),
             MassSpec::Point(link, mass, com) => (link, Inertia::point(mass, com)),
+            MassSpec::Reported(PointMassPy(m)) => (m.link, Inertia::point(m.mass, m.com)),
+            MassSpec::Rigid(BodyPy(b)) => (b.link, b.inertia),
         }
     }
 }

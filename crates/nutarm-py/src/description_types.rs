@@ -1,11 +1,11 @@
 //! The chain's description as the core holds it, one class per core struct: a rigid
-//! `Body` on a link and its `Inertia`, a named `LinkFrame`, a `Beam` between two
-//! `BeamEnd`s. Read-only copies of the model's own numbers (SI units, link frames).
+//! `Body` on a link and its `Inertia`, a `PointMass`, a named `LinkFrame`, a `Beam`
+//! between two `BeamEnd`s. Read-only copies of the model's own numbers (SI units, link frames).
 
 use pyo3::prelude::*;
 
 use nutarm_core::model::{Beam, BeamEnd, LinkFrame};
-use nutarm_core::{Body, Inertia};
+use nutarm_core::{Body, Inertia, PointMass};
 
 /// Mass (kg), centre of mass (m) and rotational inertia about it (kg·m²), in a
 /// link's frame (`model::Inertia`).
@@ -32,8 +32,37 @@ impl InertiaPy {
 }
 
 /// A rigid body fixed to `link` (0: the base), its inertia in that link's frame.
-#[pyclass(frozen, module = "nutarm._core", name = "Body")]
+#[pyclass(frozen, from_py_object, module = "nutarm._core", name = "Body")]
+#[derive(Clone)]
 pub struct BodyPy(pub(crate) Body);
+
+/// A point mass (kg) at `com` (m) in link `link`'s frame (0: the base).
+#[pyclass(frozen, from_py_object, module = "nutarm._core", name = "PointMass")]
+#[derive(Clone)]
+pub struct PointMassPy(pub(crate) PointMass);
+
+#[pymethods]
+impl PointMassPy {
+    #[getter]
+    fn link(&self) -> usize {
+        self.0.link
+    }
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.0.mass
+    }
+    #[getter]
+    fn com(&self) -> [f64; 3] {
+        self.0.com
+    }
+    fn __repr__(&self) -> String {
+        let m = &self.0;
+        format!(
+            "PointMass(link={}, mass={} kg, com={:?} m)",
+            m.link, m.mass, m.com
+        )
+    }
+}
 
 #[pymethods]
 impl BodyPy {
@@ -123,6 +152,7 @@ impl BeamPy {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<InertiaPy>()?;
     m.add_class::<BodyPy>()?;
+    m.add_class::<PointMassPy>()?;
     m.add_class::<LinkFramePy>()?;
     m.add_class::<BeamEndPy>()?;
     m.add_class::<BeamPy>()

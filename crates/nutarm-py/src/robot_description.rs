@@ -9,6 +9,7 @@ use nutarm_core::algo::{screws, ScrewFrame};
 use nutarm_core::JointKind;
 
 use crate::convert::new_array;
+use crate::description_types::PointMassPy;
 use crate::errors::OrPy;
 use crate::robot::Robot;
 
@@ -73,13 +74,15 @@ impl Robot {
         })
     }
 
-    /// Point masses as (link, mass in kg, position in the link's frame); link 0 is the base.
+    /// Point masses (`PointMass`: link, mass in kg, position in the link's frame in m);
+    /// link 0 is the base.
     #[getter]
-    fn masses(&self) -> Vec<(usize, f64, (f64, f64, f64))> {
+    fn masses(&self) -> Vec<PointMassPy> {
         self.model
             .masses()
             .iter()
-            .map(|m| (m.link, m.mass, (m.com[0], m.com[1], m.com[2])))
+            .cloned()
+            .map(PointMassPy)
             .collect()
     }
 

@@ -68,7 +68,7 @@ def mass_wrenches(robot: nutarm.Robot, q: np.ndarray, g: float = 9.81) -> np.nda
     """(r × f, f) of each point mass with f = +m g ẑ, the force holding it (the seed's sign)."""
     r = mass_positions(robot, q)
     f = np.zeros_like(r)
-    f[:, 2] = [mass * g for _, mass, _ in robot.masses]
+    f[:, 2] = [pm.mass * g for pm in robot.masses]
     return np.hstack([np.cross(r, f), f])
 
 

@@ -31,8 +31,8 @@ def model_section(ctx: Context) -> Section:
         Table(
             ["link", "mass (kg)", "position at home (m)"],
             [
-                [str(link), num(m, 4), vec(p)]
-                for (link, m, _), p in zip(robot.masses, home_points, strict=True)
+                [str(pm.link), num(pm.mass, 4), vec(p)]
+                for pm, p in zip(robot.masses, home_points, strict=True)
             ],
         )
     )

@@ -125,16 +125,16 @@ def gravity_table(ctx: Context, q: np.ndarray, js: np.ndarray, s: Section):
     robot = ctx.robot
     points = mass_positions(robot, q)
     forces = np.zeros_like(points)
-    forces[:, 2] = [m * G for _, m, _ in robot.masses]
+    forces[:, 2] = [pm.mass * G for pm in robot.masses]
     wrenches = np.hstack([np.cross(points, forces), forces])
     rows = [
-        [str(link), num(m), vec(p), vec(f), vec(w[:3])]
-        for (link, m, _), p, f, w in zip(robot.masses, points, forces, wrenches, strict=True)
+        [str(pm.link), num(pm.mass), vec(p), vec(f), vec(w[:3])]
+        for pm, p, f, w in zip(robot.masses, points, forces, wrenches, strict=True)
     ]
     rows.append(
         [
             "F_net",
-            num(sum(m for _, m, _ in robot.masses)),
+            num(sum(pm.mass for pm in robot.masses)),
             "—",
             vec(wrenches[:, 3:].sum(0)),
             vec(wrenches[:, :3].sum(0)),
@@ -147,8 +147,8 @@ def gravity_table(ctx: Context, q: np.ndarray, js: np.ndarray, s: Section):
         [
             sum(
                 js[:, i] @ w
-                for (link, _, _), w in zip(robot.masses, wrenches, strict=True)
-                if link >= i + 1
+                for pm, w in zip(robot.masses, wrenches, strict=True)
+                if pm.link >= i + 1
             )
             for i in range(robot.dof)
         ]
