@@ -1,33 +1,14 @@
 """The IK's option classes (IkOptions for Robot.ik and ik_batch, GradientOptions for
-ik_gradient): defaults that are the ones the solvers run with, frozen objects, typed
-errors, and options= giving the answer that the same keywords give, bit for bit."""
-
-import copy
-import pickle
+ik_gradient): defaults that are the ones the solvers run with, typed errors, and
+options= giving the answer that the same keywords give, bit for bit (repr, pickle,
+frozen-ness and unknown keywords: test_option_types, with the other option classes)."""
 
 import numpy as np
 import pytest
+from test_option_types import GRADIENT_KEYWORDS, IK_KEYWORDS
 
 import nutarm
 from nutarm import GradientOptions, IkOptions
-
-IK_KEYWORDS = [
-    "position_tolerance",
-    "orientation_tolerance",
-    "max_iterations",
-    "restarts",
-    "seed",
-    "tool_axis",
-    "all_solutions",
-]
-GRADIENT_KEYWORDS = [
-    "rate",
-    "threshold",
-    "gradient_stop",
-    "max_iterations",
-    "record_q_history",
-    "position_tolerance",
-]
 
 
 @pytest.fixture(scope="module")
@@ -149,22 +130,6 @@ def test_getters_give_back_what_was_given():
     assert (g.gradient_stop, g.record_q_history, g.rate) == ("error", True, 0.5)
 
 
-@pytest.mark.parametrize(
-    "o",
-    [
-        IkOptions(),
-        IkOptions(restarts=0, tool_axis=[0, 0, 1], all_solutions=True),
-        GradientOptions(),
-        GradientOptions(gradient_stop="error", threshold=0.0),
-    ],
-    ids=repr,
-)
-def test_repr_pickle_and_copy_make_an_equal_object(o):
-    assert eval(repr(o), vars(nutarm)) == o
-    assert pickle.loads(pickle.dumps(o)) == o
-    assert copy.deepcopy(o) == o and copy.copy(o) == o
-
-
 def test_equality_and_replace():
     assert IkOptions(seed=1) != IkOptions()
     base = IkOptions(restarts=3)
@@ -173,38 +138,6 @@ def test_equality_and_replace():
     assert base.replace(tool_axis=[0, 1, 0]).replace(seed=1).tool_axis == (0.0, 1.0, 0.0)
     g = GradientOptions(rate=0.1)
     assert g.replace(threshold=0.0) == GradientOptions(rate=0.1, threshold=0.0) != g
-
-
-@pytest.mark.parametrize(
-    ("o", "field"),
-    [(IkOptions(), "restarts"), (IkOptions(), "tool_axis"), (GradientOptions(), "rate")],
-)
-def test_frozen(o, field):
-    with pytest.raises(AttributeError):
-        setattr(o, field, getattr(o, field))
-    with pytest.raises(AttributeError):
-        o.new_field = 1
-
-
-@pytest.mark.parametrize(
-    ("make", "name", "known"),
-    [
-        (IkOptions, "IkOptions", IK_KEYWORDS),
-        (GradientOptions, "GradientOptions", GRADIENT_KEYWORDS),
-    ],
-)
-def test_an_unknown_keyword_is_a_type_error_naming_the_accepted_ones(make, name, known):
-    with pytest.raises(TypeError, match=f"{name}\\(\\) got an unexpected keyword argument 'x'"):
-        make(x=1)
-    try:
-        make(x=1)
-    except TypeError as e:
-        assert e.name == "x" and sorted(e.known) == sorted(known)
-        assert all(k in str(e) for k in known)
-    with pytest.raises(TypeError, match=f"{name}.replace\\(\\) got an unexpected keyword"):
-        make().replace(x=1)
-    with pytest.raises(TypeError, match="unexpected keyword argument 'options'"):
-        make(options=make())
 
 
 def test_the_methods_name_options_among_their_keywords(arm, targets):
@@ -222,13 +155,9 @@ def test_the_methods_name_options_among_their_keywords(arm, targets):
     ("make", "kw", "error", "words"),
     [
         (IkOptions, {"restarts": -1}, nutarm.NutarmError, "restarts"),
-        (IkOptions, {"seed": "one"}, TypeError, "keyword 'seed' must be a whole number"),
-        (IkOptions, {"position_tolerance": "x"}, TypeError, "must be a real number"),
-        (IkOptions, {"all_solutions": 1}, TypeError, "must be True or False"),
         (IkOptions, {"tool_axis": [1, 0]}, nutarm.NutarmError, "tool_axis"),
         (GradientOptions, {"gradient_stop": "slope"}, nutarm.NutarmError, "gradient_stop"),
         (GradientOptions, {"max_iterations": -2}, nutarm.NutarmError, "max_iterations"),
-        (GradientOptions, {"record_q_history": "yes"}, TypeError, "True or False"),
     ],
 )
 def test_a_wrong_value_is_a_typed_error_naming_it(make, kw, error, words):

@@ -1,5 +1,6 @@
 """The core's option structs as Python classes (PlanOptions, TaskOptions,
-CollisionOptions) and the planners' answers (Planned, PlannedTask, PlannedJob): defaults
+CollisionOptions; the IK's IkOptions and GradientOptions, whose solvers test_ik_options
+runs) and the planners' answers (Planned, PlannedTask, PlannedJob): defaults
 that are the ones the core plans and checks with, frozen objects, typed errors, and
 options= giving the plan that the same keywords give, bit for bit."""
 
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import nutarm
-from nutarm import CollisionOptions, PlanOptions, TaskOptions
+from nutarm import CollisionOptions, GradientOptions, IkOptions, PlanOptions, TaskOptions
 
 SCENES = Path(__file__).resolve().parents[1] / "scenes"
 
@@ -35,6 +36,23 @@ TASK_KEYWORDS = [
     "seeds",
     "method",
     "stiffness",
+]
+IK_KEYWORDS = [
+    "position_tolerance",
+    "orientation_tolerance",
+    "max_iterations",
+    "restarts",
+    "seed",
+    "tool_axis",
+    "all_solutions",
+]
+GRADIENT_KEYWORDS = [
+    "rate",
+    "threshold",
+    "gradient_stop",
+    "max_iterations",
+    "record_q_history",
+    "position_tolerance",
 ]
 
 
@@ -116,6 +134,9 @@ def test_getters_give_back_what_was_given():
         TaskOptions(),
         TaskOptions(tool_axis=[0, 0, 1], method="numeric", stiffness={"play": 2e-3}),
         CollisionOptions(check_base=True),
+        IkOptions(),
+        IkOptions(restarts=0, tool_axis=[0, 0, 1], all_solutions=True),
+        GradientOptions(gradient_stop="error", threshold=0.0),
     ],
     ids=repr,
 )
@@ -142,6 +163,9 @@ def test_equality_and_replace():
         (PlanOptions(), "collision"),
         (TaskOptions(), "resolution"),
         (CollisionOptions(), "self_collision"),
+        (IkOptions(), "restarts"),
+        (IkOptions(), "tool_axis"),
+        (GradientOptions(), "rate"),
     ],
 )
 def test_frozen(o, field):
@@ -157,6 +181,8 @@ def test_frozen(o, field):
         (PlanOptions, "PlanOptions", PLAN_KEYWORDS),
         (TaskOptions, "TaskOptions", TASK_KEYWORDS),
         (CollisionOptions, "CollisionOptions", ["self_collision", "check_base"]),
+        (IkOptions, "IkOptions", IK_KEYWORDS),
+        (GradientOptions, "GradientOptions", GRADIENT_KEYWORDS),
     ],
 )
 def test_an_unknown_keyword_is_a_type_error_naming_the_accepted_ones(make, name, known):
@@ -185,6 +211,10 @@ def test_an_unknown_keyword_is_a_type_error_naming_the_accepted_ones(make, name,
         (TaskOptions, {"tool_axis": [1, 0]}, "three real numbers"),
         (TaskOptions, {"method": 3}, "text"),
         (CollisionOptions, {"check_base": "yes"}, "True or False"),
+        (IkOptions, {"seed": "one"}, "a whole number"),
+        (IkOptions, {"position_tolerance": "x"}, "a real number"),
+        (IkOptions, {"all_solutions": 1}, "True or False"),
+        (GradientOptions, {"record_q_history": "yes"}, "True or False"),
     ],
 )
 def test_a_wrong_type_is_a_typed_error(make, kw, words):
@@ -292,6 +322,8 @@ def test_a_star_order_crosses_as_the_cores_bolt_circle():
         PlanOptions(seed=3, dynamic_domain=2.0),
         TaskOptions(tool_axis=[0, 0, 1], stiffness=True, gravity=3.7),
         CollisionOptions(check_base=True),
+        IkOptions(restarts=2, tool_axis=[0, 0, 1], all_solutions=True),
+        GradientOptions(gradient_stop="error", rate=0.5),
     ],
     ids=repr,
 )
