@@ -41,12 +41,12 @@ def run(args: argparse.Namespace) -> int:
     robot = load_robot(args, geometry=True)
     scene = nutarm.Scene.load(args.scene)
     q = q_in_si(robot, args.q, args.rad)
-    options = {"self_collision": not args.no_self, "check_base": args.check_base}
-    d = robot.distance(q, scene, limits=args.limits, **options)
-    pairs = robot.contacts(q, scene, margin=max(args.margin, 0.0), **options)
+    options = nutarm.CollisionOptions(self_collision=not args.no_self, check_base=args.check_base)
+    d = robot.distance(q, scene, limits=args.limits, options=options)
+    pairs = robot.contacts(q, scene, margin=max(args.margin, 0.0), options=options)
     if not pairs and math.isfinite(d):
         # Nothing within the margin: show the closest pair.
-        pairs = robot.contacts(q, scene, margin=d, **options)[:1]
+        pairs = robot.contacts(q, scene, margin=d, options=options)[:1]
     if args.json:
         print_json(
             {"scene": args.scene, "q": q, "distance_m": d, "collides": d <= 0, "pairs": pairs}
