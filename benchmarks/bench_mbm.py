@@ -255,7 +255,12 @@ def fmt_t(x: float) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--resources", type=Path, required="--vamp-worker" not in sys.argv)
+    ap.add_argument(
+        "--resources",
+        type=Path,
+        default=os.environ.get("MBM_RESOURCES"),
+        help="VAMP's resources/panda (default: $MBM_RESOURCES)",
+    )
     ap.add_argument("--sets", help="comma-separated set names (default: all)")
     ap.add_argument("--limit", type=int, help="the first N problems of each set")
     ap.add_argument("--budget", type=float, default=1.0, help="seconds per problem")
@@ -267,6 +272,10 @@ def main() -> None:
     args = ap.parse_args()
     if args.vamp_worker:
         vamp_worker(args.vamp_worker)
+        return
+    if args.resources is None:
+        # benchmarks/run calls every bench without options: no problems to plan.
+        print("no --resources (VAMP's resources/panda) nor $MBM_RESOURCES: skipped")
         return
     import nutarm
 
