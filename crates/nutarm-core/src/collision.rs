@@ -276,7 +276,18 @@ pub(crate) fn deepest_contact(
         scene,
         options,
     };
-    deepest_contact_in(&world, q, &mut Deepest::default(), accept)
+    deepest_contact_in(&world, q, &mut Deepest::default(), Seek::Deepest, accept)
+}
+
+/// Which accepted contact `deepest_contact_in` returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Seek {
+    /// The deepest, the first listed among equals.
+    Deepest,
+    /// The first accepted in the visiting order (deepest bound first), for a caller that
+    /// asks only whether there is one: found exactly when `Deepest` finds one, since
+    /// that visit too goes on over every pair until one is accepted, and stops sooner.
+    Any,
 }
 
 /// The scratch of `deepest_contact_in`: the shapes at q, and the pairs that may touch
@@ -292,6 +303,7 @@ pub(crate) fn deepest_contact_in(
     world: &World<'_>,
     q: &[f64],
     scratch: &mut Deepest,
+    seek: Seek,
     accept: impl Fn(&Contact) -> bool,
 ) -> Option<Contact> {
     /// The pairs whose capsules are not apart, with their depth bound.
@@ -342,6 +354,9 @@ pub(crate) fn deepest_contact_in(
         };
         if better && accept(&c) {
             best = Some((order, c));
+            if seek == Seek::Any {
+                break;
+            }
         }
     }
     best.map(|(_, c)| c)

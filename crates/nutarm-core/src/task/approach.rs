@@ -23,7 +23,7 @@
 //! than `seat` (+1 µm): the flat socket end resting on the nut, or the last `seat`
 //! metres of the socket over it.
 
-use crate::collision::{distance, CollisionOptions, Contact, Deepest};
+use crate::collision::{distance_in, Deepest, Seek};
 use crate::error::Result;
 use crate::geometry::Shape;
 use crate::lie::{norm, Se3, Vec3};
@@ -32,6 +32,7 @@ use crate::scene::Nut;
 
 use super::posture::{Follow, Posture};
 use super::reasons::{ApproachBlock, Failure};
+use super::seat::{SeatHit, SeatPart};
 use super::Context;
 
 /// The radius of a sphere about the shape's frame origin that holds the shape.
@@ -48,32 +49,23 @@ pub(super) fn bounding_radius(shape: &Shape) -> f64 {
     }
 }
 
-/// A part hit at a posture: (robot shape name, what it hit, depth ≥ 0).
-pub(super) type Hit = (String, String, f64);
-
 impl Context<'_> {
-    /// The deepest contact at `q` that the seat allowance does not excuse (`seat`).
-    pub(super) fn hit(&self, q: &[f64], nut: &Nut) -> Result<Option<Hit>> {
+    /// The contact at `q` that the seat allowance does not excuse (see `seat`).
+    pub(super) fn hit(
+        &self,
+        q: &[f64],
+        nut: &Nut,
+        seek: Seek,
+        scratch: &mut Deepest,
+    ) -> Result<Option<SeatHit>> {
         self.model.check_q(q)?;
-        let parts = self.parts();
-        let hit = parts.hit(q, nut, &mut Deepest::default());
-        Ok(hit.map(|h| parts.named(&h)))
+        Ok(self.parts().hit(q, nut, seek, scratch))
     }
 
-    /// The deepest contact of the tip shapes with the scene at `q` that the seat
-    /// allowance does not excuse.
-    pub(super) fn tip_contact(&self, q: &[f64], nut: &Nut) -> Result<Option<Contact>> {
-        self.model.check_q(q)?;
-        Ok(self.parts().tip_contact(q, nut, &mut Deepest::default()))
-    }
-
-    /// The distance from the scene to the robot less the shapes at its tip.
-    pub(super) fn clearance(&self, q: &[f64]) -> Result<f64> {
-        let opts = CollisionOptions {
-            self_collision: false,
-            ..self.options.collision
-        };
-        distance(self.model, &self.clear_geometry, self.scene, q, opts)
+    /// The distance from the scene to the robot less the shapes at its tip; `q` is one
+    /// that `hit` checked.
+    pub(super) fn clearance(&self, q: &[f64], scratch: &mut Deepest) -> f64 {
+        distance_in(&self.parts().world(SeatPart::Body), q, &mut scratch.posed)
     }
 
     /// The bound B on any robot point's motion from `qa` to `qb` (see the module).
@@ -111,12 +103,15 @@ impl Context<'_> {
     /// Follows the approach out from the seated `q`; the first failure (nearest the
     /// seat) and the smallest clearance met, and how many postures were checked. With
     /// `trace`, every checked posture is pushed onto it, seat outward (the motion
-    /// planner's Cartesian segments).
+    /// planner's Cartesian segments). `seek` is the evaluation's (`evaluate`): a hit
+    /// found by `Seek::Any` only stops a verdict, it is never reported.
     pub(super) fn approach(
         &self,
         nut: &Nut,
         seat: &Posture,
+        seek: Seek,
         mut trace: Option<&mut Vec<Vec<f64>>>,
+        scratch: &mut Deepest,
     ) -> Result<(Option<Failure>, f64, usize)> {
         let eps = self.options.resolution;
         let mut frames = Vec::with_capacity(self.model.dof() + 1);
@@ -126,10 +121,8 @@ impl Context<'_> {
         let mut ds = eps;
         // At the seat the tip touches the nut: the first steps are ε.
         let mut room = eps;
-        let scene_only = CollisionOptions {
-            self_collision: false,
-            ..self.options.collision
-        };
+        let parts = self.parts();
+        let tip_world = parts.world(SeatPart::Tip);
         while s < nut.standoff {
             let step = ds.min(nut.standoff - s);
             let at = s + step;
@@ -166,7 +159,8 @@ impl Context<'_> {
                 continue;
             }
             checks += 1;
-            if let Some((part, other, _)) = self.hit(&next, nut)? {
+            if let Some(hit) = self.hit(&next, nut, seek, scratch)? {
+                let (part, other, _) = parts.named(&hit);
                 // A trace ends on the posture in contact, for a picture of the block.
                 if let Some(t) = trace.as_deref_mut() {
                     t.push(next.clone());
@@ -177,15 +171,9 @@ impl Context<'_> {
                     checks,
                 ));
             }
-            let body = self.clearance(&next)?;
+            let body = self.clearance(&next, scratch);
             clearance = clearance.min(body);
-            let tip = distance(
-                self.model,
-                &self.tip_geometry,
-                self.scene,
-                &next,
-                scene_only,
-            )?;
+            let tip = distance_in(&tip_world, &next, &mut scratch.posed);
             room = eps.max(body.min(tip));
             if let Some(t) = trace.as_deref_mut() {
                 t.push(next.clone());

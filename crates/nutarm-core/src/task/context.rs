@@ -1,6 +1,7 @@
 //! What the task check shares over many nuts (`Context`: the solver, the tip split, the
 //! shapes' radii) and the check of one nut: every seated posture evaluated, then ranked.
 
+use crate::collision::Deepest;
 use crate::error::{check_finite, Error, Result};
 use crate::geometry::adapter::Collider;
 use crate::geometry::{RobotGeometry, Shape};
@@ -8,9 +9,10 @@ use crate::lie::{norm, Se3, Vec3};
 use crate::model::Model;
 use crate::scene::{Nut, Scene};
 
-use super::posture::{self, Seat};
+use super::evaluate::{Mode, Trace};
+use super::posture::Seat;
 use super::solver::Solver;
-use super::{approach, ranking, stiffness, wrench, Candidate, Failure, TaskOptions, TaskResult};
+use super::{approach, ranking, TaskOptions, TaskResult};
 
 /// What one model, geometry, scene and options share over many nuts.
 pub(crate) struct Context<'a> {
@@ -29,9 +31,6 @@ pub(crate) struct Context<'a> {
     /// An empty scene, for self-collision alone.
     pub(super) nothing: Scene,
 }
-
-/// A candidate's approach postures as followed, seat first, when recorded.
-type Trace = Option<Vec<Vec<f64>>>;
 
 /// Shapes within this distance of the tool point (at q = 0) are the tip.
 const TIP: f64 = 1e-9;
@@ -115,22 +114,24 @@ impl<'a> Context<'a> {
     }
 
     pub(super) fn check(&self, nut: &Nut) -> Result<TaskResult> {
-        Ok(self.check_recording(nut, false)?.0)
+        Ok(self.check_in(nut, Mode::Reasons)?.0)
     }
 
-    /// `check`, and with `record` each ranked candidate's approach as it was followed
-    /// (the seat first; `None` where the approach was not walked), so a plan follows
-    /// exactly the postures the check judged.
-    pub(super) fn check_recording(
-        &self,
-        nut: &Nut,
-        record: bool,
-    ) -> Result<(TaskResult, Vec<Trace>)> {
+    /// The nut checked, and its seated postures (none when it is out of reach).
+    pub(super) fn seat(&self, nut: &Nut) -> Result<(Nut, Seat)> {
         let nut = nut.clone().checked()?;
         let dir = nut.axis.map(|c| -c);
         let seat = self
             .solver
             .seat(self.model, nut.position, dir, self.tool_axis)?;
+        Ok((nut, seat))
+    }
+
+    /// `check` in `mode` (`Reasons` or `Recording`), with each ranked candidate's
+    /// approach as it was followed when recording (the seat first; `None` where the
+    /// approach was not walked), so a plan follows exactly the postures the check judged.
+    pub(super) fn check_in(&self, nut: &Nut, mode: Mode) -> Result<(TaskResult, Vec<Trace>)> {
+        let (nut, seat) = self.seat(nut)?;
         let postures = match seat {
             Seat::Unreachable(f) => {
                 let result = TaskResult {
@@ -142,10 +143,14 @@ impl<'a> Context<'a> {
             }
             Seat::Postures(p) => p,
         };
-        let mut evaluated = postures
-            .iter()
-            .map(|p| self.evaluate(&nut, p, record))
-            .collect::<Result<Vec<_>>>()?;
+        let mut scratch = Deepest::default();
+        let mut evaluated = Vec::with_capacity(postures.len());
+        for p in &postures {
+            // Only a verdict stops early, so every posture has its evaluation here.
+            if let Some(e) = self.evaluate(&nut, p, mode, &mut scratch)? {
+                evaluated.push(e.candidate(self, p, &mut scratch));
+            }
+        }
         // A stable sort by the ranking, the traces riding along.
         evaluated.sort_by(|a, b| ranking::compare(&a.0, &b.0));
         let (candidates, traces) = evaluated.into_iter().unzip();
@@ -155,76 +160,6 @@ impl<'a> Context<'a> {
             unreachable: None,
         };
         Ok((result, traces))
-    }
-
-    fn evaluate(
-        &self,
-        nut: &Nut,
-        p: &posture::Posture,
-        record: bool,
-    ) -> Result<(Candidate, Trace)> {
-        let mut failures = Vec::new();
-        if p.misalignment > nut.tolerance + 1e-9 {
-            failures.push(Failure::Axis {
-                misalignment: p.misalignment,
-                tolerance: nut.tolerance,
-                cause: p.axis_cause,
-            });
-        }
-        failures.extend(p.limits.clone());
-        if let Some((part, other, depth)) = self.hit(&p.q, nut)? {
-            failures.push(Failure::Collision { part, other, depth });
-        }
-        let mut clearance = self.clearance(&p.q)?;
-        let mut approach_checks = 0;
-        let mut trace = None;
-        // The approach is followed only from a seat that passes every seat check: one
-        // outside the limits, off the axis or hitting something is out already, and
-        // this keeps sweeps over many nuts fast.
-        if failures.is_empty() {
-            let mut followed = record.then(|| vec![p.q.clone()]);
-            let (fail, c, checks) = self.approach(nut, p, followed.as_mut())?;
-            trace = followed;
-            failures.extend(fail);
-            clearance = clearance.min(c);
-            approach_checks = checks;
-        }
-        let e = wrench::efforts(self.model, &p.q, nut, self.options.gravity);
-        failures.extend(wrench::effort_failure(self.model, &e.efforts));
-        let deflection = self.options.stiffness.map(|check| {
-            let d = stiffness::deflection_at(self.model, &p.q, nut, self.tool_axis);
-            failures.extend(stiffness::stiffness_failure(
-                &d,
-                nut,
-                p.misalignment,
-                &check,
-            ));
-            d
-        });
-        let candidate = Candidate {
-            label: p.label.clone(),
-            q: p.q.clone(),
-            feasible: failures.is_empty(),
-            failures,
-            misalignment: p.misalignment,
-            clearance,
-            margin_ratio: wrench::margin_ratio(self.model, &e.margins),
-            worst_joint: wrench::worst_margin(self.model, &e.margins).map(|(j, _)| j),
-            efforts: e.efforts,
-            margins: e.margins,
-            unheld_wrench: e.unheld_wrench,
-            approach_checks,
-            deflection,
-        };
-        Ok((candidate, trace))
-    }
-
-    /// Whether the stiffness check (when on) passes at `p`.
-    pub(super) fn stiff_enough(&self, nut: &Nut, p: &posture::Posture) -> bool {
-        self.options.stiffness.map_or(true, |check| {
-            let d = stiffness::deflection_at(self.model, &p.q, nut, self.tool_axis);
-            stiffness::stiffness_failure(&d, nut, p.misalignment, &check).is_none()
-        })
     }
 }
 

@@ -11,6 +11,7 @@
 mod approach;
 mod closed_form;
 mod context;
+mod evaluate;
 mod numeric;
 mod posture;
 mod ranking;

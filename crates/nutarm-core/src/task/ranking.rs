@@ -15,6 +15,15 @@ pub(super) fn compare(a: &Candidate, b: &Candidate) -> Ordering {
         .cmp(&a.feasible)
         .then(within(b).cmp(&within(a)))
         .then(a.failures.len().cmp(&b.failures.len()))
-        .then(b.margin_ratio.total_cmp(&a.margin_ratio))
-        .then(b.clearance.total_cmp(&a.clearance))
+        .then(compare_feasible(
+            (a.margin_ratio, a.clearance),
+            (b.margin_ratio, b.clearance),
+        ))
+}
+
+/// The order of two feasible candidates by their (margin ratio, clearance): `compare`
+/// once its other keys are equal, as they are between feasible candidates (no failure,
+/// so within the limits). The verdict (`verdict`) ranks by it alone.
+pub(super) fn compare_feasible(a: (f64, f64), b: (f64, f64)) -> Ordering {
+    b.0.total_cmp(&a.0).then(b.1.total_cmp(&a.1))
 }

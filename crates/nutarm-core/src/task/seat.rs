@@ -6,7 +6,7 @@
 //! (parry's EPA sizes its own buffers for a penetration).
 
 use crate::collision::{collides_in, deepest_contact_in, CollisionOptions, Contact, Deepest};
-use crate::collision::{Other, World};
+use crate::collision::{Other, Seek, World};
 use crate::error::Result;
 use crate::geometry::{LinkShape, RobotGeometry};
 use crate::lie::{dot, Vec3};
@@ -68,25 +68,34 @@ impl Parts<'_> {
     }
 
     /// The first contact (the body against the scene, then the tip, then the robot
-    /// against itself) that the seat allowance does not excuse. Asked in cheap yes/no
-    /// queries first; the deepest contact is sought only for a part that touches, to
-    /// name it or to excuse it. `q` is checked by the caller.
-    pub(super) fn hit(&self, q: &[f64], nut: &Nut, scratch: &mut Deepest) -> Option<SeatHit> {
+    /// against itself) that the seat allowance does not excuse: the one contact
+    /// predicate of the task check, whatever it is asked for. A part touches when the
+    /// yes/no query finds an overlap and GJK/EPA confirms a pair at a signed distance
+    /// ≤ 0 that the allowance does not excuse; `seek` says whether the deepest such
+    /// contact is sought (to name it, with its depth) or any one (a verdict), which
+    /// exists exactly when the deepest does. `q` is checked by the caller.
+    pub(super) fn hit(
+        &self,
+        q: &[f64],
+        nut: &Nut,
+        seek: Seek,
+        scratch: &mut Deepest,
+    ) -> Option<SeatHit> {
         let body = self.world(SeatPart::Body);
         if collides_in(&body, q, &mut scratch.posed) {
-            if let Some(contact) = deepest_contact_in(&body, q, scratch, |_| true) {
+            if let Some(contact) = deepest_contact_in(&body, q, scratch, seek, |_| true) {
                 let part = SeatPart::Body;
                 return Some(SeatHit { part, contact });
             }
         }
-        if let Some(contact) = self.tip_contact(q, nut, scratch) {
+        if let Some(contact) = self.tip_contact(q, nut, seek, scratch) {
             let part = SeatPart::Tip;
             return Some(SeatHit { part, contact });
         }
         if self.collision.self_collision {
             let own = self.world(SeatPart::Own);
             if collides_in(&own, q, &mut scratch.posed) {
-                let contact = deepest_contact_in(&own, q, scratch, |_| true)?;
+                let contact = deepest_contact_in(&own, q, scratch, seek, |_| true)?;
                 let part = SeatPart::Own;
                 return Some(SeatHit { part, contact });
             }
@@ -94,7 +103,8 @@ impl Parts<'_> {
         None
     }
 
-    fn world(&self, part: SeatPart) -> World<'_> {
+    /// The query a part is asked in (the body's is also the clearance's).
+    pub(super) fn world(&self, part: SeatPart) -> World<'_> {
         let (scene, options) = match part {
             SeatPart::Own => (
                 self.nothing,
@@ -113,12 +123,13 @@ impl Parts<'_> {
         }
     }
 
-    /// The deepest contact of the tip shapes with the scene at `q` that the seat
-    /// allowance does not excuse (its depth and point decide, so it is sought exactly).
-    pub(super) fn tip_contact(
+    /// A contact of the tip shapes with the scene at `q` that the seat allowance does
+    /// not excuse (each contact's depth and point decide, so each is measured).
+    fn tip_contact(
         &self,
         q: &[f64],
         nut: &Nut,
+        seek: Seek,
         scratch: &mut Deepest,
     ) -> Option<Contact> {
         let tip = self.world(SeatPart::Tip);
@@ -128,7 +139,7 @@ impl Parts<'_> {
         let tool = crate::algo::fk::fk_unchecked(self.model, q);
         let axis = tool.act_vector(self.tool_axis);
         let reach = nut.seat + SEAT_SLACK;
-        deepest_contact_in(&tip, q, scratch, |c| {
+        deepest_contact_in(&tip, q, scratch, seek, |c| {
             let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
             behind_tip > reach || -c.distance > reach
         })
@@ -202,7 +213,7 @@ impl SeatProbe {
         let mut scratch = std::mem::take(&mut self.scratch);
         let hit = self
             .parts(model, geometry, scene)
-            .hit(q, &self.nut, &mut scratch);
+            .hit(q, &self.nut, Seek::Deepest, &mut scratch);
         self.scratch = scratch;
         Ok(hit)
     }
