@@ -1,13 +1,14 @@
 //! `deepest_contact` against the full listing it shortens: at seeded random postures of
 //! the nut arm among the benchmark's 20 obstacles and the under-shelf scene, self-collision
 //! on, the contact it returns is the first of `contacts(.., margin = 0)` that the filter
-//! takes: the same shape, the same other, the same distance, bit for bit. And the edge
+//! takes: the same shape, the same other, the same distance, bit for bit; and
+//! `touching_in` (no depths) finds one exactly when it does. And the edge
 //! walk's cheap clearance bound against the exact distance (parry's GJK, refined). And
 //! the pair walk against every pair asked by brute force.
 
 use super::{
     clearance_bounds, collides_unchecked, contacts, deepest_contact, distance_unchecked,
-    ClearancesOut, CollisionOptions, Contact, Other, Refresh, World,
+    touching_in, ClearancesOut, CollisionOptions, Contact, Other, Posed, Refresh, World,
 };
 use crate::algo::rng::{random_configuration, SplitMix64};
 use crate::build::{nut_arm, NutArmParams};
@@ -46,6 +47,15 @@ fn deepest_contact_is_the_first_listed_contact() {
                 let got = deepest_contact(&model, &geometry, &scene, &q, options, accept);
                 assert_eq!(got.as_ref().map(key), want, "q = {q:?}");
             }
+            let world = World {
+                model: &model,
+                geometry: &geometry,
+                scene: &scene,
+                options,
+            };
+            let found = deepest_contact(&model, &geometry, &scene, &q, options, |_| true);
+            let any = touching_in(&world, &q, &mut Posed::default());
+            assert_eq!(any, found.is_some(), "q = {q:?}");
         }
     }
     // The postures exercise the pruning: many touch, and many touch in several pairs.

@@ -62,6 +62,12 @@ impl Context<'_> {
         Ok(self.parts().hit(q, nut, seek, scratch))
     }
 
+    /// Whether `hit` would find a contact at `q` (see `Parts::touches`).
+    pub(super) fn touches(&self, q: &[f64], nut: &Nut, scratch: &mut Deepest) -> Result<bool> {
+        self.model.check_q(q)?;
+        Ok(self.parts().touches(q, nut, scratch))
+    }
+
     /// The distance from the scene to the robot less the shapes at its tip; `q` is one
     /// that `hit` checked.
     pub(super) fn clearance(&self, q: &[f64], scratch: &mut Deepest) -> f64 {

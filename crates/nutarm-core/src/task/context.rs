@@ -1,5 +1,6 @@
 //! What the task check shares over many nuts (`Context`: the solver, the tip split, the
-//! shapes' radii) and the check of one nut: every seated posture evaluated, then ranked.
+//! shapes' radii) and the check of one nut: every seated posture evaluated (`evaluate`),
+//! then ranked.
 
 use crate::collision::Deepest;
 use crate::error::{check_finite, Error, Result};
@@ -114,7 +115,7 @@ impl<'a> Context<'a> {
     }
 
     pub(super) fn check(&self, nut: &Nut) -> Result<TaskResult> {
-        Ok(self.check_in(nut, Mode::Reasons)?.0)
+        Ok(self.check_recording(nut, false)?.0)
     }
 
     /// The nut checked, and its seated postures (none when it is out of reach).
@@ -127,10 +128,19 @@ impl<'a> Context<'a> {
         Ok((nut, seat))
     }
 
-    /// `check` in `mode` (`Reasons` or `Recording`), with each ranked candidate's
-    /// approach as it was followed when recording (the seat first; `None` where the
-    /// approach was not walked), so a plan follows exactly the postures the check judged.
-    pub(super) fn check_in(&self, nut: &Nut, mode: Mode) -> Result<(TaskResult, Vec<Trace>)> {
+    /// `check`, and with `record` each ranked candidate's approach as it was followed
+    /// (the seat first; `None` where the approach was not walked), so a plan follows
+    /// exactly the postures the check judged.
+    pub(super) fn check_recording(
+        &self,
+        nut: &Nut,
+        record: bool,
+    ) -> Result<(TaskResult, Vec<Trace>)> {
+        let mode = if record {
+            Mode::Recording
+        } else {
+            Mode::Reasons
+        };
         let (nut, seat) = self.seat(nut)?;
         let postures = match seat {
             Seat::Unreachable(f) => {
@@ -146,7 +156,7 @@ impl<'a> Context<'a> {
         let mut scratch = Deepest::default();
         let mut evaluated = Vec::with_capacity(postures.len());
         for p in &postures {
-            // Only a verdict stops early, so every posture has its evaluation here.
+            // Only a verdict stops early: every posture has its evaluation here.
             if let Some(e) = self.evaluate(&nut, p, mode, &mut scratch)? {
                 evaluated.push(e.candidate(self, p, &mut scratch));
             }

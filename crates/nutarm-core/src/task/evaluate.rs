@@ -3,9 +3,10 @@
 //! the verdict alone (`task_verdicts`, sweeps, placement). Every mode runs the same
 //! checks in the same order with the same contact predicate (`seat`), so a verdict and
 //! the full check cannot disagree; the verdict only skips work whose result cannot
-//! change it: it stops at the first failed check, asks for any contact rather than the
-//! deepest (which exists exactly when the deepest does) and leaves the seat's
-//! clearance, which only ranks, to a tie (`verdict`).
+//! change it: it stops at the first failed check, asks whether there is a contact
+//! rather than for the deepest (there is one exactly when the deepest exists: at the
+//! seat without the depths, `Parts::touches`; along the approach any one) and leaves
+//! the seat's clearance, which only ranks, to a tie (`verdict`).
 //!
 //! The checks run cheapest first (alignment, limits, efforts, stiffness, contact at the
 //! seat, the approach), so the verdict rarely walks an approach; the failures are
@@ -81,14 +82,17 @@ impl Context<'_> {
             return Ok(None);
         }
         let seek = if verdict { Seek::Any } else { Seek::Deepest };
-        let hit = self.hit(&p.q, nut, seek, scratch)?;
-        if verdict && hit.is_some() {
-            return Ok(None);
-        }
-        let collision = hit.map(|h| {
-            let (part, other, depth) = self.parts().named(&h);
-            Failure::Collision { part, other, depth }
-        });
+        let collision = if verdict {
+            if self.touches(&p.q, nut, scratch)? {
+                return Ok(None);
+            }
+            None
+        } else {
+            self.hit(&p.q, nut, seek, scratch)?.map(|h| {
+                let (part, other, depth) = self.parts().named(&h);
+                Failure::Collision { part, other, depth }
+            })
+        };
         // The approach is followed only from a seat that passes every seat check: one
         // outside the limits, off the axis or hitting something is out already, and
         // this keeps sweeps over many nuts fast.

@@ -5,8 +5,10 @@
 //! that seats the socket is a candidate (`solver`), checked for: reach, alignment of
 //! the tool axis with −axis within the tolerance, joint limits, collision at the seat,
 //! a collision-free approach along the bolt (`approach`), and the joint efforts that
-//! hold the tightening wrench and gravity (`wrench`). Candidates are ranked
-//! (`ranking`); the best one answers, with its failures as reasons (`reasons`).
+//! hold the tightening wrench and gravity (`wrench`), all in one evaluation
+//! (`evaluate`) that the full check, the recorded approach (`trace`) and the sweeps'
+//! verdict alone (`verdict`) share. Candidates are ranked (`ranking`); the best one
+//! answers, with its failures as reasons (`reasons`).
 
 mod approach;
 mod closed_form;

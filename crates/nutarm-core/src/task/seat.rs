@@ -5,8 +5,8 @@
 //! scratch kept too, the core allocates nothing per call where no pair penetrates
 //! (parry's EPA sizes its own buffers for a penetration).
 
-use crate::collision::{collides_in, deepest_contact_in, CollisionOptions, Contact, Deepest};
-use crate::collision::{Other, Seek, World};
+use crate::collision::{collides_in, deepest_contact_in, touching_in};
+use crate::collision::{CollisionOptions, Contact, Deepest, Other, Seek, World};
 use crate::error::Result;
 use crate::geometry::{LinkShape, RobotGeometry};
 use crate::lie::{dot, Vec3};
@@ -68,12 +68,12 @@ impl Parts<'_> {
     }
 
     /// The first contact (the body against the scene, then the tip, then the robot
-    /// against itself) that the seat allowance does not excuse: the one contact
-    /// predicate of the task check, whatever it is asked for. A part touches when the
-    /// yes/no query finds an overlap and GJK/EPA confirms a pair at a signed distance
-    /// ≤ 0 that the allowance does not excuse; `seek` says whether the deepest such
-    /// contact is sought (to name it, with its depth) or any one (a verdict), which
-    /// exists exactly when the deepest does. `q` is checked by the caller.
+    /// against itself) that the seat allowance does not excuse: the task check's one
+    /// contact predicate. A part touches when the yes/no query finds an overlap and
+    /// GJK/EPA puts a pair at a signed distance ≤ 0 that the allowance does not excuse;
+    /// `seek` says whether the deepest such contact is sought (to name it, with its
+    /// depth) or any one, which exists exactly when the deepest does. `q` is checked by
+    /// the caller.
     pub(super) fn hit(
         &self,
         q: &[f64],
@@ -81,23 +81,47 @@ impl Parts<'_> {
         seek: Seek,
         scratch: &mut Deepest,
     ) -> Option<SeatHit> {
-        let body = self.world(SeatPart::Body);
-        if collides_in(&body, q, &mut scratch.posed) {
-            if let Some(contact) = deepest_contact_in(&body, q, scratch, seek, |_| true) {
-                let part = SeatPart::Body;
-                return Some(SeatHit { part, contact });
+        self.first_part(q, scratch, |part, world, scratch| {
+            let contact = match part {
+                SeatPart::Tip => self.tip_contact(world, q, nut, seek, scratch),
+                SeatPart::Body | SeatPart::Own => {
+                    deepest_contact_in(world, q, scratch, seek, |_| true)
+                }
+            };
+            contact.map(|contact| SeatHit { part, contact })
+        })
+    }
+
+    /// Whether `hit` finds a contact, asked without the depths where they would only
+    /// be thrown away (a verdict): the body's and the robot's own contacts count
+    /// whatever their depth (`touching_in`); a tip contact's depth decides.
+    pub(super) fn touches(&self, q: &[f64], nut: &Nut, scratch: &mut Deepest) -> bool {
+        let found = self.first_part(q, scratch, |part, world, scratch| match part {
+            SeatPart::Tip => self
+                .tip_contact(world, q, nut, Seek::Any, scratch)
+                .map(|_| ()),
+            SeatPart::Body | SeatPart::Own => {
+                touching_in(world, q, &mut scratch.posed).then_some(())
             }
-        }
-        if let Some(contact) = self.tip_contact(q, nut, seek, scratch) {
-            let part = SeatPart::Tip;
-            return Some(SeatHit { part, contact });
-        }
-        if self.collision.self_collision {
-            let own = self.world(SeatPart::Own);
-            if collides_in(&own, q, &mut scratch.posed) {
-                let contact = deepest_contact_in(&own, q, scratch, seek, |_| true)?;
-                let part = SeatPart::Own;
-                return Some(SeatHit { part, contact });
+        });
+        found.is_some()
+    }
+
+    /// What `found` finds for the first part, in the order body, tip, own (with
+    /// self-collision), that the yes/no query finds overlapping.
+    fn first_part<T>(
+        &self,
+        q: &[f64],
+        scratch: &mut Deepest,
+        mut found: impl FnMut(SeatPart, &World<'_>, &mut Deepest) -> Option<T>,
+    ) -> Option<T> {
+        let own = self.collision.self_collision.then_some(SeatPart::Own);
+        for part in [SeatPart::Body, SeatPart::Tip].into_iter().chain(own) {
+            let world = self.world(part);
+            if collides_in(&world, q, &mut scratch.posed) {
+                if let Some(t) = found(part, &world, scratch) {
+                    return Some(t);
+                }
             }
         }
         None
@@ -123,23 +147,21 @@ impl Parts<'_> {
         }
     }
 
-    /// A contact of the tip shapes with the scene at `q` that the seat allowance does
-    /// not excuse (each contact's depth and point decide, so each is measured).
+    /// A contact of the tip shapes (`tip`, their query) with the scene at `q` that the
+    /// seat allowance does not excuse (each contact's depth and point decide, so each
+    /// is measured).
     fn tip_contact(
         &self,
+        tip: &World<'_>,
         q: &[f64],
         nut: &Nut,
         seek: Seek,
         scratch: &mut Deepest,
     ) -> Option<Contact> {
-        let tip = self.world(SeatPart::Tip);
-        if !collides_in(&tip, q, &mut scratch.posed) {
-            return None;
-        }
         let tool = crate::algo::fk::fk_unchecked(self.model, q);
         let axis = tool.act_vector(self.tool_axis);
         let reach = nut.seat + SEAT_SLACK;
-        deepest_contact_in(&tip, q, scratch, seek, |c| {
+        deepest_contact_in(tip, q, scratch, seek, |c| {
             let behind_tip = dot(crate::lie::vec_sub(tool.trans, c.on_shape), axis);
             behind_tip > reach || -c.distance > reach
         })

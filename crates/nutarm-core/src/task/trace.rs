@@ -34,7 +34,7 @@ pub fn approach_postures(
     options: &TaskOptions,
 ) -> Result<TaskApproach> {
     let ctx = Context::new(model, geometry, scene, options)?;
-    let (result, traces) = ctx.check_in(nut, super::evaluate::Mode::Recording)?;
+    let (result, traces) = ctx.check_recording(nut, true)?;
     let stopped = |c: &super::Candidate| c.failures.iter().any(|f| f.code() == "approach");
     // The best candidate's (first in rank) when it is feasible or stopped on its approach.
     let kept = result.best().is_some_and(|c| c.feasible || stopped(c));

@@ -297,6 +297,15 @@ impl Placed<'_> {
             })
     }
 
+    /// Whether `witness(other).distance` is not positive, without the penetration
+    /// depth (EPA) that the witness of an overlap costs: `witness` takes GJK's
+    /// separation when there is one, and otherwise a distance ≤ 0.
+    pub(crate) fn touches(&self, other: &Placed<'_>) -> bool {
+        // Not `> 0` (a NaN distance counts, as in `deepest_contact_in`).
+        let apart = |w: Witness| w.distance.partial_cmp(&0.0) == Some(std::cmp::Ordering::Greater);
+        self.separation(other).map_or(true, |w| !apart(w))
+    }
+
     /// The closest points of two shapes apart, `None` when they touch or overlap.
     ///
     /// parry 0.31's GJK stops early on curved pairs (a cylinder's rim against
