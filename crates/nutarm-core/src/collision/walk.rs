@@ -196,7 +196,10 @@ struct Slot {
 impl Posed {
     /// The robot at `q`: its link frames, and nothing placed yet.
     pub(crate) fn at(&mut self, model: &Model, geometry: &RobotGeometry, q: &[f64]) {
-        // Sized before the frames are pushed, so that a fresh scratch grows once.
+        // Sized before the frames are pushed, so that a fresh scratch grows once (and
+        // emptied first: `reserve` counts from the length, so the last posture's frames
+        // would have it grow again).
+        self.frames.clear();
         self.frames.reserve(model.dof() + 1);
         crate::algo::fk::link_frames(model, q, &mut self.frames);
         self.shapes.clear();

@@ -225,12 +225,13 @@ pub fn place(
             let mut flags = vec![false; nn];
             let mut score = PoseScore::NONE;
             let mut runs = 0;
+            let mut scratch = crate::collision::Deepest::default();
             for (m, nut) in nuts.iter().enumerate() {
                 if !keep[c * nn + m] {
                     continue;
                 }
                 runs += 1;
-                if let Some(f) = here.verdict(nut)? {
+                if let Some(f) = here.verdict(nut, &mut scratch)? {
                     flags[m] = true;
                     score = PoseScore {
                         count: score.count + 1,

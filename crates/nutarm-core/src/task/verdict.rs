@@ -28,16 +28,16 @@ pub(crate) struct Feasible {
 }
 
 impl Context<'_> {
-    /// The best candidate when it is feasible.
-    pub(crate) fn verdict(&self, nut: &Nut) -> Result<Option<Feasible>> {
+    /// The best candidate when it is feasible; `scratch` is the collision queries',
+    /// kept from nut to nut by a caller that asks many.
+    pub(crate) fn verdict(&self, nut: &Nut, scratch: &mut Deepest) -> Result<Option<Feasible>> {
         let (nut, seat) = self.seat(nut)?;
         let Seat::Postures(postures) = seat else {
             return Ok(None);
         };
-        let mut scratch = Deepest::default();
         let mut feasible = Vec::new();
         for p in &postures {
-            if let Some(e) = self.evaluate(&nut, p, Mode::Verdict, &mut scratch)? {
+            if let Some(e) = self.evaluate(&nut, p, Mode::Verdict, scratch)? {
                 feasible.push((p, e));
             }
         }
@@ -55,7 +55,7 @@ impl Context<'_> {
             feasible.pop().map(|(_, e)| e)
         } else {
             let keyed = feasible.into_iter().map(|(p, e)| {
-                let clearance = e.clearance(self, p, &mut scratch);
+                let clearance = e.clearance(self, p, scratch);
                 ((e.margin_ratio, clearance), e)
             });
             // `min_by` keeps the first of equals, as the stable sort does.
@@ -83,6 +83,8 @@ pub fn feasibility_batch(
 ) -> Result<Vec<Option<Vec<f64>>>> {
     let ctx = Context::new(model, geometry, scene, options)?;
     nuts.par_iter()
-        .map(|n| Ok(ctx.verdict(n)?.map(|f| f.efforts)))
+        .map_init(Deepest::default, |scratch, n| {
+            Ok(ctx.verdict(n, scratch)?.map(|f| f.efforts))
+        })
         .collect()
 }
