@@ -18,6 +18,7 @@ use super::CollisionOptions;
 use crate::geometry::{RobotGeometry, Shape};
 use crate::lie::{Se3, Vec3};
 use crate::scene::Scene;
+use cells::{Block, Cell};
 
 /// An obstacle in the closed forms' terms: its inverse pose (world → obstacle) and
 /// its shape.
@@ -42,8 +43,9 @@ pub(crate) struct SphereWorld {
     local: Vec<Vec3>,
     radius: Vec<f64>,
     obstacles: Vec<(Se3, Primitive)>,
-    /// Per link that carries spheres: its bounding ball and the spheres inside.
+    /// Per link that carries spheres: its bounding ball and its cells.
     balls: Vec<Ball>,
+    cells: Vec<Cell>,
     /// Self pairs grouped by their links' balls (empty without self-collision).
     groups: Vec<Group>,
 }
@@ -57,20 +59,24 @@ struct Ball {
     /// The farthest sphere centre from the ball's (what the centres' motion adds to
     /// the ball centre's).
     reach: f64,
-    /// The spheres inside (those tested against the scene, for `to_scene`).
-    members: Vec<usize>,
+    /// Its cells that hold spheres tested against the scene (none: the ball is not
+    /// tested against the scene).
+    cells: Vec<usize>,
 }
 
-/// The self pairs between two links: per sphere of the farther link (higher on the
-/// chain, whose motion relative to the nearer link is what changes the pairs'
-/// distances), the nearer link's spheres it is paired with.
+/// The self pairs between two links, by pairs of their cells: per sphere of the
+/// farther link (higher on the chain, whose motion relative to the nearer link is
+/// what changes the pairs' distances), the nearer link's spheres it is paired with.
 #[derive(Clone, Debug)]
 struct Group {
     /// The balls of the nearer and the farther link.
     near: usize,
     far: usize,
-    rows: Vec<(usize, Vec<usize>)>,
+    blocks: Vec<Block>,
 }
+
+/// Per sphere of a farther link, its partners on the nearer one.
+type Rows = Vec<(usize, Vec<usize>)>;
 
 /// The bounding ball of spheres (centres, radii): centred at their centres' mean,
 /// reaching the farthest sphere's far side.
@@ -125,8 +131,11 @@ impl SphereWorld {
         }
         let link: Vec<usize> = shapes.iter().map(|s| s.link).collect();
         let local: Vec<Vec3> = shapes.iter().map(|s| s.placement.trans).collect();
+        let to_scene: Vec<bool> = link.iter().map(|&l| options.check_base || l != 0).collect();
         let mut ball_of = vec![usize::MAX; shapes.len()];
+        let mut cell_of = vec![usize::MAX; shapes.len()];
         let mut balls: Vec<Ball> = Vec::new();
+        let mut cells: Vec<Cell> = Vec::new();
         for l in 0..=link.iter().copied().max().unwrap_or(0) {
             let on: Vec<usize> = (0..shapes.len()).filter(|&k| link[k] == l).collect();
             if on.is_empty() {
@@ -136,6 +145,17 @@ impl SphereWorld {
             let radii: Vec<f64> = on.iter().map(|&k| radius[k]).collect();
             let (c, r) = bounding_ball(&centres, &radii);
             let reach = centres.iter().map(|&p| dist(p, c)).fold(0.0, f64::max);
+            let mut mine = Vec::new();
+            for members in cells::split(&on, &local) {
+                for &k in &members {
+                    cell_of[k] = cells.len();
+                }
+                let cell = cells::cell(l, &members, &local, &radius, &to_scene);
+                if !cell.to_scene.is_empty() {
+                    mine.push(cells.len());
+                }
+                cells.push(cell);
+            }
             for &k in &on {
                 ball_of[k] = balls.len();
             }
@@ -144,10 +164,11 @@ impl SphereWorld {
                 local: c,
                 radius: r,
                 reach,
-                members: on,
+                cells: mine,
             });
         }
-        let mut groups: Vec<Group> = Vec::new();
+        // (near ball, far ball, rows: far sphere and its near partners)
+        let mut groups: Vec<(usize, usize, Rows)> = Vec::new();
         let pairs = geometry
             .self_pairs()
             .iter()
@@ -155,33 +176,34 @@ impl SphereWorld {
         for &[i, j] in pairs {
             let (n, f) = if link[i] <= link[j] { (i, j) } else { (j, i) };
             let (near, far) = (ball_of[n], ball_of[f]);
-            let g = match groups.iter().position(|g| (g.near, g.far) == (near, far)) {
+            let g = match groups.iter().position(|g| (g.0, g.1) == (near, far)) {
                 Some(g) => g,
                 None => {
-                    groups.push(Group {
-                        near,
-                        far,
-                        rows: Vec::new(),
-                    });
+                    groups.push((near, far, Vec::new()));
                     groups.len() - 1
                 }
             };
-            let rows = &mut groups[g].rows;
+            let rows = &mut groups[g].2;
             match rows.iter_mut().find(|r| r.0 == f) {
                 Some(r) => r.1.push(n),
                 None => rows.push((f, vec![n])),
             }
         }
-        let to_scene: Vec<bool> = link.iter().map(|&l| options.check_base || l != 0).collect();
-        for b in &mut balls {
-            b.members.retain(|&k| to_scene[k]);
-        }
+        let groups = groups
+            .into_iter()
+            .map(|(near, far, rows)| Group {
+                near,
+                far,
+                blocks: cells::blocks(&rows, &cell_of),
+            })
+            .collect();
         Some(SphereWorld {
             link,
             local,
             radius,
             obstacles,
             balls,
+            cells,
             groups,
         })
     }
@@ -195,7 +217,7 @@ impl SphereWorld {
         let centre = |k: usize| frames[self.link[k]].act_point(self.local[k]);
         let to_scene = (0..self.link.len())
             .map(
-                |k| match self.balls.iter().any(|b| b.members.contains(&k)) {
+                |k| match self.cells.iter().any(|c| c.to_scene.contains(&k)) {
                     true => self
                         .obstacles
                         .iter()
@@ -257,6 +279,7 @@ fn segment_distance(p: Vec3, a: Vec3, b: Vec3) -> f64 {
     (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
 }
 
+mod cells;
 mod certify;
 pub(crate) use certify::Centres;
 

@@ -261,7 +261,7 @@ impl<'a> EdgeChecker<'a> {
             s.q.clear();
             s.q.extend_from_slice(q);
             // No motion: only the clearance is asked.
-            let (d, _) = self.certify_at(sw, q, q, self.resolution, s);
+            let (d, _) = self.certify_at(sw, q, q, self.resolution, f64::INFINITY, s);
             if d <= self.resolution && d > 0.0 {
                 self.close_ends.push((q.to_vec(), d));
             }

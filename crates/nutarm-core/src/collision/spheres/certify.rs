@@ -26,9 +26,18 @@ pub(crate) struct Centres {
     chains: Vec<(f64, f64)>,
     chained: Vec<u32>,
     balls: Vec<Vec3>,
+    cells: Vec<Vec3>,
+    cell_placed: Vec<u32>,
     ball_chains: Vec<(f64, f64)>,
-    /// Ball tests: (step bound, clearance bound, which).
+    ball_chained: Vec<u32>,
+    /// Ball tests: (step bound, clearance bound, which), and per test the fraction
+    /// either way over which its clearance bound stays above the floor.
     tests: Vec<(f64, f64, usize)>,
+    keep: Vec<f64>,
+    /// The ball tests still asked on the current edge (`certify`'s `whole`), and
+    /// whether they are this edge's (else every test is asked).
+    live: Vec<usize>,
+    on_edge: bool,
 }
 
 /// The fraction of the edge over which a point with motion sums (A, R) moves at most
@@ -44,6 +53,39 @@ fn within(m: f64, (a, r): (f64, f64)) -> f64 {
     }
 }
 
+/// Visits the tests `parts` (step bound, clearance bound, which) that could matter:
+/// the one with the shortest step bound first, then each whose step bound is below
+/// the best step so far or whose clearance bound reaches the floor; the others only
+/// lower `least` to their bound.
+/// With `stop`, returns as soon as `least` is at most the floor.
+#[inline(always)]
+fn best_first(
+    parts: &[(f64, f64, usize)],
+    floor: f64,
+    stop: bool,
+    mut visit: impl FnMut(usize, &mut f64, &mut f64),
+    least: &mut f64,
+    step: &mut f64,
+) {
+    let first = (0..parts.len()).min_by(|&x, &y| parts[x].0.total_cmp(&parts[y].0));
+    if let Some(f) = first {
+        visit(parts[f].2, least, step);
+    }
+    for (x, &(t, bound, which)) in parts.iter().enumerate() {
+        if stop && *least <= floor {
+            return;
+        }
+        if Some(x) == first {
+            continue;
+        }
+        if t < *step || bound <= floor {
+            visit(which, least, step);
+        } else {
+            *least = least.min(bound);
+        }
+    }
+}
+
 #[inline]
 fn minus((a, r): (f64, f64), (b, s): (f64, f64)) -> (f64, f64) {
     (a - b, r - s)
@@ -53,17 +95,26 @@ impl Centres {
     /// A new configuration: nothing placed yet but the balls.
     fn begin(&mut self, sw: &SphereWorld, frames: &[Se3]) {
         let n = sw.link.len();
-        if self.placed.len() != n {
+        if self.placed.len() != n
+            || self.ball_chained.len() != sw.balls.len()
+            || self.cell_placed.len() != sw.cells.len()
+        {
             self.spheres = vec![[0.0; 3]; n];
             self.placed = vec![0; n];
             self.chained = vec![0; n];
+            self.ball_chained = vec![0; sw.balls.len()];
+            self.cells = vec![[0.0; 3]; sw.cells.len()];
+            self.cell_placed = vec![0; sw.cells.len()];
             self.stamp = 0;
+            self.on_edge = false;
         }
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             // Wrapped: no entry may look current.
             self.placed.iter_mut().for_each(|p| *p = u32::MAX);
             self.chained.iter_mut().for_each(|p| *p = u32::MAX);
+            self.ball_chained.iter_mut().for_each(|p| *p = u32::MAX);
+            self.cell_placed.iter_mut().for_each(|p| *p = u32::MAX);
             self.stamp = 1;
         }
         self.balls.clear();
@@ -78,6 +129,40 @@ impl Centres {
             self.spheres[k] = frames[sw.link[k]].act_point(sw.local[k]);
         }
         self.spheres[k]
+    }
+
+    #[inline]
+    fn cell(&mut self, sw: &SphereWorld, frames: &[Se3], x: usize) -> Vec3 {
+        if self.cell_placed[x] != self.stamp {
+            self.cell_placed[x] = self.stamp;
+            let cell = &sw.cells[x];
+            self.cells[x] = frames[cell.link].act_point(cell.local);
+        }
+        self.cells[x]
+    }
+
+    /// A new edge: the next `certify` asks every ball test again.
+    pub(crate) fn new_edge(&mut self) {
+        self.on_edge = false;
+    }
+
+    /// Ball b's motion sums (`dof + 1`: its centre's, widened by its reach), taken
+    /// once per configuration and only for balls some test asks about.
+    #[inline]
+    fn ball_chain(
+        &mut self,
+        sw: &SphereWorld,
+        b: usize,
+        rows: usize,
+        sums: &impl Fn(Vec3, usize, f64, &mut [(f64, f64)]),
+    ) -> &[(f64, f64)] {
+        let out = &mut self.ball_chains[b * rows..(b + 1) * rows];
+        if self.ball_chained[b] != self.stamp {
+            self.ball_chained[b] = self.stamp;
+            let ball = &sw.balls[b];
+            sums(self.balls[b], ball.link, ball.reach, out);
+        }
+        out
     }
 
     /// Sphere k's motion sums (its centre's), `dof + 1` of them.
@@ -115,34 +200,47 @@ impl SphereWorld {
         c.begin(self, frames);
         for (inv, prim) in &self.obstacles {
             for (b, ball) in self.balls.iter().enumerate() {
-                if ball.members.is_empty()
+                if ball.cells.is_empty()
                     || prim.distance(inv.act_point(c.balls[b])) - ball.radius > 0.0
                 {
                     continue;
                 }
-                for &k in &ball.members {
-                    let p = c.centre(self, frames, k);
-                    if prim.distance(inv.act_point(p)) <= self.radius[k] {
-                        return true;
+                for &x in &ball.cells {
+                    let cell = &self.cells[x];
+                    let p = c.cell(self, frames, x);
+                    if prim.distance(inv.act_point(p)) - cell.radius > 0.0 {
+                        continue;
+                    }
+                    for &k in &cell.to_scene {
+                        let p = c.centre(self, frames, k);
+                        if prim.distance(inv.act_point(p)) <= self.radius[k] {
+                            return true;
+                        }
                     }
                 }
             }
         }
         for g in &self.groups {
-            let near = &self.balls[g.near];
             let gap = dist(c.balls[g.near], c.balls[g.far]);
-            if gap - near.radius - self.balls[g.far].radius > 0.0 {
+            if gap - self.balls[g.near].radius - self.balls[g.far].radius > 0.0 {
                 continue;
             }
-            for (k, nears) in &g.rows {
-                let ck = c.centre(self, frames, *k);
-                if dist(ck, c.balls[g.near]) - near.radius > self.radius[*k] {
+            for block in &g.blocks {
+                let (cf, cn) = (
+                    c.cell(self, frames, block.far),
+                    c.cell(self, frames, block.near),
+                );
+                if dist(cf, cn) - self.cells[block.far].radius - self.cells[block.near].radius > 0.0
+                {
                     continue;
                 }
-                for &j in nears {
-                    let cj = c.centre(self, frames, j);
-                    if dist(ck, cj) <= self.radius[*k] + self.radius[j] {
-                        return true;
+                for (k, nears) in &block.rows {
+                    let ck = c.centre(self, frames, *k);
+                    for &j in nears {
+                        let cj = c.centre(self, frames, j);
+                        if dist(ck, cj) <= self.radius[*k] + self.radius[j] {
+                            return true;
+                        }
                     }
                 }
             }
@@ -155,109 +253,145 @@ impl SphereWorld {
     /// fraction of the edge, forward or back, over which no sphere's centre moves more
     /// than its clearance to the scene, nor a self pair's farther centre (relative to
     /// the nearer one's link) more than the pair's clearance: the least over every
-    /// sphere and pair, exactly as if each were taken. `sums(centre, link, reach,
-    /// out)` writes the motion sums of the points within `reach` of a centre on a
-    /// link over the first m joints, m = 0 ..= `dof` (`MotionBound::chain_into`).
+    /// sphere and pair asked, exactly as if each were taken. `sums(centre, link,
+    /// reach, out)` writes the motion sums of the points within `reach` of a centre on
+    /// a link over the first m joints, m = 0 ..= `dof` (`MotionBound::chain_into`).
+    ///
+    /// `whole`: the fraction of the edge, either way from here, that covers all of it
+    /// (max(t, 1 − t) at fraction t), or +∞ for a lone configuration. A ball test
+    /// whose clearance bound stays above `floor` over `whole` (its members move less
+    /// than the bound's margin over the floor, both ways, over the entire edge) can
+    /// reach neither contact nor the floor anywhere on this edge: it is dropped from
+    /// the edge's later certificates (`Centres::new_edge` starts an edge). Their
+    /// steps and least clearances then leave those tests out: the steps can only be
+    /// longer, and stay safe because the dropped tests are safe over the whole edge;
+    /// a least clearance at most the floor is still exact, since every dropped test
+    /// stays above the floor. An edge is refused at its first configuration within
+    /// the floor, so there (`whole` finite) the certificate stops at the first
+    /// clearance found at most `floor` and returns it (the step is then meaningless).
     pub(crate) fn certify(
         &self,
         frames: &[Se3],
         floor: f64,
         dof: usize,
         sums: impl Fn(Vec3, usize, f64, &mut [(f64, f64)]),
+        whole: f64,
         c: &mut Centres,
     ) -> (f64, f64) {
         let rows = dof + 1;
         c.begin(self, frames);
         c.ball_chains.resize(self.balls.len() * rows, (0.0, 0.0));
-        for (b, ball) in self.balls.iter().enumerate() {
-            let out = &mut c.ball_chains[b * rows..(b + 1) * rows];
-            sums(c.balls[b], ball.link, ball.reach, out);
-        }
         // The ball tests: obstacle o and ball b at o · balls + b, then the groups.
         let nb = self.balls.len();
-        let mut tests = std::mem::take(&mut c.tests);
-        tests.clear();
-        for (o, (inv, prim)) in self.obstacles.iter().enumerate() {
-            for (b, ball) in self.balls.iter().enumerate() {
-                if ball.members.is_empty() {
-                    continue;
-                }
-                let bound = prim.distance(inv.act_point(c.balls[b])) - ball.radius;
-                let rate = c.ball_chains[b * rows + dof];
-                tests.push((within(bound, rate), bound, o * nb + b));
-            }
-        }
         let scene_tests = self.obstacles.len() * nb;
-        for (x, g) in self.groups.iter().enumerate() {
-            let (near, far) = (&self.balls[g.near], &self.balls[g.far]);
-            let bound = dist(c.balls[g.near], c.balls[g.far]) - near.radius - far.radius;
-            // The farther link's ball moves relative to the nearer link.
-            let r = g.far * rows;
-            let rate = minus(c.ball_chains[r + far.link], c.ball_chains[r + near.link]);
-            tests.push((within(bound, rate), bound, scene_tests + x));
+        // A lone configuration (`whole` infinite) asks every test, whatever an edge
+        // before it left.
+        if !(c.on_edge && whole.is_finite()) {
+            c.live.clear();
+            let scene = (0..scene_tests).filter(|&x| !self.balls[x % nb].cells.is_empty());
+            c.live
+                .extend(scene.chain(scene_tests..scene_tests + self.groups.len()));
+        }
+        let mut tests = std::mem::take(&mut c.tests);
+        let mut keep = std::mem::take(&mut c.keep);
+        keep.clear();
+        let live = std::mem::take(&mut c.live);
+        tests.clear();
+        for &which in &live {
+            let (bound, rate) = if which < scene_tests {
+                let (inv, prim) = &self.obstacles[which / nb];
+                let b = which % nb;
+                let bound = prim.distance(inv.act_point(c.balls[b])) - self.balls[b].radius;
+                (bound, c.ball_chain(self, b, rows, &sums)[dof])
+            } else {
+                let g = &self.groups[which - scene_tests];
+                let (near, far) = (&self.balls[g.near], &self.balls[g.far]);
+                let bound = dist(c.balls[g.near], c.balls[g.far]) - near.radius - far.radius;
+                // The farther link's ball moves relative to the nearer link.
+                let ch = c.ball_chain(self, g.far, rows, &sums);
+                (bound, minus(ch[far.link], ch[near.link]))
+            };
+            tests.push((within(bound, rate), bound, which));
+            keep.push(within(bound - floor, rate));
         }
         let (mut least, mut step) = (f64::INFINITY, f64::INFINITY);
-        // A sphere's own motion sums are taken only where its ball's (which bound
-        // them) would shorten the step.
+        // A ball test is refined cell by cell (a scene test) or by cell pairs (a
+        // self group): a cell's bound is below its members' clearances, and its
+        // members move no faster than the ball's rate says, so a cell (pair) whose
+        // step from that bound is not below the best step found, and whose bound is
+        // above the floor, holds nothing that could change the result. The cell with
+        // the shortest such step is refined first, so the others meet a real step.
+        // A sphere's own motion sums are taken only where its ball's would shorten
+        // the step.
         let refine = |which: usize, c: &mut Centres, least: &mut f64, step: &mut f64| {
             if which < scene_tests {
                 let (inv, prim) = &self.obstacles[which / nb];
                 let b = which % nb;
                 let ball_rate = c.ball_chains[b * rows + dof];
-                for &k in &self.balls[b].members {
-                    let p = c.centre(self, frames, k);
-                    let d = prim.distance(inv.act_point(p)) - self.radius[k];
-                    *least = least.min(d);
-                    if within(d, ball_rate) < *step {
-                        let rate = c.chain(self, frames, k, rows, &sums)[dof];
-                        *step = step.min(within(d, rate));
-                    }
-                }
-            } else {
-                // Each far sphere against the near ball first, then its partners.
-                let g = &self.groups[which - scene_tests];
-                let (near, base) = (&self.balls[g.near], self.balls[g.near].link);
-                let r = g.far * rows;
-                let far_link = self.balls[g.far].link;
-                let ball_rate = minus(c.ball_chains[r + far_link], c.ball_chains[r + base]);
-                for (k, nears) in &g.rows {
-                    let ck = c.centre(self, frames, *k);
-                    let bound = dist(ck, c.balls[g.near]) - near.radius - self.radius[*k];
+                for &x in &self.balls[b].cells {
+                    let p = c.cell(self, frames, x);
+                    let bound = prim.distance(inv.act_point(p)) - self.cells[x].radius;
                     if bound > floor && within(bound, ball_rate) >= *step {
                         *least = least.min(bound);
                         continue;
                     }
-                    let mut d = f64::INFINITY;
-                    for &j in nears {
-                        let cj = c.centre(self, frames, j);
-                        d = d.min(dist(ck, cj) - self.radius[j]);
+                    for &k in &self.cells[x].to_scene {
+                        let p = c.centre(self, frames, k);
+                        let d = prim.distance(inv.act_point(p)) - self.radius[k];
+                        *least = least.min(d);
+                        if within(d, ball_rate) < *step {
+                            let rate = c.chain(self, frames, k, rows, &sums)[dof];
+                            *step = step.min(within(d, rate));
+                        }
                     }
-                    let d = d - self.radius[*k];
-                    *least = least.min(d);
-                    if within(d, ball_rate) < *step {
-                        let ch = c.chain(self, frames, *k, rows, &sums);
-                        *step = step.min(within(d, minus(ch[far_link], ch[base])));
+                }
+            } else {
+                // By cell pairs, then per far sphere against its partners.
+                let g = &self.groups[which - scene_tests];
+                let base = self.balls[g.near].link;
+                let r = g.far * rows;
+                let far_link = self.balls[g.far].link;
+                let ball_rate = minus(c.ball_chains[r + far_link], c.ball_chains[r + base]);
+                for block in &g.blocks {
+                    let cf = c.cell(self, frames, block.far);
+                    let cn = c.cell(self, frames, block.near);
+                    let (rf, rn) = (self.cells[block.far].radius, self.cells[block.near].radius);
+                    let bound = dist(cf, cn) - rf - rn;
+                    if bound > floor && within(bound, ball_rate) >= *step {
+                        *least = least.min(bound);
+                        continue;
+                    }
+                    for (k, nears) in &block.rows {
+                        let ck = c.centre(self, frames, *k);
+                        let mut d = f64::INFINITY;
+                        for &j in nears {
+                            let cj = c.centre(self, frames, j);
+                            d = d.min(dist(ck, cj) - self.radius[j]);
+                        }
+                        let d = d - self.radius[*k];
+                        *least = least.min(d);
+                        if within(d, ball_rate) < *step {
+                            let ch = c.chain(self, frames, *k, rows, &sums);
+                            *step = step.min(within(d, minus(ch[far_link], ch[base])));
+                        }
                     }
                 }
             }
         };
         // The shortest ball step first: its spheres usually set the step, so few
         // other tests remain below it.
-        let first = (0..tests.len()).min_by(|&x, &y| tests[x].0.total_cmp(&tests[y].0));
-        if let Some(f) = first {
-            refine(tests[f].2, c, &mut least, &mut step);
-        }
-        for (x, &(t, bound, which)) in tests.iter().enumerate() {
-            if Some(x) == first {
-                continue;
-            }
-            if t < step || bound <= floor {
-                refine(which, c, &mut least, &mut step);
-            } else {
-                least = least.min(bound);
-            }
+        let on_edge = whole.is_finite();
+        let visit = |x, l: &mut f64, st: &mut f64| refine(x, c, l, st);
+        best_first(&tests, floor, on_edge, visit, &mut least, &mut step);
+        c.live = live;
+        c.on_edge = on_edge;
+        if on_edge {
+            c.live.clear();
+            let kept = tests.iter().zip(&keep).filter(|(_, &k)| k <= whole);
+            c.live.extend(kept.map(|(t, _)| t.2));
         }
         c.tests = tests;
+        c.keep = keep;
         (least, step)
     }
 }

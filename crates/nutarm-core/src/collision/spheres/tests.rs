@@ -31,10 +31,16 @@ fn pose(rng: &mut SplitMix64, reach: f64) -> Se3 {
 
 pub(crate) fn world(rng: &mut SplitMix64) -> (crate::Model, RobotGeometry, Scene) {
     let model = nut_arm(&NutArmParams::default()).unwrap();
+    // Half the spheres on the last link: more than a cell holds, so it splits into
+    // cells (`cells`).
     let shapes = (0..12)
         .map(|k| LinkShape {
             name: format!("s{k}"),
-            link: 1 + k % model.dof(),
+            link: if k < 6 {
+                model.dof()
+            } else {
+                1 + k % model.dof()
+            },
             placement: Se3::from_translation([
                 rng.uniform(-0.3, 0.6),
                 rng.uniform(-0.2, 0.2),
@@ -213,7 +219,14 @@ fn certificates_are_the_one_by_one_step() {
             let sums = |c, link, reach, out: &mut [(f64, f64)]| {
                 MotionBound::chain_into(&model, &frames, &axes, c, link, reach, out)
             };
-            let (least, step) = sw.certify(&frames, floor, model.dof(), sums, &mut centres);
+            let (least, step) = sw.certify(
+                &frames,
+                floor,
+                model.dof(),
+                sums,
+                f64::INFINITY,
+                &mut centres,
+            );
             assert!(
                 (step - want).abs() <= 1e-12 * want.abs().max(1e-300) || step == want,
                 "step {step} vs one by one {want}"
@@ -241,4 +254,51 @@ fn certificates_are_the_one_by_one_step() {
         below > 100 && above > 100 && hits > 50,
         "{below} below, {above} above, {hits} hits"
     );
+}
+
+/// The cells of seeded worlds: each link's spheres split into cells of at most 4
+/// that cover them once, each sphere inside its cell's ball (centre distance plus
+/// radius, by `dist` of the placements); and a self group's blocks hold every self
+/// pair of its two links exactly once.
+#[test]
+fn cells_cover_their_spheres() {
+    let mut rng = SplitMix64::new(5);
+    let options = CollisionOptions::default();
+    for _ in 0..10 {
+        let (_, geometry, scene) = world(&mut rng);
+        let sw = SphereWorld::new(&geometry, &scene, options).expect("spheres and primitives");
+        let mut seen = vec![0; sw.link.len()];
+        for ball in &sw.balls {
+            for &x in &ball.cells {
+                let cell = &sw.cells[x];
+                assert_eq!(cell.link, ball.link);
+                assert!(!cell.to_scene.is_empty() && cell.to_scene.len() <= 4);
+                for &k in &cell.to_scene {
+                    seen[k] += 1;
+                    let outer = super::dist(sw.local[k], cell.local) + sw.radius[k];
+                    assert!(outer <= cell.radius + 1e-12, "{outer} > {}", cell.radius);
+                }
+            }
+        }
+        assert!(seen.iter().all(|&n| n == 1), "{seen:?}");
+        assert!(sw.cells.len() > sw.balls.len(), "the last link splits");
+        let mut pairs: Vec<[usize; 2]> = sw
+            .groups
+            .iter()
+            .flat_map(|g| &g.blocks)
+            .flat_map(|b| {
+                b.rows
+                    .iter()
+                    .flat_map(|(f, ns)| ns.iter().map(|&n| [n.min(*f), n.max(*f)]))
+            })
+            .collect();
+        pairs.sort_unstable();
+        let mut want: Vec<[usize; 2]> = geometry
+            .self_pairs()
+            .iter()
+            .map(|&[i, j]| [i.min(j), i.max(j)])
+            .collect();
+        want.sort_unstable();
+        assert_eq!(pairs, want);
+    }
 }

@@ -8,13 +8,16 @@ use crate::motion::lerp_into;
 
 impl EdgeChecker<'_> {
     /// On the sphere path, at `s.q` on the edge a → b: (least clearance, exact where
-    /// at most `floor`; the step either way), `SphereWorld::certify`.
+    /// at most `floor`; the step either way), `SphereWorld::certify` (`whole` as
+    /// there: +∞, or max(t, 1 − t) at fraction t to drop what is safe on all of the
+    /// edge).
     pub(super) fn certify_at(
         &self,
         sw: &SphereWorld,
         a: &[f64],
         b: &[f64],
         floor: f64,
+        whole: f64,
         s: &mut Scratch,
     ) -> (f64, f64) {
         let m = self.model;
@@ -24,7 +27,7 @@ impl EdgeChecker<'_> {
         let sums = |c, link, reach, out: &mut [(f64, f64)]| {
             MotionBound::chain_into(m, frames, axes, c, link, reach, out)
         };
-        sw.certify(frames, floor, m.dof(), sums, &mut s.centres)
+        sw.certify(frames, floor, m.dof(), sums, whole, &mut s.centres)
     }
 
     /// The sphere path's `clear`: every point of a → b within the step of a checked
@@ -35,9 +38,10 @@ impl EdgeChecker<'_> {
         let floor = self.floor(a, b).unwrap_or(self.resolution);
         let s = &mut *self.walking.borrow_mut();
         s.q.resize(a.len(), 0.0);
+        s.centres.new_edge();
         let check = |t: f64, s: &mut Scratch| {
             lerp_into(a, b, t, &mut s.q);
-            let (d, step) = self.certify_at(sw, a, b, floor, s);
+            let (d, step) = self.certify_at(sw, a, b, floor, t.max(1.0 - t), s);
             (d > floor).then_some(step)
         };
         let Some(hb) = check(1.0, s) else {

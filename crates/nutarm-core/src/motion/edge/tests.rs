@@ -92,7 +92,8 @@ fn carried_bounds_are_lower_bounds_and_walks_from_them_stay_free() {
 /// sphere walk calls free keeps a clearance on a grid of 0.5 mm of the motion bound,
 /// by parry. The sphere path's yes-or-no answer (`clear`, by bisection) gives the
 /// forward walk's verdict on nearly every edge (both certify the same floor at
-/// different points), and every edge it calls free keeps a clearance on that grid.
+/// different points), and every edge it calls free keeps a clearance on that grid;
+/// a walk after it gives the same answer as before it.
 #[test]
 fn sphere_walks_agree_with_the_general_path_and_stay_free() {
     use crate::collision::{distance_unchecked, sphere_world};
@@ -104,6 +105,7 @@ fn sphere_walks_agree_with_the_general_path_and_stay_free() {
         let (model, geometry, scene) = sphere_world(&mut rng);
         let fast = EdgeChecker::new(&model, &geometry, &scene, options, 0.002).unwrap();
         assert!(fast.spheres.is_some());
+        let alone = EdgeChecker::new(&model, &geometry, &scene, options, 0.002).unwrap();
         let general = EdgeChecker::new(&model, &geometry, &scene, options, 0.002)
             .unwrap()
             .general()
@@ -120,6 +122,10 @@ fn sphere_walks_agree_with_the_general_path_and_stay_free() {
             let (a, far) = (free_q(&mut rng), free_q(&mut rng));
             let b = lerp(&a, &far, 0.3);
             let (s, _) = fast.walk(&a, &b, None);
+            // The bisection drops, per edge, the tests it proved for all of it; the
+            // walk after it (the last edge's, on the same buffers) asks everything
+            // again, as a checker that never bisected.
+            assert_eq!(s, alone.walk(&a, &b, None).0, "a walk after a bisection");
             let (g, _) = general.walk(&a, &b, None);
             edges += 1;
             agree += usize::from((s >= 1.0) == (g >= 1.0));

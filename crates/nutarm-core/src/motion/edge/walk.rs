@@ -50,7 +50,7 @@ impl EdgeChecker<'_> {
             // The sphere path's step comes with its clearances (`certify_at`).
             let (d, sphere_step) = match &self.spheres {
                 Some(sw) => {
-                    let (d, step) = self.certify_at(sw, a, b, floor, buffers);
+                    let (d, step) = self.certify_at(sw, a, b, floor, f64::INFINITY, buffers);
                     (d, Some(step))
                 }
                 None => {
