@@ -236,8 +236,9 @@ impl SphereWorld {
 }
 
 impl Primitive {
-    /// Signed distance from p (obstacle frame) to the primitive.
-    #[inline]
+    /// Signed distance from p (obstacle frame) to the primitive (inlined: it is the
+    /// inner loop of every certificate).
+    #[inline(always)]
     fn distance(&self, p: Vec3) -> f64 {
         match *self {
             Primitive::Box(h) => box_distance(p, h),
@@ -250,6 +251,7 @@ impl Primitive {
 }
 
 /// Signed distance from p to the box of half extents h centred at the origin.
+#[inline]
 fn box_distance(p: Vec3, h: [f64; 3]) -> f64 {
     let q = [p[0].abs() - h[0], p[1].abs() - h[1], p[2].abs() - h[2]];
     let out = [q[0].max(0.0), q[1].max(0.0), q[2].max(0.0)];
@@ -258,6 +260,7 @@ fn box_distance(p: Vec3, h: [f64; 3]) -> f64 {
 }
 
 /// Signed distance from p to the flat-ended cylinder along z (radius, half length).
+#[inline]
 fn cylinder_distance(p: Vec3, radius: f64, half: f64) -> f64 {
     let radial = (p[0] * p[0] + p[1] * p[1]).sqrt() - radius;
     let axial = p[2].abs() - half;
