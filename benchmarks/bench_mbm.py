@@ -268,42 +268,55 @@ def main() -> None:
     if args.vamp_worker:
         vamp_worker(args.vamp_worker)
         return
-    import nutarm
 
     sets = args.sets.split(",") if args.sets else None
     problems = mbm_problems.load(args.resources / "problems.tar.bz2", sets)
     flat = [p for ps in problems.values() for p in ps[: args.limit]]
     print(f"{len(flat)} problems; {platform.processor() or platform.machine()}, {cpu_name()}")
-    vamp = run_vamp(args.vamp_python, flat) if args.vamp_python else None
+    robots = {m: mbm_problems.panda(args.resources, m == "spheres") for m in args.models.split(",")}
+    # Set by set, VAMP then nutarm on the same problems: on a shared host the load
+    # drifts over a run, and each set's ratio should see the same.
+    vamp: dict | None = {} if args.vamp_python else None
+    rows = []
+    for ps in problems.values():
+        ps = ps[: args.limit]
+        if vamp is not None:
+            got = run_vamp(args.vamp_python, ps)
+            vamp = None if got is None else vamp | got
+        for model, robot in robots.items():
+            rows += plan_all(robot, model, ps, args)
     if vamp is None:
         print(PUBLISHED)
-    rows = []
-    for model in args.models.split(","):
-        robot = mbm_problems.panda(args.resources, spheres=model == "spheres")
-        for p in flat:
-            scene = mbm_problems.scene(p)
-            row = {"model": model, "set": p.set, "index": p.index}
-            row["valid"] = not (robot.collides(p.start, scene) or robot.collides(p.goal, scene))
-            if row["valid"]:
-                try:
-                    cpu = time.thread_time()
-                    raw = robot._plan_path(
-                        scene, p.start, p.goal, seed=0, max_time=args.budget, **VAMP_LIKE
-                    )
-                    path, plan_s, simp_s = raw.path, raw.search_seconds, raw.shortcut_seconds
-                    cpu = time.thread_time() - cpu
-                    row |= {"solved": plan_s <= args.budget, "plan": plan_s, "simplify": simp_s}
-                    row["cpu"] = cpu
-                    row["length"] = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
-                    row["collisions"] = int(
-                        Recheck(robot, scene).collides(grid(path, args.grid)).sum()
-                    )
-                except nutarm.PlanningError as e:
-                    row |= {"solved": False, "reason": e.reason}
-            rows.append(row)
     if args.json:
         args.json.write_text(json.dumps(rows))
     report(rows, vamp, [s for s in problems])
+
+
+def plan_all(robot, model: str, problems: list, args) -> list[dict]:
+    """nutarm's rows for `problems` with `robot` (the model named `model`)."""
+    import nutarm
+
+    rows = []
+    for p in problems:
+        scene = mbm_problems.scene(p)
+        row = {"model": model, "set": p.set, "index": p.index}
+        row["valid"] = not (robot.collides(p.start, scene) or robot.collides(p.goal, scene))
+        if row["valid"]:
+            try:
+                cpu = time.thread_time()
+                raw = robot._plan_path(
+                    scene, p.start, p.goal, seed=0, max_time=args.budget, **VAMP_LIKE
+                )
+                path, plan_s, simp_s = raw.path, raw.search_seconds, raw.shortcut_seconds
+                cpu = time.thread_time() - cpu
+                row |= {"solved": plan_s <= args.budget, "plan": plan_s, "simplify": simp_s}
+                row["cpu"] = cpu
+                row["length"] = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+                row["collisions"] = int(Recheck(robot, scene).collides(grid(path, args.grid)).sum())
+            except nutarm.PlanningError as e:
+                row |= {"solved": False, "reason": e.reason}
+        rows.append(row)
+    return rows
 
 
 def cpu_name() -> str:

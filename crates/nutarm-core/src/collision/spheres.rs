@@ -9,7 +9,8 @@
 //! sphere pair) inside, so the spheres inside are visited only where that bound could
 //! matter (`certify`: it could shorten the step or reach the floor; `collides`: it is
 //! not above 0). On the Panda that leaves most of the 690 self pairs and most
-//! sphere–obstacle pairs to a handful of ball tests per configuration.
+//! sphere–obstacle pairs to a handful of ball tests per configuration. Below each
+//! link ball, cells of at most 4 neighbouring spheres (`cells`) are the second level.
 //!
 //! Used when every robot shape is a sphere and every obstacle a primitive; any other
 //! robot or scene goes through parry (`clearance_bounds`).

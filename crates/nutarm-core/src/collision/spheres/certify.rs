@@ -8,8 +8,13 @@
 //! centre's levers plus its members' reach) bounds every member centre's motion from
 //! above. So each ball test gives a step no member can shorten below; only the tests
 //! whose step is shorter than the best one found so far (or whose bound reaches the
-//! floor) are refined to their spheres. The result is the step every sphere and pair
-//! taken exactly would give, from a handful of ball tests and a few spheres per step.
+//! floor) are refined, through their cells (`cells`), to their spheres. The result is
+//! the step every sphere and pair taken exactly would give, from a handful of ball
+//! tests and a few spheres per step.
+//!
+//! Along one edge (the bisection's certificates, `whole`), a ball test whose bound
+//! stays above the floor over the whole edge, by its motion bound taken at a checked
+//! point, is not asked again at the edge's later points.
 
 use super::{dist, SphereWorld};
 use crate::lie::{Se3, Vec3};
@@ -56,8 +61,8 @@ fn within(m: f64, (a, r): (f64, f64)) -> f64 {
 /// Visits the tests `parts` (step bound, clearance bound, which) that could matter:
 /// the one with the shortest step bound first, then each whose step bound is below
 /// the best step so far or whose clearance bound reaches the floor; the others only
-/// lower `least` to their bound.
-/// With `stop`, returns as soon as `least` is at most the floor.
+/// lower `least` to their bound. With `stop`, returns as soon as `least` is at most
+/// the floor.
 #[inline(always)]
 fn best_first(
     parts: &[(f64, f64, usize)],
@@ -258,17 +263,18 @@ impl SphereWorld {
     /// a link over the first m joints, m = 0 ..= `dof` (`MotionBound::chain_into`).
     ///
     /// `whole`: the fraction of the edge, either way from here, that covers all of it
-    /// (max(t, 1 − t) at fraction t), or +∞ for a lone configuration. A ball test
-    /// whose clearance bound stays above `floor` over `whole` (its members move less
-    /// than the bound's margin over the floor, both ways, over the entire edge) can
-    /// reach neither contact nor the floor anywhere on this edge: it is dropped from
-    /// the edge's later certificates (`Centres::new_edge` starts an edge). Their
-    /// steps and least clearances then leave those tests out: the steps can only be
-    /// longer, and stay safe because the dropped tests are safe over the whole edge;
-    /// a least clearance at most the floor is still exact, since every dropped test
-    /// stays above the floor. An edge is refused at its first configuration within
-    /// the floor, so there (`whole` finite) the certificate stops at the first
-    /// clearance found at most `floor` and returns it (the step is then meaningless).
+    /// (max(t, 1 − t) at fraction t), or +∞ for a lone configuration. The motion
+    /// bound taken here holds both ways along the edge (it depends on the joints'
+    /// |δᵢ| only), so a ball test whose bound stays above `floor` over `whole` (its
+    /// members move less than the bound's margin over the floor) reaches neither
+    /// contact nor the floor anywhere on this edge: it is dropped from the edge's
+    /// later certificates (`Centres::new_edge` starts an edge). Those then leave it
+    /// out: their steps can only be longer, and stay safe because the dropped tests
+    /// are safe on all of the edge; whether a point is above the floor is unchanged,
+    /// since every dropped test stays above it. An edge is refused at its first
+    /// point within the floor, so with `whole` finite the certificate stops at the
+    /// first clearance found at most `floor` and returns it (not the least, and no
+    /// meaningful step).
     pub(crate) fn certify(
         &self,
         frames: &[Se3],
