@@ -18,9 +18,11 @@ use crate::model::Model;
 use crate::scene::Scene;
 
 mod clearances;
+mod cover;
 mod spheres;
 mod walk;
 pub(crate) use clearances::{clearance_bounds, ClearancesOut, Refresh};
+pub(crate) use cover::covering_world;
 #[cfg(test)]
 pub(crate) use spheres::tests::world as sphere_world;
 pub(crate) use spheres::{Centres, SphereWorld};

@@ -6,6 +6,7 @@
 //! through `adapter`, the one module that knows parry3d-f64.
 
 pub(crate) mod adapter;
+pub(crate) mod cover;
 pub mod mesh;
 pub mod robot;
 pub mod shape;

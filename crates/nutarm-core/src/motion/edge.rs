@@ -40,6 +40,7 @@
 
 mod bisect;
 mod clearances;
+mod cover;
 mod walk;
 
 use clearances::least;
@@ -73,6 +74,9 @@ pub struct EdgeChecker<'a> {
     spheres: Option<SphereWorld>,
     /// Whether some robot shape is a convex hull or a mesh (see `exact_below`).
     hulls: bool,
+    /// For hulls and meshes among primitives: the sphere path over spheres that
+    /// contain the shapes, asked before parry (`cover`).
+    cover: Option<SphereWorld>,
     scratch: RefCell<Scratch>,
     /// The walk's own buffers (a walk's probes use `scratch`).
     walking: RefCell<Scratch>,
@@ -125,6 +129,10 @@ impl<'a> EdgeChecker<'a> {
             )
         });
         let bound = MotionBound::new(model, geometry)?;
+        let cover = match spheres {
+            None if hulls => crate::collision::covering_world(model, geometry, scene, options),
+            _ => None,
+        };
         Ok(EdgeChecker {
             // Sphere clearances are measured from the centres.
             bound: if spheres.is_some() {
@@ -140,6 +148,7 @@ impl<'a> EdgeChecker<'a> {
             close_ends: Vec::new(),
             spheres,
             hulls,
+            cover,
             scratch: RefCell::default(),
             walking: RefCell::default(),
         })
@@ -150,6 +159,7 @@ impl<'a> EdgeChecker<'a> {
     #[cfg(test)]
     pub(crate) fn general(mut self) -> crate::Result<Self> {
         self.spheres = None;
+        self.cover = None;
         self.bound = MotionBound::new(self.model, self.geometry)?;
         Ok(self)
     }
@@ -162,7 +172,17 @@ impl<'a> EdgeChecker<'a> {
                 crate::algo::fk::link_frames(self.model, q, &mut s.frames);
                 sw.collides(&s.frames, &mut s.centres)
             }
-            None => collides_unchecked(self.model, self.geometry, self.scene, q, self.options),
+            None => {
+                // Free inside free covers; parry decides where a cover touches.
+                if let Some(cover) = &self.cover {
+                    let s = &mut *self.scratch.borrow_mut();
+                    crate::algo::fk::link_frames(self.model, q, &mut s.frames);
+                    if !cover.collides(&s.frames, &mut s.centres) {
+                        return false;
+                    }
+                }
+                collides_unchecked(self.model, self.geometry, self.scene, q, self.options)
+            }
         }
     }
 
@@ -211,8 +231,8 @@ impl<'a> EdgeChecker<'a> {
         b: &[f64],
         at_a: Option<&Clearances>,
     ) -> Option<Clearances> {
-        if let Some(sw) = &self.spheres {
-            return self.certified(sw, a, b).then(Clearances::default);
+        if self.spheres.is_some() || self.cover.is_some() {
+            return self.certified(a, b).then(Clearances::default);
         }
         if self.probe_hits(a, b) {
             return None;

@@ -67,6 +67,21 @@ pub(crate) fn pose(t: &Se3) -> Pose {
     Pose::from_parts(vector(t.trans), Rot3::from_mat3(&m).normalize())
 }
 
+/// The convex hull of `points`: its vertices and the edges of its triangles (index
+/// pairs), `None` where the points span no volume (for the covers, `geometry::cover`).
+pub(crate) fn hull_edges(points: &[Vec3]) -> Option<(Vec<Vec3>, Vec<[u32; 2]>)> {
+    let points: Vec<Vector> = points.iter().map(|p| vector(*p)).collect();
+    let (vertices, triangles) = parry3d_f64::transformation::try_convex_hull(&points).ok()?;
+    if vertices.len() < 4 {
+        return None;
+    }
+    let edges = triangles
+        .iter()
+        .flat_map(|&[a, b, c]| [[a, b], [b, c], [c, a]])
+        .collect();
+    Some((vertices.into_iter().map(vec3).collect(), edges))
+}
+
 impl Collider {
     /// Compiles a validated shape; a convex hull of flat or coincident points, or a
     /// mesh parry refuses, is a problem with the shape's points.

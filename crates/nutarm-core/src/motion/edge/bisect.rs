@@ -31,13 +31,13 @@ impl EdgeChecker<'_> {
     /// point that kept its clearance above the floor; the ends first (a blocked tree
     /// step is most often blocked at its end), then the midpoints of what is left,
     /// coarse to fine.
-    pub(super) fn certified(&self, sw: &SphereWorld, a: &[f64], b: &[f64]) -> bool {
+    pub(super) fn certified(&self, a: &[f64], b: &[f64]) -> bool {
         let floor = self.floor(a, b).unwrap_or(self.resolution);
         let s = &mut *self.walking.borrow_mut();
         s.q.resize(a.len(), 0.0);
         let check = |t: f64, s: &mut Scratch| {
             lerp_into(a, b, t, &mut s.q);
-            let (d, step) = self.certify_at(sw, a, b, floor, s);
+            let (d, step) = self.certificate(a, b, floor, s)?;
             (d > floor).then_some(step)
         };
         let Some(hb) = check(1.0, s) else {

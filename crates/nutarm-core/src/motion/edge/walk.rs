@@ -24,7 +24,8 @@ impl EdgeChecker<'_> {
         let pairs = self.geometry.self_pairs();
         // The sphere path takes every clearance again at every step, so it neither
         // starts from carried bounds nor hands any back.
-        let carried = at_a.filter(|_| self.spheres.is_none());
+        let closed = self.spheres.is_some() || self.cover.is_some();
+        let carried = at_a.filter(|_| !closed);
         let mut stale = match carried {
             Some(c) => {
                 buffers.to_scene.clone_from(&c.to_scene);
@@ -48,11 +49,8 @@ impl EdgeChecker<'_> {
         loop {
             lerp_into(a, b, s, &mut buffers.q);
             // The sphere path's step comes with its clearances (`certify_at`).
-            let (d, sphere_step) = match &self.spheres {
-                Some(sw) => {
-                    let (d, step) = self.certify_at(sw, a, b, floor, buffers);
-                    (d, Some(step))
-                }
+            let (d, sphere_step) = match self.certificate(a, b, floor, buffers) {
+                Some((d, step)) => (d, Some(step)),
                 None => {
                     let Scratch {
                         q,
@@ -87,7 +85,7 @@ impl EdgeChecker<'_> {
                 return (last, kept);
             }
             last = s;
-            if self.spheres.is_none() {
+            if !closed {
                 kept.to_scene.clone_from(&buffers.to_scene);
                 kept.to_self.clone_from(&buffers.to_self);
             }
@@ -100,7 +98,7 @@ impl EdgeChecker<'_> {
                 None => self.general_step(a, b, buffers),
             }
             .min(1.0 - s);
-            if self.spheres.is_none() {
+            if !closed {
                 stale.moved(advance, &buffers.rates.rates, pairs);
             }
             s = (s + advance).min(1.0);
@@ -109,7 +107,7 @@ impl EdgeChecker<'_> {
 
     /// The general path's step from `s.q` on a → b: the longest fraction over which
     /// no shape moves more than its clearance bound (`s.to_scene`, `s.to_self`).
-    fn general_step(&self, a: &[f64], b: &[f64], s: &mut Scratch) -> f64 {
+    pub(super) fn general_step(&self, a: &[f64], b: &[f64], s: &mut Scratch) -> f64 {
         let delta = |i: usize| b[i] - a[i];
         let (m, g) = (self.model, self.geometry);
         self.bound.rates(m, g, &s.frames, delta, &mut s.rates);
