@@ -2,7 +2,10 @@
 //! planner's edge walk: closed forms of boxes' and cylinders' support functions, the
 //! gaps of their projections on a few axes, and a cylinder's height above a plane.
 
-use super::Placed;
+use parry3d_f64::math::Vector;
+
+use super::{vec3, vector, Placed};
+use crate::geometry::cover::MAX_SPHERES;
 use crate::lie::Vec3;
 
 impl Placed<'_> {
@@ -38,7 +41,10 @@ impl Placed<'_> {
         if self.c.half_space || other.c.half_space {
             return self.distance(other);
         }
-        let capsules = self.lower_bound(other);
+        let mut capsules = self.lower_bound(other);
+        if capsules < beat {
+            capsules = capsules.max(self.cover_gap(other));
+        }
         let supported = |p: &Placed<'_>| p.c.cuboid.is_some() || p.c.cylinder.is_some();
         if capsules >= beat || !supported(self) || !supported(other) {
             return capsules;
@@ -75,6 +81,46 @@ impl Placed<'_> {
         let len = crate::lie::norm(between);
         if len > 1e-12 {
             best = best.max(gap(between.map(|x| x / len)));
+        }
+        best
+    }
+
+    /// A lower bound on the signed distance to `other` from the covers (−∞ where
+    /// neither shape has one): the least over the cover's spheres of a sphere's
+    /// distance to the other shape (its centre's, less the radius: a closed form for
+    /// primitives), or to the other's spheres. Each shape lies inside its cover.
+    fn cover_gap(&self, other: &Placed<'_>) -> f64 {
+        let (mine, theirs) = (&self.c.cover, &other.c.cover);
+        if mine.is_empty() {
+            return if theirs.is_empty() {
+                f64::NEG_INFINITY
+            } else {
+                other.cover_gap(self)
+            };
+        }
+        let placed = |p: &Placed<'_>, c: Vector| vector(p.at.act_point(vec3(c)));
+        let mut best = f64::INFINITY;
+        if theirs.is_empty() {
+            // A mesh is its surface; convex shapes are solid (0 inside).
+            let (pose, solid) = (other.pose(), other.c.convex);
+            for &(c, r) in mine {
+                let d = other
+                    .c
+                    .shape
+                    .distance_to_point(pose, placed(self, c), solid);
+                best = best.min(d - r);
+            }
+            return best;
+        }
+        let mut far = [(Vector::ZERO, 0.0); MAX_SPHERES];
+        for (slot, &(c, r)) in far.iter_mut().zip(theirs) {
+            *slot = (placed(other, c), r);
+        }
+        for &(c, r) in mine {
+            let c = placed(self, c);
+            for &(d, s) in &far[..theirs.len().min(MAX_SPHERES)] {
+                best = best.min((c - d).length() - r - s);
+            }
         }
         best
     }

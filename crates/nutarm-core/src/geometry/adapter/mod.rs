@@ -44,6 +44,12 @@ pub(crate) struct Collider {
     cylinder: Option<(f64, f64)>,
     /// A box's half extents, for its support function (`Placed::clearance_bound`).
     cuboid: Option<Vec3>,
+    /// A convex hull's box in its own frame: its placed box is that box's (parry's
+    /// own visits every vertex, and the edge walk asks for it at every step).
+    hull_box: Option<Aabb>,
+    /// A hull's or mesh's cover (`geometry::cover`), in its frame: a bound tighter
+    /// than the capsule's (`Placed::clearance_bound`); empty for other shapes.
+    cover: Vec<(Vector, f64)>,
 }
 
 impl std::fmt::Debug for Collider {
@@ -119,6 +125,18 @@ impl Collider {
             }
         };
         let (outer, inner) = hulls(shape, &compiled);
+        let hull_box = match shape {
+            Shape::ConvexHull { .. } => Some(compiled.compute_local_aabb()),
+            _ => None,
+        };
+        let cover = match shape {
+            Shape::ConvexHull { .. } | Shape::Mesh { .. } => super::cover::cover(shape)
+                .unwrap_or_default()
+                .into_iter()
+                .map(|(c, r)| (vector(c), r))
+                .collect(),
+            _ => Vec::new(),
+        };
         Ok(Collider {
             shape: compiled,
             outer,
@@ -138,6 +156,8 @@ impl Collider {
                 Shape::Box { size } => Some(size.map(|x| x / 2.0)),
                 _ => None,
             },
+            hull_box,
+            cover,
         })
     }
 
@@ -246,6 +266,9 @@ impl Placed<'_> {
     }
 
     pub(crate) fn bounds(&self) -> Bounds {
+        if let Some(local) = &self.c.hull_box {
+            return Bounds(local.transform_by(self.pose()));
+        }
         let Some((h, r)) = self.c.cylinder else {
             return Bounds(self.c.shape.compute_aabb(self.pose()));
         };

@@ -2,7 +2,8 @@
 //! hulls), boxes, cylinders and capsules, every vertex and every sampled point of the
 //! shape lies in some sphere, the union's support function is at least the shape's in
 //! every sampled direction, and each sphere's distance to a seeded obstacle (parry's)
-//! is never above the shape's (parry's GJK), to 1e-9 m; a slab of a long box has the
+//! is never above the shape's (parry's GJK), to 1e-9 m, nor is the walk's cheap bound
+//! (`clearance_bound`, which takes the covers) against primitives and other hulls; a slab of a long box has the
 //! closed-form ball; a hull touching a box gets a bound ≤ 0.
 
 use super::{cover, MAX_SPHERES};
@@ -197,6 +198,17 @@ proptest! {
             } else {
                 prop_assert!(bound <= 1e-9, "bound {bound} on overlapping shapes");
             }
+            // The walk's cheap bound, which takes the hulls' covers, both ways round
+            // and against another hull.
+            let mine = collider.at(&at);
+            let cheap = mine.clearance_bound(&o, f64::INFINITY);
+            prop_assert!(cheap <= exact.max(0.0) + 1e-9, "cheap bound {cheap} > {exact}");
+            prop_assert!(o.clearance_bound(&mine, f64::INFINITY) <= exact.max(0.0) + 1e-9);
+            let h = Collider::new(&Shape::ConvexHull { points: cloud(&mut rng) }).unwrap();
+            let h = h.at(&pose(&mut rng, 0.5));
+            let between = mine.distance(&h);
+            let cheap = mine.clearance_bound(&h, f64::INFINITY);
+            prop_assert!(cheap <= between.max(0.0) + 1e-9, "hulls: {cheap} > {between}");
         }
     }
 }
