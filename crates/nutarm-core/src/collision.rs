@@ -22,7 +22,7 @@ mod cover;
 mod spheres;
 mod walk;
 pub(crate) use clearances::{clearance_bounds, ClearancesOut, Refresh};
-pub(crate) use cover::covering_world;
+pub(crate) use cover::{covering_geometry, covering_world};
 #[cfg(test)]
 pub(crate) use spheres::tests::world as sphere_world;
 pub(crate) use spheres::{Centres, SphereWorld};

@@ -34,7 +34,8 @@ pub(crate) struct ClearancesOut<'a> {
 
 /// Lower bounds on the clearances at `q`, for the edge walk's per-pair advancement.
 /// Each pair gets its cheap bound (`Placed::clearance_bound`), and its exact distance
-/// where that bound is at most `near`, so a value at most `near` is the distance.
+/// where that bound is at most `near`, so a value at most `near` is the distance
+/// (for hulls: to rounding where apart, and 0 where touching, `Placed::walk_distance`).
 /// Entries that `refresh` leaves out keep their values. `frames` is left holding the
 /// link frames at `q` (the edge walk's motion bound reuses them). Only the shapes
 /// asked about are placed: most steps of a walk ask one or two.
@@ -80,14 +81,15 @@ struct Bounds<'a> {
 
 impl Bounds<'_> {
     /// A pair's value: its cheap bound, or its distance where that bound is at most
-    /// `near`. A pair whose value cannot go below `beat` is not refined (see
-    /// `Placed::clearance_bound`).
+    /// `near` (for hulls a bound exact to rounding where apart, 0 where touching:
+    /// `Placed::walk_distance`). A pair whose value cannot go below `beat` is not
+    /// refined (see `Placed::clearance_bound`).
     fn pair(&self, a: &Placed<'_>, b: &Placed<'_>, beat: f64) -> f64 {
         let bound = a.clearance_bound(b, beat.max(self.near));
         if bound > self.near {
             bound
         } else {
-            a.distance(b)
+            a.walk_distance(b)
         }
     }
 }

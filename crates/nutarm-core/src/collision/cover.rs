@@ -18,8 +18,15 @@ use crate::scene::Scene;
 /// where a shape has no cover.
 pub(crate) fn covering_geometry(model: &Model, geometry: &RobotGeometry) -> Option<RobotGeometry> {
     let mut spheres = Vec::new();
-    for s in geometry.shapes() {
-        for (k, (c, radius)) in cover(&s.shape)?.into_iter().enumerate() {
+    for (i, s) in geometry.shapes().iter().enumerate() {
+        // A hull's or mesh's cover was built with its collider.
+        let built = geometry.collider(i).cover();
+        let covered = if built.is_empty() {
+            cover(&s.shape)?
+        } else {
+            built
+        };
+        for (k, (c, radius)) in covered.into_iter().enumerate() {
             spheres.push(LinkShape {
                 name: format!("{} cover {k}", s.name),
                 link: s.link,
@@ -41,5 +48,5 @@ pub(crate) fn covering_world(
     scene: &Scene,
     options: CollisionOptions,
 ) -> Option<SphereWorld> {
-    SphereWorld::new(&covering_geometry(model, geometry)?, scene, options)
+    SphereWorld::new(geometry.covering(model)?, scene, options)
 }

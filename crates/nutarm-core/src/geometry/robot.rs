@@ -6,6 +6,7 @@ use super::shape::Shape;
 use crate::error::{Counted, Error, ModelError, Result};
 use crate::lie::Se3;
 use crate::model::Model;
+use std::sync::OnceLock;
 
 /// One shape on one link: `link` 0 is the base, `link` i + 1 is moved by joint i;
 /// `placement` is the shape's frame in the link's frame.
@@ -46,6 +47,8 @@ pub struct RobotGeometry {
     self_pairs: Vec<[usize; 2]>,
     disabled: Vec<DisabledPair>,
     dof: usize,
+    /// The shapes' covers as a robot of spheres (`covering`), made when first asked.
+    covering: OnceLock<Option<Box<RobotGeometry>>>,
 }
 
 impl RobotGeometry {
@@ -81,6 +84,7 @@ impl RobotGeometry {
             self_pairs: Vec::new(),
             disabled: Vec::new(),
             dof,
+            covering: OnceLock::new(),
         };
         let links = geometry.links_with_shapes();
         for (k, &a) in links.iter().enumerate() {
@@ -122,6 +126,7 @@ impl RobotGeometry {
             }
         }
         self.self_pairs = pairs;
+        self.covering = OnceLock::new();
     }
 
     /// The same geometry with these link pairs (by name) left out of self-collision.
@@ -192,6 +197,15 @@ impl RobotGeometry {
     pub(crate) fn place(&self, i: usize, frames: &[Se3]) -> Placed<'_> {
         let s = &self.shapes[i];
         self.colliders[i].at(&frames[s.link].compose(&s.placement))
+    }
+
+    /// The shapes' covers as a robot of spheres on the same links with the same link
+    /// pairs disabled (`collision::covering_geometry`), made once for this geometry
+    /// (it takes each hull's cover, built at load); `None` where a shape has none.
+    pub(crate) fn covering(&self, model: &Model) -> Option<&RobotGeometry> {
+        self.covering
+            .get_or_init(|| crate::collision::covering_geometry(model, self).map(Box::new))
+            .as_deref()
     }
 
     /// Shape `i` compiled for queries.

@@ -161,6 +161,11 @@ impl Collider {
         })
     }
 
+    /// A hull's or mesh's cover (owner's frame), empty for other shapes.
+    pub(crate) fn cover(&self) -> Vec<(Vec3, f64)> {
+        self.cover.iter().map(|&(c, r)| (vec3(c), r)).collect()
+    }
+
     /// The collider at the owner's pose `at` (base frame).
     pub(crate) fn at(&self, at: &Se3) -> Placed<'_> {
         Placed {
@@ -322,6 +327,38 @@ impl Placed<'_> {
             return d;
         }
         self.witness(other).distance
+    }
+
+    /// For the edge walk near contact: the signed distance, or where either shape is
+    /// a hull (both convex), a lower bound on it that is the distance to rounding
+    /// where the shapes are apart, and 0 where they touch or overlap. GJK's closest
+    /// points give a direction n, and the gap between the shapes' projections on n
+    /// (their support points) is at most the distance along any n, and equal to it
+    /// along the closest points' line. It saves the refinement (`separation`) and the
+    /// penetration depth, most of a hull's exact query, which the walk never reads.
+    pub(crate) fn walk_distance(&self, other: &Placed<'_>) -> f64 {
+        let hulls = !self.c.cover.is_empty() || !other.c.cover.is_empty();
+        let maps = (
+            self.c.shape.as_support_map(),
+            other.c.shape.as_support_map(),
+        );
+        let (true, Some(a), Some(b)) = (hulls, maps.0, maps.1) else {
+            return self.distance(other);
+        };
+        let (pa, pb) = (self.pose(), other.pose());
+        match query::closest_points(pa, &*self.c.shape, pb, &*other.c.shape, f64::MAX) {
+            Ok(ClosestPoints::WithinMargin(p, q)) => {
+                let len = (q - p).length();
+                if len <= 0.0 || len.is_nan() {
+                    return 0.0;
+                }
+                let n = (q - p) / len;
+                let gap = n.dot(b.support_point(pb, -n)) - n.dot(a.support_point(pa, n));
+                gap.min(len)
+            }
+            Ok(ClosestPoints::Intersecting) => 0.0,
+            _ => self.distance(other),
+        }
     }
 
     /// The signed distance with its witness points.

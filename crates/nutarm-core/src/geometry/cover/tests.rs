@@ -3,8 +3,10 @@
 //! shape lies in some sphere, the union's support function is at least the shape's in
 //! every sampled direction, and each sphere's distance to a seeded obstacle (parry's)
 //! is never above the shape's (parry's GJK), to 1e-9 m, nor is the walk's cheap bound
-//! (`clearance_bound`, which takes the covers) against primitives and other hulls; a slab of a long box has the
-//! closed-form ball; a hull touching a box gets a bound ≤ 0.
+//! (`clearance_bound`, which takes the covers) against primitives and other hulls;
+//! the walk's near-contact distance for hulls is at most parry's, within 0.1 % + 1 µm
+//! of it (0 where touching); a slab of a long box has the closed-form ball; a hull
+//! touching a box gets a bound ≤ 0.
 
 use super::{cover, MAX_SPHERES};
 use crate::algo::rng::SplitMix64;
@@ -141,7 +143,13 @@ fn shape(rng: &mut SplitMix64) -> (Shape, Vec<Vec3>) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    // Seeded, as the project's properties are: a run is repeatable.
+    #![proptest_config(ProptestConfig {
+        cases: 500,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(28),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn covers_contain_their_shapes(seed in any::<u64>()) {
@@ -209,6 +217,23 @@ proptest! {
             let between = mine.distance(&h);
             let cheap = mine.clearance_bound(&h, f64::INFINITY);
             prop_assert!(cheap <= between.max(0.0) + 1e-9, "hulls: {cheap} > {between}");
+            // The walk's near-contact value: never above the distance (parry's,
+            // refined), and below it by at most 0.1 % + 1 µm (GJK stops early on curved
+            // shapes, so its direction is slightly off; seen 1.2e-4 of 6 cm): a bound
+            // that must be useful at the walk's millimetres, not exact. 0 where
+            // touching; both ways round.
+            for (w, d) in [
+                (mine.walk_distance(&o), exact),
+                (o.walk_distance(&mine), exact),
+                (mine.walk_distance(&h), between),
+                (h.walk_distance(&mine), between),
+            ] {
+                if d > 0.0 {
+                    prop_assert!(w <= d + 1e-12 && w >= d - 1e-3 * d - 1e-6, "walk distance {w}, parry's {d}");
+                } else {
+                    prop_assert!(w <= 0.0, "walk distance {w} where parry's is {d}");
+                }
+            }
         }
     }
 }
