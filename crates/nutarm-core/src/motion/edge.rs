@@ -76,7 +76,7 @@ pub struct EdgeChecker<'a> {
     hulls: bool,
     /// For hulls and meshes among primitives: the sphere path over spheres that
     /// contain the shapes, asked before parry (`cover`).
-    cover: Option<SphereWorld>,
+    cover: Option<cover::Covers>,
     scratch: RefCell<Scratch>,
     /// The walk's own buffers (a walk's probes use `scratch`).
     walking: RefCell<Scratch>,
@@ -130,7 +130,7 @@ impl<'a> EdgeChecker<'a> {
         });
         let bound = MotionBound::new(model, geometry)?;
         let cover = match spheres {
-            None if hulls => crate::collision::covering_world(model, geometry, scene, options),
+            None if hulls => cover::Covers::new(model, geometry, scene, options),
             _ => None,
         };
         Ok(EdgeChecker {
@@ -177,7 +177,7 @@ impl<'a> EdgeChecker<'a> {
                 if let Some(cover) = &self.cover {
                     let s = &mut *self.scratch.borrow_mut();
                     crate::algo::fk::link_frames(self.model, q, &mut s.frames);
-                    if !cover.collides(&s.frames, &mut s.centres) {
+                    if cover.free(&s.frames, &mut s.centres) {
                         return false;
                     }
                 }
