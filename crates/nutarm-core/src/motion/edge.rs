@@ -37,6 +37,11 @@
 //! each checked point's step holds both ways, so it certifies an interval around it,
 //! and the intervals left are checked at their midpoints, coarse to fine. An edge
 //! through an obstacle is refuted at the first point inside it, without probes.
+//!
+//! A robot of hulls or meshes among primitives takes the sphere path too, over the
+//! spheres that contain its shapes (their covers, `cover`): the covers' clearances
+//! bound the shapes' from below, and the shapes' own bounds (exact near contact) are
+//! taken only where a cover comes within the floor.
 
 mod bisect;
 mod clearances;

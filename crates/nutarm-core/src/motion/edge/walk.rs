@@ -48,7 +48,8 @@ impl EdgeChecker<'_> {
         let mut exact = self.exact_below(floor);
         loop {
             lerp_into(a, b, s, &mut buffers.q);
-            // The sphere path's step comes with its clearances (`certify_at`).
+            // The sphere and cover paths' step comes with their clearances
+            // (`certificate`).
             let (d, sphere_step) = match self.certificate(a, b, floor, buffers) {
                 Some((d, step)) => (d, Some(step)),
                 None => {
