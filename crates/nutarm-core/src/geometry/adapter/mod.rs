@@ -16,10 +16,12 @@ use parry3d_f64::shape::SharedShape;
 mod bounds;
 mod broadphase;
 mod capsules;
+mod hull;
 mod surface;
 
 pub(crate) use broadphase::{Bounds, Broadphase};
 use capsules::{hulls, Capsule};
+pub(crate) use hull::hull_edges;
 pub use surface::{Triangles, SEGMENTS};
 
 use super::shape::{Shape, ShapeProblem};
@@ -44,6 +46,12 @@ pub(crate) struct Collider {
     cylinder: Option<(f64, f64)>,
     /// A box's half extents, for its support function (`Placed::clearance_bound`).
     cuboid: Option<Vec3>,
+    /// A convex hull's box in its own frame: its placed box is that box's (parry's
+    /// own visits every vertex, and the edge walk asks for it at every step).
+    hull_box: Option<Aabb>,
+    /// A hull's or mesh's cover (`geometry::cover`), in its frame: a bound tighter
+    /// than the capsule's (`Placed::clearance_bound`); empty for other shapes.
+    cover: Vec<(Vector, f64)>,
 }
 
 impl std::fmt::Debug for Collider {
@@ -104,6 +112,18 @@ impl Collider {
             }
         };
         let (outer, inner) = hulls(shape, &compiled);
+        let hull_box = match shape {
+            Shape::ConvexHull { .. } => Some(compiled.compute_local_aabb()),
+            _ => None,
+        };
+        let cover = match shape {
+            Shape::ConvexHull { .. } | Shape::Mesh { .. } => super::cover::cover(shape)
+                .unwrap_or_default()
+                .into_iter()
+                .map(|(c, r)| (vector(c), r))
+                .collect(),
+            _ => Vec::new(),
+        };
         Ok(Collider {
             shape: compiled,
             outer,
@@ -123,7 +143,14 @@ impl Collider {
                 Shape::Box { size } => Some(size.map(|x| x / 2.0)),
                 _ => None,
             },
+            hull_box,
+            cover,
         })
+    }
+
+    /// A hull's or mesh's cover (owner's frame), empty for other shapes.
+    pub(crate) fn cover(&self) -> Vec<(Vec3, f64)> {
+        self.cover.iter().map(|&(c, r)| (vec3(c), r)).collect()
     }
 
     /// The collider at the owner's pose `at` (base frame).
@@ -231,6 +258,9 @@ impl Placed<'_> {
     }
 
     pub(crate) fn bounds(&self) -> Bounds {
+        if let Some(local) = &self.c.hull_box {
+            return Bounds(local.transform_by(self.pose()));
+        }
         let Some((h, r)) = self.c.cylinder else {
             return Bounds(self.c.shape.compute_aabb(self.pose()));
         };
