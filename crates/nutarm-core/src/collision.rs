@@ -114,14 +114,24 @@ pub(crate) fn collides_unchecked(
 
 /// `collides` with the caller's scratch.
 pub(crate) fn collides_in(world: &World<'_>, q: &[f64], posed: &mut Posed) -> bool {
-    /// Stops at the first pair that touches.
-    struct Touch;
-    impl Visitor for Touch {
+    any_pair_in(world, q, posed, |a, b| a.intersects(b))
+}
+
+/// Whether some tested pair at `q` passes `touches`: the one walk behind the yes/no
+/// queries (`collides_in`, `touching_in`), stopping at the first such pair.
+pub(crate) fn any_pair_in(
+    world: &World<'_>,
+    q: &[f64],
+    posed: &mut Posed,
+    touches: impl Fn(&Placed<'_>, &Placed<'_>) -> bool,
+) -> bool {
+    struct First<F>(F);
+    impl<F: Fn(&Placed<'_>, &Placed<'_>) -> bool> Visitor for First<F> {
         fn reach(&self, _: Side) -> Reach {
             Reach::Within(0.0)
         }
         fn visit(&mut self, _: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
-            if a.intersects(b) {
+            if (self.0)(a, b) {
                 ControlFlow::Break(())
             } else {
                 ControlFlow::Continue(())
@@ -135,7 +145,7 @@ pub(crate) fn collides_in(world: &World<'_>, q: &[f64], posed: &mut Posed) -> bo
         world.scene,
         world.options,
         &shapes,
-        &mut Touch,
+        &mut First(touches),
     )
     .is_break()
 }

@@ -5,7 +5,7 @@
 use std::ops::ControlFlow;
 
 use super::walk::{placed_pair, walk, Reach, Side, Tested, Visitor};
-use super::{contact, CollisionOptions, Contact, Posed, World};
+use super::{any_pair_in, contact, CollisionOptions, Contact, Posed, World};
 use crate::geometry::adapter::Placed;
 use crate::geometry::RobotGeometry;
 use crate::model::Model;
@@ -128,28 +128,8 @@ pub(crate) fn deepest_contact_in(
 /// ≤ 0, told by GJK alone (`Placed::touches`). The verdict's question, where a
 /// penetration depth would only be thrown away.
 pub(crate) fn touching_in(world: &World<'_>, q: &[f64], posed: &mut Posed) -> bool {
-    /// Stops at the first pair that `deepest_contact_in` would count.
-    struct Touching;
-    impl Visitor for Touching {
-        fn reach(&self, _: Side) -> Reach {
-            Reach::Within(0.0)
-        }
-        fn visit(&mut self, _: Tested, a: &Placed<'_>, b: &Placed<'_>) -> ControlFlow<()> {
-            if a.lower_bound(b) <= APART && a.touches(b) {
-                ControlFlow::Break(())
-            } else {
-                ControlFlow::Continue(())
-            }
-        }
-    }
-    posed.at(world.model, world.geometry, q);
-    let shapes = posed.of(world.geometry);
-    walk(
-        world.geometry,
-        world.scene,
-        world.options,
-        &shapes,
-        &mut Touching,
-    )
-    .is_break()
+    // The pairs `deepest_contact_in` would count.
+    any_pair_in(world, q, posed, |a, b| {
+        a.lower_bound(b) <= APART && a.touches(b)
+    })
 }
