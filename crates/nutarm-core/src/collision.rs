@@ -23,7 +23,7 @@ mod deepest;
 mod spheres;
 mod walk;
 pub(crate) use clearances::{clearance_bounds, ClearancesOut, Refresh};
-pub(crate) use cover::{covering_geometry, covering_world};
+pub(crate) use cover::covering_world;
 pub(crate) use deepest::{deepest_contact, deepest_contact_in, touching_in, Deepest, Seek};
 #[cfg(test)]
 pub(crate) use spheres::tests::world as sphere_world;

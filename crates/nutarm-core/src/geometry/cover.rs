@@ -13,7 +13,9 @@
 
 use super::adapter::hull_edges;
 use super::shape::Shape;
-use crate::lie::{dot, norm, symmetric_eigen3, vec_sub, Vec3};
+use super::{LinkShape, RobotGeometry};
+use crate::lie::{dot, norm, symmetric_eigen3, vec_sub, Se3, Vec3};
+use crate::model::Model;
 
 /// The most spheres per shape.
 pub(crate) const MAX_SPHERES: usize = 8;
@@ -184,6 +186,33 @@ fn enclosing(points: &[Vec3]) -> (Vec3, f64) {
         }
     }
     (best.0, best.1 * (1.0 + 1e-12) + PAD)
+}
+
+/// The covers of `geometry`'s shapes as a robot of spheres: per shape, its spheres on
+/// its link (in order), and the same link pairs left out of self-collision; `None`
+/// where a shape has no cover.
+pub(crate) fn covering_geometry(model: &Model, geometry: &RobotGeometry) -> Option<RobotGeometry> {
+    let mut spheres = Vec::new();
+    for (i, s) in geometry.shapes().iter().enumerate() {
+        // A hull's or mesh's cover was built with its collider.
+        let built = geometry.collider(i).cover();
+        let covered = if built.is_empty() {
+            cover(&s.shape)?
+        } else {
+            built
+        };
+        for (k, (c, radius)) in covered.into_iter().enumerate() {
+            spheres.push(LinkShape {
+                name: format!("{} cover {k}", s.name),
+                link: s.link,
+                placement: Se3::from_translation(s.placement.act_point(c)),
+                shape: Shape::Sphere { radius },
+            });
+        }
+    }
+    let names = geometry.link_names().to_vec();
+    let covering = RobotGeometry::new(model, names, spheres).ok()?;
+    Some(covering.with_verdicts(geometry.disabled_pairs().to_vec()))
 }
 
 #[cfg(test)]

@@ -200,11 +200,11 @@ impl RobotGeometry {
     }
 
     /// The shapes' covers as a robot of spheres on the same links with the same link
-    /// pairs disabled (`collision::covering_geometry`), made once for this geometry
+    /// pairs disabled (`cover::covering_geometry`), made once for this geometry
     /// (it takes each hull's cover, built at load); `None` where a shape has none.
     pub(crate) fn covering(&self, model: &Model) -> Option<&RobotGeometry> {
         self.covering
-            .get_or_init(|| crate::collision::covering_geometry(model, self).map(Box::new))
+            .get_or_init(|| super::cover::covering_geometry(model, self).map(Box::new))
             .as_deref()
     }
 
