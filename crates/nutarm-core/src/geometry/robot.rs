@@ -77,6 +77,27 @@ impl RobotGeometry {
             }
             colliders.push(Collider::new(&shape).map_err(|p| p.of(&who))?);
         }
+        Ok(Self::assemble(shapes, colliders, link_names, dof))
+    }
+
+    /// The shapes that `keep` picks by index, in order, as `new` would make them
+    /// (adjacent links disabled, no other pair), with the colliders already compiled
+    /// here: a hull's or mesh's is its hull and cover, far dearer than the copy.
+    pub(crate) fn subset(&self, keep: impl Fn(usize) -> bool) -> RobotGeometry {
+        let picked = (0..self.shapes.len()).filter(|&i| keep(i));
+        let (shapes, colliders) = picked
+            .map(|i| (self.shapes[i].clone(), self.colliders[i].clone()))
+            .unzip();
+        Self::assemble(shapes, colliders, self.link_names.clone(), self.dof)
+    }
+
+    /// Checked shapes and their colliders into a geometry, adjacent links disabled.
+    fn assemble(
+        shapes: Vec<LinkShape>,
+        colliders: Vec<Collider>,
+        link_names: Vec<String>,
+        dof: usize,
+    ) -> RobotGeometry {
         let mut geometry = RobotGeometry {
             shapes,
             colliders,
@@ -98,7 +119,7 @@ impl RobotGeometry {
             }
         }
         geometry.rebuild_pairs();
-        Ok(geometry)
+        geometry
     }
 
     /// The links that carry at least one shape, in order.

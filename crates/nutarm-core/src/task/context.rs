@@ -174,24 +174,19 @@ impl<'a> Context<'a> {
 }
 
 /// The geometry split into the shapes on the last link that touch the tool point at
-/// q = 0 (the tip) and the others.
+/// q = 0 (the tip) and the others, each with the colliders `geometry` compiled.
 fn split_tip(model: &Model, geometry: &RobotGeometry) -> Result<(RobotGeometry, RobotGeometry)> {
     let q = vec![0.0; model.dof()];
     let mut frames = Vec::new();
     crate::algo::fk::link_frames(model, &q, &mut frames);
     let tip = crate::algo::fk::fk_unchecked(model, &q).trans;
-    let collider = |shape: &Shape| Collider::new(shape).map_err(|p| p.clone().of(p.key));
-    let probe = collider(&Shape::Sphere { radius: TIP })?;
+    let probe = Collider::new(&Shape::Sphere { radius: TIP }).map_err(|p| p.clone().of(p.key))?;
     let probe = probe.at(&Se3::from_translation(tip));
-    let (mut body, mut tip) = (Vec::new(), Vec::new());
-    for s in geometry.shapes() {
-        let pose = frames[s.link].compose(&s.placement);
-        let at_tip = s.link == model.dof() && collider(&s.shape)?.at(&pose).distance(&probe) <= TIP;
-        if at_tip { &mut tip } else { &mut body }.push(s.clone());
-    }
-    let names = geometry.link_names().to_vec();
+    let at_tip: Vec<bool> = (geometry.shapes().iter().enumerate())
+        .map(|(i, s)| s.link == model.dof() && geometry.place(i, &frames).distance(&probe) <= TIP)
+        .collect();
     Ok((
-        RobotGeometry::new(model, names.clone(), body)?,
-        RobotGeometry::new(model, names, tip)?,
+        geometry.subset(|i| !at_tip[i]),
+        geometry.subset(|i| at_tip[i]),
     ))
 }
