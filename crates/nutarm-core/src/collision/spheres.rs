@@ -284,8 +284,9 @@ fn segment_distance(p: Vec3, a: Vec3, b: Vec3) -> f64 {
 }
 
 mod cells;
+mod centres;
 mod certify;
-pub(crate) use certify::Centres;
+pub(crate) use centres::Centres;
 
 #[cfg(test)]
 pub(crate) mod tests;
