@@ -13,6 +13,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use nutarm_core::algo::fk_frames;
+use nutarm_core::algo::rng::SplitMix64;
 use nutarm_core::build::{nut_arm, urdf, NutArmParams};
 use nutarm_core::build::{nut_arm_geometry, NutArmRadii};
 use nutarm_core::collision::CollisionOptions;
@@ -32,15 +33,11 @@ fn time(name: &str, f: impl FnMut()) -> f64 {
 }
 
 /// A seeded generator of uniform numbers in [0, 1) (SplitMix64).
-struct Rng(u64);
+struct Rng(SplitMix64);
 
 impl Rng {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.next_f64()
     }
 
     /// A nut within 0.4–2.4 m of the base axis, 0–1.6 m up, along a uniform axis.
@@ -93,7 +90,7 @@ fn main() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/bench20.toml");
     let scene = parse_scene(&std::fs::read_to_string(path).unwrap(), &()).unwrap();
     let opts = TaskOptions::default();
-    let mut rng = Rng(20261215);
+    let mut rng = Rng(SplitMix64::new(20261215));
     let nut = (0..)
         .map(|k| rng.nut(k))
         .find(|n| {

@@ -18,6 +18,7 @@ mod common;
 mod task_support;
 
 use common::nut_arm;
+use nutarm_core::algo::rng::SplitMix64;
 use nutarm_core::collision::{collides, contacts, distance, CollisionOptions};
 use nutarm_core::geometry::Shape;
 use nutarm_core::lie::{norm, Se3, Vec3};
@@ -26,19 +27,15 @@ use nutarm_core::task::{approach_postures, check_tasks, feasibility_batch, TaskO
 use task_support::{floor, geometry, obstacle};
 
 /// A seeded generator of uniform numbers in [0, 1) (SplitMix64).
-struct Rng(u64);
+struct Rng(SplitMix64);
 
 impl Rng {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.next_f64()
     }
 
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
+        self.0.uniform(lo, hi)
     }
 
     /// A uniform unit vector.
@@ -134,7 +131,7 @@ fn verdicts_equal_the_full_check_on_grazing_contacts() {
     let model = nut_arm();
     let g = geometry(&model);
     let opts = TaskOptions::default();
-    let mut rng = Rng(20261221);
+    let mut rng = Rng(SplitMix64::new(20261221));
     let (mut cases, mut feasible, mut infeasible, mut parted) = (0, 0, 0, 0);
     for _ in 0..3000 {
         let nut = rng.nut();
